@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(als VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Ground-station automatic landing system (Roemer 1990)")
+
+option(ALS_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ALS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(ALS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# -std=c++20, not gnu++20: together with -ffp-contract=off below, no fused
+# multiply-add is formed behind our back, so the daemon, the simulator and the
+# study produce the same doubles bit for bit.
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+add_library(als_warnings INTERFACE)
+target_compile_options(als_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
+  -Wnon-virtual-dtor -Wold-style-cast -Wnull-dereference -Wdouble-promotion
+  -ffp-contract=off
+  $<$<BOOL:${ALS_WARNINGS_AS_ERRORS}>:-Werror>)
+add_library(als::warnings ALIAS als_warnings)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_subdirectory(libals)
+add_subdirectory(tools/als-study)
+
+if(ALS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ALS_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,38 @@
+# libals: the paper's blocks, the composed loop, and (separately) the
+# configuration layer. als::core is pure: no I/O, no clocks, no threads.
+add_library(als_core
+  src/blocks/parameter_error.cpp
+  src/blocks/random.cpp
+  src/blocks/aircraft_model.cpp
+  src/blocks/alpha_beta_gamma_filter.cpp
+  src/blocks/low_pass_filter.cpp
+  src/blocks/piddd_controller.cpp
+  src/blocks/noise_rejection_filter.cpp
+  src/blocks/disturbances.cpp
+  src/loop/reference.cpp
+  src/loop/ground_controller.cpp
+  src/loop/closed_loop.cpp)
+add_library(als::core ALIAS als_core)
+target_include_directories(als_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(als_core PUBLIC Eigen3::Eigen PRIVATE als::warnings)
+target_compile_features(als_core PUBLIC cxx_std_20)
+# The whole project must round the same way in every target (random.hpp).
+target_compile_options(als_core PUBLIC -ffp-contract=off)
+
+# Configuration: TOML files and --set overrides onto the Params structs, and
+# the effective set as JSON. I/O lives here, not in als::core.
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+add_library(als_config src/config/parameter_table.cpp src/config/config.cpp)
+add_library(als::config ALIAS als_config)
+target_link_libraries(als_config
+  PUBLIC als::core nlohmann_json::nlohmann_json
+  PRIVATE tomlplusplus::tomlplusplus als::warnings)
+
+# Analysis above the blocks: step metrics and costs (issue 3 adds frequency
+# response, optimisation and surfaces here).
+add_library(als_analysis src/analysis/step_metrics.cpp src/analysis/costs.cpp)
+add_library(als::analysis ALIAS als_analysis)
+target_link_libraries(als_analysis PUBLIC als::core PRIVATE als::warnings)

@@ -1,0 +1,67 @@
+#pragma once
+// The aircraft, paper eq 1: altitude per pitch command
+//
+//   Z(s) / δc(s) = G / (s (1 + τ1 s)(1 + τ2 s))
+//
+// as the ODE  τ1 τ2 z⃛ + (τ1 + τ2) z̈ + ż = G (δc + w)  in the states
+// x = [z, ż, z̈], turbulence w added at the input (Figure 1). One step
+// integrates x over [t, t + Δt] by classical RK4 with δc + w held
+// (model.md, step 6). The same block is the noise-rejection filter's onboard
+// model copy, driven by δc alone.
+
+#include <Eigen/Core>
+
+#include "als/blocks/rk4.hpp"
+
+namespace als {
+
+class AircraftModel {
+ public:
+  struct Params {
+    double gain_m_per_rad_s{5.0};  //!< G: climb rate per unit pitch command at DC [m/(s·rad)]
+    double tau1_s{1.0};            //!< τ1, first time constant [s]
+    double tau2_s{1.4};            //!< τ2, second time constant [s]
+    //! Throws ParameterError unless G > 0 and 0 < τ1, τ2 <= 1000 s.
+    void validate() const;
+  };
+
+  //! x = [z [m], ż [m/s], z̈ [m/s²]]
+  using State = Eigen::Vector3d;
+
+  AircraftModel() : AircraftModel(Params{}, 0.05) {}
+  //! Validates params and dt_s (0 < Δt <= 10 s); throws ParameterError.
+  AircraftModel(const Params& params, double dt_s);
+
+  void reset() noexcept { x_ = State::Zero(); }
+  void reset(const State& state) noexcept { x_ = state; }
+
+  //! Integrates one sample with the input u = δc + w [rad] held; returns the
+  //! new state at t + Δt.
+  const State& step(double input_rad) noexcept {
+    x_ = rk4_step(x_, dt_s_, [&](const State& x) { return derivative(x, input_rad); });
+    return x_;
+  }
+
+  //! ẋ for the state x and the held input u [rad].
+  State derivative(const State& x, double input_rad) const noexcept {
+    //   z⃛ = (G u − ż − (τ1 + τ2) z̈) / (τ1 τ2)          (eq 1)
+    return State(x[1], x[2], (gain_ * input_rad - x[1] - tau_sum_ * x[2]) * inv_tau_product_);
+  }
+
+  const State& state() const noexcept { return x_; }
+  double altitude_m() const noexcept { return x_[0]; }
+  double climb_rate_m_s() const noexcept { return x_[1]; }
+  double vertical_acc_m_s2() const noexcept { return x_[2]; }
+  const Params& params() const noexcept { return params_; }
+  double dt_s() const noexcept { return dt_s_; }
+
+ private:
+  Params params_;
+  double dt_s_;
+  double gain_;
+  double tau_sum_;
+  double inv_tau_product_;
+  State x_{State::Zero()};
+};
+
+}  // namespace als

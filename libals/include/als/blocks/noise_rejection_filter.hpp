@@ -1,0 +1,88 @@
+#pragma once
+// The model-following noise-rejection filter, paper eqs 10–11 as pinned in
+// model.md:
+//
+//   ÿ + 2ζω ẏ + ω² y = ω² x + Φ ω² v + Ψ ω² a                    (eqs 10–11)
+//
+// x is the radar position, v and a are ż and z̈ of an onboard copy of the
+// aircraft model driven by the pitch command δc (no turbulence). With
+// Φ = 2ζ/ω and Ψ = 1/ω² and an exact model, Y = X: position reaches y from
+// the radar at low frequency, rate and acceleration from the model at high
+// frequency.
+//
+// Timing (model.md, eqs 10–11: "integrate with RK4 over each sample with
+// inputs at sample n"): step(x(n)) integrates [y, ẏ] over one Δt by RK4 with
+// x(n) and the onboard model's v(n), a(n) held, and its result is y(n), the
+// position that replaces x(n) in sample n's error. drive_model(δc(n)) then
+// flies the onboard model over [t_n, t_n + Δt]. This is the reading that
+// reproduces model.md's figures for the filter (36.9 % step overshoot); the
+// other one, y(n) as the state before the integration, gives 38.7 %.
+
+#include <Eigen/Core>
+
+#include "als/blocks/aircraft_model.hpp"
+
+namespace als {
+
+class NoiseRejectionFilter {
+ public:
+  struct Params {
+    double omega_rad_s{1.0};  //!< ω, natural frequency [rad/s], in (0, 1e3]
+    double zeta{0.7};         //!< ζ, damping ratio [-], in (0, 10]
+    double phi_s{1.4};        //!< Φ, rate-path gain [s] (2ζ/ω for unit gain)
+    double psi_s2{1.0};       //!< Ψ, acceleration-path gain [s²] (1/ω² for unit gain)
+    void validate() const;
+  };
+
+  //! [y [m], ẏ [m/s]]
+  using FilterState = Eigen::Vector2d;
+
+  struct State {
+    FilterState filter{FilterState::Zero()};
+    AircraftModel::State onboard_model{AircraftModel::State::Zero()};
+    bool operator==(const State& o) const { return filter == o.filter && onboard_model == o.onboard_model; }
+  };
+
+  NoiseRejectionFilter() : NoiseRejectionFilter(Params{}, AircraftModel::Params{}, 0.05) {}
+  //! aircraft: the onboard model's parameters (the ground's belief about the
+  //! aircraft; an exact model uses the aircraft's own).
+  NoiseRejectionFilter(const Params& params, const AircraftModel::Params& aircraft, double dt_s);
+
+  void reset() noexcept { reset(State{}); }
+  void reset(const State& state) noexcept {
+    y_ = state.filter;
+    model_.reset(state.onboard_model);
+  }
+
+  //! y(n), the latest blended position [m].
+  double output_m() const noexcept { return y_[0]; }
+
+  //! Blends the radar's x(n) [m] with the onboard model's rate and
+  //! acceleration over one sample; returns y(n) [m].
+  double step(double measured_m) noexcept {
+    const double v = model_.climb_rate_m_s();
+    const double a = model_.vertical_acc_m_s2();
+    // Forcing that is constant over the interval: ω² x + Φ ω² v + Ψ ω² a.
+    const double forcing = w2_ * measured_m + phi_w2_ * v + psi_w2_ * a;
+    y_ = rk4_step(y_, dt_s_, [&](const FilterState& s) {
+      return FilterState(s[1], forcing - w2_ * s[0] - two_zeta_w_ * s[1]);  // eqs 10–11
+    });
+    return y_[0];
+  }
+
+  //! Flies the onboard model over one sample with δc(n) [rad] held.
+  void drive_model(double pitch_cmd_rad) noexcept { model_.step(pitch_cmd_rad); }
+
+  State state() const noexcept { return State{y_, model_.state()}; }
+  const AircraftModel& onboard_model() const noexcept { return model_; }
+  const Params& params() const noexcept { return params_; }
+
+ private:
+  Params params_;
+  double dt_s_;
+  double w2_, two_zeta_w_, phi_w2_, psi_w2_;
+  AircraftModel model_;
+  FilterState y_{FilterState::Zero()};
+};
+
+}  // namespace als

@@ -1,0 +1,148 @@
+#pragma once
+// The offline closed loop of Figure 4 (Figure 8 with the noise-rejection
+// filter): a GroundController, an AircraftModel and the disturbances, stepped
+// in the order of model.md ("One sample, in order"):
+//
+//   1. x(n) = z(n) + noise(n)                      the radar
+//   2–5. δc(n) = GroundController(x(n), r(n))       filters and control law
+//   6. z over [t_n, t_n + Δt] by RK4 with δc(n) + w(n) held
+//
+// A zero-delay loop: sample n's command acts from sample n's instant. The
+// open-loop scenario bypasses the controller and drives the aircraft with
+// δc(n) = r(n) read in radians.
+
+#include <cstdint>
+#include <string_view>
+
+#include "als/blocks/aircraft_model.hpp"
+#include "als/blocks/disturbances.hpp"
+#include "als/loop/ground_controller.hpp"
+#include "als/loop/reference.hpp"
+
+namespace als {
+
+//! Seeds of the independent random streams, derived from one master seed.
+inline constexpr std::uint64_t kTurbulenceStream = 1;
+inline constexpr std::uint64_t kRadarNoiseStream = 2;
+
+class ClosedLoop {
+ public:
+  struct Params {
+    GroundController::Params ground{};
+    AircraftModel::Params aircraft{};
+    Turbulence::Params turbulence{};
+    RadarNoise::Params radar_noise{};
+    bool turbulence_enabled{false};
+    bool radar_noise_enabled{false};
+    bool open_loop{false};       //!< no controller: δc(n) = r(n) [rad]
+    Reference reference{};
+    std::uint64_t seed{1};       //!< master seed of the disturbance streams
+    void validate() const;
+  };
+
+  //! One row of the loop: everything at t_n, before the integration.
+  struct Sample {
+    std::uint64_t n{0};
+    double t_s{0.0};               //!< t_n = n Δt [s]
+    double reference_m{0.0};       //!< r(n) [m]
+    double altitude_m{0.0};        //!< z(n), the true altitude [m]
+    double measured_m{0.0};        //!< x(n) = z(n) + noise(n) [m]
+    double position_m{0.0};        //!< p(n), x(n) or y(n) with the noise filter [m]
+    double error_m{0.0};           //!< e(n) = r(n) − p(n) [m]
+    double ze_m{0.0};              //!< filtered error ze(n) [m]
+    double error_rate_m_s{0.0};    //!< że(n) [m/s]
+    double error_acc_m_s2{0.0};    //!< z̈e(n) [m/s²]
+    double pitch_cmd_rad{0.0};     //!< δc(n) [rad]
+    double turbulence_rad{0.0};    //!< w(n) [rad]
+    double noise_m{0.0};           //!< noise(n) [m]
+  };
+
+  ClosedLoop() : ClosedLoop(Params{}) {}
+  explicit ClosedLoop(const Params& params);
+
+  //! Back to t = 0 with every state zero and the streams reseeded.
+  void reset() noexcept;
+
+  //! Runs sample n and advances to n + 1.
+  Sample step() noexcept {
+    Sample s;
+    s.n = n_;
+    s.t_s = static_cast<double>(n_) * dt_s_;
+    s.reference_m = params_.reference.at(s.t_s);
+    s.altitude_m = aircraft_.altitude_m();
+    s.noise_m = params_.radar_noise_enabled ? radar_noise_.step() : 0.0;
+    s.measured_m = s.altitude_m + s.noise_m;                          // 1
+    if (params_.open_loop) {
+      s.pitch_cmd_rad = s.reference_m;
+      s.position_m = s.measured_m;
+      s.error_m = s.reference_m - s.measured_m;
+    } else {
+      const auto c = ground_.step(s.measured_m, s.reference_m);       // 2–5
+      s.pitch_cmd_rad = c.pitch_cmd_rad;
+      s.position_m = c.position_m;
+      s.error_m = c.error_m;
+      s.ze_m = c.ze_m;
+      s.error_rate_m_s = c.ze_rate_m_s;
+      s.error_acc_m_s2 = c.ze_acc_m_s2;
+    }
+    s.turbulence_rad = params_.turbulence_enabled ? turbulence_.step() : 0.0;
+    aircraft_.step(s.pitch_cmd_rad + s.turbulence_rad);               // 6
+    ++n_;
+    return s;
+  }
+
+  //! Runs `count` samples, handing each to sink(const Sample&).
+  template <class Sink>
+  void run(std::uint64_t count, Sink&& sink) {
+    for (std::uint64_t i = 0; i < count; ++i) sink(step());
+  }
+
+  std::uint64_t sample_index() const noexcept { return n_; }
+  double dt_s() const noexcept { return dt_s_; }
+  const Params& params() const noexcept { return params_; }
+  const GroundController& ground() const noexcept { return ground_; }
+  const AircraftModel& aircraft() const noexcept { return aircraft_; }
+
+ private:
+  Params params_;
+  double dt_s_;
+  GroundController ground_;
+  AircraftModel aircraft_;
+  Turbulence turbulence_;
+  RadarNoise radar_noise_;
+  std::uint64_t n_{0};
+};
+
+//! The scenarios of als-study simulate.
+enum class Scenario { kStep, kTurbulence, kSine, kRamp, kOpenLoopStep };
+
+//! Parses "step", "turbulence", "sine", "ramp", "open-loop-step"; throws
+//! std::invalid_argument naming the accepted names.
+Scenario parse_scenario(std::string_view name);
+std::string_view to_string(Scenario scenario) noexcept;
+
+//! The settings a scenario takes from the configuration.
+struct ScenarioParams {
+  double step_height_m{1.0};         //!< step and open-loop-step size [m] ([rad] open loop)
+  double sine_amplitude_m{1.0};      //!< sine command amplitude [m]
+  double sine_frequency_rad_s{0.5};  //!< sine command frequency [rad/s]
+  double ramp_rate_m_s{-1.0};        //!< ramp command rate [m/s]
+  double duration_s{60.0};           //!< default run length [s]
+  std::uint64_t seed{1};             //!< master seed of the disturbances
+  void validate() const;
+};
+
+//! The loop for a scenario: the reference, and which disturbances act
+//! (turbulence and radar noise in the turbulence scenario, none elsewhere,
+//! unless forced on or off).
+struct DisturbanceOverride {
+  enum class Mode { kScenario, kOn, kOff };
+  Mode turbulence{Mode::kScenario};
+  Mode radar_noise{Mode::kScenario};
+};
+
+ClosedLoop::Params make_scenario(Scenario scenario, const ClosedLoop::Params& base,
+                                 const ScenarioParams& settings,
+                                 DisturbanceOverride disturbances = {});
+
+}  // namespace als

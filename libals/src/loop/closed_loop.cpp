@@ -1,0 +1,103 @@
+#include "als/loop/closed_loop.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "als/blocks/parameter_error.hpp"
+
+namespace als {
+
+void ClosedLoop::Params::validate() const {
+  ground.validate();
+  aircraft.validate();
+  turbulence.validate();
+  radar_noise.validate();
+  reference.validate();
+}
+
+ClosedLoop::ClosedLoop(const Params& params)
+    : params_((params.validate(), params)),
+      dt_s_(params.ground.dt_s),
+      ground_(params.ground),
+      aircraft_(params.aircraft, params.ground.dt_s),
+      turbulence_(params.turbulence, params.ground.dt_s, derive_seed(params.seed, kTurbulenceStream)),
+      radar_noise_(params.radar_noise, params.ground.dt_s, derive_seed(params.seed, kRadarNoiseStream)) {
+  reset();
+}
+
+void ClosedLoop::reset() noexcept {
+  ground_.reset(0.0);
+  aircraft_.reset();
+  turbulence_.reset(derive_seed(params_.seed, kTurbulenceStream));
+  radar_noise_.reset(derive_seed(params_.seed, kRadarNoiseStream));
+  n_ = 0;
+}
+
+namespace {
+constexpr std::string_view kScenarioNames[] = {"step", "turbulence", "sine", "ramp", "open-loop-step"};
+}
+
+Scenario parse_scenario(std::string_view name) {
+  for (std::size_t i = 0; i < std::size(kScenarioNames); ++i)
+    if (name == kScenarioNames[i]) return static_cast<Scenario>(i);
+  std::string names;
+  for (auto n : kScenarioNames) names += (names.empty() ? "" : ", ") + std::string(n);
+  throw std::invalid_argument("unknown scenario '" + std::string(name) + "': expected one of " + names);
+}
+
+std::string_view to_string(Scenario scenario) noexcept {
+  return kScenarioNames[static_cast<std::size_t>(scenario)];
+}
+
+void ScenarioParams::validate() const {
+  require_closed("step_height_m", step_height_m, -1e5, 1e5);
+  require_closed("sine_amplitude_m", sine_amplitude_m, 0.0, 1e5);
+  require_closed("sine_frequency_rad_s", sine_frequency_rad_s, 0.0, 1e3);
+  require_closed("ramp_rate_m_s", ramp_rate_m_s, -1e3, 1e3);
+  require_open_closed("duration_s", duration_s, 0.0, 1e7);
+}
+
+ClosedLoop::Params make_scenario(Scenario scenario, const ClosedLoop::Params& base,
+                                 const ScenarioParams& settings, DisturbanceOverride disturbances) {
+  settings.validate();
+  ClosedLoop::Params p = base;
+  p.seed = settings.seed;
+  p.open_loop = false;
+  p.reference = Reference{};
+  bool turbulence = false;
+  bool noise = false;
+  switch (scenario) {
+    case Scenario::kStep:
+      p.reference.kind = Reference::Kind::kStep;
+      p.reference.step_height_m = settings.step_height_m;
+      break;
+    case Scenario::kTurbulence:
+      p.reference.kind = Reference::Kind::kHold;  // zero command: the paper's turbulence response
+      turbulence = true;
+      noise = true;
+      break;
+    case Scenario::kSine:
+      p.reference.kind = Reference::Kind::kSine;
+      p.reference.sine_amplitude_m = settings.sine_amplitude_m;
+      p.reference.sine_frequency_rad_s = settings.sine_frequency_rad_s;
+      break;
+    case Scenario::kRamp:
+      p.reference.kind = Reference::Kind::kRamp;
+      p.reference.ramp_rate_m_s = settings.ramp_rate_m_s;
+      break;
+    case Scenario::kOpenLoopStep:
+      p.reference.kind = Reference::Kind::kStep;
+      p.reference.step_height_m = settings.step_height_m;
+      p.open_loop = true;
+      break;
+  }
+  auto pick = [](DisturbanceOverride::Mode m, bool scenario_default) {
+    return m == DisturbanceOverride::Mode::kScenario ? scenario_default : m == DisturbanceOverride::Mode::kOn;
+  };
+  p.turbulence_enabled = pick(disturbances.turbulence, turbulence);
+  p.radar_noise_enabled = pick(disturbances.radar_noise, noise);
+  p.validate();
+  return p;
+}
+
+}  // namespace als

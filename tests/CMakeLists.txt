@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test file per component, one executable for the suite.
+add_executable(als_tests
+  random_test.cpp
+  aircraft_model_test.cpp
+  alpha_beta_gamma_filter_test.cpp
+  piddd_controller_test.cpp
+  noise_rejection_filter_test.cpp
+  disturbances_test.cpp
+  ground_controller_test.cpp
+  closed_loop_test.cpp
+  step_metrics_test.cpp
+  config_test.cpp)
+target_link_libraries(als_tests PRIVATE als::core als::config als::analysis GTest::gtest_main als::warnings)
+gtest_discover_tests(als_tests DISCOVERY_TIMEOUT 60)
+
+# The CLI end to end: a CSV reproduced by an independent implementation of
+# model.md, and the analytic open-loop step.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME study_cli_reproduces_model
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/independent_model.py $<TARGET_FILE:als-study>)

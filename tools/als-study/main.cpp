@@ -1,0 +1,191 @@
+// als-study: the offline study of the paper's loop.
+//
+//   als-study simulate --scenario step --csv out.csv
+//   als-study config --json
+//   als-study summary
+//
+// Every subcommand takes --config FILE and --set section.key=value; the
+// effective set is what `als-study config --json` prints.
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "als/analysis/costs.hpp"
+#include "als/analysis/step_metrics.hpp"
+#include "als/config/config.hpp"
+#include "als/loop/closed_loop.hpp"
+#include "csv_writer.hpp"
+
+namespace {
+
+using als::DisturbanceOverride;
+
+struct CommonOptions {
+  std::optional<std::string> config_path;
+  std::vector<std::string> overrides;
+  std::optional<double> duration_s;
+  std::optional<std::uint64_t> seed;
+  bool noise_filter{false};
+
+  void add_to(CLI::App& app, bool with_run_options) {
+    app.add_option("--config", config_path, "TOML configuration file")->check(CLI::ExistingFile);
+    app.add_option("--set", overrides, "override one parameter: section.key=value (repeatable)")
+        ->allow_extra_args(false);
+    if (with_run_options) {
+      app.add_option("--duration", duration_s, "run length [s] (default: scenario.duration_s)");
+      app.add_option("--seed", seed, "master seed of the disturbances (default: scenario.seed)");
+      app.add_flag("--noise-filter", noise_filter, "enable the noise-rejection filter (noise_filter.enabled)");
+    }
+  }
+
+  als::LoopConfig load() const {
+    std::vector<std::string> all = overrides;
+    if (duration_s) all.push_back("scenario.duration_s=" + std::to_string(*duration_s));
+    if (seed) all.push_back("scenario.seed=" + std::to_string(*seed));
+    if (noise_filter) all.push_back("noise_filter.enabled=true");
+    return als::load_loop_config(config_path, all);
+  }
+};
+
+std::uint64_t sample_count(const als::LoopConfig& c) {
+  return static_cast<std::uint64_t>(std::llround(c.scenario.duration_s / c.loop.ground.dt_s)) + 1;
+}
+
+DisturbanceOverride::Mode parse_mode(const std::string& s) {
+  if (s == "on") return DisturbanceOverride::Mode::kOn;
+  if (s == "off") return DisturbanceOverride::Mode::kOff;
+  return DisturbanceOverride::Mode::kScenario;
+}
+
+// Runs a scenario and keeps the altitude trace.
+std::vector<double> altitude_trace(const als::LoopConfig& c, als::Scenario scenario, bool noise_filter) {
+  auto base = c.loop;
+  base.ground.noise_filter_enabled = noise_filter;
+  als::ClosedLoop loop(als::make_scenario(scenario, base, c.scenario));
+  std::vector<double> z;
+  z.reserve(sample_count(c));
+  loop.run(sample_count(c), [&](const als::ClosedLoop::Sample& s) { z.push_back(s.altitude_m); });
+  return z;
+}
+
+nlohmann::json summarize(const als::LoopConfig& c) {
+  nlohmann::json out;
+  out["duration_s"] = c.scenario.duration_s;
+  out["seed"] = c.scenario.seed;
+  for (bool nrf : {false, true}) {
+    const auto step = altitude_trace(c, als::Scenario::kStep, nrf);
+    const auto turb = altitude_trace(c, als::Scenario::kTurbulence, nrf);
+    const double dt = c.loop.ground.dt_s;
+    const auto m = als::step_metrics(step, dt, c.scenario.step_height_m);
+    nlohmann::json j;
+    j["step"] = {{"overshoot_pct", m.overshoot_pct},   {"rise_10_90_s", m.rise_10_90_s},
+                 {"rise_0_100_s", m.rise_0_100_s},     {"time_to_peak_s", m.time_to_peak_s},
+                 {"settling_5pct_s", m.settling_s},    {"steady_state_error_m", m.steady_state_error},
+                 {"cost_eq13_m2s", als::integral_square_error(step, dt, c.scenario.step_height_m)}};
+    j["turbulence"] = {{"cost_eq12_m2s", als::integral_square_error(turb, dt, 0.0)}};
+    out[nrf ? "noise_filter" : "regular"] = j;
+  }
+  out["turbulence_cost_ratio_filter_over_regular"] =
+      out["noise_filter"]["turbulence"]["cost_eq12_m2s"].get<double>() /
+      out["regular"]["turbulence"]["cost_eq12_m2s"].get<double>();
+  return out;
+}
+
+void print_summary(const nlohmann::json& s) {
+  std::printf("als closed loop, offline (model.md defaults), %.0f s, seed %llu\n",
+              s["duration_s"].get<double>(), static_cast<unsigned long long>(s["seed"].get<std::uint64_t>()));
+  std::printf("%-34s %12s %14s\n", "", "regular", "noise filter");
+  auto row = [&](const char* label, const char* group, const char* key, const char* fmt) {
+    char a[32], b[32];
+    std::snprintf(a, sizeof a, fmt, s["regular"][group][key].get<double>());
+    std::snprintf(b, sizeof b, fmt, s["noise_filter"][group][key].get<double>());
+    std::printf("%-34s %12s %14s\n", label, a, b);
+  };
+  row("step overshoot [%]", "step", "overshoot_pct", "%.1f");
+  row("step rise 10-90 % [s]", "step", "rise_10_90_s", "%.2f");
+  row("step rise 0-100 % [s]", "step", "rise_0_100_s", "%.2f");
+  row("step time to peak [s]", "step", "time_to_peak_s", "%.2f");
+  row("step settling +-5 % [s]", "step", "settling_5pct_s", "%.2f");
+  row("step cost, eq 13 [m^2 s]", "step", "cost_eq13_m2s", "%.3f");
+  row("turbulence cost, eq 12 [m^2 s]", "turbulence", "cost_eq12_m2s", "%.3f");
+  std::printf("turbulence cost ratio, filter / regular: %.3f (paper: about 2)\n",
+              s["turbulence_cost_ratio_filter_over_regular"].get<double>());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"als-study: offline study of the Roemer (1990) automatic landing system loop"};
+  app.require_subcommand(1);
+
+  auto* simulate = app.add_subcommand("simulate", "run one scenario and write every sample as CSV");
+  CommonOptions sim_opts;
+  sim_opts.add_to(*simulate, true);
+  std::string scenario_name;
+  std::string csv_path;
+  std::string turbulence_mode = "scenario";
+  std::string noise_mode = "scenario";
+  simulate->add_option("--scenario", scenario_name, "step, turbulence, sine, ramp or open-loop-step")->required();
+  simulate->add_option("--csv", csv_path, "output CSV file, or - for standard output")->required();
+  simulate->add_option("--turbulence", turbulence_mode, "turbulence: scenario (default), on or off")
+      ->check(CLI::IsMember({"scenario", "on", "off"}));
+  simulate->add_option("--radar-noise", noise_mode, "radar noise: scenario (default), on or off")
+      ->check(CLI::IsMember({"scenario", "on", "off"}));
+
+  auto* config = app.add_subcommand("config", "print the effective parameter set");
+  CommonOptions cfg_opts;
+  cfg_opts.add_to(*config, false);
+  bool as_json = false;
+  bool as_toml = false;
+  config->add_flag("--json", as_json, "as JSON: {section: {key: {value, unit, description}}}");
+  config->add_flag("--toml", as_toml, "as a commented TOML file to start a config from");
+
+  auto* summary = app.add_subcommand("summary", "step and turbulence figures with and without the noise filter");
+  CommonOptions sum_opts;
+  sum_opts.add_to(*summary, true);
+  std::string summary_json;
+  summary->add_option("--json", summary_json, "also write the figures as JSON to this file");
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (simulate->parsed()) {
+      const auto scenario = als::parse_scenario(scenario_name);
+      const auto c = sim_opts.load();
+      const DisturbanceOverride dist{parse_mode(turbulence_mode), parse_mode(noise_mode)};
+      als::ClosedLoop loop(als::make_scenario(scenario, c.loop, c.scenario, dist));
+      als::study::CsvWriter csv(csv_path);
+      loop.run(sample_count(c), [&](const als::ClosedLoop::Sample& s) { csv.write(s); });
+      csv.close();
+      if (csv_path != "-")
+        std::fprintf(stderr, "als-study: %s, %llu samples -> %s\n", scenario_name.c_str(),
+                     static_cast<unsigned long long>(sample_count(c)), csv_path.c_str());
+    } else if (config->parsed()) {
+      const auto c = cfg_opts.load();
+      if (as_toml) std::cout << als::loop_parameter_table().to_toml(c);
+      else std::cout << als::loop_parameter_table().to_json(c).dump(2) << "\n";
+    } else if (summary->parsed()) {
+      const auto c = sum_opts.load();
+      const auto s = summarize(c);
+      print_summary(s);
+      if (!summary_json.empty()) {
+        std::FILE* f = std::fopen(summary_json.c_str(), "w");
+        if (!f) throw std::runtime_error("cannot open '" + summary_json + "' for writing");
+        const std::string text = s.dump(2) + "\n";
+        const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+        if (std::fclose(f) != 0 || !ok) throw std::runtime_error("error while writing '" + summary_json + "'");
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "als-study: error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
