@@ -1,16 +1,14 @@
 #include "als/blocks/parameter_error.hpp"
 
-#include <cmath>
-#include <sstream>
+#include <charconv>
 
 namespace als {
 namespace {
 
+// The shortest text that reads back to the same double: 0.05, not 0.05000000000000000277.
 std::string format_number(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
+  char buf[64];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
 }
 
 std::string message(const std::string& field, double value, const std::string& allowed) {

@@ -200,11 +200,10 @@ std::string ParameterTableBase::to_toml(void* root) const {
           if constexpr (std::is_same_v<T, bool>) os << (*field ? "true" : "false");
           else if constexpr (std::is_same_v<T, std::string>) os << toml::value<std::string>(*field);
           else if constexpr (std::is_same_v<T, double>) {
-            // Always with a decimal point or exponent, so it reads back as a float.
-            std::ostringstream v;
-            v.precision(17);
-            v << *field;
-            std::string s = v.str();
+            // Shortest form that reads back to the same double, always with a
+            // decimal point or exponent so TOML reads it as a float.
+            char buf[64];
+            std::string s(buf, std::to_chars(buf, buf + sizeof buf, *field).ptr);
             if (s.find_first_of(".eE") == std::string::npos && s.find("inf") == std::string::npos) s += ".0";
             os << s;
           } else os << *field;

@@ -51,6 +51,8 @@ double deterministic_log(double x) noexcept;
 class Xoshiro256ss {
  public:
   explicit Xoshiro256ss(std::uint64_t seed = 1) noexcept { reseed(seed); }
+  //! Starts from a raw state (not all zero), as the reference implementation does.
+  explicit Xoshiro256ss(const std::array<std::uint64_t, 4>& state) noexcept : s_(state) {}
 
   void reseed(std::uint64_t seed) noexcept {
     SplitMix64 mix(seed);
