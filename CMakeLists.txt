@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(als VERSION 0.1.0 LANGUAGES CXX
+project(als VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Ground-station automatic landing system (Roemer 1990)")
 
 option(ALS_BUILD_TESTS "Build the GoogleTest suite" ON)
@@ -18,17 +18,19 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 add_library(als_warnings INTERFACE)
+# C++ only: the C that idlc generates is Cyclone's, not ours.
 target_compile_options(als_warnings INTERFACE
-  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
+  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
   -Wnon-virtual-dtor -Wold-style-cast -Wnull-dereference -Wdouble-promotion
-  -ffp-contract=off
-  $<$<BOOL:${ALS_WARNINGS_AS_ERRORS}>:-Werror>)
+  $<$<BOOL:${ALS_WARNINGS_AS_ERRORS}>:-Werror>>
+  -ffp-contract=off)
 add_library(als::warnings ALIAS als_warnings)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(libals)
 add_subdirectory(tools/als-study)
+add_subdirectory(idl)
 
 if(ALS_BUILD_TESTS)
   enable_testing()

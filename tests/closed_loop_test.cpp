@@ -158,11 +158,26 @@ TEST(ClosedLoop, OpenLoopStepIsThePlantAlone) {
   }
 }
 
+TEST(ClosedLoop, GlideDescendsToTouchdown) {
+  // 60 m level for 5 s, then −3 m/s: the reference reaches 0 m at 25 s. The
+  // loop is slow (0.75 rad/s bandwidth, 22 s settling), so the ramp's onset
+  // and its end each leave a transient of a few metres (4.1 m measured with
+  // the default disturbances; 6 m fails a loop with the KI or KD reading
+  // changed). Type 2: with the ramp over, the aircraft settles on 0 m.
+  const auto v = run(Scenario::kGlide, 90.0);
+  EXPECT_EQ(v.front().altitude_m, 60.0);
+  double worst = 0.0;
+  for (const auto& s : v) worst = std::max(worst, std::abs(s.altitude_m - s.reference_m));
+  EXPECT_LT(worst, 6.0);
+  EXPECT_EQ(v.back().reference_m, 0.0);
+  EXPECT_LT(std::abs(v.back().altitude_m), 0.5);
+}
+
 TEST(Scenario, NamesRoundTripAndUnknownNamesAreListed) {
   for (auto s : {Scenario::kStep, Scenario::kTurbulence, Scenario::kSine, Scenario::kRamp, Scenario::kOpenLoopStep})
     EXPECT_EQ(parse_scenario(to_string(s)), s);
   try {
-    parse_scenario("glide");
+    parse_scenario("flare");
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("open-loop-step"), std::string::npos);

@@ -62,6 +62,8 @@ def simulate(p, rows, scenario, nrf):
     for n, row in enumerate(rows):
         t = n * dt
         r = h if scenario in ("step", "open-loop-step") else 0.0
+        if n == 0:
+            y = [row["noise_m"], 0.0]  # a track starts at its first measurement
         z = plane[0]
         x = z + row["noise_m"]                                   # 1
         if scenario == "open-loop-step":

@@ -72,6 +72,12 @@ ParameterTable<LoopConfig> make_loop_table() {
         [](C& c) { return &c.scenario.sine_frequency_rad_s; });
   t.add("scenario", "ramp_rate_m_s", "m/s", "ramp command rate (negative: descent)",
         [](C& c) { return &c.scenario.ramp_rate_m_s; });
+  t.add("scenario", "glide_start_m", "m", "glide: approach altitude at the start",
+        [](C& c) { return &c.scenario.glide_start_m; });
+  t.add("scenario", "glide_hold_s", "s", "glide: level flight before the descent",
+        [](C& c) { return &c.scenario.glide_hold_s; });
+  t.add("scenario", "glide_rate_m_s", "m/s", "glide: descent rate (−3 m/s: 3° at 57 m/s)",
+        [](C& c) { return &c.scenario.glide_rate_m_s; });
   t.add("scenario", "duration_s", "s", "run length", [](C& c) { return &c.scenario.duration_s; });
   t.add("scenario", "seed", "-", "master seed of the turbulence and radar-noise streams",
         [](C& c) { return &c.scenario.seed; });

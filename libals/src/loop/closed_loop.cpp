@@ -7,34 +7,40 @@
 
 namespace als {
 
+SimulatedAircraft::Params ClosedLoop::Params::world() const {
+  SimulatedAircraft::Params w;
+  w.dt_s = ground.dt_s;
+  w.aircraft = aircraft;
+  w.turbulence = turbulence;
+  w.radar_noise = radar_noise;
+  w.turbulence_enabled = turbulence_enabled;
+  w.radar_noise_enabled = radar_noise_enabled;
+  w.reference = reference;
+  w.initial_altitude_m = initial_altitude_m;
+  w.seed = seed;
+  return w;
+}
+
 void ClosedLoop::Params::validate() const {
   ground.validate();
-  aircraft.validate();
-  turbulence.validate();
-  radar_noise.validate();
-  reference.validate();
+  world().validate();
 }
 
 ClosedLoop::ClosedLoop(const Params& params)
     : params_((params.validate(), params)),
       dt_s_(params.ground.dt_s),
       ground_(params.ground),
-      aircraft_(params.aircraft, params.ground.dt_s),
-      turbulence_(params.turbulence, params.ground.dt_s, derive_seed(params.seed, kTurbulenceStream)),
-      radar_noise_(params.radar_noise, params.ground.dt_s, derive_seed(params.seed, kRadarNoiseStream)) {
+      world_(params.world()) {
   reset();
 }
 
 void ClosedLoop::reset() noexcept {
-  ground_.reset(0.0);
-  aircraft_.reset();
-  turbulence_.reset(derive_seed(params_.seed, kTurbulenceStream));
-  radar_noise_.reset(derive_seed(params_.seed, kRadarNoiseStream));
-  n_ = 0;
+  ground_.reset(params_.initial_altitude_m);
+  world_.reset();
 }
 
 namespace {
-constexpr std::string_view kScenarioNames[] = {"step", "turbulence", "sine", "ramp", "open-loop-step"};
+constexpr std::string_view kScenarioNames[] = {"step", "turbulence", "sine", "ramp", "open-loop-step", "glide"};
 }
 
 Scenario parse_scenario(std::string_view name) {
@@ -54,6 +60,9 @@ void ScenarioParams::validate() const {
   require_closed("sine_amplitude_m", sine_amplitude_m, 0.0, 1e5);
   require_closed("sine_frequency_rad_s", sine_frequency_rad_s, 0.0, 1e3);
   require_closed("ramp_rate_m_s", ramp_rate_m_s, -1e3, 1e3);
+  require_closed("glide_start_m", glide_start_m, 0.0, 1e4);
+  require_closed("glide_hold_s", glide_hold_s, 0.0, 1e4);
+  require_closed("glide_rate_m_s", glide_rate_m_s, -1e2, -1e-3);
   require_open_closed("duration_s", duration_s, 0.0, 1e7);
 }
 
@@ -64,6 +73,7 @@ ClosedLoop::Params make_scenario(Scenario scenario, const ClosedLoop::Params& ba
   p.seed = settings.seed;
   p.open_loop = false;
   p.reference = Reference{};
+  p.initial_altitude_m = 0.0;
   bool turbulence = false;
   bool noise = false;
   switch (scenario) {
@@ -89,6 +99,17 @@ ClosedLoop::Params make_scenario(Scenario scenario, const ClosedLoop::Params& ba
       p.reference.kind = Reference::Kind::kStep;
       p.reference.step_height_m = settings.step_height_m;
       p.open_loop = true;
+      break;
+    case Scenario::kGlide:
+      p.reference.kind = Reference::Kind::kRamp;
+      p.reference.start_m = settings.glide_start_m;
+      p.reference.start_time_s = settings.glide_hold_s;
+      p.reference.ramp_rate_m_s = settings.glide_rate_m_s;
+      p.reference.ramp_clamped = true;
+      p.reference.ramp_end_m = 0.0;
+      p.initial_altitude_m = settings.glide_start_m;
+      turbulence = true;
+      noise = true;
       break;
   }
   auto pick = [](DisturbanceOverride::Mode m, bool scenario_default) {

@@ -14,16 +14,11 @@
 #include <cstdint>
 #include <string_view>
 
-#include "als/blocks/aircraft_model.hpp"
-#include "als/blocks/disturbances.hpp"
 #include "als/loop/ground_controller.hpp"
 #include "als/loop/reference.hpp"
+#include "als/loop/simulated_aircraft.hpp"
 
 namespace als {
-
-//! Seeds of the independent random streams, derived from one master seed.
-inline constexpr std::uint64_t kTurbulenceStream = 1;
-inline constexpr std::uint64_t kRadarNoiseStream = 2;
 
 class ClosedLoop {
  public:
@@ -36,8 +31,11 @@ class ClosedLoop {
     bool radar_noise_enabled{false};
     bool open_loop{false};       //!< no controller: δc(n) = r(n) [rad]
     Reference reference{};
+    double initial_altitude_m{0.0};  //!< z(0) [m]
     std::uint64_t seed{1};       //!< master seed of the disturbance streams
     void validate() const;
+    //! The world side's parameters (Δt from ground.dt_s).
+    SimulatedAircraft::Params world() const;
   };
 
   //! One row of the loop: everything at t_n, before the integration.
@@ -65,18 +63,21 @@ class ClosedLoop {
 
   //! Runs sample n and advances to n + 1.
   Sample step() noexcept {
+    const auto m = world_.measure();                                  // 1
     Sample s;
-    s.n = n_;
-    s.t_s = static_cast<double>(n_) * dt_s_;
-    s.reference_m = params_.reference.at(s.t_s);
-    s.altitude_m = aircraft_.altitude_m();
-    s.noise_m = params_.radar_noise_enabled ? radar_noise_.step() : 0.0;
-    s.measured_m = s.altitude_m + s.noise_m;                          // 1
+    s.n = m.n;
+    s.t_s = m.t_s;
+    s.reference_m = m.reference_m;
+    s.altitude_m = m.altitude_m;
+    s.noise_m = m.noise_m;
+    s.measured_m = m.measured_m;
     if (params_.open_loop) {
       s.pitch_cmd_rad = s.reference_m;
       s.position_m = s.measured_m;
       s.error_m = s.reference_m - s.measured_m;
     } else {
+      // A track starts at its first measurement, as in als-tracker.
+      if (m.n == 0) ground_.reset(m.measured_m);
       const auto c = ground_.step(s.measured_m, s.reference_m);       // 2–5
       s.pitch_cmd_rad = c.pitch_cmd_rad;
       s.position_m = c.position_m;
@@ -85,9 +86,7 @@ class ClosedLoop {
       s.error_rate_m_s = c.ze_rate_m_s;
       s.error_acc_m_s2 = c.ze_acc_m_s2;
     }
-    s.turbulence_rad = params_.turbulence_enabled ? turbulence_.step() : 0.0;
-    aircraft_.step(s.pitch_cmd_rad + s.turbulence_rad);               // 6
-    ++n_;
+    s.turbulence_rad = world_.fly(s.pitch_cmd_rad);                   // 6
     return s;
   }
 
@@ -97,26 +96,23 @@ class ClosedLoop {
     for (std::uint64_t i = 0; i < count; ++i) sink(step());
   }
 
-  std::uint64_t sample_index() const noexcept { return n_; }
+  std::uint64_t sample_index() const noexcept { return world_.sample_index(); }
   double dt_s() const noexcept { return dt_s_; }
   const Params& params() const noexcept { return params_; }
   const GroundController& ground() const noexcept { return ground_; }
-  const AircraftModel& aircraft() const noexcept { return aircraft_; }
+  const AircraftModel& aircraft() const noexcept { return world_.aircraft(); }
 
  private:
   Params params_;
   double dt_s_;
   GroundController ground_;
-  AircraftModel aircraft_;
-  Turbulence turbulence_;
-  RadarNoise radar_noise_;
-  std::uint64_t n_{0};
+  SimulatedAircraft world_;
 };
 
 //! The scenarios of als-study simulate.
-enum class Scenario { kStep, kTurbulence, kSine, kRamp, kOpenLoopStep };
+enum class Scenario { kStep, kTurbulence, kSine, kRamp, kOpenLoopStep, kGlide };
 
-//! Parses "step", "turbulence", "sine", "ramp", "open-loop-step"; throws
+//! Parses "step", "turbulence", "sine", "ramp", "open-loop-step", "glide"; throws
 //! std::invalid_argument naming the accepted names.
 Scenario parse_scenario(std::string_view name);
 std::string_view to_string(Scenario scenario) noexcept;
@@ -127,14 +123,19 @@ struct ScenarioParams {
   double sine_amplitude_m{1.0};      //!< sine command amplitude [m]
   double sine_frequency_rad_s{0.5};  //!< sine command frequency [rad/s]
   double ramp_rate_m_s{-1.0};        //!< ramp command rate [m/s]
+  double glide_start_m{60.0};        //!< glide: altitude at the start of the approach [m]
+  double glide_hold_s{5.0};          //!< glide: level flight before the descent [s]
+  //! glide: descent rate [m/s]; −3 m/s is a 3° glide slope at 57 m/s (111 kt).
+  double glide_rate_m_s{-3.0};
   double duration_s{60.0};           //!< default run length [s]
   std::uint64_t seed{1};             //!< master seed of the disturbances
   void validate() const;
 };
 
 //! The loop for a scenario: the reference, and which disturbances act
-//! (turbulence and radar noise in the turbulence scenario, none elsewhere,
-//! unless forced on or off).
+//! (turbulence and radar noise in the turbulence and glide scenarios, none
+//! elsewhere, unless forced on or off). glide: level at glide_start_m for
+//! glide_hold_s, then down at glide_rate_m_s to touchdown at 0 m.
 struct DisturbanceOverride {
   enum class Mode { kScenario, kOn, kOff };
   Mode turbulence{Mode::kScenario};

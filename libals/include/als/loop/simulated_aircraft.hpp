@@ -1,0 +1,86 @@
+#pragma once
+// The world side of the loop: one aircraft, its turbulence and the radar
+// that measures it, stepped in model.md's order:
+//
+//   measure():  x(n) = z(n) + noise(n)                                (step 1)
+//   fly(δc):    z over [t_n, t_n + Δt] by RK4 with δc(n) + w(n) held  (step 6)
+//
+// ClosedLoop puts a GroundController between the two; als-sim puts the
+// network and als-tracker there. One implementation, so a lockstep run over
+// DDS equals the offline loop.
+
+#include <cstdint>
+
+#include "als/blocks/aircraft_model.hpp"
+#include "als/blocks/disturbances.hpp"
+#include "als/loop/reference.hpp"
+
+namespace als {
+
+//! Seeds of the independent random streams, derived from one master seed.
+inline constexpr std::uint64_t kTurbulenceStream = 1;
+inline constexpr std::uint64_t kRadarNoiseStream = 2;
+
+class SimulatedAircraft {
+ public:
+  struct Params {
+    double dt_s{0.05};                  //!< Δt [s]
+    AircraftModel::Params aircraft{};
+    Turbulence::Params turbulence{};
+    RadarNoise::Params radar_noise{};
+    bool turbulence_enabled{false};
+    bool radar_noise_enabled{false};
+    Reference reference{};              //!< r(t), the plan the ground flies
+    double initial_altitude_m{0.0};     //!< z(0) [m]
+    std::uint64_t seed{1};              //!< master seed of the disturbance streams
+    void validate() const;
+  };
+
+  //! What the radar sees at t_n, before the command.
+  struct Measurement {
+    std::uint64_t n{0};
+    double t_s{0.0};          //!< t_n = n Δt [s]
+    double reference_m{0.0};  //!< r(n) [m]
+    double altitude_m{0.0};   //!< z(n) [m]
+    double noise_m{0.0};      //!< noise(n) [m]
+    double measured_m{0.0};   //!< x(n) [m]
+  };
+
+  SimulatedAircraft() : SimulatedAircraft(Params{}) {}
+  explicit SimulatedAircraft(const Params& params);
+
+  void reset() noexcept;
+
+  //! Sample n's measurement (step 1). Call once per sample, then fly().
+  Measurement measure() noexcept {
+    Measurement m;
+    m.n = n_;
+    m.t_s = static_cast<double>(n_) * params_.dt_s;
+    m.reference_m = params_.reference.at(m.t_s);
+    m.altitude_m = aircraft_.altitude_m();
+    m.noise_m = params_.radar_noise_enabled ? radar_noise_.step() : 0.0;
+    m.measured_m = m.altitude_m + m.noise_m;
+    return m;
+  }
+
+  //! Flies δc(n) [rad] over one sample (step 6); returns the turbulence w(n) [rad].
+  double fly(double pitch_cmd_rad) noexcept {
+    const double w = params_.turbulence_enabled ? turbulence_.step() : 0.0;
+    aircraft_.step(pitch_cmd_rad + w);
+    ++n_;
+    return w;
+  }
+
+  std::uint64_t sample_index() const noexcept { return n_; }
+  const AircraftModel& aircraft() const noexcept { return aircraft_; }
+  const Params& params() const noexcept { return params_; }
+
+ private:
+  Params params_;
+  AircraftModel aircraft_;
+  Turbulence turbulence_;
+  RadarNoise radar_noise_;
+  std::uint64_t n_{0};
+};
+
+}  // namespace als
