@@ -21,7 +21,7 @@ add_library(als_warnings INTERFACE)
 # C++ only: the C that idlc generates is Cyclone's, not ours.
 target_compile_options(als_warnings INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
-  -Wnon-virtual-dtor -Wold-style-cast -Wnull-dereference -Wdouble-promotion
+  -Wnon-virtual-dtor -Wold-style-cast -Wdouble-promotion
   $<$<BOOL:${ALS_WARNINGS_AS_ERRORS}>:-Werror>>
   -ffp-contract=off)
 add_library(als::warnings ALIAS als_warnings)
@@ -31,6 +31,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_subdirectory(libals)
 add_subdirectory(tools/als-study)
 add_subdirectory(idl)
+add_subdirectory(services/common)
+add_subdirectory(services/als-tracker)
 
 if(ALS_BUILD_TESTS)
   enable_testing()

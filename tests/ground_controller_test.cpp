@@ -86,6 +86,16 @@ TEST(GroundController, ResetStartsTheFilterAtTheGivenAltitude) {
   for (int n = 0; n < 100; ++n) EXPECT_NEAR(g.step(300.0, 300.0).pitch_cmd_rad, 0.0, 1e-12);
 }
 
+TEST(GroundController, CoastingFeedsTheFilterItsOwnPrediction) {
+  GroundController g;
+  for (int n = 0; n < 100; ++n) g.step(0.01 * n, 1.0);  // a ramp in the error
+  const double zp = g.tracker().predicted_error_m();
+  const auto c = g.coast(1.0);
+  EXPECT_DOUBLE_EQ(c.error_m, zp);
+  // On a ramp the prediction is exact, so coasting continues the ramp.
+  EXPECT_NEAR(g.state().tracker.ze_rate_m_s, -0.01 / 0.05, 1e-3);
+}
+
 TEST(GroundController, StepAllocatesNothing) {
   for (bool nrf : {false, true}) {
     GroundController g(with_noise_filter(nrf));

@@ -20,8 +20,8 @@
 #include "als/analysis/costs.hpp"
 #include "als/analysis/step_metrics.hpp"
 #include "als/config/config.hpp"
+#include "als/io/csv_writer.hpp"
 #include "als/loop/closed_loop.hpp"
-#include "csv_writer.hpp"
 
 namespace {
 
@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
   std::string csv_path;
   std::string turbulence_mode = "scenario";
   std::string noise_mode = "scenario";
-  simulate->add_option("--scenario", scenario_name, "step, turbulence, sine, ramp or open-loop-step")->required();
+  simulate->add_option("--scenario", scenario_name, "step, turbulence, sine, ramp, open-loop-step or glide")->required();
   simulate->add_option("--csv", csv_path, "output CSV file, or - for standard output")->required();
   simulate->add_option("--turbulence", turbulence_mode, "turbulence: scenario (default), on or off")
       ->check(CLI::IsMember({"scenario", "on", "off"}));
@@ -161,7 +161,7 @@ int main(int argc, char** argv) {
       const auto c = sim_opts.load();
       const DisturbanceOverride dist{parse_mode(turbulence_mode), parse_mode(noise_mode)};
       als::ClosedLoop loop(als::make_scenario(scenario, c.loop, c.scenario, dist));
-      als::study::CsvWriter csv(csv_path);
+      als::io::CsvWriter csv(csv_path);
       loop.run(sample_count(c), [&](const als::ClosedLoop::Sample& s) { csv.write(s); });
       csv.close();
       if (csv_path != "-")

@@ -70,6 +70,14 @@ class GroundController {
     return Command{cmd, position, error, track.ze_m, track.ze_rate_m_s, track.ze_acc_m_s2};
   }
 
+  //! A tick without a radar sample: the α-β-γ filter's prediction zp(n) of
+  //! eq 2 stands in for the error, i.e. the position r(n) − zp(n) stands in
+  //! for x(n), so the same equations run (and the noise-rejection filter
+  //! blends that predicted position with its model).
+  Command coast(double reference_m) noexcept {
+    return step(reference_m - tracker_.predicted_error_m(), reference_m);
+  }
+
   State state() const noexcept;
   const Params& params() const noexcept { return params_; }
   const AlphaBetaGammaFilter& tracker() const noexcept { return tracker_; }

@@ -1,18 +1,19 @@
-#include "csv_writer.hpp"
+#include "als/io/csv_writer.hpp"
 
 #include <cerrno>
 #include <charconv>
 #include <cstring>
 #include <stdexcept>
 
-namespace als::study {
+namespace als::io {
 
 std::string_view csv_header() noexcept {
   return "t_s,reference_m,altitude_m,measured_m,position_m,error_m,ze_m,error_rate_m_s,error_acc_m_s2,"
          "pitch_cmd_rad,turbulence,noise_m";
 }
 
-CsvWriter::CsvWriter(const std::string& path) : path_(path) {
+CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> extra_columns)
+    : path_(path), extra_count_(extra_columns.size()) {
   if (path == "-") {
     file_ = stdout;
   } else {
@@ -20,23 +21,30 @@ CsvWriter::CsvWriter(const std::string& path) : path_(path) {
     if (!file_) throw std::runtime_error("cannot open '" + path + "' for writing: " + std::strerror(errno));
     owned_ = true;
   }
-  std::fprintf(file_, "%.*s\n", static_cast<int>(csv_header().size()), csv_header().data());
+  std::string header(csv_header());
+  for (const auto& c : extra_columns) header += "," + c;
+  header += "\n";
+  std::fwrite(header.data(), 1, header.size(), file_);
 }
 
 CsvWriter::~CsvWriter() {
   if (owned_ && file_) std::fclose(file_);
 }
 
-void CsvWriter::write(const ClosedLoop::Sample& s) {
+void CsvWriter::write(const ClosedLoop::Sample& s, std::span<const double> extra) {
   const double values[] = {s.t_s,      s.reference_m,    s.altitude_m,     s.measured_m,
                            s.position_m, s.error_m,      s.ze_m,           s.error_rate_m_s,
                            s.error_acc_m_s2, s.pitch_cmd_rad, s.turbulence_rad, s.noise_m};
-  char line[512];
+  char line[1024];
   char* p = line;
   char* const end = line + sizeof line;
   for (std::size_t i = 0; i < std::size(values); ++i) {
     if (i) *p++ = ',';
     p = std::to_chars(p, end - 2, values[i]).ptr;
+  }
+  for (std::size_t i = 0; i < extra_count_; ++i) {
+    *p++ = ',';
+    p = std::to_chars(p, end - 2, i < extra.size() ? extra[i] : 0.0).ptr;
   }
   *p++ = '\n';
   std::fwrite(line, 1, static_cast<std::size_t>(p - line), file_);
@@ -50,4 +58,4 @@ void CsvWriter::close() {
   if (failed) throw std::runtime_error("error while writing '" + path_ + "'");
 }
 
-}  // namespace als::study
+}  // namespace als::io

@@ -1,0 +1,102 @@
+#include "runtime.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <stdexcept>
+
+#include "als/blocks/parameter_error.hpp"
+
+namespace als::runtime {
+
+std::int64_t monotonic_ns() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+als_wire_ApproachPlan to_wire(const Reference& r, std::uint32_t aircraft_id, std::uint64_t revision,
+                              std::int64_t epoch_seq) {
+  als_wire_ApproachPlan p{};
+  p.aircraft_id = aircraft_id;
+  p.revision = revision;
+  p.epoch_seq = epoch_seq;
+  switch (r.kind) {
+    case Reference::Kind::kHold: p.kind = als_wire_PLAN_HOLD; break;
+    case Reference::Kind::kStep: p.kind = als_wire_PLAN_STEP; break;
+    case Reference::Kind::kSine: p.kind = als_wire_PLAN_SINE; break;
+    case Reference::Kind::kRamp: p.kind = als_wire_PLAN_RAMP; break;
+  }
+  p.start_m = r.start_m;
+  p.start_time_s = r.start_time_s;
+  p.step_height_m = r.step_height_m;
+  p.sine_amplitude_m = r.sine_amplitude_m;
+  p.sine_frequency_rad_s = r.sine_frequency_rad_s;
+  p.ramp_rate_m_s = r.ramp_rate_m_s;
+  p.ramp_clamped = r.ramp_clamped;
+  p.ramp_end_m = r.ramp_end_m;
+  return p;
+}
+
+Reference from_wire(const als_wire_ApproachPlan& p) {
+  Reference r;
+  switch (p.kind) {
+    case als_wire_PLAN_STEP: r.kind = Reference::Kind::kStep; break;
+    case als_wire_PLAN_SINE: r.kind = Reference::Kind::kSine; break;
+    case als_wire_PLAN_RAMP: r.kind = Reference::Kind::kRamp; break;
+    default: r.kind = Reference::Kind::kHold; break;
+  }
+  r.start_m = p.start_m;
+  r.start_time_s = p.start_time_s;
+  r.step_height_m = p.step_height_m;
+  r.sine_amplitude_m = p.sine_amplitude_m;
+  r.sine_frequency_rad_s = p.sine_frequency_rad_s;
+  r.ramp_rate_m_s = p.ramp_rate_m_s;
+  r.ramp_clamped = p.ramp_clamped;
+  r.ramp_end_m = p.ramp_end_m;
+  return r;
+}
+
+void DdsSettings::validate() const {
+  require_closed("domain_id", static_cast<double>(domain_id), 0.0, 230.0);
+}
+
+nlohmann::json Percentiles::to_json() const {
+  return {{"count", count}, {"p50_ns", p50_ns}, {"p90_ns", p90_ns}, {"p99_ns", p99_ns},
+          {"p99_9_ns", p999_ns}, {"max_ns", max_ns}};
+}
+
+std::string Percentiles::to_string() const {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "p50 %.1f us, p90 %.1f us, p99 %.1f us, p99.9 %.1f us, max %.1f us (n = %llu)",
+                p50_ns / 1e3, p90_ns / 1e3, p99_ns / 1e3, p999_ns / 1e3, max_ns / 1e3,
+                static_cast<unsigned long long>(count));
+  return buf;
+}
+
+Percentiles percentiles(std::vector<std::int64_t> v) {
+  Percentiles p;
+  p.count = v.size();
+  if (v.empty()) return p;
+  std::sort(v.begin(), v.end());
+  auto rank = [&](double q) {
+    const auto i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+    return static_cast<double>(v[std::min(v.size() - 1, i == 0 ? 0 : i - 1)]);
+  };
+  p.p50_ns = rank(0.50);
+  p.p90_ns = rank(0.90);
+  p.p99_ns = rank(0.99);
+  p.p999_ns = rank(0.999);
+  p.max_ns = static_cast<double>(v.back());
+  return p;
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot open '" + path + "' for writing");
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (std::fclose(f) != 0 || !ok) throw std::runtime_error("error while writing '" + path + "'");
+}
+
+}  // namespace als::runtime

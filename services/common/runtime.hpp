@@ -1,0 +1,54 @@
+#pragma once
+// What als-tracker and als-sim share beyond libals and the wire contract:
+// the monotonic clock, the plan on the wire, the DDS settings of the config,
+// percentiles over recorded latencies.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "als.h"
+#include "als/config/parameter_table.hpp"
+#include "als/loop/reference.hpp"
+
+namespace als::runtime {
+
+//! CLOCK_MONOTONIC [ns].
+std::int64_t monotonic_ns() noexcept;
+
+//! The plan r(t) on the wire; plan time t = (seq − epoch_seq) Δt.
+als_wire_ApproachPlan to_wire(const Reference& r, std::uint32_t aircraft_id, std::uint64_t revision,
+                              std::int64_t epoch_seq);
+Reference from_wire(const als_wire_ApproachPlan& plan);
+
+//! [dds] section, shared by every DDS program.
+struct DdsSettings {
+  std::uint64_t domain_id{0};   //!< DDS domain (0..230)
+  bool radar_reliable{true};    //!< reliable radar topic (see topics.hpp)
+  void validate() const;
+};
+template <class Root>
+void add_dds_entries(ParameterTable<Root>& t, std::function<DdsSettings&(Root&)> dds) {
+  t.add("dds", "domain_id", "-", "DDS domain id (0..230); the XML config comes from CYCLONEDDS_URI",
+        [dds](Root& r) { return &dds(r).domain_id; });
+  t.add("dds", "radar_reliable", "-", "reliable radar samples (false: best effort, matches any radar writer)",
+        [dds](Root& r) { return &dds(r).radar_reliable; });
+}
+
+//! p50, p90, p99, p99.9, max and count of a set of durations [ns].
+struct Percentiles {
+  std::uint64_t count{0};
+  double p50_ns{0}, p90_ns{0}, p99_ns{0}, p999_ns{0}, max_ns{0};
+  nlohmann::json to_json() const;
+  //! "p50 81.2 µs p90 ... (n = 1200)"
+  std::string to_string() const;
+};
+//! Sorts a copy; nearest-rank percentiles.
+Percentiles percentiles(std::vector<std::int64_t> values_ns);
+
+//! Writes text to path, or throws std::runtime_error naming it.
+void write_text_file(const std::string& path, const std::string& text);
+
+}  // namespace als::runtime
