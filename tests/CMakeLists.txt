@@ -21,3 +21,14 @@ gtest_discover_tests(als_tests DISCOVERY_TIMEOUT 60)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME study_cli_reproduces_model
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/independent_model.py $<TARGET_FILE:als-study>)
+
+# The loop over DDS: tracker and sim as processes on loopback, each case on
+# its own domain, Cyclone confined to lo by the project's XML.
+set(ALS_LOOPBACK_URI "file://${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
+set(_domain 101)
+foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite sigterm)
+  add_test(NAME dds_${case}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
+  set_tests_properties(dds_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 300)
+  math(EXPR _domain "${_domain} + 1")
+endforeach()

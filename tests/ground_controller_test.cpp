@@ -88,10 +88,10 @@ TEST(GroundController, ResetStartsTheFilterAtTheGivenAltitude) {
 
 TEST(GroundController, CoastingFeedsTheFilterItsOwnPrediction) {
   GroundController g;
-  for (int n = 0; n < 100; ++n) g.step(0.01 * n, 1.0);  // a ramp in the error
+  for (int n = 0; n < 1000; ++n) g.step(0.01 * n, 1.0);  // a ramp in the error, settled
   const double zp = g.tracker().predicted_error_m();
   const auto c = g.coast(1.0);
-  EXPECT_DOUBLE_EQ(c.error_m, zp);
+  EXPECT_NEAR(c.error_m, zp, 1e-12);  // r − (r − zp), rounded
   // On a ramp the prediction is exact, so coasting continues the ramp.
   EXPECT_NEAR(g.state().tracker.ze_rate_m_s, -0.01 / 0.05, 1e-3);
 }

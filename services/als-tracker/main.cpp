@@ -52,6 +52,9 @@ class ThrottledLog {
       case Event::Kind::kOverrun:
         spdlog::warn("aircraft {}: tick overran the period ({:.1f} us)", e.aircraft_id, e.value / 1e3);
         break;
+      case Event::Kind::kTrackRetired:
+        spdlog::info("aircraft {}: track retired by the radar (last seq {})", e.aircraft_id, e.seq);
+        break;
       case Event::Kind::kPlan:
         spdlog::info("aircraft {}: approach plan revision {}", e.aircraft_id, e.seq);
         break;
@@ -65,7 +68,7 @@ class ThrottledLog {
 
  private:
   static constexpr std::uint64_t kBurst = 5;
-  std::array<std::uint64_t, 7> counts_{};
+  std::array<std::uint64_t, 8> counts_{};
 };
 
 }  // namespace
@@ -158,9 +161,10 @@ int main(int argc, char** argv) {
     const auto t = tracker.totals();
     spdlog::info(
         "stopped: {} ticks, {} overruns, {} deadline misses; samples received {} = used {} + rejected {} "
-        "(non-finite {}, out-of-range {}, old-sequence {}, table-full {}); tracks dropped {}; write failures {}",
+        "(non-finite {}, out-of-range {}, old-sequence {}, table-full {}); tracks dropped {}, retired {}; "
+        "write failures {}",
         t.ticks, t.overruns, t.deadline_misses, t.received, t.used, t.rejected, t.rejected_by[0], t.rejected_by[1],
-        t.rejected_by[2], t.rejected_by[3], t.dropped, t.write_failures);
+        t.rejected_by[2], t.rejected_by[3], t.dropped, t.retired, t.write_failures);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

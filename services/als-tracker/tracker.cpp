@@ -130,8 +130,16 @@ void Tracker::take_samples(std::int64_t now_ns) {
   for (;;) {
     dds_return_t rc = 0;
     const std::size_t n = radar_reader_.take(samples_, infos_, &rc);
-    for (std::size_t i = 0; i < n; ++i)
-      if (infos_[i].valid_data) handle_sample(samples_[i], now_ns);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!infos_[i].valid_data) continue;
+      // writedispose: the radar retires this aircraft's track; its data is
+      // the key, not a measurement.
+      if (infos_[i].instance_state != DDS_IST_ALIVE) {
+        retire(samples_[i].aircraft_id);
+        continue;
+      }
+      handle_sample(samples_[i], now_ns);
+    }
     if (n < samples_.size()) break;
   }
 }
@@ -176,6 +184,15 @@ void Tracker::handle_sample(const als_wire_RadarSample& s, std::int64_t now_ns) 
   tick(index, false, &s, start);
 }
 
+void Tracker::retire(std::uint32_t id) noexcept {
+  retired_.fetch_add(1, std::memory_order_relaxed);
+  for (std::size_t i = 0; i < tracks_.size(); ++i)
+    if (tracks_[i].active && tracks_[i].id == id) {
+      emit({Event::Kind::kTrackRetired, 0, id, tracks_[i].last_seq, 0.0});
+      drop(i, false);
+    }
+}
+
 Tracker::Track* Tracker::find(std::uint32_t id) noexcept {
   for (auto& t : tracks_)
     if (t.active && t.id == id) return &t;
@@ -216,7 +233,7 @@ Tracker::Track* Tracker::create(std::uint32_t id, double altitude_m, std::int64_
   return nullptr;
 }
 
-void Tracker::drop(std::size_t index) noexcept {
+void Tracker::drop(std::size_t index, bool silent) noexcept {
   Track& t = tracks_[index];
   als_wire_PitchCommand last{};
   last.aircraft_id = t.id;
@@ -226,8 +243,10 @@ void Tracker::drop(std::size_t index) noexcept {
   t.active = false;
   counters_[index].state.store(als_wire_TRACK_LOST, std::memory_order_relaxed);
   counters_[index].active.store(false, std::memory_order_release);
-  dropped_.fetch_add(1, std::memory_order_relaxed);
-  emit({Event::Kind::kTrackDropped, 0, t.id, t.last_seq, 0.0});
+  if (silent) {
+    dropped_.fetch_add(1, std::memory_order_relaxed);
+    emit({Event::Kind::kTrackDropped, 0, t.id, t.last_seq, 0.0});
+  }
 }
 
 double Tracker::reference_at(const Track& t, std::uint64_t seq) const noexcept {
@@ -297,7 +316,7 @@ void Tracker::coast_due_tracks(std::int64_t now_ns) {
     Track& t = tracks_[i];
     if (!t.active) continue;
     if (now_ns - t.last_sample_ns >= drop_ns_) {
-      drop(i);
+      drop(i, true);
       continue;
     }
     // Several deadlines may have passed (a stalled process): one coasting
@@ -362,6 +381,7 @@ Tracker::Totals Tracker::totals() const {
   t.overruns = overruns_.load();
   t.deadline_misses = deadline_misses_.load();
   t.dropped = dropped_.load();
+  t.retired = retired_.load();
   t.write_failures = write_failures_.load();
   t.received = total_received_.load();
   t.used = total_used_.load();

@@ -34,7 +34,7 @@ const char* to_string(Rejection r) noexcept;
 
 //! What the real-time thread tells the log.
 struct Event {
-  enum class Kind : std::uint8_t { kTrackCreated, kTrackDropped, kRejected, kCoasted, kWriteFailed, kOverrun, kPlan };
+  enum class Kind : std::uint8_t { kTrackCreated, kTrackDropped, kRejected, kCoasted, kWriteFailed, kOverrun, kPlan, kTrackRetired };
   Kind kind;
   std::uint8_t detail;       //!< Rejection for kRejected
   std::uint32_t aircraft_id;
@@ -72,7 +72,7 @@ class Tracker {
 
   //! Totals over the life of the tracker, for the exit summary.
   struct Totals {
-    std::uint64_t ticks, overruns, deadline_misses, received, used, rejected, dropped, write_failures;
+    std::uint64_t ticks, overruns, deadline_misses, received, used, rejected, dropped, retired, write_failures;
     std::uint64_t rejected_by[kRejectionKinds];
   };
   Totals totals() const;
@@ -108,7 +108,9 @@ class Tracker {
   std::optional<Rejection> validate(const als_wire_RadarSample& s, const Track* track) const noexcept;
   Track* find(std::uint32_t id) noexcept;
   Track* create(std::uint32_t id, double altitude_m, std::int64_t now_ns) noexcept;
-  void drop(std::size_t index) noexcept;
+  //! silent: dropped after silence (counted), else retired by the radar.
+  void drop(std::size_t index, bool silent) noexcept;
+  void retire(std::uint32_t id) noexcept;
   void tick(std::size_t index, bool coasting, const als_wire_RadarSample* sample, std::int64_t start_ns) noexcept;
   void apply_plan(Track& t, const Plan& p) noexcept;
   void emit(Event e) noexcept;
@@ -145,7 +147,7 @@ class Tracker {
 
   boost::lockfree::spsc_queue<Event, boost::lockfree::capacity<4096>> events_;
   boost::lockfree::spsc_queue<std::uint32_t, boost::lockfree::capacity<65536>> compute_ns_;
-  std::atomic<std::uint64_t> ticks_{0}, overruns_{0}, deadline_misses_{0}, dropped_{0}, write_failures_{0},
+  std::atomic<std::uint64_t> ticks_{0}, overruns_{0}, deadline_misses_{0}, dropped_{0}, retired_{0}, write_failures_{0},
       events_lost_{0};
   std::atomic<bool> stopping_{false};
   // Lifetime totals: a dropped track's counters are reused, these are not.

@@ -1,0 +1,59 @@
+#include "sim_config.hpp"
+
+namespace als::sim {
+namespace {
+
+ParameterTable<SimConfig> make_table() {
+  using C = SimConfig;
+  ParameterTable<C> t;
+  t.add_all<LoopConfig>(loop_parameter_table(), [](C& c) -> LoopConfig& { return c.loop; });
+  runtime::add_dds_entries<C>(t, [](C& c) -> runtime::DdsSettings& { return c.dds; });
+  t.add("sim", "mode", "-", "lockstep: publish sample n, wait for its command, integrate", [](C& c) { return &c.sim.mode; });
+  t.add("sim", "scenario", "-", "step, turbulence, sine, ramp or glide", [](C& c) { return &c.sim.scenario; });
+  t.add("sim", "aircraft", "-", "number of simulated aircraft (ids 1..N)", [](C& c) { return &c.sim.aircraft; });
+  t.add("sim", "answer_timeout_s", "s", "lockstep: longest wait for the command answering a sample",
+        [](C& c) { return &c.sim.answer_timeout_s; });
+  t.add("sim", "discovery_timeout_s", "s", "longest wait for a tracker to appear on the domain",
+        [](C& c) { return &c.sim.discovery_timeout_s; });
+  t.add("sim", "approach_speed_m_s", "m/s", "ground speed that turns time to touchdown into range",
+        [](C& c) { return &c.sim.approach_speed_m_s; });
+  t.add("sim", "range_m", "m", "range of the aircraft in the scenarios other than glide",
+        [](C& c) { return &c.sim.range_m; });
+  t.add("sim", "turbulence", "-", "scenario (default), on or off", [](C& c) { return &c.sim.turbulence; });
+  t.add("sim", "radar_noise", "-", "scenario (default), on or off", [](C& c) { return &c.sim.radar_noise; });
+  return t;
+}
+
+void one_of(std::string_view key, const std::string& v, std::initializer_list<std::string_view> allowed) {
+  std::string list;
+  for (auto a : allowed) {
+    if (v == a) return;
+    list += (list.empty() ? "" : ", ") + std::string(a);
+  }
+  throw ConfigError(std::string(key) + " = \"" + v + "\": expected one of " + list);
+}
+
+}  // namespace
+
+const ParameterTable<SimConfig>& sim_parameter_table() {
+  static const auto table = make_table();
+  return table;
+}
+
+void SimConfig::finalize() {
+  loop.finalize();
+  validate_section("dds", [&] { dds.validate(); });
+  one_of("sim.mode", sim.mode, {"lockstep"});
+  one_of("sim.scenario", sim.scenario, {"step", "turbulence", "sine", "ramp", "glide"});
+  one_of("sim.turbulence", sim.turbulence, {"scenario", "on", "off"});
+  one_of("sim.radar_noise", sim.radar_noise, {"scenario", "on", "off"});
+  validate_section("sim", [&] {
+    require_closed("aircraft", static_cast<double>(sim.aircraft), 1.0, 64.0);
+    require_open_closed("answer_timeout_s", sim.answer_timeout_s, 0.0, 3600.0);
+    require_open_closed("discovery_timeout_s", sim.discovery_timeout_s, 0.0, 3600.0);
+    require_closed("approach_speed_m_s", sim.approach_speed_m_s, 0.0, 1000.0);
+    require_closed("range_m", sim.range_m, 0.0, 1e6);
+  });
+}
+
+}  // namespace als::sim

@@ -1,0 +1,185 @@
+#!/usr/bin/env python3
+"""The loop over DDS on loopback: als-tracker and als-sim as two processes.
+
+usage: loop_test.py BUILD_DIR DOMAIN_ID CASE
+cases:
+  lockstep-equals-study   the sim's trajectory equals als-study simulate to 1e-9
+                          (step, turbulence, sine, ramp; without and with the
+                          noise-rejection filter)
+  multi-aircraft          three aircraft at once, each reaching its own reference
+  rejects-nonfinite       a NaN altitude is refused, counted, and the loop flies on
+  sigterm                 both processes stop cleanly on SIGTERM, output complete
+
+CYCLONEDDS_URI must name a loopback-only config (ctest sets it); every case
+runs on its own DDS domain so parallel tests never see each other.
+"""
+import csv
+import io
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+TOL = 1e-9
+STUDY_COLUMNS = ["t_s", "reference_m", "altitude_m", "measured_m", "position_m", "error_m", "ze_m",
+                 "error_rate_m_s", "error_acc_m_s2", "pitch_cmd_rad", "turbulence", "noise_m"]
+
+
+class Loop:
+    def __init__(self, build, domain, tmp):
+        self.build, self.domain, self.tmp = build, domain, tmp
+        self.tracker = None
+        self.tracker_log = os.path.join(tmp, "tracker.log")
+
+    def exe(self, name):
+        return {"als-tracker": f"{self.build}/services/als-tracker/als-tracker",
+                "als-sim": f"{self.build}/sim/als-sim",
+                "als-study": f"{self.build}/tools/als-study/als-study"}[name]
+
+    def start_tracker(self, *extra):
+        # Lockstep has no real-time deadline: a sample that is slow to come
+        # must not release a coasting tick (README, HIL testing).
+        args = [self.exe("als-tracker"), "--set", f"dds.domain_id={self.domain}",
+                "--set", "timing.coast_enabled=false", *extra]
+        self.log_file = open(self.tracker_log, "w")
+        self.tracker = subprocess.Popen(args, stdout=self.log_file, stderr=subprocess.STDOUT)
+
+    def stop_tracker(self):
+        self.tracker.send_signal(signal.SIGTERM)
+        rc = self.tracker.wait(timeout=10)
+        self.log_file.close()
+        text = open(self.tracker_log).read()
+        return rc, text
+
+    def sim(self, *extra, timeout=120):
+        args = [self.exe("als-sim"), "--set", f"dds.domain_id={self.domain}", *extra]
+        return subprocess.run(args, capture_output=True, text=True, timeout=timeout)
+
+
+def read_csv(path_or_text, is_text=False):
+    f = io.StringIO(path_or_text) if is_text else open(path_or_text)
+    return list(csv.DictReader(f))
+
+
+def check(cond, msg):
+    if not cond:
+        raise AssertionError(msg)
+    print("ok:", msg)
+
+
+def case_lockstep_equals_study(loop):
+    results = []
+    for nrf in (False, True):
+        flags = ["--set", "noise_filter.enabled=true"] if nrf else []
+        loop.start_tracker(*flags)
+        try:
+            for scenario in ("step", "turbulence", "sine", "ramp"):
+                out = os.path.join(loop.tmp, f"sim-{scenario}-{nrf}.csv")
+                r = loop.sim("--scenario", scenario, "--duration", "30", "--seed", "5", "--csv", out, *flags)
+                check(r.returncode == 0, f"als-sim {scenario} nrf={nrf} exits 0 ({r.stderr.strip()[-300:]})")
+                study = subprocess.run([loop.exe("als-study"), "simulate", "--scenario", scenario, "--duration", "30",
+                                        "--seed", "5", "--csv", "-", *flags], capture_output=True, text=True, check=True)
+                want = read_csv(study.stdout, True)
+                got = [row for row in read_csv(out) if row["aircraft_id"] == "1"]
+                check(len(got) == len(want) == 601, f"{scenario} nrf={nrf}: 601 rows from both")
+                worst = 0.0
+                for g, w in zip(got, want):
+                    for k in STUDY_COLUMNS:
+                        worst = max(worst, abs(float(g[k]) - float(w[k])))
+                check(worst <= TOL, f"{scenario} nrf={nrf}: sim equals study, worst |difference| {worst:.3g}")
+                results.append(worst)
+        finally:
+            rc, _ = loop.stop_tracker()
+        check(rc == 0, f"tracker (nrf={nrf}) exits 0 on SIGTERM")
+
+
+def case_multi_aircraft(loop):
+    loop.start_tracker()
+    summary = os.path.join(loop.tmp, "multi.json")
+    try:
+        r = loop.sim("--scenario", "step", "--duration", "90", "--aircraft", "3", "--summary-json", summary)
+        check(r.returncode == 0, f"als-sim with 3 aircraft exits 0 ({r.stderr.strip()[-300:]})")
+    finally:
+        rc, log = loop.stop_tracker()
+    s = json.load(open(summary))
+    check(len(s["aircraft"]) == 3, "three aircraft in the summary")
+    for a in s["aircraft"]:
+        k = a["aircraft_id"]
+        # Aircraft k steps to k metres; after 90 s (settling 22 s) within 0.5 %.
+        check(abs(a["final_altitude_m"] - k) < 0.005 * k,
+              f"aircraft {k} reaches its own reference {k} m (final {a['final_altitude_m']:.4f} m)")
+        check(a["commands"] == s["samples"] and a["missing_commands"] == 0, f"aircraft {k}: every sample answered")
+    check(rc == 0 and "samples received 5403 = used 5403 + rejected 0" in log,
+          "tracker accounts 3 x 1801 samples, all used")
+
+
+def case_rejects_nonfinite(loop):
+    loop.start_tracker()
+    summary = os.path.join(loop.tmp, "nan.json")
+    try:
+        r = loop.sim("--scenario", "step", "--duration", "60", "--inject-nonfinite-at", "100",
+                     "--summary-json", summary)
+        check(r.returncode == 0, f"als-sim exits 0 with a NaN sample injected ({r.stderr.strip()[-300:]})")
+    finally:
+        rc, log = loop.stop_tracker()
+    s = json.load(open(summary))["aircraft"][0]
+    check(s["injected_nonfinite"] == 1 and s["commands"] == 1200, "1201 samples: 1 NaN, 1200 answered")
+    check("sample 100 rejected (non-finite)" in log, "the tracker logs the rejection with its sample number")
+    check("samples received 1201 = used 1200 + rejected 1 (non-finite 1" in log, "and counts it")
+    check(abs(s["final_altitude_m"] - 1.0) < 0.01, f"the loop keeps flying to 1 m (final {s['final_altitude_m']:.4f})")
+    check(rc == 0, "tracker exits 0")
+
+
+def case_sigterm(loop):
+    loop.start_tracker()
+    out = os.path.join(loop.tmp, "long.csv")
+    summary = os.path.join(loop.tmp, "long.json")
+    sim = subprocess.Popen([loop.exe("als-sim"), "--set", f"dds.domain_id={loop.domain}", "--scenario", "turbulence",
+                            "--duration", "100000", "--csv", out, "--summary-json", summary],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(2.0)
+    t0 = time.monotonic()
+    sim.send_signal(signal.SIGTERM)
+    so, se = sim.communicate(timeout=10)
+    sim_stop_s = time.monotonic() - t0
+    check(sim.returncode == 0, f"als-sim exits 0 on SIGTERM ({se.strip()[-200:]})")
+    t0 = time.monotonic()
+    rc, log = loop.stop_tracker()
+    tracker_stop_s = time.monotonic() - t0
+    check(rc == 0, "als-tracker exits 0 on SIGTERM")
+    print(f"stop times: sim {sim_stop_s * 1e3:.0f} ms, tracker {tracker_stop_s * 1e3:.0f} ms")
+    s = json.load(open(summary))
+    rows = read_csv(out)
+    check(s["stopped_early"] and len(rows) == s["samples"] > 100,
+          f"the CSV holds every sample the summary counts ({len(rows)} rows)")
+    check(open(out).read().endswith("\n"), "the CSV's last line is complete")
+    check("stopped:" in log and f"used {s['samples']}" in log, "the tracker's exit summary counts the same samples")
+
+
+def main():
+    build, domain, case = sys.argv[1], sys.argv[2], sys.argv[3]
+    uri = os.environ.get("CYCLONEDDS_URI", "")
+    if "loopback" not in uri:
+        print("CYCLONEDDS_URI must name the loopback-only config (deploy/dds/cyclonedds-loopback.xml)")
+        return 1
+    cases = {"lockstep-equals-study": case_lockstep_equals_study, "multi-aircraft": case_multi_aircraft,
+             "rejects-nonfinite": case_rejects_nonfinite, "sigterm": case_sigterm}
+    with tempfile.TemporaryDirectory() as tmp:
+        loop = Loop(build, domain, tmp)
+        try:
+            cases[case](loop)
+        except AssertionError as e:
+            print("FAIL:", e)
+            if loop.tracker and loop.tracker.poll() is None:
+                loop.tracker.kill()
+            if os.path.exists(loop.tracker_log):
+                print("--- tracker log ---\n" + open(loop.tracker_log).read()[-3000:])
+            return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
