@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # The README's Quick start: install what is missing, build once, then
-#   run   the main job (today: the offline closed loop and its summary)
+#   run   the main job: als-tracker and als-sim closing the loop over DDS on
+#         loopback (lockstep), with the summary at the end
 #   test  every test (ctest, two at a time)
 # Works on a fresh Debian 12 machine; uses sudo for apt-get when not root.
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+root=$PWD
 
 usage() { echo "usage: $0 run|test" >&2; exit 2; }
 [ $# -eq 1 ] || usage
@@ -14,6 +16,7 @@ case "$1" in run|test) ;; *) usage ;; esac
 packages=(
   cmake ninja-build g++ python3
   libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  libspdlog-dev libboost-dev cyclonedds-dev cyclonedds-tools
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 
@@ -32,7 +35,23 @@ fi
 cmake --preset release >/dev/null
 cmake --build --preset release
 
+# Every DDS process of this project stays on loopback (no multicast).
+export CYCLONEDDS_URI="file://$root/deploy/dds/cyclonedds-loopback.xml"
+
+run_loop() {
+  local bin=$root/build/release domain=17
+  "$bin/services/als-tracker/als-tracker" --set dds.domain_id=$domain --set timing.coast_enabled=false &
+  local tracker=$!
+  trap 'kill -TERM $tracker 2>/dev/null || true' EXIT
+  "$bin/sim/als-sim" --set dds.domain_id=$domain --scenario step --aircraft 2 --duration 60 \
+    --summary-json "$bin/als-sim-summary.json"
+  kill -TERM $tracker
+  wait $tracker
+  trap - EXIT
+  echo "summary JSON: $bin/als-sim-summary.json"
+}
+
 case "$1" in
-  run)  ./build/release/tools/als-study/als-study summary ;;
+  run)  run_loop ;;
   test) ctest --preset release ;;
 esac

@@ -59,15 +59,22 @@ struct Aircraft {
   als::ScenarioParams settings;
   double last_cmd_rad{0.0};
   std::vector<double> altitude;
+  std::vector<double> tracking_error;  //!< z(n) − r(n) [m]
   std::vector<std::int64_t> rtt_ns;
   std::uint64_t commands{0}, stale_commands{0}, injected_faults{0};
 };
 
 class Simulator {
  public:
-  Simulator(const als::sim::SimConfig& c, std::optional<std::uint64_t> nonfinite_at)
+  struct Faults {
+    std::optional<std::uint64_t> nonfinite_at;  //!< aircraft 1's sample with a NaN altitude
+    std::optional<std::uint64_t> pause_after;   //!< stall after this sample ...
+    double pause_s{0.0};                        //!< ... for this long (wall clock)
+  };
+
+  Simulator(const als::sim::SimConfig& c, Faults faults)
       : c_(c),
-        nonfinite_at_(nonfinite_at),
+        faults_(faults),
         participant_(static_cast<dds_domainid_t>(c.dds.domain_id)),
         topics_(participant_, c.dds.radar_reliable),
         radar_writer_(participant_, topics_.radar,
@@ -82,7 +89,7 @@ class Simulator {
     for (std::uint64_t k = 0; k < c.sim.aircraft; ++k) {
       const auto settings = for_aircraft(c.loop.scenario, k);
       const auto loop = als::make_scenario(scenario, c.loop.loop, settings, d);
-      aircraft_.push_back(Aircraft{static_cast<std::uint32_t>(k + 1), als::SimulatedAircraft(loop.world()), settings, 0.0, {}, {}, 0, 0, 0});
+      aircraft_.push_back(Aircraft{static_cast<std::uint32_t>(k + 1), als::SimulatedAircraft(loop.world()), settings, 0.0, {}, {}, {}, 0, 0, 0});
     }
   }
 
@@ -115,7 +122,8 @@ class Simulator {
     const double dt = c_.loop.loop.ground.dt_s;
     std::vector<als_wire_PitchCommand> answer(aircraft_.size());
     std::vector<bool> pending(aircraft_.size());
-    std::int64_t next_progress = als::runtime::monotonic_ns() + 2'000'000'000;
+    const std::int64_t started = als::runtime::monotonic_ns();
+    std::int64_t next_progress = started + 2'000'000'000;
     for (std::uint64_t n = 0; n < samples && !g_stop; ++n) {
       std::vector<als::SimulatedAircraft::Measurement> m(aircraft_.size());
       for (std::size_t k = 0; k < aircraft_.size(); ++k) {
@@ -126,7 +134,7 @@ class Simulator {
         s.seq = n;
         s.altitude_m = m[k].measured_m;
         s.range_m = range_m(a, m[k].t_s);
-        const bool inject = nonfinite_at_ && *nonfinite_at_ == n && k == 0;
+        const bool inject = faults_.nonfinite_at && *faults_.nonfinite_at == n && k == 0;
         if (inject) {
           s.altitude_m = std::nan("");
           ++a.injected_faults;
@@ -159,6 +167,7 @@ class Simulator {
         }
         row.turbulence_rad = a.world.fly(cmd);                                  // step 6
         a.altitude.push_back(row.altitude_m);
+        a.tracking_error.push_back(row.altitude_m - row.reference_m);
         if (csv) {
           const double extra[] = {static_cast<double>(a.id),
                                   answered ? static_cast<double>(a.rtt_ns.back()) : std::nan(""),
@@ -174,7 +183,13 @@ class Simulator {
         next_progress += 2'000'000'000;
       }
       samples_run_ = n + 1;
+      if (faults_.pause_after && *faults_.pause_after == n)
+        std::this_thread::sleep_for(std::chrono::duration<double>(faults_.pause_s));
     }
+    const double wall_s = static_cast<double>(als::runtime::monotonic_ns() - started) * 1e-9;
+    std::fprintf(stderr, "als-sim: done, %llu samples of %zu aircraft in %.2f s (%.0fx real time)\n",
+                 static_cast<unsigned long long>(samples_run_), aircraft_.size(), wall_s,
+                 static_cast<double>(samples_run_) * dt / std::max(wall_s, 1e-9));
   }
 
   // Retires every radar instance, as a radar does when a track ends.
@@ -210,7 +225,8 @@ class Simulator {
         x["step"] = {{"overshoot_pct", m.overshoot_pct}, {"rise_10_90_s", m.rise_10_90_s},
                      {"settling_5pct_s", m.settling_s}};
       }
-      x["cost_eq12_m2s"] = als::integral_square_error(a.altitude, dt, 0.0);
+      // ∫ (r − z)² dt: eq 12 when r = 0 (turbulence), eq 13 for a unit step.
+      x["tracking_cost_m2s"] = als::integral_square_error(a.tracking_error, dt, 0.0);
       j["aircraft"].push_back(x);
     }
     return j;
@@ -264,7 +280,7 @@ class Simulator {
   }
 
   als::sim::SimConfig c_;
-  std::optional<std::uint64_t> nonfinite_at_;
+  Faults faults_;
   als::dds::Participant participant_;
   als::dds::Topics topics_;
   als::dds::Writer<als_wire_RadarSample> radar_writer_;
@@ -282,10 +298,10 @@ void print_summary(const nlohmann::json& s) {
               s["stopped_early"].get<bool>() ? " (stopped early)" : "");
   for (const auto& a : s["aircraft"]) {
     const auto& r = a["round_trip"];
-    std::printf("  aircraft %u: commands %llu, missing %llu, final altitude %.4f m (reference %.4f m), eq 12 cost %.4f m^2 s\n",
+    std::printf("  aircraft %u: commands %llu, missing %llu, final altitude %.4f m (reference %.4f m), cost int (r-z)^2 dt %.4f m^2 s\n",
                 a["aircraft_id"].get<unsigned>(), static_cast<unsigned long long>(a["commands"].get<std::uint64_t>()),
                 static_cast<unsigned long long>(a["missing_commands"].get<std::uint64_t>()),
-                a["final_altitude_m"].get<double>(), a["final_reference_m"].get<double>(), a["cost_eq12_m2s"].get<double>());
+                a["final_altitude_m"].get<double>(), a["final_reference_m"].get<double>(), a["tracking_cost_m2s"].get<double>());
     std::printf("    round trip: p50 %.1f us, p90 %.1f us, p99 %.1f us, p99.9 %.1f us, max %.1f us\n",
                 r["p50_ns"].get<double>() / 1e3, r["p90_ns"].get<double>() / 1e3, r["p99_ns"].get<double>() / 1e3,
                 r["p99_9_ns"].get<double>() / 1e3, r["max_ns"].get<double>() / 1e3);
@@ -304,7 +320,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   std::optional<std::string> mode, scenario, csv_path, summary_path;
   std::optional<double> duration;
-  std::optional<std::uint64_t> seed, aircraft, nonfinite_at;
+  std::optional<std::uint64_t> seed, aircraft;
+  Simulator::Faults faults;
   bool noise_filter = false;
   app.add_option("--config", config_path, "TOML configuration file")->check(CLI::ExistingFile);
   app.add_option("--set", overrides, "override one parameter: section.key=value (repeatable)")->allow_extra_args(false);
@@ -316,7 +333,9 @@ int main(int argc, char** argv) {
   app.add_flag("--noise-filter", noise_filter, "tell the summary the tracker runs the noise-rejection filter");
   app.add_option("--csv", csv_path, "write every sample of every aircraft (als-study's columns + timing)");
   app.add_option("--summary-json", summary_path, "write the summary as JSON");
-  app.add_option("--inject-nonfinite-at", nonfinite_at, "send aircraft 1's sample SEQ with a NaN altitude");
+  app.add_option("--inject-nonfinite-at", faults.nonfinite_at, "send aircraft 1's sample SEQ with a NaN altitude");
+  app.add_option("--pause-after", faults.pause_after, "stall after sample SEQ (a radar that hiccups)");
+  app.add_option("--pause-s", faults.pause_s, "how long the stall lasts [s]")->check(CLI::Range(0.0, 60.0));
   CLI11_PARSE(app, argc, argv);
 
   std::signal(SIGINT, on_signal);
@@ -333,7 +352,7 @@ int main(int argc, char** argv) {
     c.loop.explicitly_set = als::load_settings(als::sim::sim_parameter_table(), c, config_path, all);
     c.finalize();
 
-    Simulator sim(c, nonfinite_at);
+    Simulator sim(c, faults);
     std::optional<als::io::CsvWriter> csv;
     if (csv_path) csv.emplace(*csv_path, std::vector<std::string>{"aircraft_id", "round_trip_ns", "command_seq"});
     std::fprintf(stderr, "als-sim: waiting for a tracker on DDS domain %llu\n",

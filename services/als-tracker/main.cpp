@@ -9,6 +9,7 @@
 //   als-tracker --config deploy/config/tracker.toml --set noise_filter.enabled=true
 
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <iostream>
 #include <thread>
@@ -99,6 +100,9 @@ int main(int argc, char** argv) {
     return 0;
   }
   spdlog::set_level(spdlog::level::from_str(config.daemon.log_level));
+  if (!std::getenv("CYCLONEDDS_URI"))
+    spdlog::warn("CYCLONEDDS_URI is not set: Cyclone DDS picks its default interface and multicasts discovery "
+                 "on it; set it to deploy/dds/cyclonedds-loopback.xml for a single host");
 
   try {
     als::dds::Participant participant(static_cast<dds_domainid_t>(config.dds.domain_id));

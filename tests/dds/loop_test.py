@@ -8,6 +8,7 @@ cases:
                           noise-rejection filter)
   multi-aircraft          three aircraft at once, each reaching its own reference
   rejects-nonfinite       a NaN altitude is refused, counted, and the loop flies on
+  coasts-when-late        a stalled radar releases coasting ticks on the deadline
   sigterm                 both processes stop cleanly on SIGTERM, output complete
 
 CYCLONEDDS_URI must name a loopback-only config (ctest sets it); every case
@@ -39,11 +40,11 @@ class Loop:
                 "als-sim": f"{self.build}/sim/als-sim",
                 "als-study": f"{self.build}/tools/als-study/als-study"}[name]
 
-    def start_tracker(self, *extra):
+    def start_tracker(self, *extra, coast=False):
         # Lockstep has no real-time deadline: a sample that is slow to come
         # must not release a coasting tick (README, HIL testing).
         args = [self.exe("als-tracker"), "--set", f"dds.domain_id={self.domain}",
-                "--set", "timing.coast_enabled=false", *extra]
+                "--set", f"timing.coast_enabled={'true' if coast else 'false'}", *extra]
         self.log_file = open(self.tracker_log, "w")
         self.tracker = subprocess.Popen(args, stdout=self.log_file, stderr=subprocess.STDOUT)
 
@@ -133,8 +134,34 @@ def case_rejects_nonfinite(loop):
     check(rc == 0, "tracker exits 0")
 
 
+def case_coasts_when_late(loop):
+    # The radar stalls for 0.5 s after sample 200. With Δt = 50 ms and a 25 ms
+    # margin the deadlines fall at 75, 125, ..., 475 ms after the last tick:
+    # 9 coasting ticks, give or take one for scheduling, then the track
+    # resumes on sample 201.
+    loop.start_tracker(coast=True)
+    summary = os.path.join(loop.tmp, "coast.json")
+    try:
+        r = loop.sim("--scenario", "step", "--duration", "90", "--pause-after", "200", "--pause-s", "0.5",
+                     "--summary-json", summary)
+        check(r.returncode == 0, f"als-sim exits 0 after its stall ({r.stderr.strip()[-300:]})")
+    finally:
+        rc, log = loop.stop_tracker()
+    s = json.load(open(summary))["aircraft"][0]
+    check(s["commands"] == 1801 and s["missing_commands"] == 0, "every sample answered")
+    check(8 <= s["stale_commands"] <= 10, f"the sim saw the coasting commands ({s['stale_commands']})")
+    check("sample 201 late, coasting" in log, "the tracker logs the coasting with the expected sample")
+    # In lockstep the aircraft does not fly the coasting ticks, so the filter's
+    # clock ends ~9 ticks ahead of the plant's: the loop absorbs that like a
+    # disturbance (1.022 m at 30 s) and settles again within a minute.
+    check(abs(s["final_altitude_m"] - 1.0) < 0.005, f"and the loop settles again (final {s['final_altitude_m']:.4f} m)")
+    check(rc == 0, "tracker exits 0")
+
+
 def case_sigterm(loop):
     loop.start_tracker()
+    time.sleep(0.5)
+    loop.tracker.send_signal(signal.SIGHUP)  # reload: must not disturb the run
     out = os.path.join(loop.tmp, "long.csv")
     summary = os.path.join(loop.tmp, "long.json")
     sim = subprocess.Popen([loop.exe("als-sim"), "--set", f"dds.domain_id={loop.domain}", "--scenario", "turbulence",
@@ -157,6 +184,7 @@ def case_sigterm(loop):
           f"the CSV holds every sample the summary counts ({len(rows)} rows)")
     check(open(out).read().endswith("\n"), "the CSV's last line is complete")
     check("stopped:" in log and f"used {s['samples']}" in log, "the tracker's exit summary counts the same samples")
+    check("SIGHUP: configuration reloaded" in log, "SIGHUP reloaded the configuration")
 
 
 def main():
@@ -166,7 +194,8 @@ def main():
         print("CYCLONEDDS_URI must name the loopback-only config (deploy/dds/cyclonedds-loopback.xml)")
         return 1
     cases = {"lockstep-equals-study": case_lockstep_equals_study, "multi-aircraft": case_multi_aircraft,
-             "rejects-nonfinite": case_rejects_nonfinite, "sigterm": case_sigterm}
+             "rejects-nonfinite": case_rejects_nonfinite, "coasts-when-late": case_coasts_when_late,
+             "sigterm": case_sigterm}
     with tempfile.TemporaryDirectory() as tmp:
         loop = Loop(build, domain, tmp)
         try:
