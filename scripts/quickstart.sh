@@ -18,6 +18,7 @@ packages=(
   libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libspdlog-dev libboost-dev cyclonedds-dev cyclonedds-tools
   libgtest-dev libgmock-dev libbenchmark-dev
+  libfastrtps-dev fastddsgen   # the cross-vendor test's Fast DDS peer
 )
 
 missing=()

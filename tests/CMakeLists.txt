@@ -32,3 +32,5 @@ foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite coasts-when-
   set_tests_properties(dds_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 300)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
+
+add_subdirectory(interop)

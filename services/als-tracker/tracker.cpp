@@ -131,14 +131,15 @@ void Tracker::take_samples(std::int64_t now_ns) {
     dds_return_t rc = 0;
     const std::size_t n = radar_reader_.take(samples_, infos_, &rc);
     for (std::size_t i = 0; i < n; ++i) {
-      if (!infos_[i].valid_data) continue;
-      // writedispose: the radar retires this aircraft's track; its data is
-      // the key, not a measurement.
-      if (infos_[i].instance_state != DDS_IST_ALIVE) {
+      // The radar retires an aircraft's track by disposing its instance:
+      // with writedispose the sample carries data (the key, not a
+      // measurement); with a plain dispose (as some vendors send it) it is a
+      // key-only, invalid-data sample. Either way the key is filled in.
+      if (infos_[i].instance_state == DDS_IST_NOT_ALIVE_DISPOSED) {
         retire(samples_[i].aircraft_id);
         continue;
       }
-      handle_sample(samples_[i], now_ns);
+      if (infos_[i].valid_data) handle_sample(samples_[i], now_ns);
     }
     if (n < samples_.size()) break;
   }

@@ -1,0 +1,24 @@
+# Interoperability with another DDS vendor: a Fast DDS peer built from the
+# same IDL by fastddsgen. Optional: built when Fast DDS and fastddsgen exist.
+find_package(fastrtps QUIET)
+find_package(fastcdr QUIET)
+find_program(FASTDDSGEN fastddsgen)
+if(NOT fastrtps_FOUND OR NOT fastcdr_FOUND OR NOT FASTDDSGEN)
+  message(STATUS "Fast DDS or fastddsgen not found: the cross-vendor test is not built")
+  return()
+endif()
+
+set(_gen ${CMAKE_CURRENT_BINARY_DIR}/fastdds)
+add_custom_command(
+  OUTPUT ${_gen}/als.cxx ${_gen}/alsPubSubTypes.cxx ${_gen}/als.h ${_gen}/alsPubSubTypes.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${_gen}
+  COMMAND ${FASTDDSGEN} -replace -d ${_gen} ${PROJECT_SOURCE_DIR}/idl/als.idl
+  DEPENDS ${PROJECT_SOURCE_DIR}/idl/als.idl
+  COMMENT "fastddsgen idl/als.idl")
+add_executable(fastdds_peer fastdds_peer.cpp ${_gen}/als.cxx ${_gen}/alsPubSubTypes.cxx)
+target_include_directories(fastdds_peer PRIVATE ${_gen})
+target_link_libraries(fastdds_peer PRIVATE als::core fastrtps fastcdr)
+
+add_test(NAME dds_interop_fastdds
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/interop_test.py ${PROJECT_BINARY_DIR} 120)
+set_tests_properties(dds_interop_fastdds PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 120)

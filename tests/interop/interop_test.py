@@ -1,0 +1,37 @@
+#!/usr/bin/env python3
+"""als-tracker (Cyclone DDS) against a Fast DDS radar/aircraft peer.
+
+usage: interop_test.py BUILD_DIR DOMAIN_ID
+"""
+import os
+import signal
+import subprocess
+import sys
+
+
+def main():
+    build, domain = sys.argv[1], sys.argv[2]
+    if "loopback" not in os.environ.get("CYCLONEDDS_URI", ""):
+        print("CYCLONEDDS_URI must name the loopback-only config")
+        return 1
+    tracker = subprocess.Popen([f"{build}/services/als-tracker/als-tracker", "--set", f"dds.domain_id={domain}",
+                                "--set", "timing.coast_enabled=false"],
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        peer = subprocess.run([f"{build}/tests/interop/fastdds_peer", domain, "600"],
+                              capture_output=True, text=True, timeout=90)
+    finally:
+        tracker.send_signal(signal.SIGTERM)
+        log, _ = tracker.communicate(timeout=10)
+    print(peer.stdout + peer.stderr)
+    print("--- tracker ---\n" + log[-2000:])
+    ok = (peer.returncode == 0 and tracker.returncode == 0
+          and "all equal to libals bit for bit" in peer.stdout
+          and "samples received 600 = used 600" in log
+          and "track retired by the radar" in log)
+    print("1 passed, 0 failed" if ok else "0 passed, 1 failed")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
