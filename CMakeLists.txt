@@ -33,6 +33,7 @@ add_subdirectory(tools/als-study)
 add_subdirectory(idl)
 add_subdirectory(services/common)
 add_subdirectory(services/als-tracker)
+add_subdirectory(services/als-status)
 add_subdirectory(sim)
 
 if(ALS_BUILD_TESTS)

@@ -2,7 +2,14 @@
 # Cyclone DDS C API. Nothing here knows the control law.
 find_package(CycloneDDS 0.10 REQUIRED)
 
-idlc_generate(TARGET als_wire FILES als.idl WARNINGS no-implicit-extensibility)
+idlc_generate(TARGET als_wire_idlc FILES als.idl WARNINGS no-implicit-extensibility)
+# idlc_generate's target carries the generated C as interface sources, which
+# every linking executable would compile again: build it once instead.
+get_target_property(_wire_sources als_wire_idlc INTERFACE_SOURCES)
+add_library(als_wire STATIC ${_wire_sources})
+add_dependencies(als_wire als_wire_idlc)
+target_include_directories(als_wire PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(als_wire PUBLIC CycloneDDS::ddsc)
 
 add_library(als_dds als_dds/dds.cpp)
 add_library(als::dds ALIAS als_dds)

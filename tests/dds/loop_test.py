@@ -38,7 +38,8 @@ class Loop:
     def exe(self, name):
         return {"als-tracker": f"{self.build}/services/als-tracker/als-tracker",
                 "als-sim": f"{self.build}/sim/als-sim",
-                "als-study": f"{self.build}/tools/als-study/als-study"}[name]
+                "als-study": f"{self.build}/tools/als-study/als-study",
+                "als-status": f"{self.build}/services/als-status/als-status"}[name]
 
     def start_tracker(self, *extra, coast=False):
         # Lockstep has no real-time deadline: a sample that is slow to come
@@ -159,7 +160,7 @@ def case_coasts_when_late(loop):
 
 
 def case_sigterm(loop):
-    loop.start_tracker()
+    loop.start_tracker("--set", "daemon.status_period_s=0.2")
     time.sleep(0.5)
     loop.tracker.send_signal(signal.SIGHUP)  # reload: must not disturb the run
     out = os.path.join(loop.tmp, "long.csv")
@@ -168,6 +169,14 @@ def case_sigterm(loop):
                             "--duration", "100000", "--csv", out, "--summary-json", summary],
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     time.sleep(2.0)
+    # The status topic, read by als-status while the loop runs.
+    st = subprocess.run([loop.exe("als-status"), "--domain", str(loop.domain), "--count", "1", "--timeout", "5"],
+                        capture_output=True, text=True, timeout=20)
+    check(st.returncode == 0, f"als-status reads the tracker's status ({st.stderr.strip()})")
+    status = json.loads(st.stdout.splitlines()[0])
+    a = status["aircraft"][0] if status["aircraft"] else {}
+    check(a.get("aircraft_id") == 1 and a.get("state") == "tracking" and a.get("samples_used", 0) > 0
+          and status["ticks"] > 0, f"the status names aircraft 1, tracking, with its counters ({a})")
     t0 = time.monotonic()
     sim.send_signal(signal.SIGTERM)
     so, se = sim.communicate(timeout=10)

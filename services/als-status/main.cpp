@@ -1,0 +1,100 @@
+// als-status: prints als-tracker's status topic, one JSON object per line.
+//
+//   als-status --count 1 --timeout 5     # the next status, then exit
+//   als-status                           # follow until SIGINT
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <optional>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "als_dds/topics.hpp"
+#include "runtime.hpp"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop.store(true); }
+
+const char* state_name(als_wire_TrackState s) {
+  switch (s) {
+    case als_wire_TRACK_ACQUIRING: return "acquiring";
+    case als_wire_TRACK_TRACKING: return "tracking";
+    case als_wire_TRACK_COASTING: return "coasting";
+    case als_wire_TRACK_LOST: return "lost";
+  }
+  return "?";
+}
+
+nlohmann::json to_json(const als_wire_TrackerStatus& s) {
+  nlohmann::json j = {{"tracker_id", s.tracker_id},
+                      {"stamp_ns", s.stamp_ns},
+                      {"ticks", s.ticks},
+                      {"overruns", s.overruns},
+                      {"deadline_misses", s.deadline_misses},
+                      {"samples_rejected", s.samples_rejected},
+                      {"aircraft_dropped", s.aircraft_dropped},
+                      {"tick_compute_ns", {{"p50", s.tick_compute_p50_ns}, {"p99", s.tick_compute_p99_ns},
+                                           {"max", s.tick_compute_max_ns}}},
+                      {"aircraft", nlohmann::json::array()}};
+  for (std::uint32_t i = 0; i < s.aircraft._length; ++i) {
+    const auto& a = s.aircraft._buffer[i];
+    j["aircraft"].push_back({{"aircraft_id", a.aircraft_id}, {"state", state_name(a.state)},
+                             {"samples_received", a.samples_received}, {"samples_used", a.samples_used},
+                             {"samples_rejected", a.samples_rejected}, {"commands_sent", a.commands_sent},
+                             {"coasted_ticks", a.coasted_ticks}, {"last_seq", a.last_seq},
+                             {"last_pitch_cmd_rad", a.last_pitch_cmd_rad}});
+  }
+  return j;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"als-status: print als-tracker's status topic as JSON lines"};
+  std::uint64_t domain = 0;
+  std::optional<std::uint64_t> count;
+  double timeout_s = 0.0;
+  app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 230));
+  app.add_option("--count", count, "exit after this many status samples");
+  app.add_option("--timeout", timeout_s, "exit with status 1 when nothing arrives for this long [s] (0: wait forever)");
+  CLI11_PARSE(app, argc, argv);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    als::dds::Participant participant(static_cast<dds_domainid_t>(domain));
+    als::dds::Topic topic(participant, &als_wire_TrackerStatus_desc, als::dds::kStatusTopic, als::dds::status_qos());
+    als::dds::Reader<als_wire_TrackerStatus> reader(participant, topic, als::dds::status_qos());
+    als::dds::ReadCondition ready(reader);
+    als::dds::WaitSet ws(participant);
+    ws.attach(ready, 1);
+    std::uint64_t printed = 0;
+    std::int64_t last = als::runtime::monotonic_ns();
+    std::array<dds_attach_t, 1> triggered{};
+    while (!g_stop && (!count || printed < *count)) {
+      ws.wait(100'000'000, triggered);
+      // Sequences are loaned by Cyclone: take with null buffers, then return the loan.
+      void* samples[8] = {};
+      dds_sample_info_t infos[8];
+      const dds_return_t n = dds_take(reader.get(), samples, infos, 8, 8);
+      for (dds_return_t i = 0; i < n; ++i)
+        if (infos[i].valid_data && (!count || printed < *count)) {
+          std::printf("%s\n", to_json(*static_cast<als_wire_TrackerStatus*>(samples[i])).dump().c_str());
+          std::fflush(stdout);
+          ++printed;
+          last = als::runtime::monotonic_ns();
+        }
+      if (n > 0) dds_return_loan(reader.get(), samples, n);
+      if (timeout_s > 0 && als::runtime::monotonic_ns() - last > static_cast<std::int64_t>(timeout_s * 1e9)) {
+        std::fprintf(stderr, "als-status: no status on domain %llu for %.1f s\n",
+                     static_cast<unsigned long long>(domain), timeout_s);
+        return 1;
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "als-status: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
