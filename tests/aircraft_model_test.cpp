@@ -65,6 +65,22 @@ TEST(AircraftModel, SteadyClimbRateIsGTimesInput) {
   EXPECT_NEAR(plant.vertical_acc_m_s2(), 0.0, 1e-9);
 }
 
+TEST(AircraftModel, SplitIntervalsConvergeToTheClosedForm) {
+  // The real-time sim splits samples where commands arrive: pieces of 0.013 s
+  // and 0.037 s are still fourth-order RK4 and stay on the analytic step.
+  const AircraftModel::Params p;
+  AircraftModel plant(p, 0.05);
+  for (int i = 1; i <= 400; ++i) {
+    plant.advance(1.0, 0.013);
+    plant.advance(1.0, 0.037);
+  }
+  EXPECT_NEAR(plant.altitude_m(), analytic_step(p, 20.0), 1e-6);
+  AircraftModel whole(p, 0.05), split(p, 0.05);
+  whole.step(0.3);
+  split.advance(0.3, 0.05);
+  EXPECT_EQ(whole.state(), split.state());  // step() is advance(Δt), bit for bit
+}
+
 TEST(AircraftModel, RejectsBadParameters) {
   AircraftModel::Params p;
   p.tau1_s = 0.0;

@@ -92,6 +92,55 @@ Percentiles percentiles(std::vector<std::int64_t> v) {
   return p;
 }
 
+std::size_t LatencyHistogram::index(std::uint64_t v) noexcept {
+  if (v < kSub) return static_cast<std::size_t>(v);
+  const int e = 63 - __builtin_clzll(v);  // v in [2^e, 2^(e+1)), e >= kSubBits
+  const auto mantissa = static_cast<std::size_t>((v >> (e - kSubBits)) & (kSub - 1));
+  return static_cast<std::size_t>(e - kSubBits + 1) * kSub + mantissa;
+}
+
+double LatencyHistogram::midpoint(std::size_t i) noexcept {
+  if (i < kSub) return static_cast<double>(i);
+  const auto e = static_cast<int>(i / kSub) + kSubBits - 1;
+  const auto mantissa = static_cast<double>(i % kSub);
+  const double width = std::ldexp(1.0, e - kSubBits);
+  return (static_cast<double>(kSub) + mantissa) * width + 0.5 * (width - 1.0);
+}
+
+void LatencyHistogram::record(std::int64_t ns) noexcept {
+  const auto v = static_cast<std::uint64_t>(std::max<std::int64_t>(ns, 0));
+  ++buckets_[index(v)];
+  ++count_;
+  max_ = std::max(max_, v);
+}
+
+void LatencyHistogram::merge(const LatencyHistogram& o) noexcept {
+  for (std::size_t i = 0; i < buckets_.size(); ++i) buckets_[i] += o.buckets_[i];
+  count_ += o.count_;
+  max_ = std::max(max_, o.max_);
+}
+
+Percentiles LatencyHistogram::percentiles() const noexcept {
+  Percentiles p;
+  p.count = count_;
+  if (count_ == 0) return p;
+  auto at = [&](double q) {
+    const auto rank = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::ceil(q * static_cast<double>(count_))));
+    std::uint64_t seen = 0;
+    for (std::size_t i = 0; i < buckets_.size(); ++i) {
+      seen += buckets_[i];
+      if (seen >= rank) return std::min(midpoint(i), static_cast<double>(max_));
+    }
+    return static_cast<double>(max_);
+  };
+  p.p50_ns = at(0.50);
+  p.p90_ns = at(0.90);
+  p.p99_ns = at(0.99);
+  p.p999_ns = at(0.999);
+  p.max_ns = static_cast<double>(max_);
+  return p;
+}
+
 void write_text_file(const std::string& path, const std::string& text) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error("cannot open '" + path + "' for writing");

@@ -3,6 +3,7 @@
 // the monotonic clock, the plan on the wire, the DDS settings of the config,
 // percentiles over recorded latencies.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -47,6 +48,28 @@ struct Percentiles {
 };
 //! Sorts a copy; nearest-rank percentiles.
 Percentiles percentiles(std::vector<std::int64_t> values_ns);
+
+//! Durations in fixed memory (32 KiB) for a daemon that runs for months:
+//! exact below 64 ns, then 64 sub-buckets per power of two (relative
+//! resolution 1/64 = 1.6 %); the maximum is exact. record() is wait-free and
+//! allocation-free.
+class LatencyHistogram {
+ public:
+  void record(std::int64_t ns) noexcept;
+  void merge(const LatencyHistogram& other) noexcept;
+  //! Nearest-rank percentiles, each reported as its bucket's midpoint.
+  Percentiles percentiles() const noexcept;
+  std::uint64_t count() const noexcept { return count_; }
+
+ private:
+  static constexpr int kSubBits = 6;
+  static constexpr std::size_t kSub = std::size_t{1} << kSubBits;
+  static std::size_t index(std::uint64_t v) noexcept;
+  static double midpoint(std::size_t i) noexcept;
+  std::array<std::uint64_t, 64 * kSub> buckets_{};
+  std::uint64_t count_{0};
+  std::uint64_t max_{0};
+};
 
 //! Writes text to path, or throws std::runtime_error naming it.
 void write_text_file(const std::string& path, const std::string& text);

@@ -37,8 +37,12 @@ class AircraftModel {
 
   //! Integrates one sample with the input u = δc + w [rad] held; returns the
   //! new state at t + Δt.
-  const State& step(double input_rad) noexcept {
-    x_ = rk4_step(x_, dt_s_, [&](const State& x) { return derivative(x, input_rad); });
+  const State& step(double input_rad) noexcept { return advance(input_rad, dt_s_); }
+
+  //! Integrates over h_s (one RK4 step) with the input held: the real-time
+  //! simulator splits a sample where a new command arrives.
+  const State& advance(double input_rad, double h_s) noexcept {
+    x_ = rk4_step(x_, h_s, [&](const State& x) { return derivative(x, input_rad); });
     return x_;
   }
 

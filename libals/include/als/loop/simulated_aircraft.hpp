@@ -5,6 +5,11 @@
 //   measure():  x(n) = z(n) + noise(n)                                (step 1)
 //   fly(δc):    z over [t_n, t_n + Δt] by RK4 with δc(n) + w(n) held  (step 6)
 //
+// In real time the command changes inside a sample, when it arrives:
+// begin_interval() draws w(n), advance(δc, h) integrates the pieces between
+// arrivals, end_interval() closes sample n. fly() is exactly those three with
+// one piece of Δt, so lockstep and the offline loop are unchanged.
+//
 // ClosedLoop puts a GroundController between the two; als-sim puts the
 // network and als-tracker there. One implementation, so a lockstep run over
 // DDS equals the offline loop.
@@ -65,11 +70,21 @@ class SimulatedAircraft {
 
   //! Flies δc(n) [rad] over one sample (step 6); returns the turbulence w(n) [rad].
   double fly(double pitch_cmd_rad) noexcept {
-    const double w = params_.turbulence_enabled ? turbulence_.step() : 0.0;
-    aircraft_.step(pitch_cmd_rad + w);
-    ++n_;
+    const double w = begin_interval();
+    advance(pitch_cmd_rad, params_.dt_s);
+    end_interval();
     return w;
   }
+
+  //! Starts the interval after measure(): draws and returns w(n) [rad].
+  double begin_interval() noexcept {
+    w_ = params_.turbulence_enabled ? turbulence_.step() : 0.0;
+    return w_;
+  }
+  //! Flies δc [rad] (+ w(n)) for h_s [s] of the current interval.
+  void advance(double pitch_cmd_rad, double h_s) noexcept { aircraft_.advance(pitch_cmd_rad + w_, h_s); }
+  //! Closes sample n; the next measure() is sample n + 1.
+  void end_interval() noexcept { ++n_; }
 
   std::uint64_t sample_index() const noexcept { return n_; }
   const AircraftModel& aircraft() const noexcept { return aircraft_; }
@@ -81,6 +96,7 @@ class SimulatedAircraft {
   Turbulence turbulence_;
   RadarNoise radar_noise_;
   std::uint64_t n_{0};
+  double w_{0.0};
 };
 
 }  // namespace als

@@ -1,0 +1,59 @@
+// The runtime's latency statistics: exact percentiles and the fixed-memory
+// histogram against them.
+
+#include <algorithm>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "als/blocks/random.hpp"
+#include "runtime.hpp"
+
+namespace als::runtime {
+namespace {
+
+TEST(Percentiles, NearestRank) {
+  std::vector<std::int64_t> v;
+  for (int i = 1; i <= 1000; ++i) v.push_back(i);
+  const auto p = percentiles(v);
+  EXPECT_EQ(p.count, 1000U);
+  EXPECT_EQ(p.p50_ns, 500);
+  EXPECT_EQ(p.p90_ns, 900);
+  EXPECT_EQ(p.p99_ns, 990);
+  EXPECT_EQ(p.p999_ns, 999);
+  EXPECT_EQ(p.max_ns, 1000);
+  EXPECT_EQ(percentiles({}).count, 0U);
+}
+
+TEST(LatencyHistogram, AgreesWithExactPercentilesWithinItsResolution) {
+  // Log-normal-ish latencies from 20 µs to tens of ms.
+  Xoshiro256ss rng(4);
+  LatencyHistogram h;
+  std::vector<std::int64_t> v;
+  for (int i = 0; i < 200000; ++i) {
+    const double x = 50'000.0 * std::exp(0.8 * rng.gaussian());
+    v.push_back(static_cast<std::int64_t>(x));
+    h.record(v.back());
+  }
+  const auto exact = percentiles(v);
+  const auto approx = h.percentiles();
+  EXPECT_EQ(approx.count, exact.count);
+  for (auto [a, e] : {std::pair{approx.p50_ns, exact.p50_ns}, {approx.p90_ns, exact.p90_ns},
+                      {approx.p99_ns, exact.p99_ns}, {approx.p999_ns, exact.p999_ns}})
+    EXPECT_NEAR(a, e, e / 64.0) << e;  // one sub-bucket: 1/64
+  EXPECT_EQ(approx.max_ns, exact.max_ns);
+}
+
+TEST(LatencyHistogram, SmallValuesAreExactAndMergeAdds) {
+  LatencyHistogram a, b;
+  for (int i = 0; i < 10; ++i) a.record(7);
+  for (int i = 0; i < 30; ++i) b.record(40);
+  a.merge(b);
+  EXPECT_EQ(a.count(), 40U);
+  EXPECT_EQ(a.percentiles().p50_ns, 40);
+  a.record(-5);  // clamps to 0
+  EXPECT_EQ(a.count(), 41U);
+}
+
+}  // namespace
+}  // namespace als::runtime
