@@ -1,20 +1,25 @@
 // als-sim: the plant simulator. It plays one or more aircraft (libals'
 // SimulatedAircraft: the AircraftModel, turbulence and radar noise), publishes
-// their radar samples and approach plans, and flies the pitch commands that
+// their approach plans and radar samples, and flies the pitch commands that
 // als-tracker sends back.
 //
 //   --mode lockstep: publish sample n, wait for the command that answers it,
 //   integrate one Δt, repeat. Deterministic and faster than real time; with
 //   the same scenario, seed and config it equals `als-study simulate`.
 //
+//   --mode realtime: the radar publishes at 1/Δt on absolute deadlines; a
+//   command takes effect when it arrives (the RK4 interval is split at the
+//   arrival instant); the sim never waits for the tracker. Round trips,
+//   late and missing commands are measured on the sim's own clock.
+//
 //   export CYCLONEDDS_URI=file://$PWD/deploy/dds/cyclonedds-loopback.xml
-//   als-sim --scenario step --duration 60 --csv sim.csv --summary-json sim.json
+//   als-sim --mode realtime --scenario glide --duration 60 --summary-json sim.json
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <iostream>
 #include <optional>
 #include <thread>
 #include <vector>
@@ -22,11 +27,12 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "als/analysis/costs.hpp"
 #include "als/analysis/step_metrics.hpp"
+#include "als/analysis/costs.hpp"
 #include "als/io/csv_writer.hpp"
 #include "als/loop/closed_loop.hpp"
 #include "als_dds/topics.hpp"
+#include "realtime.hpp"
 #include "runtime.hpp"
 #include "sim_config.hpp"
 
@@ -34,6 +40,8 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop.store(true); }
+
+std::int64_t seconds_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
 
 als::DisturbanceOverride::Mode mode_of(const std::string& s) {
   if (s == "on") return als::DisturbanceOverride::Mode::kOn;
@@ -53,32 +61,55 @@ als::ScenarioParams for_aircraft(als::ScenarioParams s, std::uint64_t k) {
   return s;
 }
 
+const char* state_name(int s) {
+  switch (s) {
+    case als_wire_TRACK_ACQUIRING: return "acquiring";
+    case als_wire_TRACK_TRACKING: return "tracking";
+    case als_wire_TRACK_COASTING: return "coasting";
+    case als_wire_TRACK_LOST: return "lost";
+  }
+  return "unknown";
+}
+
 struct Aircraft {
-  std::uint32_t id;
+  std::uint32_t id{0};
   als::SimulatedAircraft world;
   als::ScenarioParams settings;
-  double last_cmd_rad{0.0};
-  std::vector<double> altitude;
-  std::vector<double> tracking_error;  //!< z(n) − r(n) [m]
-  std::vector<std::int64_t> rtt_ns;
-  std::uint64_t commands{0}, stale_commands{0}, injected_faults{0};
+  // The sample in flight.
+  als::SimulatedAircraft::Measurement m{};
+  std::int64_t published_ns{0};        //!< when sample m.n left, sim clock
+  bool answered{false};                //!< its answer arrived
+  bool expect_answer{true};            //!< false for an injected NaN
+  als_wire_PitchCommand answer{};      //!< that answer
+  std::int64_t answer_rtt_ns{0};
+  // The command being flown.
+  double cmd_rad{0.0};
+  std::uint64_t cmd_seq{0};            //!< tracker's seq of the command flown (newest wins)
+  double flown_s{0.0};                 //!< time of the current interval already integrated [s]
+  // Record.
+  std::vector<double> altitude{}, tracking_error{};
+  std::vector<std::int64_t> rtt_ns{};
+  std::uint64_t on_time{0}, late{0}, coasting{0}, stale{0}, injected{0};
+  std::array<std::uint64_t, 4> by_state{};
+  bool left_tracking{false};           //!< a command said anything but tracking after acquisition
+};
+
+struct Faults {
+  std::optional<std::uint64_t> nonfinite_at;  //!< aircraft 1's sample with a NaN altitude
+  std::optional<std::uint64_t> pause_after;   //!< stall after this sample ...
+  double pause_s{0.0};                        //!< ... for this long (wall clock)
 };
 
 class Simulator {
  public:
-  struct Faults {
-    std::optional<std::uint64_t> nonfinite_at;  //!< aircraft 1's sample with a NaN altitude
-    std::optional<std::uint64_t> pause_after;   //!< stall after this sample ...
-    double pause_s{0.0};                        //!< ... for this long (wall clock)
-  };
-
   Simulator(const als::sim::SimConfig& c, Faults faults)
       : c_(c),
+        dt_s_(c.loop.loop.ground.dt_s),
         faults_(faults),
         participant_(static_cast<dds_domainid_t>(c.dds.domain_id)),
         topics_(participant_, c.dds.radar_reliable),
         radar_writer_(participant_, topics_.radar,
-                      als::dds::with_offered_timing(als::dds::radar_qos(c.dds.radar_reliable), c.loop.loop.ground.dt_s)),
+                      als::dds::with_offered_timing(als::dds::radar_qos(c.dds.radar_reliable), dt_s_)),
         plan_writer_(participant_, topics_.plan, als::dds::plan_qos()),
         command_reader_(participant_, topics_.command, als::dds::command_qos()),
         commands_ready_(command_reader_),
@@ -89,11 +120,12 @@ class Simulator {
     for (std::uint64_t k = 0; k < c.sim.aircraft; ++k) {
       const auto settings = for_aircraft(c.loop.scenario, k);
       const auto loop = als::make_scenario(scenario, c.loop.loop, settings, d);
-      aircraft_.push_back(Aircraft{static_cast<std::uint32_t>(k + 1), als::SimulatedAircraft(loop.world()), settings, 0.0, {}, {}, {}, 0, 0, 0});
+      Aircraft a{static_cast<std::uint32_t>(k + 1), als::SimulatedAircraft(loop.world()), settings, {}, 0, false, true,
+                 {}, 0, 0.0, 0, 0.0, {}, {}, {}, 0, 0, 0, 0, 0, {}, false};
+      aircraft_.push_back(std::move(a));
     }
   }
 
-  // Waits until a tracker reads our samples and plans and writes commands.
   void wait_for_tracker() {
     const std::int64_t give_up = als::runtime::monotonic_ns() + seconds_ns(c_.sim.discovery_timeout_s);
     while (radar_writer_.matched_readers() == 0 || plan_writer_.matched_readers() == 0 ||
@@ -118,78 +150,16 @@ class Simulator {
                     "wait for the tracker to acknowledge the approach plans");
   }
 
-  void run_lockstep(std::uint64_t samples, als::io::CsvWriter* csv) {
-    const double dt = c_.loop.loop.ground.dt_s;
-    std::vector<als_wire_PitchCommand> answer(aircraft_.size());
-    std::vector<bool> pending(aircraft_.size());
-    const std::int64_t started = als::runtime::monotonic_ns();
-    std::int64_t next_progress = started + 2'000'000'000;
-    for (std::uint64_t n = 0; n < samples && !g_stop; ++n) {
-      std::vector<als::SimulatedAircraft::Measurement> m(aircraft_.size());
-      for (std::size_t k = 0; k < aircraft_.size(); ++k) {
-        auto& a = aircraft_[k];
-        m[k] = a.world.measure();                                              // step 1
-        als_wire_RadarSample s{};
-        s.aircraft_id = a.id;
-        s.seq = n;
-        s.altitude_m = m[k].measured_m;
-        s.range_m = range_m(a, m[k].t_s);
-        const bool inject = faults_.nonfinite_at && *faults_.nonfinite_at == n && k == 0;
-        if (inject) {
-          s.altitude_m = std::nan("");
-          ++a.injected_faults;
-        }
-        pending[k] = !inject;  // the tracker must refuse it: no answer expected
-        s.measured_at_ns = als::runtime::monotonic_ns();
-        als::dds::check(radar_writer_.write(s), "write radar sample");
-      }
-      await_answers(n, answer, pending);
-      for (std::size_t k = 0; k < aircraft_.size(); ++k) {
-        auto& a = aircraft_[k];
-        const bool answered = answer[k].answers_seq == n && answer[k].aircraft_id == a.id;
-        // A sample the tracker refused has no command: the aircraft holds the last one.
-        const double cmd = answered ? answer[k].pitch_cmd_rad : a.last_cmd_rad;
-        a.last_cmd_rad = cmd;
-        als::ClosedLoop::Sample row;
-        row.n = m[k].n;
-        row.t_s = m[k].t_s;
-        row.reference_m = m[k].reference_m;
-        row.altitude_m = m[k].altitude_m;
-        row.measured_m = m[k].measured_m;
-        row.noise_m = m[k].noise_m;
-        row.pitch_cmd_rad = cmd;
-        if (answered) {
-          row.position_m = answer[k].position_m;
-          row.error_m = answer[k].error_m;
-          row.ze_m = answer[k].ze_m;
-          row.error_rate_m_s = answer[k].error_rate_m_s;
-          row.error_acc_m_s2 = answer[k].error_acc_m_s2;
-        }
-        row.turbulence_rad = a.world.fly(cmd);                                  // step 6
-        a.altitude.push_back(row.altitude_m);
-        a.tracking_error.push_back(row.altitude_m - row.reference_m);
-        if (csv) {
-          const double extra[] = {static_cast<double>(a.id),
-                                  answered ? static_cast<double>(a.rtt_ns.back()) : std::nan(""),
-                                  answered ? static_cast<double>(answer[k].seq) : std::nan("")};
-          csv->write(row, extra);
-        }
-        answer[k] = als_wire_PitchCommand{};
-      }
-      if (als::runtime::monotonic_ns() > next_progress) {
-        std::fprintf(stderr, "als-sim: t = %.1f / %.1f s, %zu aircraft, round trip %s\n", static_cast<double>(n) * dt,
-                     static_cast<double>(samples - 1) * dt, aircraft_.size(),
-                     als::runtime::percentiles(aircraft_[0].rtt_ns).to_string().c_str());
-        next_progress += 2'000'000'000;
-      }
-      samples_run_ = n + 1;
-      if (faults_.pause_after && *faults_.pause_after == n)
-        std::this_thread::sleep_for(std::chrono::duration<double>(faults_.pause_s));
-    }
-    const double wall_s = static_cast<double>(als::runtime::monotonic_ns() - started) * 1e-9;
-    std::fprintf(stderr, "als-sim: done, %llu samples of %zu aircraft in %.2f s (%.0fx real time)\n",
+  void run(std::uint64_t samples, als::io::CsvWriter* csv) {
+    csv_ = csv;
+    samples_planned_ = samples;
+    started_ns_ = als::runtime::monotonic_ns();
+    if (c_.sim.mode == "realtime") run_realtime(samples);
+    else run_lockstep(samples);
+    const double wall_s = static_cast<double>(als::runtime::monotonic_ns() - started_ns_) * 1e-9;
+    std::fprintf(stderr, "als-sim: done, %llu samples of %zu aircraft in %.2f s (%.1fx real time)\n",
                  static_cast<unsigned long long>(samples_run_), aircraft_.size(), wall_s,
-                 static_cast<double>(samples_run_) * dt / std::max(wall_s, 1e-9));
+                 static_cast<double>(samples_run_) * dt_s_ / std::max(wall_s, 1e-9));
   }
 
   // Retires every radar instance, as a radar does when a track ends.
@@ -205,35 +175,233 @@ class Simulator {
 
   nlohmann::json summary() const {
     nlohmann::json j;
-    const double dt = c_.loop.loop.ground.dt_s;
     j["mode"] = c_.sim.mode;
     j["scenario"] = c_.sim.scenario;
+    j["dt_s"] = dt_s_;
     j["samples"] = samples_run_;
-    j["stopped_early"] = g_stop.load();
+    j["stopped_early"] = samples_run_ < samples_planned_;
+    if (c_.sim.mode == "realtime") {
+      j["publish_lateness"] = als::runtime::percentiles(publish_lateness_ns_).to_json();
+      j["sim_overruns"] = sim_overruns_;
+    }
     for (const auto& a : aircraft_) {
       nlohmann::json x;
       x["aircraft_id"] = a.id;
-      x["commands"] = a.commands;
-      x["stale_commands"] = a.stale_commands;
-      x["injected_nonfinite"] = a.injected_faults;
-      x["missing_commands"] = samples_run_ - a.commands - a.injected_faults;
+      x["commands"] = a.on_time + a.late;
+      x["on_time"] = a.on_time;
+      x["late_commands"] = a.late;
+      x["coasting_commands"] = a.coasting;
+      x["stale_commands"] = a.stale;
+      x["injected_nonfinite"] = a.injected;
+      x["missing_commands"] = samples_run_ - a.on_time - a.late - a.injected;
+      x["left_tracking"] = a.left_tracking;
+      for (int s = 0; s < 4; ++s) x["commands_by_state"][state_name(s)] = a.by_state[static_cast<std::size_t>(s)];
       x["round_trip"] = als::runtime::percentiles(a.rtt_ns).to_json();
       x["final_altitude_m"] = a.altitude.empty() ? 0.0 : a.altitude.back();
-      x["final_reference_m"] = a.world.params().reference.at(static_cast<double>(samples_run_ - 1) * dt);
+      x["final_reference_m"] = a.world.params().reference.at(static_cast<double>(samples_run_ - 1) * dt_s_);
       if (c_.sim.scenario == "step" && !a.altitude.empty()) {
-        const auto m = als::step_metrics(a.altitude, dt, a.settings.step_height_m);
+        const auto m = als::step_metrics(a.altitude, dt_s_, a.settings.step_height_m);
         x["step"] = {{"overshoot_pct", m.overshoot_pct}, {"rise_10_90_s", m.rise_10_90_s},
                      {"settling_5pct_s", m.settling_s}};
       }
       // ∫ (r − z)² dt: eq 12 when r = 0 (turbulence), eq 13 for a unit step.
-      x["tracking_cost_m2s"] = als::integral_square_error(a.tracking_error, dt, 0.0);
+      x["tracking_cost_m2s"] = als::integral_square_error(a.tracking_error, dt_s_, 0.0);
       j["aircraft"].push_back(x);
     }
     return j;
   }
 
  private:
-  static std::int64_t seconds_ns(double s) { return static_cast<std::int64_t>(s * 1e9); }
+  // Sample n of every aircraft: measure (step 1), publish, start the interval.
+  void publish_samples(std::uint64_t n) {
+    for (std::size_t k = 0; k < aircraft_.size(); ++k) {
+      auto& a = aircraft_[k];
+      a.m = a.world.measure();
+      als_wire_RadarSample s{};
+      s.aircraft_id = a.id;
+      s.seq = n;
+      s.altitude_m = a.m.measured_m;
+      s.range_m = range_m(a, a.m.t_s);
+      a.expect_answer = !(faults_.nonfinite_at && *faults_.nonfinite_at == n && k == 0);
+      if (!a.expect_answer) {
+        s.altitude_m = std::nan("");  // the tracker must refuse it; the aircraft flies on
+        ++a.injected;
+      }
+      a.answered = false;
+      a.flown_s = 0.0;
+      s.measured_at_ns = als::runtime::monotonic_ns();
+      a.published_ns = s.measured_at_ns;
+      als::dds::check(radar_writer_.write(s), "write radar sample");
+      a.world.begin_interval();
+    }
+  }
+
+  // Takes every pending command; applies the newest to its aircraft at its
+  // arrival instant (real time) or as the answer to the sample (lockstep).
+  std::size_t take_commands(std::uint64_t n, bool realtime) {
+    std::array<als_wire_PitchCommand, 16> cmds{};
+    std::array<dds_sample_info_t, 16> infos{};
+    std::size_t total = 0;
+    for (;;) {
+      const std::size_t got = command_reader_.take(cmds, infos);
+      const std::int64_t now = als::runtime::monotonic_ns();
+      for (std::size_t i = 0; i < got; ++i) {
+        if (!infos[i].valid_data) continue;
+        const auto& c = cmds[i];
+        if (c.aircraft_id == 0 || c.aircraft_id > aircraft_.size()) continue;
+        auto& a = aircraft_[c.aircraft_id - 1];
+        const int state = static_cast<int>(c.state);
+        if (state >= 0 && state < 4) ++a.by_state[static_cast<std::size_t>(state)];
+        if (state != als_wire_TRACK_TRACKING && state != als_wire_TRACK_ACQUIRING) a.left_tracking = true;
+        const bool coast = c.state == als_wire_TRACK_COASTING;
+        if (coast) ++a.coasting;
+        if (!coast && c.answers_seq == n && !a.answered && a.expect_answer) {
+          a.answered = true;
+          a.answer = c;
+          a.answer_rtt_ns = now - c.answers_measured_at_ns;
+          a.rtt_ns.push_back(a.answer_rtt_ns);
+          ++a.on_time;
+        } else if (!coast && c.answers_seq < n && c.seq > a.cmd_seq) {
+          ++a.late;  // answers an earlier sample, after the next one left
+          a.rtt_ns.push_back(now - c.answers_measured_at_ns);
+        } else if (!coast) {
+          ++a.stale;
+        }
+        if (realtime && c.seq > a.cmd_seq) {
+          // Fly the old command up to the arrival instant, then the new one.
+          const double at_s = std::clamp(static_cast<double>(now - a.published_ns) * 1e-9, a.flown_s, dt_s_);
+          a.world.advance(a.cmd_rad, at_s - a.flown_s);
+          a.flown_s = at_s;
+          a.cmd_rad = c.pitch_cmd_rad;
+          a.cmd_seq = c.seq;
+        }
+      }
+      total += got;
+      if (got < cmds.size()) break;
+    }
+    return total;
+  }
+
+  // Closes sample n of every aircraft: the rest of the interval (step 6), the record.
+  void finish_samples() {
+    for (auto& a : aircraft_) {
+      a.world.advance(a.cmd_rad, dt_s_ - a.flown_s);
+      a.world.end_interval();
+      als::ClosedLoop::Sample row;
+      row.n = a.m.n;
+      row.t_s = a.m.t_s;
+      row.reference_m = a.m.reference_m;
+      row.altitude_m = a.m.altitude_m;
+      row.measured_m = a.m.measured_m;
+      row.noise_m = a.m.noise_m;
+      row.pitch_cmd_rad = a.cmd_rad;
+      row.turbulence_rad = a.world.turbulence();
+      if (a.answered) {
+        row.position_m = a.answer.position_m;
+        row.error_m = a.answer.error_m;
+        row.ze_m = a.answer.ze_m;
+        row.error_rate_m_s = a.answer.error_rate_m_s;
+        row.error_acc_m_s2 = a.answer.error_acc_m_s2;
+      }
+      a.altitude.push_back(row.altitude_m);
+      a.tracking_error.push_back(row.altitude_m - row.reference_m);
+      if (csv_) {
+        const double extra[] = {static_cast<double>(a.id),
+                                a.answered ? static_cast<double>(a.answer_rtt_ns) : std::nan(""),
+                                a.answered ? static_cast<double>(a.answer.seq) : std::nan(""),
+                                a.answered ? 0.0 : 1.0};
+        csv_->write(row, extra);
+      }
+    }
+  }
+
+  void run_lockstep(std::uint64_t samples) {
+    std::array<dds_attach_t, 2> triggered{};
+    std::int64_t next_progress = started_ns_ + 2'000'000'000;
+    for (std::uint64_t n = 0; n < samples && !g_stop; ++n) {
+      publish_samples(n);
+      const std::int64_t give_up = als::runtime::monotonic_ns() + seconds_ns(c_.sim.answer_timeout_s);
+      for (;;) {
+        take_commands(n, false);
+        const auto open = std::find_if(aircraft_.begin(), aircraft_.end(),
+                                       [](const Aircraft& a) { return a.expect_answer && !a.answered; });
+        if (open == aircraft_.end() || g_stop) break;
+        const std::int64_t now = als::runtime::monotonic_ns();
+        if (now > give_up)
+          throw std::runtime_error("no command for aircraft " + std::to_string(open->id) + ", radar sample " +
+                                   std::to_string(n) + " (t = " + std::to_string(static_cast<double>(n) * dt_s_) +
+                                   " s) within " + std::to_string(c_.sim.answer_timeout_s) + " s");
+        waitset_.wait(std::min<std::int64_t>(give_up - now, 50'000'000), triggered);
+      }
+      // Lockstep: the answer is δc(n) for the whole interval (model.md, step 6);
+      // a refused sample leaves the last command in force.
+      for (auto& a : aircraft_)
+        if (a.answered) {
+          a.cmd_rad = a.answer.pitch_cmd_rad;
+          a.cmd_seq = a.answer.seq;
+        }
+      finish_samples();
+      samples_run_ = n + 1;
+      if (faults_.pause_after && *faults_.pause_after == n)
+        std::this_thread::sleep_for(std::chrono::duration<double>(faults_.pause_s));
+      if (als::runtime::monotonic_ns() > next_progress) {
+        progress(n);
+        next_progress += 2'000'000'000;
+      }
+    }
+  }
+
+  void run_realtime(std::uint64_t samples) {
+    const std::int64_t period = seconds_ns(dt_s_);
+    const std::int64_t t0 = als::runtime::monotonic_ns() + seconds_ns(c_.sim.start_delay_s);
+    std::array<dds_attach_t, 2> triggered{};
+    std::int64_t next_progress = t0 + 1'000'000'000;
+    for (std::uint64_t n = 0; n < samples && !g_stop; ++n) {
+      const std::int64_t deadline = t0 + static_cast<std::int64_t>(n) * period;
+      // Until sample n is due: commands for sample n − 1 act as they arrive.
+      for (;;) {
+        take_commands(n == 0 ? 0 : n - 1, true);
+        const std::int64_t now = als::runtime::monotonic_ns();
+        if (now >= deadline - 200'000 || g_stop) break;  // the last 0.2 ms: sleep, do not poll
+        waitset_.wait(deadline - 200'000 - now, triggered);
+      }
+      als::runtime::sleep_until_ns(deadline);
+      if (n > 0) {
+        finish_samples();
+        samples_run_ = n;
+      }
+      if (g_stop) break;
+      const std::int64_t lateness = als::runtime::monotonic_ns() - deadline;
+      publish_lateness_ns_.push_back(lateness);
+      if (lateness > period) ++sim_overruns_;
+      publish_samples(n);
+      if (faults_.pause_after && *faults_.pause_after == n)
+        std::this_thread::sleep_for(std::chrono::duration<double>(faults_.pause_s));
+      if (als::runtime::monotonic_ns() > next_progress) {
+        progress(n);
+        next_progress += 1'000'000'000;
+      }
+    }
+    if (!g_stop) {
+      // The last interval: fly it out, taking its answers as they come.
+      const std::int64_t end = t0 + static_cast<std::int64_t>(samples) * period;
+      for (;;) {
+        take_commands(samples - 1, true);
+        const std::int64_t now = als::runtime::monotonic_ns();
+        if (now >= end) break;
+        waitset_.wait(end - now, triggered);
+      }
+      finish_samples();
+      samples_run_ = samples;
+    }
+  }
+
+  void progress(std::uint64_t n) const {
+    const auto& a = aircraft_.front();
+    std::fprintf(stderr, "als-sim: t = %.1f / %.1f s, %zu aircraft, late %llu, round trip %s\n",
+                 static_cast<double>(n) * dt_s_, static_cast<double>(samples_planned_ - 1) * dt_s_, aircraft_.size(),
+                 static_cast<unsigned long long>(a.late), als::runtime::percentiles(a.rtt_ns).to_string().c_str());
+  }
 
   double range_m(const Aircraft& a, double t_s) const {
     const auto& r = a.world.params().reference;
@@ -243,43 +411,8 @@ class Simulator {
     return c_.sim.approach_speed_m_s * std::max(0.0, to_go_s);
   }
 
-  void await_answers(std::uint64_t n, std::vector<als_wire_PitchCommand>& answer, std::vector<bool>& pending) {
-    const std::int64_t give_up = als::runtime::monotonic_ns() + seconds_ns(c_.sim.answer_timeout_s);
-    std::array<als_wire_PitchCommand, 16> cmds{};
-    std::array<dds_sample_info_t, 16> infos{};
-    std::array<dds_attach_t, 2> triggered{};
-    auto open = [&] { return std::any_of(pending.begin(), pending.end(), [](bool p) { return p; }); };
-    while (open()) {
-      const std::size_t got = command_reader_.take(cmds, infos);
-      const std::int64_t now = als::runtime::monotonic_ns();
-      for (std::size_t i = 0; i < got; ++i) {
-        if (!infos[i].valid_data) continue;
-        const auto& c = cmds[i];
-        if (c.aircraft_id == 0 || c.aircraft_id > aircraft_.size()) continue;
-        const std::size_t k = c.aircraft_id - 1;
-        if (pending[k] && c.answers_seq == n) {
-          answer[k] = c;
-          pending[k] = false;
-          aircraft_[k].rtt_ns.push_back(now - c.answers_measured_at_ns);
-          ++aircraft_[k].commands;
-        } else {
-          ++aircraft_[k].stale_commands;  // a coasting tick, or an answer to an earlier sample
-        }
-      }
-      if (got > 0) continue;
-      if (g_stop) return;
-      if (now > give_up) {
-        for (std::size_t k = 0; k < pending.size(); ++k)
-          if (pending[k])
-            throw std::runtime_error("no command for aircraft " + std::to_string(aircraft_[k].id) + ", radar sample " +
-                                     std::to_string(n) + " (t = " + std::to_string(static_cast<double>(n) * c_.loop.loop.ground.dt_s) +
-                                     " s) within " + std::to_string(c_.sim.answer_timeout_s) + " s");
-      }
-      waitset_.wait(std::min<std::int64_t>(give_up - now, 50'000'000), triggered);
-    }
-  }
-
   als::sim::SimConfig c_;
+  double dt_s_;
   Faults faults_;
   als::dds::Participant participant_;
   als::dds::Topics topics_;
@@ -289,22 +422,39 @@ class Simulator {
   als::dds::ReadCondition commands_ready_;
   als::dds::WaitSet waitset_;
   std::vector<Aircraft> aircraft_;
-  std::uint64_t samples_run_{0};
+  als::io::CsvWriter* csv_{nullptr};
+  std::uint64_t samples_run_{0}, samples_planned_{0}, sim_overruns_{0};
+  std::int64_t started_ns_{0};
+  std::vector<std::int64_t> publish_lateness_ns_;
 };
+
+void print_percentiles(const char* label, const nlohmann::json& r) {
+  std::printf("    %s: p50 %.1f us, p90 %.1f us, p99 %.1f us, p99.9 %.1f us, max %.1f us (n = %llu)\n", label,
+              r["p50_ns"].get<double>() / 1e3, r["p90_ns"].get<double>() / 1e3, r["p99_ns"].get<double>() / 1e3,
+              r["p99_9_ns"].get<double>() / 1e3, r["max_ns"].get<double>() / 1e3,
+              static_cast<unsigned long long>(r["count"].get<std::uint64_t>()));
+}
 
 void print_summary(const nlohmann::json& s) {
   std::printf("als-sim %s, scenario %s: %llu samples%s\n", s["mode"].get<std::string>().c_str(),
-              s["scenario"].get<std::string>().c_str(), static_cast<unsigned long long>(s["samples"].get<std::uint64_t>()),
+              s["scenario"].get<std::string>().c_str(),
+              static_cast<unsigned long long>(s["samples"].get<std::uint64_t>()),
               s["stopped_early"].get<bool>() ? " (stopped early)" : "");
+  if (s.contains("publish_lateness")) {
+    std::printf("  radar samples: %llu sim overruns\n",
+                static_cast<unsigned long long>(s["sim_overruns"].get<std::uint64_t>()));
+    print_percentiles("publish lateness", s["publish_lateness"]);
+  }
   for (const auto& a : s["aircraft"]) {
-    const auto& r = a["round_trip"];
-    std::printf("  aircraft %u: commands %llu, missing %llu, final altitude %.4f m (reference %.4f m), cost int (r-z)^2 dt %.4f m^2 s\n",
+    std::printf("  aircraft %u: commands %llu (late %llu, coasting %llu), missing %llu, final altitude %.4f m "
+                "(reference %.4f m), cost int (r-z)^2 dt %.4f m^2 s\n",
                 a["aircraft_id"].get<unsigned>(), static_cast<unsigned long long>(a["commands"].get<std::uint64_t>()),
+                static_cast<unsigned long long>(a["late_commands"].get<std::uint64_t>()),
+                static_cast<unsigned long long>(a["coasting_commands"].get<std::uint64_t>()),
                 static_cast<unsigned long long>(a["missing_commands"].get<std::uint64_t>()),
-                a["final_altitude_m"].get<double>(), a["final_reference_m"].get<double>(), a["tracking_cost_m2s"].get<double>());
-    std::printf("    round trip: p50 %.1f us, p90 %.1f us, p99 %.1f us, p99.9 %.1f us, max %.1f us\n",
-                r["p50_ns"].get<double>() / 1e3, r["p90_ns"].get<double>() / 1e3, r["p99_ns"].get<double>() / 1e3,
-                r["p99_9_ns"].get<double>() / 1e3, r["max_ns"].get<double>() / 1e3);
+                a["final_altitude_m"].get<double>(), a["final_reference_m"].get<double>(),
+                a["tracking_cost_m2s"].get<double>());
+    print_percentiles("round trip", a["round_trip"]);
     if (a.contains("step"))
       std::printf("    step: overshoot %.1f %%, rise 10-90 %% %.2f s, settling %.2f s\n",
                   a["step"]["overshoot_pct"].get<double>(), a["step"]["rise_10_90_s"].get<double>(),
@@ -321,18 +471,18 @@ int main(int argc, char** argv) {
   std::optional<std::string> mode, scenario, csv_path, summary_path;
   std::optional<double> duration;
   std::optional<std::uint64_t> seed, aircraft;
-  Simulator::Faults faults;
   bool noise_filter = false;
+  Faults faults;
   app.add_option("--config", config_path, "TOML configuration file")->check(CLI::ExistingFile);
   app.add_option("--set", overrides, "override one parameter: section.key=value (repeatable)")->allow_extra_args(false);
-  app.add_option("--mode", mode, "lockstep (default)");
+  app.add_option("--mode", mode, "lockstep (default) or realtime");
   app.add_option("--scenario", scenario, "step, turbulence, sine, ramp or glide (default: step)");
   app.add_option("--duration", duration, "simulated time [s] (default: scenario.duration_s)");
   app.add_option("--seed", seed, "master seed; aircraft k uses seed + k");
   app.add_option("--aircraft", aircraft, "number of aircraft, ids 1..N");
-  app.add_flag("--noise-filter", noise_filter, "tell the summary the tracker runs the noise-rejection filter");
+  app.add_flag("--noise-filter", noise_filter, "the tracker runs the noise-rejection filter (for the record)");
   app.add_option("--csv", csv_path, "write every sample of every aircraft (als-study's columns + timing)");
-  app.add_option("--summary-json", summary_path, "write the summary as JSON");
+  app.add_option("--summary-json", summary_path, "write the summary and timing figures as JSON");
   app.add_option("--inject-nonfinite-at", faults.nonfinite_at, "send aircraft 1's sample SEQ with a NaN altitude");
   app.add_option("--pause-after", faults.pause_after, "stall after sample SEQ (a radar that hiccups)");
   app.add_option("--pause-s", faults.pause_s, "how long the stall lasts [s]")->check(CLI::Range(0.0, 60.0));
@@ -354,13 +504,16 @@ int main(int argc, char** argv) {
 
     Simulator sim(c, faults);
     std::optional<als::io::CsvWriter> csv;
-    if (csv_path) csv.emplace(*csv_path, std::vector<std::string>{"aircraft_id", "round_trip_ns", "command_seq"});
-    std::fprintf(stderr, "als-sim: waiting for a tracker on DDS domain %llu\n",
+    if (csv_path)
+      csv.emplace(*csv_path, std::vector<std::string>{"aircraft_id", "round_trip_ns", "command_seq", "late"});
+    std::fprintf(stderr, "als-sim: %s, waiting for a tracker on DDS domain %llu\n", c.sim.mode.c_str(),
                  static_cast<unsigned long long>(c.dds.domain_id));
     sim.wait_for_tracker();
     sim.publish_plans();
+    if (c.sim.mode == "realtime")
+      for (const auto& w : als::runtime::apply_realtime(c.realtime)) std::fprintf(stderr, "als-sim: warning: %s\n", w.c_str());
     const auto samples = static_cast<std::uint64_t>(std::llround(c.loop.scenario.duration_s / c.loop.loop.ground.dt_s)) + 1;
-    sim.run_lockstep(samples, csv ? &*csv : nullptr);
+    sim.run(samples, csv ? &*csv : nullptr);
     sim.retire();
     if (csv) csv->close();
     const auto s = sim.summary();

@@ -8,7 +8,10 @@ ParameterTable<SimConfig> make_table() {
   ParameterTable<C> t;
   t.add_all<LoopConfig>(loop_parameter_table(), [](C& c) -> LoopConfig& { return c.loop; });
   runtime::add_dds_entries<C>(t, [](C& c) -> runtime::DdsSettings& { return c.dds; });
-  t.add("sim", "mode", "-", "lockstep: publish sample n, wait for its command, integrate", [](C& c) { return &c.sim.mode; });
+  runtime::add_realtime_entries<C>(t, [](C& c) -> runtime::RealtimeSettings& { return c.realtime; });
+  t.add("sim", "mode", "-",
+        "lockstep: publish sample n, wait for its command, integrate; realtime: samples at 1/Δt, commands act "
+        "on arrival", [](C& c) { return &c.sim.mode; });
   t.add("sim", "scenario", "-", "step, turbulence, sine, ramp or glide", [](C& c) { return &c.sim.scenario; });
   t.add("sim", "aircraft", "-", "number of simulated aircraft (ids 1..N)", [](C& c) { return &c.sim.aircraft; });
   t.add("sim", "answer_timeout_s", "s", "lockstep: longest wait for the command answering a sample",
@@ -20,6 +23,8 @@ ParameterTable<SimConfig> make_table() {
   t.add("sim", "range_m", "m", "range of the aircraft in the scenarios other than glide",
         [](C& c) { return &c.sim.range_m; });
   t.add("sim", "turbulence", "-", "scenario (default), on or off", [](C& c) { return &c.sim.turbulence; });
+  t.add("sim", "start_delay_s", "s", "realtime: the first sample this long after discovery",
+        [](C& c) { return &c.sim.start_delay_s; });
   t.add("sim", "radar_noise", "-", "scenario (default), on or off", [](C& c) { return &c.sim.radar_noise; });
   return t;
 }
@@ -43,7 +48,8 @@ const ParameterTable<SimConfig>& sim_parameter_table() {
 void SimConfig::finalize() {
   loop.finalize();
   validate_section("dds", [&] { dds.validate(); });
-  one_of("sim.mode", sim.mode, {"lockstep"});
+  one_of("sim.mode", sim.mode, {"lockstep", "realtime"});
+  validate_section("realtime", [&] { realtime.validate(); });
   one_of("sim.scenario", sim.scenario, {"step", "turbulence", "sine", "ramp", "glide"});
   one_of("sim.turbulence", sim.turbulence, {"scenario", "on", "off"});
   one_of("sim.radar_noise", sim.radar_noise, {"scenario", "on", "off"});
@@ -53,6 +59,7 @@ void SimConfig::finalize() {
     require_open_closed("discovery_timeout_s", sim.discovery_timeout_s, 0.0, 3600.0);
     require_closed("approach_speed_m_s", sim.approach_speed_m_s, 0.0, 1000.0);
     require_closed("range_m", sim.range_m, 0.0, 1e6);
+    require_closed("start_delay_s", sim.start_delay_s, 0.0, 60.0);
   });
 }
 

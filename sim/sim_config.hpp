@@ -4,6 +4,7 @@
 #include <string>
 
 #include "als/config/config.hpp"
+#include "realtime.hpp"
 #include "runtime.hpp"
 
 namespace als::sim {
@@ -11,8 +12,9 @@ namespace als::sim {
 struct SimConfig {
   LoopConfig loop{};
   runtime::DdsSettings dds{};
+  runtime::RealtimeSettings realtime{};
   struct Sim {
-    std::string mode{"lockstep"};      //!< lockstep (real time comes with issue 5)
+    std::string mode{"lockstep"};      //!< lockstep or realtime
     std::string scenario{"step"};      //!< as als-study simulate, plus glide
     std::uint64_t aircraft{1};         //!< simulated aircraft, ids 1..N
     double answer_timeout_s{5.0};      //!< lockstep: longest wait for a command [s]
@@ -21,6 +23,7 @@ struct SimConfig {
     double range_m{10000.0};           //!< other scenarios: a constant range [m]
     std::string turbulence{"scenario"};   //!< scenario, on or off
     std::string radar_noise{"scenario"};  //!< scenario, on or off
+    double start_delay_s{0.2};            //!< realtime: first sample this long after start [s]
   } sim{};
   void finalize();
 };

@@ -150,7 +150,7 @@ def case_coasts_when_late(loop):
         rc, log = loop.stop_tracker()
     s = json.load(open(summary))["aircraft"][0]
     check(s["commands"] == 1801 and s["missing_commands"] == 0, "every sample answered")
-    check(8 <= s["stale_commands"] <= 10, f"the sim saw the coasting commands ({s['stale_commands']})")
+    check(8 <= s["coasting_commands"] <= 10, f"the sim saw the coasting commands ({s['coasting_commands']})")
     check("sample 201 late, coasting" in log, "the tracker logs the coasting with the expected sample")
     # In lockstep the aircraft does not fly the coasting ticks, so the filter's
     # clock ends ~9 ticks ahead of the plant's: the loop absorbs that like a

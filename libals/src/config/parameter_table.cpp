@@ -30,6 +30,7 @@ const char* type_name(const ValueRef& ref) {
   if (std::holds_alternative<double*>(ref)) return "a number";
   if (std::holds_alternative<bool*>(ref)) return "true or false";
   if (std::holds_alternative<std::uint64_t*>(ref)) return "a non-negative integer";
+  if (std::holds_alternative<std::int64_t*>(ref)) return "an integer";
   return "a string";
 }
 
@@ -70,6 +71,9 @@ bool assign(const ValueRef& ref, const toml::node& node) {
             return true;
           }
           return false;
+        } else if constexpr (std::is_same_v<T, std::int64_t>) {
+          if (auto i = node.value_exact<std::int64_t>()) { *field = *i; return true; }
+          return false;
         } else {
           if (auto v = node.value_exact<std::string>()) { *field = *v; return true; }
           return false;
@@ -93,8 +97,8 @@ bool assign_text(const ValueRef& ref, std::string_view text) {
           if (text == "true" || text == "on" || text == "1") { *field = true; return true; }
           if (text == "false" || text == "off" || text == "0") { *field = false; return true; }
           return false;
-        } else if constexpr (std::is_same_v<T, std::uint64_t>) {
-          std::uint64_t v = 0;
+        } else if constexpr (std::is_same_v<T, std::uint64_t> || std::is_same_v<T, std::int64_t>) {
+          T v = 0;
           auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
           if (ec != std::errc{} || ptr != text.data() + text.size()) return false;
           *field = v;

@@ -28,7 +28,7 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-using ValueRef = std::variant<double*, bool*, std::uint64_t*, std::string*>;
+using ValueRef = std::variant<double*, bool*, std::uint64_t*, std::int64_t*, std::string*>;
 
 struct ParameterEntry {
   std::string section;      //!< TOML table, e.g. "controller"

@@ -87,6 +87,8 @@ class SimulatedAircraft {
   void end_interval() noexcept { ++n_; }
 
   std::uint64_t sample_index() const noexcept { return n_; }
+  //! w(n) of the current (or last) interval [rad].
+  double turbulence() const noexcept { return w_; }
   const AircraftModel& aircraft() const noexcept { return aircraft_; }
   const Params& params() const noexcept { return params_; }
 

@@ -1,0 +1,61 @@
+#include "realtime.hpp"
+
+#include <sched.h>
+#include <sys/mman.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "als/blocks/parameter_error.hpp"
+
+namespace als::runtime {
+
+void RealtimeSettings::validate() const {
+  require_closed("fifo_priority", static_cast<double>(fifo_priority), 0.0, 98.0);
+  require_closed("cpu", static_cast<double>(cpu), -1.0, 1023.0);
+}
+
+namespace {
+// Touches a stack region so its pages are resident before the loop runs.
+void prefault_stack() {
+  volatile unsigned char stack[256 * 1024];
+  for (std::size_t i = 0; i < sizeof stack; i += 4096) stack[i] = 0;
+}
+}  // namespace
+
+std::vector<std::string> apply_realtime(const RealtimeSettings& s) {
+  std::vector<std::string> warnings;
+  if (s.lock_memory) {
+    if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
+      warnings.push_back(std::string("mlockall failed (") + std::strerror(errno) +
+                         "): memory may page; grant CAP_IPC_LOCK or raise LimitMEMLOCK");
+    else
+      prefault_stack();
+  }
+  if (s.cpu >= 0) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(static_cast<std::size_t>(s.cpu), &set);
+    if (sched_setaffinity(0, sizeof set, &set) != 0)
+      warnings.push_back("CPU affinity to CPU " + std::to_string(s.cpu) + " failed (" + std::strerror(errno) + ")");
+  }
+  if (s.fifo_priority > 0) {
+    sched_param p{};
+    p.sched_priority = static_cast<int>(s.fifo_priority);
+    if (sched_setscheduler(0, SCHED_FIFO, &p) != 0)
+      warnings.push_back("SCHED_FIFO priority " + std::to_string(s.fifo_priority) + " refused (" +
+                         std::strerror(errno) + "): running with the default scheduler; grant CAP_SYS_NICE "
+                         "or LimitRTPRIO");
+  }
+  return warnings;
+}
+
+void sleep_until_ns(std::int64_t t_ns) noexcept {
+  timespec ts{};
+  ts.tv_sec = static_cast<time_t>(t_ns / 1'000'000'000);
+  ts.tv_nsec = static_cast<long>(t_ns % 1'000'000'000);
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
+}
+
+}  // namespace als::runtime
