@@ -1,3 +1,7 @@
 find_package(benchmark REQUIRED)
 add_executable(als_bench loop_bench.cpp)
 target_link_libraries(als_bench PRIVATE als::core benchmark::benchmark als::warnings)
+
+find_package(CLI11 REQUIRED)
+add_executable(dds_echo dds_echo.cpp)
+target_link_libraries(dds_echo PRIVATE als::runtime CLI11::CLI11 als::warnings)

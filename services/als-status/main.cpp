@@ -38,6 +38,8 @@ nlohmann::json to_json(const als_wire_TrackerStatus& s) {
                       {"aircraft_dropped", s.aircraft_dropped},
                       {"tick_compute_ns", {{"p50", s.tick_compute_p50_ns}, {"p99", s.tick_compute_p99_ns},
                                            {"max", s.tick_compute_max_ns}}},
+                      {"sample_age_ns", {{"p50", s.sample_age_p50_ns}, {"p99", s.sample_age_p99_ns},
+                                         {"max", s.sample_age_max_ns}}},
                       {"aircraft", nlohmann::json::array()}};
   for (std::uint32_t i = 0; i < s.aircraft._length; ++i) {
     const auto& a = s.aircraft._buffer[i];

@@ -18,7 +18,12 @@
 #include <boost/asio.hpp>
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
+#include <systemd/sd-daemon.h>
 
+#include <pthread.h>
+#include <sched.h>
+
+#include "realtime.hpp"
 #include "tracker.hpp"
 
 namespace {
@@ -104,6 +109,13 @@ int main(int argc, char** argv) {
     spdlog::warn("CYCLONEDDS_URI is not set: Cyclone DDS picks its default interface and multicasts discovery "
                  "on it; set it to deploy/dds/cyclonedds-loopback.xml for a single host");
 
+  // Memory locking and SCHED_FIFO before the participant exists, so Cyclone's
+  // receive threads (on the data path) inherit the policy; the Asio thread is
+  // put back to SCHED_OTHER below; the CPU pin is for the real-time thread only.
+  auto rt_process = config.realtime;
+  rt_process.cpu = -1;
+  for (const auto& w : als::runtime::apply_realtime(rt_process)) spdlog::warn("{}", w);
+
   try {
     als::dds::Participant participant(static_cast<dds_domainid_t>(config.dds.domain_id));
     als::tracker::Tracker tracker(config, participant);
@@ -114,6 +126,25 @@ int main(int argc, char** argv) {
     ThrottledLog throttled;
     const auto status_period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
         std::chrono::duration<double>(config.daemon.status_period_s));
+
+    // systemd watchdog: ping at half the interval, and only while the
+    // real-time loop's heartbeat moves (a stuck loop gets the daemon restarted).
+    std::uint64_t watchdog_us = 0;
+    const bool watchdog = sd_watchdog_enabled(0, &watchdog_us) > 0 && watchdog_us > 0;
+    boost::asio::steady_timer watchdog_timer(io);
+    std::uint64_t last_beat = 0;
+    std::function<void(const boost::system::error_code&)> on_watchdog = [&](const boost::system::error_code& ec) {
+      if (ec) return;
+      const auto beat = tracker.heartbeat();
+      if (beat != last_beat) sd_notify(0, "WATCHDOG=1");
+      last_beat = beat;
+      watchdog_timer.expires_after(std::chrono::microseconds(watchdog_us / 2));
+      watchdog_timer.async_wait(on_watchdog);
+    };
+    if (watchdog) {
+      watchdog_timer.expires_after(std::chrono::microseconds(watchdog_us / 2));
+      watchdog_timer.async_wait(on_watchdog);
+    }
 
     std::function<void(const boost::system::error_code&, int)> on_signal = [&](const boost::system::error_code& ec,
                                                                                 int sig) {
@@ -132,8 +163,10 @@ int main(int argc, char** argv) {
         return;
       }
       spdlog::info("signal {}: stopping", sig);
+      sd_notify(0, "STOPPING=1");
       tracker.request_stop();
       status_timer.cancel();
+      watchdog_timer.cancel();
       signals.cancel();
     };
     signals.async_wait(on_signal);
@@ -143,6 +176,9 @@ int main(int argc, char** argv) {
       tracker.drain_events([&](const Event& e) { throttled.log(e); });
       throttled.end_period();
       const auto s = tracker.publish_status();
+      sd_notifyf(0, "STATUS=%zu aircraft, %llu ticks, %llu overruns, %llu deadline misses", tracker.active_tracks(),
+                 static_cast<unsigned long long>(s.ticks), static_cast<unsigned long long>(s.overruns),
+                 static_cast<unsigned long long>(s.deadline_misses));
       spdlog::debug("status: {} ticks, {} overruns, {} deadline misses, tick compute p50 {} ns p99 {} ns", s.ticks,
                     s.overruns, s.deadline_misses, s.tick_compute_p50_ns, s.tick_compute_p99_ns);
       status_timer.expires_after(status_period);
@@ -152,6 +188,17 @@ int main(int argc, char** argv) {
     status_timer.async_wait(on_status);
 
     std::thread io_thread([&] { io.run(); });
+    if (config.realtime.fifo_priority > 0) {
+      sched_param normal{};
+      pthread_setschedparam(io_thread.native_handle(), SCHED_OTHER, &normal);
+    }
+    if (config.realtime.cpu >= 0) {
+      als::runtime::RealtimeSettings pin;
+      pin.cpu = config.realtime.cpu;
+      for (const auto& w : als::runtime::apply_realtime(pin)) spdlog::warn("{}", w);
+    }
+    sd_notifyf(0, "READY=1\nSTATUS=running on DDS domain %llu, dt %g s",
+               static_cast<unsigned long long>(config.dds.domain_id), config.loop.loop.ground.dt_s);
     spdlog::info("running on DDS domain {}: Δt {} s, noise filter {}, coasting {}", config.dds.domain_id,
                  config.loop.loop.ground.dt_s, config.loop.loop.ground.noise_filter_enabled ? "on" : "off",
                  config.timing.coast_enabled ? "on" : "off");
@@ -169,6 +216,21 @@ int main(int argc, char** argv) {
         "write failures {}",
         t.ticks, t.overruns, t.deadline_misses, t.received, t.used, t.rejected, t.rejected_by[0], t.rejected_by[1],
         t.rejected_by[2], t.rejected_by[3], t.dropped, t.retired, t.write_failures);
+    const auto compute = tracker.compute_histogram().percentiles();
+    const auto age = tracker.age_histogram().percentiles();
+    spdlog::info("tick compute: {}", compute.to_string());
+    spdlog::info("sample age at tick start: {}", age.to_string());
+    if (!config.daemon.timing_json.empty()) {
+      nlohmann::json j = {{"ticks", t.ticks},
+                          {"overruns", t.overruns},
+                          {"deadline_misses", t.deadline_misses},
+                          {"samples_received", t.received},
+                          {"samples_used", t.used},
+                          {"samples_rejected", t.rejected},
+                          {"tick_compute", compute.to_json()},
+                          {"sample_age", age.to_json()}};
+      als::runtime::write_text_file(config.daemon.timing_json, j.dump(2) + "\n");
+    }
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

@@ -73,6 +73,7 @@ void Tracker::run() {
       pending_ready_.store(false, std::memory_order_relaxed);
       pending_busy_.clear(std::memory_order_release);
     }
+    heartbeat_.fetch_add(1, std::memory_order_relaxed);
     std::int64_t now = runtime::monotonic_ns();
     std::int64_t wake = now + kIdleWakeNs;
     for (const auto& t : tracks_) {
@@ -139,7 +140,7 @@ void Tracker::take_samples(std::int64_t now_ns) {
         retire(samples_[i].aircraft_id);
         continue;
       }
-      if (infos_[i].valid_data) handle_sample(samples_[i], now_ns);
+      if (infos_[i].valid_data) handle_sample(samples_[i], infos_[i], now_ns);
     }
     if (n < samples_.size()) break;
   }
@@ -154,8 +155,14 @@ std::optional<Rejection> Tracker::validate(const als_wire_RadarSample& s, const 
   return std::nullopt;
 }
 
-void Tracker::handle_sample(const als_wire_RadarSample& s, std::int64_t now_ns) {
+void Tracker::handle_sample(const als_wire_RadarSample& s, const dds_sample_info_t& info, std::int64_t now_ns) {
   const std::int64_t start = runtime::monotonic_ns();
+  // Age at tick start: from the writer's DDS source timestamp to now, both
+  // CLOCK_REALTIME. On one host a true age (transport and queueing); across
+  // hosts it includes their clock offset. (The round trip needs no clock
+  // agreement: the sim measures it on its own clock.)
+  const std::int64_t age = dds_time() - info.source_timestamp;
+  age_ns_.push(static_cast<std::uint32_t>(std::clamp<std::int64_t>(age, 0, 0xFFFFFFFF)));
   Track* track = find(s.aircraft_id);
   // The counters of a track that does not exist yet are counted once it does;
   // a sample rejected before its track exists is counted against no aircraft.
@@ -336,9 +343,17 @@ void Tracker::drain_events(const std::function<void(const Event&)>& sink) {
 }
 
 als_wire_TrackerStatus Tracker::publish_status() {
-  std::vector<std::int64_t> compute;
-  compute_ns_.consume_all([&](std::uint32_t v) { compute.push_back(v); });
+  std::vector<std::int64_t> compute, age;
+  compute_ns_.consume_all([&](std::uint32_t v) {
+    compute.push_back(v);
+    compute_hist_.record(v);
+  });
+  age_ns_.consume_all([&](std::uint32_t v) {
+    age.push_back(v);
+    age_hist_.record(v);
+  });
   const auto p = runtime::percentiles(std::move(compute));
+  const auto pa = runtime::percentiles(std::move(age));
   std::vector<als_wire_AircraftStatus> aircraft;
   for (const auto& c : counters_) {
     if (!c.active.load(std::memory_order_acquire)) continue;
@@ -366,6 +381,9 @@ als_wire_TrackerStatus Tracker::publish_status() {
   s.tick_compute_p50_ns = static_cast<std::uint32_t>(p.p50_ns);
   s.tick_compute_p99_ns = static_cast<std::uint32_t>(p.p99_ns);
   s.tick_compute_max_ns = static_cast<std::uint32_t>(p.max_ns);
+  s.sample_age_p50_ns = static_cast<std::uint32_t>(pa.p50_ns);
+  s.sample_age_p99_ns = static_cast<std::uint32_t>(pa.p99_ns);
+  s.sample_age_max_ns = static_cast<std::uint32_t>(pa.max_ns);
   s.aircraft._buffer = aircraft.data();
   s.aircraft._length = static_cast<std::uint32_t>(aircraft.size());
   s.aircraft._maximum = s.aircraft._length;
@@ -374,6 +392,12 @@ als_wire_TrackerStatus Tracker::publish_status() {
   s.aircraft._buffer = nullptr;  // the vector owned it; the returned copy carries no sequence
   s.aircraft._length = s.aircraft._maximum = 0;
   return s;
+}
+
+std::size_t Tracker::active_tracks() const noexcept {
+  std::size_t n = 0;
+  for (const auto& c : counters_) n += c.active.load(std::memory_order_relaxed) ? 1U : 0U;
+  return n;
 }
 
 Tracker::Totals Tracker::totals() const {

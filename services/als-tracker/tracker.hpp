@@ -21,6 +21,7 @@
 #include "als/loop/ground_controller.hpp"
 #include "als/loop/reference.hpp"
 #include "als_dds/topics.hpp"
+#include "runtime.hpp"
 #include "tracker_config.hpp"
 
 namespace als::tracker {
@@ -69,6 +70,13 @@ class Tracker {
   void drain_events(const std::function<void(const Event&)>& sink);
   //! From the status thread: publishes TrackerStatus and returns it.
   als_wire_TrackerStatus publish_status();
+  //! Lifetime timing, gathered by publish_status (call it last from the same thread).
+  const runtime::LatencyHistogram& compute_histogram() const noexcept { return compute_hist_; }
+  const runtime::LatencyHistogram& age_histogram() const noexcept { return age_hist_; }
+  //! Advances on every pass of the real-time loop (at least 10 Hz): the
+  //! watchdog pings only while it moves.
+  std::uint64_t heartbeat() const noexcept { return heartbeat_.load(std::memory_order_relaxed); }
+  std::size_t active_tracks() const noexcept;
 
   //! Totals over the life of the tracker, for the exit summary.
   struct Totals {
@@ -103,7 +111,7 @@ class Tracker {
 
   void take_plans();
   void take_samples(std::int64_t now_ns);
-  void handle_sample(const als_wire_RadarSample& s, std::int64_t now_ns);
+  void handle_sample(const als_wire_RadarSample& s, const dds_sample_info_t& info, std::int64_t now_ns);
   void coast_due_tracks(std::int64_t now_ns);
   std::optional<Rejection> validate(const als_wire_RadarSample& s, const Track* track) const noexcept;
   Track* find(std::uint32_t id) noexcept;
@@ -147,6 +155,9 @@ class Tracker {
 
   boost::lockfree::spsc_queue<Event, boost::lockfree::capacity<4096>> events_;
   boost::lockfree::spsc_queue<std::uint32_t, boost::lockfree::capacity<65536>> compute_ns_;
+  boost::lockfree::spsc_queue<std::uint32_t, boost::lockfree::capacity<65536>> age_ns_;
+  runtime::LatencyHistogram compute_hist_, age_hist_;  // status thread only
+  std::atomic<std::uint64_t> heartbeat_{0};
   std::atomic<std::uint64_t> ticks_{0}, overruns_{0}, deadline_misses_{0}, dropped_{0}, retired_{0}, write_failures_{0},
       events_lost_{0};
   std::atomic<bool> stopping_{false};

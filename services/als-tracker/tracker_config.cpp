@@ -8,10 +8,13 @@ ParameterTable<TrackerConfig> make_table() {
   ParameterTable<C> t;
   t.add_all<LoopConfig>(loop_parameter_table(), [](C& c) -> LoopConfig& { return c.loop; });
   runtime::add_dds_entries<C>(t, [](C& c) -> runtime::DdsSettings& { return c.dds; });
+  runtime::add_realtime_entries<C>(t, [](C& c) -> runtime::RealtimeSettings& { return c.realtime; });
   t.add("daemon", "id", "-", "tracker id in the status topic", [](C& c) { return &c.daemon.id; });
   t.add("daemon", "log_level", "-", "trace, debug, info, warn or error", [](C& c) { return &c.daemon.log_level; });
   t.add("daemon", "status_period_s", "s", "status topic and log summary period",
         [](C& c) { return &c.daemon.status_period_s; });
+  t.add("daemon", "timing_json", "-", "at exit, write tick compute and sample age percentiles here",
+        [](C& c) { return &c.daemon.timing_json; });
   t.add("timing", "coast_enabled", "-", "a sample later than its deadline releases a coasting tick",
         [](C& c) { return &c.timing.coast_enabled; });
   t.add("timing", "coast_margin_s", "s", "deadline = previous tick + Δt + this margin",
@@ -36,6 +39,7 @@ const ParameterTable<TrackerConfig>& tracker_parameter_table() {
 void TrackerConfig::finalize() {
   loop.finalize();
   validate_section("dds", [&] { dds.validate(); });
+  validate_section("realtime", [&] { realtime.validate(); });
   validate_section("daemon", [&] {
     if (daemon.log_level != "trace" && daemon.log_level != "debug" && daemon.log_level != "info" &&
         daemon.log_level != "warn" && daemon.log_level != "error")

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "als/config/config.hpp"
+#include "realtime.hpp"
 #include "runtime.hpp"
 
 namespace als::tracker {
@@ -13,10 +14,12 @@ namespace als::tracker {
 struct TrackerConfig {
   LoopConfig loop{};
   runtime::DdsSettings dds{};
+  runtime::RealtimeSettings realtime{};
   struct Daemon {
     std::uint64_t id{1};                 //!< tracker_id in the status topic
     std::string log_level{"info"};       //!< trace, debug, info, warn, error
     double status_period_s{1.0};         //!< status topic and log summary period [s]
+    std::string timing_json{};           //!< at exit, write the timing figures here ("": don't)
   } daemon{};
   struct Timing {
     bool coast_enabled{true};            //!< a late sample releases a coasting tick

@@ -1,0 +1,77 @@
+// The bare transport for the latency comparison: the same publish-and-answer
+// pattern as als-tracker, with the same types, topics, QoS and waitset loop
+// on the application thread, but no control code. Each radar sample is
+// answered at once by a PitchCommand that echoes its seq and measured_at_ns.
+// Run als-sim --mode realtime against it, then against als-tracker, in the
+// same run (bench/latency_compare.sh).
+//
+//   dds_echo --domain 17 [--fifo-priority 80]
+
+#include <array>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "als_dds/topics.hpp"
+#include "realtime.hpp"
+
+namespace {
+std::atomic<bool> g_stop{false};
+als::dds::GuardCondition* g_guard = nullptr;
+void on_signal(int) {
+  g_stop.store(true);
+  if (g_guard) g_guard->trigger();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"dds_echo: answers every radar sample with a pitch command (no control code)"};
+  std::uint64_t domain = 0;
+  als::runtime::RealtimeSettings rt;
+  app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 230));
+  app.add_option("--fifo-priority", rt.fifo_priority, "SCHED_FIFO priority (0: off)");
+  CLI11_PARSE(app, argc, argv);
+  for (const auto& w : als::runtime::apply_realtime(rt)) std::fprintf(stderr, "dds_echo: warning: %s\n", w.c_str());
+  try {
+    als::dds::Participant participant(static_cast<dds_domainid_t>(domain));
+    als::dds::Topics topics(participant, true);
+    als::dds::Reader<als_wire_RadarSample> reader(participant, topics.radar, als::dds::radar_qos(true));
+    als::dds::Writer<als_wire_PitchCommand> writer(participant, topics.command, als::dds::command_qos());
+    // Plans are read as the tracker reads them (so the sim finds a peer), then ignored.
+    als::dds::Reader<als_wire_ApproachPlan> plans(participant, topics.plan, als::dds::plan_qos());
+    als::dds::GuardCondition guard(participant);
+    als::dds::ReadCondition ready(reader);
+    als::dds::WaitSet ws(participant);
+    ws.attach(guard, 1);
+    ws.attach(ready, 2);
+    g_guard = &guard;
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    std::array<als_wire_RadarSample, 64> samples{};
+    std::array<dds_sample_info_t, 64> infos{};
+    std::array<dds_attach_t, 2> triggered{};
+    std::uint64_t seq = 0, answered = 0;
+    while (!g_stop) {
+      ws.wait(1'000'000'000, triggered);
+      const std::size_t n = reader.take(samples, infos);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!infos[i].valid_data || infos[i].instance_state != DDS_IST_ALIVE) continue;
+        als_wire_PitchCommand c{};
+        c.aircraft_id = samples[i].aircraft_id;
+        c.seq = ++seq;
+        c.answers_seq = samples[i].seq;
+        c.answers_measured_at_ns = samples[i].measured_at_ns;
+        c.state = als_wire_TRACK_TRACKING;
+        writer.write(c);
+        ++answered;
+      }
+    }
+    std::fprintf(stderr, "dds_echo: answered %llu samples\n", static_cast<unsigned long long>(answered));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dds_echo: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
