@@ -472,6 +472,7 @@ int main(int argc, char** argv) {
   std::optional<double> duration;
   std::optional<std::uint64_t> seed, aircraft;
   bool noise_filter = false;
+  bool print_config = false;
   Faults faults;
   app.add_option("--config", config_path, "TOML configuration file")->check(CLI::ExistingFile);
   app.add_option("--set", overrides, "override one parameter: section.key=value (repeatable)")->allow_extra_args(false);
@@ -483,6 +484,7 @@ int main(int argc, char** argv) {
   app.add_flag("--noise-filter", noise_filter, "the tracker runs the noise-rejection filter (for the record)");
   app.add_option("--csv", csv_path, "write every sample of every aircraft (als-study's columns + timing)");
   app.add_option("--summary-json", summary_path, "write the summary and timing figures as JSON");
+  app.add_flag("--print-config", print_config, "print the effective configuration as TOML and exit");
   app.add_option("--inject-nonfinite-at", faults.nonfinite_at, "send aircraft 1's sample SEQ with a NaN altitude");
   app.add_option("--pause-after", faults.pause_after, "stall after sample SEQ (a radar that hiccups)");
   app.add_option("--pause-s", faults.pause_s, "how long the stall lasts [s]")->check(CLI::Range(0.0, 60.0));
@@ -501,6 +503,10 @@ int main(int argc, char** argv) {
     als::sim::SimConfig c;
     c.loop.explicitly_set = als::load_settings(als::sim::sim_parameter_table(), c, config_path, all);
     c.finalize();
+    if (print_config) {
+      std::fputs(als::sim::sim_parameter_table().to_toml(c).c_str(), stdout);
+      return 0;
+    }
 
     Simulator sim(c, faults);
     std::optional<als::io::CsvWriter> csv;
