@@ -30,7 +30,7 @@ add_test(NAME study_cli_reproduces_model
 # its own domain, Cyclone confined to lo by the project's XML.
 set(ALS_LOOPBACK_URI "file://${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
 set(_domain 101)
-foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite coasts-when-late sigterm)
+foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite coasts-when-late realtime sigterm)
   add_test(NAME dds_${case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
   set_tests_properties(dds_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 300)
@@ -38,3 +38,10 @@ foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite coasts-when-
 endforeach()
 
 add_subdirectory(interop)
+
+# Two hosts: two network namespaces joined by a veth pair (root; skipped
+# with the reason where namespaces cannot be made).
+add_test(NAME dds_two_hosts
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/two_hosts_test.py ${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR} 110)
+set_tests_properties(dds_two_hosts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -9,6 +9,7 @@ cases:
   multi-aircraft          three aircraft at once, each reaching its own reference
   rejects-nonfinite       a NaN altitude is refused, counted, and the loop flies on
   coasts-when-late        a stalled radar releases coasting ticks on the deadline
+  realtime                20 s in real time: no command lost or late, never out of tracking
   sigterm                 both processes stop cleanly on SIGTERM, output complete
 
 CYCLONEDDS_URI must name a loopback-only config (ctest sets it); every case
@@ -159,6 +160,40 @@ def case_coasts_when_late(loop):
     check(rc == 0, "tracker exits 0")
 
 
+def case_realtime(loop):
+    # 22 s of real time at 20 Hz, two aircraft, turbulence and radar noise,
+    # the tracker coasting on late samples as deployed. Then SIGTERM to the
+    # sim mid-run and to the tracker: both stop cleanly.
+    loop.start_tracker(coast=True)
+    summary = os.path.join(loop.tmp, "rt.json")
+    out = os.path.join(loop.tmp, "rt.csv")
+    sim = subprocess.Popen([loop.exe("als-sim"), "--set", f"dds.domain_id={loop.domain}", "--mode", "realtime",
+                            "--scenario", "turbulence", "--aircraft", "2", "--duration", "60",
+                            "--summary-json", summary, "--csv", out],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(23.0)
+    sim.send_signal(signal.SIGTERM)
+    so, se = sim.communicate(timeout=10)
+    check(sim.returncode == 0, f"als-sim exits 0 on SIGTERM ({se.strip()[-200:]})")
+    rc, log = loop.stop_tracker()
+    check(rc == 0, "als-tracker exits 0 on SIGTERM")
+    s = json.load(open(summary))
+    n = s["samples"]
+    check(s["stopped_early"] and n >= 400, f"at least 20 s of samples flown in real time ({n})")
+    for a in s["aircraft"]:
+        k = a["aircraft_id"]
+        check(a["missing_commands"] == 0 and a["late_commands"] == 0 and a["on_time"] == n,
+              f"aircraft {k}: every one of {n} commands arrived before the next sample "
+              f"(round trip p50 {a['round_trip']['p50_ns'] / 1e3:.0f} us, max {a['round_trip']['max_ns'] / 1e3:.0f} us)")
+        check(not a["left_tracking"] and a["coasting_commands"] == 0,
+              f"aircraft {k}: the track never left tracking ({a['commands_by_state']})")
+    check(s["sim_overruns"] == 0, "the radar never fell a period behind its deadlines")
+    rows = read_csv(out)
+    check(len(rows) == 2 * n and open(out).read().endswith("\n"), "the CSV holds every sample, complete")
+    check(f"samples received {2 * n} = used {2 * n} + rejected 0" in log and "0 deadline misses" in log,
+          "the tracker used every sample and missed no deadline")
+
+
 def case_sigterm(loop):
     loop.start_tracker("--set", "daemon.status_period_s=0.2")
     time.sleep(0.5)
@@ -204,7 +239,7 @@ def main():
         return 1
     cases = {"lockstep-equals-study": case_lockstep_equals_study, "multi-aircraft": case_multi_aircraft,
              "rejects-nonfinite": case_rejects_nonfinite, "coasts-when-late": case_coasts_when_late,
-             "sigterm": case_sigterm}
+             "realtime": case_realtime, "sigterm": case_sigterm}
     with tempfile.TemporaryDirectory() as tmp:
         loop = Loop(build, domain, tmp)
         try:
