@@ -21,13 +21,14 @@ trap cleanup EXIT
 rt=()
 [ "$fifo" -gt 0 ] && rt=(--set realtime.fifo_priority="$fifo")
 
-echo "latency_compare: ${duration} s each at 20 Hz, SCHED_FIFO priority ${fifo} (0: off), results in $out"
+echo "latency_compare: ddsperf, then ${duration} s each of echo and loop at 20 Hz, SCHED_FIFO priority ${fifo} (0: off), results in $out"
 
-# 1. ddsperf
-ddsperf -i 31 -D "$((duration + 2))" pong waitset > "$out/pong.txt" 2>&1 &
+# 1. ddsperf (a reference: at most 60 s)
+pd=$(( duration < 60 ? duration : 60 ))
+ddsperf -i 31 -D "$((pd + 2))" pong waitset > "$out/pong.txt" 2>&1 &
 pong=$!
 pids+=($pong)
-ddsperf -i 31 -D "$duration" ping 20Hz waitset > "$out/ping.txt" 2>&1 || true
+ddsperf -i 31 -D "$pd" ping 20Hz waitset > "$out/ping.txt" 2>&1 || true
 wait $pong || true
 
 # 2. the bare echo
