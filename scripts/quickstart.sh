@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's Quick start: install what is missing, build once, then
 #   run   the main job: als-tracker and als-sim closing the loop over DDS on
-#         loopback (lockstep), with the summary at the end
+#         loopback in real time (two aircraft on a glide path to touchdown),
+#         a progress line every second, round trips and costs at the end
 #   test  every test (ctest, two at a time)
 # Works on a fresh Debian 12 machine; uses sudo for apt-get when not root.
 set -euo pipefail
@@ -41,15 +42,16 @@ export CYCLONEDDS_URI="file://$root/deploy/dds/cyclonedds-loopback.xml"
 
 run_loop() {
   local bin=$root/build/release domain=17
-  "$bin/services/als-tracker/als-tracker" --set dds.domain_id=$domain --set timing.coast_enabled=false &
+  "$bin/services/als-tracker/als-tracker" --set dds.domain_id=$domain \
+    --set daemon.timing_json="$bin/als-tracker-timing.json" &
   local tracker=$!
   trap 'kill -TERM $tracker 2>/dev/null || true' EXIT
-  "$bin/sim/als-sim" --set dds.domain_id=$domain --scenario step --aircraft 2 --duration 60 \
+  "$bin/sim/als-sim" --set dds.domain_id=$domain --mode realtime --scenario glide --aircraft 2 --duration 60 \
     --summary-json "$bin/als-sim-summary.json"
   kill -TERM $tracker
   wait $tracker
   trap - EXIT
-  echo "summary JSON: $bin/als-sim-summary.json"
+  echo "summary JSON: $bin/als-sim-summary.json; tracker timing: $bin/als-tracker-timing.json"
 }
 
 case "$1" in

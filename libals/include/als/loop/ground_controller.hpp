@@ -62,12 +62,21 @@ class GroundController {
 
   //! One sample: the radar's x(n) [m] and the command trajectory r(n) [m].
   Command step(double measured_altitude_m, double reference_m) noexcept {
-    const double position = noise_filter_enabled_ ? noise_filter_.step(measured_altitude_m) : measured_altitude_m;
-    const double error = reference_m - position;
-    const auto& track = tracker_.step(error);
-    const double cmd = controller_.step(track.ze_m, track.ze_rate_m_s, track.ze_acc_m_s2);
+    const double p = position(measured_altitude_m);
+    return act(p, reference_m - p);
+  }
+
+  //! The two halves of step(), for analysis that breaks the loop at e:
+  //! p(n) from x(n) (the noise-rejection filter, or x itself) ...
+  double position(double measured_altitude_m) noexcept {
+    return noise_filter_enabled_ ? noise_filter_.step(measured_altitude_m) : measured_altitude_m;  // eqs 10–11
+  }
+  //! ... and the control law on the error e(n), given the position p(n) it came from.
+  Command act(double position_m, double error_m) noexcept {
+    const auto& track = tracker_.step(error_m);                                           // eqs 2–6
+    const double cmd = controller_.step(track.ze_m, track.ze_rate_m_s, track.ze_acc_m_s2);  // eqs 7–9
     if (noise_filter_enabled_) noise_filter_.drive_model(cmd);
-    return Command{cmd, position, error, track.ze_m, track.ze_rate_m_s, track.ze_acc_m_s2};
+    return Command{cmd, position_m, error_m, track.ze_m, track.ze_rate_m_s, track.ze_acc_m_s2};
   }
 
   //! A tick without a radar sample: the α-β-γ filter's prediction zp(n) of

@@ -1,0 +1,80 @@
+#pragma once
+// The closed loop as a discrete linear system, obtained by probing the
+// blocks' own step functions (no equation is written a second time):
+//
+//   x(n+1) = A x(n) + B u(n),   y(n) = C x(n) + D u(n)
+//   H(z) = C (zI − A)⁻¹ B + D  at z = e^(jωΔt)
+//
+// x is the loop's whole state (α-β-γ, PIDDD and low-pass, noise-rejection
+// filter and its onboard model when on, the aircraft). Two cuts (model.md):
+//
+//   closed: u = r, y = z: T(z), the closed loop, altitude per command;
+//   open:   u = e, y = p: L(z), the loop broken at the error, from e(n) back
+//           to the position the error uses (x, or y with the filter, whose
+//           onboard model stays inside the loop). T = L / (1 + L) for e = r − p.
+//
+// The blocks are linear when the command limit is off and no disturbance
+// acts; linearize() checks the first and clears the second.
+
+#include <complex>
+#include <functional>
+
+#include <Eigen/Core>
+
+#include "als/loop/closed_loop.hpp"
+
+namespace als {
+
+enum class LoopCut { kClosed, kOpen };
+
+//! One sample of the loop with its state packed in a vector: the single
+//! mechanism behind both the linearisation and the sinusoid sweeps.
+class LoopStepper {
+ public:
+  LoopStepper(const ClosedLoop::Params& params, LoopCut cut);
+
+  Eigen::Index state_size() const noexcept { return size_; }
+  void set_state(const Eigen::VectorXd& x);
+  Eigen::VectorXd state() const;
+  //! Runs one sample with input u (r or e); returns the output y(n) (z or p)
+  //! taken at t_n, and leaves the state at t_n + Δt.
+  double step(double u) noexcept;
+  //! p(n) of the last step: the position the error used [m].
+  double position_m() const noexcept { return position_m_; }
+
+ private:
+  LoopCut cut_;
+  bool nrf_;
+  Eigen::Index size_;
+  double gamma_;
+  double position_m_{0.0};
+  GroundController ground_;
+  AircraftModel aircraft_;
+};
+
+struct LinearLoop {
+  Eigen::MatrixXd A;
+  Eigen::VectorXd B;
+  Eigen::RowVectorXd C;
+  double D{0.0};
+  double dt_s{0.05};
+
+  //! H(e^(jωΔt)).
+  std::complex<double> response(double omega_rad_s) const;
+  Eigen::VectorXcd poles() const;
+  //! Largest |pole|: below 1 for a stable loop.
+  double spectral_radius() const;
+  bool stable() const { return spectral_radius() < 1.0; }
+};
+
+//! Throws std::invalid_argument when the loop is not linear (command limit on).
+LinearLoop linearize(const ClosedLoop::Params& params, LoopCut cut);
+
+//! The paper's way: drive the closed loop from rest with r = sin(ω t), let it
+//! settle for settle_s, then fit amplitude and phase over whole periods (least
+//! squares on sin, cos and a constant). Returns T from the altitude, or for
+//! the open cut L = T_p / (1 − T_p) from the position p the error uses.
+std::complex<double> sweep_response(const ClosedLoop::Params& params, LoopCut cut, double omega_rad_s,
+                                    double settle_s = 120.0, int periods = 10);
+
+}  // namespace als

@@ -1,0 +1,132 @@
+// The linearised loop and its frequency response: the probing is sound (the
+// loop is linear, the model reproduces ClosedLoop), the two ways agree, and
+// the figures are model.md's.
+
+#include "als/analysis/frequency_response.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "als/blocks/random.hpp"
+
+namespace als {
+namespace {
+
+ClosedLoop::Params params(bool nrf) {
+  ClosedLoop::Params p;
+  p.ground.noise_filter_enabled = nrf;
+  return p;
+}
+
+TEST(LinearLoop, TheLoopIsLinearSoProbingIsSound) {
+  for (bool nrf : {false, true})
+    for (auto cut : {LoopCut::kClosed, LoopCut::kOpen}) {
+      LoopStepper s(params(nrf), cut);
+      Xoshiro256ss rng(9);
+      Eigen::VectorXd a(s.state_size()), b(s.state_size());
+      for (Eigen::Index i = 0; i < a.size(); ++i) {
+        a[i] = rng.gaussian();
+        b[i] = rng.gaussian();
+      }
+      auto f = [&](const Eigen::VectorXd& x, double u) {
+        s.set_state(x);
+        const double y = s.step(u);
+        return std::pair{s.state(), y};
+      };
+      const auto [xa, ya] = f(a, 0.3);
+      const auto [xb, yb] = f(b, -1.1);
+      const auto [xab, yab] = f(a + b, 0.3 - 1.1);
+      EXPECT_LT((xab - xa - xb).norm(), 1e-12 * (1 + xab.norm())) << nrf;
+      EXPECT_NEAR(yab, ya + yb, 1e-12 * (1 + std::abs(yab)));
+    }
+}
+
+TEST(LinearLoop, StateSpaceModelReproducesTheClosedLoop) {
+  for (bool nrf : {false, true}) {
+    const auto m = linearize(params(nrf), LoopCut::kClosed);
+    auto p = params(nrf);
+    ClosedLoop loop(make_scenario(Scenario::kStep, p, ScenarioParams{}));
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(m.A.rows());
+    for (int n = 0; n < 600; ++n) {
+      const auto s = loop.step();
+      const double y = (m.C * x)(0) + m.D * 1.0;
+      ASSERT_NEAR(y, s.altitude_m, 1e-12) << "nrf " << nrf << " n " << n;
+      x = m.A * x + m.B * 1.0;
+    }
+  }
+}
+
+TEST(LinearLoop, ClosedLoopHasUnitDcGainAndTheCutsAgree) {
+  const auto T = linearize(params(false), LoopCut::kClosed);
+  const auto L = linearize(params(false), LoopCut::kOpen);
+  EXPECT_NEAR(std::abs(T.response(1e-5)), 1.0, 1e-6);  // type 2: no steady error
+  for (double w : {0.1, 0.4, 0.85, 2.0, 10.0}) {
+    const auto t = T.response(w), l = L.response(w);
+    // e = r − x: T = L / (1 + L).
+    EXPECT_LT(std::abs(t - l / (1.0 + l)), 1e-9 * std::abs(t)) << w;
+  }
+}
+
+TEST(FrequencyResponse, SweepsAgreeWithTheExactResponse) {
+  for (bool nrf : {false, true})
+    for (auto cut : {LoopCut::kClosed, LoopCut::kOpen}) {
+      const auto m = linearize(params(nrf), cut);
+      for (double w : {0.2, 0.43, 0.85, 3.0}) {
+        const auto exact = m.response(w);
+        const auto swept = sweep_response(params(nrf), cut, w);
+        EXPECT_LT(std::abs(swept - exact), 1e-3 * std::abs(exact)) << "nrf " << nrf << " w " << w;
+      }
+    }
+}
+
+TEST(FrequencyResponse, FiguresOfTheDefaultSetAreModelMd) {
+  // model.md, "Figures of the default set (exact, z-domain)", given to three
+  // digits; ours agree to 0.01 dB, 0.06°, 0.0015 rad/s (e.g. GM 9.278 dB where
+  // model.md prints 9.27, the filter's peak 3.075 dB where it prints 3.08).
+  const auto r = loop_figures(params(false));
+  ASSERT_TRUE(r.stable);
+  EXPECT_NEAR(r.gain_margin_db, 9.27, 0.01);
+  EXPECT_NEAR(r.phase_crossover_rad_s, 0.846, 0.0015);
+  EXPECT_NEAR(r.phase_margin_deg, 40.9, 0.06);
+  EXPECT_NEAR(r.gain_crossover_rad_s, 0.387, 0.0015);
+  EXPECT_NEAR(r.cl_gain_margin_db, 5.62, 0.01);
+  EXPECT_NEAR(r.cl_phase_margin_deg, 35.3, 0.06);
+  EXPECT_NEAR(r.peak_db, 3.21, 0.01);
+  EXPECT_NEAR(r.peak_rad_s, 0.431, 0.0015);
+  EXPECT_NEAR(r.bandwidth_rad_s, 0.752, 0.0015);
+
+  const auto f = loop_figures(params(true));
+  ASSERT_TRUE(f.stable);
+  EXPECT_NEAR(f.gain_margin_db, 9.53, 0.01);
+  EXPECT_NEAR(f.phase_crossover_rad_s, 0.861, 0.0015);
+  EXPECT_NEAR(f.phase_margin_deg, 41.4, 0.06);
+  EXPECT_NEAR(f.gain_crossover_rad_s, 0.387, 0.0015);
+  EXPECT_NEAR(f.cl_gain_margin_db, 5.75, 0.01);
+  EXPECT_NEAR(f.cl_phase_margin_deg, 36.8, 0.06);
+  EXPECT_NEAR(f.peak_db, 3.08, 0.01);
+  EXPECT_NEAR(f.peak_rad_s, 0.427, 0.0015);
+  // Poles strictly inside the unit circle, none left on it.
+  EXPECT_LT(r.spectral_radius, 0.999);
+  EXPECT_LT(f.spectral_radius, 0.999);
+  EXPECT_NEAR(f.bandwidth_rad_s, 0.751, 0.0015);
+}
+
+TEST(FrequencyResponse, AnUnstableLoopHasNoFigures) {
+  auto p = params(false);
+  p.ground.controller.k0_rad_per_m = 1.0;  // ~13x the default loop gain: past the 9.3 dB margin
+  const auto f = loop_figures(p);
+  EXPECT_FALSE(f.stable);
+  EXPECT_GE(f.spectral_radius, 1.0);
+  EXPECT_TRUE(std::isnan(f.gain_margin_db));
+  EXPECT_TRUE(std::isnan(f.peak_db));
+}
+
+TEST(FrequencyResponse, TheCommandLimitMakesTheLoopNonlinear) {
+  auto p = params(false);
+  p.ground.controller.limit_enabled = true;
+  EXPECT_THROW(linearize(p, LoopCut::kClosed), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace als
