@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "als/analysis/costs.hpp"
+#include "als/analysis/frequency_response.hpp"
 #include "als/analysis/step_metrics.hpp"
 #include "als/config/config.hpp"
 #include "als/io/csv_writer.hpp"
@@ -98,6 +99,90 @@ nlohmann::json summarize(const als::LoopConfig& c) {
   return out;
 }
 
+nlohmann::json figures_json(const als::LoopFigures& f) {
+  return {{"stable", f.stable},
+          {"spectral_radius", f.spectral_radius},
+          {"open_loop", {{"gain_margin_db", f.gain_margin_db}, {"phase_crossover_rad_s", f.phase_crossover_rad_s},
+                         {"phase_margin_deg", f.phase_margin_deg}, {"gain_crossover_rad_s", f.gain_crossover_rad_s}}},
+          {"closed_loop_reading",
+           {{"gain_margin_db", f.cl_gain_margin_db}, {"phase_crossover_rad_s", f.cl_phase_crossover_rad_s},
+            {"phase_margin_deg", f.cl_phase_margin_deg}, {"gain_crossover_rad_s", f.cl_gain_crossover_rad_s},
+            {"bandwidth_rad_s", f.bandwidth_rad_s}, {"peak_db", f.peak_db}, {"peak_rad_s", f.peak_rad_s}}}};
+}
+
+// Bode analysis, two ways: the linearised loop (exact) and sinusoid sweeps of
+// the simulation (the paper's), on the same grid; figures from each.
+nlohmann::json bode(const als::LoopConfig& c, std::size_t sweep_points, const std::string& csv_path) {
+  const auto& p = c.loop;
+  const auto exact = als::loop_figures(p);
+  nlohmann::json out;
+  out["noise_filter"] = p.ground.noise_filter_enabled;
+  out["exact"] = figures_json(exact);
+  const auto T = als::linearize(p, als::LoopCut::kClosed);
+  for (const auto& z : T.poles()) out["poles"].push_back({{"re", z.real()}, {"im", z.imag()}, {"abs", std::abs(z)}});
+  if (!exact.stable) return out;  // an unstable loop has no figures, swept or not
+  const auto L = als::linearize(p, als::LoopCut::kOpen);
+  const auto w = als::log_grid(0.02, 20.0, sweep_points);
+  std::vector<std::complex<double>> te, le, ts, ls;
+  for (double x : w) {
+    te.push_back(T.response(x));
+    le.push_back(L.response(x));
+    ts.push_back(als::sweep_response(p, als::LoopCut::kClosed, x));
+    ls.push_back(als::sweep_response(p, als::LoopCut::kOpen, x));
+  }
+  const auto bte = als::to_bode(w, te, 180.0), ble = als::to_bode(w, le, 0.0);
+  const auto bts = als::to_bode(w, ts, 180.0), bls = als::to_bode(w, ls, 0.0);
+  out["sweep"] = figures_json(als::figures_from(bts, bls));
+  double worst = 0.0;
+  for (std::size_t i = 0; i < w.size(); ++i) worst = std::max(worst, std::abs(ts[i] - te[i]) / std::abs(te[i]));
+  out["sweep_vs_exact_worst_relative_difference"] = worst;
+  if (!csv_path.empty()) {
+    std::string text =
+        "omega_rad_s,T_mag_db,T_phase_deg,L_mag_db,L_phase_deg,T_sweep_mag_db,T_sweep_phase_deg,L_sweep_mag_db,"
+        "L_sweep_phase_deg\n";
+    char line[512];
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      std::snprintf(line, sizeof line, "%.6g,%.6f,%.4f,%.6f,%.4f,%.6f,%.4f,%.6f,%.4f\n", w[i], bte.magnitude_db[i],
+                    bte.phase_deg[i], ble.magnitude_db[i], ble.phase_deg[i], bts.magnitude_db[i], bts.phase_deg[i],
+                    bls.magnitude_db[i], bls.phase_deg[i]);
+      text += line;
+    }
+    std::FILE* f = std::fopen(csv_path.c_str(), "w");
+    if (!f) throw std::runtime_error("cannot open '" + csv_path + "' for writing");
+    const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+    if (std::fclose(f) != 0 || !ok) throw std::runtime_error("error while writing '" + csv_path + "'");
+  }
+  return out;
+}
+
+void print_bode(const nlohmann::json& b) {
+  std::printf("als closed loop, frequency response%s\n", b["noise_filter"].get<bool>() ? " with the noise filter" : "");
+  const auto& e = b["exact"];
+  if (!e["stable"].get<bool>()) {
+    std::printf("UNSTABLE: largest |pole| %.6f >= 1; no margins reported\n", e["spectral_radius"].get<double>());
+    return;
+  }
+  std::printf("stable: largest |pole| %.6f\n", e["spectral_radius"].get<double>());
+  std::printf("%-44s %12s %12s\n", "", "exact", "sweep");
+  auto row = [&](const char* label, const char* group, const char* key, const char* fmt) {
+    char a[32], s[32];
+    std::snprintf(a, sizeof a, fmt, e[group][key].get<double>());
+    std::snprintf(s, sizeof s, fmt, b["sweep"][group][key].get<double>());
+    std::printf("%-44s %12s %12s\n", label, a, s);
+  };
+  row("open-loop gain margin [dB]", "open_loop", "gain_margin_db", "%.2f");
+  row("  at phase crossover [rad/s]", "open_loop", "phase_crossover_rad_s", "%.3f");
+  row("open-loop phase margin [deg]", "open_loop", "phase_margin_deg", "%.1f");
+  row("  at gain crossover [rad/s]", "open_loop", "gain_crossover_rad_s", "%.3f");
+  row("closed-loop reading: gain margin [dB]", "closed_loop_reading", "gain_margin_db", "%.2f");
+  row("closed-loop reading: phase margin [deg]", "closed_loop_reading", "phase_margin_deg", "%.1f");
+  row("closed-loop peak [dB]", "closed_loop_reading", "peak_db", "%.2f");
+  row("  at [rad/s]", "closed_loop_reading", "peak_rad_s", "%.3f");
+  row("bandwidth (-3 dB) [rad/s]", "closed_loop_reading", "bandwidth_rad_s", "%.3f");
+  std::printf("sweeps vs exact response: worst relative difference %.2g\n",
+              b["sweep_vs_exact_worst_relative_difference"].get<double>());
+}
+
 void print_summary(const nlohmann::json& s) {
   std::printf("als closed loop, offline (model.md defaults), %.0f s, seed %llu\n",
               s["duration_s"].get<double>(), static_cast<unsigned long long>(s["seed"].get<std::uint64_t>()));
@@ -153,6 +238,16 @@ int main(int argc, char** argv) {
   std::string summary_json;
   summary->add_option("--json", summary_json, "also write the figures as JSON to this file");
 
+  auto* bode_cmd = app.add_subcommand("bode", "closed- and open-loop frequency response, margins, poles (two ways)");
+  CommonOptions bode_opts;
+  bode_opts.add_to(*bode_cmd, true);
+  std::size_t sweep_points = 400;
+  std::string bode_csv, bode_json;
+  bode_cmd->add_option("--points", sweep_points, "frequencies swept (log-spaced 0.02..20 rad/s)")
+      ->check(CLI::Range(10, 2000));
+  bode_cmd->add_option("--csv", bode_csv, "write |T|, ∠T, |L|, ∠L (exact and swept) per frequency");
+  bode_cmd->add_option("--json", bode_json, "write figures and poles as JSON");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -171,6 +266,18 @@ int main(int argc, char** argv) {
       const auto c = cfg_opts.load();
       if (as_toml) std::cout << als::loop_parameter_table().to_toml(c);
       else std::cout << als::loop_parameter_table().to_json(c).dump(2) << "\n";
+    } else if (bode_cmd->parsed()) {
+      const auto c = bode_opts.load();
+      const auto b = bode(c, sweep_points, bode_csv);
+      print_bode(b);
+      if (!bode_json.empty()) {
+        std::FILE* f = std::fopen(bode_json.c_str(), "w");
+        if (!f) throw std::runtime_error("cannot open '" + bode_json + "' for writing");
+        const std::string text = b.dump(2) + "\n";
+        const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+        if (std::fclose(f) != 0 || !ok) throw std::runtime_error("error while writing '" + bode_json + "'");
+      }
+      if (!b["exact"]["stable"].get<bool>()) return 3;
     } else if (summary->parsed()) {
       const auto c = sum_opts.load();
       const auto s = summarize(c);
