@@ -19,6 +19,7 @@
 
 #include "als/analysis/costs.hpp"
 #include "als/analysis/frequency_response.hpp"
+#include "als/analysis/steepest_descent.hpp"
 #include "als/analysis/step_metrics.hpp"
 #include "als/config/config.hpp"
 #include "als/io/csv_writer.hpp"
@@ -183,6 +184,51 @@ void print_bode(const nlohmann::json& b) {
               b["sweep_vs_exact_worst_relative_difference"].get<double>());
 }
 
+// The paper's optimisation (Tables 3–5): steepest descent of a cost over the
+// chosen gains, from the configured loop.
+nlohmann::json optimize(const als::LoopConfig& c, const std::string& cost_name, const std::vector<std::string>& vars,
+                        double weight, double horizon_s, int max_iterations) {
+  const auto& start = c.loop;
+  als::CostSettings cs;
+  cs.horizon_s = horizon_s;
+  cs.seed = c.scenario.seed;
+  cs.weight = weight;
+  cs.validate();
+  if (cost_name == "combined") {
+    cs.turbulence_norm = als::turbulence_cost(start, cs);
+    cs.step_norm = als::step_cost(start, cs);
+  }
+  const als::CostFunction cost = [&](const als::ClosedLoop::Params& p) {
+    if (cost_name == "turbulence") return als::turbulence_cost(p, cs);
+    if (cost_name == "step") return als::step_cost(p, cs);
+    return als::combined_cost(p, cs);
+  };
+  als::DescentSettings ds;
+  ds.variables.clear();
+  for (const auto& v : vars) ds.variables.push_back(als::parse_gain(v));
+  ds.max_iterations = max_iterations;
+  const auto r = als::steepest_descent(start, cost, ds, [&](int it, double j, const std::vector<double>& x) {
+    std::fprintf(stderr, "als-study optimize: iteration %d, J = %.6g,", it, j);
+    for (std::size_t i = 0; i < x.size(); ++i) std::fprintf(stderr, " %s = %.4g", vars[i].c_str(), x[i]);
+    std::fprintf(stderr, "\n");
+  });
+  nlohmann::json out = {{"cost", cost_name}, {"weight", weight}, {"horizon_s", horizon_s},
+                        {"noise_filter", start.ground.noise_filter_enabled}, {"initial_cost", r.initial_cost},
+                        {"final_cost", r.cost}, {"ratio", r.cost / r.initial_cost}, {"iterations", r.iterations},
+                        {"evaluations", r.evaluations}, {"stop_reason", r.stop_reason},
+                        {"rule", {{"initial_step", ds.initial_step}, {"min_step", ds.min_step},
+                                  {"gradient_step", ds.gradient_step}, {"rel_tolerance", ds.rel_tolerance},
+                                  {"max_iterations", ds.max_iterations}}}};
+  for (std::size_t i = 0; i < vars.size(); ++i) {
+    out["start"][vars[i]] = als::gain_value(start, ds.variables[i]);
+    out["optimum"][vars[i]] = r.values[i];
+  }
+  const auto f = als::loop_figures(r.params);
+  out["optimum_stable"] = f.stable;
+  out["optimum_margins"] = figures_json(f);
+  return out;
+}
+
 void print_summary(const nlohmann::json& s) {
   std::printf("als closed loop, offline (model.md defaults), %.0f s, seed %llu\n",
               s["duration_s"].get<double>(), static_cast<unsigned long long>(s["seed"].get<std::uint64_t>()));
@@ -248,6 +294,23 @@ int main(int argc, char** argv) {
   bode_cmd->add_option("--csv", bode_csv, "write |T|, ∠T, |L|, ∠L (exact and swept) per frequency");
   bode_cmd->add_option("--json", bode_json, "write figures and poles as JSON");
 
+  auto* opt_cmd = app.add_subcommand("optimize", "steepest descent of a cost over chosen gains (Tables 3-5)");
+  CommonOptions opt_opts;
+  opt_opts.add_to(*opt_cmd, false);
+  std::string opt_cost = "turbulence", opt_json;
+  std::vector<std::string> opt_vars{"kd", "ki"};
+  double opt_weight = 0.5, opt_horizon = 60.0;
+  int opt_iterations = 100;
+  bool opt_nrf = false;
+  opt_cmd->add_option("--cost", opt_cost, "turbulence (eq 12), step (eq 13) or combined")
+      ->check(CLI::IsMember({"turbulence", "step", "combined"}));
+  opt_cmd->add_option("--vars", opt_vars, "gains to vary: k0 kp ki kd kdd alpha beta gamma omega_c")->delimiter(',');
+  opt_cmd->add_option("--weight", opt_weight, "w of the combined cost")->check(CLI::Range(0.0, 1.0));
+  opt_cmd->add_option("--horizon", opt_horizon, "T of eqs 12-13 [s]");
+  opt_cmd->add_option("--max-iterations", opt_iterations, "stop after this many steps")->check(CLI::Range(1, 100000));
+  opt_cmd->add_flag("--noise-filter", opt_nrf, "with the noise-rejection filter");
+  opt_cmd->add_option("--json", opt_json, "write the result as JSON");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -278,6 +341,18 @@ int main(int argc, char** argv) {
         if (std::fclose(f) != 0 || !ok) throw std::runtime_error("error while writing '" + bode_json + "'");
       }
       if (!b["exact"]["stable"].get<bool>()) return 3;
+    } else if (opt_cmd->parsed()) {
+      if (opt_nrf) opt_opts.overrides.push_back("noise_filter.enabled=true");
+      const auto c = opt_opts.load();
+      const auto r = optimize(c, opt_cost, opt_vars, opt_weight, opt_horizon, opt_iterations);
+      std::printf("%s\n", r.dump(2).c_str());
+      if (!opt_json.empty()) {
+        std::FILE* f = std::fopen(opt_json.c_str(), "w");
+        if (!f) throw std::runtime_error("cannot open '" + opt_json + "' for writing");
+        const std::string text = r.dump(2) + "\n";
+        const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+        if (std::fclose(f) != 0 || !ok) throw std::runtime_error("error while writing '" + opt_json + "'");
+      }
     } else if (summary->parsed()) {
       const auto c = sum_opts.load();
       const auto s = summarize(c);
