@@ -26,7 +26,8 @@ target_compile_options(als_core PUBLIC -ffp-contract=off)
 # the effective set as JSON. I/O lives here, not in als::core.
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
-add_library(als_config src/config/parameter_table.cpp src/config/config.cpp src/io/csv_writer.cpp)
+add_library(als_config src/config/parameter_table.cpp src/config/config.cpp src/io/csv_writer.cpp
+  src/io/text_file.cpp)
 add_library(als::config ALIAS als_config)
 target_link_libraries(als_config
   PUBLIC als::core nlohmann_json::nlohmann_json

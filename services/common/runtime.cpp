@@ -141,11 +141,5 @@ Percentiles LatencyHistogram::percentiles() const noexcept {
   return p;
 }
 
-void write_text_file(const std::string& path, const std::string& text) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot open '" + path + "' for writing");
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !ok) throw std::runtime_error("error while writing '" + path + "'");
-}
 
 }  // namespace als::runtime

@@ -12,6 +12,7 @@
 
 #include "als.h"
 #include "als/config/parameter_table.hpp"
+#include "als/io/text_file.hpp"
 #include "als/loop/reference.hpp"
 
 namespace als::runtime {
@@ -71,7 +72,6 @@ class LatencyHistogram {
   std::uint64_t max_{0};
 };
 
-//! Writes text to path, or throws std::runtime_error naming it.
-void write_text_file(const std::string& path, const std::string& text);
+using io::write_text_file;  // the tools' one way to write a whole file
 
 }  // namespace als::runtime

@@ -23,6 +23,7 @@
 #include "als/analysis/step_metrics.hpp"
 #include "als/config/config.hpp"
 #include "als/io/csv_writer.hpp"
+#include "als/io/text_file.hpp"
 #include "als/loop/closed_loop.hpp"
 
 namespace {
@@ -100,6 +101,15 @@ nlohmann::json summarize(const als::LoopConfig& c) {
   return out;
 }
 
+// One row of a two-column figure table: the same key of two JSON groups.
+void print_row(const char* label, int label_width, const nlohmann::json& left, const nlohmann::json& right,
+               const char* group, const char* key, const char* fmt, int width) {
+  char a[32], b[32];
+  std::snprintf(a, sizeof a, fmt, left[group][key].get<double>());
+  std::snprintf(b, sizeof b, fmt, right[group][key].get<double>());
+  std::printf("%-*s %*s %*s\n", label_width, label, width, a, width + 2, b);
+}
+
 nlohmann::json figures_json(const als::LoopFigures& f) {
   return {{"stable", f.stable},
           {"spectral_radius", f.spectral_radius},
@@ -148,10 +158,7 @@ nlohmann::json bode(const als::LoopConfig& c, std::size_t sweep_points, const st
                     bls.magnitude_db[i], bls.phase_deg[i]);
       text += line;
     }
-    std::FILE* f = std::fopen(csv_path.c_str(), "w");
-    if (!f) throw std::runtime_error("cannot open '" + csv_path + "' for writing");
-    const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-    if (std::fclose(f) != 0 || !ok) throw std::runtime_error("error while writing '" + csv_path + "'");
+    als::io::write_text_file(csv_path, text);
   }
   return out;
 }
@@ -164,12 +171,9 @@ void print_bode(const nlohmann::json& b) {
     return;
   }
   std::printf("stable: largest |pole| %.6f\n", e["spectral_radius"].get<double>());
-  std::printf("%-44s %12s %12s\n", "", "exact", "sweep");
+  std::printf("%-44s %12s %14s\n", "", "exact", "sweep");
   auto row = [&](const char* label, const char* group, const char* key, const char* fmt) {
-    char a[32], s[32];
-    std::snprintf(a, sizeof a, fmt, e[group][key].get<double>());
-    std::snprintf(s, sizeof s, fmt, b["sweep"][group][key].get<double>());
-    std::printf("%-44s %12s %12s\n", label, a, s);
+    print_row(label, 44, e, b["sweep"], group, key, fmt, 12);
   };
   row("open-loop gain margin [dB]", "open_loop", "gain_margin_db", "%.2f");
   row("  at phase crossover [rad/s]", "open_loop", "phase_crossover_rad_s", "%.3f");
@@ -234,10 +238,7 @@ void print_summary(const nlohmann::json& s) {
               s["duration_s"].get<double>(), static_cast<unsigned long long>(s["seed"].get<std::uint64_t>()));
   std::printf("%-34s %12s %14s\n", "", "regular", "noise filter");
   auto row = [&](const char* label, const char* group, const char* key, const char* fmt) {
-    char a[32], b[32];
-    std::snprintf(a, sizeof a, fmt, s["regular"][group][key].get<double>());
-    std::snprintf(b, sizeof b, fmt, s["noise_filter"][group][key].get<double>());
-    std::printf("%-34s %12s %14s\n", label, a, b);
+    print_row(label, 34, s["regular"], s["noise_filter"], group, key, fmt, 12);
   };
   row("step overshoot [%]", "step", "overshoot_pct", "%.1f");
   row("step rise 10-90 % [s]", "step", "rise_10_90_s", "%.2f");
@@ -334,11 +335,7 @@ int main(int argc, char** argv) {
       const auto b = bode(c, sweep_points, bode_csv);
       print_bode(b);
       if (!bode_json.empty()) {
-        std::FILE* f = std::fopen(bode_json.c_str(), "w");
-        if (!f) throw std::runtime_error("cannot open '" + bode_json + "' for writing");
-        const std::string text = b.dump(2) + "\n";
-        const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-        if (std::fclose(f) != 0 || !ok) throw std::runtime_error("error while writing '" + bode_json + "'");
+        als::io::write_text_file(bode_json, b.dump(2) + "\n");
       }
       if (!b["exact"]["stable"].get<bool>()) return 3;
     } else if (opt_cmd->parsed()) {
@@ -347,22 +344,14 @@ int main(int argc, char** argv) {
       const auto r = optimize(c, opt_cost, opt_vars, opt_weight, opt_horizon, opt_iterations);
       std::printf("%s\n", r.dump(2).c_str());
       if (!opt_json.empty()) {
-        std::FILE* f = std::fopen(opt_json.c_str(), "w");
-        if (!f) throw std::runtime_error("cannot open '" + opt_json + "' for writing");
-        const std::string text = r.dump(2) + "\n";
-        const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-        if (std::fclose(f) != 0 || !ok) throw std::runtime_error("error while writing '" + opt_json + "'");
+        als::io::write_text_file(opt_json, r.dump(2) + "\n");
       }
     } else if (summary->parsed()) {
       const auto c = sum_opts.load();
       const auto s = summarize(c);
       print_summary(s);
       if (!summary_json.empty()) {
-        std::FILE* f = std::fopen(summary_json.c_str(), "w");
-        if (!f) throw std::runtime_error("cannot open '" + summary_json + "' for writing");
-        const std::string text = s.dump(2) + "\n";
-        const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-        if (std::fclose(f) != 0 || !ok) throw std::runtime_error("error while writing '" + summary_json + "'");
+        als::io::write_text_file(summary_json, s.dump(2) + "\n");
       }
     }
   } catch (const std::exception& e) {
