@@ -36,6 +36,8 @@ target_link_libraries(als_config
 # Analysis above the blocks: step metrics and costs (issue 3 adds frequency
 # response, optimisation and surfaces here).
 add_library(als_analysis src/analysis/step_metrics.cpp src/analysis/costs.cpp src/analysis/linear_loop.cpp
-  src/analysis/frequency_response.cpp src/analysis/cost_functions.cpp src/analysis/steepest_descent.cpp)
+  src/analysis/frequency_response.cpp src/analysis/cost_functions.cpp src/analysis/steepest_descent.cpp
+  src/analysis/constrained_optimum.cpp)
 add_library(als::analysis ALIAS als_analysis)
-target_link_libraries(als_analysis PUBLIC als::core PRIVATE als::warnings)
+find_package(NLopt REQUIRED)
+target_link_libraries(als_analysis PUBLIC als::core PRIVATE NLopt::nlopt als::warnings)

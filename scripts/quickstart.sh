@@ -16,7 +16,7 @@ case "$1" in run|test) ;; *) usage ;; esac
 
 packages=(
   cmake ninja-build g++ python3
-  libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev
   libspdlog-dev libboost-dev libsystemd-dev pkg-config cyclonedds-dev cyclonedds-tools
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev fastddsgen   # the cross-vendor test's Fast DDS peer

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "als/analysis/costs.hpp"
+#include "als/analysis/constrained_optimum.hpp"
 #include "als/analysis/frequency_response.hpp"
 #include "als/analysis/steepest_descent.hpp"
 #include "als/analysis/step_metrics.hpp"
@@ -191,7 +192,8 @@ void print_bode(const nlohmann::json& b) {
 // The paper's optimisation (Tables 3–5): steepest descent of a cost over the
 // chosen gains, from the configured loop.
 nlohmann::json optimize(const als::LoopConfig& c, const std::string& cost_name, const std::vector<std::string>& vars,
-                        double weight, double horizon_s, int max_iterations) {
+                        double weight, double horizon_s, int max_iterations, const std::string& method,
+                        const als::ConstraintSettings& constraints) {
   const auto& start = c.loop;
   als::CostSettings cs;
   cs.horizon_s = horizon_s;
@@ -211,12 +213,33 @@ nlohmann::json optimize(const als::LoopConfig& c, const std::string& cost_name, 
   ds.variables.clear();
   for (const auto& v : vars) ds.variables.push_back(als::parse_gain(v));
   ds.max_iterations = max_iterations;
+  if (method == "nlopt") {
+    auto cons = constraints;
+    cons.variables = ds.variables;
+    cons.max_evaluations = max_iterations;
+    const auto r = als::constrained_optimum(start, cost, cons);
+    const double j0 = cost(start);
+    nlohmann::json out = {{"method", "nlopt LN_COBYLA"}, {"cost", cost_name}, {"weight", weight},
+                          {"horizon_s", horizon_s}, {"noise_filter", start.ground.noise_filter_enabled},
+                          {"initial_cost", j0}, {"final_cost", r.cost}, {"ratio", r.cost / j0},
+                          {"evaluations", r.evaluations}, {"stop_reason", r.status}, {"feasible", r.feasible},
+                          {"overshoot_pct", r.overshoot_pct},
+                          {"constraints", {{"min_gain_margin_db", cons.min_gain_margin_db},
+                                           {"min_phase_margin_deg", cons.min_phase_margin_deg},
+                                           {"max_overshoot_pct", cons.max_overshoot_pct}}}};
+    for (std::size_t i = 0; i < vars.size(); ++i) {
+      out["start"][vars[i]] = als::gain_value(start, ds.variables[i]);
+      out["optimum"][vars[i]] = r.values[i];
+    }
+    out["optimum_margins"] = figures_json(r.figures);
+    return out;
+  }
   const auto r = als::steepest_descent(start, cost, ds, [&](int it, double j, const std::vector<double>& x) {
     std::fprintf(stderr, "als-study optimize: iteration %d, J = %.6g,", it, j);
     for (std::size_t i = 0; i < x.size(); ++i) std::fprintf(stderr, " %s = %.4g", vars[i].c_str(), x[i]);
     std::fprintf(stderr, "\n");
   });
-  nlohmann::json out = {{"cost", cost_name}, {"weight", weight}, {"horizon_s", horizon_s},
+  nlohmann::json out = {{"method", "steepest descent"}, {"cost", cost_name}, {"weight", weight}, {"horizon_s", horizon_s},
                         {"noise_filter", start.ground.noise_filter_enabled}, {"initial_cost", r.initial_cost},
                         {"final_cost", r.cost}, {"ratio", r.cost / r.initial_cost}, {"iterations", r.iterations},
                         {"evaluations", r.evaluations}, {"stop_reason", r.stop_reason},
@@ -311,6 +334,28 @@ int main(int argc, char** argv) {
   opt_cmd->add_option("--max-iterations", opt_iterations, "stop after this many steps")->check(CLI::Range(1, 100000));
   opt_cmd->add_flag("--noise-filter", opt_nrf, "with the noise-rejection filter");
   opt_cmd->add_option("--json", opt_json, "write the result as JSON");
+  std::string opt_method = "descent";
+  als::ConstraintSettings constraints;
+  opt_cmd->add_option("--method", opt_method, "descent (the paper's steepest descent) or nlopt (COBYLA, constrained)")
+      ->check(CLI::IsMember({"descent", "nlopt"}));
+  opt_cmd->add_option("--min-gm", constraints.min_gain_margin_db, "nlopt: minimum open-loop gain margin [dB]");
+  opt_cmd->add_option("--min-pm", constraints.min_phase_margin_deg, "nlopt: minimum open-loop phase margin [deg]");
+  opt_cmd->add_option("--max-overshoot", constraints.max_overshoot_pct, "nlopt: maximum step overshoot [%]");
+
+  auto* pareto_cmd = app.add_subcommand("pareto", "Pareto front of J_turb against J_step as w runs from 0 to 1");
+  CommonOptions par_opts;
+  par_opts.add_to(*pareto_cmd, false);
+  int par_points = 11;
+  bool par_nrf = false;
+  std::string par_csv;
+  std::vector<std::string> par_vars{"kd", "ki"};
+  pareto_cmd->add_option("--points", par_points, "weights from 0 to 1")->check(CLI::Range(2, 101));
+  pareto_cmd->add_option("--vars", par_vars, "gains to vary")->delimiter(',');
+  pareto_cmd->add_flag("--noise-filter", par_nrf, "with the noise-rejection filter");
+  pareto_cmd->add_option("--min-gm", constraints.min_gain_margin_db, "minimum open-loop gain margin [dB]");
+  pareto_cmd->add_option("--min-pm", constraints.min_phase_margin_deg, "minimum open-loop phase margin [deg]");
+  pareto_cmd->add_option("--max-overshoot", constraints.max_overshoot_pct, "maximum step overshoot [%]");
+  pareto_cmd->add_option("--csv", par_csv, "write weight, J_turb, J_step and the gains per point");
 
   CLI11_PARSE(app, argc, argv);
 
@@ -341,11 +386,42 @@ int main(int argc, char** argv) {
     } else if (opt_cmd->parsed()) {
       if (opt_nrf) opt_opts.overrides.push_back("noise_filter.enabled=true");
       const auto c = opt_opts.load();
-      const auto r = optimize(c, opt_cost, opt_vars, opt_weight, opt_horizon, opt_iterations);
+      const auto r = optimize(c, opt_cost, opt_vars, opt_weight, opt_horizon, opt_iterations, opt_method, constraints);
       std::printf("%s\n", r.dump(2).c_str());
       if (!opt_json.empty()) {
         als::io::write_text_file(opt_json, r.dump(2) + "\n");
       }
+    } else if (pareto_cmd->parsed()) {
+      if (par_nrf) par_opts.overrides.push_back("noise_filter.enabled=true");
+      const auto c = par_opts.load();
+      als::CostSettings cs;
+      cs.seed = c.scenario.seed;
+      auto cons = constraints;
+      cons.variables.clear();
+      for (const auto& v : par_vars) cons.variables.push_back(als::parse_gain(v));
+      const auto front = als::pareto_front(c.loop, cs, cons, par_points);
+      std::string text = "weight,turbulence_cost_m2s,step_cost_m2s,feasible,overshoot_pct";
+      for (const auto& v : par_vars) text += "," + v;
+      text += "\n";
+      std::printf("%8s %14s %14s %9s %10s", "w", "J_turb [m2s]", "J_step [m2s]", "feasible", "overshoot");
+      for (const auto& v : par_vars) std::printf(" %10s", v.c_str());
+      std::printf("\n");
+      for (const auto& pt : front) {
+        char line[256];
+        std::snprintf(line, sizeof line, "%.4f,%.6g,%.6g,%d,%.3f", pt.weight, pt.turbulence_cost, pt.step_cost,
+                      pt.result.feasible ? 1 : 0, pt.result.overshoot_pct);
+        text += line;
+        std::printf("%8.3f %14.5g %14.5g %9s %9.1f%%", pt.weight, pt.turbulence_cost, pt.step_cost,
+                    pt.result.feasible ? "yes" : "no", pt.result.overshoot_pct);
+        for (double v : pt.result.values) {
+          std::snprintf(line, sizeof line, ",%.6g", v);
+          text += line;
+          std::printf(" %10.4g", v);
+        }
+        text += "\n";
+        std::printf("\n");
+      }
+      if (!par_csv.empty()) als::io::write_text_file(par_csv, text);
     } else if (summary->parsed()) {
       const auto c = sum_opts.load();
       const auto s = summarize(c);

@@ -10,6 +10,7 @@
 // cost: the functions return +inf so that no optimiser can step into it.
 
 #include <cstdint>
+#include <functional>
 #include <string_view>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct CostSettings {
   double step_norm{1.0};        //!< J_step,0 [m²·s]
   void validate() const;
 };
+
+//! Any cost of a loop's parameters, minimised by the optimisers.
+using CostFunction = std::function<double(const ClosedLoop::Params&)>;
 
 //! +inf when the loop is unstable (a pole on or outside the unit circle).
 double turbulence_cost(const ClosedLoop::Params& params, const CostSettings& s);

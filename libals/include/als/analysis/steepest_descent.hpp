@@ -45,8 +45,6 @@ struct DescentResult {
   std::vector<double> cost_history; //!< J after each accepted step
 };
 
-using CostFunction = std::function<double(const ClosedLoop::Params&)>;
-
 //! progress(iteration, cost, values) after each accepted step.
 DescentResult steepest_descent(const ClosedLoop::Params& start, const CostFunction& cost, DescentSettings s,
                                const std::function<void(int, double, const std::vector<double>&)>& progress = {});
