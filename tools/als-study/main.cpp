@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <iostream>
 #include <optional>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@
 #include "als/analysis/constrained_optimum.hpp"
 #include "als/analysis/frequency_response.hpp"
 #include "als/analysis/steepest_descent.hpp"
+#include "als/analysis/surface.hpp"
 #include "als/analysis/step_metrics.hpp"
 #include "als/config/config.hpp"
 #include "als/io/csv_writer.hpp"
@@ -256,6 +258,26 @@ nlohmann::json optimize(const als::LoopConfig& c, const std::string& cost_name, 
   return out;
 }
 
+// "ki:0:15:31" → Axis{KI, 0, 15, 31 points}.
+als::Axis parse_axis(const std::string& spec) {
+  std::vector<std::string> f;
+  std::size_t start = 0;
+  for (std::size_t pos; (pos = spec.find(':', start)) != std::string::npos; start = pos + 1)
+    f.push_back(spec.substr(start, pos - start));
+  f.push_back(spec.substr(start));
+  if (f.size() != 4)
+    throw std::invalid_argument("axis '" + spec + "': expected NAME:LO:HI:POINTS, e.g. ki:0:15:31");
+  try {
+    const double lo = std::stod(f[1]), hi = std::stod(f[2]);
+    const auto n = static_cast<std::size_t>(std::stoul(f[3]));
+    if (!(hi > lo) || n < 2 || n > 1000) throw std::invalid_argument("range");
+    return als::Axis{als::parse_gain(f[0]), lo, hi, n};
+  } catch (const std::invalid_argument& e) {
+    if (std::string(e.what()).rfind("unknown parameter", 0) == 0) throw;
+    throw std::invalid_argument("axis '" + spec + "': LO < HI numbers and 2..1000 POINTS expected");
+  }
+}
+
 void print_summary(const nlohmann::json& s) {
   std::printf("als closed loop, offline (model.md defaults), %.0f s, seed %llu\n",
               s["duration_s"].get<double>(), static_cast<unsigned long long>(s["seed"].get<std::uint64_t>()));
@@ -357,6 +379,22 @@ int main(int argc, char** argv) {
   pareto_cmd->add_option("--max-overshoot", constraints.max_overshoot_pct, "maximum step overshoot [%]");
   pareto_cmd->add_option("--csv", par_csv, "write weight, J_turb, J_step and the gains per point");
 
+  auto* surf_cmd = app.add_subcommand("surface", "a cost over a 2-D grid of two gains (Figures 12-13)");
+  CommonOptions surf_opts;
+  surf_opts.add_to(*surf_cmd, false);
+  std::string surf_x = "ki:0:15:31", surf_y = "kd:0:15:31", surf_cost = "turbulence", surf_csv;
+  unsigned surf_threads = std::max(1U, std::thread::hardware_concurrency());
+  bool surf_nrf = false;
+  double surf_horizon = 60.0;
+  surf_cmd->add_option("--x", surf_x, "NAME:LO:HI:POINTS (default ki:0:15:31, Figure 12)");
+  surf_cmd->add_option("--y", surf_y, "NAME:LO:HI:POINTS (default kd:0:15:31; Figure 13: alpha:0.1:1.5:29, beta:0.01:0.15:29)");
+  surf_cmd->add_option("--cost", surf_cost, "turbulence (eq 12) or step (eq 13)")
+      ->check(CLI::IsMember({"turbulence", "step"}));
+  surf_cmd->add_option("--horizon", surf_horizon, "T of eqs 12-13 [s]");
+  surf_cmd->add_option("--threads", surf_threads, "worker threads (default: every core)")->check(CLI::Range(1, 256));
+  surf_cmd->add_flag("--noise-filter", surf_nrf, "with the noise-rejection filter");
+  surf_cmd->add_option("--csv", surf_csv, "write x, y, valid, stable, cost per point")->required();
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -391,6 +429,44 @@ int main(int argc, char** argv) {
       if (!opt_json.empty()) {
         als::io::write_text_file(opt_json, r.dump(2) + "\n");
       }
+    } else if (surf_cmd->parsed()) {
+      if (surf_nrf) surf_opts.overrides.push_back("noise_filter.enabled=true");
+      const auto c = surf_opts.load();
+      const auto x = parse_axis(surf_x), y = parse_axis(surf_y);
+      als::CostSettings cs;
+      cs.horizon_s = surf_horizon;
+      cs.seed = c.scenario.seed;
+      cs.validate();
+      const als::CostFunction j = [&](const als::ClosedLoop::Params& p) {
+        return surf_cost == "step" ? als::step_cost(p, cs) : als::turbulence_cost(p, cs);
+      };
+      std::fprintf(stderr, "als-study surface: %zu x %zu points on %u threads\n", x.points, y.points, surf_threads);
+      const auto pts = als::cost_surface(c.loop, j, x, y, surf_threads);
+      std::string text = std::string(als::to_string(x.gain)) + "," + std::string(als::to_string(y.gain)) +
+                         ",valid,stable,cost_m2s\n";
+      std::size_t unstable = 0, invalid = 0;
+      const als::SurfacePoint* best = nullptr;
+      char line[160];
+      for (const auto& pt : pts) {
+        // A refused or unstable point has no cost: an empty field, never a number.
+        std::snprintf(line, sizeof line, "%.6g,%.6g,%d,%d,", pt.x, pt.y, pt.valid ? 1 : 0, pt.stable ? 1 : 0);
+        text += line;
+        if (pt.stable) {
+          std::snprintf(line, sizeof line, "%.8g", pt.cost);
+          text += line;
+          if (!best || pt.cost < best->cost) best = &pt;
+        }
+        text += "\n";
+        unstable += pt.valid && !pt.stable ? 1 : 0;
+        invalid += pt.valid ? 0 : 1;
+      }
+      als::io::write_text_file(surf_csv, text);
+      std::printf("surface: %zu points, %zu unstable, %zu refused by the blocks' ranges", pts.size(), unstable, invalid);
+      if (best)
+        std::printf("; lowest %s cost %.5g m^2 s at %s = %.4g, %s = %.4g", surf_cost.c_str(), best->cost,
+                    std::string(als::to_string(x.gain)).c_str(), best->x, std::string(als::to_string(y.gain)).c_str(),
+                    best->y);
+      std::printf("\n");
     } else if (pareto_cmd->parsed()) {
       if (par_nrf) par_opts.overrides.push_back("noise_filter.enabled=true");
       const auto c = par_opts.load();
