@@ -37,7 +37,7 @@ target_link_libraries(als_config
 # response, optimisation and surfaces here).
 add_library(als_analysis src/analysis/step_metrics.cpp src/analysis/costs.cpp src/analysis/linear_loop.cpp
   src/analysis/frequency_response.cpp src/analysis/cost_functions.cpp src/analysis/steepest_descent.cpp
-  src/analysis/constrained_optimum.cpp src/analysis/surface.cpp)
+  src/analysis/constrained_optimum.cpp src/analysis/surface.cpp src/analysis/calibration.cpp)
 add_library(als::analysis ALIAS als_analysis)
 find_package(NLopt REQUIRED)
 find_package(Threads REQUIRED)

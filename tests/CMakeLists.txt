@@ -16,6 +16,7 @@ add_executable(als_tests
   optimization_test.cpp
   constrained_optimum_test.cpp
   surface_test.cpp
+  calibration_test.cpp
   config_test.cpp)
 target_link_libraries(als_tests PRIVATE als::core als::config als::analysis GTest::gtest_main als::warnings)
 gtest_discover_tests(als_tests DISCOVERY_TIMEOUT 60)

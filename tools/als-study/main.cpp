@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "als/analysis/costs.hpp"
+#include "als/analysis/calibration.hpp"
 #include "als/analysis/constrained_optimum.hpp"
 #include "als/analysis/frequency_response.hpp"
 #include "als/analysis/steepest_descent.hpp"
@@ -395,6 +396,21 @@ int main(int argc, char** argv) {
   surf_cmd->add_flag("--noise-filter", surf_nrf, "with the noise-rejection filter");
   surf_cmd->add_option("--csv", surf_csv, "write x, y, valid, stable, cost per point")->required();
 
+  auto* cal_cmd = app.add_subcommand("calibrate", "fit chosen gains to target figures (e.g. Table 1)");
+  CommonOptions cal_opts;
+  cal_opts.add_to(*cal_cmd, false);
+  std::vector<std::string> cal_vars{"k0", "kp", "omega_c", "alpha"}, cal_targets;
+  bool cal_nrf = false;
+  int cal_evals = 400;
+  std::string cal_json;
+  cal_cmd->add_option("--vars", cal_vars, "gains to fit")->delimiter(',');
+  cal_cmd->add_option("--target", cal_targets, "FIGURE=VALUE (repeatable), e.g. cl_gain_margin_db=4.2")
+      ->required()
+      ->allow_extra_args(false);
+  cal_cmd->add_option("--max-evaluations", cal_evals, "stop after this many evaluations")->check(CLI::Range(1, 100000));
+  cal_cmd->add_flag("--noise-filter", cal_nrf, "with the noise-rejection filter");
+  cal_cmd->add_option("--json", cal_json, "write the fitted set and residuals as JSON");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -467,6 +483,31 @@ int main(int argc, char** argv) {
                     std::string(als::to_string(x.gain)).c_str(), best->x, std::string(als::to_string(y.gain)).c_str(),
                     best->y);
       std::printf("\n");
+    } else if (cal_cmd->parsed()) {
+      if (cal_nrf) cal_opts.overrides.push_back("noise_filter.enabled=true");
+      const auto c = cal_opts.load();
+      std::vector<als::CalibrationTarget> targets;
+      for (const auto& t : cal_targets) {
+        const auto eq = t.find('=');
+        if (eq == std::string::npos) throw std::invalid_argument("--target '" + t + "': expected FIGURE=VALUE");
+        targets.push_back({t.substr(0, eq), std::stod(t.substr(eq + 1))});
+      }
+      std::vector<als::Gain> vars;
+      for (const auto& v : cal_vars) vars.push_back(als::parse_gain(v));
+      const auto r = als::calibrate(c.loop, vars, targets, cal_evals);
+      nlohmann::json out = {{"status", r.status}, {"evaluations", r.evaluations}, {"objective", r.objective}};
+      std::printf("calibration: %s after %d evaluations, objective %.3g\n", r.status.c_str(), r.evaluations, r.objective);
+      for (std::size_t i = 0; i < vars.size(); ++i) {
+        out["fitted"][cal_vars[i]] = r.values[i];
+        std::printf("  %-10s %.6g (start %.6g)\n", cal_vars[i].c_str(), r.values[i], als::gain_value(c.loop, vars[i]));
+      }
+      for (std::size_t k = 0; k < targets.size(); ++k) {
+        out["targets"].push_back({{"figure", targets[k].figure}, {"target", targets[k].value},
+                                  {"achieved", r.achieved[k]}, {"residual", r.residuals[k]}});
+        std::printf("  %-22s target %9.4g  achieved %9.4g  residual %+9.3g\n", targets[k].figure.c_str(),
+                    targets[k].value, r.achieved[k], r.residuals[k]);
+      }
+      if (!cal_json.empty()) als::io::write_text_file(cal_json, out.dump(2) + "\n");
     } else if (pareto_cmd->parsed()) {
       if (par_nrf) par_opts.overrides.push_back("noise_filter.enabled=true");
       const auto c = par_opts.load();
