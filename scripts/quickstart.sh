@@ -4,15 +4,16 @@
 #         loopback in real time (two aircraft on a glide path to touchdown),
 #         a progress line every second, round trips and costs at the end
 #   test  every test (ctest, two at a time)
+#   reproduce  the paper's tables and figures into out/reproduction (REPORT.md, PNG, SVG)
 # Works on a fresh Debian 12 machine; uses sudo for apt-get when not root.
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 root=$PWD
 
-usage() { echo "usage: $0 run|test" >&2; exit 2; }
+usage() { echo "usage: $0 run|test|reproduce" >&2; exit 2; }
 [ $# -eq 1 ] || usage
-case "$1" in run|test) ;; *) usage ;; esac
+case "$1" in run|test|reproduce) ;; *) usage ;; esac
 
 packages=(
   cmake ninja-build g++ python3
@@ -20,6 +21,7 @@ packages=(
   libspdlog-dev libboost-dev libsystemd-dev pkg-config cyclonedds-dev cyclonedds-tools
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev fastddsgen   # the cross-vendor test's Fast DDS peer
+  gnuplot-nox                  # the reproduction's figures
 )
 
 missing=()
@@ -57,4 +59,7 @@ run_loop() {
 case "$1" in
   run)  run_loop ;;
   test) ctest --preset release ;;
+  reproduce)
+    python3 tools/reproduce/reproduce.py --study build/release/tools/als-study/als-study --out out/reproduction
+    echo "report: $root/out/reproduction/REPORT.md" ;;
 esac

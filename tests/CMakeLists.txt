@@ -28,6 +28,15 @@ gtest_discover_tests(als_runtime_tests DISCOVERY_TIMEOUT 60)
 # The CLI end to end: a CSV reproduced by an independent implementation of
 # model.md, and the analytic open-loop step.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
+# The paper reproduced: every figure as PNG and SVG, and the report.
+find_program(GNUPLOT gnuplot)
+if(GNUPLOT)
+  add_test(NAME reproduce_paper
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_test.py
+            ${PROJECT_SOURCE_DIR}/tools/reproduce/reproduce.py $<TARGET_FILE:als-study>)
+  set_tests_properties(reproduce_paper PROPERTIES TIMEOUT 300)
+endif()
+
 add_test(NAME study_cli_reproduces_model
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/independent_model.py $<TARGET_FILE:als-study>)
 

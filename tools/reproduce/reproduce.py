@@ -1,0 +1,210 @@
+#!/usr/bin/env python3
+"""Reproduce the paper's results with one command: every figure (PNG and SVG,
+through gnuplot) and a report that sets our numbers beside the paper's and
+says where they cannot agree.
+
+usage: reproduce.py --study PATH/als-study --out DIR
+
+All numbers come from als-study (libals); this script only orchestrates,
+plots and writes the report.
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+
+
+def run(cmd, **kw):
+    r = subprocess.run(cmd, capture_output=True, text=True, **kw)
+    if r.returncode != 0:
+        sys.exit(f"reproduce: {' '.join(cmd)} failed:\n{r.stderr}")
+    return r.stdout
+
+
+def progress(msg):
+    print(f"reproduce: {msg}", file=sys.stderr, flush=True)
+
+
+def gnuplot(out, name, title, body):
+    """Renders one figure as PNG and SVG."""
+    for term, ext in (("pngcairo size 1000,650 font 'Sans,10'", "png"), ("svg size 1000,650 font 'Sans,10'", "svg")):
+        script = (f"set terminal {term} noenhanced\nset output '{out}/{name}.{ext}'\nset title \"{title}\"\n"
+                  f"set grid\n{body}\n")
+        r = subprocess.run(["gnuplot"], input=script, capture_output=True, text=True)
+        if r.returncode != 0:
+            sys.exit(f"reproduce: gnuplot failed for {name}:\n{r.stderr}\n{script}")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--study", required=True)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    out = os.path.abspath(a.out)
+    os.makedirs(out, exist_ok=True)
+    S = a.study
+    d = lambda n: os.path.join(out, n)
+
+    progress("frequency response (Table 1, Figures 5-6)")
+    bode = {}
+    for tag, extra in (("regular", []), ("filter", ["--noise-filter"])):
+        run([S, "bode", *extra, "--csv", d(f"bode-{tag}.csv"), "--json", d(f"bode-{tag}.json")])
+        bode[tag] = json.load(open(d(f"bode-{tag}.json")))
+    for tag, fig in (("regular", "5"), ("filter", "6")):
+        e = bode[tag]["exact"]
+        ol, cl = e["open_loop"], e["closed_loop_reading"]
+        gnuplot(out, f"figure{fig}-bode-{tag}",
+                f"Figure {fig}: closed-loop Bode, {'with' if tag == 'filter' else 'without'} the noise filter",
+                f"""set datafile separator ','
+set logscale x
+set multiplot layout 2,1
+set ylabel '|T| [dB]'
+set arrow 1 from {cl['peak_rad_s']},graph 0 to {cl['peak_rad_s']},graph 1 nohead dt 2
+set arrow 2 from {cl['bandwidth_rad_s']},graph 0 to {cl['bandwidth_rad_s']},graph 1 nohead dt 3
+set label 1 sprintf('peak %.2f dB', {cl['peak_db']}) at {cl['peak_rad_s']},graph 0.9 offset 1,0
+set label 2 sprintf('bandwidth %.3f rad/s', {cl['bandwidth_rad_s']}) at {cl['bandwidth_rad_s']},graph 0.75 offset 1,0
+plot '{d(f"bode-{tag}.csv")}' skip 1 using 1:2 with lines lw 2 title 'exact C (zI - A)^-1 B', \\
+     '' skip 1 every 8 using 1:6 with points pt 6 title 'sinusoid sweeps'
+unset arrow; unset label
+set xlabel 'frequency [rad/s]'
+set ylabel 'phase [deg]'
+set arrow 3 from {cl['phase_crossover_rad_s'] if 'phase_crossover_rad_s' in cl else ol['phase_crossover_rad_s']},graph 0 to {ol['phase_crossover_rad_s']},graph 1 nohead dt 2
+set label 3 sprintf('closed-loop GM %.2f dB, PM %.1f deg; open-loop GM %.2f dB, PM %.1f deg', {cl['gain_margin_db']}, {cl['phase_margin_deg']}, {ol['gain_margin_db']}, {ol['phase_margin_deg']}) at graph 0.02,graph 0.1
+plot '{d(f"bode-{tag}.csv")}' skip 1 using 1:3 with lines lw 2 title 'exact', '' skip 1 every 8 using 1:7 with points pt 6 title 'sweeps'
+unset multiplot""")
+
+    progress("optimisation (Tables 3-5) and the Pareto front")
+    opt = {}
+    for name, args in (("turbulence-filter", ["--cost", "turbulence", "--noise-filter", "--max-iterations", "400"]),
+                       ("step-filter", ["--cost", "step", "--noise-filter", "--max-iterations", "400"]),
+                       ("step-regular", ["--cost", "step", "--max-iterations", "400"]),
+                       ("turbulence-filter-nlopt", ["--cost", "turbulence", "--noise-filter", "--method", "nlopt"])):
+        run([S, "optimize", *args, "--json", d(f"optimize-{name}.json")])
+        opt[name] = json.load(open(d(f"optimize-{name}.json")))
+    run([S, "pareto", "--noise-filter", "--points", "11", "--csv", d("pareto.csv")])
+    gnuplot(out, "pareto", "Pareto front of the combined cost (noise filter, constrained), w = 0..1",
+            f"""set datafile separator ','
+set xlabel 'J_turb, eq 12 [m^2 s]'
+set ylabel 'J_step, eq 13 [m^2 s]'
+plot '{d("pareto.csv")}' skip 1 using 2:3 with linespoints pt 7 title 'constrained optimum per weight', \\
+     '' skip 1 using 2:3:(sprintf('w=%.1f', $1)) with labels offset 2,0.5 notitle""")
+
+    progress("time responses (Figures 7, 9-11, 14, 15)")
+    def sim(name, scenario, *extra):
+        run([S, "simulate", "--scenario", scenario, "--duration", "60", "--csv", d(f"{name}.csv"), *extra])
+    tf = opt["turbulence-filter"]["optimum"]
+    sf = opt["step-filter"]["optimum"]
+    sim("turbulence-regular", "turbulence")
+    sim("turbulence-filter", "turbulence", "--noise-filter")
+    sim("turbulence-filter-optimal", "turbulence", "--noise-filter", "--set", f"controller.kd_s={tf['kd']}",
+        "--set", f"controller.ki_s={tf['ki']}")
+    sim("noise-regular", "turbulence", "--turbulence", "off")
+    sim("noise-filter", "turbulence", "--turbulence", "off", "--noise-filter")
+    sim("step-filter", "step", "--noise-filter")
+    sim("step-filter-optimal", "step", "--noise-filter", "--set", f"controller.kd_s={sf['kd']}",
+        "--set", f"controller.ki_s={sf['ki']}")
+    cols = "set datafile separator ','\nset xlabel 'time [s]'\n"
+    for fig, name, what in (("7", "turbulence-regular", "without the noise filter"),
+                            ("11", "turbulence-filter", "with the noise filter"),
+                            ("14", "turbulence-filter-optimal", "with the noise filter, turbulence-optimal KD, KI")):
+        gnuplot(out, f"figure{fig}-{name}", f"Figure {fig}: turbulence response {what}",
+                cols + f"set ylabel 'altitude, error [m]'\nplot '{d(name + '.csv')}' skip 1 using 1:3 with lines lw 2 "
+                f"title 'altitude z', '' skip 1 using 1:6 with lines title 'error e'")
+    gnuplot(out, "figures9-10-control-noise", "Figures 9-10: radar noise in the pitch command, without and with the filter",
+            cols + f"set ylabel 'pitch command [rad], noise [m]'\nplot '{d('noise-regular.csv')}' skip 1 using 1:12 "
+            f"with lines lc rgb 'gray' title 'radar noise [m]', '' skip 1 using 1:10 with lines lw 2 title "
+            f"'command, no filter (Fig 9)', '{d('noise-filter.csv')}' skip 1 using 1:10 with lines lw 2 title "
+            f"'command, with filter (Fig 10)'")
+    gnuplot(out, "figure15-step", "Figure 15: step response with the noise filter, original vs optimal gains",
+            cols + f"set ylabel 'altitude [m]'\nplot '{d('step-filter.csv')}' skip 1 using 1:3 with lines lw 2 title "
+            f"'original KD 1, KI 15', '{d('step-filter-optimal.csv')}' skip 1 using 1:3 with lines lw 2 title "
+            f"sprintf('step-optimal KD %.2f, KI %.1f', {sf['kd']}, {sf['ki']})")
+
+    progress("surfaces (Figures 12-13), both cores")
+    run([S, "surface", "--noise-filter", "--csv", d("figure12.csv")])
+    run([S, "surface", "--noise-filter", "--x", "alpha:0.1:1.5:29", "--y", "beta:0.01:0.15:29", "--csv", d("figure13.csv")])
+    for fig, xl, yl in (("12", "KI [s]", "KD [s]"), ("13", "alpha [-]", "beta [-]")):
+        gnuplot(out, f"figure{fig}-surface", f"Figure {fig}: turbulence cost J_turb (eq 12) over {xl} x {yl}, noise filter; x = unstable",
+                f"""set datafile separator ','
+set datafile missing ''
+set xlabel '{xl}'
+set ylabel '{yl}'
+set cblabel 'J_turb [m^2 s]'
+set logscale cb
+set view map
+plot '{d(f"figure{fig}.csv")}' skip 1 using 1:2:($4 == 1 ? $5 : 1/0) with points pt 5 ps 1.6 palette notitle, \\
+     '' skip 1 using 1:($3 == 1 && $4 == 0 ? $2 : 1/0) with points pt 2 lc rgb 'red' title 'unstable', \\
+     '' skip 1 using 1:($3 == 0 ? $2 : 1/0) with points pt 1 lc rgb 'black' title 'refused (KI = 0)'""")
+
+    progress("calibration to Table 1")
+    run([S, "calibrate", "--vars", "k0,kp,omega_c,alpha,beta", "--max-evaluations", "2000",
+         "--target", "cl_gain_margin_db=4.2", "--target", "cl_phase_margin_deg=40",
+         "--target", "bandwidth_rad_s=1.1", "--target", "peak_db=2.5", "--json", d("calibration-table1.json")])
+    cal = json.load(open(d("calibration-table1.json")))
+
+    progress("report")
+    run([S, "summary", "--json", d("summary.json")])
+    sm = json.load(open(d("summary.json")))
+    br, bf = bode["regular"]["exact"], bode["filter"]["exact"]
+    r = []
+    r.append("# Roemer (1990) reproduced\n")
+    r.append("Generated by `tools/reproduce/reproduce.py` from `als-study` (libals). Every number below is computed "
+             "here; the paper's are quoted from its text. model.md explains the readings.\n")
+    r.append("## Table 1: closed-loop Bode figures\n")
+    r.append("| | paper, regular | ours, regular | paper, filter | ours, filter |\n|---|---|---|---|---|")
+    cl = lambda b, k: b["closed_loop_reading"][k]
+    r.append(f"| gain margin (closed-loop reading) | 4.2 dB | {cl(br,'gain_margin_db'):.2f} dB | 4.3 dB | {cl(bf,'gain_margin_db'):.2f} dB |")
+    r.append(f"| phase margin (closed-loop reading) | 40° | {cl(br,'phase_margin_deg'):.1f}° | 4?° (OCR) | {cl(bf,'phase_margin_deg'):.1f}° |")
+    r.append(f"| bandwidth | 1.1 rad/s | {cl(br,'bandwidth_rad_s'):.3f} rad/s | 1.2 rad/s | {cl(bf,'bandwidth_rad_s'):.3f} rad/s |")
+    r.append(f"| maximum gain | 2.5 dB | {cl(br,'peak_db'):.2f} dB | 3.0 dB | {cl(bf,'peak_db'):.2f} dB |")
+    r.append(f"| open-loop GM / PM | — | {br['open_loop']['gain_margin_db']:.2f} dB / {br['open_loop']['phase_margin_deg']:.1f}° | — | "
+             f"{bf['open_loop']['gain_margin_db']:.2f} dB / {bf['open_loop']['phase_margin_deg']:.1f}° |\n")
+    r.append("The default parameter set is model.md's (fitted so every gain pair of Tables 4–5 stays stable); it does "
+             "not meet Table 1. `als-study calibrate` finds a set that meets all four regular-loop numbers (see the "
+             "README), and model.md shows why Table 1 cannot be four open-loop and closed-loop figures of one loop.\n")
+    r.append("Calibrated to Table 1's regular column (`als-study calibrate`, fitting "
+             + ", ".join(f"{k} = {v:.4g}" for k, v in cal["fitted"].items()) + f"; {cal['status']}, "
+             f"{cal['evaluations']} evaluations):\n")
+    r.append("| figure | target | achieved |\n|---|---|---|")
+    for t in cal["targets"]:
+        r.append(f"| {t['figure']} | {t['target']:g} | {t['achieved']:.4f} |")
+    r.append("")
+    rs, fs = sm["regular"]["step"], sm["noise_filter"]["step"]
+    r.append("## Table 2: step response\n")
+    r.append("| | paper, regular | ours, regular | paper, filter | ours, filter |\n|---|---|---|---|---|")
+    r.append(f"| overshoot | 5.0 % | {rs['overshoot_pct']:.1f} % | 8.0 % | {fs['overshoot_pct']:.1f} % |")
+    r.append(f"| rise time | 5.0 s | 10–90 % {rs['rise_10_90_s']:.2f} s, 0–100 % {rs['rise_0_100_s']:.2f} s, to peak {rs['time_to_peak_s']:.2f} s | 5.0 s | "
+             f"{fs['rise_10_90_s']:.2f} / {fs['rise_0_100_s']:.2f} / {fs['time_to_peak_s']:.2f} s |")
+    r.append(f"| settling (±5 %) | 20 s | {rs['settling_5pct_s']:.2f} s | 25 s | {fs['settling_5pct_s']:.2f} s |\n")
+    r.append("A type-2 loop must overshoot (model.md): 5 % overshoot with a 5 s rise and a 1.1 rad/s bandwidth "
+             "describe different loops, so Table 2 is not reproducible together with Table 1.\n")
+    r.append("## Turbulence costs (eq 12)\n")
+    ratio = sm["turbulence_cost_ratio_filter_over_regular"]
+    t = opt["turbulence-filter"]
+    n = opt["turbulence-filter-nlopt"]
+    r.append(f"- The filter raises the turbulence response: J_turb filter / regular = {ratio:.2f} (paper: \"almost a factor of 2\").")
+    r.append(f"- Steepest descent of J_turb over KD, KI with the filter: {t['initial_cost']:.4g} → {t['final_cost']:.4g} m²·s, "
+             f"ratio {t['ratio']:.3f} (paper: 401.4 → 210.7, 0.525), at KD = {t['optimum']['kd']:.2f} s, KI = {t['optimum']['ki']:.2f} s "
+             f"(paper, Table 4 case 2: KD 9.24, KI 0.91); stop: {t['stop_reason']}. Absolute costs depend on disturbance "
+             "magnitudes the paper does not give: compare ratios.")
+    r.append(f"- The same with margins kept (NLopt, GM ≥ 6 dB, PM ≥ 30°, overshoot ≤ 40 %): ratio {n['ratio']:.3f} at "
+             f"KD = {n['optimum']['kd']:.2f} s, KI = {n['optimum']['ki']:.2f} s, overshoot {n['overshoot_pct']:.1f} %.\n")
+    r.append("## Table 3: step-optimal gains (eq 13)\n")
+    sr, sfo = opt["step-regular"], opt["step-filter"]
+    r.append("| | paper | ours (steepest descent) |\n|---|---|---|")
+    r.append(f"| regular | KD 1.45, KI 16.?5 (OCR) | KD {sr['optimum']['kd']:.2f}, KI {sr['optimum']['ki']:.1f} (stop: {sr['stop_reason']}) |")
+    r.append(f"| filter | KD 1.32, KI 29.52 | KD {sfo['optimum']['kd']:.2f}, KI {sfo['optimum']['ki']:.1f} (stop: {sfo['stop_reason']}) |\n")
+    r.append("The step cost keeps falling as KI grows (model.md), so where a descent stops is set by its step rule "
+             f"and stopping rule: ours is in `optimize-step-*.json` (\"rule\").\n")
+    r.append("## Figures\n")
+    for f in sorted(os.listdir(out)):
+        if f.endswith(".png"):
+            r.append(f"- `{f}` (and `.svg`)")
+    open(d("REPORT.md"), "w").write("\n".join(r) + "\n")
+    progress(f"done: {d('REPORT.md')}")
+
+
+if __name__ == "__main__":
+    main()
