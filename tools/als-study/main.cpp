@@ -122,12 +122,14 @@ nlohmann::json figures_json(const als::LoopFigures& f) {
           {"closed_loop_reading",
            {{"gain_margin_db", f.cl_gain_margin_db}, {"phase_crossover_rad_s", f.cl_phase_crossover_rad_s},
             {"phase_margin_deg", f.cl_phase_margin_deg}, {"gain_crossover_rad_s", f.cl_gain_crossover_rad_s},
-            {"bandwidth_rad_s", f.bandwidth_rad_s}, {"peak_db", f.peak_db}, {"peak_rad_s", f.peak_rad_s}}}};
+            {"bandwidth_rad_s", f.bandwidth_rad_s}, {"peak_db", f.peak_db}, {"max_gain_db", f.peak_db},
+            {"peak_rad_s", f.peak_rad_s}}}};
 }
 
 // Bode analysis, two ways: the linearised loop (exact) and sinusoid sweeps of
 // the simulation (the paper's), on the same grid; figures from each.
-nlohmann::json bode(const als::LoopConfig& c, std::size_t sweep_points, const std::string& csv_path) {
+nlohmann::json bode(const als::LoopConfig& c, std::size_t sweep_points, const std::string& csv_path,
+                    const std::string& method) {
   const auto& p = c.loop;
   const auto exact = als::loop_figures(p);
   nlohmann::json out;
@@ -135,7 +137,7 @@ nlohmann::json bode(const als::LoopConfig& c, std::size_t sweep_points, const st
   out["exact"] = figures_json(exact);
   const auto T = als::linearize(p, als::LoopCut::kClosed);
   for (const auto& z : T.poles()) out["poles"].push_back({{"re", z.real()}, {"im", z.imag()}, {"abs", std::abs(z)}});
-  if (!exact.stable) return out;  // an unstable loop has no figures, swept or not
+  if (!exact.stable || method == "exact") return out;  // an unstable loop has no figures, swept or not
   const auto L = als::linearize(p, als::LoopCut::kOpen);
   const auto w = als::log_grid(0.02, 20.0, sweep_points);
   std::vector<std::complex<double>> te, le, ts, ls;
@@ -175,9 +177,16 @@ void print_bode(const nlohmann::json& b) {
     return;
   }
   std::printf("stable: largest |pole| %.6f\n", e["spectral_radius"].get<double>());
-  std::printf("%-44s %12s %14s\n", "", "exact", "sweep");
+  const bool swept = b.contains("sweep");
+  std::printf("%-44s %12s %14s\n", "", "exact", swept ? "sweep" : "");
   auto row = [&](const char* label, const char* group, const char* key, const char* fmt) {
-    print_row(label, 44, e, b["sweep"], group, key, fmt, 12);
+    if (swept) {
+      print_row(label, 44, e, b["sweep"], group, key, fmt, 12);
+      return;
+    }
+    char a[32];
+    std::snprintf(a, sizeof a, fmt, e[group][key].get<double>());
+    std::printf("%-44s %12s\n", label, a);
   };
   row("open-loop gain margin [dB]", "open_loop", "gain_margin_db", "%.2f");
   row("  at phase crossover [rad/s]", "open_loop", "phase_crossover_rad_s", "%.3f");
@@ -188,8 +197,9 @@ void print_bode(const nlohmann::json& b) {
   row("closed-loop peak [dB]", "closed_loop_reading", "peak_db", "%.2f");
   row("  at [rad/s]", "closed_loop_reading", "peak_rad_s", "%.3f");
   row("bandwidth (-3 dB) [rad/s]", "closed_loop_reading", "bandwidth_rad_s", "%.3f");
-  std::printf("sweeps vs exact response: worst relative difference %.2g\n",
-              b["sweep_vs_exact_worst_relative_difference"].get<double>());
+  if (swept)
+    std::printf("sweeps vs exact response: worst relative difference %.2g\n",
+                b["sweep_vs_exact_worst_relative_difference"].get<double>());
 }
 
 // The paper's optimisation (Tables 3–5): steepest descent of a cost over the
@@ -279,6 +289,28 @@ als::Axis parse_axis(const std::string& spec) {
   }
 }
 
+// Step metrics of one loop, keys with units (issue 3).
+nlohmann::json step_json(const als::LoopConfig& c, double duration_s) {
+  auto sp = c.scenario;
+  sp.duration_s = duration_s;
+  als::ClosedLoop loop(als::make_scenario(als::Scenario::kStep, c.loop, sp));
+  std::vector<double> z;
+  loop.run(static_cast<std::uint64_t>(std::llround(duration_s / c.loop.ground.dt_s)) + 1,
+           [&](const als::ClosedLoop::Sample& x) { z.push_back(x.altitude_m); });
+  const auto m = als::step_metrics(z, c.loop.ground.dt_s, sp.step_height_m);
+  return {{"noise_filter", c.loop.ground.noise_filter_enabled},
+          {"step_height_m", sp.step_height_m},
+          {"duration_s", duration_s},
+          {"overshoot_pct", m.overshoot_pct},
+          {"peak_m", m.peak},
+          {"time_to_peak_s", m.time_to_peak_s},
+          {"rise_time_10_90_s", m.rise_10_90_s},
+          {"rise_time_0_100_s", m.rise_0_100_s},
+          {"settling_time_s", m.settling_s},
+          {"steady_state_error_m", m.steady_state_error},
+          {"cost_eq13_m2s", als::integral_square_error(z, c.loop.ground.dt_s, sp.step_height_m)}};
+}
+
 void print_summary(const nlohmann::json& s) {
   std::printf("als closed loop, offline (model.md defaults), %.0f s, seed %llu\n",
               s["duration_s"].get<double>(), static_cast<unsigned long long>(s["seed"].get<std::uint64_t>()));
@@ -339,6 +371,9 @@ int main(int argc, char** argv) {
   bode_cmd->add_option("--points", sweep_points, "frequencies swept (log-spaced 0.02..20 rad/s)")
       ->check(CLI::Range(10, 2000));
   bode_cmd->add_option("--csv", bode_csv, "write |T|, ∠T, |L|, ∠L (exact and swept) per frequency");
+  std::string bode_method = "both";
+  bode_cmd->add_option("--method", bode_method, "both (default), exact (linearised loop only) or sweep")
+      ->check(CLI::IsMember({"both", "exact", "sweep"}));
   bode_cmd->add_option("--json", bode_json, "write figures and poles as JSON");
 
   auto* opt_cmd = app.add_subcommand("optimize", "steepest descent of a cost over chosen gains (Tables 3-5)");
@@ -411,6 +446,29 @@ int main(int argc, char** argv) {
   cal_cmd->add_flag("--noise-filter", cal_nrf, "with the noise-rejection filter");
   cal_cmd->add_option("--json", cal_json, "write the fitted set and residuals as JSON");
 
+  auto* step_cmd = app.add_subcommand("step", "step-response figures (Table 2) as JSON");
+  CommonOptions step_opts;
+  step_opts.add_to(*step_cmd, false);
+  bool step_nrf = false, step_as_json = false;
+  double step_duration = 60.0;
+  step_cmd->add_flag("--noise-filter", step_nrf, "with the noise-rejection filter");
+  step_cmd->add_option("--duration", step_duration, "record length [s]")->check(CLI::Range(1.0, 1e5));
+  step_cmd->add_flag("--json", step_as_json, "JSON (the default output is JSON too; the flag is accepted for symmetry)");
+
+  auto* cost_cmd = app.add_subcommand("cost", "one cost of the configured loop: eq 12, eq 13 or the combined cost");
+  CommonOptions cost_opts;
+  cost_opts.add_to(*cost_cmd, false);
+  std::string cost_name = "turbulence";
+  double cost_weight = 0.5, cost_horizon = 60.0;
+  bool cost_nrf = false, cost_as_json = false;
+  cost_cmd->add_option("--cost", cost_name, "turbulence, step or combined")
+      ->check(CLI::IsMember({"turbulence", "step", "combined"}));
+  cost_cmd->add_option("--weight", cost_weight, "w of the combined cost (normalised at the configured gains)")
+      ->check(CLI::Range(0.0, 1.0));
+  cost_cmd->add_option("--horizon", cost_horizon, "T of eqs 12-13 [s]");
+  cost_cmd->add_flag("--noise-filter", cost_nrf, "with the noise-rejection filter");
+  cost_cmd->add_flag("--json", cost_as_json, "JSON (the default output is JSON too)");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -431,7 +489,7 @@ int main(int argc, char** argv) {
       else std::cout << als::loop_parameter_table().to_json(c).dump(2) << "\n";
     } else if (bode_cmd->parsed()) {
       const auto c = bode_opts.load();
-      const auto b = bode(c, sweep_points, bode_csv);
+      const auto b = bode(c, sweep_points, bode_csv, bode_method);
       print_bode(b);
       if (!bode_json.empty()) {
         als::io::write_text_file(bode_json, b.dump(2) + "\n");
@@ -483,6 +541,33 @@ int main(int argc, char** argv) {
                     std::string(als::to_string(x.gain)).c_str(), best->x, std::string(als::to_string(y.gain)).c_str(),
                     best->y);
       std::printf("\n");
+    } else if (step_cmd->parsed()) {
+      if (step_nrf) step_opts.overrides.push_back("noise_filter.enabled=true");
+      std::printf("%s\n", step_json(step_opts.load(), step_duration).dump(2).c_str());
+    } else if (cost_cmd->parsed()) {
+      if (cost_nrf) cost_opts.overrides.push_back("noise_filter.enabled=true");
+      const auto c = cost_opts.load();
+      als::CostSettings cs;
+      cs.horizon_s = cost_horizon;
+      cs.seed = c.scenario.seed;
+      cs.weight = cost_weight;
+      cs.validate();
+      const double jt = als::turbulence_cost(c.loop, cs), js = als::step_cost(c.loop, cs);
+      nlohmann::json out = {{"cost", cost_name}, {"horizon_s", cost_horizon}, {"seed", cs.seed},
+                            {"stable", als::is_stable(c.loop)}, {"turbulence_cost_m2s", jt}, {"step_cost_m2s", js}};
+      if (cost_name == "combined") {
+        // Normalised by the original gains (model.md's set, same filter setting): J_turb,0 and J_step,0.
+        als::ClosedLoop::Params original;
+        original.ground.noise_filter_enabled = c.loop.ground.noise_filter_enabled;
+        cs.turbulence_norm = als::turbulence_cost(original, cs);
+        cs.step_norm = als::step_cost(original, cs);
+        out["weight"] = cost_weight;
+        out["turbulence_norm_m2s"] = cs.turbulence_norm;
+        out["step_norm_m2s"] = cs.step_norm;
+        out["combined_cost"] = als::combined_cost(c.loop, cs);
+      }
+      out["value"] = cost_name == "turbulence" ? jt : cost_name == "step" ? js : out["combined_cost"].get<double>();
+      std::printf("%s\n", out.dump(2).c_str());
     } else if (cal_cmd->parsed()) {
       if (cal_nrf) cal_opts.overrides.push_back("noise_filter.enabled=true");
       const auto c = cal_opts.load();
