@@ -5,6 +5,7 @@
 #include "als/analysis/frequency_response.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -126,6 +127,36 @@ TEST(FrequencyResponse, TheCommandLimitMakesTheLoopNonlinear) {
   auto p = params(false);
   p.ground.controller.limit_enabled = true;
   EXPECT_THROW(linearize(p, LoopCut::kClosed), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace als
+
+namespace als {
+namespace {
+
+TEST(FrequencyResponse, MarginsOfATextbookLoop) {
+  // L(s) = 2 / (s (s + 1)(s + 2)): ∠L = −180° at ω = √2, where |L| = 2/(√2 √3 √6)
+  // = 1/3, so GM = 20 log10 3 = 9.542 dB. The gain crossover solves
+  // ω² (ω² + 1)(ω² + 4) = 4 (ω = 0.7494), PM = 180° − 90° − atan ω − atan(ω/2).
+  const auto w = log_grid(0.01, 100.0, 20000);
+  std::vector<std::complex<double>> l, t;
+  for (double x : w) {
+    const std::complex<double> s(0.0, x);
+    const auto L = 2.0 / (s * (s + 1.0) * (s + 2.0));
+    l.push_back(L);
+    t.push_back(L / (1.0 + L));
+  }
+  const auto f = figures_from(to_bode(w, t, 180.0), to_bode(w, l, 0.0));
+  EXPECT_NEAR(f.phase_crossover_rad_s, std::sqrt(2.0), 1e-3);
+  EXPECT_NEAR(f.gain_margin_db, 20.0 * std::log10(3.0), 1e-3);
+  double lo = 0.1, hi = 2.0;  // bisection for the gain crossover
+  for (int i = 0; i < 100; ++i) {
+    const double m = 0.5 * (lo + hi);
+    (m * m * (m * m + 1) * (m * m + 4) > 4.0 ? hi : lo) = m;
+  }
+  EXPECT_NEAR(f.gain_crossover_rad_s, lo, 1e-3);
+  EXPECT_NEAR(f.phase_margin_deg, 90.0 - (std::atan(lo) + std::atan(lo / 2.0)) * 180.0 / std::numbers::pi, 0.01);
 }
 
 }  // namespace
