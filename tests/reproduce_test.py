@@ -27,11 +27,12 @@ def main():
                 print(("ok: " if ok else "FAIL: ") + f"{f}.{ext}")
                 failures += 0 if ok else 1
         report = open(os.path.join(out, "REPORT.md")).read() if os.path.exists(os.path.join(out, "REPORT.md")) else ""
-        for needle in ("## Table 1", "## Table 2", "## Table 3", "ratio 0.", "| cl_gain_margin_db | 4.2 | 4.2"):
+        for needle in ("## Table 1", "## Table 2", "## Table 3", "## Tables 4–5", "ratio 0.",
+                       "| cl_gain_margin_db | 4.2 | 4.2"):
             ok = needle in report
             print(("ok: " if ok else "FAIL: ") + f"report has '{needle}'")
             failures += 0 if ok else 1
-    total = len(FIGURES) * 2 + 5 + 1
+    total = len(FIGURES) * 2 + 6 + 1
     print(f"{total - failures} passed, {failures} failed")
     return 1 if failures else 0
 

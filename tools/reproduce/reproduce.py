@@ -144,6 +144,17 @@ plot '{d(f"figure{fig}.csv")}' skip 1 using 1:2:($4 == 1 ? $5 : 1/0) with points
          "--target", "bandwidth_rad_s=1.1", "--target", "peak_db=2.5", "--json", d("calibration-table1.json")])
     cal = json.load(open(d("calibration-table1.json")))
 
+    progress("Tables 4-5: the paper's eight gain cases")
+    cases = [(1, 1.0, 15.0, "very poor", "good"), (2, 9.24, 0.91, "very good", "very poor"),
+             (3, 1.32, 29.52, "very poor", "very good"), (4, 4.0, 21.0, "good", "good"),
+             (5, 2.0, 5.0, "poor", "very poor"), (6, 8.0, 25.0, "good", "poor"),
+             (7, 3.0, 10.0, "good", "good"), (8, 7.0, 10.0, "good", "poor")]
+    case_costs = []
+    for c, kd, ki, pt, ps in cases:
+        j = json.loads(run([S, "cost", "--cost", "turbulence", "--noise-filter", "--set", f"controller.kd_s={kd}",
+                            "--set", f"controller.ki_s={ki}"]))
+        case_costs.append((c, kd, ki, pt, ps, j["stable"], j["turbulence_cost_m2s"], j["step_cost_m2s"]))
+
     progress("report")
     run([S, "summary", "--json", d("summary.json")])
     sm = json.load(open(d("summary.json")))
@@ -198,6 +209,32 @@ plot '{d(f"figure{fig}.csv")}' skip 1 using 1:2:($4 == 1 ? $5 : 1/0) with points
     r.append(f"| filter | KD 1.32, KI 29.52 | KD {sfo['optimum']['kd']:.2f}, KI {sfo['optimum']['ki']:.1f} (stop: {sfo['stop_reason']}) |\n")
     r.append("The step cost keeps falling as KI grows (model.md), so where a descent stops is set by its step rule "
              f"and stopping rule: ours is in `optimize-step-*.json` (\"rule\").\n")
+    r.append("## Tables 4–5: the paper's gain cases (noise filter)\n")
+    r.append("Each case's KD, KI evaluated here; rank 1 = lowest cost of the eight. The paper grades each "
+             "case in words only.\n")
+    by_t = sorted(case_costs, key=lambda x: x[6])
+    by_s = sorted(case_costs, key=lambda x: x[7])
+    r.append("| case | KD [s] | KI [s] | paper: turbulence | J_turb [m²·s] (rank) | paper: step | J_step [m²·s] (rank) |")
+    r.append("|---|---|---|---|---|---|---|")
+    for c in case_costs:
+        rt = by_t.index(c) + 1
+        rs_ = by_s.index(c) + 1
+        st = "" if c[5] else " (unstable)"
+        r.append(f"| {c[0]} | {c[1]:g} | {c[2]:g} | {c[3]} | {c[6]:.4f} ({rt}){st} | {c[4]} | {c[7]:.4f} ({rs_}) |")
+    grade = {"very good": 1, "good": 2, "poor": 3, "very poor": 4}
+    def agree(col_word, col_cost):
+        pairs = ok = 0
+        for a in case_costs:
+            for b in case_costs:
+                if grade[a[col_word]] < grade[b[col_word]]:
+                    pairs += 1
+                    ok += a[col_cost] < b[col_cost]
+        return ok, pairs
+    at, pt_ = agree(3, 6)
+    as_, ps_ = agree(4, 7)
+    r.append(f"\nOf the pairs of cases the paper grades differently, our costs order {at} of {pt_} the same way "
+             f"for turbulence and {as_} of {ps_} for the step. The paper's grades come from its own disturbances "
+             "and horizon, which it does not give.\n")
     r.append("## Figures\n")
     for f in sorted(os.listdir(out)):
         if f.endswith(".png"):
