@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <cstdio>
+
+#include <unistd.h>
 #include <iostream>
 #include <optional>
 #include <thread>
@@ -33,6 +35,10 @@
 namespace {
 
 using als::DisturbanceOverride;
+
+// Progress lines for long work go to a terminal only: piped or redirected,
+// the tool stays quiet on stderr.
+bool progress_wanted() { return isatty(fileno(stderr)) != 0; }
 
 struct CommonOptions {
   std::optional<std::string> config_path;
@@ -248,6 +254,7 @@ nlohmann::json optimize(const als::LoopConfig& c, const std::string& cost_name, 
     return out;
   }
   const auto r = als::steepest_descent(start, cost, ds, [&](int it, double j, const std::vector<double>& x) {
+    if (!progress_wanted()) return;
     std::fprintf(stderr, "als-study optimize: iteration %d, J = %.6g,", it, j);
     for (std::size_t i = 0; i < x.size(); ++i) std::fprintf(stderr, " %s = %.4g", vars[i].c_str(), x[i]);
     std::fprintf(stderr, "\n");
@@ -391,6 +398,9 @@ int main(int argc, char** argv) {
   opt_cmd->add_option("--horizon", opt_horizon, "T of eqs 12-13 [s]");
   opt_cmd->add_option("--max-iterations", opt_iterations, "stop after this many steps")->check(CLI::Range(1, 100000));
   opt_cmd->add_flag("--noise-filter", opt_nrf, "with the noise-rejection filter");
+  std::vector<double> opt_start;
+  opt_cmd->add_option("--start", opt_start, "start values of --vars, in their units (e.g. 1,15 for kd,ki)")
+      ->delimiter(',');
   opt_cmd->add_option("--json", opt_json, "write the result as JSON");
   std::string opt_method = "descent";
   als::ConstraintSettings constraints;
@@ -497,7 +507,14 @@ int main(int argc, char** argv) {
       if (!b["exact"]["stable"].get<bool>()) return 3;
     } else if (opt_cmd->parsed()) {
       if (opt_nrf) opt_opts.overrides.push_back("noise_filter.enabled=true");
-      const auto c = opt_opts.load();
+      auto c = opt_opts.load();
+      if (!opt_start.empty()) {
+        if (opt_start.size() != opt_vars.size())
+          throw std::invalid_argument("--start has " + std::to_string(opt_start.size()) + " values for " +
+                                      std::to_string(opt_vars.size()) + " --vars");
+        for (std::size_t i = 0; i < opt_vars.size(); ++i) als::gain_ref(c.loop, als::parse_gain(opt_vars[i])) = opt_start[i];
+        c.loop.validate();
+      }
       const auto r = optimize(c, opt_cost, opt_vars, opt_weight, opt_horizon, opt_iterations, opt_method, constraints);
       std::printf("%s\n", r.dump(2).c_str());
       if (!opt_json.empty()) {
@@ -514,8 +531,16 @@ int main(int argc, char** argv) {
       const als::CostFunction j = [&](const als::ClosedLoop::Params& p) {
         return surf_cost == "step" ? als::step_cost(p, cs) : als::turbulence_cost(p, cs);
       };
-      std::fprintf(stderr, "als-study surface: %zu x %zu points on %u threads\n", x.points, y.points, surf_threads);
-      const auto pts = als::cost_surface(c.loop, j, x, y, surf_threads);
+      if (progress_wanted())
+        std::fprintf(stderr, "als-study surface: %zu x %zu points on %u threads\n", x.points, y.points, surf_threads);
+      std::size_t last_pct = 0;
+      const auto pts = als::cost_surface(c.loop, j, x, y, surf_threads, [&](std::size_t done, std::size_t total) {
+        const std::size_t pct = done * 100 / total;
+        if (progress_wanted() && pct >= last_pct + 10) {
+          std::fprintf(stderr, "als-study surface: %zu %% (%zu of %zu points)\n", pct, done, total);
+          last_pct = pct;
+        }
+      });
       std::string text = std::string(als::to_string(x.gain)) + "," + std::string(als::to_string(y.gain)) +
                          ",valid,stable,cost_m2s\n";
       std::size_t unstable = 0, invalid = 0;

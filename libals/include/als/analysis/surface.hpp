@@ -6,6 +6,7 @@
 // that a plot would draw as a wall.
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "als/analysis/cost_functions.hpp"
@@ -29,7 +30,9 @@ struct SurfacePoint {
 };
 
 //! Row-major: point (i, j) at index j * x.points + i. threads ≥ 1.
+//! progress(done, total), when given, is called from the calling thread only.
 std::vector<SurfacePoint> cost_surface(const ClosedLoop::Params& base, const CostFunction& cost, const Axis& x,
-                                       const Axis& y, unsigned threads);
+                                       const Axis& y, unsigned threads,
+                                       const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 }  // namespace als
