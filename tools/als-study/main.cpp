@@ -232,7 +232,7 @@ nlohmann::json optimize(const als::LoopConfig& c, const std::string& cost_name, 
   ds.variables.clear();
   for (const auto& v : vars) ds.variables.push_back(als::parse_gain(v));
   ds.max_iterations = max_iterations;
-  if (method == "nlopt") {
+  if (method == "nlopt" || method == "constrained") {
     auto cons = constraints;
     cons.variables = ds.variables;
     cons.max_evaluations = max_iterations;
@@ -404,8 +404,9 @@ int main(int argc, char** argv) {
   opt_cmd->add_option("--json", opt_json, "write the result as JSON");
   std::string opt_method = "descent";
   als::ConstraintSettings constraints;
-  opt_cmd->add_option("--method", opt_method, "descent (the paper's steepest descent) or nlopt (COBYLA, constrained)")
-      ->check(CLI::IsMember({"descent", "nlopt"}));
+  opt_cmd->add_option("--method", opt_method,
+                      "descent (the paper's steepest descent) or constrained (NLopt COBYLA; also: nlopt)")
+      ->check(CLI::IsMember({"descent", "constrained", "nlopt"}));
   opt_cmd->add_option("--min-gm", constraints.min_gain_margin_db, "nlopt: minimum open-loop gain margin [dB]");
   opt_cmd->add_option("--min-pm", constraints.min_phase_margin_deg, "nlopt: minimum open-loop phase margin [deg]");
   opt_cmd->add_option("--max-overshoot", constraints.max_overshoot_pct, "nlopt: maximum step overshoot [%]");
@@ -440,6 +441,13 @@ int main(int argc, char** argv) {
   surf_cmd->add_option("--threads", surf_threads, "worker threads (default: every core)")->check(CLI::Range(1, 256));
   surf_cmd->add_flag("--noise-filter", surf_nrf, "with the noise-rejection filter");
   surf_cmd->add_option("--csv", surf_csv, "write x, y, valid, stable, cost per point")->required();
+  std::vector<std::string> surf_vars, surf_ranges;
+  std::size_t surf_grid = 0;
+  std::string surf_png;
+  surf_cmd->add_option("--vars", surf_vars, "the two gains, e.g. ki,kd (with --ranges and --grid)")->delimiter(',');
+  surf_cmd->add_option("--ranges", surf_ranges, "their ranges, e.g. 0:15,0:15")->delimiter(',');
+  surf_cmd->add_option("--grid", surf_grid, "points per axis")->check(CLI::Range(2, 1000));
+  surf_cmd->add_option("--png", surf_png, "also draw the surface as a heat map (gnuplot), unstable points marked");
 
   auto* cal_cmd = app.add_subcommand("calibrate", "fit chosen gains to target figures (e.g. Table 1)");
   CommonOptions cal_opts;
@@ -523,6 +531,13 @@ int main(int argc, char** argv) {
     } else if (surf_cmd->parsed()) {
       if (surf_nrf) surf_opts.overrides.push_back("noise_filter.enabled=true");
       const auto c = surf_opts.load();
+      if (!surf_vars.empty() || !surf_ranges.empty() || surf_grid != 0) {
+        // The spelling: --vars ki,kd --ranges 0:15,0:15 --grid N.
+        if (surf_vars.size() != 2 || surf_ranges.size() != 2 || surf_grid == 0)
+          throw std::invalid_argument("--vars A,B --ranges LO:HI,LO:HI --grid N go together (two of each)");
+        surf_x = surf_vars[0] + ":" + surf_ranges[0] + ":" + std::to_string(surf_grid);
+        surf_y = surf_vars[1] + ":" + surf_ranges[1] + ":" + std::to_string(surf_grid);
+      }
       const auto x = parse_axis(surf_x), y = parse_axis(surf_y);
       als::CostSettings cs;
       cs.horizon_s = surf_horizon;
@@ -560,6 +575,22 @@ int main(int argc, char** argv) {
         invalid += pt.valid ? 0 : 1;
       }
       als::io::write_text_file(surf_csv, text);
+      if (!surf_png.empty()) {
+        // gnuplot, run as a program: stable points coloured by cost, the rest marked.
+        const std::string xs(als::to_string(x.gain)), ys(als::to_string(y.gain));
+        const std::string script =
+            "set terminal pngcairo size 1000,700 noenhanced\nset output '" + surf_png + "'\n"
+            "set title '" + surf_cost + " cost over " + xs + " x " + ys + " (x: unstable, +: refused)'\n"
+            "set datafile separator ','\nset datafile missing ''\nset xlabel '" + xs + "'\nset ylabel '" + ys +
+            "'\nset cblabel 'cost [m^2 s]'\nset logscale cb\n"
+            "plot '" + surf_csv + "' skip 1 using 1:2:($4 == 1 ? $5 : 1/0) with points pt 5 ps 1.5 palette notitle, "
+            "'' skip 1 using 1:($3 == 1 && $4 == 0 ? $2 : 1/0) with points pt 2 lc rgb 'red' title 'unstable', "
+            "'' skip 1 using 1:($3 == 0 ? $2 : 1/0) with points pt 1 lc rgb 'black' title 'refused'\n";
+        std::FILE* gp = popen("gnuplot", "w");
+        if (!gp) throw std::runtime_error("cannot run gnuplot for --png (apt-get install gnuplot-nox)");
+        std::fputs(script.c_str(), gp);
+        if (pclose(gp) != 0) throw std::runtime_error("gnuplot failed to draw '" + surf_png + "'");
+      }
       std::printf("surface: %zu points, %zu unstable, %zu refused by the blocks' ranges", pts.size(), unstable, invalid);
       if (best)
         std::printf("; lowest %s cost %.5g m^2 s at %s = %.4g, %s = %.4g", surf_cost.c_str(), best->cost,
