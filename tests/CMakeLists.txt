@@ -50,6 +50,8 @@ foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite coasts-when-
   set_tests_properties(dds_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 300)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
+# Timing-sensitive: alone on the machine, not beside the CPU-heavy tests.
+set_tests_properties(dds_realtime dds_coasts-when-late PROPERTIES RUN_SERIAL TRUE)
 
 add_subdirectory(interop)
 
@@ -58,4 +60,4 @@ add_subdirectory(interop)
 add_test(NAME dds_two_hosts
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/two_hosts_test.py ${PROJECT_BINARY_DIR}
           ${PROJECT_SOURCE_DIR} 110)
-set_tests_properties(dds_two_hosts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+set_tests_properties(dds_two_hosts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)

@@ -164,7 +164,11 @@ def case_realtime(loop):
     # 22 s of real time at 20 Hz, two aircraft, turbulence and radar noise,
     # the tracker coasting on late samples as deployed. Then SIGTERM to the
     # sim mid-run and to the tracker: both stop cleanly.
-    loop.start_tracker(coast=True)
+    # The coast margin is 45 ms here, not the default 25 ms: on this project's
+    # 2-vCPU VMs the sim (the radar) is sometimes woken 15-35 ms late
+    # (README, Latency and jitter: 5 such samples in 10 minutes), which with
+    # 25 ms would coast about once every two minutes whatever the tracker does.
+    loop.start_tracker("--set", "timing.coast_margin_s=0.045", coast=True)
     summary = os.path.join(loop.tmp, "rt.json")
     out = os.path.join(loop.tmp, "rt.csv")
     sim = subprocess.Popen([loop.exe("als-sim"), "--set", f"dds.domain_id={loop.domain}", "--mode", "realtime",

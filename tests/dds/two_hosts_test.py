@@ -93,7 +93,9 @@ def main():
                 tracker = subprocess.Popen(
                     hosts.run_in("a", {**base, **hosts.env("a", multicast)},
                                  [tracker_exe, "--set", f"dds.domain_id={domain}",
-                                  "--set", f"timing.coast_enabled={coast}"]),
+                                  "--set", f"timing.coast_enabled={coast}",
+                                  # 45 ms, not 25: VM wake-ups of the sim reach 15-35 ms (see loop_test.py)
+                                  "--set", "timing.coast_margin_s=0.045"]),
                     stdout=log, stderr=subprocess.STDOUT)
                 out = os.path.join(tmp, f"sim-{mode}.csv")
                 summary = os.path.join(tmp, f"sim-{mode}.json")
