@@ -4,7 +4,7 @@
 #         loopback in real time (two aircraft on a glide path to touchdown),
 #         a progress line every second, round trips and costs at the end
 #   test  every test (ctest, two at a time)
-#   reproduce  the paper's tables and figures into out/reproduction (REPORT.md, PNG, SVG)
+#   reproduce  the paper's tables and figures into out/reproduction (reproduction.md, PNG, SVG)
 # Works on a fresh Debian 12 machine; uses sudo for apt-get when not root.
 set -euo pipefail
 
@@ -60,6 +60,5 @@ case "$1" in
   run)  run_loop ;;
   test) ctest --preset release ;;
   reproduce)
-    python3 tools/reproduce/reproduce.py --study build/release/tools/als-study/als-study --out out/reproduction
-    echo "report: $root/out/reproduction/REPORT.md" ;;
+    build/release/tools/als-study/als-study reproduce --out out/reproduction ;;
 esac

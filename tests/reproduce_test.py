@@ -2,7 +2,7 @@
 """Runs the reproduction into a temporary folder and checks that every figure
 exists as PNG and SVG and that the report holds each table with numbers.
 
-usage: reproduce_test.py reproduce.py als-study
+usage: reproduce_test.py als-study   (runs `als-study reproduce --out TMP`)
 """
 import os
 import subprocess
@@ -15,9 +15,9 @@ FIGURES = ["figure5-bode-regular", "figure6-bode-filter", "figure7-turbulence-re
 
 
 def main():
-    script, study = sys.argv[1], sys.argv[2]
+    study = sys.argv[1]
     with tempfile.TemporaryDirectory() as out:
-        r = subprocess.run([sys.executable, script, "--study", study, "--out", out], capture_output=True, text=True)
+        r = subprocess.run([study, "reproduce", "--out", out], capture_output=True, text=True)
         print(r.stderr[-2000:])
         failures = 0 if r.returncode == 0 else 1
         for f in FIGURES:
@@ -26,7 +26,8 @@ def main():
                 ok = os.path.exists(p) and os.path.getsize(p) > 2000
                 print(("ok: " if ok else "FAIL: ") + f"{f}.{ext}")
                 failures += 0 if ok else 1
-        report = open(os.path.join(out, "REPORT.md")).read() if os.path.exists(os.path.join(out, "REPORT.md")) else ""
+        report = (open(os.path.join(out, "reproduction.md")).read()
+                  if os.path.exists(os.path.join(out, "reproduction.md")) else "")
         for needle in ("## Table 1", "## Table 2", "## Table 3", "## Tables 4–5", "ratio 0.",
                        "| cl_gain_margin_db | 4.2 | 4.2"):
             ok = needle in report

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include <unistd.h>
 #include <iostream>
@@ -487,10 +488,30 @@ int main(int argc, char** argv) {
   cost_cmd->add_flag("--noise-filter", cost_nrf, "with the noise-rejection filter");
   cost_cmd->add_flag("--json", cost_as_json, "JSON (the default output is JSON too)");
 
+  auto* repro_cmd = app.add_subcommand("reproduce", "the paper reproduced: DIR/reproduction.md and every figure");
+  std::string repro_out = "out/reproduction";
+  repro_cmd->add_option("--out", repro_out, "output folder (created)");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
-    if (simulate->parsed()) {
+    if (repro_cmd->parsed()) {
+      // The driver (tools/reproduce/reproduce.py) calls this same binary for
+      // every number and gnuplot for every figure.
+      std::string script = ALS_REPRODUCE_SOURCE;
+      if (access(script.c_str(), R_OK) != 0) script = ALS_REPRODUCE_INSTALLED;
+      if (access(script.c_str(), R_OK) != 0)
+        throw std::runtime_error("reproduction driver not found (" + std::string(ALS_REPRODUCE_SOURCE) + ", " +
+                                 ALS_REPRODUCE_INSTALLED + ")");
+      char self[4096];
+      const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+      if (n <= 0) throw std::runtime_error("cannot find this program's own path (/proc/self/exe)");
+      self[n] = '\0';
+      const std::string cmd = "python3 '" + script + "' --study '" + std::string(self) + "' --out '" + repro_out + "'";
+      const int rc = std::system(cmd.c_str());
+      if (rc != 0) throw std::runtime_error("reproduction failed (" + cmd + ")");
+      std::printf("reproduction: %s/reproduction.md\n", repro_out.c_str());
+    } else if (simulate->parsed()) {
       const auto scenario = als::parse_scenario(scenario_name);
       const auto c = sim_opts.load();
       const DisturbanceOverride dist{parse_mode(turbulence_mode), parse_mode(noise_mode)};

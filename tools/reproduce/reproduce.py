@@ -239,8 +239,8 @@ plot '{d(f"figure{fig}.csv")}' skip 1 using 1:2:($4 == 1 ? $5 : 1/0) with points
     for f in sorted(os.listdir(out)):
         if f.endswith(".png"):
             r.append(f"- `{f}` (and `.svg`)")
-    open(d("REPORT.md"), "w").write("\n".join(r) + "\n")
-    progress(f"done: {d('REPORT.md')}")
+    open(d("reproduction.md"), "w").write("\n".join(r) + "\n")
+    progress(f"done: {d('reproduction.md')}")
 
 
 if __name__ == "__main__":
