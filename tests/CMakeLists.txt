@@ -21,7 +21,7 @@ add_executable(als_tests
 target_link_libraries(als_tests PRIVATE als::core als::config als::analysis GTest::gtest_main als::warnings)
 gtest_discover_tests(als_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(als_runtime_tests latency_histogram_test.cpp)
+add_executable(als_runtime_tests runtime_test.cpp)
 target_link_libraries(als_runtime_tests PRIVATE als::runtime GTest::gtest_main als::warnings)
 gtest_discover_tests(als_runtime_tests DISCOVERY_TIMEOUT 60)
 

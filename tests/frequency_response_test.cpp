@@ -85,32 +85,26 @@ TEST(FrequencyResponse, FiguresOfTheDefaultSetAreModelMd) {
   // model.md, "Figures of the default set (exact, z-domain)", given to three
   // digits; ours agree to 0.01 dB, 0.06°, 0.0015 rad/s (e.g. GM 9.278 dB where
   // model.md prints 9.27, the filter's peak 3.075 dB where it prints 3.08).
-  const auto r = loop_figures(params(false));
-  ASSERT_TRUE(r.stable);
-  EXPECT_NEAR(r.gain_margin_db, 9.27, 0.01);
-  EXPECT_NEAR(r.phase_crossover_rad_s, 0.846, 0.0015);
-  EXPECT_NEAR(r.phase_margin_deg, 40.9, 0.06);
-  EXPECT_NEAR(r.gain_crossover_rad_s, 0.387, 0.0015);
-  EXPECT_NEAR(r.cl_gain_margin_db, 5.62, 0.01);
-  EXPECT_NEAR(r.cl_phase_margin_deg, 35.3, 0.06);
-  EXPECT_NEAR(r.peak_db, 3.21, 0.01);
-  EXPECT_NEAR(r.peak_rad_s, 0.431, 0.0015);
-  EXPECT_NEAR(r.bandwidth_rad_s, 0.752, 0.0015);
-
-  const auto f = loop_figures(params(true));
-  ASSERT_TRUE(f.stable);
-  EXPECT_NEAR(f.gain_margin_db, 9.53, 0.01);
-  EXPECT_NEAR(f.phase_crossover_rad_s, 0.861, 0.0015);
-  EXPECT_NEAR(f.phase_margin_deg, 41.4, 0.06);
-  EXPECT_NEAR(f.gain_crossover_rad_s, 0.387, 0.0015);
-  EXPECT_NEAR(f.cl_gain_margin_db, 5.75, 0.01);
-  EXPECT_NEAR(f.cl_phase_margin_deg, 36.8, 0.06);
-  EXPECT_NEAR(f.peak_db, 3.08, 0.01);
-  EXPECT_NEAR(f.peak_rad_s, 0.427, 0.0015);
-  // Poles strictly inside the unit circle, none left on it.
-  EXPECT_LT(r.spectral_radius, 0.999);
-  EXPECT_LT(f.spectral_radius, 0.999);
-  EXPECT_NEAR(f.bandwidth_rad_s, 0.751, 0.0015);
+  struct Expected {
+    bool nrf;
+    double gm_db, pc_rad_s, pm_deg, gc_rad_s, cl_gm_db, cl_pm_deg, peak_db, peak_rad_s, bw_rad_s;
+  };
+  for (const auto& e : {Expected{false, 9.27, 0.846, 40.9, 0.387, 5.62, 35.3, 3.21, 0.431, 0.752},
+                        Expected{true, 9.53, 0.861, 41.4, 0.387, 5.75, 36.8, 3.08, 0.427, 0.751}}) {
+    const auto f = loop_figures(params(e.nrf));
+    ASSERT_TRUE(f.stable) << e.nrf;
+    EXPECT_NEAR(f.gain_margin_db, e.gm_db, 0.01) << e.nrf;
+    EXPECT_NEAR(f.phase_crossover_rad_s, e.pc_rad_s, 0.0015) << e.nrf;
+    EXPECT_NEAR(f.phase_margin_deg, e.pm_deg, 0.06) << e.nrf;
+    EXPECT_NEAR(f.gain_crossover_rad_s, e.gc_rad_s, 0.0015) << e.nrf;
+    EXPECT_NEAR(f.cl_gain_margin_db, e.cl_gm_db, 0.01) << e.nrf;
+    EXPECT_NEAR(f.cl_phase_margin_deg, e.cl_pm_deg, 0.06) << e.nrf;
+    EXPECT_NEAR(f.peak_db, e.peak_db, 0.01) << e.nrf;
+    EXPECT_NEAR(f.peak_rad_s, e.peak_rad_s, 0.0015) << e.nrf;
+    EXPECT_NEAR(f.bandwidth_rad_s, e.bw_rad_s, 0.0015) << e.nrf;
+    // Poles strictly inside the unit circle, none left on it.
+    EXPECT_LT(f.spectral_radius, 0.999) << e.nrf;
+  }
 }
 
 TEST(FrequencyResponse, AnUnstableLoopHasNoFigures) {

@@ -74,7 +74,8 @@ double complementarity_error(const NoiseRejectionFilter::Params& p) {
 
 TEST(NoiseRejectionFilter, HasUnitGainWithAnExactOnboardModel) {
   // The aircraft climbs and weaves by metres; y follows it to a millimetre.
-  EXPECT_LT(complementarity_error(NoiseRejectionFilter::Params{}), 1e-3);
+  const NoiseRejectionFilter::Params unit_gain;
+  EXPECT_LT(complementarity_error(unit_gain), 1e-3);
   // Without the model's rate path (Φ = 0) y lags by centimetres to metres.
   NoiseRejectionFilter::Params no_rate;
   no_rate.phi_s = 0.0;

@@ -16,45 +16,52 @@ std::int64_t monotonic_ns() noexcept {
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
+namespace {
+
+// The plan's fields have the same names in Reference and on the wire: one
+// copy serves both directions.
+template <class From, class To>
+void copy_plan_fields(const From& f, To& t) {
+  t.start_m = f.start_m;
+  t.start_time_s = f.start_time_s;
+  t.step_height_m = f.step_height_m;
+  t.sine_amplitude_m = f.sine_amplitude_m;
+  t.sine_frequency_rad_s = f.sine_frequency_rad_s;
+  t.ramp_rate_m_s = f.ramp_rate_m_s;
+  t.ramp_clamped = f.ramp_clamped;
+  t.ramp_end_m = f.ramp_end_m;
+}
+
+struct KindPair {
+  Reference::Kind kind;
+  als_wire_PlanKind wire;
+};
+constexpr KindPair kKinds[] = {{Reference::Kind::kHold, als_wire_PLAN_HOLD},
+                               {Reference::Kind::kStep, als_wire_PLAN_STEP},
+                               {Reference::Kind::kSine, als_wire_PLAN_SINE},
+                               {Reference::Kind::kRamp, als_wire_PLAN_RAMP}};
+
+}  // namespace
+
 als_wire_ApproachPlan to_wire(const Reference& r, std::uint32_t aircraft_id, std::uint64_t revision,
                               std::int64_t epoch_seq) {
   als_wire_ApproachPlan p{};
   p.aircraft_id = aircraft_id;
   p.revision = revision;
   p.epoch_seq = epoch_seq;
-  switch (r.kind) {
-    case Reference::Kind::kHold: p.kind = als_wire_PLAN_HOLD; break;
-    case Reference::Kind::kStep: p.kind = als_wire_PLAN_STEP; break;
-    case Reference::Kind::kSine: p.kind = als_wire_PLAN_SINE; break;
-    case Reference::Kind::kRamp: p.kind = als_wire_PLAN_RAMP; break;
-  }
-  p.start_m = r.start_m;
-  p.start_time_s = r.start_time_s;
-  p.step_height_m = r.step_height_m;
-  p.sine_amplitude_m = r.sine_amplitude_m;
-  p.sine_frequency_rad_s = r.sine_frequency_rad_s;
-  p.ramp_rate_m_s = r.ramp_rate_m_s;
-  p.ramp_clamped = r.ramp_clamped;
-  p.ramp_end_m = r.ramp_end_m;
+  p.kind = als_wire_PLAN_HOLD;
+  for (const auto& k : kKinds)
+    if (k.kind == r.kind) p.kind = k.wire;
+  copy_plan_fields(r, p);
   return p;
 }
 
 Reference from_wire(const als_wire_ApproachPlan& p) {
   Reference r;
-  switch (p.kind) {
-    case als_wire_PLAN_STEP: r.kind = Reference::Kind::kStep; break;
-    case als_wire_PLAN_SINE: r.kind = Reference::Kind::kSine; break;
-    case als_wire_PLAN_RAMP: r.kind = Reference::Kind::kRamp; break;
-    default: r.kind = Reference::Kind::kHold; break;
-  }
-  r.start_m = p.start_m;
-  r.start_time_s = p.start_time_s;
-  r.step_height_m = p.step_height_m;
-  r.sine_amplitude_m = p.sine_amplitude_m;
-  r.sine_frequency_rad_s = p.sine_frequency_rad_s;
-  r.ramp_rate_m_s = p.ramp_rate_m_s;
-  r.ramp_clamped = p.ramp_clamped;
-  r.ramp_end_m = p.ramp_end_m;
+  r.kind = Reference::Kind::kHold;  // an unknown kind from another sender holds
+  for (const auto& k : kKinds)
+    if (k.wire == p.kind) r.kind = k.kind;
+  copy_plan_fields(p, r);
   return r;
 }
 

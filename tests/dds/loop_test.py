@@ -57,6 +57,18 @@ class Loop:
         text = open(self.tracker_log).read()
         return rc, text
 
+    def fly(self, name, sim_args, tracker_args=(), coast=False):
+        """Runs the sim to its end against a fresh tracker; returns the sim's
+        summary of aircraft 1, the tracker's exit code and its log."""
+        self.start_tracker(*tracker_args, coast=coast)
+        summary = os.path.join(self.tmp, f"{name}.json")
+        try:
+            r = self.sim(*sim_args, "--summary-json", summary)
+            check(r.returncode == 0, f"{name}: als-sim exits 0 ({r.stderr.strip()[-300:]})")
+        finally:
+            rc, log = self.stop_tracker()
+        return json.load(open(summary)), rc, log
+
     def sim(self, *extra, timeout=120):
         args = [self.exe("als-sim"), "--set", f"dds.domain_id={self.domain}", *extra]
         return subprocess.run(args, capture_output=True, text=True, timeout=timeout)
@@ -100,14 +112,7 @@ def case_lockstep_equals_study(loop):
 
 
 def case_multi_aircraft(loop):
-    loop.start_tracker()
-    summary = os.path.join(loop.tmp, "multi.json")
-    try:
-        r = loop.sim("--scenario", "step", "--duration", "90", "--aircraft", "3", "--summary-json", summary)
-        check(r.returncode == 0, f"als-sim with 3 aircraft exits 0 ({r.stderr.strip()[-300:]})")
-    finally:
-        rc, log = loop.stop_tracker()
-    s = json.load(open(summary))
+    s, rc, log = loop.fly("multi", ["--scenario", "step", "--duration", "90", "--aircraft", "3"])
     check(len(s["aircraft"]) == 3, "three aircraft in the summary")
     for a in s["aircraft"]:
         k = a["aircraft_id"]
@@ -120,15 +125,8 @@ def case_multi_aircraft(loop):
 
 
 def case_rejects_nonfinite(loop):
-    loop.start_tracker()
-    summary = os.path.join(loop.tmp, "nan.json")
-    try:
-        r = loop.sim("--scenario", "step", "--duration", "60", "--inject-nonfinite-at", "100",
-                     "--summary-json", summary)
-        check(r.returncode == 0, f"als-sim exits 0 with a NaN sample injected ({r.stderr.strip()[-300:]})")
-    finally:
-        rc, log = loop.stop_tracker()
-    s = json.load(open(summary))["aircraft"][0]
+    summary, rc, log = loop.fly("nan", ["--scenario", "step", "--duration", "60", "--inject-nonfinite-at", "100"])
+    s = summary["aircraft"][0]
     check(s["injected_nonfinite"] == 1 and s["commands"] == 1200, "1201 samples: 1 NaN, 1200 answered")
     check("sample 100 rejected (non-finite)" in log, "the tracker logs the rejection with its sample number")
     check("samples received 1201 = used 1200 + rejected 1 (non-finite 1" in log, "and counts it")
@@ -141,15 +139,9 @@ def case_coasts_when_late(loop):
     # margin the deadlines fall at 75, 125, ..., 475 ms after the last tick:
     # 9 coasting ticks, give or take one for scheduling, then the track
     # resumes on sample 201.
-    loop.start_tracker(coast=True)
-    summary = os.path.join(loop.tmp, "coast.json")
-    try:
-        r = loop.sim("--scenario", "step", "--duration", "90", "--pause-after", "200", "--pause-s", "0.5",
-                     "--summary-json", summary)
-        check(r.returncode == 0, f"als-sim exits 0 after its stall ({r.stderr.strip()[-300:]})")
-    finally:
-        rc, log = loop.stop_tracker()
-    s = json.load(open(summary))["aircraft"][0]
+    summary, rc, log = loop.fly("coast", ["--scenario", "step", "--duration", "90", "--pause-after", "200",
+                                          "--pause-s", "0.5"], coast=True)
+    s = summary["aircraft"][0]
     check(s["commands"] == 1801 and s["missing_commands"] == 0, "every sample answered")
     check(8 <= s["coasting_commands"] <= 10, f"the sim saw the coasting commands ({s['coasting_commands']})")
     check("sample 201 late, coasting" in log, "the tracker logs the coasting with the expected sample")

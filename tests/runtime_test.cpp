@@ -1,5 +1,5 @@
-// The runtime's latency statistics: exact percentiles and the fixed-memory
-// histogram against them.
+// The runtime shared by tracker and sim: exact percentiles, the
+// fixed-memory histogram against them, the approach plan on the wire.
 
 #include <algorithm>
 #include <vector>
@@ -42,6 +42,24 @@ TEST(LatencyHistogram, AgreesWithExactPercentilesWithinItsResolution) {
                       {approx.p99_ns, exact.p99_ns}, {approx.p999_ns, exact.p999_ns}})
     EXPECT_NEAR(a, e, e / 64.0) << e;  // one sub-bucket: 1/64
   EXPECT_EQ(approx.max_ns, exact.max_ns);
+}
+
+TEST(ApproachPlan, RoundTripsThroughTheWire) {
+  Reference r;
+  r.kind = Reference::Kind::kRamp;
+  r.start_m = 60.0;
+  r.start_time_s = 5.0;
+  r.ramp_rate_m_s = -3.0;
+  r.ramp_clamped = true;
+  r.ramp_end_m = 0.5;
+  r.sine_amplitude_m = 2.0;
+  const auto w = to_wire(r, 7, 3, 11);
+  EXPECT_EQ(w.aircraft_id, 7U);
+  EXPECT_EQ(w.kind, als_wire_PLAN_RAMP);
+  const auto back = from_wire(w);
+  EXPECT_EQ(back.kind, r.kind);
+  for (double t : {0.0, 4.0, 6.0, 30.0}) EXPECT_EQ(back.at(t), r.at(t)) << t;
+  EXPECT_EQ(back.sine_amplitude_m, 2.0);
 }
 
 TEST(LatencyHistogram, SmallValuesAreExactAndMergeAdds) {
