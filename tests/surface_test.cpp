@@ -2,6 +2,7 @@
 // grid with its invalid and unstable points marked.
 
 #include "als/analysis/surface.hpp"
+#include "als/analysis/steepest_descent.hpp"
 
 #include <cmath>
 
@@ -37,6 +38,39 @@ TEST(CostSurface, OneThreadAndTwoAgreeAndEdgesAreMarked) {
   EXPECT_GT(valid_stable, 10U);
   // The original gains' neighbourhood (KI 15, KD 0..3) is stable.
   EXPECT_TRUE(one[5].stable || one[5 + 6].stable);
+}
+
+TEST(CostSurface, ItsMinimumIsWhereTheDescentEnds) {
+  // The smooth case: Figure 12's J_turb with the filter. The descent from the
+  // original gains (KD 1, KI 15) and a grid round the basin it reaches must
+  // find the same minimum: the grid's best point is within one grid step of
+  // the descent's end, and no grid point is lower than the descent's cost by
+  // more than the grid's own resolution allows.
+  ClosedLoop::Params p;
+  p.ground.noise_filter_enabled = true;
+  CostSettings cs;
+  cs.horizon_s = 30.0;
+  const CostFunction j = [&](const ClosedLoop::Params& q) { return turbulence_cost(q, cs); };
+  DescentSettings ds;
+  ds.max_iterations = 500;
+  const auto d = steepest_descent(p, j, ds);
+  ASSERT_EQ(d.values.size(), 2U);
+  const double kd = d.values[0], ki = d.values[1];
+  const Axis ki_axis{Gain::kKI, 0.5 * ki, 1.5 * ki, 21}, kd_axis{Gain::kKD, 0.5 * kd, 1.5 * kd, 21};
+  const auto grid = cost_surface(p, j, ki_axis, kd_axis, 2);
+  const SurfacePoint* best = nullptr;
+  for (const auto& pt : grid)
+    if (pt.stable && (best == nullptr || pt.cost < best->cost)) best = &pt;
+  ASSERT_NE(best, nullptr);
+  const double ki_step = ki / 20.0, kd_step = kd / 20.0;
+  EXPECT_LE(std::abs(best->x - ki), ki_step * 1.01) << "grid minimum at KI " << best->x << ", descent " << ki;
+  EXPECT_LE(std::abs(best->y - kd), kd_step * 1.01) << "grid minimum at KD " << best->y << ", descent " << kd;
+  EXPECT_LE(d.cost, best->cost * (1.0 + 1e-3)) << d.stop_reason;
+  // The minimum is interior: not on the grid's edge.
+  EXPECT_GT(best->x, ki_axis.lo);
+  EXPECT_LT(best->x, ki_axis.hi);
+  EXPECT_GT(best->y, kd_axis.lo);
+  EXPECT_LT(best->y, kd_axis.hi);
 }
 
 }  // namespace

@@ -656,7 +656,10 @@ int main(int argc, char** argv) {
       }
       std::vector<als::Gain> vars;
       for (const auto& v : cal_vars) vars.push_back(als::parse_gain(v));
-      const auto r = als::calibrate(c.loop, vars, targets, cal_evals);
+      const auto r = als::calibrate(c.loop, vars, targets, cal_evals, [&](int evals, double best) {
+        if (progress_wanted() && evals % 50 == 0)
+          std::fprintf(stderr, "als-study calibrate: %d / %d evaluations, best objective %.3g\n", evals, cal_evals, best);
+      });
       nlohmann::json out = {{"status", r.status}, {"evaluations", r.evaluations}, {"objective", r.objective}};
       std::printf("calibration: %s after %d evaluations, objective %.3g\n", r.status.c_str(), r.evaluations, r.objective);
       for (std::size_t i = 0; i < vars.size(); ++i) {
@@ -678,7 +681,9 @@ int main(int argc, char** argv) {
       auto cons = constraints;
       cons.variables.clear();
       for (const auto& v : par_vars) cons.variables.push_back(als::parse_gain(v));
-      const auto front = als::pareto_front(c.loop, cs, cons, par_points);
+      const auto front = als::pareto_front(c.loop, cs, cons, par_points, [](int done, int total) {
+        if (progress_wanted()) std::fprintf(stderr, "als-study pareto: %d / %d weights\n", done, total);
+      });
       std::string text = "weight,turbulence_cost_m2s,step_cost_m2s,feasible,overshoot_pct";
       for (const auto& v : par_vars) text += "," + v;
       text += "\n";

@@ -42,7 +42,8 @@ const std::vector<std::string>& calibration_figures() {
 }
 
 CalibrationResult calibrate(const ClosedLoop::Params& start, const std::vector<Gain>& variables,
-                            const std::vector<CalibrationTarget>& targets, int max_evaluations) {
+                            const std::vector<CalibrationTarget>& targets, int max_evaluations,
+                            const std::function<void(int, double)>& progress) {
   if (targets.empty()) throw std::invalid_argument("calibrate: no targets");
   if (variables.empty()) throw std::invalid_argument("calibrate: no variables");
   const auto& names = calibration_figures();
@@ -73,19 +74,26 @@ CalibrationResult calibrate(const ClosedLoop::Params& start, const std::vector<G
     const decltype(params_at)* at;
     const std::vector<std::size_t>* wanted;
     const std::vector<CalibrationTarget>* targets;
+    const std::function<void(int, double)>* progress;
     int evaluations;
-  } ctx{&params_at, &wanted, &targets, 0};
+    double best;
+  } ctx{&params_at, &wanted, &targets, &progress, 0, kPenalty};
   auto objective = [](const std::vector<double>& v, std::vector<double>&, void* d) {
     auto* c = static_cast<Ctx*>(d);
     ++c->evaluations;
     const auto got = figures_of((*c->at)(v), *c->wanted);
     double sum = 0.0;
     for (std::size_t k = 0; k < got.size(); ++k) {
-      if (!std::isfinite(got[k])) return kPenalty;  // unstable, or the figure does not exist here
+      if (!std::isfinite(got[k])) {  // unstable, or the figure does not exist here
+        sum = kPenalty;
+        break;
+      }
       const double t = (*c->targets)[k].value;
       const double r = (got[k] - t) / (t != 0.0 ? std::abs(t) : 1.0);
       sum += r * r;
     }
+    c->best = std::min(c->best, sum);
+    if (c->progress != nullptr && *c->progress) (*c->progress)(c->evaluations, c->best);
     return sum;
   };
   nlopt::opt opt(n >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA, static_cast<unsigned>(n));
@@ -108,6 +116,7 @@ CalibrationResult calibrate(const ClosedLoop::Params& start, const std::vector<G
   r.achieved = figures_of(r.params, wanted);
   for (std::size_t k = 0; k < targets.size(); ++k) r.residuals.push_back(r.achieved[k] - targets[k].value);
   std::vector<double> unused;
+  ctx.progress = nullptr;
   r.objective = objective(x, unused, &ctx);
   r.evaluations = ctx.evaluations;
   return r;

@@ -123,7 +123,7 @@ ConstrainedResult constrained_optimum(const ClosedLoop::Params& start, const Cos
 }
 
 std::vector<ParetoPoint> pareto_front(const ClosedLoop::Params& start, CostSettings cs, const ConstraintSettings& s,
-                                      int points) {
+                                      int points, const std::function<void(int, int)>& progress) {
   if (points < 2) throw std::invalid_argument("pareto_front: at least 2 points");
   cs.turbulence_norm = turbulence_cost(start, cs);
   cs.step_norm = step_cost(start, cs);
@@ -135,6 +135,7 @@ std::vector<ParetoPoint> pareto_front(const ClosedLoop::Params& start, CostSetti
     // (KI in the hundreds) trap COBYLA far from the turbulence optimum.
     auto r = constrained_optimum(start, j, s);
     front.push_back({cs.weight, turbulence_cost(r.params, cs), step_cost(r.params, cs), r});
+    if (progress) progress(k + 1, points);
   }
   return front;
 }

@@ -23,25 +23,27 @@ DescentResult steepest_descent(const ClosedLoop::Params& start, const CostFuncti
     throw std::invalid_argument("steepest_descent: one lower and one upper bound per variable");
 
   DescentResult r;
+  // x_i = x_i,0 · e^(u_i): u is the log of the relative change
+  auto value = [&](const std::vector<double>& u, std::size_t i) { return x0[i] * std::exp(u[i]); };
   auto at = [&](const std::vector<double>& u) {
     ClosedLoop::Params p = start;
-    for (std::size_t i = 0; i < n; ++i) gain_ref(p, s.variables[i]) = u[i] * x0[i];
+    for (std::size_t i = 0; i < n; ++i) gain_ref(p, s.variables[i]) = value(u, i);
     return p;
   };
   auto inside = [&](const std::vector<double>& u) {
     for (std::size_t i = 0; i < n; ++i)
-      if (u[i] * x0[i] < s.lower[i] || u[i] * x0[i] > s.upper[i]) return false;
+      if (value(u, i) < s.lower[i] || value(u, i) > s.upper[i]) return false;
     return true;
   };
   auto clamp = [&](std::vector<double>& u) {
-    for (std::size_t i = 0; i < n; ++i) u[i] = std::clamp(u[i], s.lower[i] / x0[i], s.upper[i] / x0[i]);
+    for (std::size_t i = 0; i < n; ++i) u[i] = std::clamp(u[i], std::log(s.lower[i] / x0[i]), std::log(s.upper[i] / x0[i]));
   };
   auto J = [&](const std::vector<double>& u) {
     ++r.evaluations;
     return inside(u) ? cost(at(u)) : std::numeric_limits<double>::infinity();
   };
 
-  std::vector<double> u(n, 1.0);
+  std::vector<double> u(n, 0.0);
   double j = J(u);
   if (!std::isfinite(j)) throw std::invalid_argument("steepest_descent: the start is unstable or out of bounds");
   r.initial_cost = j;
@@ -81,7 +83,7 @@ DescentResult steepest_descent(const ClosedLoop::Params& start, const CostFuncti
         r.cost_history.push_back(j);
         if (progress) {
           std::vector<double> values(n);
-          for (std::size_t i = 0; i < n; ++i) values[i] = u[i] * x0[i];
+          for (std::size_t i = 0; i < n; ++i) values[i] = value(u, i);
           progress(r.iterations, j, values);
         }
         if (gain < s.rel_tolerance) r.stop_reason = "relative improvement below tolerance";
@@ -98,7 +100,7 @@ DescentResult steepest_descent(const ClosedLoop::Params& start, const CostFuncti
   if (r.stop_reason.empty()) r.stop_reason = "max_iterations";
   r.params = at(u);
   r.cost = j;
-  for (std::size_t i = 0; i < n; ++i) r.values.push_back(u[i] * x0[i]);
+  for (std::size_t i = 0; i < n; ++i) r.values.push_back(value(u, i));
   return r;
 }
 

@@ -9,6 +9,7 @@
 // (|t_k|, or 1 where the target is 0). NLopt's BOBYQA (derivative-free,
 // bounded); an unstable point, or one missing a figure, is penalised.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,7 @@ struct CalibrationResult {
 
 //! Throws std::invalid_argument for an unknown figure or no targets.
 CalibrationResult calibrate(const ClosedLoop::Params& start, const std::vector<Gain>& variables,
-                            const std::vector<CalibrationTarget>& targets, int max_evaluations = 400);
+                            const std::vector<CalibrationTarget>& targets, int max_evaluations = 400,
+                            const std::function<void(int evaluations, double best_objective)>& progress = {});
 
 }  // namespace als

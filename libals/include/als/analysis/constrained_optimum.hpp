@@ -11,6 +11,7 @@
 // Pareto front of J_turb against J_step runs the same optimisation over the
 // combined cost as its weight w goes from 0 to 1, each from the start's gains.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -53,7 +54,8 @@ struct ParetoPoint {
 
 //! points ≥ 2 weights from 0 to 1; cs supplies horizon and seed (its weight
 //! and norms are set here: the norms are the start's costs).
+//! progress(done, total) after each weight's optimum.
 std::vector<ParetoPoint> pareto_front(const ClosedLoop::Params& start, CostSettings cs, const ConstraintSettings& s,
-                                      int points);
+                                      int points, const std::function<void(int, int)>& progress = {});
 
 }  // namespace als

@@ -2,8 +2,12 @@
 // The paper's optimiser (its "gradient method or method of steepest
 // descent"), with the rules it leaves unsaid made explicit:
 //
-//   variables   any subset of K0, KP, KI, KD, KDD, α, β, γ, ωc, each scaled by
-//               its start value so one step size fits all: u_i = x_i / x_i,0
+//   variables   any subset of K0, KP, KI, KD, KDD, α, β, γ, ωc, each on a log
+//               scale relative to its start so one step size fits all and a
+//               gain stays positive: x_i = x_i,0 · e^(u_i), u starts at 0.
+//               (Scaling by the start value alone, u_i = x_i / x_i,0, made the
+//               J_turb valley from KD 1, KI 15 so narrow that 400 steps had not
+//               reached its floor; on the log scale 17 steps do.)
 //   gradient    central differences, ∂J/∂u_i ≈ (J(u + h e_i) − J(u − h e_i)) / 2h;
 //               one-sided where a probe leaves the bounds or the stable region
 //   step        u ← u − s g / |g|, clamped to the bounds; accepted only if the
@@ -28,7 +32,7 @@ struct DescentSettings {
   std::vector<Gain> variables{Gain::kKD, Gain::kKI};
   std::vector<double> lower{};      //!< bounds per variable, in the variable's units (default: 0.01 × start)
   std::vector<double> upper{};      //!< (default: 100 × start)
-  double initial_step{0.2};         //!< s₀, in units of the start values [-]
+  double initial_step{0.2};         //!< s₀, in units of u (a relative change) [-]
   double min_step{1e-4};            //!< stop when s falls below [-]
   double gradient_step{1e-3};       //!< h [-]
   double rel_tolerance{1e-6};       //!< stop when an accepted step gains less [-]
