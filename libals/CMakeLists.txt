@@ -11,6 +11,7 @@ add_library(als_core
   src/blocks/disturbances.cpp
   src/loop/reference.cpp
   src/loop/ground_controller.cpp
+  src/loop/aircraft_track.cpp
   src/loop/simulated_aircraft.cpp
   src/loop/closed_loop.cpp)
 add_library(als::core ALIAS als_core)

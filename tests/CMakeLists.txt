@@ -10,6 +10,7 @@ add_executable(als_tests
   noise_rejection_filter_test.cpp
   disturbances_test.cpp
   ground_controller_test.cpp
+  aircraft_track_test.cpp
   closed_loop_test.cpp
   step_metrics_test.cpp
   frequency_response_test.cpp
