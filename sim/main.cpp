@@ -109,9 +109,11 @@ class Simulator {
         participant_(static_cast<dds_domainid_t>(c.dds.domain_id)),
         topics_(participant_, c.dds.radar_reliable),
         radar_writer_(participant_, topics_.radar,
-                      als::dds::with_offered_timing(als::dds::radar_qos(c.dds.radar_reliable), dt_s_)),
+                      als::dds::with_offered_timing(als::dds::radar_qos(c.dds.radar_reliable), dt_s_,
+                                                                c.dds.offered_lease_s)),
         plan_writer_(participant_, topics_.plan, als::dds::plan_qos()),
-        command_reader_(participant_, topics_.command, als::dds::command_qos()),
+        command_reader_(participant_, topics_.command,
+                        als::dds::with_requested_lease(als::dds::command_qos(), c.dds.peer_lease_s)),
         commands_ready_(command_reader_),
         waitset_(participant_) {
     waitset_.attach(commands_ready_, 1);

@@ -11,6 +11,7 @@ add_executable(als_tests
   disturbances_test.cpp
   ground_controller_test.cpp
   aircraft_track_test.cpp
+  radar_faults_test.cpp
   closed_loop_test.cpp
   step_metrics_test.cpp
   frequency_response_test.cpp

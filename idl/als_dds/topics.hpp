@@ -11,13 +11,16 @@
 // * configurable (dds.radar_reliable): a real radar that publishes best
 //   effort does not match a reliable reader; a best-effort reader matches both.
 //
-// Deadline and liveliness: the tracker's readers request neither (both stay
+// | als_pitch_command   | exclusive ownership per aircraft: the strongest live tracker's commands win (hot standby) |
+//
+// Deadline and liveliness: by default the readers request neither (both stay
 // infinite), because a reader that requests a finite one does not match a
-// writer that offers none, and another vendor's radar may offer none. The
-// tracker detects silence from the samples themselves (its coasting deadline
-// and its drop-after-silence). The sim's writers offer a deadline of
-// 2 periods and an automatic liveliness lease of 1 s, which any reader
-// requesting less strict values (or none) accepts.
+// writer that offers none, and another vendor's radar may offer none; the
+// tracker then detects silence from the samples themselves (coasting, lost,
+// expiry). With dds.peer_lease_s > 0 the readers request that lease and
+// deadline, and a dead peer shows in their liveliness status. The periodic
+// writers (radar, commands) offer a deadline of 2 periods and an automatic
+// liveliness lease of dds.offered_lease_s.
 
 #include <cstdint>
 
@@ -40,13 +43,36 @@ inline Qos radar_qos(bool reliable) {
   q.keep_last(8).volatile_durability();
   return q;
 }
-inline Qos command_qos() { return Qos().reliable(kMaxBlockingNs).keep_last(8).volatile_durability(); }
+//! Commands are exclusively owned per aircraft (hot standby: the sim takes
+//! each aircraft's commands from the strongest live tracker only). Readers and
+//! writers must both be exclusive to match, so every command endpoint uses
+//! this, with a strength on the writers.
+inline Qos command_qos() {
+  return Qos().reliable(kMaxBlockingNs).keep_last(8).volatile_durability().ownership_exclusive(0);
+}
 inline Qos plan_qos() { return Qos().reliable(kMaxBlockingNs).keep_last(1).transient_local(); }
 inline Qos status_qos() { return Qos().reliable(kMaxBlockingNs).keep_last(1).volatile_durability(); }
 
 //! What a writer of periodic data offers on top of its topic's QoS.
-inline Qos with_offered_timing(Qos q, double period_s) {
-  return q.deadline(static_cast<std::int64_t>(2.0 * period_s * 1e9)).liveliness_automatic(1'000'000'000);
+inline Qos with_offered_timing(Qos q, double period_s, double lease_s) {
+  return q.deadline(static_cast<std::int64_t>(2.0 * period_s * 1e9))
+      .liveliness_automatic(static_cast<std::int64_t>(lease_s * 1e9));
+}
+
+//! A tracker's command writer: exclusive with its strength, and the periodic
+//! writer's offered deadline and liveliness, so the sim can detect a dead
+//! tracker and ownership passes to the standby when the primary dies.
+inline Qos command_writer_qos(double period_s, double lease_s, std::int32_t strength) {
+  return with_offered_timing(command_qos(), period_s, lease_s).ownership_exclusive(strength);
+}
+
+//! What a reader that wants to detect a dead peer requests: an automatic
+//! liveliness lease and a deadline of the same length. lease_s = 0 requests
+//! neither, and matches any writer.
+inline Qos with_requested_lease(Qos q, double lease_s) {
+  if (lease_s <= 0.0) return q;
+  const auto ns = static_cast<std::int64_t>(lease_s * 1e9);
+  return q.deadline(ns).liveliness_automatic(ns);
 }
 
 //! The four topics on one participant.

@@ -29,7 +29,6 @@
 namespace {
 
 using als::tracker::Event;
-using als::tracker::Rejection;
 
 // At most kBurst messages of one kind per status period; the rest are counted
 // and summarised, so a stream of bad samples cannot flood the log.
@@ -47,11 +46,15 @@ class ThrottledLog {
         break;
       case Event::Kind::kRejected:
         spdlog::warn("aircraft {}: sample {} rejected ({}), altitude {}", e.aircraft_id, e.seq,
-                     als::tracker::to_string(static_cast<Rejection>(e.detail)), e.value);
+                     als::to_string(static_cast<als::SampleFate>(e.detail)), e.value);
         break;
-      case Event::Kind::kCoasted:
-        spdlog::warn("aircraft {}: sample {} late, coasting", e.aircraft_id, e.seq);
+      case Event::Kind::kStateChanged: {
+        const auto s = static_cast<als::TrackState>(e.detail);
+        const auto level = s == als::TrackState::kTracking ? spdlog::level::info : spdlog::level::warn;
+        spdlog::log(level, "aircraft {}: {} at radar slot {} (after {:.3f} s in the previous state)", e.aircraft_id,
+                    als::to_string(s), e.seq, e.value);
         break;
+      }
       case Event::Kind::kWriteFailed:
         spdlog::error("aircraft {}: writing command {} failed", e.aircraft_id, e.seq);
         break;
@@ -74,7 +77,7 @@ class ThrottledLog {
 
  private:
   static constexpr std::uint64_t kBurst = 5;
-  std::array<std::uint64_t, 8> counts_{};
+  std::array<std::uint64_t, Event::kKinds> counts_{};
 };
 
 }  // namespace
@@ -153,7 +156,7 @@ int main(int argc, char** argv) {
         try {
           auto fresh = als::tracker::load_tracker_config(config_path, overrides);
           spdlog::set_level(spdlog::level::from_str(fresh.daemon.log_level));
-          tracker.set_pending_params(fresh.loop.loop.ground);
+          tracker.set_pending_params(fresh.track_params());
           spdlog::info("SIGHUP: configuration reloaded (log level {}; new tracks take the new parameters)",
                        fresh.daemon.log_level);
         } catch (const std::exception& e) {
@@ -173,6 +176,10 @@ int main(int argc, char** argv) {
 
     std::function<void(const boost::system::error_code&)> on_status = [&](const boost::system::error_code& ec) {
       if (ec) return;
+      if (const auto peers = tracker.poll_peer_status())
+        spdlog::log(peers->first < peers->second ? spdlog::level::warn : spdlog::level::info,
+                    "radar writers alive: {} (was {}; DDS liveliness, lease {} s)", peers->first, peers->second,
+                    config.dds.peer_lease_s);
       tracker.drain_events([&](const Event& e) { throttled.log(e); });
       throttled.end_period();
       const auto s = tracker.publish_status();
@@ -210,25 +217,52 @@ int main(int argc, char** argv) {
     throttled.end_period();
     tracker.publish_status();
     const auto t = tracker.totals();
+    std::string fates;
+    for (std::size_t k = 2; k < als::kSampleFates; ++k)
+      fates += (k > 2 ? ", " : "") + std::string(als::to_string(static_cast<als::SampleFate>(k))) + " " +
+               std::to_string(t.samples.by_fate[k]);
     spdlog::info(
-        "stopped: {} ticks, {} overruns, {} deadline misses; samples received {} = used {} + rejected {} "
-        "(non-finite {}, out-of-range {}, old-sequence {}, table-full {}); tracks dropped {}, retired {}; "
-        "write failures {}",
-        t.ticks, t.overruns, t.deadline_misses, t.received, t.used, t.rejected, t.rejected_by[0], t.rejected_by[1],
-        t.rejected_by[2], t.rejected_by[3], t.dropped, t.retired, t.write_failures);
+        "stopped: {} ticks, {} overruns, {} coasting ticks, {} lost ticks; samples received {} = used {} + "
+        "superseded {} + rejected {} ({}){}; tracks dropped {}, retired {}; write failures {}, log events lost {}",
+        t.ticks, t.overruns, t.deadline_misses, t.lost_ticks, t.samples.received, t.samples.of(als::SampleFate::kUsed),
+        t.samples.of(als::SampleFate::kSuperseded), t.samples.rejected(), fates,
+        t.samples.balanced() ? "" : " UNBALANCED", t.dropped, t.retired, t.write_failures, t.events_lost);
     const auto compute = tracker.compute_histogram().percentiles();
     const auto age = tracker.age_histogram().percentiles();
     spdlog::info("tick compute: {}", compute.to_string());
     spdlog::info("sample age at tick start: {}", age.to_string());
     if (!config.daemon.timing_json.empty()) {
+      auto ledger_json = [](const als::SampleLedger& l) {
+        nlohmann::json j = {{"received", l.received}, {"rejected", l.rejected()}, {"balanced", l.balanced()}};
+        for (std::size_t k = 0; k < als::kSampleFates; ++k)
+          j["by_fate"][std::string(als::to_string(static_cast<als::SampleFate>(k)))] = l.by_fate[k];
+        return j;
+      };
       nlohmann::json j = {{"ticks", t.ticks},
                           {"overruns", t.overruns},
                           {"deadline_misses", t.deadline_misses},
-                          {"samples_received", t.received},
-                          {"samples_used", t.used},
-                          {"samples_rejected", t.rejected},
+                          {"lost_ticks", t.lost_ticks},
+                          {"tracks_dropped", t.dropped},
+                          {"tracks_retired", t.retired},
+                          {"samples_received", t.samples.received},
+                          {"samples_used", t.samples.of(als::SampleFate::kUsed)},
+                          {"samples_rejected", t.samples.rejected()},
+                          {"samples", ledger_json(t.samples)},
                           {"tick_compute", compute.to_json()},
                           {"sample_age", age.to_json()}};
+      j["aircraft"] = nlohmann::json::array();
+      for (const auto& l : tracker.ledgers()) {
+        if (!l.in_use.load()) continue;
+        auto a = ledger_json(l.snapshot());
+        a["aircraft_id"] = l.aircraft_id.load();
+        a["commands"] = l.commands.load();
+        a["coasted_ticks"] = l.coasted.load();
+        a["lost_ticks"] = l.lost_ticks.load();
+        a["transitions"] = l.transitions.load();
+        a["reacquisitions"] = l.reacquisitions.load();
+        j["aircraft"].push_back(a);
+      }
+      j["unattributed"] = ledger_json(tracker.unattributed().snapshot());
       als::runtime::write_text_file(config.daemon.timing_json, j.dump(2) + "\n");
     }
   } catch (const std::exception& e) {

@@ -20,14 +20,21 @@ std::int64_t seconds_to_ns(double s) { return static_cast<std::int64_t>(std::llr
 
 }  // namespace
 
-const char* to_string(Rejection r) noexcept {
-  switch (r) {
-    case Rejection::kNonFinite: return "non-finite";
-    case Rejection::kOutOfRange: return "out-of-range";
-    case Rejection::kOldSequence: return "old-sequence";
-    case Rejection::kTableFull: return "table-full";
+als_wire_TrackState to_wire(TrackState s) noexcept {
+  switch (s) {
+    case TrackState::kAcquiring: return als_wire_TRACK_ACQUIRING;
+    case TrackState::kTracking: return als_wire_TRACK_TRACKING;
+    case TrackState::kCoasting: return als_wire_TRACK_COASTING;
+    case TrackState::kLost: return als_wire_TRACK_LOST;
   }
-  return "?";
+  return als_wire_TRACK_LOST;
+}
+
+SampleLedger AircraftLedger::snapshot() const noexcept {
+  SampleLedger l;
+  l.received = received.load(std::memory_order_relaxed);
+  for (std::size_t k = 0; k < kSampleFates; ++k) l.by_fate[k] = by_fate[k].load(std::memory_order_relaxed);
+  return l;
 }
 
 Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participant)
@@ -35,17 +42,20 @@ Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participan
       dt_s_(config.loop.loop.ground.dt_s),
       period_ns_(seconds_to_ns(dt_s_)),
       deadline_ns_(seconds_to_ns(dt_s_ + config.timing.coast_margin_s)),
-      drop_ns_(seconds_to_ns(config.timing.drop_after_s)),
+      expire_ns_(seconds_to_ns(config.track.expire_after_s)),
       topics_(participant, config.dds.radar_reliable),
-      radar_reader_(participant, topics_.radar, dds::radar_qos(config.dds.radar_reliable)),
+      radar_reader_(participant, topics_.radar,
+                    dds::with_requested_lease(dds::radar_qos(config.dds.radar_reliable), config.dds.peer_lease_s)),
       plan_reader_(participant, topics_.plan, dds::plan_qos()),
-      command_writer_(participant, topics_.command, dds::command_qos()),
+      command_writer_(participant, topics_.command,
+                      dds::command_writer_qos(dt_s_, config.dds.offered_lease_s,
+                                               static_cast<std::int32_t>(config.dds.ownership_strength))),
       status_writer_(participant, topics_.status, dds::status_qos()),
       stop_(participant),
       radar_ready_(radar_reader_),
       plan_ready_(plan_reader_),
       waitset_(participant),
-      params_(config.loop.loop.ground) {
+      params_(config.track_params()) {
   waitset_.attach(stop_, kStopToken);
   waitset_.attach(radar_ready_, kRadarToken);
   waitset_.attach(plan_ready_, kPlanToken);
@@ -56,7 +66,7 @@ void Tracker::request_stop() noexcept {
   stop_.trigger();
 }
 
-void Tracker::set_pending_params(const GroundController::Params& params) {
+void Tracker::set_pending_params(const AircraftTrack::Params& params) {
   while (pending_busy_.test_and_set(std::memory_order_acquire)) {
   }
   pending_ = params;
@@ -79,7 +89,7 @@ void Tracker::run() {
     for (const auto& t : tracks_) {
       if (!t.active) continue;
       if (config_.timing.coast_enabled) wake = std::min(wake, t.next_deadline_ns);
-      wake = std::min(wake, t.last_sample_ns + drop_ns_);
+      wake = std::min(wake, t.last_sample_ns + expire_ns_);
     }
     waitset_.wait(wake - now, triggered);
     if (stop_.triggered()) break;
@@ -115,17 +125,17 @@ void Tracker::take_plans() {
       if (!ok) continue;
       *slot = Plan{w.aircraft_id, true, r, w.epoch_seq, w.revision};
       emit({Event::Kind::kPlan, 0, w.aircraft_id, w.revision, r.start_m});
+      if (AircraftLedger* l = ledger_for(w.aircraft_id)) {
+        l->has_plan = true;
+        l->retired = false;  // a new plan after retirement: the aircraft is back in the approach
+      }
       if (Track* t = find(w.aircraft_id)) apply_plan(*t, *slot);
     }
     if (n < plans.size()) break;
   }
 }
 
-void Tracker::apply_plan(Track& t, const Plan& p) noexcept {
-  t.plan = p.reference;
-  t.epoch_seq = p.epoch_seq;
-  t.has_plan = true;
-}
+void Tracker::apply_plan(Track& t, const Plan& p) noexcept { t.track.set_plan(p.reference, p.epoch_seq); }
 
 void Tracker::take_samples(std::int64_t now_ns) {
   for (;;) {
@@ -146,59 +156,63 @@ void Tracker::take_samples(std::int64_t now_ns) {
   }
 }
 
-std::optional<Rejection> Tracker::validate(const als_wire_RadarSample& s, const Track* track) const noexcept {
-  if (!std::isfinite(s.altitude_m) || !std::isfinite(s.range_m)) return Rejection::kNonFinite;
-  const auto& v = config_.validation;
-  if (s.altitude_m < v.min_altitude_m || s.altitude_m > v.max_altitude_m || s.range_m < 0.0 || s.range_m > v.max_range_m)
-    return Rejection::kOutOfRange;
-  if (track && s.seq <= track->last_seq) return Rejection::kOldSequence;
-  return std::nullopt;
+AircraftLedger* Tracker::ledger_for(std::uint32_t id) noexcept {
+  AircraftLedger* free = nullptr;
+  for (auto& l : ledgers_) {
+    if (l.in_use.load(std::memory_order_relaxed)) {
+      if (l.aircraft_id.load(std::memory_order_relaxed) == id) return &l;
+    } else if (free == nullptr) {
+      free = &l;
+    }
+  }
+  if (free == nullptr) return nullptr;
+  free->aircraft_id.store(id, std::memory_order_relaxed);
+  free->in_use.store(true, std::memory_order_release);
+  return free;
 }
 
 void Tracker::handle_sample(const als_wire_RadarSample& s, const dds_sample_info_t& info, std::int64_t now_ns) {
   const std::int64_t start = runtime::monotonic_ns();
-  // Age at tick start: from the writer's DDS source timestamp to now, both
+  // Age at arrival: from the writer's DDS source timestamp to now, both
   // CLOCK_REALTIME. On one host a true age (transport and queueing); across
   // hosts it includes their clock offset. (The round trip needs no clock
   // agreement: the sim measures it on its own clock.)
   const std::int64_t age = dds_time() - info.source_timestamp;
   age_ns_.push(static_cast<std::uint32_t>(std::clamp<std::int64_t>(age, 0, 0xFFFFFFFF)));
+  const RadarMeasurement m{s.seq, s.altitude_m, s.range_m, static_cast<double>(age) * 1e-9};
+  AircraftLedger* ledger = ledger_for(s.aircraft_id);
   Track* track = find(s.aircraft_id);
-  // The counters of a track that does not exist yet are counted once it does;
-  // a sample rejected before its track exists is counted against no aircraft.
-  auto reject = [&](Rejection why, std::size_t index) {
-    total_received_.fetch_add(1, std::memory_order_relaxed);
-    total_rejected_by_[static_cast<std::size_t>(why)].fetch_add(1, std::memory_order_relaxed);
-    if (index < kMaxAircraft) {
-      auto& c = counters_[index];
-      c.received.fetch_add(1, std::memory_order_relaxed);
-      c.rejected.fetch_add(1, std::memory_order_relaxed);
-      c.rejected_by[static_cast<std::size_t>(why)].fetch_add(1, std::memory_order_relaxed);
-    }
-    emit({Event::Kind::kRejected, static_cast<std::uint8_t>(why), s.aircraft_id, s.seq, s.altitude_m});
-  };
-  if (auto why = validate(s, track)) {
-    reject(*why, track ? static_cast<std::size_t>(track - tracks_.data()) : kMaxAircraft);
-    return;
+  // Checks in order (aircraft_track.hpp); nothing reaches a filter before
+  // every one has passed.
+  SampleFate fate = check_measurement(m, params_.validation);
+  if (fate == SampleFate::kUsed && track == nullptr) {
+    if (ledger != nullptr && ledger->retired) fate = SampleFate::kRetired;
+    else if (!config_.accept_unknown && (ledger == nullptr || !ledger->has_plan)) fate = SampleFate::kUnknownAircraft;
+    else if (ledger == nullptr || (track = create(s.aircraft_id, m, ledger, now_ns)) == nullptr) fate = SampleFate::kTableFull;
   }
-  if (!track) track = create(s.aircraft_id, s.altitude_m, now_ns);
-  if (!track) {
-    reject(Rejection::kTableFull, kMaxAircraft);
-    return;
-  }
-  const auto index = static_cast<std::size_t>(track - tracks_.data());
-  counters_[index].received.fetch_add(1, std::memory_order_relaxed);
-  total_received_.fetch_add(1, std::memory_order_relaxed);
-  tick(index, false, &s, start);
+  AircraftTrack::Output out;
+  if (fate == SampleFate::kUsed) fate = track->track.on_sample(m, &out);
+  (ledger != nullptr ? *ledger : unattributed_).count(fate);
+  if (is_rejection(fate))
+    emit({Event::Kind::kRejected, static_cast<std::uint8_t>(fate), s.aircraft_id, s.seq, s.altitude_m});
+  if (fate != SampleFate::kUsed) return;
+  track->last_measured_at_ns = s.measured_at_ns;
+  track->last_sample_ns = start;
+  track->next_deadline_ns = start + deadline_ns_;
+  publish(*track, out, start);
 }
 
 void Tracker::retire(std::uint32_t id) noexcept {
   retired_.fetch_add(1, std::memory_order_relaxed);
   for (std::size_t i = 0; i < tracks_.size(); ++i)
     if (tracks_[i].active && tracks_[i].id == id) {
-      emit({Event::Kind::kTrackRetired, 0, id, tracks_[i].last_seq, 0.0});
+      emit({Event::Kind::kTrackRetired, 0, id, tracks_[i].track.status().last_used_seq, 0.0});
       drop(i, false);
     }
+  if (AircraftLedger* l = ledger_for(id)) {
+    l->retired = true;  // until a new plan for it arrives
+    l->has_plan = false;
+  }
 }
 
 Tracker::Track* Tracker::find(std::uint32_t id) noexcept {
@@ -207,35 +221,26 @@ Tracker::Track* Tracker::find(std::uint32_t id) noexcept {
   return nullptr;
 }
 
-Tracker::Track* Tracker::create(std::uint32_t id, double altitude_m, std::int64_t now_ns) noexcept {
-  for (std::size_t i = 0; i < tracks_.size(); ++i) {
-    Track& t = tracks_[i];
+Tracker::Track* Tracker::create(std::uint32_t id, const RadarMeasurement& first, AircraftLedger* ledger,
+                                std::int64_t now_ns) noexcept {
+  for (auto& t : tracks_) {
     if (t.active) continue;
-    // Construction validated params_ already (at load or reload): no throw here.
-    t.controller = GroundController(params_);
-    t.controller.reset(altitude_m);
+    // params_ were validated at load or reload: no throw here.
+    t.track = AircraftTrack(params_);
+    t.track.start(first);
     t.id = id;
     t.active = true;
-    t.has_plan = false;
-    t.plan = Reference{};
-    t.plan.kind = Reference::Kind::kHold;
-    t.plan.start_m = altitude_m;  // until a plan arrives: hold the altitude of acquisition
-    t.epoch_seq = 0;
-    t.last_seq = 0;
-    t.coasts_since_sample = 0;
+    t.ledger = ledger;
+    t.last_state = TrackState::kAcquiring;
     t.command_seq = 0;
     t.last_sample_ns = now_ns;
     t.next_deadline_ns = now_ns + deadline_ns_;
     for (const auto& p : plans_)
       if (p.valid && p.id == id) apply_plan(t, p);
-    auto& c = counters_[i];
-    c.aircraft_id.store(id, std::memory_order_relaxed);
-    c.state.store(als_wire_TRACK_ACQUIRING, std::memory_order_relaxed);
-    for (auto* a : {&c.received, &c.used, &c.rejected, &c.commands, &c.coasted, &c.last_seq})
-      a->store(0, std::memory_order_relaxed);
-    for (auto& r : c.rejected_by) r.store(0, std::memory_order_relaxed);
-    c.active.store(true, std::memory_order_release);
-    emit({Event::Kind::kTrackCreated, 0, id, 0, altitude_m});
+    ledger->state.store(als_wire_TRACK_ACQUIRING, std::memory_order_relaxed);
+    ledger->state_since_ns.store(now_ns, std::memory_order_relaxed);
+    ledger->active.store(true, std::memory_order_release);
+    emit({Event::Kind::kTrackCreated, 0, id, first.seq, first.altitude_m});
     return &t;
   }
   return nullptr;
@@ -249,67 +254,48 @@ void Tracker::drop(std::size_t index, bool silent) noexcept {
   last.state = als_wire_TRACK_LOST;
   if (command_writer_.writedispose(last) < 0) write_failures_.fetch_add(1, std::memory_order_relaxed);
   t.active = false;
-  counters_[index].state.store(als_wire_TRACK_LOST, std::memory_order_relaxed);
-  counters_[index].active.store(false, std::memory_order_release);
+  t.ledger->state.store(als_wire_TRACK_LOST, std::memory_order_relaxed);
+  t.ledger->active.store(false, std::memory_order_release);
   if (silent) {
     dropped_.fetch_add(1, std::memory_order_relaxed);
-    emit({Event::Kind::kTrackDropped, 0, t.id, t.last_seq, 0.0});
+    emit({Event::Kind::kTrackDropped, 0, t.id, t.track.status().last_used_seq, 0.0});
   }
 }
 
-double Tracker::reference_at(const Track& t, std::uint64_t seq) const noexcept {
-  // Plan time is the radar's sample clock (als.idl, ApproachPlan).
-  const double plan_t = static_cast<double>(static_cast<std::int64_t>(seq) - t.epoch_seq) * dt_s_;
-  return t.plan.at(plan_t);
-}
-
-void Tracker::tick(std::size_t index, bool coasting, const als_wire_RadarSample* sample, std::int64_t start_ns) noexcept {
-  Track& t = tracks_[index];
-  auto& c = counters_[index];
+void Tracker::publish(Track& t, const AircraftTrack::Output& o, std::int64_t start_ns) noexcept {
+  AircraftLedger& l = *t.ledger;
   als_wire_PitchCommand cmd{};
-  GroundController::Command out;
-  if (coasting) {
-    ++t.coasts_since_sample;
-    const std::uint64_t expected_seq = t.last_seq + t.coasts_since_sample;
-    cmd.reference_m = reference_at(t, expected_seq);
-    out = t.controller.coast(cmd.reference_m);
-    cmd.state = als_wire_TRACK_COASTING;
-    c.coasted.fetch_add(1, std::memory_order_relaxed);
-    deadline_misses_.fetch_add(1, std::memory_order_relaxed);
-    t.next_deadline_ns += period_ns_;
-    emit({Event::Kind::kCoasted, 0, t.id, expected_seq, 0.0});
-  } else {
-    const bool first = c.used.load(std::memory_order_relaxed) == 0;
-    t.last_seq = sample->seq;
-    t.coasts_since_sample = 0;
-    t.last_measured_at_ns = sample->measured_at_ns;
-    t.last_sample_ns = start_ns;
-    t.next_deadline_ns = start_ns + deadline_ns_;
-    cmd.reference_m = reference_at(t, sample->seq);
-    out = t.controller.step(sample->altitude_m, cmd.reference_m);
-    cmd.state = first ? als_wire_TRACK_ACQUIRING : als_wire_TRACK_TRACKING;
-    c.used.fetch_add(1, std::memory_order_relaxed);
-    total_used_.fetch_add(1, std::memory_order_relaxed);
-    c.last_seq.store(sample->seq, std::memory_order_relaxed);
-  }
   cmd.aircraft_id = t.id;
   cmd.seq = ++t.command_seq;
-  cmd.answers_seq = t.last_seq;
+  cmd.answers_seq = o.answers_seq;
   cmd.answers_measured_at_ns = t.last_measured_at_ns;
-  cmd.pitch_cmd_rad = out.pitch_cmd_rad;
-  cmd.position_m = out.position_m;
-  cmd.error_m = out.error_m;
-  cmd.ze_m = out.ze_m;
-  cmd.error_rate_m_s = out.ze_rate_m_s;
-  cmd.error_acc_m_s2 = out.ze_acc_m_s2;
+  cmd.pitch_cmd_rad = o.command.pitch_cmd_rad;
+  cmd.state = to_wire(o.state);
+  cmd.reference_m = o.reference_m;
+  cmd.position_m = o.command.position_m;
+  cmd.error_m = o.command.error_m;
+  cmd.ze_m = o.command.ze_m;
+  cmd.error_rate_m_s = o.command.ze_rate_m_s;
+  cmd.error_acc_m_s2 = o.command.ze_acc_m_s2;
   if (command_writer_.write(cmd) < 0) {
     write_failures_.fetch_add(1, std::memory_order_relaxed);
     emit({Event::Kind::kWriteFailed, 0, t.id, cmd.seq, 0.0});
   } else {
-    c.commands.fetch_add(1, std::memory_order_relaxed);
+    l.commands.fetch_add(1, std::memory_order_relaxed);
   }
-  c.state.store(cmd.state, std::memory_order_relaxed);
-  c.last_cmd_rad.store(cmd.pitch_cmd_rad, std::memory_order_relaxed);
+  const auto& st = t.track.status();
+  if (o.state != t.last_state) {
+    const std::int64_t since = l.state_since_ns.load(std::memory_order_relaxed);
+    emit({Event::Kind::kStateChanged, static_cast<std::uint8_t>(o.state), t.id, o.slot,
+          static_cast<double>(start_ns - since) * 1e-9});
+    l.state_since_ns.store(start_ns, std::memory_order_relaxed);
+    t.last_state = o.state;
+  }
+  l.state.store(cmd.state, std::memory_order_relaxed);
+  l.transitions.store(st.transitions, std::memory_order_relaxed);
+  l.reacquisitions.store(st.reacquisitions, std::memory_order_relaxed);
+  l.last_seq.store(st.last_used_seq, std::memory_order_relaxed);
+  l.last_cmd_rad.store(cmd.pitch_cmd_rad, std::memory_order_relaxed);
   ticks_.fetch_add(1, std::memory_order_relaxed);
   const std::int64_t compute = runtime::monotonic_ns() - start_ns;
   if (compute > period_ns_) {
@@ -323,14 +309,22 @@ void Tracker::coast_due_tracks(std::int64_t now_ns) {
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     Track& t = tracks_[i];
     if (!t.active) continue;
-    if (now_ns - t.last_sample_ns >= drop_ns_) {
-      drop(i, true);
-      continue;
+    // Several deadlines may have passed (a stalled process): one tick each,
+    // so the filters' time stays the radar's.
+    while (config_.timing.coast_enabled && now_ns >= t.next_deadline_ns && !t.track.expired()) {
+      const std::int64_t start = runtime::monotonic_ns();
+      const auto o = t.track.coast();
+      if (o.state == TrackState::kLost) {
+        lost_ticks_.fetch_add(1, std::memory_order_relaxed);
+        t.ledger->lost_ticks.fetch_add(1, std::memory_order_relaxed);
+      } else {
+        deadline_misses_.fetch_add(1, std::memory_order_relaxed);
+        t.ledger->coasted.fetch_add(1, std::memory_order_relaxed);
+      }
+      t.next_deadline_ns += period_ns_;
+      publish(t, o, start);
     }
-    // Several deadlines may have passed (a stalled process): one coasting
-    // tick each, so the filter's time stays the radar's.
-    while (config_.timing.coast_enabled && t.active && now_ns >= t.next_deadline_ns)
-      tick(i, true, nullptr, runtime::monotonic_ns());
+    if (t.track.expired() || now_ns - t.last_sample_ns >= expire_ns_) drop(i, true);
   }
 }
 
@@ -354,21 +348,33 @@ als_wire_TrackerStatus Tracker::publish_status() {
   });
   const auto p = runtime::percentiles(std::move(compute));
   const auto pa = runtime::percentiles(std::move(age));
+  // Live tracks first, then the aircraft accounted for without one, up to
+  // the sequence's bound.
   std::vector<als_wire_AircraftStatus> aircraft;
-  for (const auto& c : counters_) {
-    if (!c.active.load(std::memory_order_acquire)) continue;
-    als_wire_AircraftStatus a{};
-    a.aircraft_id = c.aircraft_id.load(std::memory_order_relaxed);
-    a.state = static_cast<als_wire_TrackState>(c.state.load(std::memory_order_relaxed));
-    a.samples_received = c.received.load(std::memory_order_relaxed);
-    a.samples_used = c.used.load(std::memory_order_relaxed);
-    a.samples_rejected = c.rejected.load(std::memory_order_relaxed);
-    a.commands_sent = c.commands.load(std::memory_order_relaxed);
-    a.coasted_ticks = c.coasted.load(std::memory_order_relaxed);
-    a.last_seq = c.last_seq.load(std::memory_order_relaxed);
-    a.last_pitch_cmd_rad = c.last_cmd_rad.load(std::memory_order_relaxed);
-    aircraft.push_back(a);
-  }
+  const std::int64_t now = runtime::monotonic_ns();
+  for (bool live : {true, false})
+    for (const auto& l : ledgers_) {
+      if (!l.in_use.load(std::memory_order_acquire) || l.active.load(std::memory_order_acquire) != live) continue;
+      if (aircraft.size() == kMaxAircraft) break;
+      const auto ledger = l.snapshot();
+      als_wire_AircraftStatus a{};
+      a.aircraft_id = l.aircraft_id.load(std::memory_order_relaxed);
+      a.state = static_cast<als_wire_TrackState>(l.state.load(std::memory_order_relaxed));
+      a.time_in_state_s = static_cast<double>(now - l.state_since_ns.load(std::memory_order_relaxed)) * 1e-9;
+      a.transitions = l.transitions.load(std::memory_order_relaxed);
+      a.reacquisitions = l.reacquisitions.load(std::memory_order_relaxed);
+      a.samples_received = ledger.received;
+      a.samples_used = ledger.of(SampleFate::kUsed);
+      a.samples_superseded = ledger.of(SampleFate::kSuperseded);
+      a.samples_rejected = ledger.rejected();
+      for (std::size_t k = 0; k < kSampleFates; ++k) a.samples_by_fate[k] = ledger.by_fate[k];
+      a.commands_sent = l.commands.load(std::memory_order_relaxed);
+      a.coasted_ticks = l.coasted.load(std::memory_order_relaxed);
+      a.lost_ticks = l.lost_ticks.load(std::memory_order_relaxed);
+      a.last_seq = l.last_seq.load(std::memory_order_relaxed);
+      a.last_pitch_cmd_rad = l.last_cmd_rad.load(std::memory_order_relaxed);
+      aircraft.push_back(a);
+    }
   const auto t = totals();
   als_wire_TrackerStatus s{};
   s.tracker_id = static_cast<std::uint32_t>(config_.daemon.id);
@@ -376,7 +382,10 @@ als_wire_TrackerStatus Tracker::publish_status() {
   s.ticks = t.ticks;
   s.overruns = t.overruns;
   s.deadline_misses = t.deadline_misses;
-  s.samples_rejected = t.rejected;
+  s.samples_received = t.samples.received;
+  s.samples_used = t.samples.of(SampleFate::kUsed);
+  s.samples_superseded = t.samples.of(SampleFate::kSuperseded);
+  s.samples_rejected = t.samples.rejected();
   s.aircraft_dropped = t.dropped;
   s.tick_compute_p50_ns = static_cast<std::uint32_t>(p.p50_ns);
   s.tick_compute_p99_ns = static_cast<std::uint32_t>(p.p99_ns);
@@ -396,7 +405,7 @@ als_wire_TrackerStatus Tracker::publish_status() {
 
 std::size_t Tracker::active_tracks() const noexcept {
   std::size_t n = 0;
-  for (const auto& c : counters_) n += c.active.load(std::memory_order_relaxed) ? 1U : 0U;
+  for (const auto& l : ledgers_) n += l.active.load(std::memory_order_relaxed) ? 1U : 0U;
   return n;
 }
 
@@ -408,13 +417,28 @@ Tracker::Totals Tracker::totals() const {
   t.dropped = dropped_.load();
   t.retired = retired_.load();
   t.write_failures = write_failures_.load();
-  t.received = total_received_.load();
-  t.used = total_used_.load();
-  for (std::size_t k = 0; k < kRejectionKinds; ++k) {
-    t.rejected_by[k] = total_rejected_by_[k].load();
-    t.rejected += t.rejected_by[k];
-  }
+  t.lost_ticks = lost_ticks_.load();
+  t.events_lost = events_lost_.load();
+  auto add = [&](const AircraftLedger& l) {
+    const auto x = l.snapshot();
+    t.samples.received += x.received;
+    for (std::size_t k = 0; k < kSampleFates; ++k) t.samples.by_fate[k] += x.by_fate[k];
+  };
+  for (const auto& l : ledgers_)
+    if (l.in_use.load(std::memory_order_acquire)) add(l);
+  add(unattributed_);
   return t;
+}
+
+std::optional<std::pair<std::uint32_t, std::uint32_t>> Tracker::poll_peer_status() {
+  if (config_.dds.peer_lease_s <= 0.0) return std::nullopt;
+  dds_liveliness_changed_status_t live{};
+  if (dds_get_liveliness_changed_status(radar_reader_.get(), &live) != DDS_RETCODE_OK ||
+      live.alive_count == radar_writers_alive_)
+    return std::nullopt;
+  const std::pair<std::uint32_t, std::uint32_t> change{live.alive_count, radar_writers_alive_};
+  radar_writers_alive_ = live.alive_count;
+  return change;
 }
 
 }  // namespace als::tracker

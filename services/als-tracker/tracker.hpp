@@ -1,6 +1,8 @@
 #pragma once
-// The real-time core of als-tracker: one GroundController per aircraft,
-// ticks released by radar samples or, when a sample is late, by its deadline.
+// The real-time core of als-tracker: one AircraftTrack (its GroundController,
+// state machine and sample checks) per aircraft, ticks released by radar
+// samples or, when a sample is late, by its deadline; and the ledger that
+// accounts for every sample of every aircraft id.
 //
 // Threads: run() is the real-time loop. It waits on a DDS waitset (radar
 // data, approach plans, a guard condition for shutdown) with the next
@@ -18,7 +20,7 @@
 #include <boost/lockfree/spsc_queue.hpp>
 
 #include "als.h"
-#include "als/loop/ground_controller.hpp"
+#include "als/loop/aircraft_track.hpp"
 #include "als/loop/reference.hpp"
 #include "als_dds/topics.hpp"
 #include "runtime.hpp"
@@ -26,32 +28,45 @@
 
 namespace als::tracker {
 
-inline constexpr std::size_t kMaxAircraft = 64;
-
-//! Why a sample was not used.
-enum class Rejection : std::uint8_t { kNonFinite, kOutOfRange, kOldSequence, kTableFull };
-inline constexpr std::size_t kRejectionKinds = 4;
-const char* to_string(Rejection r) noexcept;
+inline constexpr std::size_t kMaxAircraft = 64;   //!< live tracks
+inline constexpr std::size_t kMaxLedgers = 256;   //!< aircraft ids accounted for separately
 
 //! What the real-time thread tells the log.
 struct Event {
-  enum class Kind : std::uint8_t { kTrackCreated, kTrackDropped, kRejected, kCoasted, kWriteFailed, kOverrun, kPlan, kTrackRetired };
+  enum class Kind : std::uint8_t {
+    kTrackCreated, kTrackDropped, kRejected, kStateChanged, kWriteFailed, kOverrun, kPlan, kTrackRetired
+  };
+  static constexpr std::size_t kKinds = 8;
   Kind kind;
-  std::uint8_t detail;       //!< Rejection for kRejected
+  std::uint8_t detail;       //!< SampleFate for kRejected; the new TrackState for kStateChanged
   std::uint32_t aircraft_id;
   std::uint64_t seq;
-  double value;              //!< the offending altitude, the overrun [ns], ...
+  double value;              //!< the offending altitude, the time in the old state [s], the overrun [ns], ...
 };
 
-//! Counters of one aircraft, written by the real-time thread, read by the
-//! status thread (relaxed: each is a monotonic counter or a last value).
-struct TrackCounters {
+//! One aircraft's accounting and state, kept for the tracker's life (a
+//! dropped and re-created track keeps counting here). Written by the
+//! real-time thread, read by the status thread (relaxed: monotonic counters
+//! or last values; exact once the real-time thread has stopped).
+struct AircraftLedger {
   std::atomic<std::uint32_t> aircraft_id{0};
-  std::atomic<bool> active{false};
+  std::atomic<bool> in_use{false};   //!< assigned to aircraft_id
+  std::atomic<bool> active{false};   //!< has a live track
   std::atomic<int> state{als_wire_TRACK_ACQUIRING};
-  std::atomic<std::uint64_t> received{0}, used{0}, rejected{0}, commands{0}, coasted{0}, last_seq{0};
-  std::atomic<std::uint64_t> rejected_by[kRejectionKinds]{};
+  std::atomic<std::int64_t> state_since_ns{0};
+  std::atomic<std::uint64_t> received{0}, commands{0}, coasted{0}, lost_ticks{0}, last_seq{0}, transitions{0},
+      reacquisitions{0};
+  std::array<std::atomic<std::uint64_t>, kSampleFates> by_fate{};
   std::atomic<double> last_cmd_rad{0.0};
+  // Real-time thread only.
+  bool retired{false};               //!< disposed by the radar; a new plan lifts it
+  bool has_plan{false};
+
+  void count(SampleFate f) noexcept {
+    received.fetch_add(1, std::memory_order_relaxed);
+    by_fate[static_cast<std::size_t>(f)].fetch_add(1, std::memory_order_relaxed);
+  }
+  SampleLedger snapshot() const noexcept;
 };
 
 class Tracker {
@@ -64,7 +79,7 @@ class Tracker {
   void request_stop() noexcept;
 
   //! Parameters for tracks created from now on (SIGHUP); non-blocking.
-  void set_pending_params(const GroundController::Params& params);
+  void set_pending_params(const AircraftTrack::Params& params);
 
   //! From the status thread: pops every pending event.
   void drain_events(const std::function<void(const Event&)>& sink);
@@ -80,22 +95,25 @@ class Tracker {
 
   //! Totals over the life of the tracker, for the exit summary.
   struct Totals {
-    std::uint64_t ticks, overruns, deadline_misses, received, used, rejected, dropped, retired, write_failures;
-    std::uint64_t rejected_by[kRejectionKinds];
+    std::uint64_t ticks, overruns, deadline_misses, lost_ticks, dropped, retired, write_failures, events_lost;
+    SampleLedger samples;  //!< every aircraft and the unattributed
   };
   Totals totals() const;
-  const std::array<TrackCounters, kMaxAircraft>& counters() const noexcept { return counters_; }
+  //! Per aircraft id (in_use entries), and the samples of ids beyond kMaxLedgers.
+  const std::array<AircraftLedger, kMaxLedgers>& ledgers() const noexcept { return ledgers_; }
+  const AircraftLedger& unattributed() const noexcept { return unattributed_; }
+  //! From the status thread: DDS liveliness and deadline status of the radar
+  //! writers (when dds.peer_lease_s is set). Returns {alive now, alive
+  //! before} when the count of live radar writers changed.
+  std::optional<std::pair<std::uint32_t, std::uint32_t>> poll_peer_status();
 
  private:
   struct Track {
-    GroundController controller;
+    AircraftTrack track;
     std::uint32_t id{0};
     bool active{false};
-    bool has_plan{false};
-    Reference plan{};
-    std::int64_t epoch_seq{0};
-    std::uint64_t last_seq{0};
-    std::uint64_t coasts_since_sample{0};
+    AircraftLedger* ledger{nullptr};
+    TrackState last_state{TrackState::kAcquiring};
     std::uint64_t command_seq{0};
     std::int64_t last_measured_at_ns{0};
     std::int64_t next_deadline_ns{0};
@@ -113,22 +131,21 @@ class Tracker {
   void take_samples(std::int64_t now_ns);
   void handle_sample(const als_wire_RadarSample& s, const dds_sample_info_t& info, std::int64_t now_ns);
   void coast_due_tracks(std::int64_t now_ns);
-  std::optional<Rejection> validate(const als_wire_RadarSample& s, const Track* track) const noexcept;
   Track* find(std::uint32_t id) noexcept;
-  Track* create(std::uint32_t id, double altitude_m, std::int64_t now_ns) noexcept;
+  Track* create(std::uint32_t id, const RadarMeasurement& first, AircraftLedger* ledger, std::int64_t now_ns) noexcept;
+  AircraftLedger* ledger_for(std::uint32_t id) noexcept;  //!< nullptr when the table is full
   //! silent: dropped after silence (counted), else retired by the radar.
   void drop(std::size_t index, bool silent) noexcept;
   void retire(std::uint32_t id) noexcept;
-  void tick(std::size_t index, bool coasting, const als_wire_RadarSample* sample, std::int64_t start_ns) noexcept;
+  void publish(Track& t, const AircraftTrack::Output& o, std::int64_t start_ns) noexcept;
   void apply_plan(Track& t, const Plan& p) noexcept;
   void emit(Event e) noexcept;
-  double reference_at(const Track& t, std::uint64_t seq) const noexcept;
 
   TrackerConfig config_;
   double dt_s_;
   std::int64_t period_ns_;
   std::int64_t deadline_ns_;
-  std::int64_t drop_ns_;
+  std::int64_t expire_ns_;
 
   dds::Topics topics_;
   dds::Reader<als_wire_RadarSample> radar_reader_;
@@ -142,7 +159,8 @@ class Tracker {
 
   std::array<Track, kMaxAircraft> tracks_{};
   std::array<Plan, kMaxAircraft> plans_{};
-  std::array<TrackCounters, kMaxAircraft> counters_{};
+  std::array<AircraftLedger, kMaxLedgers> ledgers_{};
+  AircraftLedger unattributed_{};  //!< samples of ids beyond kMaxLedgers
   std::array<als_wire_RadarSample, dds::Reader<als_wire_RadarSample>::kMaxTake> samples_{};
   std::array<dds_sample_info_t, dds::Reader<als_wire_RadarSample>::kMaxTake> infos_{};
 
@@ -150,20 +168,20 @@ class Tracker {
   // the real-time thread copies it when the flag is set (try-lock box).
   std::atomic<bool> pending_ready_{false};
   std::atomic_flag pending_busy_ = ATOMIC_FLAG_INIT;
-  GroundController::Params pending_{};
-  GroundController::Params params_{};
+  AircraftTrack::Params pending_{};
+  AircraftTrack::Params params_{};
 
   boost::lockfree::spsc_queue<Event, boost::lockfree::capacity<4096>> events_;
   boost::lockfree::spsc_queue<std::uint32_t, boost::lockfree::capacity<65536>> compute_ns_;
   boost::lockfree::spsc_queue<std::uint32_t, boost::lockfree::capacity<65536>> age_ns_;
   runtime::LatencyHistogram compute_hist_, age_hist_;  // status thread only
   std::atomic<std::uint64_t> heartbeat_{0};
-  std::atomic<std::uint64_t> ticks_{0}, overruns_{0}, deadline_misses_{0}, dropped_{0}, retired_{0}, write_failures_{0},
-      events_lost_{0};
+  std::atomic<std::uint64_t> ticks_{0}, overruns_{0}, deadline_misses_{0}, lost_ticks_{0}, dropped_{0}, retired_{0},
+      write_failures_{0}, events_lost_{0};
   std::atomic<bool> stopping_{false};
-  // Lifetime totals: a dropped track's counters are reused, these are not.
-  std::atomic<std::uint64_t> total_received_{0}, total_used_{0};
-  std::array<std::atomic<std::uint64_t>, kRejectionKinds> total_rejected_by_{};
+  // Status thread only: the last DDS peer status seen.
+  std::uint32_t radar_writers_alive_{0};
+  std::uint32_t radar_deadline_missed_{0};
 };
 
 }  // namespace als::tracker

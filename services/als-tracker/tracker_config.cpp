@@ -19,13 +19,40 @@ ParameterTable<TrackerConfig> make_table() {
         [](C& c) { return &c.timing.coast_enabled; });
   t.add("timing", "coast_margin_s", "s", "deadline = previous tick + Δt + this margin",
         [](C& c) { return &c.timing.coast_margin_s; });
-  t.add("timing", "drop_after_s", "s", "drop a track silent this long", [](C& c) { return &c.timing.drop_after_s; });
+  t.add("track", "acquire_samples", "-", "used samples in acquiring before tracking",
+        [](C& c) { return &c.track.acquire_samples; });
+  t.add("track", "lost_after_s", "s", "coasting this long makes the track lost (ACLS disconnects at 2 s)",
+        [](C& c) { return &c.track.lost_after_s; });
+  t.add("track", "expire_after_s", "s", "silent this long: the track is dropped (its accounting stays)",
+        [](C& c) { return &c.track.expire_after_s; });
+  t.add("track", "lost_policy", "-", "hold-decaying (last command decays to level flight) or wave-off",
+        [](C& c) { return &c.lost_policy; });
+  t.add("track", "hold_decay_tau_s", "s", "time constant of the decay to level flight",
+        [](C& c) { return &c.track.hold_decay_tau_s; });
+  t.add("track", "level_pitch_rad", "rad", "the level-flight command the decay ends at",
+        [](C& c) { return &c.track.level_pitch_rad; });
+  t.add("track", "wave_off_pitch_rad", "rad", "the wave-off command (nose up)",
+        [](C& c) { return &c.track.wave_off_pitch_rad; });
   t.add("validation", "min_altitude_m", "m", "samples below are rejected",
-        [](C& c) { return &c.validation.min_altitude_m; });
+        [](C& c) { return &c.track.validation.min_altitude_m; });
   t.add("validation", "max_altitude_m", "m", "samples above are rejected",
-        [](C& c) { return &c.validation.max_altitude_m; });
+        [](C& c) { return &c.track.validation.max_altitude_m; });
   t.add("validation", "max_range_m", "m", "samples farther are rejected",
-        [](C& c) { return &c.validation.max_range_m; });
+        [](C& c) { return &c.track.validation.max_range_m; });
+  t.add("validation", "max_age_s", "s", "samples older on arrival are rejected as stale (0: no check)",
+        [](C& c) { return &c.track.validation.max_age_s; });
+  t.add("validation", "accept_unknown", "-", "track aircraft without an approach plan",
+        [](C& c) { return &c.accept_unknown; });
+  t.add("track", "radar_sigma_m", "m", "the radar's altitude noise σr (sets the gate)",
+        [](C& c) { return &c.track.radar_sigma_m; });
+  t.add("track", "gate_sigmas", "-", "innovation gate in σ of the innovation (0: no gating)",
+        [](C& c) { return &c.track.gate_sigmas; });
+  t.add("track", "max_unmodelled_accel_m_s2", "m/s²", "the gate's allowance for coasting",
+        [](C& c) { return &c.track.max_unmodelled_accel_m_s2; });
+  t.add("track", "outlier_reacquire_after", "-", "this many outliers in a row: re-acquire on them",
+        [](C& c) { return &c.track.outlier_reacquire_after; });
+  t.add("track", "frozen_after", "-", "identical altitudes in a row: frozen from this one (0: off)",
+        [](C& c) { return &c.track.frozen_after; });
   return t;
 }
 
@@ -47,15 +74,21 @@ void TrackerConfig::finalize() {
     require_closed("status_period_s", daemon.status_period_s, 0.01, 3600.0);
     require_closed("id", static_cast<double>(daemon.id), 0.0, 4294967295.0);
   });
-  validate_section("timing", [&] {
-    require_closed("coast_margin_s", timing.coast_margin_s, 0.0, 10.0);
-    require_closed("drop_after_s", timing.drop_after_s, 2.0 * loop.loop.ground.dt_s, 3600.0);
+  validate_section("timing", [&] { require_closed("coast_margin_s", timing.coast_margin_s, 0.0, 10.0); });
+  validate_section("validation", [&] { track.validation.validate(); });
+  validate_section("track", [&] {
+    if (lost_policy != "hold-decaying" && lost_policy != "wave-off")
+      throw ConfigError("track.lost_policy = \"" + lost_policy + "\": expected hold-decaying or wave-off");
+    track.lost_policy =
+        lost_policy == "wave-off" ? AircraftTrack::LostPolicy::kWaveOff : AircraftTrack::LostPolicy::kHoldDecaying;
+    track_params().validate();
   });
-  validate_section("validation", [&] {
-    require_closed("min_altitude_m", validation.min_altitude_m, -1e4, 1e5);
-    require_closed("max_altitude_m", validation.max_altitude_m, validation.min_altitude_m, 1e5);
-    require_open_closed("max_range_m", validation.max_range_m, 0.0, 1e8);
-  });
+}
+
+AircraftTrack::Params TrackerConfig::track_params() const {
+  AircraftTrack::Params p = track;
+  p.control = loop.loop.ground;
+  return p;
 }
 
 TrackerConfig load_tracker_config(const std::optional<std::string>& path, const std::vector<std::string>& overrides) {

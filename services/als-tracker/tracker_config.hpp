@@ -6,6 +6,7 @@
 #include <string>
 
 #include "als/config/config.hpp"
+#include "als/loop/aircraft_track.hpp"
 #include "realtime.hpp"
 #include "runtime.hpp"
 
@@ -24,13 +25,15 @@ struct TrackerConfig {
   struct Timing {
     bool coast_enabled{true};            //!< a late sample releases a coasting tick
     double coast_margin_s{0.025};        //!< deadline = previous tick + Δt + margin [s]
-    double drop_after_s{2.0};            //!< drop a track silent this long [s]
   } timing{};
-  struct Validation {
-    double min_altitude_m{-500.0};       //!< lowest plausible altitude [m]
-    double max_altitude_m{20000.0};      //!< highest plausible altitude [m]
-    double max_range_m{1.0e6};           //!< farthest plausible range [m]
-  } validation{};
+  //! The track state machine, the sample checks and the gate
+  //! (AircraftTrack::Params; its control set is loop.ground).
+  AircraftTrack::Params track{};
+  std::string lost_policy{"hold-decaying"};  //!< "hold-decaying" or "wave-off"
+  bool accept_unknown{true};           //!< false: only aircraft with an approach plan are tracked
+
+  //! The track parameters with the loop's control set.
+  AircraftTrack::Params track_params() const;
 
   //! Validates every section; throws ConfigError naming the key.
   void finalize();

@@ -29,6 +29,11 @@ Reference from_wire(const als_wire_ApproachPlan& plan);
 struct DdsSettings {
   std::uint64_t domain_id{0};   //!< DDS domain (0..230)
   bool radar_reliable{true};    //!< reliable radar topic (see topics.hpp)
+  //! Liveliness lease the readers request of their peers' writers [s]; 0:
+  //! none (matches any writer, e.g. another vendor's radar offering none).
+  double peer_lease_s{0.0};
+  double offered_lease_s{1.0};  //!< liveliness lease the periodic writers offer [s]
+  std::int64_t ownership_strength{0};  //!< command writers: the higher wins (hot standby)
   void validate() const;
 };
 template <class Root>
@@ -37,6 +42,14 @@ void add_dds_entries(ParameterTable<Root>& t, std::function<DdsSettings&(Root&)>
         [dds](Root& r) { return &dds(r).domain_id; });
   t.add("dds", "radar_reliable", "-", "reliable radar samples (false: best effort, matches any radar writer)",
         [dds](Root& r) { return &dds(r).radar_reliable; });
+  t.add("dds", "peer_lease_s", "s",
+        "liveliness lease requested of the peer's writers (0: none); a dead peer is reported after it",
+        [dds](Root& r) { return &dds(r).peer_lease_s; });
+  t.add("dds", "offered_lease_s", "s", "liveliness lease the periodic writers offer (radar, commands)",
+        [dds](Root& r) { return &dds(r).offered_lease_s; });
+  t.add("dds", "ownership_strength", "-",
+        "strength of the command writer under exclusive ownership: the standby runs lower than the primary",
+        [dds](Root& r) { return &dds(r).ownership_strength; });
 }
 
 //! p50, p90, p99, p99.9, max and count of a set of durations [ns].

@@ -100,6 +100,7 @@ int main(int argc, char** argv) {
   rq.reliability().kind = RELIABLE_RELIABILITY_QOS;
   rq.history().kind = KEEP_LAST_HISTORY_QOS;
   rq.history().depth = 8;
+  rq.ownership().kind = EXCLUSIVE_OWNERSHIP_QOS;  // the tracker's commands are exclusively owned (topics.hpp)
   DataReader* command_reader = sub->create_datareader(command_topic, rq);
   if (!radar_writer || !plan_writer || !command_reader) fail("create writers and reader");
 

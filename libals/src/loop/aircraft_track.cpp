@@ -64,7 +64,7 @@ SampleFate check_measurement(const RadarMeasurement& m, const SampleValidation& 
 void AircraftTrack::Params::validate() const {
   control.validate();
   validation.validate();
-  require_closed("acquire_samples", acquire_samples, 1, 1000);
+  require_closed("acquire_samples", static_cast<double>(acquire_samples), 1, 1000);
   require_open_closed("lost_after_s", lost_after_s, 0.0, 60.0);
   require_open_closed("expire_after_s", expire_after_s, lost_after_s, 3600.0);
   require_open_closed("hold_decay_tau_s", hold_decay_tau_s, 0.0, 600.0);
@@ -73,9 +73,9 @@ void AircraftTrack::Params::validate() const {
   require_open_closed("radar_sigma_m", radar_sigma_m, 0.0, 1e4);
   require_closed("gate_sigmas", gate_sigmas, 0.0, 1e3);
   require_closed("max_unmodelled_accel_m_s2", max_unmodelled_accel_m_s2, 0.0, 1e3);
-  require_closed("outlier_reacquire_after", outlier_reacquire_after, 1, 1e6);
+  require_closed("outlier_reacquire_after", static_cast<double>(outlier_reacquire_after), 1, 1e6);
   if (frozen_after == 1) throw ParameterError("frozen_after", 1, "0 (off) or >= 2: one value cannot be frozen");
-  require_closed("frozen_after", frozen_after, 0, 1e6);
+  require_closed("frozen_after", static_cast<double>(frozen_after), 0, 1e6);
   // The gate divides by √(1 − α): it needs α < 1.
   if (gate_sigmas > 0.0) require_open("control.tracker.alpha (with gating)", control.tracker.alpha, 0.0, 1.0);
 }

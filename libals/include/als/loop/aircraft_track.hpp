@@ -117,7 +117,7 @@ class AircraftTrack {
   struct Params {
     GroundController::Params control{};
     SampleValidation validation{};
-    int acquire_samples{5};              //!< used samples in acquiring before tracking [-], >= 1
+    std::int64_t acquire_samples{5};              //!< used samples in acquiring before tracking [-], >= 1
     double lost_after_s{1.0};            //!< coasting this long: lost [s] (ACLS disconnects at 2 s)
     double expire_after_s{10.0};         //!< silent this long: the track may be dropped [s], > lost_after_s
     LostPolicy lost_policy{LostPolicy::kHoldDecaying};
@@ -127,8 +127,8 @@ class AircraftTrack {
     double radar_sigma_m{0.5};           //!< σr, the radar's altitude noise [m], > 0
     double gate_sigmas{6.0};             //!< the gate in innovation σ [-]; 0: no gating
     double max_unmodelled_accel_m_s2{5.0};  //!< a_max of the gate's coasting term [m/s²]
-    int outlier_reacquire_after{5};      //!< this many outliers in a row: re-acquire [-], >= 1
-    int frozen_after{5};                 //!< identical altitudes in a row: frozen from this one [-]; 0: off
+    std::int64_t outlier_reacquire_after{5};      //!< this many outliers in a row: re-acquire [-], >= 1
+    std::int64_t frozen_after{5};                 //!< identical altitudes in a row: frozen from this one [-]; 0: off
     void validate() const;
   };
 
@@ -149,7 +149,7 @@ class AircraftTrack {
     std::uint64_t last_used_seq{0};
     std::uint64_t slot{0};              //!< the filters' current slot
     std::uint64_t coasted_slots{0};     //!< slots since the last used sample
-    int consecutive_outliers{0};
+    std::int64_t consecutive_outliers{0};
   };
 
   AircraftTrack() : AircraftTrack(Params{}) {}
@@ -187,12 +187,13 @@ class AircraftTrack {
   double hold_altitude_m_{0.0};
   std::int64_t epoch_seq_{0};
   Status status_{};
-  int used_in_acquisition_{0};
+  std::int64_t used_in_acquisition_{0};
+
   std::uint64_t silent_slots_{0};     //!< slots since any used sample (lost ones too)
   std::uint64_t last_received_seq_{0};
   bool received_any_{false};
   double last_altitude_m_{0.0};
-  int same_altitude_count_{0};
+  std::int64_t same_altitude_count_{0};
   bool have_slot_{false};             //!< a sample has been used since start()
   double lost_cmd_rad_{0.0};          //!< the command when the track was lost
   double last_cmd_rad_{0.0};
