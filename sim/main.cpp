@@ -72,6 +72,8 @@ const char* state_name(int s) {
 }
 
 struct Aircraft {
+  Aircraft(std::uint32_t id_, als::SimulatedAircraft world_, als::ScenarioParams settings_, als::RadarFaults faults_)
+      : id(id_), world(std::move(world_)), settings(settings_), faults(faults_) {}
   std::uint32_t id{0};
   als::SimulatedAircraft world;
   als::ScenarioParams settings;
@@ -79,7 +81,6 @@ struct Aircraft {
   als::SimulatedAircraft::Measurement m{};
   std::int64_t published_ns{0};        //!< when sample m.n left, sim clock
   bool answered{false};                //!< its answer arrived
-  bool expect_answer{true};            //!< false for an injected NaN
   als_wire_PitchCommand answer{};      //!< that answer
   std::int64_t answer_rtt_ns{0};
   // The command being flown.
@@ -89,9 +90,28 @@ struct Aircraft {
   // Record.
   std::vector<double> altitude{}, tracking_error{};
   std::vector<std::int64_t> rtt_ns{};
-  std::uint64_t on_time{0}, late{0}, coasting{0}, stale{0}, injected{0};
+  std::uint64_t on_time{0}, late{0}, coasting{0}, lost{0}, stale{0}, injected{0};
+  std::uint64_t missing{0};            //!< intervals in which no new command arrived
+  bool got_command{false};             //!< a new command arrived in this interval
   std::array<std::uint64_t, 4> by_state{};
   bool left_tracking{false};           //!< a command said anything but tracking after acquisition
+  // Faults: what went on the wire, and whether a bad sample was answered.
+  als::RadarFaults faults;
+  struct Delayed {
+    als_wire_RadarSample sample;
+    dds_time_t source_timestamp;
+    std::int64_t due_ns;               //!< realtime: send at (sim clock)
+    std::uint64_t due_slot;            //!< lockstep: send in this slot, after its own sample
+  };
+  std::vector<Delayed> delayed{};
+  std::vector<bool> must_not_use{};    //!< by seq: non-finite or outlier
+  std::uint64_t messages_sent{0};      //!< radar samples written, duplicates included
+  std::uint64_t bad_samples_used{0};   //!< commands answering a must-not-use sample (must stay 0)
+  bool faulted{false};                 //!< this interval's sample will not be answered as sent
+  std::int64_t last_command_ns{0};
+  std::int64_t max_command_gap_ns{0};
+  dds_instance_handle_t writer{0};     //!< the tracker writer of the last command
+  std::uint64_t writers_seen{0};       //!< tracker writers whose commands arrived (restarts, failovers)
 };
 
 struct Faults {
@@ -122,9 +142,10 @@ class Simulator {
     for (std::uint64_t k = 0; k < c.sim.aircraft; ++k) {
       const auto settings = for_aircraft(c.loop.scenario, k);
       const auto loop = als::make_scenario(scenario, c.loop.loop, settings, d);
-      Aircraft a{static_cast<std::uint32_t>(k + 1), als::SimulatedAircraft(loop.world()), settings, {}, 0, false, true,
-                 {}, 0, 0.0, 0, 0.0, {}, {}, {}, 0, 0, 0, 0, 0, {}, false};
-      aircraft_.push_back(std::move(a));
+      auto fp = c.faults;
+      fp.seed += k;
+      aircraft_.push_back(Aircraft(static_cast<std::uint32_t>(k + 1), als::SimulatedAircraft(loop.world()), settings,
+                                   als::RadarFaults(fp)));
     }
   }
 
@@ -195,7 +216,17 @@ class Simulator {
       x["coasting_commands"] = a.coasting;
       x["stale_commands"] = a.stale;
       x["injected_nonfinite"] = a.injected;
-      x["missing_commands"] = samples_run_ - a.on_time - a.late - a.injected;
+      x["missing_commands"] = a.missing;
+      x["lost_commands"] = a.lost;
+      x["radar_messages_sent"] = a.messages_sent;
+      x["bad_samples_used"] = a.bad_samples_used;
+      x["max_command_gap_s"] = static_cast<double>(a.max_command_gap_ns) * 1e-9;
+      x["tracker_writers_seen"] = a.writers_seen;
+      const auto& f = a.faults.record();
+      x["faults"] = {{"samples", f.samples},     {"stopped", f.stopped},       {"bursts", f.bursts},
+                     {"burst_dropped", f.burst_dropped}, {"dropped", f.dropped}, {"frozen", f.frozen},
+                     {"nonfinite", f.nonfinite}, {"outliers", f.outliers},     {"duplicates", f.duplicates},
+                     {"delayed", f.delayed},     {"reordered", f.reordered}};
       x["left_tracking"] = a.left_tracking;
       for (int s = 0; s < 4; ++s) x["commands_by_state"][state_name(s)] = a.by_state[static_cast<std::size_t>(s)];
       x["round_trip"] = als::runtime::percentiles(a.rtt_ns).to_json();
@@ -214,32 +245,78 @@ class Simulator {
   }
 
  private:
-  // Sample n of every aircraft: measure (step 1), publish, start the interval.
-  void publish_samples(std::uint64_t n) {
+  // Sample n of every aircraft: measure (step 1), inject the radar's faults,
+  // publish, start the interval.
+  void publish_samples(std::uint64_t n, bool realtime) {
     for (std::size_t k = 0; k < aircraft_.size(); ++k) {
       auto& a = aircraft_[k];
       a.m = a.world.measure();
       als_wire_RadarSample s{};
       s.aircraft_id = a.id;
       s.seq = n;
-      s.altitude_m = a.m.measured_m;
       s.range_m = range_m(a, a.m.t_s);
-      a.expect_answer = !(faults_.nonfinite_at && *faults_.nonfinite_at == n && k == 0);
-      if (!a.expect_answer) {
-        s.altitude_m = std::nan("");  // the tracker must refuse it; the aircraft flies on
+      auto d = a.faults.decide(a.m.t_s, a.m.measured_m);
+      if (faults_.nonfinite_at && *faults_.nonfinite_at == n && k == 0) {
+        d.altitude_m = std::nan("");  // the tracker must refuse it; the aircraft flies on
+        d.corrupted = d.must_not_be_used = true;
         ++a.injected;
       }
+      s.altitude_m = d.altitude_m;
+      a.must_not_use.push_back(d.must_not_be_used);
+      a.faulted = !d.send || d.corrupted || d.delay_s > 0.0 || d.reorder;
       a.answered = false;
+      a.got_command = false;
       a.flown_s = 0.0;
       s.measured_at_ns = als::runtime::monotonic_ns();
       a.published_ns = s.measured_at_ns;
-      als::dds::check(radar_writer_.write(s), "write radar sample");
+      const dds_time_t stamp = dds_time();
+      // Samples held back from earlier slots go out after this slot's own.
+      std::vector<Aircraft::Delayed> after;
+      if (d.send) {
+        const int copies = d.duplicate ? 2 : 1;
+        for (int c = 0; c < copies; ++c) {
+          if (d.delay_s > 0.0 || d.reorder) {
+            const auto slots = d.reorder ? 1 : static_cast<std::uint64_t>(std::ceil(d.delay_s / dt_s_));
+            a.delayed.push_back({s, stamp, a.published_ns + (d.reorder ? seconds_ns(dt_s_) : seconds_ns(d.delay_s)),
+                                 n + std::max<std::uint64_t>(1, slots)});
+          } else {
+            send(a, s, stamp);
+          }
+        }
+      }
+      if (!realtime) send_due(a, n, 0);
       a.world.begin_interval();
     }
   }
 
+  void send(Aircraft& a, const als_wire_RadarSample& s, dds_time_t stamp) {
+    als::dds::check(radar_writer_.write(s, stamp), "write radar sample");
+    ++a.messages_sent;
+  }
+
+  // Held-back samples that are due: by slot in lockstep, by time in real time.
+  // Returns the next due time [ns] of those left (INT64_MAX: none).
+  std::int64_t send_due(Aircraft& a, std::uint64_t slot, std::int64_t now_ns) {
+    std::int64_t next = INT64_MAX;
+    std::size_t keep = 0;
+    for (std::size_t i = 0; i < a.delayed.size(); ++i) {
+      const auto& x = a.delayed[i];
+      const bool due = now_ns == 0 ? x.due_slot <= slot : x.due_ns <= now_ns;
+      if (due) {
+        send(a, x.sample, x.source_timestamp);
+      } else {
+        next = std::min(next, x.due_ns);
+        a.delayed[keep++] = x;
+      }
+    }
+    a.delayed.resize(keep);
+    return next;
+  }
+
   // Takes every pending command; applies the newest to its aircraft at its
   // arrival instant (real time) or as the answer to the sample (lockstep).
+  // A command's seq orders it within one tracker's writer: a new writer (a
+  // restarted tracker, or the standby taking ownership) starts a new order.
   std::size_t take_commands(std::uint64_t n, bool realtime) {
     std::array<als_wire_PitchCommand, 16> cmds{};
     std::array<dds_sample_info_t, 16> infos{};
@@ -252,24 +329,42 @@ class Simulator {
         const auto& c = cmds[i];
         if (c.aircraft_id == 0 || c.aircraft_id > aircraft_.size()) continue;
         auto& a = aircraft_[c.aircraft_id - 1];
+        if (infos[i].publication_handle != a.writer) {
+          a.writer = infos[i].publication_handle;
+          a.cmd_seq = 0;
+          ++a.writers_seen;
+        }
         const int state = static_cast<int>(c.state);
         if (state >= 0 && state < 4) ++a.by_state[static_cast<std::size_t>(state)];
         if (state != als_wire_TRACK_TRACKING && state != als_wire_TRACK_ACQUIRING) a.left_tracking = true;
-        const bool coast = c.state == als_wire_TRACK_COASTING;
-        if (coast) ++a.coasting;
-        if (!coast && c.answers_seq == n && !a.answered && a.expect_answer) {
+        const bool coast = c.state == als_wire_TRACK_COASTING || c.state == als_wire_TRACK_LOST;
+        if (c.state == als_wire_TRACK_COASTING) ++a.coasting;
+        if (c.state == als_wire_TRACK_LOST) ++a.lost;
+        if (!coast && c.answers_seq < a.must_not_use.size() && a.must_not_use[c.answers_seq]) ++a.bad_samples_used;
+        const bool newer = c.seq > a.cmd_seq;
+        if (newer) {
+          if (a.last_command_ns != 0) a.max_command_gap_ns = std::max(a.max_command_gap_ns, now - a.last_command_ns);
+          a.last_command_ns = now;
+          a.got_command = true;
+        }
+        if (!coast && c.answers_seq == n && !a.answered && !a.faulted) {
           a.answered = true;
           a.answer = c;
           a.answer_rtt_ns = now - c.answers_measured_at_ns;
           a.rtt_ns.push_back(a.answer_rtt_ns);
           ++a.on_time;
-        } else if (!coast && c.answers_seq < n && c.seq > a.cmd_seq) {
+        } else if (!realtime && !a.answered && newer && (a.faulted || coast)) {
+          // Lockstep: what the tracker made of a faulted slot is flown, and so
+          // is a coasting command (the tracker passed this slot's deadline).
+          a.answered = true;
+          a.answer = c;
+        } else if (!coast && c.answers_seq < n && newer) {
           ++a.late;  // answers an earlier sample, after the next one left
           a.rtt_ns.push_back(now - c.answers_measured_at_ns);
         } else if (!coast) {
           ++a.stale;
         }
-        if (realtime && c.seq > a.cmd_seq) {
+        if (realtime && newer) {
           // Fly the old command up to the arrival instant, then the new one.
           const double at_s = std::clamp(static_cast<double>(now - a.published_ns) * 1e-9, a.flown_s, dt_s_);
           a.world.advance(a.cmd_rad, at_s - a.flown_s);
@@ -287,6 +382,7 @@ class Simulator {
   // Closes sample n of every aircraft: the rest of the interval (step 6), the record.
   void finish_samples() {
     for (auto& a : aircraft_) {
+      if (!a.got_command) ++a.missing;
       a.world.advance(a.cmd_rad, dt_s_ - a.flown_s);
       a.world.end_interval();
       als::ClosedLoop::Sample row;
@@ -321,19 +417,25 @@ class Simulator {
     std::array<dds_attach_t, 2> triggered{};
     std::int64_t next_progress = started_ns_ + 2'000'000'000;
     for (std::uint64_t n = 0; n < samples && !g_stop; ++n) {
-      publish_samples(n);
-      const std::int64_t give_up = als::runtime::monotonic_ns() + seconds_ns(c_.sim.answer_timeout_s);
+      publish_samples(n, false);
+      const std::int64_t start = als::runtime::monotonic_ns();
+      const std::int64_t give_up = start + seconds_ns(c_.sim.answer_timeout_s);
+      // A faulted slot gets no answer; a coasting tracker sends its
+      // prediction's command within a period and a margin, flown like an
+      // answer. Without one (coasting off) the last command stays in force.
+      const std::int64_t faulted_give_up = start + seconds_ns(c_.sim.fault_wait_s);
       for (;;) {
         take_commands(n, false);
-        const auto open = std::find_if(aircraft_.begin(), aircraft_.end(),
-                                       [](const Aircraft& a) { return a.expect_answer && !a.answered; });
-        if (open == aircraft_.end() || g_stop) break;
         const std::int64_t now = als::runtime::monotonic_ns();
+        const auto open = std::find_if(aircraft_.begin(), aircraft_.end(), [&](const Aircraft& a) {
+          return !a.answered && (!a.faulted || now < faulted_give_up);
+        });
+        if (open == aircraft_.end() || g_stop) break;
         if (now > give_up)
           throw std::runtime_error("no command for aircraft " + std::to_string(open->id) + ", radar sample " +
                                    std::to_string(n) + " (t = " + std::to_string(static_cast<double>(n) * dt_s_) +
                                    " s) within " + std::to_string(c_.sim.answer_timeout_s) + " s");
-        waitset_.wait(std::min<std::int64_t>(give_up - now, 50'000'000), triggered);
+        waitset_.wait(std::min<std::int64_t>({give_up - now, 50'000'000, std::max<std::int64_t>(faulted_give_up - now, 1'000'000)}), triggered);
       }
       // Lockstep: the answer is δc(n) for the whole interval (model.md, step 6);
       // a refused sample leaves the last command in force.
@@ -363,9 +465,11 @@ class Simulator {
       // Until sample n is due: commands for sample n − 1 act as they arrive.
       for (;;) {
         take_commands(n == 0 ? 0 : n - 1, true);
-        const std::int64_t now = als::runtime::monotonic_ns();
+        std::int64_t now = als::runtime::monotonic_ns();
+        std::int64_t next_due = INT64_MAX;
+        for (auto& a : aircraft_) next_due = std::min(next_due, send_due(a, n, now));
         if (now >= deadline - 200'000 || g_stop) break;  // the last 0.2 ms: sleep, do not poll
-        waitset_.wait(deadline - 200'000 - now, triggered);
+        waitset_.wait(std::min(deadline - 200'000, next_due) - now, triggered);
       }
       als::runtime::sleep_until_ns(deadline);
       if (n > 0) {
@@ -376,7 +480,7 @@ class Simulator {
       const std::int64_t lateness = als::runtime::monotonic_ns() - deadline;
       publish_lateness_ns_.push_back(lateness);
       if (lateness > period) ++sim_overruns_;
-      publish_samples(n);
+      publish_samples(n, true);
       if (faults_.pause_after && *faults_.pause_after == n)
         std::this_thread::sleep_for(std::chrono::duration<double>(faults_.pause_s));
       if (als::runtime::monotonic_ns() > next_progress) {

@@ -25,6 +25,26 @@ ParameterTable<SimConfig> make_table() {
   t.add("sim", "turbulence", "-", "scenario (default), on or off", [](C& c) { return &c.sim.turbulence; });
   t.add("sim", "start_delay_s", "s", "realtime: the first sample this long after discovery",
         [](C& c) { return &c.sim.start_delay_s; });
+  t.add("faults", "seed", "-", "seed of the fault stream (aircraft k uses seed + k)", [](C& c) { return &c.faults.seed; });
+  t.add("faults", "from_s", "s", "no random fault before this time (lets the track acquire)", [](C& c) { return &c.faults.from_s; });
+  t.add("faults", "drop_probability", "-", "a sample is lost", [](C& c) { return &c.faults.drop_probability; });
+  t.add("faults", "burst_probability", "-", "a dropout burst starts", [](C& c) { return &c.faults.burst_probability; });
+  t.add("faults", "burst_min_samples", "-", "shortest burst", [](C& c) { return &c.faults.burst_min_samples; });
+  t.add("faults", "burst_max_samples", "-", "longest burst", [](C& c) { return &c.faults.burst_max_samples; });
+  t.add("faults", "freeze_probability", "-", "a frozen stretch starts (the altitude repeats)", [](C& c) { return &c.faults.freeze_probability; });
+  t.add("faults", "freeze_samples", "-", "length of a frozen stretch", [](C& c) { return &c.faults.freeze_samples; });
+  t.add("faults", "nonfinite_probability", "-", "the altitude is NaN or Inf", [](C& c) { return &c.faults.nonfinite_probability; });
+  t.add("faults", "outlier_probability", "-", "the altitude jumps by outlier_m", [](C& c) { return &c.faults.outlier_probability; });
+  t.add("faults", "outlier_m", "m", "size of an outlier", [](C& c) { return &c.faults.outlier_m; });
+  t.add("faults", "duplicate_probability", "-", "the sample goes out twice", [](C& c) { return &c.faults.duplicate_probability; });
+  t.add("faults", "delay_probability", "-", "the sample goes out late", [](C& c) { return &c.faults.delay_probability; });
+  t.add("faults", "delay_s", "s", "the delay", [](C& c) { return &c.faults.delay_s; });
+  t.add("faults", "jitter_s", "s", "plus U(0, jitter)", [](C& c) { return &c.faults.jitter_s; });
+  t.add("faults", "reorder_probability", "-", "the sample goes out after the next one", [](C& c) { return &c.faults.reorder_probability; });
+  t.add("faults", "stop_at_s", "s", "the radar stops at this time (< 0: never)", [](C& c) { return &c.faults.stop_at_s; });
+  t.add("faults", "stop_for_s", "s", "for this long", [](C& c) { return &c.faults.stop_for_s; });
+  t.add("sim", "fault_wait_s", "s", "lockstep: longest wait for the tracker's coasting command on a faulted slot",
+        [](C& c) { return &c.sim.fault_wait_s; });
   t.add("sim", "radar_noise", "-", "scenario (default), on or off", [](C& c) { return &c.sim.radar_noise; });
   return t;
 }
@@ -48,6 +68,7 @@ const ParameterTable<SimConfig>& sim_parameter_table() {
 void SimConfig::finalize() {
   loop.finalize();
   validate_section("dds", [&] { dds.validate(); });
+  validate_section("faults", [&] { faults.validate(); });
   one_of("sim.mode", sim.mode, {"lockstep", "realtime"});
   validate_section("realtime", [&] { realtime.validate(); });
   one_of("sim.scenario", sim.scenario, {"step", "turbulence", "sine", "ramp", "glide"});

@@ -106,6 +106,10 @@ class Writer : public Entity {
   //! Returns the DDS code (0 or negative); the real-time path counts failures
   //! instead of throwing.
   dds_return_t write(const T& sample) noexcept { return dds_write(get(), &sample); }
+  //! With the source timestamp [ns, CLOCK_REALTIME] of when the data was made.
+  dds_return_t write(const T& sample, dds_time_t source_timestamp) noexcept {
+    return dds_write_ts(get(), &sample, source_timestamp);
+  }
   //! Retires the instance of sample's key (write + dispose in one message).
   dds_return_t writedispose(const T& sample) noexcept { return dds_writedispose(get(), &sample); }
   //! Matched readers, for waiting on discovery.

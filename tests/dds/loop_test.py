@@ -46,7 +46,8 @@ class Loop:
         # Lockstep has no real-time deadline: a sample that is slow to come
         # must not release a coasting tick (README, HIL testing).
         args = [self.exe("als-tracker"), "--set", f"dds.domain_id={self.domain}",
-                "--set", f"timing.coast_enabled={'true' if coast else 'false'}", *extra]
+                "--set", f"timing.coast_enabled={'true' if coast else 'false'}",
+                "--set", f"daemon.timing_json={os.path.join(self.tmp, 'tracker.json')}", *extra]
         self.log_file = open(self.tracker_log, "w")
         self.tracker = subprocess.Popen(args, stdout=self.log_file, stderr=subprocess.STDOUT)
 
@@ -120,34 +121,48 @@ def case_multi_aircraft(loop):
         check(abs(a["final_altitude_m"] - k) < 0.005 * k,
               f"aircraft {k} reaches its own reference {k} m (final {a['final_altitude_m']:.4f} m)")
         check(a["commands"] == s["samples"] and a["missing_commands"] == 0, f"aircraft {k}: every sample answered")
-    check(rc == 0 and "samples received 5403 = used 5403 + rejected 0" in log,
+    check(rc == 0 and "samples received 5403 = used 5403 + superseded 0 + rejected 0" in log,
           "tracker accounts 3 x 1801 samples, all used")
 
 
 def case_rejects_nonfinite(loop):
     summary, rc, log = loop.fly("nan", ["--scenario", "step", "--duration", "60", "--inject-nonfinite-at", "100"])
     s = summary["aircraft"][0]
-    check(s["injected_nonfinite"] == 1 and s["commands"] == 1200, "1201 samples: 1 NaN, 1200 answered")
+    check(s["injected_nonfinite"] == 1 and s["on_time"] == 1200 and s["bad_samples_used"] == 0,
+          "1201 samples: 1 NaN, 1200 answered, the NaN never")
     check("sample 100 rejected (non-finite)" in log, "the tracker logs the rejection with its sample number")
-    check("samples received 1201 = used 1200 + rejected 1 (non-finite 1" in log, "and counts it")
+    check("samples received 1201 = used 1200 + superseded 0 + rejected 1 (non-finite 1," in log, "and counts it")
     check(abs(s["final_altitude_m"] - 1.0) < 0.01, f"the loop keeps flying to 1 m (final {s['final_altitude_m']:.4f})")
     check(rc == 0, "tracker exits 0")
+
+
+def tracker_json(loop):
+    return json.load(open(os.path.join(loop.tmp, "tracker.json")))
 
 
 def case_coasts_when_late(loop):
     # The radar stalls for 0.5 s after sample 200. With Δt = 50 ms and a 25 ms
     # margin the deadlines fall at 75, 125, ..., 475 ms after the last tick:
-    # 9 coasting ticks, give or take one for scheduling, then the track
-    # resumes on sample 201.
+    # 9 coasting ticks (one either way for scheduling). Lockstep's seq is not
+    # the radar's clock: when it resumes at 201, the filters are at slot 209,
+    # so 201 and the next ones are superseded (their slots were coasted) while
+    # the tracker coasts on, one slot per period, until lost_after_s (1 s =
+    # 20 slots) makes the track lost; lost accepts the next sample and
+    # re-acquires.
     summary, rc, log = loop.fly("coast", ["--scenario", "step", "--duration", "90", "--pause-after", "200",
                                           "--pause-s", "0.5"], coast=True)
     s = summary["aircraft"][0]
-    check(s["commands"] == 1801 and s["missing_commands"] == 0, "every sample answered")
-    check(8 <= s["coasting_commands"] <= 10, f"the sim saw the coasting commands ({s['coasting_commands']})")
-    check("sample 201 late, coasting" in log, "the tracker logs the coasting with the expected sample")
-    # In lockstep the aircraft does not fly the coasting ticks, so the filter's
-    # clock ends ~9 ticks ahead of the plant's: the loop absorbs that like a
-    # disturbance (1.022 m at 30 s) and settles again within a minute.
+    check(s["missing_commands"] == 0, "every slot flew a command")
+    check(18 <= s["coasting_commands"] <= 20 and s["lost_commands"] == 1,
+          f"coasting for 1 s, then one lost command ({s['coasting_commands']} coasting, {s['lost_commands']} lost)")
+    check("aircraft 1: coasting at radar slot 201" in log, "the tracker logs the coasting from the expected slot")
+    check("aircraft 1: lost at radar slot 220" in log and "aircraft 1: acquiring" in log,
+          "then lost at slot 220 (the 20th coasted slot), then acquiring again")
+    t = tracker_json(loop)
+    a = t["aircraft"][0]
+    check(a["reacquisitions"] == 1 and a["balanced"] and a["received"] == 1801
+          and a["by_fate"]["superseded"] == a["received"] - a["by_fate"]["used"],
+          f"1801 received = {a['by_fate']['used']} used + {a['by_fate']['superseded']} superseded, re-acquired once")
     check(abs(s["final_altitude_m"] - 1.0) < 0.005, f"and the loop settles again (final {s['final_altitude_m']:.4f} m)")
     check(rc == 0, "tracker exits 0")
 
@@ -186,7 +201,7 @@ def case_realtime(loop):
     check(s["sim_overruns"] == 0, "the radar never fell a period behind its deadlines")
     rows = read_csv(out)
     check(len(rows) == 2 * n and open(out).read().endswith("\n"), "the CSV holds every sample, complete")
-    check(f"samples received {2 * n} = used {2 * n} + rejected 0" in log and "0 deadline misses" in log,
+    check(f"samples received {2 * n} = used {2 * n} + superseded 0 + rejected 0" in log and "0 coasting ticks" in log,
           "the tracker used every sample and missed no deadline")
 
 
