@@ -106,6 +106,7 @@ struct Aircraft {
   std::vector<Delayed> delayed{};
   std::vector<bool> must_not_use{};    //!< by seq: non-finite or outlier
   std::uint64_t messages_sent{0};      //!< radar samples written, duplicates included
+  std::uint64_t nonfinite_messages{0}, outlier_messages{0}, finite_duplicates{0};
   std::uint64_t bad_samples_used{0};   //!< commands answering a must-not-use sample (must stay 0)
   bool faulted{false};                 //!< this interval's sample will not be answered as sent
   std::int64_t last_command_ns{0};
@@ -219,6 +220,9 @@ class Simulator {
       x["missing_commands"] = a.missing;
       x["lost_commands"] = a.lost;
       x["radar_messages_sent"] = a.messages_sent;
+      x["nonfinite_messages"] = a.nonfinite_messages;
+      x["outlier_messages"] = a.outlier_messages;
+      x["finite_duplicates"] = a.finite_duplicates;
       x["bad_samples_used"] = a.bad_samples_used;
       x["max_command_gap_s"] = static_cast<double>(a.max_command_gap_ns) * 1e-9;
       x["tracker_writers_seen"] = a.writers_seen;
@@ -274,6 +278,7 @@ class Simulator {
       std::vector<Aircraft::Delayed> after;
       if (d.send) {
         const int copies = d.duplicate ? 2 : 1;
+        if (d.duplicate && std::isfinite(d.altitude_m)) ++a.finite_duplicates;
         for (int c = 0; c < copies; ++c) {
           if (d.delay_s > 0.0 || d.reorder) {
             const auto slots = d.reorder ? 1 : static_cast<std::uint64_t>(std::ceil(d.delay_s / dt_s_));
@@ -292,6 +297,8 @@ class Simulator {
   void send(Aircraft& a, const als_wire_RadarSample& s, dds_time_t stamp) {
     als::dds::check(radar_writer_.write(s, stamp), "write radar sample");
     ++a.messages_sent;
+    if (!std::isfinite(s.altitude_m)) ++a.nonfinite_messages;
+    else if (a.must_not_use[s.seq]) ++a.outlier_messages;
   }
 
   // Held-back samples that are due: by slot in lockstep, by time in real time.

@@ -167,6 +167,44 @@ def case_coasts_when_late(loop):
     check(rc == 0, "tracker exits 0")
 
 
+FAULTS = ["--set", "faults.from_s=1.0", "--set", "faults.drop_probability=0.02",
+          "--set", "faults.burst_probability=0.005", "--set", "faults.burst_max_samples=8",
+          "--set", "faults.freeze_probability=0.003", "--set", "faults.freeze_samples=8",
+          "--set", "faults.nonfinite_probability=0.01", "--set", "faults.outlier_probability=0.01",
+          "--set", "faults.duplicate_probability=0.02", "--set", "faults.reorder_probability=0.02",
+          "--set", "faults.delay_probability=0.01", "--set", "faults.stop_at_s=40", "--set", "faults.stop_for_s=0.5"]
+
+
+def case_faults_accounted(loop):
+    # Every fault type at once, seeded, in lockstep with coasting on: the
+    # tracker must account for every message the sim sent, refuse every bad
+    # one, and keep flying.
+    summary, rc, log = loop.fly("faults", ["--scenario", "turbulence", "--duration", "60", *FAULTS], coast=True)
+    s = summary["aircraft"][0]
+    f = s["faults"]
+    print("injected:", f, "messages", s["radar_messages_sent"])
+    t = tracker_json(loop)
+    a = t["aircraft"][0]
+    fate = a["by_fate"]
+    print("tracker:", fate)
+    check(all(f[k] > 0 for k in ("bursts", "dropped", "frozen", "nonfinite", "outliers", "duplicates", "delayed",
+                                 "reordered", "stopped")), "every fault type was injected")
+    check(a["received"] == s["radar_messages_sent"], f"the tracker received every message sent ({a['received']})")
+    check(a["balanced"] and t["samples"]["balanced"] and sum(fate.values()) == a["received"],
+          "received = used + superseded + rejected by reason, exactly")
+    check(fate["non-finite"] == s["nonfinite_messages"], f"every NaN/Inf refused ({fate['non-finite']})")
+    # A duplicate of a late (old-sequence) sample is old-sequence too.
+    late = f["delayed"] + f["reordered"]
+    check(s["finite_duplicates"] - late <= fate["duplicate"] <= s["finite_duplicates"],
+          f"every duplicate refused ({fate['duplicate']} of {s['finite_duplicates']})")
+    check(0 < fate["outlier"] <= s["outlier_messages"], f"outliers gated ({fate['outlier']} of {s['outlier_messages']})")
+    check(fate["frozen"] > 0 and fate["old-sequence"] + fate["superseded"] > 0, "frozen and reordered ones refused")
+    check(s["bad_samples_used"] == 0, "no NaN, Inf or outlier answered by a command")
+    check(s["missing_commands"] == 0 and s["lost_commands"] == 0, "every slot flew a command; the track was never lost")
+    check(abs(s["final_altitude_m"]) < 2.0, f"the aircraft keeps flying its approach (final {s['final_altitude_m']:.3f} m)")
+    check(rc == 0 and "UNBALANCED" not in log, "tracker exits 0, its ledger balanced")
+
+
 def case_realtime(loop):
     # 22 s of real time at 20 Hz, two aircraft, turbulence and radar noise,
     # the tracker coasting on late samples as deployed. Then SIGTERM to the
@@ -249,7 +287,8 @@ def main():
         print("CYCLONEDDS_URI must name the loopback-only config (deploy/dds/cyclonedds-loopback.xml)")
         return 1
     cases = {"lockstep-equals-study": case_lockstep_equals_study, "multi-aircraft": case_multi_aircraft,
-             "rejects-nonfinite": case_rejects_nonfinite, "coasts-when-late": case_coasts_when_late,
+             "rejects-nonfinite": case_rejects_nonfinite,
+             "faults-accounted": case_faults_accounted, "coasts-when-late": case_coasts_when_late,
              "realtime": case_realtime, "sigterm": case_sigterm}
     with tempfile.TemporaryDirectory() as tmp:
         loop = Loop(build, domain, tmp)
