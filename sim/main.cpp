@@ -131,7 +131,8 @@ class Simulator {
         topics_(participant_, c.dds.radar_reliable),
         radar_writer_(participant_, topics_.radar,
                       als::dds::with_offered_timing(als::dds::radar_qos(c.dds.radar_reliable), dt_s_,
-                                                                c.dds.offered_lease_s)),
+                                                                c.dds.offered_lease_s)
+                          .no_autodispose()),  // a dead radar is not a retired track: retire() disposes explicitly
         plan_writer_(participant_, topics_.plan, als::dds::plan_qos()),
         command_reader_(participant_, topics_.command,
                         als::dds::with_requested_lease(als::dds::command_qos(), c.dds.peer_lease_s)),

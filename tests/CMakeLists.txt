@@ -54,6 +54,16 @@ endforeach()
 # Timing-sensitive: alone on the machine, not beside the CPU-heavy tests.
 set_tests_properties(dds_realtime dds_coasts-when-late dds_faults-accounted PROPERTIES RUN_SERIAL TRUE)
 
+# Process faults in real time (kill -9 of tracker, sim, primary tracker):
+# alone, like the other real-time tests.
+set(_domain 140)
+foreach(case kill-tracker kill-sim hot-standby)
+  add_test(NAME dds_${case}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/process_faults_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
+  set_tests_properties(dds_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 120 RUN_SERIAL TRUE)
+  math(EXPR _domain "${_domain} + 1")
+endforeach()
+
 add_subdirectory(interop)
 
 # Two hosts: two network namespaces joined by a veth pair (root; skipped
