@@ -205,6 +205,7 @@ class Simulator {
     j["dt_s"] = dt_s_;
     j["samples"] = samples_run_;
     j["stopped_early"] = samples_run_ < samples_planned_;
+    j["tracker_writers_lost_liveliness"] = trackers_lost_;
     if (c_.sim.mode == "realtime") {
       j["publish_lateness"] = als::runtime::percentiles(publish_lateness_ns_).to_json();
       j["sim_overruns"] = sim_overruns_;
@@ -425,6 +426,7 @@ class Simulator {
     std::array<dds_attach_t, 2> triggered{};
     std::int64_t next_progress = started_ns_ + 2'000'000'000;
     for (std::uint64_t n = 0; n < samples && !g_stop; ++n) {
+      poll_tracker_liveliness();
       publish_samples(n, false);
       const std::int64_t start = als::runtime::monotonic_ns();
       const std::int64_t give_up = start + seconds_ns(c_.sim.answer_timeout_s);
@@ -488,6 +490,7 @@ class Simulator {
       const std::int64_t lateness = als::runtime::monotonic_ns() - deadline;
       publish_lateness_ns_.push_back(lateness);
       if (lateness > period) ++sim_overruns_;
+      poll_tracker_liveliness();
       publish_samples(n, true);
       if (faults_.pause_after && *faults_.pause_after == n)
         std::this_thread::sleep_for(std::chrono::duration<double>(faults_.pause_s));
@@ -508,6 +511,19 @@ class Simulator {
       finish_samples();
       samples_run_ = samples;
     }
+  }
+
+  // DDS liveliness of the trackers' command writers (dds.peer_lease_s > 0):
+  // a tracker that dies stops asserting it, and its writer goes not alive.
+  void poll_tracker_liveliness() {
+    if (c_.dds.peer_lease_s <= 0.0) return;
+    dds_liveliness_changed_status_t st{};
+    if (dds_get_liveliness_changed_status(command_reader_.get(), &st) != DDS_RETCODE_OK) return;
+    if (st.alive_count < trackers_alive_) {
+      trackers_lost_ += trackers_alive_ - st.alive_count;
+      std::fprintf(stderr, "als-sim: a tracker's command writer lost its liveliness (alive now %u)\n", st.alive_count);
+    }
+    trackers_alive_ = st.alive_count;
   }
 
   void progress(std::uint64_t n) const {
@@ -538,6 +554,8 @@ class Simulator {
   std::vector<Aircraft> aircraft_;
   als::io::CsvWriter* csv_{nullptr};
   std::uint64_t samples_run_{0}, samples_planned_{0}, sim_overruns_{0};
+  std::uint32_t trackers_alive_{0};
+  std::uint64_t trackers_lost_{0};
   std::int64_t started_ns_{0};
   std::vector<std::int64_t> publish_lateness_ns_;
 };

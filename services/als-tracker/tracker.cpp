@@ -156,15 +156,20 @@ void Tracker::take_samples(std::int64_t now_ns) {
   }
 }
 
+AircraftLedger* Tracker::find_ledger(std::uint32_t id) noexcept {
+  for (auto& l : ledgers_)
+    if (l.in_use.load(std::memory_order_relaxed) && l.aircraft_id.load(std::memory_order_relaxed) == id) return &l;
+  return nullptr;
+}
+
 AircraftLedger* Tracker::ledger_for(std::uint32_t id) noexcept {
+  if (AircraftLedger* l = find_ledger(id)) return l;
   AircraftLedger* free = nullptr;
-  for (auto& l : ledgers_) {
-    if (l.in_use.load(std::memory_order_relaxed)) {
-      if (l.aircraft_id.load(std::memory_order_relaxed) == id) return &l;
-    } else if (free == nullptr) {
+  for (auto& l : ledgers_)
+    if (!l.in_use.load(std::memory_order_relaxed)) {
       free = &l;
+      break;
     }
-  }
   if (free == nullptr) return nullptr;
   free->aircraft_id.store(id, std::memory_order_relaxed);
   free->in_use.store(true, std::memory_order_release);
@@ -180,12 +185,16 @@ void Tracker::handle_sample(const als_wire_RadarSample& s, const dds_sample_info
   const std::int64_t age = dds_time() - info.source_timestamp;
   age_ns_.push(static_cast<std::uint32_t>(std::clamp<std::int64_t>(age, 0, 0xFFFFFFFF)));
   const RadarMeasurement m{s.seq, s.altitude_m, s.range_m, static_cast<double>(age) * 1e-9};
-  AircraftLedger* ledger = ledger_for(s.aircraft_id);
+  // A ledger is taken for an id only when its sample would start a track:
+  // garbage under random ids cannot fill the table (it is counted as
+  // unattributed).
+  AircraftLedger* ledger = find_ledger(s.aircraft_id);
   Track* track = find(s.aircraft_id);
   // Checks in order (aircraft_track.hpp); nothing reaches a filter before
   // every one has passed.
   SampleFate fate = check_measurement(m, params_.validation);
   if (fate == SampleFate::kUsed && track == nullptr) {
+    if (ledger == nullptr && config_.accept_unknown) ledger = ledger_for(s.aircraft_id);
     if (ledger != nullptr && ledger->retired) fate = SampleFate::kRetired;
     else if (!config_.accept_unknown && (ledger == nullptr || !ledger->has_plan)) fate = SampleFate::kUnknownAircraft;
     else if (ledger == nullptr || (track = create(s.aircraft_id, m, ledger, now_ns)) == nullptr) fate = SampleFate::kTableFull;
@@ -209,7 +218,7 @@ void Tracker::retire(std::uint32_t id) noexcept {
       emit({Event::Kind::kTrackRetired, 0, id, tracks_[i].track.status().last_used_seq, 0.0});
       drop(i, false);
     }
-  if (AircraftLedger* l = ledger_for(id)) {
+  if (AircraftLedger* l = find_ledger(id)) {
     l->retired = true;  // until a new plan for it arrives
     l->has_plan = false;
   }

@@ -133,7 +133,8 @@ class Tracker {
   void coast_due_tracks(std::int64_t now_ns);
   Track* find(std::uint32_t id) noexcept;
   Track* create(std::uint32_t id, const RadarMeasurement& first, AircraftLedger* ledger, std::int64_t now_ns) noexcept;
-  AircraftLedger* ledger_for(std::uint32_t id) noexcept;  //!< nullptr when the table is full
+  AircraftLedger* find_ledger(std::uint32_t id) noexcept;
+  AircraftLedger* ledger_for(std::uint32_t id) noexcept;  //!< finds or takes one; nullptr when the table is full
   //! silent: dropped after silence (counted), else retired by the radar.
   void drop(std::size_t index, bool silent) noexcept;
   void retire(std::uint32_t id) noexcept;

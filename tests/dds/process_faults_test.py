@@ -79,7 +79,7 @@ class Procs:
 def case_kill_tracker(pr):
     t1 = pr.tracker("tracker1")
     time.sleep(0.5)
-    sim = pr.sim("sim", 14)
+    sim = pr.sim("sim", 14, "--set", "dds.peer_lease_s=1.0")
     time.sleep(5.0)
     t1.kill()                      # SIGKILL: no dispose, no goodbye
     t1.wait()
@@ -95,6 +95,7 @@ def case_kill_tracker(pr):
     print(f"tracker down {down:.2f} s; sim: max command gap {a['max_command_gap_s']:.3f} s, "
           f"missing {a['missing_commands']} intervals, writers seen {a['tracker_writers_seen']}")
     check(a["tracker_writers_seen"] == 2, "commands came from the first tracker, then from the restarted one")
+    check(pr.summary("sim")["tracker_writers_lost_liveliness"] == 1, "DDS liveliness told the sim the tracker died")
     check(a["max_command_gap_s"] <= down + 1.0,
           f"the loop re-acquired within 1 s of the restart (gap {a['max_command_gap_s']:.3f} s, down {down:.2f} s)")
     check(a["missing_commands"] >= int(down / DT) - 2, f"the sim reports the gap ({a['missing_commands']} intervals)")
@@ -142,7 +143,7 @@ def case_hot_standby(pr):
         p = pr.tracker(f"primary-{name}", "--set", "dds.ownership_strength=10", "--set", "daemon.id=1", *lease)
         s = pr.tracker(f"standby-{name}", "--set", "dds.ownership_strength=5", "--set", "daemon.id=2", *lease)
         time.sleep(0.5)
-        sim = pr.sim(name, 10, "--set", "turbulence.sigma_rad=0.1")
+        sim = pr.sim(name, 10, "--set", "dds.peer_lease_s=0.1")
         time.sleep(5.0)
         if kill:
             p.kill()
@@ -159,6 +160,7 @@ def case_hot_standby(pr):
     check(a["max_command_gap_s"] <= 2 * DT, f"the standby's commands arrive within two periods "
                                              f"(longest gap {a['max_command_gap_s'] * 1e3:.1f} ms)")
     check(a["tracker_writers_seen"] >= 2, "the sim flew the standby's commands after the primary's")
+    check(pr.summary("failover")["tracker_writers_lost_liveliness"] >= 1, "DDS liveliness told the sim the primary died")
     x, y = altitudes(os.path.join(pr.tmp, "undisturbed.csv")), altitudes(os.path.join(pr.tmp, "failover.csv"))
     worst = max(abs(u - v) for u, v in zip(x, y))
     print(f"trajectory: worst |failover - undisturbed| = {worst:.2e} m over {min(len(x), len(y))} samples")
