@@ -519,9 +519,16 @@ class Simulator {
     if (c_.dds.peer_lease_s <= 0.0) return;
     dds_liveliness_changed_status_t st{};
     if (dds_get_liveliness_changed_status(command_reader_.get(), &st) != DDS_RETCODE_OK) return;
-    if (st.alive_count < trackers_alive_) {
-      trackers_lost_ += trackers_alive_ - st.alive_count;
-      std::fprintf(stderr, "als-sim: a tracker's command writer lost its liveliness (alive now %u)\n", st.alive_count);
+    // Polled every period. A writer whose lease expires turns not alive (not
+    // alive +1, alive −1; a new writer appearing in the same period cannot
+    // hide that); one removed outright only lowers the alive count.
+    const std::int32_t expired = std::max(0, st.not_alive_count_change);
+    const std::int32_t removed = std::max(0, -st.alive_count_change - expired);
+    const auto gone = static_cast<std::uint32_t>(expired + removed);
+    if (gone > 0) {
+      trackers_lost_ += gone;
+      std::fprintf(stderr, "als-sim: %u tracker command writer(s) lost liveliness (alive now %u)\n", gone,
+                   st.alive_count);
     }
     trackers_alive_ = st.alive_count;
   }
