@@ -430,9 +430,12 @@ class Simulator {
       publish_samples(n, false);
       const std::int64_t start = als::runtime::monotonic_ns();
       const std::int64_t give_up = start + seconds_ns(c_.sim.answer_timeout_s);
-      // A faulted slot gets no answer; a coasting tracker sends its
-      // prediction's command within a period and a margin, flown like an
-      // answer. Without one (coasting off) the last command stays in force.
+      // A faulted slot gets no answer, and by default the sim does not wait
+      // for one: the last command stays in force, and the tracker coasts the
+      // slot when the next sample shows it was skipped (the filters' time is
+      // the radar's seq). Waiting (sim.fault_wait_s) for the tracker's
+      // real-time deadline instead would let every other aircraft's deadline
+      // pass too, which lockstep's pauses must not do.
       const std::int64_t faulted_give_up = start + seconds_ns(c_.sim.fault_wait_s);
       for (;;) {
         take_commands(n, false);

@@ -44,7 +44,7 @@ add_test(NAME study_cli_reproduces_model
 # The loop over DDS: tracker and sim as processes on loopback, each case on
 # its own domain, Cyclone confined to lo by the project's XML.
 set(ALS_LOOPBACK_URI "file://${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
-set(_domain 120)
+set(_domain 101)  # 101..107; two_hosts 110, interop 120, process faults 140..142
 foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite coasts-when-late faults-accounted realtime sigterm)
   add_test(NAME dds_${case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})

@@ -143,6 +143,15 @@ TEST(AircraftTrack, LostPoliciesHoldDecayingOrWaveOff) {
   }
 }
 
+TEST(AircraftTrack, WhileAcquiringASampleIsGatedAgainstThePreviousOne) {
+  Fixture f;
+  f.track.start(at(0, 100.0));
+  f.fly(0, 2);
+  EXPECT_EQ(f.feed(at(2, 130.0)), SampleFate::kOutlier);  // 30 m in one slot: beyond 20 m/s
+  EXPECT_EQ(f.track.status().state, TrackState::kAcquiring);
+  EXPECT_EQ(f.feed(at(3, 100.9)), SampleFate::kUsed);     // 0.9 m in two slots: within
+}
+
 TEST(AircraftTrack, ARunOfOutliersIsTheAircraftAndIsFollowed) {
   Fixture f;
   f.track.start(at(0, 100.0));

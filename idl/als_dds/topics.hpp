@@ -3,7 +3,7 @@
 //
 // | topic               | reliability | history      | durability      | why |
 // |---------------------|-------------|--------------|-----------------|-----|
-// | als_radar_sample    | reliable*   | keep last 8  | volatile        | lockstep HIL needs every sample; 8 per aircraft rides out a scheduling hiccup |
+// | als_radar_sample    | reliable*   | keep last 32 | volatile        | lockstep HIL needs every sample; 32 per aircraft (1.6 s at 20 Hz) rides out a stall and a fault run's late and duplicate samples |
 // | als_pitch_command   | reliable    | keep last 8  | volatile        | a command is never silently lost; the sim measures each one |
 // | als_approach_plan   | reliable    | keep last 1  | transient local | a tracker that starts late still gets the plan |
 // | als_tracker_status  | reliable    | keep last 1  | volatile        | monitoring wants the latest only |
@@ -40,7 +40,7 @@ inline Qos radar_qos(bool reliable) {
   Qos q;
   if (reliable) q.reliable(kMaxBlockingNs);
   else q.best_effort();
-  q.keep_last(8).volatile_durability();
+  q.keep_last(32).volatile_durability();
   return q;
 }
 //! Commands are exclusively owned per aircraft (hot standby: the sim takes

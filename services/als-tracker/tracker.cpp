@@ -146,9 +146,18 @@ void Tracker::take_samples(std::int64_t now_ns) {
       // with writedispose the sample carries data (the key, not a
       // measurement); with a plain dispose (as some vendors send it) it is a
       // key-only, invalid-data sample. Either way the key is filled in.
+      //
+      // The instance state is the instance's, not the sample's: samples
+      // written before the dispose and taken in the same batch say DISPOSED
+      // too. The dispose is the instance's last sample in the batch; the ones
+      // before it are data, and are accounted for like any other.
       if (infos_[i].instance_state == DDS_IST_NOT_ALIVE_DISPOSED) {
-        retire(samples_[i].aircraft_id);
-        continue;
+        bool later = false;
+        for (std::size_t j = i + 1; j < n && !later; ++j) later = samples_[j].aircraft_id == samples_[i].aircraft_id;
+        if (!later) {
+          retire(samples_[i].aircraft_id);
+          continue;
+        }
       }
       if (infos_[i].valid_data) handle_sample(samples_[i], infos_[i], now_ns);
     }

@@ -51,6 +51,8 @@ ParameterTable<TrackerConfig> make_table() {
         [](C& c) { return &c.track.max_unmodelled_accel_m_s2; });
   t.add("track", "outlier_reacquire_after", "-", "this many outliers in a row: re-acquire on them",
         [](C& c) { return &c.track.outlier_reacquire_after; });
+  t.add("track", "max_vertical_speed_m_s", "m/s", "acquiring: the gate's allowance against the previous sample",
+        [](C& c) { return &c.track.max_vertical_speed_m_s; });
   t.add("track", "frozen_after", "-", "identical altitudes in a row: frozen from this one (0: off)",
         [](C& c) { return &c.track.frozen_after; });
   return t;

@@ -200,7 +200,8 @@ def case_faults_accounted(loop):
     check(0 < fate["outlier"] <= s["outlier_messages"], f"outliers gated ({fate['outlier']} of {s['outlier_messages']})")
     check(fate["frozen"] > 0 and fate["old-sequence"] + fate["superseded"] > 0, "frozen and reordered ones refused")
     check(s["bad_samples_used"] == 0, "no NaN, Inf or outlier answered by a command")
-    check(s["missing_commands"] == 0 and s["lost_commands"] == 0, "every slot flew a command; the track was never lost")
+    check(s["coasting_commands"] == 0 and s["lost_commands"] == 0,
+          "lockstep: no real-time deadline passed (the skipped slots are coasted by seq), never lost")
     check(abs(s["final_altitude_m"]) < 2.0, f"the aircraft keeps flying its approach (final {s['final_altitude_m']:.3f} m)")
     check(rc == 0 and "UNBALANCED" not in log, "tracker exits 0, its ledger balanced")
 

@@ -74,6 +74,7 @@ void AircraftTrack::Params::validate() const {
   require_closed("gate_sigmas", gate_sigmas, 0.0, 1e3);
   require_closed("max_unmodelled_accel_m_s2", max_unmodelled_accel_m_s2, 0.0, 1e3);
   require_closed("outlier_reacquire_after", static_cast<double>(outlier_reacquire_after), 1, 1e6);
+  require_closed("max_vertical_speed_m_s", max_vertical_speed_m_s, 0.0, 1e4);
   if (frozen_after == 1) throw ParameterError("frozen_after", 1, "0 (off) or >= 2: one value cannot be frozen");
   require_closed("frozen_after", static_cast<double>(frozen_after), 0, 1e6);
   // The gate divides by √(1 − α): it needs α < 1.
@@ -151,9 +152,13 @@ SampleFate AircraftTrack::on_sample(const RadarMeasurement& m, Output* out) noex
   if (lost) {
     restart(m);
     ++status_.reacquisitions;
-  } else if (have_slot_ && params_.gate_sigmas > 0.0 && status_.state != TrackState::kAcquiring) {
-    const double innovation = m.altitude_m - predicted_position_m(m.seq);
-    if (!(std::abs(innovation) <= gate_m(m.seq - status_.last_used_seq - 1))) {
+  } else if (have_slot_ && params_.gate_sigmas > 0.0) {
+    const std::uint64_t ahead = m.seq - status_.last_used_seq - 1;
+    const bool acquiring = status_.state == TrackState::kAcquiring;
+    const double innovation = acquiring ? m.altitude_m - last_used_altitude_m_ : m.altitude_m - predicted_position_m(m.seq);
+    const double gate = acquiring ? gate_m(ahead) + params_.max_vertical_speed_m_s * static_cast<double>(ahead + 1) * dt_s_
+                                  : gate_m(ahead);
+    if (!(std::abs(innovation) <= gate)) {
       if (++status_.consecutive_outliers < params_.outlier_reacquire_after) return SampleFate::kOutlier;
       // A run of "outliers" is the aircraft, not the radar: follow it.
       restart(m);
@@ -183,6 +188,7 @@ AircraftTrack::Output AircraftTrack::use(const RadarMeasurement& m) noexcept {
   o.reference_m = reference_at(m.seq);
   o.command = controller_.step(m.altitude_m, o.reference_m);
   o.answers_seq = m.seq;
+  last_used_altitude_m_ = m.altitude_m;
   status_.slot = m.seq;
   status_.last_used_seq = m.seq;
   status_.coasted_slots = 0;

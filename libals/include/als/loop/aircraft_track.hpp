@@ -45,6 +45,12 @@
 // the last used slot m. For a continuous reference (ramp, sine) r(n) is used
 // instead of r(m): the aircraft follows its motion. A step's jump is not
 // motion of the aircraft, so a hold or step uses r(m).
+//
+// While acquiring, the filters have no prediction yet: a sample is gated
+// against the last used one instead, with the aircraft's largest vertical
+// speed added, |x(n) − x(m)| ≤ gate + v_max (n − m) Δt. The first sample of a
+// track (or of a re-acquisition) has nothing to be checked against: it
+// passes the range checks only.
 
 #include <array>
 #include <cstdint>
@@ -128,6 +134,7 @@ class AircraftTrack {
     double gate_sigmas{6.0};             //!< the gate in innovation σ [-]; 0: no gating
     double max_unmodelled_accel_m_s2{5.0};  //!< a_max of the gate's coasting term [m/s²]
     std::int64_t outlier_reacquire_after{5};      //!< this many outliers in a row: re-acquire [-], >= 1
+    double max_vertical_speed_m_s{20.0};   //!< acquiring: the gate's allowance against the previous sample [m/s]
     std::int64_t frozen_after{5};                 //!< identical altitudes in a row: frozen from this one [-]; 0: off
     void validate() const;
   };
@@ -193,6 +200,7 @@ class AircraftTrack {
   std::uint64_t last_received_seq_{0};
   bool received_any_{false};
   double last_altitude_m_{0.0};
+  double last_used_altitude_m_{0.0};
   std::int64_t same_altitude_count_{0};
   bool have_slot_{false};             //!< a sample has been used since start()
   double lost_cmd_rad_{0.0};          //!< the command when the track was lost
