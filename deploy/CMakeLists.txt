@@ -15,7 +15,7 @@ foreach(unit als-tracker als-sim)
 endforeach()
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/install/als-tracker.service ${CMAKE_CURRENT_BINARY_DIR}/install/als-sim.service
         DESTINATION lib/systemd/system)
-install(FILES config/tracker.toml config/sim.toml dds/cyclonedds-two-hosts.xml dds/cyclonedds-loopback.xml
+install(FILES config/tracker.toml config/tracker-standby.toml config/sim.toml dds/cyclonedds-two-hosts.xml dds/cyclonedds-loopback.xml
         DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/als)
 install(FILES dds/cyclonedds-loopback.xml DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/als RENAME cyclonedds.xml)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
@@ -38,6 +38,8 @@ if(ALS_BUILD_TESTS)
   endif()
   add_test(NAME deploy_tracker_config_loads
     COMMAND als-tracker --config ${CMAKE_CURRENT_SOURCE_DIR}/config/tracker.toml --print-config)
+  add_test(NAME deploy_standby_config_loads
+    COMMAND als-tracker --config ${CMAKE_CURRENT_SOURCE_DIR}/config/tracker-standby.toml --print-config)
   add_test(NAME deploy_sim_config_loads
     COMMAND als-sim --config ${CMAKE_CURRENT_SOURCE_DIR}/config/sim.toml --print-config)
 endif()

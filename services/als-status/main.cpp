@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "als/loop/aircraft_track.hpp"
 #include "als_dds/topics.hpp"
 #include "runtime.hpp"
 
@@ -34,6 +35,9 @@ nlohmann::json to_json(const als_wire_TrackerStatus& s) {
                       {"ticks", s.ticks},
                       {"overruns", s.overruns},
                       {"deadline_misses", s.deadline_misses},
+                      {"samples_received", s.samples_received},
+                      {"samples_used", s.samples_used},
+                      {"samples_superseded", s.samples_superseded},
                       {"samples_rejected", s.samples_rejected},
                       {"aircraft_dropped", s.aircraft_dropped},
                       {"tick_compute_ns", {{"p50", s.tick_compute_p50_ns}, {"p99", s.tick_compute_p99_ns},
@@ -43,10 +47,17 @@ nlohmann::json to_json(const als_wire_TrackerStatus& s) {
                       {"aircraft", nlohmann::json::array()}};
   for (std::uint32_t i = 0; i < s.aircraft._length; ++i) {
     const auto& a = s.aircraft._buffer[i];
+    nlohmann::json fates;
+    for (std::size_t k = 0; k < als::kSampleFates; ++k)
+      fates[std::string(als::to_string(static_cast<als::SampleFate>(k)))] = a.samples_by_fate[k];
     j["aircraft"].push_back({{"aircraft_id", a.aircraft_id}, {"state", state_name(a.state)},
+                             {"time_in_state_s", a.time_in_state_s}, {"transitions", a.transitions},
+                             {"reacquisitions", a.reacquisitions},
                              {"samples_received", a.samples_received}, {"samples_used", a.samples_used},
-                             {"samples_rejected", a.samples_rejected}, {"commands_sent", a.commands_sent},
-                             {"coasted_ticks", a.coasted_ticks}, {"last_seq", a.last_seq},
+                             {"samples_superseded", a.samples_superseded},
+                             {"samples_rejected", a.samples_rejected}, {"samples_by_fate", fates},
+                             {"commands_sent", a.commands_sent}, {"coasted_ticks", a.coasted_ticks},
+                             {"lost_ticks", a.lost_ticks}, {"last_seq", a.last_seq},
                              {"last_pitch_cmd_rad", a.last_pitch_cmd_rad}});
   }
   return j;
