@@ -80,7 +80,7 @@ case "$1" in
     for f in track config; do
       work=$(mktemp -d)
       cp -r "fuzz/corpus/$f/." "$work/"
-      "build/fuzz/fuzz/fuzz_$f" "$work" -max_total_time="${ALS_FUZZ_SECONDS:-60}" -print_final_stats=1 2>&1 | tail -4
+      "build/fuzz/fuzz/fuzz_$f" "$work" -max_total_time="${ALS_FUZZ_SECONDS:-60}" -print_final_stats=1 2>&1 | tail -5
       rm -rf "$work"
     done
     ;;

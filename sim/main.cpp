@@ -135,7 +135,7 @@ class Simulator {
                           .no_autodispose()),  // a dead radar is not a retired track: retire() disposes explicitly
         plan_writer_(participant_, topics_.plan, als::dds::plan_qos()),
         command_reader_(participant_, topics_.command,
-                        als::dds::with_requested_lease(als::dds::command_qos(), c.dds.peer_lease_s)),
+                        als::dds::with_requested_lease(als::dds::command_qos(), c.dds.peer_lease_s, dt_s_)),
         commands_ready_(command_reader_),
         waitset_(participant_) {
     waitset_.attach(commands_ready_, 1);
@@ -206,6 +206,7 @@ class Simulator {
     j["samples"] = samples_run_;
     j["stopped_early"] = samples_run_ < samples_planned_;
     j["tracker_writers_lost_liveliness"] = trackers_lost_;
+    j["tracker_deadline_misses"] = tracker_deadline_misses_;
     if (c_.sim.mode == "realtime") {
       j["publish_lateness"] = als::runtime::percentiles(publish_lateness_ns_).to_json();
       j["sim_overruns"] = sim_overruns_;
@@ -534,6 +535,9 @@ class Simulator {
                    st.alive_count);
     }
     trackers_alive_ = st.alive_count;
+    dds_requested_deadline_missed_status_t dl{};
+    if (dds_get_requested_deadline_missed_status(command_reader_.get(), &dl) == DDS_RETCODE_OK)
+      tracker_deadline_misses_ = dl.total_count;
   }
 
   void progress(std::uint64_t n) const {
@@ -566,6 +570,7 @@ class Simulator {
   std::uint64_t samples_run_{0}, samples_planned_{0}, sim_overruns_{0};
   std::uint32_t trackers_alive_{0};
   std::uint64_t trackers_lost_{0};
+  std::uint64_t tracker_deadline_misses_{0};  //!< command instances silent past the requested deadline (DDS)
   std::int64_t started_ns_{0};
   std::vector<std::int64_t> publish_lateness_ns_;
 };

@@ -66,13 +66,15 @@ inline Qos command_writer_qos(double period_s, double lease_s, std::int32_t stre
   return with_offered_timing(command_qos(), period_s, lease_s).ownership_exclusive(strength);
 }
 
-//! What a reader that wants to detect a dead peer requests: an automatic
-//! liveliness lease and a deadline of the same length. lease_s = 0 requests
-//! neither, and matches any writer.
-inline Qos with_requested_lease(Qos q, double lease_s) {
+//! What a reader of periodic data that wants to detect a dead peer requests:
+//! an automatic liveliness lease of lease_s, and a deadline of 3 periods
+//! (one more than the writers offer), which passes first: once the lease
+//! expires the instance has no live writer, and no deadline is kept for it.
+//! lease_s = 0 requests neither, and matches any writer.
+inline Qos with_requested_lease(Qos q, double lease_s, double period_s) {
   if (lease_s <= 0.0) return q;
-  const auto ns = static_cast<std::int64_t>(lease_s * 1e9);
-  return q.deadline(ns).liveliness_automatic(ns);
+  return q.deadline(static_cast<std::int64_t>(3.0 * period_s * 1e9))
+      .liveliness_automatic(static_cast<std::int64_t>(lease_s * 1e9));
 }
 
 //! The four topics on one participant.

@@ -127,6 +127,7 @@ int main(int argc, char** argv) {
     boost::asio::signal_set signals(io, SIGINT, SIGTERM, SIGHUP);
     boost::asio::steady_timer status_timer(io);
     ThrottledLog throttled;
+    std::uint32_t deadline_misses_seen = 0;
     const auto status_period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
         std::chrono::duration<double>(config.daemon.status_period_s));
 
@@ -176,6 +177,11 @@ int main(int argc, char** argv) {
 
     std::function<void(const boost::system::error_code&)> on_status = [&](const boost::system::error_code& ec) {
       if (ec) return;
+      if (const auto missed = tracker.radar_deadline_misses(); missed > deadline_misses_seen) {
+        spdlog::warn("radar silent past its DDS deadline ({} s): {} time(s) so far", 3 * config.loop.loop.ground.dt_s,
+                     missed);
+        deadline_misses_seen = missed;
+      }
       if (const auto peers = tracker.poll_peer_status())
         spdlog::log(peers->first < peers->second ? spdlog::level::warn : spdlog::level::info,
                     "radar writers alive: {} (was {}; DDS liveliness, lease {} s)", peers->first, peers->second,

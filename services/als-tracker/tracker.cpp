@@ -45,7 +45,7 @@ Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participan
       expire_ns_(seconds_to_ns(config.track.expire_after_s)),
       topics_(participant, config.dds.radar_reliable),
       radar_reader_(participant, topics_.radar,
-                    dds::with_requested_lease(dds::radar_qos(config.dds.radar_reliable), config.dds.peer_lease_s)),
+                    dds::with_requested_lease(dds::radar_qos(config.dds.radar_reliable), config.dds.peer_lease_s, dt_s_)),
       plan_reader_(participant, topics_.plan, dds::plan_qos()),
       command_writer_(participant, topics_.command,
                       dds::command_writer_qos(dt_s_, config.dds.offered_lease_s,
@@ -446,6 +446,13 @@ Tracker::Totals Tracker::totals() const {
     if (l.in_use.load(std::memory_order_acquire)) add(l);
   add(unattributed_);
   return t;
+}
+
+std::uint32_t Tracker::radar_deadline_misses() {
+  if (config_.dds.peer_lease_s <= 0.0) return 0;
+  dds_requested_deadline_missed_status_t st{};
+  if (dds_get_requested_deadline_missed_status(radar_reader_.get(), &st) != DDS_RETCODE_OK) return 0;
+  return st.total_count;
 }
 
 std::optional<std::pair<std::uint32_t, std::uint32_t>> Tracker::poll_peer_status() {

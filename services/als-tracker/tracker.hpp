@@ -106,6 +106,9 @@ class Tracker {
   //! writers (when dds.peer_lease_s is set). Returns {alive now, alive
   //! before} when the count of live radar writers changed.
   std::optional<std::pair<std::uint32_t, std::uint32_t>> poll_peer_status();
+  //! From the status thread: radar instances whose requested DDS deadline
+  //! (dds.peer_lease_s) passed without a sample, in total; 0 when not requested.
+  std::uint32_t radar_deadline_misses();
 
  private:
   struct Track {

@@ -96,6 +96,7 @@ def case_kill_tracker(pr):
           f"missing {a['missing_commands']} intervals, writers seen {a['tracker_writers_seen']}")
     check(a["tracker_writers_seen"] == 2, "commands came from the first tracker, then from the restarted one")
     check(pr.summary("sim")["tracker_writers_lost_liveliness"] == 1, "DDS liveliness told the sim the tracker died")
+    check(pr.summary("sim")["tracker_deadline_misses"] >= 1, "and the command deadline passed (DDS)")
     check(a["max_command_gap_s"] <= down + 1.0,
           f"the loop re-acquired within 1 s of the restart (gap {a['max_command_gap_s']:.3f} s, down {down:.2f} s)")
     check(a["missing_commands"] >= int(down / DT) - 2, f"the sim reports the gap ({a['missing_commands']} intervals)")
@@ -124,6 +125,7 @@ def case_kill_sim(pr):
     check("aircraft 1: coasting at radar slot" in log and "aircraft 1: lost at radar slot" in log,
           "the dead radar's track coasts, then goes lost")
     check("radar writers alive: 0 (was 1" in log, "DDS liveliness reports the radar writer gone")
+    check("radar silent past its DDS deadline" in log, "and the requested deadline passed")
     a = pr.summary("sim2")["aircraft"][0]
     st = json.load(open(os.path.join(pr.tmp, "tracker.json")))["aircraft"][0]
     check(st["reacquisitions"] >= 1 and st["balanced"], f"the track re-acquired on the new sim ({st['reacquisitions']})")
