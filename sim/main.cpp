@@ -662,7 +662,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "als-sim: %s, waiting for a tracker on DDS domain %llu\n", c.sim.mode.c_str(),
                  static_cast<unsigned long long>(c.dds.domain_id));
     sim.wait_for_tracker();
-    sim.publish_plans();
+    if (c.sim.plans) sim.publish_plans();
     if (c.sim.mode == "realtime")
       for (const auto& w : als::runtime::apply_realtime(c.realtime)) std::fprintf(stderr, "als-sim: warning: %s\n", w.c_str());
     const auto samples = static_cast<std::uint64_t>(std::llround(c.loop.scenario.duration_s / c.loop.loop.ground.dt_s)) + 1;

@@ -43,6 +43,8 @@ ParameterTable<SimConfig> make_table() {
   t.add("faults", "reorder_probability", "-", "the sample goes out after the next one", [](C& c) { return &c.faults.reorder_probability; });
   t.add("faults", "stop_at_s", "s", "the radar stops at this time (< 0: never)", [](C& c) { return &c.faults.stop_at_s; });
   t.add("faults", "stop_for_s", "s", "for this long", [](C& c) { return &c.faults.stop_for_s; });
+  t.add("sim", "plans", "-", "publish the approach plans (false: aircraft the tracker has no plan for)",
+        [](C& c) { return &c.sim.plans; });
   t.add("sim", "fault_wait_s", "s", "lockstep: longest wait for the tracker's coasting command on a faulted slot",
         [](C& c) { return &c.sim.fault_wait_s; });
   t.add("sim", "radar_noise", "-", "scenario (default), on or off", [](C& c) { return &c.sim.radar_noise; });

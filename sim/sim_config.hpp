@@ -25,6 +25,7 @@ struct SimConfig {
     std::string turbulence{"scenario"};   //!< scenario, on or off
     std::string radar_noise{"scenario"};  //!< scenario, on or off
     double start_delay_s{0.2};            //!< realtime: first sample this long after start [s]
+    bool plans{true};                     //!< publish the approach plans (false: the tracker sees aircraft it has no plan for)
     double fault_wait_s{0.0};             //!< lockstep: longest wait for a coasting command on a faulted slot [s]
   } sim{};
   //! Radar faults injected between measurement and wire (aircraft k: seed + k).

@@ -44,15 +44,17 @@ add_test(NAME study_cli_reproduces_model
 # The loop over DDS: tracker and sim as processes on loopback, each case on
 # its own domain, Cyclone confined to lo by the project's XML.
 set(ALS_LOOPBACK_URI "file://${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
-set(_domain 101)  # 101..107; two_hosts 110, interop 120, process faults 140..142
-foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite coasts-when-late faults-accounted realtime sigterm)
+set(_domain 101)  # 101..108; two_hosts 110, interop 120, process faults 140..142
+foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite coasts-when-late faults-accounted unknown-and-retired
+             realtime sigterm)
   add_test(NAME dds_${case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
   set_tests_properties(dds_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 300)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
 # Timing-sensitive: alone on the machine, not beside the CPU-heavy tests.
-set_tests_properties(dds_realtime dds_coasts-when-late dds_faults-accounted PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(dds_realtime dds_coasts-when-late dds_faults-accounted dds_unknown-and-retired PROPERTIES
+  RUN_SERIAL TRUE)
 
 # Process faults in real time (kill -9 of tracker, sim, primary tracker):
 # alone, like the other real-time tests.

@@ -206,6 +206,34 @@ def case_faults_accounted(loop):
     check(rc == 0 and "UNBALANCED" not in log, "tracker exits 0, its ledger balanced")
 
 
+def case_unknown_and_retired(loop):
+    # A tracker that only tracks aircraft with an approach plan
+    # (validation.accept_unknown = false) refuses a radar with none; and an
+    # aircraft the radar retired (disposed) is refused until a new plan comes.
+    def realtime_sim(name, *extra):
+        summary = os.path.join(loop.tmp, f"{name}.json")
+        r = loop.sim("--mode", "realtime", "--scenario", "step", "--duration", "1", "--summary-json", summary, *extra)
+        check(r.returncode == 0, f"{name}: als-sim exits 0 ({r.stderr.strip()[-200:]})")
+        return json.load(open(summary))["aircraft"][0]
+    loop.start_tracker("--set", "validation.accept_unknown=false", coast=True)
+    try:
+        unknown = realtime_sim("unknown", "--set", "sim.plans=false")
+        planned = loop.sim("--scenario", "step", "--duration", "1")  # lockstep, with its plan; retired at its end
+        check(planned.returncode == 0, "a planned aircraft is tracked and answered")
+        retired = realtime_sim("retired", "--set", "sim.plans=false")
+    finally:
+        rc, log = loop.stop_tracker()
+    t = tracker_json(loop)
+    check(unknown["commands"] == 0 and t["unattributed"]["by_fate"]["unknown-aircraft"] == unknown["radar_messages_sent"],
+          f"every sample of the aircraft without a plan refused as unknown-aircraft "
+          f"({t['unattributed']['by_fate']['unknown-aircraft']} of {unknown['radar_messages_sent']})")
+    a = t["aircraft"][0]
+    check(a["by_fate"]["used"] == 21 and a["by_fate"]["retired"] == retired["radar_messages_sent"]
+          and retired["commands"] == 0,
+          f"21 used while planned, then all {retired['radar_messages_sent']} refused as retired ({a['by_fate']})")
+    check(t["samples"]["balanced"] and rc == 0, "balanced; the tracker exits 0")
+
+
 def case_realtime(loop):
     # 22 s of real time at 20 Hz, two aircraft, turbulence and radar noise,
     # the tracker coasting on late samples as deployed. Then SIGTERM to the
@@ -289,7 +317,7 @@ def main():
         return 1
     cases = {"lockstep-equals-study": case_lockstep_equals_study, "multi-aircraft": case_multi_aircraft,
              "rejects-nonfinite": case_rejects_nonfinite,
-             "faults-accounted": case_faults_accounted, "coasts-when-late": case_coasts_when_late,
+             "faults-accounted": case_faults_accounted, "unknown-and-retired": case_unknown_and_retired, "coasts-when-late": case_coasts_when_late,
              "realtime": case_realtime, "sigterm": case_sigterm}
     with tempfile.TemporaryDirectory() as tmp:
         loop = Loop(build, domain, tmp)
