@@ -1,6 +1,7 @@
 // GroundController: the composition of the blocks in model.md's order, its
 // snapshot and restore, and a step that allocates nothing.
 
+#include "als/loop/aircraft_track.hpp"
 #include "als/loop/ground_controller.hpp"
 
 #include <atomic>
@@ -115,6 +116,35 @@ TEST(GroundController, StepAllocatesNothing) {
   std::vector<int> v(10);
   g_counting = false;
   EXPECT_GE(g_allocations.load(), 1);
+}
+
+TEST(AircraftTrack, ItsRealTimePathAllocatesNothing) {
+  // What als-tracker does per sample and per deadline, including a new
+  // track, refused samples, coasting, lost and re-acquisition.
+  AircraftTrack::Params p;
+  p.control.noise_filter_enabled = true;
+  p.lost_after_s = 0.2;
+  g_allocations = 0;
+  g_counting = true;
+  AircraftTrack t(p);
+  t = AircraftTrack(p);
+  t.start({0, 100.0, 1000.0, 0.0});
+  AircraftTrack::Output o;
+  double sink = 0.0;
+  for (std::uint64_t n = 0; n < 2000; ++n) {
+    const double alt = n % 97 == 5 ? std::nan("") : (n % 89 == 7 ? 200.0 : 100.0 + 0.01 * static_cast<double>(n % 13));
+    const RadarMeasurement m{n, alt, 1000.0, 0.01};
+    if (n % 400 > 390) {
+      sink += t.coast().command.pitch_cmd_rad;  // a stretch without samples: coasting, then lost
+      continue;
+    }
+    if (check_measurement(m, p.validation) == SampleFate::kUsed && t.on_sample(m, &o) == SampleFate::kUsed)
+      sink += o.command.pitch_cmd_rad;
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_TRUE(std::isfinite(sink));
+  EXPECT_GE(t.status().reacquisitions, 1U);
 }
 
 TEST(GroundController, ValidatesEveryBlock) {
