@@ -51,15 +51,6 @@ ParameterTable<SimConfig> make_table() {
   return t;
 }
 
-void one_of(std::string_view key, const std::string& v, std::initializer_list<std::string_view> allowed) {
-  std::string list;
-  for (auto a : allowed) {
-    if (v == a) return;
-    list += (list.empty() ? "" : ", ") + std::string(a);
-  }
-  throw ConfigError(std::string(key) + " = \"" + v + "\": expected one of " + list);
-}
-
 }  // namespace
 
 const ParameterTable<SimConfig>& sim_parameter_table() {
@@ -71,11 +62,11 @@ void SimConfig::finalize() {
   loop.finalize();
   validate_section("dds", [&] { dds.validate(); });
   validate_section("faults", [&] { faults.validate(); });
-  one_of("sim.mode", sim.mode, {"lockstep", "realtime"});
+  require_one_of("sim.mode", sim.mode, {"lockstep", "realtime"});
   validate_section("realtime", [&] { realtime.validate(); });
-  one_of("sim.scenario", sim.scenario, {"step", "turbulence", "sine", "ramp", "glide"});
-  one_of("sim.turbulence", sim.turbulence, {"scenario", "on", "off"});
-  one_of("sim.radar_noise", sim.radar_noise, {"scenario", "on", "off"});
+  require_one_of("sim.scenario", sim.scenario, {"step", "turbulence", "sine", "ramp", "glide"});
+  require_one_of("sim.turbulence", sim.turbulence, {"scenario", "on", "off"});
+  require_one_of("sim.radar_noise", sim.radar_noise, {"scenario", "on", "off"});
   validate_section("sim", [&] {
     require_closed("aircraft", static_cast<double>(sim.aircraft), 1.0, 64.0);
     require_open_closed("answer_timeout_s", sim.answer_timeout_s, 0.0, 3600.0);
@@ -83,6 +74,7 @@ void SimConfig::finalize() {
     require_closed("approach_speed_m_s", sim.approach_speed_m_s, 0.0, 1000.0);
     require_closed("range_m", sim.range_m, 0.0, 1e6);
     require_closed("start_delay_s", sim.start_delay_s, 0.0, 60.0);
+    require_closed("fault_wait_s", sim.fault_wait_s, 0.0, 60.0);
   });
 }
 

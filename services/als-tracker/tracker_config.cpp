@@ -70,17 +70,14 @@ void TrackerConfig::finalize() {
   validate_section("dds", [&] { dds.validate(); });
   validate_section("realtime", [&] { realtime.validate(); });
   validate_section("daemon", [&] {
-    if (daemon.log_level != "trace" && daemon.log_level != "debug" && daemon.log_level != "info" &&
-        daemon.log_level != "warn" && daemon.log_level != "error")
-      throw ConfigError("daemon.log_level = \"" + daemon.log_level + "\": expected trace, debug, info, warn or error");
+    require_one_of("daemon.log_level", daemon.log_level, {"trace", "debug", "info", "warn", "error"});
     require_closed("status_period_s", daemon.status_period_s, 0.01, 3600.0);
     require_closed("id", static_cast<double>(daemon.id), 0.0, 4294967295.0);
   });
   validate_section("timing", [&] { require_closed("coast_margin_s", timing.coast_margin_s, 0.0, 10.0); });
   validate_section("validation", [&] { track.validation.validate(); });
   validate_section("track", [&] {
-    if (lost_policy != "hold-decaying" && lost_policy != "wave-off")
-      throw ConfigError("track.lost_policy = \"" + lost_policy + "\": expected hold-decaying or wave-off");
+    require_one_of("track.lost_policy", lost_policy, {"hold-decaying", "wave-off"});
     track.lost_policy =
         lost_policy == "wave-off" ? AircraftTrack::LostPolicy::kWaveOff : AircraftTrack::LostPolicy::kHoldDecaying;
     track_params().validate();

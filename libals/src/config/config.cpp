@@ -91,6 +91,15 @@ const ParameterTable<LoopConfig>& loop_parameter_table() {
   return table;
 }
 
+void require_one_of(std::string_view key, const std::string& value, std::initializer_list<std::string_view> allowed) {
+  std::string list;
+  for (auto a : allowed) {
+    if (value == a) return;
+    list += (list.empty() ? "" : ", ") + std::string(a);
+  }
+  throw ConfigError(std::string(key) + " = \"" + value + "\": expected one of " + list);
+}
+
 void LoopConfig::finalize() {
   bool onboard_set = false;
   for (const auto& k : explicitly_set) onboard_set = onboard_set || k.rfind("onboard_model.", 0) == 0;

@@ -3,6 +3,7 @@
 // sequence every program follows: defaults → --config FILE → --set k=v ... →
 // validate (ranges, with the key in the message).
 
+#include <initializer_list>
 #include <optional>
 #include <set>
 #include <string>
@@ -47,6 +48,9 @@ std::set<std::string> load_settings(const ParameterTable<Root>& table, Root& roo
 //! The usual case: a LoopConfig from an optional file and overrides, finalized.
 LoopConfig load_loop_config(const std::optional<std::string>& config_path,
                             const std::vector<std::string>& overrides);
+
+//! Throws ConfigError `key = "value": expected one of a, b, c` unless value is one of allowed.
+void require_one_of(std::string_view key, const std::string& value, std::initializer_list<std::string_view> allowed);
 
 //! Runs a Params::validate() and reports its ParameterError as a ConfigError
 //! under section ("section.field = value is out of range: expected ...").
