@@ -197,8 +197,8 @@ void Tracker::handle_sample(const als_wire_RadarSample& s, const dds_sample_info
   // A ledger is taken for an id only when its sample would start a track:
   // garbage under random ids cannot fill the table (it is counted as
   // unattributed).
-  AircraftLedger* ledger = find_ledger(s.aircraft_id);
   Track* track = find(s.aircraft_id);
+  AircraftLedger* ledger = track != nullptr ? track->ledger : find_ledger(s.aircraft_id);
   // Checks in order (aircraft_track.hpp); nothing reaches a filter before
   // every one has passed.
   SampleFate fate = check_measurement(m, params_.validation);
