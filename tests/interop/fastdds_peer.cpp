@@ -91,6 +91,10 @@ int main(int argc, char** argv) {
   wq.reliability().kind = RELIABLE_RELIABILITY_QOS;
   wq.history().kind = KEEP_LAST_HISTORY_QOS;
   wq.history().depth = 8;
+  // Fast DDS heartbeats every 3 s by default. A sample written before Cyclone
+  // has matched our writer (discovery is not symmetric in time) is dropped by
+  // the reader and only repaired at the next heartbeat: keep that short.
+  wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
   DataWriter* radar_writer = pub->create_datawriter(radar_topic, wq);
   DataWriterQos plan_q = wq;
   plan_q.history().depth = 1;
@@ -137,9 +141,11 @@ int main(int argc, char** argv) {
   plan.ramp_rate_m_s(0.0);
   plan.ramp_clamped(false);
   plan.ramp_end_m(0.0);
+  const std::int64_t plan_written_ns = now_ns();
   plan_writer->write(&plan);
-  if (plan_writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0)) != ReturnCode_t::RETCODE_OK)
-    fail("the tracker did not acknowledge the plan");
+  if (plan_writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(20, 0)) != ReturnCode_t::RETCODE_OK)
+    fail("the tracker did not acknowledge the plan within 20 s");
+  std::printf("fastdds_peer: plan acknowledged after %.1f ms\n", 1e-6 * static_cast<double>(now_ns() - plan_written_ns));
 
   int answered = 0;
   for (int n = 0; n < samples; ++n) {
