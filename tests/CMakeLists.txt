@@ -18,6 +18,7 @@ add_executable(als_tests
   optimization_test.cpp
   constrained_optimum_test.cpp
   surface_test.cpp
+  lanes_test.cpp
   calibration_test.cpp
   config_test.cpp)
 target_link_libraries(als_tests PRIVATE als::core als::config als::analysis GTest::gtest_main als::warnings)

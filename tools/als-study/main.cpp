@@ -564,9 +564,9 @@ int main(int argc, char** argv) {
       cs.horizon_s = surf_horizon;
       cs.seed = c.scenario.seed;
       cs.validate();
-      const als::CostFunction j = [&](const als::ClosedLoop::Params& p) {
-        return surf_cost == "step" ? als::step_cost(p, cs) : als::turbulence_cost(p, cs);
-      };
+      // kBatchLanes grid points per loop step (ClosedLoopT<BatchScalar>).
+      const als::BatchCostFunction j =
+          als::batched(surf_cost == "step" ? als::CostKind::kStep : als::CostKind::kTurbulence, cs);
       if (progress_wanted())
         std::fprintf(stderr, "als-study surface: %zu x %zu points on %u threads\n", x.points, y.points, surf_threads);
       std::size_t last_pct = 0;

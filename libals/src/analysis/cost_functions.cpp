@@ -1,5 +1,7 @@
 #include "als/analysis/cost_functions.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -14,18 +16,67 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::string_view kNames[] = {"k0", "kp", "ki", "kd", "kdd", "alpha", "beta", "gamma", "omega_c"};
+constexpr std::string_view kCostNames[] = {"turbulence", "step", "combined"};
 
-std::vector<double> altitude(const ClosedLoop::Params& base, Scenario sc, const CostSettings& s) {
+// z(n) of the scenario's loop for each of the lane_count_v<T> sets, one
+// vector per set: with T = double the one-set costs, with lanes the batch.
+template <class T>
+std::vector<std::vector<double>> altitudes(std::span<const ClosedLoop::Params> sets, Scenario sc,
+                                           const CostSettings& s) {
   ScenarioParams sp;
   sp.seed = s.seed;
   sp.step_height_m = 1.0;
   sp.duration_s = s.horizon_s;
-  ClosedLoop loop(make_scenario(sc, base, sp));
-  const auto n = static_cast<std::uint64_t>(std::llround(s.horizon_s / base.ground.dt_s)) + 1;
-  std::vector<double> z;
-  z.reserve(n);
-  loop.run(n, [&](const ClosedLoop::Sample& x) { z.push_back(x.altitude_m); });
+  constexpr std::size_t kLanes = lane_count_v<T>;
+  std::array<ClosedLoop::Params, kLanes> lanes;
+  for (std::size_t l = 0; l < kLanes; ++l) lanes[l] = make_scenario(sc, sets[l], sp);
+  ClosedLoopT<T> loop(lanes);
+  const auto n = static_cast<std::uint64_t>(std::llround(s.horizon_s / sets[0].ground.dt_s)) + 1;
+  std::vector<std::vector<double>> z(kLanes);
+  for (auto& v : z) v.reserve(n);
+  loop.run(n, [&](const auto& x) {
+    for (std::size_t l = 0; l < kLanes; ++l) z[l].push_back(lane(x.altitude_m, l));
+  });
   return z;
+}
+
+// eqs 12 and 13 on the altitudes of lane_count_v<T> sets, all stable.
+template <class T>
+void turbulence_and_step(std::span<const ClosedLoop::Params> sets, const CostSettings& s, bool turbulence, bool step,
+                         std::span<double> j_turb, std::span<double> j_step) {
+  if (turbulence) {
+    const auto z = altitudes<T>(sets, Scenario::kTurbulence, s);
+    for (std::size_t l = 0; l < z.size(); ++l)
+      j_turb[l] = integral_square_error(z[l], sets[l].ground.dt_s, 0.0);  // eq 12
+  }
+  if (step) {
+    const auto z = altitudes<T>(sets, Scenario::kStep, s);
+    for (std::size_t l = 0; l < z.size(); ++l)
+      j_step[l] = integral_square_error(z[l], sets[l].ground.dt_s, 1.0);  // eq 13
+  }
+}
+
+double combine(double j_turb, double j_step, const CostSettings& s) {
+  double j = 0.0;
+  if (s.weight > 0.0) j += s.weight * j_turb / s.turbulence_norm;
+  if (s.weight < 1.0) j += (1.0 - s.weight) * j_step / s.step_norm;
+  return j;
+}
+
+bool wants_turbulence(CostKind k, const CostSettings& s) {
+  return k == CostKind::kTurbulence || (k == CostKind::kCombined && s.weight > 0.0);
+}
+bool wants_step(CostKind k, const CostSettings& s) {
+  return k == CostKind::kStep || (k == CostKind::kCombined && s.weight < 1.0);
+}
+
+double pick(CostKind k, double j_turb, double j_step, const CostSettings& s) {
+  switch (k) {
+    case CostKind::kTurbulence: return j_turb;
+    case CostKind::kStep: return j_step;
+    case CostKind::kCombined: return combine(j_turb, j_step, s);
+  }
+  return kInf;
 }
 
 }  // namespace
@@ -46,23 +97,65 @@ bool is_stable(const ClosedLoop::Params& p) {
   return linearize(p, LoopCut::kClosed).stable();
 }
 
-double turbulence_cost(const ClosedLoop::Params& p, const CostSettings& s) {
+double cost_of(CostKind kind, const ClosedLoop::Params& p, const CostSettings& s) {
   if (!is_stable(p)) return kInf;
-  return integral_square_error(altitude(p, Scenario::kTurbulence, s), p.ground.dt_s, 0.0);  // eq 12
+  double j_turb = 0.0, j_step = 0.0;
+  turbulence_and_step<double>(std::span(&p, 1), s, wants_turbulence(kind, s), wants_step(kind, s),
+                              std::span(&j_turb, 1), std::span(&j_step, 1));
+  return pick(kind, j_turb, j_step, s);
 }
 
-double step_cost(const ClosedLoop::Params& p, const CostSettings& s) {
-  if (!is_stable(p)) return kInf;
-  return integral_square_error(altitude(p, Scenario::kStep, s), p.ground.dt_s, 1.0);  // eq 13
+double turbulence_cost(const ClosedLoop::Params& p, const CostSettings& s) {
+  return cost_of(CostKind::kTurbulence, p, s);
 }
+
+double step_cost(const ClosedLoop::Params& p, const CostSettings& s) { return cost_of(CostKind::kStep, p, s); }
 
 double combined_cost(const ClosedLoop::Params& p, const CostSettings& s) {
-  if (!is_stable(p)) return kInf;
-  double j = 0.0;
-  if (s.weight > 0.0) j += s.weight * turbulence_cost(p, s) / s.turbulence_norm;
-  if (s.weight < 1.0) j += (1.0 - s.weight) * step_cost(p, s) / s.step_norm;
-  return j;
+  return cost_of(CostKind::kCombined, p, s);
 }
+
+std::vector<double> batch_costs(CostKind kind, std::span<const ClosedLoop::Params> sets, const CostSettings& s,
+                                bool known_stable) {
+  std::vector<double> out(sets.size(), kInf);
+  // The stable sets, kBatchLanes to a loop; the last group is padded with
+  // copies of its first set, whose lanes are thrown away.
+  std::vector<std::size_t> stable;
+  for (std::size_t i = 0; i < sets.size(); ++i)
+    if (known_stable || is_stable(sets[i])) stable.push_back(i);
+  const bool turb = wants_turbulence(kind, s), step = wants_step(kind, s);
+  for (std::size_t g = 0; g < stable.size(); g += kBatchLanes) {
+    std::array<ClosedLoop::Params, kBatchLanes> lanes;
+    for (std::size_t l = 0; l < kBatchLanes; ++l)
+      lanes[l] = sets[stable[g + l < stable.size() ? g + l : g]];
+    std::array<double, kBatchLanes> j_turb{}, j_step{};
+    turbulence_and_step<BatchScalar>(lanes, s, turb, step, j_turb, j_step);
+    for (std::size_t l = 0; l < kBatchLanes && g + l < stable.size(); ++l)
+      out[stable[g + l]] = pick(kind, j_turb[l], j_step[l], s);
+  }
+  return out;
+}
+
+BatchCostFunction batched(CostKind kind, const CostSettings& s) {
+  return [kind, s](std::span<const ClosedLoop::Params> sets, std::span<double> out) {
+    const auto j = batch_costs(kind, sets, s, true);
+    std::copy(j.begin(), j.end(), out.begin());
+  };
+}
+
+BatchCostFunction batched(CostFunction cost) {
+  return [cost = std::move(cost)](std::span<const ClosedLoop::Params> sets, std::span<double> out) {
+    for (std::size_t i = 0; i < sets.size(); ++i) out[i] = cost(sets[i]);
+  };
+}
+
+CostKind parse_cost_kind(std::string_view name) {
+  for (std::size_t i = 0; i < std::size(kCostNames); ++i)
+    if (name == kCostNames[i]) return static_cast<CostKind>(i);
+  throw std::invalid_argument("unknown cost '" + std::string(name) + "': expected one of turbulence, step, combined");
+}
+
+std::string_view to_string(CostKind kind) noexcept { return kCostNames[static_cast<std::size_t>(kind)]; }
 
 Gain parse_gain(std::string_view name) {
   for (std::size_t i = 0; i < std::size(kNames); ++i)

@@ -6,7 +6,7 @@
 
 namespace als {
 
-void PidddController::Params::validate() const {
+void PidddParams::validate() const {
   require_open_closed("k0_rad_per_m", k0_rad_per_m, 0.0, 1e3);
   require_closed("kp", kp, 0.0, 1e3);
   // KI divides K0 (eq 7): an integral time, strictly positive.
@@ -15,22 +15,6 @@ void PidddController::Params::validate() const {
   require_closed("kdd_s2", kdd_s2, 0.0, 1e3);
   low_pass.validate();
   require_open_closed("limit_rad", limit_rad, 0.0, std::numbers::pi / 2.0);
-}
-
-PidddController::PidddController(const Params& params, double dt_s)
-    : params_(params),
-      dt_s_(dt_s),
-      k0_(params.k0_rad_per_m),
-      kp_(params.kp),
-      kd_(params.kd_s),
-      kdd_(params.kdd_s2),
-      k0_over_ki_(params.k0_rad_per_m / params.ki_s),
-      limit_enabled_(params.limit_enabled),
-      anti_windup_(params.anti_windup),
-      limit_(params.limit_rad),
-      low_pass_(params.low_pass, dt_s) {
-  params.validate();
-  require_open_closed("dt_s", dt_s, 0.0, 10.0);
 }
 
 }  // namespace als

@@ -7,8 +7,8 @@
 
 namespace als {
 
-SimulatedAircraft::Params ClosedLoop::Params::world() const {
-  SimulatedAircraft::Params w;
+SimulatedAircraftParams ClosedLoopParams::world() const {
+  SimulatedAircraftParams w;
   w.dt_s = ground.dt_s;
   w.aircraft = aircraft;
   w.turbulence = turbulence;
@@ -21,22 +21,9 @@ SimulatedAircraft::Params ClosedLoop::Params::world() const {
   return w;
 }
 
-void ClosedLoop::Params::validate() const {
+void ClosedLoopParams::validate() const {
   ground.validate();
   world().validate();
-}
-
-ClosedLoop::ClosedLoop(const Params& params)
-    : params_((params.validate(), params)),
-      dt_s_(params.ground.dt_s),
-      ground_(params.ground),
-      world_(params.world()) {
-  reset();
-}
-
-void ClosedLoop::reset() noexcept {
-  ground_.reset(params_.initial_altitude_m);
-  world_.reset();
 }
 
 namespace {

@@ -8,9 +8,15 @@
 //
 // normalised by their values at the original gains. An unstable loop has no
 // cost: the functions return +inf so that no optimiser can step into it.
+//
+// batch_costs() computes many parameter sets at once, kBatchLanes loops per
+// step (ClosedLoopT<BatchScalar>): the same loop, each lane equal bit for bit
+// to the one-set functions, for the analyses that need many costs (surfaces,
+// gradients).
 
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -34,6 +40,29 @@ using CostFunction = std::function<double(const ClosedLoop::Params&)>;
 double turbulence_cost(const ClosedLoop::Params& params, const CostSettings& s);
 double step_cost(const ClosedLoop::Params& params, const CostSettings& s);
 double combined_cost(const ClosedLoop::Params& params, const CostSettings& s);
+
+enum class CostKind { kTurbulence, kStep, kCombined };
+//! "turbulence", "step", "combined"; throws std::invalid_argument naming them.
+CostKind parse_cost_kind(std::string_view name);
+std::string_view to_string(CostKind kind) noexcept;
+//! turbulence_cost, step_cost or combined_cost.
+double cost_of(CostKind kind, const ClosedLoop::Params& params, const CostSettings& s);
+
+//! out[i] = cost_of(kind, sets[i], s), equal bit for bit, computed
+//! kBatchLanes sets per loop step. The sets may differ only in the ground's
+//! gains (ClosedLoopT's lane rule); std::invalid_argument otherwise.
+//! known_stable: the caller has found every set stable (is_stable), so the
+//! check is not repeated.
+std::vector<double> batch_costs(CostKind kind, std::span<const ClosedLoop::Params> sets, const CostSettings& s,
+                                bool known_stable = false);
+
+//! Many costs at once: out[i] is the cost of sets[i] (out.size() == sets.size()).
+//! cost_surface hands it only sets it has found stable.
+using BatchCostFunction = std::function<void(std::span<const ClosedLoop::Params> sets, std::span<double> out)>;
+//! batch_costs(kind, sets, s, known_stable = true) as a BatchCostFunction.
+BatchCostFunction batched(CostKind kind, const CostSettings& s);
+//! A one-set cost as a BatchCostFunction, one call per set.
+BatchCostFunction batched(CostFunction cost);
 
 //! The parameters an optimiser, a surface or a calibration may vary.
 enum class Gain { kK0, kKP, kKI, kKD, kKDD, kAlpha, kBeta, kGamma, kOmegaC };

@@ -8,54 +8,71 @@
 // integrates x over [t, t + Δt] by classical RK4 with δc + w held
 // (model.md, step 6). The same block is the noise-rejection filter's onboard
 // model copy, driven by δc alone.
+//
+// A template on the value type T of the state and input (lanes.hpp):
+// AircraftModel is the double one; with lanes, every lane flies the same
+// aircraft (one Params) with its own input.
 
 #include <Eigen/Core>
 
+#include "als/blocks/lanes.hpp"
+#include "als/blocks/parameter_error.hpp"
 #include "als/blocks/rk4.hpp"
 
 namespace als {
 
-class AircraftModel {
+struct AircraftModelParams {
+  double gain_m_per_rad_s{5.0};  //!< G: climb rate per unit pitch command at DC [m/(s·rad)]
+  double tau1_s{1.0};            //!< τ1, first time constant [s]
+  double tau2_s{1.4};            //!< τ2, second time constant [s]
+  //! Throws ParameterError unless G > 0 and 0 < τ1, τ2 <= 1000 s.
+  void validate() const;
+  bool operator==(const AircraftModelParams&) const = default;
+};
+
+template <class T>
+class AircraftModelT {
  public:
-  struct Params {
-    double gain_m_per_rad_s{5.0};  //!< G: climb rate per unit pitch command at DC [m/(s·rad)]
-    double tau1_s{1.0};            //!< τ1, first time constant [s]
-    double tau2_s{1.4};            //!< τ2, second time constant [s]
-    //! Throws ParameterError unless G > 0 and 0 < τ1, τ2 <= 1000 s.
-    void validate() const;
-  };
+  using Params = AircraftModelParams;
 
   //! x = [z [m], ż [m/s], z̈ [m/s²]]
-  using State = Eigen::Vector3d;
+  using State = Eigen::Matrix<T, 3, 1>;
 
-  AircraftModel() : AircraftModel(Params{}, 0.05) {}
+  AircraftModelT() : AircraftModelT(Params{}, 0.05) {}
   //! Validates params and dt_s (0 < Δt <= 10 s); throws ParameterError.
-  AircraftModel(const Params& params, double dt_s);
+  AircraftModelT(const Params& params, double dt_s)
+      : params_((params.validate(), params)),
+        dt_s_(dt_s),
+        gain_(params.gain_m_per_rad_s),
+        tau_sum_(params.tau1_s + params.tau2_s),
+        inv_tau_product_(1.0 / (params.tau1_s * params.tau2_s)) {
+    require_open_closed("dt_s", dt_s, 0.0, 10.0);
+  }
 
   void reset() noexcept { x_ = State::Zero(); }
   void reset(const State& state) noexcept { x_ = state; }
 
   //! Integrates one sample with the input u = δc + w [rad] held; returns the
   //! new state at t + Δt.
-  const State& step(double input_rad) noexcept { return advance(input_rad, dt_s_); }
+  const State& step(const T& input_rad) noexcept { return advance(input_rad, dt_s_); }
 
   //! Integrates over h_s (one RK4 step) with the input held: the real-time
   //! simulator splits a sample where a new command arrives.
-  const State& advance(double input_rad, double h_s) noexcept {
+  const State& advance(const T& input_rad, double h_s) noexcept {
     x_ = rk4_step(x_, h_s, [&](const State& x) { return derivative(x, input_rad); });
     return x_;
   }
 
   //! ẋ for the state x and the held input u [rad].
-  State derivative(const State& x, double input_rad) const noexcept {
+  State derivative(const State& x, const T& input_rad) const noexcept {
     //   z⃛ = (G u − ż − (τ1 + τ2) z̈) / (τ1 τ2)          (eq 1)
     return State(x[1], x[2], (gain_ * input_rad - x[1] - tau_sum_ * x[2]) * inv_tau_product_);
   }
 
   const State& state() const noexcept { return x_; }
-  double altitude_m() const noexcept { return x_[0]; }
-  double climb_rate_m_s() const noexcept { return x_[1]; }
-  double vertical_acc_m_s2() const noexcept { return x_[2]; }
+  T altitude_m() const noexcept { return x_[0]; }
+  T climb_rate_m_s() const noexcept { return x_[1]; }
+  T vertical_acc_m_s2() const noexcept { return x_[2]; }
   const Params& params() const noexcept { return params_; }
   double dt_s() const noexcept { return dt_s_; }
 
@@ -67,5 +84,7 @@ class AircraftModel {
   double inv_tau_product_;
   State x_{State::Zero()};
 };
+
+using AircraftModel = AircraftModelT<double>;
 
 }  // namespace als

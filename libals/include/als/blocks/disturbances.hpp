@@ -22,6 +22,7 @@ class Turbulence {
     double sigma_rad{0.1};          //!< σ of the white input g [rad], >= 0
     double corner_rad_s{0.3};       //!< ωt, low-pass corner [rad/s], in (0, 1e3]
     void validate() const;
+    bool operator==(const Params&) const = default;
   };
 
   Turbulence() : Turbulence(Params{}, 0.05, 1) {}
@@ -57,6 +58,7 @@ class RadarNoise {
     double sine_phase_rad{0.0};          //!< φ [rad]
     double white_sigma_m{0.0};           //!< σn of the white part [m], >= 0
     void validate() const;
+    bool operator==(const Params&) const = default;
   };
 
   RadarNoise() : RadarNoise(Params{}, 0.05, 2) {}

@@ -11,37 +11,68 @@
 // Beyond the paper, both off by default: a symmetric limit on δc, and
 // conditional-integration anti-windup — while δc sits on the limit, the
 // integrator only takes steps that move δc back off it.
+//
+// A template on the value type T (lanes.hpp): PidddController is the double
+// one; with lanes, each lane has its own gains and ωc (the limit settings are
+// shared), and the limit is applied lane by lane.
 
+#include <array>
+#include <span>
+#include <stdexcept>
+
+#include "als/blocks/lanes.hpp"
 #include "als/blocks/low_pass_filter.hpp"
+#include "als/blocks/parameter_error.hpp"
 
 namespace als {
 
-class PidddController {
+struct PidddParams {
+  double k0_rad_per_m{0.0787};  //!< K0, encompassing gain [rad/m]
+  double kp{1.0705};            //!< KP, proportional gain [-]
+  double ki_s{15.0};            //!< KI, integral time [s]
+  double kd_s{1.0};             //!< KD, derivative gain [s]
+  double kdd_s2{0.001};         //!< KDD, double-derivative gain [s²]
+  LowPassFilterParams low_pass{};  //!< eq 9 output filter
+  bool limit_enabled{false};     //!< clamp |δc| to limit_rad
+  double limit_rad{0.35};        //!< command limit [rad], in (0, π/2]
+  bool anti_windup{false};       //!< conditional integration at the limit
+  void validate() const;
+};
+
+template <class T>
+struct PidddState {
+  T integral_rad{0.0};   //!< δINT [rad]
+  T prev_ze_m{0.0};      //!< ze(n−1) for the trapezoid [m]
+  T raw_cmd_rad{0.0};    //!< δ'c(n), before the low-pass [rad]
+  T pitch_cmd_rad{0.0};  //!< δc(n), the command [rad]
+  boolean<T> saturated{};  //!< δc was clamped at this step
+  bool operator==(const PidddState&) const = default;
+};
+
+template <class T>
+class PidddControllerT {
  public:
-  struct Params {
-    double k0_rad_per_m{0.0787};  //!< K0, encompassing gain [rad/m]
-    double kp{1.0705};            //!< KP, proportional gain [-]
-    double ki_s{15.0};            //!< KI, integral time [s]
-    double kd_s{1.0};             //!< KD, derivative gain [s]
-    double kdd_s2{0.001};         //!< KDD, double-derivative gain [s²]
-    LowPassFilter::Params low_pass{};  //!< eq 9 output filter
-    bool limit_enabled{false};     //!< clamp |δc| to limit_rad
-    double limit_rad{0.35};        //!< command limit [rad], in (0, π/2]
-    bool anti_windup{false};       //!< conditional integration at the limit
-    void validate() const;
-  };
+  using Params = PidddParams;
+  using State = PidddState<T>;
 
-  struct State {
-    double integral_rad{0.0};   //!< δINT [rad]
-    double prev_ze_m{0.0};      //!< ze(n−1) for the trapezoid [m]
-    double raw_cmd_rad{0.0};    //!< δ'c(n), before the low-pass [rad]
-    double pitch_cmd_rad{0.0};  //!< δc(n), the command [rad]
-    bool saturated{false};      //!< δc was clamped at this step
-    bool operator==(const State&) const = default;
-  };
-
-  PidddController() : PidddController(Params{}, 0.05) {}
-  PidddController(const Params& params, double dt_s);
+  PidddControllerT() : PidddControllerT(Params{}, 0.05) {}
+  PidddControllerT(const Params& params, double dt_s) : PidddControllerT(std::span<const Params>(&params, 1), dt_s) {}
+  //! One Params per lane (lane_count_v<T> of them); the limit settings must agree.
+  PidddControllerT(std::span<const Params> lanes, double dt_s)
+      : params_((validate_lanes(lanes, dt_s), lanes[0])),
+        dt_s_(dt_s),
+        limit_enabled_(params_.limit_enabled),
+        anti_windup_(params_.anti_windup),
+        limit_(params_.limit_rad),
+        low_pass_(low_pass_lanes(lanes), dt_s) {
+    for (std::size_t l = 0; l < lanes.size(); ++l) {
+      set_lane(k0_, l, lanes[l].k0_rad_per_m);
+      set_lane(kp_, l, lanes[l].kp);
+      set_lane(kd_, l, lanes[l].kd_s);
+      set_lane(kdd_, l, lanes[l].kdd_s2);
+      set_lane(k0_over_ki_, l, lanes[l].k0_rad_per_m / lanes[l].ki_s);
+    }
+  }
 
   void reset() noexcept { reset(State{}); }
   void reset(const State& state) noexcept {
@@ -50,23 +81,24 @@ class PidddController {
   }
 
   //! Returns δc(n) [rad].
-  double step(double ze_m, double ze_rate_m_s, double ze_acc_m_s2) noexcept {
-    const double integral_step = k0_over_ki_ * (ze_m + s_.prev_ze_m) * 0.5 * dt_s_;  // eq 7
-    double integral = s_.integral_rad + integral_step;
-    const double pd = k0_ * (kp_ * ze_m + kd_ * ze_rate_m_s + kdd_ * ze_acc_m_s2);
-    double raw = pd + integral;                                                        // eq 8
-    double cmd = low_pass_.step(raw);                                                  // eq 9
-    bool saturated = false;
+  T step(const T& ze_m, const T& ze_rate_m_s, const T& ze_acc_m_s2) noexcept {
+    const T integral_step = k0_over_ki_ * (ze_m + s_.prev_ze_m) * 0.5 * dt_s_;  // eq 7
+    T integral = s_.integral_rad + integral_step;
+    const T pd = k0_ * (kp_ * ze_m + kd_ * ze_rate_m_s + kdd_ * ze_acc_m_s2);
+    T raw = pd + integral;                                                        // eq 8
+    T cmd = low_pass_.step(raw);                                                  // eq 9
+    boolean<T> saturated{};
     if (limit_enabled_) {
-      if (cmd > limit_ || cmd < -limit_) {
-        saturated = true;
-        const double bound = cmd > 0.0 ? limit_ : -limit_;
+      saturated = (cmd > T(limit_)) | (cmd < T(-limit_));
+      if (any(saturated)) {
+        const T bound = if_then_else(cmd > T(0.0), T(limit_), T(-limit_));
         // Integrating further in the direction of the saturation only winds up.
-        if (anti_windup_ && integral_step * bound > 0.0) {
-          integral = s_.integral_rad;
+        if (anti_windup_) {
+          const boolean<T> hold = saturated & (integral_step * bound > T(0.0));
+          integral = if_then_else(hold, s_.integral_rad, integral);
           raw = pd + integral;
         }
-        cmd = bound;
+        cmd = if_then_else(saturated, bound, cmd);
         low_pass_.reset(cmd);
       }
     }
@@ -79,17 +111,36 @@ class PidddController {
   }
 
   const State& state() const noexcept { return s_; }
+  //! The parameters (of lane 0).
   const Params& params() const noexcept { return params_; }
   double dt_s() const noexcept { return dt_s_; }
 
  private:
+  static void validate_lanes(std::span<const Params> lanes, double dt_s) {
+    first_lane<T>(lanes, "PidddController");
+    for (const auto& p : lanes) {
+      p.validate();
+      if (p.limit_enabled != lanes[0].limit_enabled || p.anti_windup != lanes[0].anti_windup ||
+          p.limit_rad != lanes[0].limit_rad)
+        throw std::invalid_argument("PidddController: the lanes must share limit_enabled, anti_windup, limit_rad");
+    }
+    require_open_closed("dt_s", dt_s, 0.0, 10.0);
+  }
+  static std::array<LowPassFilterParams, lane_count_v<T>> low_pass_lanes(std::span<const Params> lanes) {
+    std::array<LowPassFilterParams, lane_count_v<T>> out;
+    for (std::size_t l = 0; l < out.size(); ++l) out[l] = lanes[l].low_pass;
+    return out;
+  }
+
   Params params_;
   double dt_s_;
-  double k0_, kp_, kd_, kdd_, k0_over_ki_;
+  T k0_{}, kp_{}, kd_{}, kdd_{}, k0_over_ki_{};
   bool limit_enabled_, anti_windup_;
   double limit_;
-  LowPassFilter low_pass_;
+  LowPassFilterT<T> low_pass_;
   State s_{};
 };
+
+using PidddController = PidddControllerT<double>;
 
 }  // namespace als

@@ -11,7 +11,17 @@
 // open-loop scenario bypasses the controller and drives the aircraft with
 // δc(n) = r(n) read in radians.
 
+// A template on the value type T (lanes.hpp): ClosedLoop is the double one.
+// ClosedLoopT<BatchScalar> flies kBatchLanes loops at once that differ only
+// in their ground gains (the cost surfaces and gradients of the analysis):
+// one aircraft model, one turbulence and radar-noise draw per sample shared
+// by every lane, and lane l equal bit for bit to ClosedLoop on lane l's
+// Params.
+
+#include <array>
 #include <cstdint>
+#include <span>
+#include <stdexcept>
 #include <string_view>
 
 #include "als/loop/ground_controller.hpp"
@@ -20,46 +30,65 @@
 
 namespace als {
 
-class ClosedLoop {
+struct ClosedLoopParams {
+  GroundControllerParams ground{};
+  AircraftModelParams aircraft{};
+  Turbulence::Params turbulence{};
+  RadarNoise::Params radar_noise{};
+  bool turbulence_enabled{false};
+  bool radar_noise_enabled{false};
+  bool open_loop{false};       //!< no controller: δc(n) = r(n) [rad]
+  Reference reference{};
+  double initial_altitude_m{0.0};  //!< z(0) [m]
+  std::uint64_t seed{1};       //!< master seed of the disturbance streams
+  void validate() const;
+  //! The world side's parameters (Δt from ground.dt_s).
+  SimulatedAircraftParams world() const;
+};
+
+//! One row of the loop: everything at t_n, before the integration.
+template <class T>
+struct ClosedLoopSample {
+  std::uint64_t n{0};
+  double t_s{0.0};               //!< t_n = n Δt [s]
+  double reference_m{0.0};       //!< r(n) [m]
+  T altitude_m{0.0};             //!< z(n), the true altitude [m]
+  T measured_m{0.0};             //!< x(n) = z(n) + noise(n) [m]
+  T position_m{0.0};             //!< p(n), x(n) or y(n) with the noise filter [m]
+  T error_m{0.0};                //!< e(n) = r(n) − p(n) [m]
+  T ze_m{0.0};                   //!< filtered error ze(n) [m]
+  T error_rate_m_s{0.0};         //!< że(n) [m/s]
+  T error_acc_m_s2{0.0};         //!< z̈e(n) [m/s²]
+  T pitch_cmd_rad{0.0};          //!< δc(n) [rad]
+  double turbulence_rad{0.0};    //!< w(n) [rad]
+  double noise_m{0.0};           //!< noise(n) [m]
+};
+
+template <class T>
+class ClosedLoopT {
  public:
-  struct Params {
-    GroundController::Params ground{};
-    AircraftModel::Params aircraft{};
-    Turbulence::Params turbulence{};
-    RadarNoise::Params radar_noise{};
-    bool turbulence_enabled{false};
-    bool radar_noise_enabled{false};
-    bool open_loop{false};       //!< no controller: δc(n) = r(n) [rad]
-    Reference reference{};
-    double initial_altitude_m{0.0};  //!< z(0) [m]
-    std::uint64_t seed{1};       //!< master seed of the disturbance streams
-    void validate() const;
-    //! The world side's parameters (Δt from ground.dt_s).
-    SimulatedAircraft::Params world() const;
-  };
+  using Params = ClosedLoopParams;
+  using Sample = ClosedLoopSample<T>;
+  static constexpr std::size_t kLanes = lane_count_v<T>;
 
-  //! One row of the loop: everything at t_n, before the integration.
-  struct Sample {
-    std::uint64_t n{0};
-    double t_s{0.0};               //!< t_n = n Δt [s]
-    double reference_m{0.0};       //!< r(n) [m]
-    double altitude_m{0.0};        //!< z(n), the true altitude [m]
-    double measured_m{0.0};        //!< x(n) = z(n) + noise(n) [m]
-    double position_m{0.0};        //!< p(n), x(n) or y(n) with the noise filter [m]
-    double error_m{0.0};           //!< e(n) = r(n) − p(n) [m]
-    double ze_m{0.0};              //!< filtered error ze(n) [m]
-    double error_rate_m_s{0.0};    //!< że(n) [m/s]
-    double error_acc_m_s2{0.0};    //!< z̈e(n) [m/s²]
-    double pitch_cmd_rad{0.0};     //!< δc(n) [rad]
-    double turbulence_rad{0.0};    //!< w(n) [rad]
-    double noise_m{0.0};           //!< noise(n) [m]
-  };
-
-  ClosedLoop() : ClosedLoop(Params{}) {}
-  explicit ClosedLoop(const Params& params);
+  ClosedLoopT() : ClosedLoopT(Params{}) {}
+  explicit ClosedLoopT(const Params& params) : ClosedLoopT(std::span<const Params>(&params, 1)) {}
+  //! One Params per lane (lane_count_v<T> of them). They may differ only in
+  //! ground's tracker and controller gains: the world (aircraft,
+  //! disturbances, reference, seed) is shared.
+  explicit ClosedLoopT(std::span<const Params> lanes)
+      : params_((validate_lanes(lanes), lanes[0])),
+        dt_s_(params_.ground.dt_s),
+        ground_(ground_lanes(lanes)),
+        world_(params_.world()) {
+    reset();
+  }
 
   //! Back to t = 0 with every state zero and the streams reseeded.
-  void reset() noexcept;
+  void reset() noexcept {
+    ground_.reset(T(params_.initial_altitude_m));
+    world_.reset();
+  }
 
   //! Runs sample n and advances to n + 1.
   Sample step() noexcept {
@@ -98,16 +127,33 @@ class ClosedLoop {
 
   std::uint64_t sample_index() const noexcept { return world_.sample_index(); }
   double dt_s() const noexcept { return dt_s_; }
+  //! The parameters (of lane 0).
   const Params& params() const noexcept { return params_; }
-  const GroundController& ground() const noexcept { return ground_; }
-  const AircraftModel& aircraft() const noexcept { return world_.aircraft(); }
+  const GroundControllerT<T>& ground() const noexcept { return ground_; }
+  const AircraftModelT<T>& aircraft() const noexcept { return world_.aircraft(); }
 
  private:
+  static void validate_lanes(std::span<const Params> lanes) {
+    first_lane<T>(lanes, "ClosedLoop");
+    for (const auto& p : lanes) {
+      p.validate();
+      if (!(p.world() == lanes[0].world()) || p.open_loop != lanes[0].open_loop)
+        throw std::invalid_argument("ClosedLoop: the lanes may differ only in the ground's gains");
+    }
+  }
+  static std::array<GroundControllerParams, kLanes> ground_lanes(std::span<const Params> lanes) {
+    std::array<GroundControllerParams, kLanes> out;
+    for (std::size_t l = 0; l < kLanes; ++l) out[l] = lanes[l].ground;
+    return out;
+  }
+
   Params params_;
   double dt_s_;
-  GroundController ground_;
-  SimulatedAircraft world_;
+  GroundControllerT<T> ground_;
+  SimulatedAircraftT<T> world_;
 };
+
+using ClosedLoop = ClosedLoopT<double>;
 
 //! The scenarios of als-study simulate.
 enum class Scenario { kStep, kTurbulence, kSine, kRamp, kOpenLoopStep, kGlide };

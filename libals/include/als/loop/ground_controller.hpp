@@ -13,68 +13,104 @@
 // This one object runs per aircraft in als-tracker, inside ClosedLoop in
 // als-study, and so in every lockstep run of als-sim. Its whole state is the
 // plain value State, so it can be snapshotted, compared and restored.
+//
+// A template on the value type T (lanes.hpp): GroundController is the double
+// one. With lanes, each lane has its own tracker and controller gains; Δt and
+// the noise-rejection filter are shared.
+
+#include <array>
+#include <span>
+#include <stdexcept>
 
 #include "als/blocks/aircraft_model.hpp"
 #include "als/blocks/alpha_beta_gamma_filter.hpp"
+#include "als/blocks/lanes.hpp"
 #include "als/blocks/noise_rejection_filter.hpp"
 #include "als/blocks/piddd_controller.hpp"
 
 namespace als {
 
-class GroundController {
+struct GroundControllerParams {
+  double dt_s{0.05};  //!< Δt, the sample period [s], in (0, 10]
+  AlphaBetaGammaParams tracker{};
+  PidddParams controller{};
+  bool noise_filter_enabled{false};
+  NoiseRejectionFilterParams noise_filter{};
+  //! The onboard model of the noise-rejection filter [the aircraft's eq 1].
+  AircraftModelParams onboard_model{};
+  void validate() const;
+};
+
+template <class T>
+struct GroundControllerState {
+  AlphaBetaGammaState<T> tracker{};
+  PidddState<T> controller{};
+  NoiseRejectionFilterState<T> noise_filter{};
+  bool operator==(const GroundControllerState&) const = default;
+};
+
+//! What one sample produced: the command and the estimates it acted on.
+template <class T>
+struct GroundCommand {
+  T pitch_cmd_rad{0.0};     //!< δc(n) [rad]
+  T position_m{0.0};        //!< p(n), the position the error used [m]
+  T error_m{0.0};           //!< e(n) = r(n) − p(n) [m]
+  T ze_m{0.0};              //!< filtered error ze(n) [m]
+  T ze_rate_m_s{0.0};       //!< że(n) [m/s]
+  T ze_acc_m_s2{0.0};       //!< z̈e(n) [m/s²]
+};
+
+template <class T>
+class GroundControllerT {
  public:
-  struct Params {
-    double dt_s{0.05};  //!< Δt, the sample period [s], in (0, 10]
-    AlphaBetaGammaFilter::Params tracker{};
-    PidddController::Params controller{};
-    bool noise_filter_enabled{false};
-    NoiseRejectionFilter::Params noise_filter{};
-    //! The onboard model of the noise-rejection filter [the aircraft's eq 1].
-    AircraftModel::Params onboard_model{};
-    void validate() const;
-  };
+  using Params = GroundControllerParams;
+  using State = GroundControllerState<T>;
+  using Command = GroundCommand<T>;
+  static constexpr std::size_t kLanes = lane_count_v<T>;
 
-  struct State {
-    AlphaBetaGammaFilter::State tracker{};
-    PidddController::State controller{};
-    NoiseRejectionFilter::State noise_filter{};
-    bool operator==(const State&) const = default;
-  };
-
-  //! What one sample produced: the command and the estimates it acted on.
-  struct Command {
-    double pitch_cmd_rad{0.0};     //!< δc(n) [rad]
-    double position_m{0.0};        //!< p(n), the position the error used [m]
-    double error_m{0.0};           //!< e(n) = r(n) − p(n) [m]
-    double ze_m{0.0};              //!< filtered error ze(n) [m]
-    double ze_rate_m_s{0.0};       //!< że(n) [m/s]
-    double ze_acc_m_s2{0.0};       //!< z̈e(n) [m/s²]
-  };
-
-  GroundController() : GroundController(Params{}) {}
-  explicit GroundController(const Params& params);
+  GroundControllerT() : GroundControllerT(Params{}) {}
+  explicit GroundControllerT(const Params& params) : GroundControllerT(std::span<const Params>(&params, 1)) {}
+  //! One Params per lane (lane_count_v<T> of them); they must share dt_s and
+  //! the noise-rejection filter.
+  explicit GroundControllerT(std::span<const Params> lanes)
+      : params_((validate_lanes(lanes), lanes[0])),
+        noise_filter_enabled_(params_.noise_filter_enabled),
+        tracker_(project(lanes, &Params::tracker), params_.dt_s),
+        controller_(project(lanes, &Params::controller), params_.dt_s),
+        noise_filter_(params_.noise_filter, params_.onboard_model, params_.dt_s) {}
 
   //! Back to the paper's start: every state zero; the noise-rejection filter's
   //! position (and its onboard model's altitude) at initial_altitude_m, so a
   //! track that starts on an aircraft in flight does not see a false step.
-  void reset(double initial_altitude_m = 0.0) noexcept;
-  void reset(const State& state) noexcept;
+  void reset(const T& initial_altitude_m = T(0.0)) noexcept {
+    tracker_.reset();
+    controller_.reset();
+    NoiseRejectionFilterState<T> nrf{};
+    nrf.filter[0] = initial_altitude_m;
+    nrf.onboard_model[0] = initial_altitude_m;
+    noise_filter_.reset(nrf);
+  }
+  void reset(const State& state) noexcept {
+    tracker_.reset(state.tracker);
+    controller_.reset(state.controller);
+    noise_filter_.reset(state.noise_filter);
+  }
 
   //! One sample: the radar's x(n) [m] and the command trajectory r(n) [m].
-  Command step(double measured_altitude_m, double reference_m) noexcept {
-    const double p = position(measured_altitude_m);
+  Command step(const T& measured_altitude_m, const T& reference_m) noexcept {
+    const T p = position(measured_altitude_m);
     return act(p, reference_m - p);
   }
 
   //! The two halves of step(), for analysis that breaks the loop at e:
   //! p(n) from x(n) (the noise-rejection filter, or x itself) ...
-  double position(double measured_altitude_m) noexcept {
+  T position(const T& measured_altitude_m) noexcept {
     return noise_filter_enabled_ ? noise_filter_.step(measured_altitude_m) : measured_altitude_m;  // eqs 10–11
   }
   //! ... and the control law on the error e(n), given the position p(n) it came from.
-  Command act(double position_m, double error_m) noexcept {
+  Command act(const T& position_m, const T& error_m) noexcept {
     const auto& track = tracker_.step(error_m);                                           // eqs 2–6
-    const double cmd = controller_.step(track.ze_m, track.ze_rate_m_s, track.ze_acc_m_s2);  // eqs 7–9
+    const T cmd = controller_.step(track.ze_m, track.ze_rate_m_s, track.ze_acc_m_s2);     // eqs 7–9
     if (noise_filter_enabled_) noise_filter_.drive_model(cmd);
     return Command{cmd, position_m, error_m, track.ze_m, track.ze_rate_m_s, track.ze_acc_m_s2};
   }
@@ -83,22 +119,41 @@ class GroundController {
   //! eq 2 stands in for the error, i.e. the position r(n) − zp(n) stands in
   //! for x(n), so the same equations run (and the noise-rejection filter
   //! blends that predicted position with its model).
-  Command coast(double reference_m) noexcept {
+  Command coast(const T& reference_m) noexcept {
     return step(reference_m - tracker_.predicted_error_m(), reference_m);
   }
 
-  State state() const noexcept;
+  State state() const noexcept { return State{tracker_.state(), controller_.state(), noise_filter_.state()}; }
+  //! The parameters (of lane 0).
   const Params& params() const noexcept { return params_; }
-  const AlphaBetaGammaFilter& tracker() const noexcept { return tracker_; }
-  const PidddController& controller() const noexcept { return controller_; }
-  const NoiseRejectionFilter& noise_filter() const noexcept { return noise_filter_; }
+  const AlphaBetaGammaFilterT<T>& tracker() const noexcept { return tracker_; }
+  const PidddControllerT<T>& controller() const noexcept { return controller_; }
+  const NoiseRejectionFilterT<T>& noise_filter() const noexcept { return noise_filter_; }
 
  private:
+  static void validate_lanes(std::span<const Params> lanes) {
+    first_lane<T>(lanes, "GroundController");
+    for (const auto& p : lanes) {
+      p.validate();
+      if (p.dt_s != lanes[0].dt_s || p.noise_filter_enabled != lanes[0].noise_filter_enabled ||
+          !(p.noise_filter == lanes[0].noise_filter) || !(p.onboard_model == lanes[0].onboard_model))
+        throw std::invalid_argument("GroundController: the lanes must share dt_s and the noise-rejection filter");
+    }
+  }
+  template <class P>
+  static std::array<P, kLanes> project(std::span<const Params> lanes, P Params::*member) {
+    std::array<P, kLanes> out;
+    for (std::size_t l = 0; l < kLanes; ++l) out[l] = lanes[l].*member;
+    return out;
+  }
+
   Params params_;
   bool noise_filter_enabled_;
-  AlphaBetaGammaFilter tracker_;
-  PidddController controller_;
-  NoiseRejectionFilter noise_filter_;
+  AlphaBetaGammaFilterT<T> tracker_;
+  PidddControllerT<T> controller_;
+  NoiseRejectionFilterT<T> noise_filter_;
 };
+
+using GroundController = GroundControllerT<double>;
 
 }  // namespace als

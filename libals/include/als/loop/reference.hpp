@@ -29,6 +29,7 @@ struct Reference {
   double at(double t_s) const noexcept;
   //! Throws ParameterError for a non-finite or out-of-range field.
   void validate() const;
+  bool operator==(const Reference&) const = default;
 };
 
 std::string_view to_string(Reference::Kind kind) noexcept;

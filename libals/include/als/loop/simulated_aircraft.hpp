@@ -14,6 +14,11 @@
 // network and als-tracker there. One implementation, so a lockstep run over
 // DDS equals the offline loop.
 
+// A template on the value type T of the aircraft's state and command
+// (lanes.hpp): SimulatedAircraft is the double one. With lanes, every lane
+// flies the same aircraft through the same turbulence and radar noise (one
+// draw per sample, shared), each with its own command.
+
 #include <cstdint>
 
 #include "als/blocks/aircraft_model.hpp"
@@ -26,35 +31,54 @@ namespace als {
 inline constexpr std::uint64_t kTurbulenceStream = 1;
 inline constexpr std::uint64_t kRadarNoiseStream = 2;
 
-class SimulatedAircraft {
+struct SimulatedAircraftParams {
+  double dt_s{0.05};                  //!< Δt [s]
+  AircraftModelParams aircraft{};
+  Turbulence::Params turbulence{};
+  RadarNoise::Params radar_noise{};
+  bool turbulence_enabled{false};
+  bool radar_noise_enabled{false};
+  Reference reference{};              //!< r(t), the plan the ground flies
+  double initial_altitude_m{0.0};     //!< z(0) [m]
+  std::uint64_t seed{1};              //!< master seed of the disturbance streams
+  void validate() const;
+  bool operator==(const SimulatedAircraftParams&) const = default;
+};
+
+//! What the radar sees at t_n, before the command.
+template <class T>
+struct WorldMeasurement {
+  std::uint64_t n{0};
+  double t_s{0.0};          //!< t_n = n Δt [s]
+  double reference_m{0.0};  //!< r(n) [m]
+  T altitude_m{0.0};        //!< z(n) [m]
+  double noise_m{0.0};      //!< noise(n) [m]
+  T measured_m{0.0};        //!< x(n) [m]
+};
+
+template <class T>
+class SimulatedAircraftT {
  public:
-  struct Params {
-    double dt_s{0.05};                  //!< Δt [s]
-    AircraftModel::Params aircraft{};
-    Turbulence::Params turbulence{};
-    RadarNoise::Params radar_noise{};
-    bool turbulence_enabled{false};
-    bool radar_noise_enabled{false};
-    Reference reference{};              //!< r(t), the plan the ground flies
-    double initial_altitude_m{0.0};     //!< z(0) [m]
-    std::uint64_t seed{1};              //!< master seed of the disturbance streams
-    void validate() const;
-  };
+  using Params = SimulatedAircraftParams;
+  using Measurement = WorldMeasurement<T>;
 
-  //! What the radar sees at t_n, before the command.
-  struct Measurement {
-    std::uint64_t n{0};
-    double t_s{0.0};          //!< t_n = n Δt [s]
-    double reference_m{0.0};  //!< r(n) [m]
-    double altitude_m{0.0};   //!< z(n) [m]
-    double noise_m{0.0};      //!< noise(n) [m]
-    double measured_m{0.0};   //!< x(n) [m]
-  };
+  SimulatedAircraftT() : SimulatedAircraftT(Params{}) {}
+  explicit SimulatedAircraftT(const Params& params)
+      : params_((params.validate(), params)),
+        aircraft_(params.aircraft, params.dt_s),
+        turbulence_(params.turbulence, params.dt_s, derive_seed(params.seed, kTurbulenceStream)),
+        radar_noise_(params.radar_noise, params.dt_s, derive_seed(params.seed, kRadarNoiseStream)) {
+    reset();
+  }
 
-  SimulatedAircraft() : SimulatedAircraft(Params{}) {}
-  explicit SimulatedAircraft(const Params& params);
-
-  void reset() noexcept;
+  void reset() noexcept {
+    typename AircraftModelT<T>::State x0 = AircraftModelT<T>::State::Zero();
+    x0[0] = params_.initial_altitude_m;
+    aircraft_.reset(x0);
+    turbulence_.reset(derive_seed(params_.seed, kTurbulenceStream));
+    radar_noise_.reset(derive_seed(params_.seed, kRadarNoiseStream));
+    n_ = 0;
+  }
 
   //! Sample n's measurement (step 1). Call once per sample, then fly().
   Measurement measure() noexcept {
@@ -69,7 +93,7 @@ class SimulatedAircraft {
   }
 
   //! Flies δc(n) [rad] over one sample (step 6); returns the turbulence w(n) [rad].
-  double fly(double pitch_cmd_rad) noexcept {
+  double fly(const T& pitch_cmd_rad) noexcept {
     const double w = begin_interval();
     advance(pitch_cmd_rad, params_.dt_s);
     end_interval();
@@ -82,23 +106,25 @@ class SimulatedAircraft {
     return w_;
   }
   //! Flies δc [rad] (+ w(n)) for h_s [s] of the current interval.
-  void advance(double pitch_cmd_rad, double h_s) noexcept { aircraft_.advance(pitch_cmd_rad + w_, h_s); }
+  void advance(const T& pitch_cmd_rad, double h_s) noexcept { aircraft_.advance(pitch_cmd_rad + w_, h_s); }
   //! Closes sample n; the next measure() is sample n + 1.
   void end_interval() noexcept { ++n_; }
 
   std::uint64_t sample_index() const noexcept { return n_; }
   //! w(n) of the current (or last) interval [rad].
   double turbulence() const noexcept { return w_; }
-  const AircraftModel& aircraft() const noexcept { return aircraft_; }
+  const AircraftModelT<T>& aircraft() const noexcept { return aircraft_; }
   const Params& params() const noexcept { return params_; }
 
  private:
   Params params_;
-  AircraftModel aircraft_;
+  AircraftModelT<T> aircraft_;
   Turbulence turbulence_;
   RadarNoise radar_noise_;
   std::uint64_t n_{0};
   double w_{0.0};
 };
+
+using SimulatedAircraft = SimulatedAircraftT<double>;
 
 }  // namespace als
