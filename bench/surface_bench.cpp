@@ -19,14 +19,14 @@ void BM_Surface101x101(benchmark::State& state) {
   als::CostSettings cs;
   cs.horizon_s = 100.0;
   const bool lanes = state.range(1) != 0;
-  const als::BatchCostFunction j =
-      lanes ? als::batched(als::CostKind::kTurbulence, cs)
-            : als::batched([&](const als::ClosedLoop::Params& q) { return als::turbulence_cost(q, cs); });
+  const als::CostFunction one = [&](const als::ClosedLoop::Params& q) { return als::turbulence_cost(q, cs); };
   const als::Axis ki{als::Gain::kKI, 0.0, 15.0, 101}, kd{als::Gain::kKD, 0.0, 15.0, 101};
   std::size_t stable = 0;
   double sum = 0.0;
   for (auto _ : state) {
-    const auto pts = als::cost_surface(p, j, ki, kd, static_cast<unsigned>(state.range(0)));
+    const auto threads = static_cast<unsigned>(state.range(0));
+    const auto pts = lanes ? als::cost_surface(p, als::CostKind::kTurbulence, cs, ki, kd, threads)
+                           : als::cost_surface(p, one, ki, kd, threads);
     stable = 0;
     sum = 0.0;
     for (const auto& pt : pts)

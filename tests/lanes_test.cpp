@@ -165,14 +165,17 @@ TEST(Lanes, TheBatchedSurfaceIsTheOneSetSurface) {
   // unstable points among them.
   const Axis ki{Gain::kKI, 0.0, 15.0, 7}, kd{Gain::kKD, 0.0, 15.0, 5};
   const auto a = cost_surface(p, one, ki, kd, 1);
-  const auto b = cost_surface(p, batched(CostKind::kTurbulence, cs), ki, kd, 2);
+  const auto b = cost_surface(p, CostKind::kTurbulence, cs, ki, kd, 2);
+  const auto c = cost_surface(p, batched(CostKind::kTurbulence, cs), ki, kd, 1);
   ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(a.size(), c.size());
   std::size_t stable = 0, unstable = 0;  // unstable: accepted by the blocks, not flown
   for (std::size_t k = 0; k < a.size(); ++k) {
     EXPECT_EQ(a[k].valid, b[k].valid);
     EXPECT_EQ(a[k].stable, b[k].stable);
     if (a[k].stable) {
       EXPECT_EQ(a[k].cost, b[k].cost) << k;
+      EXPECT_EQ(a[k].cost, c[k].cost) << k;
       ++stable;
     } else {
       EXPECT_TRUE(std::isnan(b[k].cost));

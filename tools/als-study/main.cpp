@@ -565,12 +565,11 @@ int main(int argc, char** argv) {
       cs.seed = c.scenario.seed;
       cs.validate();
       // kBatchLanes grid points per loop step (ClosedLoopT<BatchScalar>).
-      const als::BatchCostFunction j =
-          als::batched(surf_cost == "step" ? als::CostKind::kStep : als::CostKind::kTurbulence, cs);
+      const auto kind = surf_cost == "step" ? als::CostKind::kStep : als::CostKind::kTurbulence;
       if (progress_wanted())
         std::fprintf(stderr, "als-study surface: %zu x %zu points on %u threads\n", x.points, y.points, surf_threads);
       std::size_t last_pct = 0;
-      const auto pts = als::cost_surface(c.loop, j, x, y, surf_threads, [&](std::size_t done, std::size_t total) {
+      const auto pts = als::cost_surface(c.loop, kind, cs, x, y, surf_threads, [&](std::size_t done, std::size_t total) {
         const std::size_t pct = done * 100 / total;
         if (progress_wanted() && pct >= last_pct + 10) {
           std::fprintf(stderr, "als-study surface: %zu %% (%zu of %zu points)\n", pct, done, total);

@@ -138,7 +138,7 @@ std::vector<double> batch_costs(CostKind kind, std::span<const ClosedLoop::Param
 
 BatchCostFunction batched(CostKind kind, const CostSettings& s) {
   return [kind, s](std::span<const ClosedLoop::Params> sets, std::span<double> out) {
-    const auto j = batch_costs(kind, sets, s, true);
+    const auto j = batch_costs(kind, sets, s);
     std::copy(j.begin(), j.end(), out.begin());
   };
 }

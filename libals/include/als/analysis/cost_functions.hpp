@@ -56,10 +56,10 @@ double cost_of(CostKind kind, const ClosedLoop::Params& params, const CostSettin
 std::vector<double> batch_costs(CostKind kind, std::span<const ClosedLoop::Params> sets, const CostSettings& s,
                                 bool known_stable = false);
 
-//! Many costs at once: out[i] is the cost of sets[i] (out.size() == sets.size()).
-//! cost_surface hands it only sets it has found stable.
+//! Many costs at once: out[i] is the cost of sets[i] (out.size() == sets.size()),
+//! +inf for an unstable set, like a CostFunction.
 using BatchCostFunction = std::function<void(std::span<const ClosedLoop::Params> sets, std::span<double> out)>;
-//! batch_costs(kind, sets, s, known_stable = true) as a BatchCostFunction.
+//! batch_costs as a BatchCostFunction.
 BatchCostFunction batched(CostKind kind, const CostSettings& s);
 //! A one-set cost as a BatchCostFunction, one call per set.
 BatchCostFunction batched(CostFunction cost);

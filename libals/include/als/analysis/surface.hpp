@@ -31,12 +31,16 @@ struct SurfacePoint {
 
 //! Row-major: point (i, j) at index j * x.points + i. threads ≥ 1.
 //! progress(done, total), when given, is called from the calling thread only.
-//! The points go to the cost kBatchLanes at a time: with batched(kind, s),
-//! each group flies as one ClosedLoopT<BatchScalar>.
+//! The library's costs, kBatchLanes stable points per loop step
+//! (batch_costs, each point equal bit for bit to cost_of).
+std::vector<SurfacePoint> cost_surface(const ClosedLoop::Params& base, CostKind kind, const CostSettings& settings,
+                                       const Axis& x, const Axis& y, unsigned threads,
+                                       const std::function<void(std::size_t, std::size_t)>& progress = {});
+//! Any cost, given the stable points kBatchLanes at a time.
 std::vector<SurfacePoint> cost_surface(const ClosedLoop::Params& base, const BatchCostFunction& cost, const Axis& x,
                                        const Axis& y, unsigned threads,
                                        const std::function<void(std::size_t, std::size_t)>& progress = {});
-//! The same with a one-set cost, called once per point.
+//! Any one-set cost, called once per stable point.
 std::vector<SurfacePoint> cost_surface(const ClosedLoop::Params& base, const CostFunction& cost, const Axis& x,
                                        const Axis& y, unsigned threads,
                                        const std::function<void(std::size_t, std::size_t)>& progress = {});
