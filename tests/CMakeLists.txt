@@ -35,7 +35,8 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 find_program(GNUPLOT gnuplot)
 if(GNUPLOT)
   add_test(NAME reproduce_paper
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_test.py $<TARGET_FILE:als-study>)
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_test.py $<TARGET_FILE:als-study>
+          ${PROJECT_SOURCE_DIR}/docs/reproduction)
   set_tests_properties(reproduce_paper PROPERTIES TIMEOUT 300)
 endif()
 

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "als/analysis/cost_functions.hpp"
+#include "als/analysis/steepest_descent.hpp"
 #include "als/analysis/surface.hpp"
 #include "als/blocks/lanes.hpp"
 #include "als/loop/closed_loop.hpp"
@@ -184,6 +185,25 @@ TEST(Lanes, TheBatchedSurfaceIsTheOneSetSurface) {
   }
   EXPECT_GT(stable, 8U);
   EXPECT_GT(unstable, 0U);
+}
+
+TEST(Lanes, TheDescentWithBatchedProbesIsTheOneSetDescent) {
+  ClosedLoop::Params p;
+  p.ground.noise_filter_enabled = true;
+  CostSettings cs;
+  cs.horizon_s = 30.0;
+  DescentSettings ds;
+  ds.variables = {Gain::kKD, Gain::kKI, Gain::kAlpha};
+  ds.max_iterations = 8;
+  const CostFunction one = [&](const ClosedLoop::Params& q) { return turbulence_cost(q, cs); };
+  const auto a = steepest_descent(p, one, ds);
+  const auto b = steepest_descent(p, batched(CostKind::kTurbulence, cs), ds);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.values, b.values);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.evaluations, b.evaluations);
+  EXPECT_EQ(a.cost_history, b.cost_history);
+  EXPECT_LT(b.cost, b.initial_cost);
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """Runs the reproduction into a temporary folder and checks that every figure
-exists as PNG and SVG and that the report holds each table with numbers.
+exists as PNG and SVG, that the report holds each table with numbers, and
+that it is the committed copy (docs/reproduction/reproduction.md) line for line.
 
-usage: reproduce_test.py als-study   (runs `als-study reproduce --out TMP`)
+usage: reproduce_test.py als-study COMMITTED_DIR   (runs `als-study reproduce --out TMP`)
 """
+import difflib
 import os
 import subprocess
 import sys
@@ -15,7 +17,7 @@ FIGURES = ["figure5-bode-regular", "figure6-bode-filter", "figure7-turbulence-re
 
 
 def main():
-    study = sys.argv[1]
+    study, committed = sys.argv[1], sys.argv[2]
     with tempfile.TemporaryDirectory() as out:
         r = subprocess.run([study, "reproduce", "--out", out], capture_output=True, text=True)
         print(r.stderr[-2000:])
@@ -33,7 +35,14 @@ def main():
             ok = needle in report
             print(("ok: " if ok else "FAIL: ") + f"report has '{needle}'")
             failures += 0 if ok else 1
-    total = len(FIGURES) * 2 + 6 + 1
+        kept = open(os.path.join(committed, "reproduction.md")).read()
+        ok = report == kept
+        print(("ok: " if ok else "FAIL: ") + "the report is the committed docs/reproduction/reproduction.md")
+        if not ok:
+            print("".join(list(difflib.unified_diff(kept.splitlines(True), report.splitlines(True),
+                                                    "committed", "regenerated"))[:80]))
+        failures += 0 if ok else 1
+    total = len(FIGURES) * 2 + 6 + 2
     print(f"{total - failures} passed, {failures} failed")
     return 1 if failures else 0
 

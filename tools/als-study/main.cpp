@@ -224,11 +224,8 @@ nlohmann::json optimize(const als::LoopConfig& c, const std::string& cost_name, 
     cs.turbulence_norm = als::turbulence_cost(start, cs);
     cs.step_norm = als::step_cost(start, cs);
   }
-  const als::CostFunction cost = [&](const als::ClosedLoop::Params& p) {
-    if (cost_name == "turbulence") return als::turbulence_cost(p, cs);
-    if (cost_name == "step") return als::step_cost(p, cs);
-    return als::combined_cost(p, cs);
-  };
+  const auto kind = als::parse_cost_kind(cost_name);
+  const als::CostFunction cost = [&](const als::ClosedLoop::Params& p) { return als::cost_of(kind, p, cs); };
   als::DescentSettings ds;
   ds.variables.clear();
   for (const auto& v : vars) ds.variables.push_back(als::parse_gain(v));
@@ -254,7 +251,9 @@ nlohmann::json optimize(const als::LoopConfig& c, const std::string& cost_name, 
     out["optimum_margins"] = figures_json(r.figures);
     return out;
   }
-  const auto r = als::steepest_descent(start, cost, ds, [&](int it, double j, const std::vector<double>& x) {
+  // The gradient's probes kBatchLanes loops per step (batch_costs).
+  const auto r = als::steepest_descent(start, als::batched(kind, cs), ds,
+                                       [&](int it, double j, const std::vector<double>& x) {
     if (!progress_wanted()) return;
     std::fprintf(stderr, "als-study optimize: iteration %d, J = %.6g,", it, j);
     for (std::size_t i = 0; i < x.size(); ++i) std::fprintf(stderr, " %s = %.4g", vars[i].c_str(), x[i]);

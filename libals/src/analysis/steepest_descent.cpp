@@ -6,7 +6,7 @@
 
 namespace als {
 
-DescentResult steepest_descent(const ClosedLoop::Params& start, const CostFunction& cost, DescentSettings s,
+DescentResult steepest_descent(const ClosedLoop::Params& start, const BatchCostFunction& cost, DescentSettings s,
                                const std::function<void(int, double, const std::vector<double>&)>& progress) {
   const std::size_t n = s.variables.size();
   if (n == 0) throw std::invalid_argument("steepest_descent: no variables to optimise");
@@ -38,10 +38,23 @@ DescentResult steepest_descent(const ClosedLoop::Params& start, const CostFuncti
   auto clamp = [&](std::vector<double>& u) {
     for (std::size_t i = 0; i < n; ++i) u[i] = std::clamp(u[i], std::log(s.lower[i] / x0[i]), std::log(s.upper[i] / x0[i]));
   };
-  auto J = [&](const std::vector<double>& u) {
-    ++r.evaluations;
-    return inside(u) ? cost(at(u)) : std::numeric_limits<double>::infinity();
+  // J at each of the points us, the ones inside the bounds in one call.
+  auto J_all = [&](const std::vector<std::vector<double>>& us) {
+    std::vector<double> j(us.size(), std::numeric_limits<double>::infinity());
+    std::vector<ClosedLoop::Params> sets;
+    std::vector<std::size_t> where;
+    for (std::size_t k = 0; k < us.size(); ++k)
+      if (inside(us[k])) {
+        sets.push_back(at(us[k]));
+        where.push_back(k);
+      }
+    std::vector<double> costs(sets.size());
+    if (!sets.empty()) cost(sets, costs);
+    for (std::size_t m = 0; m < sets.size(); ++m) j[where[m]] = costs[m];
+    r.evaluations += static_cast<int>(us.size());
+    return j;
   };
+  auto J = [&](const std::vector<double>& u) { return J_all({u})[0]; };
 
   std::vector<double> u(n, 0.0);
   double j = J(u);
@@ -50,13 +63,19 @@ DescentResult steepest_descent(const ClosedLoop::Params& start, const CostFuncti
   double step = s.initial_step;
   const double h = s.gradient_step;
   for (r.iterations = 0; r.iterations < s.max_iterations; ++r.iterations) {
-    std::vector<double> g(n);
-    double norm = 0.0;
+    std::vector<std::vector<double>> probes;
     for (std::size_t i = 0; i < n; ++i) {
       auto up = u, dn = u;
       up[i] += h;
       dn[i] -= h;
-      const double jp = J(up), jm = J(dn);
+      probes.push_back(std::move(up));
+      probes.push_back(std::move(dn));
+    }
+    const auto jprobe = J_all(probes);
+    std::vector<double> g(n);
+    double norm = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double jp = jprobe[2 * i], jm = jprobe[2 * i + 1];
       if (std::isfinite(jp) && std::isfinite(jm)) g[i] = (jp - jm) / (2 * h);
       else if (std::isfinite(jp)) g[i] = (jp - j) / h;
       else if (std::isfinite(jm)) g[i] = (j - jm) / h;
@@ -102,6 +121,11 @@ DescentResult steepest_descent(const ClosedLoop::Params& start, const CostFuncti
   r.cost = j;
   for (std::size_t i = 0; i < n; ++i) r.values.push_back(value(u, i));
   return r;
+}
+
+DescentResult steepest_descent(const ClosedLoop::Params& start, const CostFunction& cost, DescentSettings s,
+                               const std::function<void(int, double, const std::vector<double>&)>& progress) {
+  return steepest_descent(start, batched(cost), std::move(s), progress);
 }
 
 }  // namespace als

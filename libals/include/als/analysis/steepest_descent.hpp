@@ -9,7 +9,9 @@
 //               J_turb valley from KD 1, KI 15 so narrow that 400 steps had not
 //               reached its floor; on the log scale 17 steps do.)
 //   gradient    central differences, ∂J/∂u_i ≈ (J(u + h e_i) − J(u − h e_i)) / 2h;
-//               one-sided where a probe leaves the bounds or the stable region
+//               one-sided where a probe leaves the bounds or the stable region.
+//               The 2n probes are independent: one call of a BatchCostFunction
+//               (with batched(kind, s), kBatchLanes loops per step)
 //   step        u ← u − s g / |g|, clamped to the bounds; accepted only if the
 //               loop stays stable and J falls. A rejected step halves s
 //               (backtracking: a step into an unstable loop costs +inf and is
@@ -50,6 +52,9 @@ struct DescentResult {
 };
 
 //! progress(iteration, cost, values) after each accepted step.
+DescentResult steepest_descent(const ClosedLoop::Params& start, const BatchCostFunction& cost, DescentSettings s,
+                               const std::function<void(int, double, const std::vector<double>&)>& progress = {});
+//! The same with a one-set cost (the probes one by one).
 DescentResult steepest_descent(const ClosedLoop::Params& start, const CostFunction& cost, DescentSettings s,
                                const std::function<void(int, double, const std::vector<double>&)>& progress = {});
 
