@@ -115,6 +115,40 @@ TEST(AircraftTrack, CoastsThenGoesLostThenReacquires) {
   EXPECT_EQ(f.track.controller().noise_filter().state().filter[0], 105.0);
 }
 
+TEST(AircraftTrack, ALostTrackGatesTheSampleThatWouldReacquireIt) {
+  AircraftTrack::Params p;
+  p.lost_after_s = 0.5;  // 10 slots
+  Fixture f(p);
+  f.track.start(at(0, 100.0));
+  f.fly(0, 20);
+  for (int k = 0; k < 10; ++k) f.track.coast();
+  ASSERT_EQ(f.track.status().state, TrackState::kLost);
+  // 10 slots since the last used sample at ~100 m: the aircraft can be
+  // within 20 m/s × 0.55 s = 11 m plus the gate (5.33 m) of it.
+  const double reach = f.track.gate_m(0) + p.max_vertical_speed_m_s * 11 * 0.05;
+  EXPECT_NEAR(reach, 16.3, 0.05);
+  EXPECT_EQ(f.feed(at(30, 100.0 + reach + 1.0)), SampleFate::kOutlier);
+  EXPECT_EQ(f.feed(at(31, 100.0 - reach - 1.0)), SampleFate::kOutlier);
+  EXPECT_EQ(f.track.status().state, TrackState::kLost);
+  EXPECT_EQ(f.track.status().reacquisitions, 0U);
+  AircraftTrack::Output o;
+  EXPECT_EQ(f.feed(at(32, 100.0 + reach - 1.0), &o), SampleFate::kUsed);
+  EXPECT_EQ(o.state, TrackState::kAcquiring);
+  EXPECT_EQ(f.track.status().reacquisitions, 1U);
+
+  // A run of outlier_reacquire_after far samples is the aircraft: followed.
+  Fixture g(p);
+  g.track.start(at(0, 100.0));
+  g.fly(0, 20);
+  for (int k = 0; k < 10; ++k) g.track.coast();
+  for (std::uint64_t n = 40; n < 44; ++n) EXPECT_EQ(g.feed(at(n, 400.0 + 0.1 * static_cast<double>(n))), SampleFate::kOutlier);
+  EXPECT_EQ(g.feed(at(44, 404.4), &o), SampleFate::kUsed);
+  EXPECT_EQ(o.state, TrackState::kAcquiring);
+  EXPECT_EQ(g.track.controller().noise_filter().state().filter[0], 404.4);
+  EXPECT_TRUE(g.ledger.balanced());
+  EXPECT_EQ(g.ledger.of(SampleFate::kOutlier), 4U);
+}
+
 TEST(AircraftTrack, LostPoliciesHoldDecayingOrWaveOff) {
   for (auto policy : {AircraftTrack::LostPolicy::kHoldDecaying, AircraftTrack::LostPolicy::kWaveOff}) {
     AircraftTrack::Params p;

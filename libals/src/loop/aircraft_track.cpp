@@ -150,6 +150,17 @@ SampleFate AircraftTrack::on_sample(const RadarMeasurement& m, Output* out) noex
   last_altitude_m_ = m.altitude_m;
   if (params_.frozen_after > 0 && same_altitude_count_ >= params_.frozen_after) return SampleFate::kFrozen;
   if (lost) {
+    // The filters have nothing to predict with, but the last used sample is
+    // still there: a sample farther from it than the aircraft can have
+    // flown since is an outlier. A run of them is the aircraft (or the last
+    // used sample was the bad one): follow it.
+    if (params_.gate_sigmas > 0.0) {
+      const double allowance =
+          gate_m(0) + params_.max_vertical_speed_m_s * static_cast<double>(silent_slots_ + 1) * dt_s_;
+      if (!(std::abs(m.altitude_m - last_used_altitude_m_) <= allowance) &&
+          ++status_.consecutive_outliers < params_.outlier_reacquire_after)
+        return SampleFate::kOutlier;
+    }
     restart(m);
     ++status_.reacquisitions;
   } else if (have_slot_ && params_.gate_sigmas > 0.0) {

@@ -7,7 +7,8 @@
 //
 //   acquiring --acquire_samples used--> tracking --deadline passed--> coasting
 //   coasting --sample used--> tracking      coasting --lost_after_s--> lost
-//   lost --valid sample--> acquiring (re-acquired: the filters restart on it)
+//   lost --sample within reach of the last used one--> acquiring (re-acquired:
+//          the filters restart on it)
 //   any --outlier_reacquire_after outliers in a row--> acquiring (re-acquired)
 //
 // Coasting: the α-β-γ filter's prediction stands in for the sample
@@ -48,9 +49,12 @@
 //
 // While acquiring, the filters have no prediction yet: a sample is gated
 // against the last used one instead, with the aircraft's largest vertical
-// speed added, |x(n) − x(m)| ≤ gate + v_max (n − m) Δt. The first sample of a
-// track (or of a re-acquisition) has nothing to be checked against: it
-// passes the range checks only.
+// speed added, |x(n) − x(m)| ≤ gate + v_max (n − m) Δt. A lost track gates
+// the sample that would re-acquire it the same way, with the slots ticked
+// since the last used sample for n − m (the radar's seq may have restarted);
+// outlier_reacquire_after outliers in a row re-acquire all the same. The
+// first sample of a new track has nothing to be checked against: it passes
+// the range checks only.
 
 #include <array>
 #include <cstdint>
