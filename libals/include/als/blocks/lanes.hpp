@@ -12,6 +12,7 @@
 // Branches on a value become if_then_else(condition, a, b) on a boolean<T>
 // (bool for double, one flag per lane for Lanes), as in Drake.
 
+#include <array>
 #include <cstddef>
 #include <span>
 #include <stdexcept>
@@ -150,6 +151,16 @@ const P& first_lane(std::span<const P> lanes, const char* block) {
     throw std::invalid_argument(std::string(block) + ": " + std::to_string(lane_count_v<T>) +
                                 " Params expected, one per lane; got " + std::to_string(lanes.size()));
   return lanes[0];
+}
+
+//! One member of each lane's Params, e.g. the tracker settings of each
+//! GroundController::Params, for the sub-block's lane constructor. The caller
+//! has checked lanes.size() == N (first_lane).
+template <std::size_t N, class P, class M>
+std::array<M, N> project_lanes(std::span<const P> lanes, M P::*member) {
+  std::array<M, N> out;
+  for (std::size_t l = 0; l < N; ++l) out[l] = lanes[l].*member;
+  return out;
 }
 
 }  // namespace als

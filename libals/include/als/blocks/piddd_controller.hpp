@@ -16,7 +16,6 @@
 // one; with lanes, each lane has its own gains and ωc (the limit settings are
 // shared), and the limit is applied lane by lane.
 
-#include <array>
 #include <span>
 #include <stdexcept>
 
@@ -64,7 +63,7 @@ class PidddControllerT {
         limit_enabled_(params_.limit_enabled),
         anti_windup_(params_.anti_windup),
         limit_(params_.limit_rad),
-        low_pass_(low_pass_lanes(lanes), dt_s) {
+        low_pass_(project_lanes<lane_count_v<T>>(lanes, &Params::low_pass), dt_s) {
     for (std::size_t l = 0; l < lanes.size(); ++l) {
       set_lane(k0_, l, lanes[l].k0_rad_per_m);
       set_lane(kp_, l, lanes[l].kp);
@@ -125,11 +124,6 @@ class PidddControllerT {
         throw std::invalid_argument("PidddController: the lanes must share limit_enabled, anti_windup, limit_rad");
     }
     require_open_closed("dt_s", dt_s, 0.0, 10.0);
-  }
-  static std::array<LowPassFilterParams, lane_count_v<T>> low_pass_lanes(std::span<const Params> lanes) {
-    std::array<LowPassFilterParams, lane_count_v<T>> out;
-    for (std::size_t l = 0; l < out.size(); ++l) out[l] = lanes[l].low_pass;
-    return out;
   }
 
   Params params_;

@@ -18,7 +18,6 @@
 // by every lane, and lane l equal bit for bit to ClosedLoop on lane l's
 // Params.
 
-#include <array>
 #include <cstdint>
 #include <span>
 #include <stdexcept>
@@ -79,7 +78,7 @@ class ClosedLoopT {
   explicit ClosedLoopT(std::span<const Params> lanes)
       : params_((validate_lanes(lanes), lanes[0])),
         dt_s_(params_.ground.dt_s),
-        ground_(ground_lanes(lanes)),
+        ground_(project_lanes<kLanes>(lanes, &Params::ground)),
         world_(params_.world()) {
     reset();
   }
@@ -140,11 +139,6 @@ class ClosedLoopT {
       if (!(p.world() == lanes[0].world()) || p.open_loop != lanes[0].open_loop)
         throw std::invalid_argument("ClosedLoop: the lanes may differ only in the ground's gains");
     }
-  }
-  static std::array<GroundControllerParams, kLanes> ground_lanes(std::span<const Params> lanes) {
-    std::array<GroundControllerParams, kLanes> out;
-    for (std::size_t l = 0; l < kLanes; ++l) out[l] = lanes[l].ground;
-    return out;
   }
 
   Params params_;

@@ -18,7 +18,6 @@
 // one. With lanes, each lane has its own tracker and controller gains; Δt and
 // the noise-rejection filter are shared.
 
-#include <array>
 #include <span>
 #include <stdexcept>
 
@@ -75,8 +74,8 @@ class GroundControllerT {
   explicit GroundControllerT(std::span<const Params> lanes)
       : params_((validate_lanes(lanes), lanes[0])),
         noise_filter_enabled_(params_.noise_filter_enabled),
-        tracker_(project(lanes, &Params::tracker), params_.dt_s),
-        controller_(project(lanes, &Params::controller), params_.dt_s),
+        tracker_(project_lanes<kLanes>(lanes, &Params::tracker), params_.dt_s),
+        controller_(project_lanes<kLanes>(lanes, &Params::controller), params_.dt_s),
         noise_filter_(params_.noise_filter, params_.onboard_model, params_.dt_s) {}
 
   //! Back to the paper's start: every state zero; the noise-rejection filter's
@@ -139,12 +138,6 @@ class GroundControllerT {
           !(p.noise_filter == lanes[0].noise_filter) || !(p.onboard_model == lanes[0].onboard_model))
         throw std::invalid_argument("GroundController: the lanes must share dt_s and the noise-rejection filter");
     }
-  }
-  template <class P>
-  static std::array<P, kLanes> project(std::span<const Params> lanes, P Params::*member) {
-    std::array<P, kLanes> out;
-    for (std::size_t l = 0; l < kLanes; ++l) out[l] = lanes[l].*member;
-    return out;
   }
 
   Params params_;
