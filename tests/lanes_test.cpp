@@ -145,11 +145,16 @@ TEST(Lanes, BatchCostsEqualTheOneSetCosts) {
   sets[9].ground.controller.k0_rad_per_m = 5.0;  // far too much gain
   ASSERT_FALSE(is_stable(sets[9]));
   for (auto kind : {CostKind::kTurbulence, CostKind::kStep, CostKind::kCombined}) {
-    const auto j = batch_costs(kind, sets, cs);
+    const auto j = batch_costs(kind, sets, cs);  // 10 stable: a batch of 8, then 2 scalar loops
     ASSERT_EQ(j.size(), sets.size());
     for (std::size_t i = 0; i < sets.size(); ++i)
       EXPECT_EQ(j[i], cost_of(kind, sets[i], cs)) << to_string(kind) << " set " << i;
     EXPECT_EQ(j[9], std::numeric_limits<double>::infinity());
+    // One set (scalar) and three (a batch padded with five copies).
+    for (std::size_t count : {1U, 3U}) {
+      const auto part = batch_costs(kind, std::span(sets.data(), count), cs);
+      for (std::size_t i = 0; i < count; ++i) EXPECT_EQ(part[i], j[i]) << to_string(kind) << " of " << count;
+    }
   }
   EXPECT_EQ(cost_of(CostKind::kTurbulence, sets[0], cs), turbulence_cost(sets[0], cs));
   EXPECT_EQ(parse_cost_kind("combined"), CostKind::kCombined);

@@ -124,7 +124,19 @@ std::vector<double> batch_costs(CostKind kind, std::span<const ClosedLoop::Param
   for (std::size_t i = 0; i < sets.size(); ++i)
     if (known_stable || is_stable(sets[i])) stable.push_back(i);
   const bool turb = wants_turbulence(kind, s), step = wants_step(kind, s);
+  // Eight lanes cost about 2.2 scalar loops (als_surface_bench: 525 vs 1889 ms
+  // for 6536 points): a group of one or two flies as scalar loops.
+  constexpr std::size_t kSmallestBatch = 3;
   for (std::size_t g = 0; g < stable.size(); g += kBatchLanes) {
+    if (stable.size() - g < kSmallestBatch) {
+      for (std::size_t k = g; k < stable.size(); ++k) {
+        double j_turb = 0.0, j_step = 0.0;
+        turbulence_and_step<double>(std::span(&sets[stable[k]], 1), s, turb, step, std::span(&j_turb, 1),
+                                    std::span(&j_step, 1));
+        out[stable[k]] = pick(kind, j_turb, j_step, s);
+      }
+      break;
+    }
     std::array<ClosedLoop::Params, kBatchLanes> lanes;
     for (std::size_t l = 0; l < kBatchLanes; ++l)
       lanes[l] = sets[stable[g + l < stable.size() ? g + l : g]];
