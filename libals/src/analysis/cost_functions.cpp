@@ -148,9 +148,9 @@ std::vector<double> batch_costs(CostKind kind, std::span<const ClosedLoop::Param
   return out;
 }
 
-BatchCostFunction batched(CostKind kind, const CostSettings& s) {
-  return [kind, s](std::span<const ClosedLoop::Params> sets, std::span<double> out) {
-    const auto j = batch_costs(kind, sets, s);
+BatchCostFunction batched(CostKind kind, const CostSettings& s, bool known_stable) {
+  return [kind, s, known_stable](std::span<const ClosedLoop::Params> sets, std::span<double> out) {
+    const auto j = batch_costs(kind, sets, s, known_stable);
     std::copy(j.begin(), j.end(), out.begin());
   };
 }

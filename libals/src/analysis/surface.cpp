@@ -14,11 +14,7 @@ std::vector<SurfacePoint> cost_surface(const ClosedLoop::Params& base, CostKind 
                                        const Axis& x, const Axis& y, unsigned threads,
                                        const std::function<void(std::size_t, std::size_t)>& progress) {
   // The points reach the cost after is_stable: no second check.
-  const BatchCostFunction stable_costs = [&](std::span<const ClosedLoop::Params> sets, std::span<double> out) {
-    const auto j = batch_costs(kind, sets, settings, true);
-    std::copy(j.begin(), j.end(), out.begin());
-  };
-  return cost_surface(base, stable_costs, x, y, threads, progress);
+  return cost_surface(base, batched(kind, settings, true), x, y, threads, progress);
 }
 
 std::vector<SurfacePoint> cost_surface(const ClosedLoop::Params& base, const BatchCostFunction& cost, const Axis& x,

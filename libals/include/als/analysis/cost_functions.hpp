@@ -59,8 +59,8 @@ std::vector<double> batch_costs(CostKind kind, std::span<const ClosedLoop::Param
 //! Many costs at once: out[i] is the cost of sets[i] (out.size() == sets.size()),
 //! +inf for an unstable set, like a CostFunction.
 using BatchCostFunction = std::function<void(std::span<const ClosedLoop::Params> sets, std::span<double> out)>;
-//! batch_costs as a BatchCostFunction.
-BatchCostFunction batched(CostKind kind, const CostSettings& s);
+//! batch_costs(kind, sets, s, known_stable) as a BatchCostFunction.
+BatchCostFunction batched(CostKind kind, const CostSettings& s, bool known_stable = false);
 //! A one-set cost as a BatchCostFunction, one call per set.
 BatchCostFunction batched(CostFunction cost);
 
