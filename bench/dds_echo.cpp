@@ -15,7 +15,7 @@
 #include <CLI/CLI.hpp>
 
 #include "als_dds/topics.hpp"
-#include "realtime.hpp"
+#include "als/runtime/realtime.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};

@@ -30,13 +30,14 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 add_library(als_config src/config/parameter_table.cpp src/config/config.cpp src/io/csv_writer.cpp
   src/io/text_file.cpp)
+target_include_directories(als_config PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 add_library(als::config ALIAS als_config)
 target_link_libraries(als_config
   PUBLIC als::core nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus als::warnings)
 
-# Analysis above the blocks: step metrics and costs (issue 3 adds frequency
-# response, optimisation and surfaces here).
+# Analysis above the blocks: step metrics, costs, frequency response,
+# optimisation, surfaces and calibration.
 add_library(als_analysis src/analysis/step_metrics.cpp src/analysis/costs.cpp src/analysis/linear_loop.cpp
   src/analysis/frequency_response.cpp src/analysis/cost_functions.cpp src/analysis/steepest_descent.cpp
   src/analysis/constrained_optimum.cpp src/analysis/surface.cpp src/analysis/calibration.cpp)
@@ -44,3 +45,10 @@ add_library(als::analysis ALIAS als_analysis)
 find_package(NLopt REQUIRED)
 find_package(Threads REQUIRED)
 target_link_libraries(als_analysis PUBLIC als::core PRIVATE NLopt::nlopt Threads::Threads als::warnings)
+
+# The project version, for --version and the recordings' metadata.
+configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/als/version.hpp @ONLY)
+add_library(als_version INTERFACE)
+add_library(als::version ALIAS als_version)
+target_include_directories(als_version INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:include>)

@@ -24,8 +24,8 @@ add_executable(als_tests
 target_link_libraries(als_tests PRIVATE als::core als::config als::analysis GTest::gtest_main als::warnings)
 gtest_discover_tests(als_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(als_runtime_tests runtime_test.cpp)
-target_link_libraries(als_runtime_tests PRIVATE als::runtime GTest::gtest_main als::warnings)
+add_executable(als_runtime_tests runtime_test.cpp tracker_core_test.cpp)
+target_link_libraries(als_runtime_tests PRIVATE als::runtime als::tracker_core GTest::gtest_main als::warnings)
 gtest_discover_tests(als_runtime_tests DISCOVERY_TIMEOUT 60)
 
 # The CLI end to end: a CSV reproduced by an independent implementation of

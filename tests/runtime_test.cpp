@@ -7,7 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "als/blocks/random.hpp"
-#include "runtime.hpp"
+#include "als/runtime/latency.hpp"
+#include "als/runtime/wire_plan.hpp"
 
 namespace als::runtime {
 namespace {

@@ -15,14 +15,79 @@ void Entity::reset() noexcept {
   h_ = 0;
 }
 
-Participant::Participant(dds_domainid_t domain_id)
-    : Entity(check(dds_create_participant(domain_id, nullptr, nullptr),
-                   "create participant (check CYCLONEDDS_URI and the domain id)")) {}
+const char* policy_name(dds_qos_policy_id_t id) noexcept {
+  switch (id) {
+    case DDS_USERDATA_QOS_POLICY_ID: return "USER_DATA";
+    case DDS_DURABILITY_QOS_POLICY_ID: return "DURABILITY";
+    case DDS_PRESENTATION_QOS_POLICY_ID: return "PRESENTATION";
+    case DDS_DEADLINE_QOS_POLICY_ID: return "DEADLINE";
+    case DDS_LATENCYBUDGET_QOS_POLICY_ID: return "LATENCY_BUDGET";
+    case DDS_OWNERSHIP_QOS_POLICY_ID: return "OWNERSHIP";
+    case DDS_OWNERSHIPSTRENGTH_QOS_POLICY_ID: return "OWNERSHIP_STRENGTH";
+    case DDS_LIVELINESS_QOS_POLICY_ID: return "LIVELINESS";
+    case DDS_TIMEBASEDFILTER_QOS_POLICY_ID: return "TIME_BASED_FILTER";
+    case DDS_PARTITION_QOS_POLICY_ID: return "PARTITION";
+    case DDS_RELIABILITY_QOS_POLICY_ID: return "RELIABILITY";
+    case DDS_DESTINATIONORDER_QOS_POLICY_ID: return "DESTINATION_ORDER";
+    case DDS_HISTORY_QOS_POLICY_ID: return "HISTORY";
+    case DDS_RESOURCELIMITS_QOS_POLICY_ID: return "RESOURCE_LIMITS";
+    case DDS_ENTITYFACTORY_QOS_POLICY_ID: return "ENTITY_FACTORY";
+    case DDS_WRITERDATALIFECYCLE_QOS_POLICY_ID: return "WRITER_DATA_LIFECYCLE";
+    case DDS_READERDATALIFECYCLE_QOS_POLICY_ID: return "READER_DATA_LIFECYCLE";
+    case DDS_TOPICDATA_QOS_POLICY_ID: return "TOPIC_DATA";
+    case DDS_GROUPDATA_QOS_POLICY_ID: return "GROUP_DATA";
+    case DDS_TRANSPORTPRIORITY_QOS_POLICY_ID: return "TRANSPORT_PRIORITY";
+    case DDS_LIFESPAN_QOS_POLICY_ID: return "LIFESPAN";
+    case DDS_DURABILITYSERVICE_QOS_POLICY_ID: return "DURABILITY_SERVICE";
+    case DDS_DATA_REPRESENTATION_QOS_POLICY_ID: return "DATA_REPRESENTATION";
+    case DDS_TYPE_CONSISTENCY_ENFORCEMENT_QOS_POLICY_ID: return "TYPE_CONSISTENCY_ENFORCEMENT";
+    default: return "an unnamed policy";
+  }
+}
 
-Topic::Topic(const Participant& participant, const dds_topic_descriptor_t* descriptor, const std::string& name,
-             const Qos& qos)
-    : Entity(check(dds_create_topic(participant.get(), descriptor, name.c_str(), qos.get(), nullptr),
-                   ("create topic " + name).c_str())) {}
+namespace {
+
+std::string topic_of(dds_entity_t endpoint) {
+  char name[256] = "?";
+  const dds_entity_t topic = dds_get_topic(endpoint);
+  if (topic > 0) dds_get_name(topic, name, sizeof name);
+  return name;
+}
+
+void on_offered_incompatible(dds_entity_t writer, const dds_offered_incompatible_qos_status_t st, void* arg) {
+  const auto& handler = *static_cast<const IncompatibleQosHandler*>(arg);
+  handler("our writer on " + topic_of(writer) + " cannot match a reader that requests an incompatible " +
+          policy_name(static_cast<dds_qos_policy_id_t>(st.last_policy_id)) + " QoS (" + std::to_string(st.total_count) + " time(s) so far)");
+}
+
+void on_requested_incompatible(dds_entity_t reader, const dds_requested_incompatible_qos_status_t st, void* arg) {
+  const auto& handler = *static_cast<const IncompatibleQosHandler*>(arg);
+  handler("our reader on " + topic_of(reader) + " cannot match a writer that offers an incompatible " +
+          policy_name(static_cast<dds_qos_policy_id_t>(st.last_policy_id)) + " QoS (" + std::to_string(st.total_count) + " time(s) so far)");
+}
+
+dds_entity_t create_participant(dds_domainid_t domain_id, const IncompatibleQosHandler* handler) {
+  dds_listener_t* listener = nullptr;
+  if (handler != nullptr && *handler) {
+    listener = dds_create_listener(const_cast<IncompatibleQosHandler*>(handler));
+    dds_lset_offered_incompatible_qos(listener, on_offered_incompatible);
+    dds_lset_requested_incompatible_qos(listener, on_requested_incompatible);
+  }
+  const dds_entity_t p = dds_create_participant(domain_id, nullptr, listener);
+  if (listener != nullptr) dds_delete_listener(listener);  // the participant keeps its own copy
+  return check(p, "create participant (check CYCLONEDDS_URI and the domain id)");
+}
+
+}  // namespace
+
+Participant::Participant(dds_domainid_t domain_id, IncompatibleQosHandler on_incompatible)
+    : handler_(std::make_unique<IncompatibleQosHandler>(std::move(on_incompatible))) {
+  Entity::operator=(Entity(create_participant(domain_id, handler_.get())));
+}
+
+dds_entity_t create_topic(const Participant& p, const dds_topic_descriptor_t* d, const char* name, const Qos& qos) {
+  return check(dds_create_topic(p.get(), d, name, qos.get(), nullptr), (std::string("create topic ") + name).c_str());
+}
 
 GuardCondition::GuardCondition(const Participant& participant)
     : Entity(check(dds_create_guardcondition(participant.get()), "create guard condition")) {}

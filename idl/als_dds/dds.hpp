@@ -1,11 +1,16 @@
 #pragma once
 // A thin RAII layer over the Cyclone DDS C API: entities that delete
-// themselves, QoS built by name, typed readers and writers over caller-owned
-// (preallocated) samples, a waitset with a guard condition for shutdown.
-// Every negative return code becomes an Error whose message says what was
-// being done and dds_strretcode's text.
+// themselves, QoS built by name, typed topics, readers and writers over
+// caller-owned (preallocated) samples, a waitset with a guard condition for
+// shutdown, and the status a program asks of its endpoints (matches, acks,
+// liveliness, deadlines, incompatible QoS). Every negative return code
+// becomes an Error whose message says what was being done and
+// dds_strretcode's text. The programs make no raw DDS calls of their own.
 
 #include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -84,24 +89,49 @@ class Qos {
   dds_qos_t* q_;
 };
 
+//! The name of a QoS policy id (DDS_..._QOS_POLICY_ID), as the
+//! specification spells it: "OWNERSHIP", "RELIABILITY", ...
+const char* policy_name(dds_qos_policy_id_t id) noexcept;
+
+//! Told when one of the participant's endpoints cannot match a peer's: the
+//! message names the topic, our side (offered: a writer; requested: a
+//! reader) and the policy. Called on a Cyclone thread.
+using IncompatibleQosHandler = std::function<void(const std::string& message)>;
+
 class Participant : public Entity {
  public:
   //! domain_id: DDS_DOMAIN_DEFAULT or 0..230; the configuration comes from
-  //! CYCLONEDDS_URI.
-  explicit Participant(dds_domainid_t domain_id);
+  //! CYCLONEDDS_URI. on_incompatible, when given, hears every
+  //! offered/requested-incompatible-QoS event of every endpoint made on it.
+  explicit Participant(dds_domainid_t domain_id, IncompatibleQosHandler on_incompatible = {});
+
+ private:
+  std::unique_ptr<IncompatibleQosHandler> handler_;  // the listener's argument: a stable address
 };
 
+//! What a wire type's topic is: its name and its descriptor from idlc.
+//! Specialised once per type in topics.hpp.
+template <class T>
+struct TopicTraits;
+
+dds_entity_t create_topic(const Participant& p, const dds_topic_descriptor_t* d, const char* name, const Qos& qos);
+
+//! A topic of one wire type: a writer or reader of another type cannot be
+//! made on it.
+template <class T>
 class Topic : public Entity {
  public:
-  Topic(const Participant& participant, const dds_topic_descriptor_t* descriptor, const std::string& name,
-        const Qos& qos);
+  Topic(const Participant& participant, const Qos& qos)
+      : Entity(create_topic(participant, TopicTraits<T>::descriptor(), TopicTraits<T>::kName, qos)) {}
+  static constexpr const char* name() noexcept { return TopicTraits<T>::kName; }
 };
 
 template <class T>
 class Writer : public Entity {
  public:
-  Writer(const Participant& participant, const Topic& topic, const Qos& qos)
-      : Entity(check(dds_create_writer(participant.get(), topic.get(), qos.get(), nullptr), "create writer")) {}
+  Writer(const Participant& participant, const Topic<T>& topic, const Qos& qos)
+      : Entity(check(dds_create_writer(participant.get(), topic.get(), qos.get(), nullptr),
+                     (std::string("create writer on ") + Topic<T>::name()).c_str())) {}
 
   //! Returns the DDS code (0 or negative); the real-time path counts failures
   //! instead of throwing.
@@ -110,21 +140,50 @@ class Writer : public Entity {
   dds_return_t write(const T& sample, dds_time_t source_timestamp) noexcept {
     return dds_write_ts(get(), &sample, source_timestamp);
   }
-  //! Retires the instance of sample's key (write + dispose in one message).
+  //! Retires the instance of sample's key (write + dispose in one message:
+  //! a reader of another vendor may see only the dispose).
   dds_return_t writedispose(const T& sample) noexcept { return dds_writedispose(get(), &sample); }
+  //! Writes the sample, then disposes its instance: every reader sees the
+  //! last state as data before the instance goes.
+  dds_return_t write_then_dispose(const T& sample) noexcept {
+    const dds_return_t rc = dds_write(get(), &sample);
+    if (rc < 0) return rc;
+    return dds_dispose(get(), &sample);
+  }
   //! Matched readers, for waiting on discovery.
   std::uint32_t matched_readers() const {
     dds_publication_matched_status_t st{};
     check(dds_get_publication_matched_status(get(), &st), "get publication matched status");
     return st.current_count;
   }
+  //! Waits until every matched reliable reader has acknowledged what was
+  //! written, or timeout_ns passes; throws Error on timeout naming what.
+  void wait_for_acks(std::int64_t timeout_ns, const char* what) const {
+    check(dds_wait_for_acks(get(), timeout_ns), what);
+  }
+  //! The same, returning the DDS code instead of throwing.
+  dds_return_t try_wait_for_acks(std::int64_t timeout_ns) const noexcept { return dds_wait_for_acks(get(), timeout_ns); }
+};
+
+//! The liveliness of a reader's matched writers, since the last call.
+struct LivelinessChange {
+  std::uint32_t alive{0};          //!< writers alive now
+  std::int32_t alive_change{0};    //!< change of alive since the last call
+  std::int32_t not_alive_change{0};  //!< writers whose lease expired since the last call
+  //! Writers lost since the last call: expired, or removed outright.
+  std::uint32_t lost() const noexcept {
+    const std::int32_t expired = not_alive_change > 0 ? not_alive_change : 0;
+    const std::int32_t removed = -alive_change - expired > 0 ? -alive_change - expired : 0;
+    return static_cast<std::uint32_t>(expired + removed);
+  }
 };
 
 template <class T>
 class Reader : public Entity {
  public:
-  Reader(const Participant& participant, const Topic& topic, const Qos& qos)
-      : Entity(check(dds_create_reader(participant.get(), topic.get(), qos.get(), nullptr), "create reader")) {}
+  Reader(const Participant& participant, const Topic<T>& topic, const Qos& qos)
+      : Entity(check(dds_create_reader(participant.get(), topic.get(), qos.get(), nullptr),
+                     (std::string("create reader on ") + Topic<T>::name()).c_str())) {}
 
   //! Takes up to samples.size() samples into caller-owned storage (fixed-size
   //! types: no allocation). Returns the count; infos[i].valid_data tells
@@ -142,6 +201,33 @@ class Reader : public Entity {
     dds_subscription_matched_status_t st{};
     check(dds_get_subscription_matched_status(get(), &st), "get subscription matched status");
     return st.current_count;
+  }
+  //! Takes up to kMaxLoan samples on loan from Cyclone (for types with
+  //! sequences, whose storage Cyclone owns), calls f(sample, info) for each,
+  //! and returns the loan. Returns the count taken.
+  template <class F>
+  std::size_t take_loaned(F&& f) {
+    void* ptrs[kMaxLoan] = {};
+    dds_sample_info_t infos[kMaxLoan];
+    const dds_return_t n = check(dds_take(get(), ptrs, infos, kMaxLoan, kMaxLoan), "take on loan");
+    for (dds_return_t i = 0; i < n; ++i) f(*static_cast<const T*>(ptrs[i]), infos[i]);
+    if (n > 0) dds_return_loan(get(), ptrs, n);
+    return static_cast<std::size_t>(n);
+  }
+  static constexpr std::size_t kMaxLoan = 8;
+
+  //! The matched writers' liveliness (meaningful when the reader requests a
+  //! lease); nullopt when DDS does not answer.
+  std::optional<LivelinessChange> liveliness() const noexcept {
+    dds_liveliness_changed_status_t st{};
+    if (dds_get_liveliness_changed_status(get(), &st) != DDS_RETCODE_OK) return std::nullopt;
+    return LivelinessChange{st.alive_count, st.alive_count_change, st.not_alive_count_change};
+  }
+  //! Instances silent past the requested deadline, in total; 0 when DDS does not answer.
+  std::uint32_t deadline_misses() const noexcept {
+    dds_requested_deadline_missed_status_t st{};
+    if (dds_get_requested_deadline_missed_status(get(), &st) != DDS_RETCODE_OK) return 0;
+    return st.total_count;
   }
 
   static constexpr std::size_t kMaxTake = 64;

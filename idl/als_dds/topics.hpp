@@ -25,6 +25,7 @@
 #include <cstdint>
 
 #include "als.h"
+#include "als/units.hpp"
 #include "als_dds/dds.hpp"
 
 namespace als::dds {
@@ -34,7 +35,28 @@ inline constexpr const char* kCommandTopic = "als_pitch_command";
 inline constexpr const char* kPlanTopic = "als_approach_plan";
 inline constexpr const char* kStatusTopic = "als_tracker_status";
 
-inline constexpr std::int64_t kMaxBlockingNs = 100'000'000;  // 100 ms
+template <>
+struct TopicTraits<als_wire_RadarSample> {
+  static constexpr const char* kName = kRadarTopic;
+  static const dds_topic_descriptor_t* descriptor() noexcept { return &als_wire_RadarSample_desc; }
+};
+template <>
+struct TopicTraits<als_wire_PitchCommand> {
+  static constexpr const char* kName = kCommandTopic;
+  static const dds_topic_descriptor_t* descriptor() noexcept { return &als_wire_PitchCommand_desc; }
+};
+template <>
+struct TopicTraits<als_wire_ApproachPlan> {
+  static constexpr const char* kName = kPlanTopic;
+  static const dds_topic_descriptor_t* descriptor() noexcept { return &als_wire_ApproachPlan_desc; }
+};
+template <>
+struct TopicTraits<als_wire_TrackerStatus> {
+  static constexpr const char* kName = kStatusTopic;
+  static const dds_topic_descriptor_t* descriptor() noexcept { return &als_wire_TrackerStatus_desc; }
+};
+
+inline constexpr std::int64_t kMaxBlockingNs = to_ns(0.1);
 
 inline Qos radar_qos(bool reliable) {
   Qos q;
@@ -55,8 +77,7 @@ inline Qos status_qos() { return Qos().reliable(kMaxBlockingNs).keep_last(1).vol
 
 //! What a writer of periodic data offers on top of its topic's QoS.
 inline Qos with_offered_timing(Qos q, double period_s, double lease_s) {
-  return q.deadline(static_cast<std::int64_t>(2.0 * period_s * 1e9))
-      .liveliness_automatic(static_cast<std::int64_t>(lease_s * 1e9));
+  return q.deadline(to_ns(2.0 * period_s)).liveliness_automatic(to_ns(lease_s));
 }
 
 //! A tracker's command writer: exclusive with its strength, and the periodic
@@ -73,18 +94,17 @@ inline Qos command_writer_qos(double period_s, double lease_s, std::int32_t stre
 //! lease_s = 0 requests neither, and matches any writer.
 inline Qos with_requested_lease(Qos q, double lease_s, double period_s) {
   if (lease_s <= 0.0) return q;
-  return q.deadline(static_cast<std::int64_t>(3.0 * period_s * 1e9))
-      .liveliness_automatic(static_cast<std::int64_t>(lease_s * 1e9));
+  return q.deadline(to_ns(3.0 * period_s)).liveliness_automatic(to_ns(lease_s));
 }
 
 //! The four topics on one participant.
 struct Topics {
   explicit Topics(const Participant& p, bool radar_reliable)
-      : radar(p, &als_wire_RadarSample_desc, kRadarTopic, radar_qos(radar_reliable)),
-        command(p, &als_wire_PitchCommand_desc, kCommandTopic, command_qos()),
-        plan(p, &als_wire_ApproachPlan_desc, kPlanTopic, plan_qos()),
-        status(p, &als_wire_TrackerStatus_desc, kStatusTopic, status_qos()) {}
-  Topic radar, command, plan, status;
+      : radar(p, radar_qos(radar_reliable)), command(p, command_qos()), plan(p, plan_qos()), status(p, status_qos()) {}
+  Topic<als_wire_RadarSample> radar;
+  Topic<als_wire_PitchCommand> command;
+  Topic<als_wire_ApproachPlan> plan;
+  Topic<als_wire_TrackerStatus> status;
 };
 
 }  // namespace als::dds

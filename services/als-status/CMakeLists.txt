@@ -1,4 +1,3 @@
-find_package(CLI11 REQUIRED)
 add_executable(als-status main.cpp)
-target_link_libraries(als-status PRIVATE als::runtime CLI11::CLI11 als::warnings)
-install(TARGETS als-status RUNTIME DESTINATION bin)
+target_link_libraries(als-status PRIVATE als::runtime als::cli als::warnings)
+install(TARGETS als-status RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -8,12 +8,12 @@
 #include <cstdio>
 #include <optional>
 
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "als/cli/cli.hpp"
 #include "als/loop/aircraft_track.hpp"
+#include "als/runtime/clock.hpp"
 #include "als_dds/topics.hpp"
-#include "runtime.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -65,19 +65,20 @@ nlohmann::json to_json(const als_wire_TrackerStatus& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"als-status: print als-tracker's status topic as JSON lines"};
+  CLI::App app{"als-status: print als-tracker's status topic as JSON lines", "als-status"};
+  als::cli::add_version(app, "als-status");
   std::uint64_t domain = 0;
   std::optional<std::uint64_t> count;
   double timeout_s = 0.0;
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 230));
   app.add_option("--count", count, "exit after this many status samples");
   app.add_option("--timeout", timeout_s, "exit with status 1 when nothing arrives for this long [s] (0: wait forever)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = als::cli::parse(app, argc, argv)) return *rc;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
     als::dds::Participant participant(static_cast<dds_domainid_t>(domain));
-    als::dds::Topic topic(participant, &als_wire_TrackerStatus_desc, als::dds::kStatusTopic, als::dds::status_qos());
+    als::dds::Topic<als_wire_TrackerStatus> topic(participant, als::dds::status_qos());
     als::dds::Reader<als_wire_TrackerStatus> reader(participant, topic, als::dds::status_qos());
     als::dds::ReadCondition ready(reader);
     als::dds::WaitSet ws(participant);
@@ -86,20 +87,15 @@ int main(int argc, char** argv) {
     std::int64_t last = als::runtime::monotonic_ns();
     std::array<dds_attach_t, 1> triggered{};
     while (!g_stop && (!count || printed < *count)) {
-      ws.wait(100'000'000, triggered);
-      // Sequences are loaned by Cyclone: take with null buffers, then return the loan.
-      void* samples[8] = {};
-      dds_sample_info_t infos[8];
-      const dds_return_t n = dds_take(reader.get(), samples, infos, 8, 8);
-      for (dds_return_t i = 0; i < n; ++i)
-        if (infos[i].valid_data && (!count || printed < *count)) {
-          std::printf("%s\n", to_json(*static_cast<als_wire_TrackerStatus*>(samples[i])).dump().c_str());
-          std::fflush(stdout);
-          ++printed;
-          last = als::runtime::monotonic_ns();
-        }
-      if (n > 0) dds_return_loan(reader.get(), samples, n);
-      if (timeout_s > 0 && als::runtime::monotonic_ns() - last > static_cast<std::int64_t>(timeout_s * 1e9)) {
+      ws.wait(als::to_ns(0.1), triggered);
+      reader.take_loaned([&](const als_wire_TrackerStatus& s, const dds_sample_info_t& info) {
+        if (!info.valid_data || (count && printed >= *count)) return;
+        std::printf("%s\n", to_json(s).dump().c_str());
+        std::fflush(stdout);
+        ++printed;
+        last = als::runtime::monotonic_ns();
+      });
+      if (timeout_s > 0 && als::runtime::monotonic_ns() - last > als::to_ns(timeout_s)) {
         std::fprintf(stderr, "als-status: no status on domain %llu for %.1f s\n",
                      static_cast<unsigned long long>(domain), timeout_s);
         return 1;

@@ -150,8 +150,10 @@ def case_coasts_when_late(loop):
     # the tracker coasts on, one slot per period, until lost_after_s (1 s =
     # 20 slots) makes the track lost; lost accepts the next sample and
     # re-acquires.
+    # The plans do not say lockstep here: the tracker keeps its deadlines, as
+    # for a real radar that stalls.
     summary, rc, log = loop.fly("coast", ["--scenario", "step", "--duration", "90", "--pause-after", "200",
-                                          "--pause-s", "0.5"], coast=True)
+                                          "--pause-s", "0.5", "--set", "sim.plan_lockstep=false"], coast=True)
     s = summary["aircraft"][0]
     check(s["missing_commands"] == 0, "every slot flew a command")
     check(18 <= s["coasting_commands"] <= 20 and s["lost_commands"] == 1,

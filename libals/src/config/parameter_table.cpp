@@ -1,7 +1,9 @@
 #include "als/config/parameter_table.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -191,34 +193,43 @@ nlohmann::json ParameterTableBase::to_json(void* root) const {
 std::string ParameterTableBase::to_toml(void* root) const {
   std::ostringstream os;
   os.precision(17);
-  std::string section;
-  for (const auto& e : entries_) {
-    if (e.section != section) {
-      section = e.section;
-      os << (os.tellp() > 0 ? "\n" : "") << "[" << section << "]\n";
+  // One table per section, in the order sections first appear: TOML refuses
+  // a table defined twice, and one section's entries may be registered apart.
+  std::vector<std::string> sections;
+  for (const auto& e : entries_)
+    if (std::find(sections.begin(), sections.end(), e.section) == sections.end()) sections.push_back(e.section);
+  for (const auto& section : sections) {
+    os << (os.tellp() > 0 ? "\n" : "") << "[" << section << "]\n";
+    for (const auto& e : entries_) {
+      if (e.section != section) continue;
+      os << e.key << " = ";
+      std::visit(
+          [&](auto* field) {
+            using T = std::remove_pointer_t<decltype(field)>;
+            if constexpr (std::is_same_v<T, bool>) os << (*field ? "true" : "false");
+            else if constexpr (std::is_same_v<T, std::string>) os << toml::value<std::string>(*field);
+            else if constexpr (std::is_same_v<T, double>) {
+              // Shortest form that reads back to the same double, always with a
+              // decimal point or exponent so TOML reads it as a float.
+              char buf[64];
+              std::string s(buf, std::to_chars(buf, buf + sizeof buf, *field).ptr);
+              if (s.find_first_of(".eE") == std::string::npos && s.find("inf") == std::string::npos) s += ".0";
+              os << s;
+            } else os << *field;
+          },
+          e.ref(root));
+      os << "  # [" << e.unit << "] " << e.description << "\n";
     }
-    os << e.key << " = ";
-    std::visit(
-        [&](auto* field) {
-          using T = std::remove_pointer_t<decltype(field)>;
-          if constexpr (std::is_same_v<T, bool>) os << (*field ? "true" : "false");
-          else if constexpr (std::is_same_v<T, std::string>) os << toml::value<std::string>(*field);
-          else if constexpr (std::is_same_v<T, double>) {
-            // Shortest form that reads back to the same double, always with a
-            // decimal point or exponent so TOML reads it as a float.
-            char buf[64];
-            std::string s(buf, std::to_chars(buf, buf + sizeof buf, *field).ptr);
-            if (s.find_first_of(".eE") == std::string::npos && s.find("inf") == std::string::npos) s += ".0";
-            os << s;
-          } else os << *field;
-        },
-        e.ref(root));
-    os << "  # [" << e.unit << "] " << e.description << "\n";
   }
   return os.str();
 }
 
 std::string read_text_file(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) throw ConfigError("config file '" + path + "' does not exist");
+  if (!std::filesystem::is_regular_file(status))
+    throw ConfigError("config file '" + path + "' is not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError("cannot read config file '" + path + "'");
   std::ostringstream os;

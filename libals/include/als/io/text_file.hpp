@@ -6,8 +6,8 @@
 
 namespace als::io {
 
-//! Writes text to path; throws std::runtime_error naming it when it cannot be
-//! opened or written completely.
+//! Writes text to path ("-": standard output); throws std::runtime_error
+//! naming it when it cannot be opened or written completely.
 void write_text_file(const std::string& path, const std::string& text);
 
 }  // namespace als::io

@@ -1,76 +1,10 @@
-#include "runtime.hpp"
+#include "als/runtime/latency.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
-#include <stdexcept>
-
-#include "als/blocks/parameter_error.hpp"
 
 namespace als::runtime {
-
-std::int64_t monotonic_ns() noexcept {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
-namespace {
-
-// The plan's fields have the same names in Reference and on the wire: one
-// copy serves both directions.
-template <class From, class To>
-void copy_plan_fields(const From& f, To& t) {
-  t.start_m = f.start_m;
-  t.start_time_s = f.start_time_s;
-  t.step_height_m = f.step_height_m;
-  t.sine_amplitude_m = f.sine_amplitude_m;
-  t.sine_frequency_rad_s = f.sine_frequency_rad_s;
-  t.ramp_rate_m_s = f.ramp_rate_m_s;
-  t.ramp_clamped = f.ramp_clamped;
-  t.ramp_end_m = f.ramp_end_m;
-}
-
-struct KindPair {
-  Reference::Kind kind;
-  als_wire_PlanKind wire;
-};
-constexpr KindPair kKinds[] = {{Reference::Kind::kHold, als_wire_PLAN_HOLD},
-                               {Reference::Kind::kStep, als_wire_PLAN_STEP},
-                               {Reference::Kind::kSine, als_wire_PLAN_SINE},
-                               {Reference::Kind::kRamp, als_wire_PLAN_RAMP}};
-
-}  // namespace
-
-als_wire_ApproachPlan to_wire(const Reference& r, std::uint32_t aircraft_id, std::uint64_t revision,
-                              std::int64_t epoch_seq) {
-  als_wire_ApproachPlan p{};
-  p.aircraft_id = aircraft_id;
-  p.revision = revision;
-  p.epoch_seq = epoch_seq;
-  p.kind = als_wire_PLAN_HOLD;
-  for (const auto& k : kKinds)
-    if (k.kind == r.kind) p.kind = k.wire;
-  copy_plan_fields(r, p);
-  return p;
-}
-
-Reference from_wire(const als_wire_ApproachPlan& p) {
-  Reference r;
-  r.kind = Reference::Kind::kHold;  // an unknown kind from another sender holds
-  for (const auto& k : kKinds)
-    if (k.wire == p.kind) r.kind = k.kind;
-  copy_plan_fields(p, r);
-  return r;
-}
-
-void DdsSettings::validate() const {
-  require_closed("domain_id", static_cast<double>(domain_id), 0.0, 230.0);
-  require_closed("peer_lease_s", peer_lease_s, 0.0, 3600.0);
-  require_closed("offered_lease_s", offered_lease_s, 0.001, 3600.0);
-  require_closed("ownership_strength", static_cast<double>(ownership_strength), -2147483648.0, 2147483647.0);
-}
 
 nlohmann::json Percentiles::to_json() const {
   return {{"count", count}, {"p50_ns", p50_ns}, {"p90_ns", p90_ns}, {"p99_ns", p99_ns},
@@ -150,6 +84,5 @@ Percentiles LatencyHistogram::percentiles() const noexcept {
   p.max_ns = static_cast<double>(max_);
   return p;
 }
-
 
 }  // namespace als::runtime

@@ -1,4 +1,4 @@
-#include "tracker_config.hpp"
+#include "als/tracker/config.hpp"
 
 namespace als::tracker {
 namespace {

@@ -5,10 +5,21 @@
 
 #include "als/config/config.hpp"
 #include "als/loop/radar_faults.hpp"
-#include "realtime.hpp"
-#include "runtime.hpp"
+#include "als/loop/closed_loop.hpp"
+#include "als/runtime/dds_settings.hpp"
+#include "als/runtime/realtime.hpp"
 
 namespace als::sim {
+
+//! How the simulator paces the loop.
+enum class Mode : std::uint8_t {
+  kLockstep,  //!< sample n, wait for its command, integrate Δt: deterministic, no wall clock
+  kRealtime,  //!< samples on absolute deadlines; commands act on arrival; never waits
+};
+const char* to_string(Mode m) noexcept;
+
+//! "scenario", "on" or "off" (validated by the config) as the loop's override.
+DisturbanceOverride::Mode disturbance_mode(const std::string& s);
 
 struct SimConfig {
   LoopConfig loop{};
@@ -27,9 +38,16 @@ struct SimConfig {
     double start_delay_s{0.2};            //!< realtime: first sample this long after start [s]
     bool plans{true};                     //!< publish the approach plans (false: the tracker sees aircraft it has no plan for)
     double fault_wait_s{0.0};             //!< lockstep: longest wait for a coasting command on a faulted slot [s]
+    //! lockstep: mark the plans lockstep, so the tracker releases ticks by
+    //! samples only (false: it keeps its deadlines, as for a radar that stalls)
+    bool plan_lockstep{true};
   } sim{};
   //! Radar faults injected between measurement and wire (aircraft k: seed + k).
   RadarFaults::Params faults{};
+  // Parsed from sim.* by finalize().
+  Mode mode{Mode::kLockstep};
+  Scenario scenario{Scenario::kStep};
+  DisturbanceOverride disturbances{};
   void finalize();
 };
 

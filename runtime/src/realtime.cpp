@@ -1,4 +1,4 @@
-#include "realtime.hpp"
+#include "als/runtime/realtime.hpp"
 
 #include <sched.h>
 #include <sys/mman.h>
@@ -48,14 +48,6 @@ std::vector<std::string> apply_realtime(const RealtimeSettings& s) {
                          "or LimitRTPRIO");
   }
   return warnings;
-}
-
-void sleep_until_ns(std::int64_t t_ns) noexcept {
-  timespec ts{};
-  ts.tv_sec = static_cast<time_t>(t_ns / 1'000'000'000);
-  ts.tv_nsec = static_cast<long>(t_ns % 1'000'000'000);
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
-  }
 }
 
 }  // namespace als::runtime

@@ -1,4 +1,4 @@
-#include "sim_config.hpp"
+#include "als/sim/config.hpp"
 
 namespace als::sim {
 namespace {
@@ -47,6 +47,9 @@ ParameterTable<SimConfig> make_table() {
         [](C& c) { return &c.sim.plans; });
   t.add("sim", "fault_wait_s", "s", "lockstep: longest wait for the tracker's coasting command on a faulted slot",
         [](C& c) { return &c.sim.fault_wait_s; });
+  t.add("sim", "plan_lockstep", "-",
+        "lockstep: the plans tell the tracker to release ticks by samples only (false: it keeps its deadlines)",
+        [](C& c) { return &c.sim.plan_lockstep; });
   t.add("sim", "radar_noise", "-", "scenario (default), on or off", [](C& c) { return &c.sim.radar_noise; });
   return t;
 }
@@ -76,6 +79,17 @@ void SimConfig::finalize() {
     require_closed("start_delay_s", sim.start_delay_s, 0.0, 60.0);
     require_closed("fault_wait_s", sim.fault_wait_s, 0.0, 60.0);
   });
+  mode = sim.mode == "realtime" ? Mode::kRealtime : Mode::kLockstep;
+  scenario = parse_scenario(sim.scenario);
+  disturbances = {disturbance_mode(sim.turbulence), disturbance_mode(sim.radar_noise)};
 }
+
+DisturbanceOverride::Mode disturbance_mode(const std::string& s) {
+  if (s == "on") return DisturbanceOverride::Mode::kOn;
+  if (s == "off") return DisturbanceOverride::Mode::kOff;
+  return DisturbanceOverride::Mode::kScenario;
+}
+
+const char* to_string(Mode m) noexcept { return m == Mode::kRealtime ? "realtime" : "lockstep"; }
 
 }  // namespace als::sim

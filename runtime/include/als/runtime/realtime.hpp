@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "als/config/parameter_table.hpp"
+#include "als/runtime/clock.hpp"
 
 namespace als::runtime {
 
@@ -36,8 +37,5 @@ void add_realtime_entries(ParameterTable<Root>& t, std::function<RealtimeSetting
 //! the system refused (empty: all applied).
 std::vector<std::string> apply_realtime(const RealtimeSettings& s);
 
-//! Sleeps until the absolute CLOCK_MONOTONIC time t_ns (no drift: deadlines
-//! are accumulated, never relative).
-void sleep_until_ns(std::int64_t t_ns) noexcept;
 
 }  // namespace als::runtime

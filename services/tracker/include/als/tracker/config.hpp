@@ -7,8 +7,8 @@
 
 #include "als/config/config.hpp"
 #include "als/loop/aircraft_track.hpp"
-#include "realtime.hpp"
-#include "runtime.hpp"
+#include "als/runtime/dds_settings.hpp"
+#include "als/runtime/realtime.hpp"
 
 namespace als::tracker {
 

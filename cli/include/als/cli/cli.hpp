@@ -1,0 +1,43 @@
+#pragma once
+// What every als program's command line shares: the exit codes, --version,
+// and parse errors reported as usage errors (exit 2) naming the option or
+// subcommand, instead of CLI11's own codes.
+//
+//   0 ok   1 runtime failure   2 usage or configuration error   3 unstable loop (als-study)
+
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "als/version.hpp"
+
+namespace als::cli {
+
+enum ExitCode : int { kOk = 0, kFailure = 1, kUsage = 2, kUnstable = 3 };
+
+//! Adds --version ("NAME VERSION") to the program.
+inline void add_version(CLI::App& app, const std::string& program) {
+  app.set_version_flag("--version", program + " " + kVersion, "print the version and exit");
+}
+
+//! Parses; returns the exit code when the program should stop now (help,
+//! version: 0; a parse error: 2 with the message and a pointer to --help).
+inline std::optional<int> parse(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: usage error: %s\nRun with --help for the options.\n", app.get_name().c_str(), e.what());
+    return kUsage;
+  }
+  return std::nullopt;
+}
+
+}  // namespace als::cli

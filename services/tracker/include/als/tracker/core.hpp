@@ -1,0 +1,234 @@
+#pragma once
+// The tracker's core: the table of tracks, the ledger of every aircraft id,
+// approach plans, retirement, coasting by deadline and expiry. No DDS:
+// the shell (dds_tracker.hpp) reads samples and plans off the wire, hands
+// them here, and writes what comes out through a CommandSink. Time comes
+// from an injected Clock, so the core runs the same under a test's manual
+// clock as under CLOCK_MONOTONIC.
+//
+// Every sample's fate is decided in admit(), in the order of
+// aircraft_track.hpp's checks: the measurement checks, then the table
+// (retired, unknown-aircraft, table-full), then the track's own checks
+// (stale ... outlier), and counted in exactly one ledger.
+//
+// Threads: the real-time thread calls on_plan, on_sample, on_retire,
+// coast_due and adopt_pending_params; the status thread reads the ledgers
+// (relaxed atomics), drains events and the timing queues. Nothing here
+// allocates, throws or logs on the real-time path.
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <optional>
+
+#include <boost/lockfree/spsc_queue.hpp>
+
+#include "als/loop/aircraft_track.hpp"
+#include "als/loop/reference.hpp"
+#include "als/runtime/latency.hpp"
+#include "als/tracker/config.hpp"
+
+namespace als::tracker {
+
+inline constexpr std::size_t kMaxAircraft = 64;   //!< live tracks and plans
+inline constexpr std::size_t kMaxLedgers = 256;   //!< aircraft ids accounted for separately
+
+//! The time the core runs on [ns, monotonic].
+class Clock {
+ public:
+  virtual ~Clock() = default;
+  virtual std::int64_t now_ns() const noexcept = 0;
+};
+
+//! CLOCK_MONOTONIC.
+class MonotonicClock final : public Clock {
+ public:
+  std::int64_t now_ns() const noexcept override;
+};
+
+//! One radar sample, off the wire.
+struct RadarInput {
+  std::uint32_t aircraft_id{0};
+  std::uint64_t seq{0};              //!< [-] the radar's slot
+  std::int64_t measured_at_ns{0};    //!< [ns] the sender's clock; echoed, never compared
+  double altitude_m{0.0};            //!< [m]
+  double range_m{0.0};               //!< [m]
+  std::int64_t age_ns{0};            //!< [ns] source timestamp to arrival
+};
+
+//! One approach plan, off the wire.
+struct PlanInput {
+  std::uint32_t aircraft_id{0};
+  std::uint64_t revision{0};
+  std::int64_t epoch_seq{0};
+  Reference reference{};
+  bool lockstep{false};              //!< ticks by samples only (ApproachPlan.lockstep)
+};
+
+//! One pitch command, for the wire.
+struct Command {
+  std::uint32_t aircraft_id{0};
+  std::uint64_t seq{0};                   //!< [-] per aircraft, from 1
+  std::uint64_t answers_seq{0};           //!< [-] the radar sample it answers
+  std::int64_t answers_measured_at_ns{0}; //!< [ns] that sample's measured_at, echoed
+  double pitch_cmd_rad{0.0};              //!< [rad]
+  TrackState state{TrackState::kAcquiring};
+  double reference_m{0.0}, position_m{0.0}, error_m{0.0}, ze_m{0.0};  //!< [m]
+  double error_rate_m_s{0.0};             //!< [m/s]
+  double error_acc_m_s2{0.0};             //!< [m/s²]
+};
+
+//! Where commands go. Both return false when the write failed (counted).
+class CommandSink {
+ public:
+  virtual ~CommandSink() = default;
+  virtual bool send(const Command& c) noexcept = 0;
+  //! The last command of a track that ends: written, then the instance retired.
+  virtual bool send_final(const Command& c) noexcept = 0;
+};
+
+//! What the real-time thread tells the log.
+struct Event {
+  enum class Kind : std::uint8_t {
+    kTrackCreated, kTrackDropped, kRejected, kStateChanged, kWriteFailed, kOverrun, kPlan, kTrackRetired,
+    kPlanRejected
+  };
+  static constexpr std::size_t kKinds = 9;
+  Kind kind{};
+  std::uint8_t detail{0};    //!< SampleFate for kRejected; the new TrackState for kStateChanged
+  std::uint32_t aircraft_id{0};
+  std::uint64_t seq{0};
+  double value{0.0};         //!< the offending altitude, the time in the old state [s], the overrun [ns], ...
+  std::array<char, 120> text{};  //!< kPlanRejected: why
+};
+
+//! One aircraft's accounting and state, kept for the tracker's life (a
+//! dropped and re-created track keeps counting here). Written by the
+//! real-time thread, read by the status thread (relaxed: monotonic counters
+//! or last values; exact once the real-time thread has stopped).
+struct AircraftLedger {
+  std::atomic<std::uint32_t> aircraft_id{0};
+  std::atomic<bool> in_use{false};   //!< assigned to aircraft_id
+  std::atomic<bool> active{false};   //!< has a live track
+  std::atomic<int> state{static_cast<int>(TrackState::kAcquiring)};
+  std::atomic<std::int64_t> state_since_ns{0};
+  std::atomic<std::uint64_t> received{0}, commands{0}, coasted{0}, lost_ticks{0}, last_seq{0}, transitions{0},
+      reacquisitions{0};
+  std::array<std::atomic<std::uint64_t>, kSampleFates> by_fate{};
+  std::atomic<double> last_cmd_rad{0.0};
+  // Real-time thread only.
+  bool retired{false};               //!< disposed by the radar; a new plan lifts it
+  bool has_plan{false};
+
+  void count(SampleFate f) noexcept {
+    received.fetch_add(1, std::memory_order_relaxed);
+    by_fate[static_cast<std::size_t>(f)].fetch_add(1, std::memory_order_relaxed);
+  }
+  SampleLedger snapshot() const noexcept;
+};
+
+class TrackerCore {
+ public:
+  TrackerCore(const TrackerConfig& config, CommandSink& sink, const Clock& clock);
+
+  //! A plan: stored (and applied to the aircraft's live track), or counted
+  //! as rejected with the reason as an event (invalid, or the plan table full).
+  void on_plan(const PlanInput& plan) noexcept;
+  //! A sample: its fate decided and counted; a command when it is used.
+  void on_sample(const RadarInput& sample, std::int64_t now_ns) noexcept;
+  //! The radar disposed the aircraft's instance: its track ends.
+  void on_retire(std::uint32_t aircraft_id) noexcept;
+  //! Coasting ticks for tracks whose deadline passed; drops silent tracks.
+  void coast_due(std::int64_t now_ns) noexcept;
+  //! The earliest deadline or expiry of a live track, or now + idle_ns.
+  std::int64_t next_wake_ns(std::int64_t now_ns, std::int64_t idle_ns) const noexcept;
+
+  //! Parameters for tracks created from now on (from any thread; non-blocking
+  //! for the real-time thread, which picks them up in adopt_pending_params).
+  void set_pending_params(const AircraftTrack::Params& params);
+  void adopt_pending_params() noexcept;
+
+  //! From the status thread: pops every pending event.
+  void drain_events(const std::function<void(const Event&)>& sink);
+  //! From the status thread: moves the queued timings into the lifetime
+  //! histograms and returns this period's samples [ns].
+  struct PeriodTiming {
+    std::vector<std::int64_t> compute_ns, age_ns;
+  };
+  PeriodTiming drain_timing();
+  const runtime::LatencyHistogram& compute_histogram() const noexcept { return compute_hist_; }
+  const runtime::LatencyHistogram& age_histogram() const noexcept { return age_hist_; }
+
+  //! Totals over the life of the tracker.
+  struct Totals {
+    std::uint64_t ticks, overruns, deadline_misses, lost_ticks, dropped, retired, write_failures, events_lost,
+        plans_accepted, plans_rejected;
+    SampleLedger samples;  //!< every aircraft and the unattributed
+  };
+  Totals totals() const;
+  //! Per aircraft id (in_use entries), and the samples of ids beyond kMaxLedgers.
+  const std::array<AircraftLedger, kMaxLedgers>& ledgers() const noexcept { return ledgers_; }
+  const AircraftLedger& unattributed() const noexcept { return unattributed_; }
+  std::size_t active_tracks() const noexcept;
+
+ private:
+  struct Track {
+    AircraftTrack track;
+    std::uint32_t id{0};
+    bool active{false};
+    bool lockstep{false};
+    AircraftLedger* ledger{nullptr};
+    TrackState last_state{TrackState::kAcquiring};
+    std::uint64_t command_seq{0};
+    std::int64_t last_measured_at_ns{0};
+    std::int64_t next_deadline_ns{0};
+    std::int64_t last_sample_ns{0};
+  };
+  struct Plan {
+    bool valid{false};
+    PlanInput input{};
+  };
+
+  //! The one place a sample's fate is decided; *track is set when it is used.
+  SampleFate admit(const RadarInput& s, const RadarMeasurement& m, std::int64_t now_ns, Track** track,
+                   AircraftLedger** ledger, AircraftTrack::Output* out) noexcept;
+  Track* find(std::uint32_t id) noexcept;
+  const Plan* plan_of(std::uint32_t id) const noexcept;
+  Track* create(std::uint32_t id, const RadarMeasurement& first, AircraftLedger* ledger, std::int64_t now_ns) noexcept;
+  AircraftLedger* find_ledger(std::uint32_t id) noexcept;
+  AircraftLedger* ledger_for(std::uint32_t id) noexcept;  //!< finds or takes one; nullptr when the table is full
+  //! silent: dropped after silence (counted), else retired by the radar.
+  void drop(Track& t, bool silent) noexcept;
+  void publish(Track& t, const AircraftTrack::Output& o, std::int64_t start_ns) noexcept;
+  void reject_plan(const PlanInput& p, const char* why) noexcept;
+  void emit(const Event& e) noexcept;
+
+  TrackerConfig config_;
+  CommandSink& sink_;
+  const Clock& clock_;
+  std::int64_t period_ns_;
+  std::int64_t deadline_ns_;
+  std::int64_t expire_ns_;
+
+  std::array<Track, kMaxAircraft> tracks_{};
+  std::array<Plan, kMaxAircraft> plans_{};
+  std::array<AircraftLedger, kMaxLedgers> ledgers_{};
+  AircraftLedger unattributed_{};  //!< samples of ids beyond kMaxLedgers
+
+  // Parameter hand-off: the status thread writes pending_ and sets the flag;
+  // the real-time thread copies it when the flag is set (try-lock box).
+  std::atomic<bool> pending_ready_{false};
+  std::atomic_flag pending_busy_ = ATOMIC_FLAG_INIT;
+  AircraftTrack::Params pending_{};
+  AircraftTrack::Params params_{};
+
+  boost::lockfree::spsc_queue<Event, boost::lockfree::capacity<4096>> events_;
+  boost::lockfree::spsc_queue<std::uint32_t, boost::lockfree::capacity<65536>> compute_ns_;
+  boost::lockfree::spsc_queue<std::uint32_t, boost::lockfree::capacity<65536>> age_ns_;
+  runtime::LatencyHistogram compute_hist_, age_hist_;  // status thread only
+  std::atomic<std::uint64_t> ticks_{0}, overruns_{0}, deadline_misses_{0}, lost_ticks_{0}, dropped_{0}, retired_{0},
+      write_failures_{0}, events_lost_{0}, plans_accepted_{0}, plans_rejected_{0};
+};
+
+}  // namespace als::tracker

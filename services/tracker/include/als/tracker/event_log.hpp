@@ -1,0 +1,24 @@
+#pragma once
+// The tracker's events in the log, throttled: at most kBurst messages of one
+// kind per status period; the rest are counted and summarised, so a stream
+// of bad samples cannot flood the log.
+
+#include <array>
+#include <cstdint>
+
+#include "als/tracker/core.hpp"
+
+namespace als::tracker {
+
+class EventLog {
+ public:
+  void log(const Event& e);
+  //! Reports what was suppressed in the period and starts a new one.
+  void end_period();
+
+ private:
+  static constexpr std::uint64_t kBurst = 5;
+  std::array<std::uint64_t, Event::kKinds> counts_{};
+};
+
+}  // namespace als::tracker

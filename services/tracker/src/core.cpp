@@ -1,0 +1,333 @@
+#include "als/tracker/core.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+
+#include "als/runtime/clock.hpp"
+
+namespace als::tracker {
+
+std::int64_t MonotonicClock::now_ns() const noexcept { return runtime::monotonic_ns(); }
+
+SampleLedger AircraftLedger::snapshot() const noexcept {
+  SampleLedger l;
+  l.received = received.load(std::memory_order_relaxed);
+  for (std::size_t k = 0; k < kSampleFates; ++k) l.by_fate[k] = by_fate[k].load(std::memory_order_relaxed);
+  return l;
+}
+
+TrackerCore::TrackerCore(const TrackerConfig& config, CommandSink& sink, const Clock& clock)
+    : config_(config),
+      sink_(sink),
+      clock_(clock),
+      period_ns_(to_ns(config.loop.loop.ground.dt_s)),
+      deadline_ns_(to_ns(config.loop.loop.ground.dt_s + config.timing.coast_margin_s)),
+      expire_ns_(to_ns(config.track.expire_after_s)),
+      params_(config.track_params()) {}
+
+void TrackerCore::set_pending_params(const AircraftTrack::Params& params) {
+  while (pending_busy_.test_and_set(std::memory_order_acquire)) {
+  }
+  pending_ = params;
+  pending_busy_.clear(std::memory_order_release);
+  pending_ready_.store(true, std::memory_order_release);
+}
+
+void TrackerCore::adopt_pending_params() noexcept {
+  // Without waiting: skip if the writer holds the box.
+  if (pending_ready_.load(std::memory_order_acquire) && !pending_busy_.test_and_set(std::memory_order_acquire)) {
+    params_ = pending_;
+    pending_ready_.store(false, std::memory_order_relaxed);
+    pending_busy_.clear(std::memory_order_release);
+  }
+}
+
+std::int64_t TrackerCore::next_wake_ns(std::int64_t now_ns, std::int64_t idle_ns) const noexcept {
+  std::int64_t wake = now_ns + idle_ns;
+  for (const auto& t : tracks_) {
+    if (!t.active || t.lockstep) continue;
+    if (config_.timing.coast_enabled) wake = std::min(wake, t.next_deadline_ns);
+    wake = std::min(wake, t.last_sample_ns + expire_ns_);
+  }
+  return wake;
+}
+
+const TrackerCore::Plan* TrackerCore::plan_of(std::uint32_t id) const noexcept {
+  for (const auto& p : plans_)
+    if (p.valid && p.input.aircraft_id == id) return &p;
+  return nullptr;
+}
+
+void TrackerCore::reject_plan(const PlanInput& p, const char* why) noexcept {
+  plans_rejected_.fetch_add(1, std::memory_order_relaxed);
+  Event e{Event::Kind::kPlanRejected, 0, p.aircraft_id, p.revision, 0.0, {}};
+  std::snprintf(e.text.data(), e.text.size(), "%s", why);
+  emit(e);
+}
+
+void TrackerCore::on_plan(const PlanInput& w) noexcept {
+  // A plan is not real-time data: validate() may throw here, and the reason
+  // goes to the log.
+  try {
+    w.reference.validate();
+  } catch (const std::exception& ex) {
+    reject_plan(w, ex.what());
+    return;
+  }
+  Plan* slot = const_cast<Plan*>(plan_of(w.aircraft_id));
+  if (slot == nullptr)
+    for (auto& p : plans_)
+      if (!p.valid) {
+        slot = &p;
+        break;
+      }
+  if (slot == nullptr) {
+    reject_plan(w, "the plan table is full (kMaxAircraft aircraft have plans)");
+    return;
+  }
+  *slot = Plan{true, w};
+  plans_accepted_.fetch_add(1, std::memory_order_relaxed);
+  emit({Event::Kind::kPlan, 0, w.aircraft_id, w.revision, w.reference.start_m, {}});
+  if (AircraftLedger* l = ledger_for(w.aircraft_id)) {
+    l->has_plan = true;
+    l->retired = false;  // a new plan after retirement: the aircraft is back in the approach
+  }
+  if (Track* t = find(w.aircraft_id)) {
+    t->track.set_plan(w.reference, w.epoch_seq);
+    t->lockstep = w.lockstep;
+  }
+}
+
+AircraftLedger* TrackerCore::find_ledger(std::uint32_t id) noexcept {
+  for (auto& l : ledgers_)
+    if (l.in_use.load(std::memory_order_relaxed) && l.aircraft_id.load(std::memory_order_relaxed) == id) return &l;
+  return nullptr;
+}
+
+AircraftLedger* TrackerCore::ledger_for(std::uint32_t id) noexcept {
+  if (AircraftLedger* l = find_ledger(id)) return l;
+  for (auto& l : ledgers_)
+    if (!l.in_use.load(std::memory_order_relaxed)) {
+      l.aircraft_id.store(id, std::memory_order_relaxed);
+      l.in_use.store(true, std::memory_order_release);
+      return &l;
+    }
+  return nullptr;
+}
+
+SampleFate TrackerCore::admit(const RadarInput& s, const RadarMeasurement& m, std::int64_t now_ns, Track** track,
+                              AircraftLedger** ledger, AircraftTrack::Output* out) noexcept {
+  // A ledger is taken for an id only when its sample would start a track:
+  // garbage under random ids cannot fill the table (it is counted as
+  // unattributed).
+  *track = find(s.aircraft_id);
+  *ledger = *track != nullptr ? (*track)->ledger : find_ledger(s.aircraft_id);
+  // Checks in order (aircraft_track.hpp); nothing reaches a filter before
+  // every one has passed.
+  const SampleFate checked = check_measurement(m, params_.validation);
+  if (checked != SampleFate::kUsed) return checked;
+  if (*track == nullptr) {
+    if (*ledger == nullptr && config_.accept_unknown) *ledger = ledger_for(s.aircraft_id);
+    if (*ledger != nullptr && (*ledger)->retired) return SampleFate::kRetired;
+    if (!config_.accept_unknown && (*ledger == nullptr || !(*ledger)->has_plan)) return SampleFate::kUnknownAircraft;
+    if (*ledger == nullptr || (*track = create(s.aircraft_id, m, *ledger, now_ns)) == nullptr)
+      return SampleFate::kTableFull;
+  }
+  return (*track)->track.on_sample(m, out);
+}
+
+void TrackerCore::on_sample(const RadarInput& s, std::int64_t now_ns) noexcept {
+  const std::int64_t start = clock_.now_ns();
+  age_ns_.push(static_cast<std::uint32_t>(std::clamp<std::int64_t>(s.age_ns, 0, 0xFFFFFFFF)));
+  const RadarMeasurement m{s.seq, s.altitude_m, s.range_m, to_s(s.age_ns)};
+  Track* track = nullptr;
+  AircraftLedger* ledger = nullptr;
+  AircraftTrack::Output out;
+  const SampleFate fate = admit(s, m, now_ns, &track, &ledger, &out);
+  (ledger != nullptr ? *ledger : unattributed_).count(fate);
+  if (is_rejection(fate))
+    emit({Event::Kind::kRejected, static_cast<std::uint8_t>(fate), s.aircraft_id, s.seq, s.altitude_m, {}});
+  if (fate != SampleFate::kUsed) return;
+  track->last_measured_at_ns = s.measured_at_ns;
+  track->last_sample_ns = start;
+  track->next_deadline_ns = start + deadline_ns_;
+  publish(*track, out, start);
+}
+
+void TrackerCore::on_retire(std::uint32_t id) noexcept {
+  retired_.fetch_add(1, std::memory_order_relaxed);
+  if (Track* t = find(id)) {
+    emit({Event::Kind::kTrackRetired, 0, id, t->track.status().last_used_seq, 0.0, {}});
+    drop(*t, false);
+  }
+  if (AircraftLedger* l = find_ledger(id)) {
+    l->retired = true;  // until a new plan for it arrives
+    l->has_plan = false;
+  }
+}
+
+TrackerCore::Track* TrackerCore::find(std::uint32_t id) noexcept {
+  for (auto& t : tracks_)
+    if (t.active && t.id == id) return &t;
+  return nullptr;
+}
+
+TrackerCore::Track* TrackerCore::create(std::uint32_t id, const RadarMeasurement& first, AircraftLedger* ledger,
+                                        std::int64_t now_ns) noexcept {
+  for (auto& t : tracks_) {
+    if (t.active) continue;
+    // params_ were validated at load or reload: no throw here.
+    t.track = AircraftTrack(params_);
+    t.track.start(first);
+    t.id = id;
+    t.active = true;
+    t.lockstep = false;
+    t.ledger = ledger;
+    t.last_state = TrackState::kAcquiring;
+    t.command_seq = 0;
+    t.last_sample_ns = now_ns;
+    t.next_deadline_ns = now_ns + deadline_ns_;
+    if (const Plan* p = plan_of(id)) {
+      t.track.set_plan(p->input.reference, p->input.epoch_seq);
+      t.lockstep = p->input.lockstep;
+    }
+    ledger->state.store(static_cast<int>(TrackState::kAcquiring), std::memory_order_relaxed);
+    ledger->state_since_ns.store(now_ns, std::memory_order_relaxed);
+    ledger->active.store(true, std::memory_order_release);
+    emit({Event::Kind::kTrackCreated, 0, id, first.seq, first.altitude_m, {}});
+    return &t;
+  }
+  return nullptr;
+}
+
+void TrackerCore::drop(Track& t, bool silent) noexcept {
+  Command last;
+  last.aircraft_id = t.id;
+  last.seq = ++t.command_seq;
+  last.state = TrackState::kLost;
+  if (!sink_.send_final(last)) write_failures_.fetch_add(1, std::memory_order_relaxed);
+  t.active = false;
+  t.ledger->state.store(static_cast<int>(TrackState::kLost), std::memory_order_relaxed);
+  t.ledger->active.store(false, std::memory_order_release);
+  if (silent) {
+    dropped_.fetch_add(1, std::memory_order_relaxed);
+    emit({Event::Kind::kTrackDropped, 0, t.id, t.track.status().last_used_seq, 0.0, {}});
+  }
+}
+
+void TrackerCore::publish(Track& t, const AircraftTrack::Output& o, std::int64_t start_ns) noexcept {
+  AircraftLedger& l = *t.ledger;
+  Command cmd;
+  cmd.aircraft_id = t.id;
+  cmd.seq = ++t.command_seq;
+  cmd.answers_seq = o.answers_seq;
+  cmd.answers_measured_at_ns = t.last_measured_at_ns;
+  cmd.pitch_cmd_rad = o.command.pitch_cmd_rad;
+  cmd.state = o.state;
+  cmd.reference_m = o.reference_m;
+  cmd.position_m = o.command.position_m;
+  cmd.error_m = o.command.error_m;
+  cmd.ze_m = o.command.ze_m;
+  cmd.error_rate_m_s = o.command.ze_rate_m_s;
+  cmd.error_acc_m_s2 = o.command.ze_acc_m_s2;
+  if (!sink_.send(cmd)) {
+    write_failures_.fetch_add(1, std::memory_order_relaxed);
+    emit({Event::Kind::kWriteFailed, 0, t.id, cmd.seq, 0.0, {}});
+  } else {
+    l.commands.fetch_add(1, std::memory_order_relaxed);
+  }
+  const auto& st = t.track.status();
+  if (o.state != t.last_state) {
+    const std::int64_t since = l.state_since_ns.load(std::memory_order_relaxed);
+    emit({Event::Kind::kStateChanged, static_cast<std::uint8_t>(o.state), t.id, o.slot, to_s(start_ns - since), {}});
+    l.state_since_ns.store(start_ns, std::memory_order_relaxed);
+    t.last_state = o.state;
+  }
+  l.state.store(static_cast<int>(o.state), std::memory_order_relaxed);
+  l.transitions.store(st.transitions, std::memory_order_relaxed);
+  l.reacquisitions.store(st.reacquisitions, std::memory_order_relaxed);
+  l.last_seq.store(st.last_used_seq, std::memory_order_relaxed);
+  l.last_cmd_rad.store(cmd.pitch_cmd_rad, std::memory_order_relaxed);
+  ticks_.fetch_add(1, std::memory_order_relaxed);
+  const std::int64_t compute = clock_.now_ns() - start_ns;
+  if (compute > period_ns_) {
+    overruns_.fetch_add(1, std::memory_order_relaxed);
+    emit({Event::Kind::kOverrun, 0, t.id, cmd.seq, static_cast<double>(compute), {}});
+  }
+  compute_ns_.push(static_cast<std::uint32_t>(std::clamp<std::int64_t>(compute, 0, 0xFFFFFFFF)));
+}
+
+void TrackerCore::coast_due(std::int64_t now_ns) noexcept {
+  for (auto& t : tracks_) {
+    // A lockstep radar waits for us: its slots are released by its samples
+    // only, and a skipped one is coasted when the next sample shows it.
+    if (!t.active || t.lockstep) continue;
+    // Several deadlines may have passed (a stalled process): one tick each,
+    // so the filters' time stays the radar's.
+    while (config_.timing.coast_enabled && now_ns >= t.next_deadline_ns && !t.track.expired()) {
+      const std::int64_t start = clock_.now_ns();
+      const auto o = t.track.coast();
+      if (o.state == TrackState::kLost) {
+        lost_ticks_.fetch_add(1, std::memory_order_relaxed);
+        t.ledger->lost_ticks.fetch_add(1, std::memory_order_relaxed);
+      } else {
+        deadline_misses_.fetch_add(1, std::memory_order_relaxed);
+        t.ledger->coasted.fetch_add(1, std::memory_order_relaxed);
+      }
+      t.next_deadline_ns += period_ns_;
+      publish(t, o, start);
+    }
+    if (t.track.expired() || now_ns - t.last_sample_ns >= expire_ns_) drop(t, true);
+  }
+}
+
+void TrackerCore::emit(const Event& e) noexcept {
+  if (!events_.push(e)) events_lost_.fetch_add(1, std::memory_order_relaxed);
+}
+
+void TrackerCore::drain_events(const std::function<void(const Event&)>& sink) { events_.consume_all(sink); }
+
+TrackerCore::PeriodTiming TrackerCore::drain_timing() {
+  PeriodTiming p;
+  compute_ns_.consume_all([&](std::uint32_t v) {
+    p.compute_ns.push_back(v);
+    compute_hist_.record(v);
+  });
+  age_ns_.consume_all([&](std::uint32_t v) {
+    p.age_ns.push_back(v);
+    age_hist_.record(v);
+  });
+  return p;
+}
+
+std::size_t TrackerCore::active_tracks() const noexcept {
+  std::size_t n = 0;
+  for (const auto& l : ledgers_) n += l.active.load(std::memory_order_relaxed) ? 1U : 0U;
+  return n;
+}
+
+TrackerCore::Totals TrackerCore::totals() const {
+  Totals t{};
+  t.ticks = ticks_.load();
+  t.overruns = overruns_.load();
+  t.deadline_misses = deadline_misses_.load();
+  t.dropped = dropped_.load();
+  t.retired = retired_.load();
+  t.write_failures = write_failures_.load();
+  t.lost_ticks = lost_ticks_.load();
+  t.events_lost = events_lost_.load();
+  t.plans_accepted = plans_accepted_.load();
+  t.plans_rejected = plans_rejected_.load();
+  auto add = [&](const AircraftLedger& l) {
+    const auto x = l.snapshot();
+    t.samples.received += x.received;
+    for (std::size_t k = 0; k < kSampleFates; ++k) t.samples.by_fate[k] += x.by_fate[k];
+  };
+  for (const auto& l : ledgers_)
+    if (l.in_use.load(std::memory_order_acquire)) add(l);
+  add(unattributed_);
+  return t;
+}
+
+}  // namespace als::tracker

@@ -1,0 +1,251 @@
+#include "als/tracker/daemon.hpp"
+
+#include <pthread.h>
+#include <sched.h>
+#include <systemd/sd-daemon.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <functional>
+#include <thread>
+
+#include <boost/asio.hpp>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "als/io/text_file.hpp"
+#include "als/runtime/realtime.hpp"
+#include "als/tracker/dds_tracker.hpp"
+#include "als/tracker/event_log.hpp"
+
+namespace als::tracker {
+namespace {
+
+using Timer = boost::asio::steady_timer;
+using ErrorCode = boost::system::error_code;
+
+std::chrono::steady_clock::duration seconds(double s) {
+  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s));
+}
+
+// What a reload cannot apply to a running tracker, named key by key.
+std::vector<std::string> needs_restart(const TrackerConfig& running, const TrackerConfig& fresh) {
+  std::vector<std::string> keys;
+  auto diff = [&](bool changed, const char* key) {
+    if (changed) keys.emplace_back(key);
+  };
+  diff(running.dds.domain_id != fresh.dds.domain_id, "dds.domain_id");
+  diff(running.dds.radar_reliable != fresh.dds.radar_reliable, "dds.radar_reliable");
+  diff(running.dds.peer_lease_s != fresh.dds.peer_lease_s, "dds.peer_lease_s");
+  diff(running.dds.offered_lease_s != fresh.dds.offered_lease_s, "dds.offered_lease_s");
+  diff(running.dds.ownership_strength != fresh.dds.ownership_strength, "dds.ownership_strength");
+  diff(running.realtime.fifo_priority != fresh.realtime.fifo_priority, "realtime.fifo_priority");
+  diff(running.realtime.lock_memory != fresh.realtime.lock_memory, "realtime.lock_memory");
+  diff(running.realtime.cpu != fresh.realtime.cpu, "realtime.cpu");
+  diff(running.daemon.id != fresh.daemon.id, "daemon.id");
+  diff(running.daemon.status_period_s != fresh.daemon.status_period_s, "daemon.status_period_s");
+  diff(running.loop.loop.ground.dt_s != fresh.loop.loop.ground.dt_s, "loop.dt_s");
+  diff(running.timing.coast_enabled != fresh.timing.coast_enabled, "timing.coast_enabled");
+  diff(running.timing.coast_margin_s != fresh.timing.coast_margin_s, "timing.coast_margin_s");
+  diff(running.track.expire_after_s != fresh.track.expire_after_s, "track.expire_after_s");
+  diff(running.accept_unknown != fresh.accept_unknown, "validation.accept_unknown");
+  return keys;
+}
+
+nlohmann::json ledger_json(const SampleLedger& l) {
+  nlohmann::json j = {{"received", l.received}, {"rejected", l.rejected()}, {"balanced", l.balanced()}};
+  for (std::size_t k = 0; k < kSampleFates; ++k) j["by_fate"][std::string(to_string(static_cast<SampleFate>(k)))] = l.by_fate[k];
+  return j;
+}
+
+void write_timing_json(const TrackerCore& core, const std::string& path) {
+  const auto t = core.totals();
+  nlohmann::json j = {{"ticks", t.ticks},
+                      {"overruns", t.overruns},
+                      {"deadline_misses", t.deadline_misses},
+                      {"lost_ticks", t.lost_ticks},
+                      {"tracks_dropped", t.dropped},
+                      {"tracks_retired", t.retired},
+                      {"plans_accepted", t.plans_accepted},
+                      {"plans_rejected", t.plans_rejected},
+                      {"samples_received", t.samples.received},
+                      {"samples_used", t.samples.of(SampleFate::kUsed)},
+                      {"samples_rejected", t.samples.rejected()},
+                      {"samples", ledger_json(t.samples)},
+                      {"tick_compute", core.compute_histogram().percentiles().to_json()},
+                      {"sample_age", core.age_histogram().percentiles().to_json()}};
+  j["aircraft"] = nlohmann::json::array();
+  for (const auto& l : core.ledgers()) {
+    if (!l.in_use.load()) continue;
+    auto a = ledger_json(l.snapshot());
+    a["aircraft_id"] = l.aircraft_id.load();
+    a["commands"] = l.commands.load();
+    a["coasted_ticks"] = l.coasted.load();
+    a["lost_ticks"] = l.lost_ticks.load();
+    a["transitions"] = l.transitions.load();
+    a["reacquisitions"] = l.reacquisitions.load();
+    j["aircraft"].push_back(a);
+  }
+  j["unattributed"] = ledger_json(core.unattributed().snapshot());
+  io::write_text_file(path, j.dump(2) + "\n");
+}
+
+void log_summary(const TrackerCore& core) {
+  const auto t = core.totals();
+  std::string fates;
+  for (std::size_t k = 2; k < kSampleFates; ++k)
+    fates += (k > 2 ? ", " : "") + std::string(to_string(static_cast<SampleFate>(k))) + " " +
+             std::to_string(t.samples.by_fate[k]);
+  spdlog::info(
+      "stopped: {} ticks, {} overruns, {} coasting ticks, {} lost ticks; samples received {} = used {} + "
+      "superseded {} + rejected {} ({}){}; tracks dropped {}, retired {}; plans accepted {}, rejected {}; "
+      "write failures {}, log events lost {}",
+      t.ticks, t.overruns, t.deadline_misses, t.lost_ticks, t.samples.received, t.samples.of(SampleFate::kUsed),
+      t.samples.of(SampleFate::kSuperseded), t.samples.rejected(), fates, t.samples.balanced() ? "" : " UNBALANCED",
+      t.dropped, t.retired, t.plans_accepted, t.plans_rejected, t.write_failures, t.events_lost);
+  spdlog::info("tick compute: {}", core.compute_histogram().percentiles().to_string());
+  spdlog::info("sample age at tick start: {}", core.age_histogram().percentiles().to_string());
+}
+
+}  // namespace
+
+int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
+  spdlog::set_level(spdlog::level::from_str(config.daemon.log_level));
+  if (!std::getenv("CYCLONEDDS_URI"))
+    spdlog::warn("CYCLONEDDS_URI is not set: Cyclone DDS picks its default interface and multicasts discovery "
+                 "on it; set it to deploy/dds/cyclonedds-loopback.xml for a single host");
+
+  // Memory locking and SCHED_FIFO before the participant exists, so Cyclone's
+  // receive threads (on the data path) inherit the policy; the Asio thread is
+  // put back to SCHED_OTHER below; the CPU pin is for the real-time thread only.
+  auto rt_process = config.realtime;
+  rt_process.cpu = -1;
+  for (const auto& w : runtime::apply_realtime(rt_process)) spdlog::warn("{}", w);
+
+  try {
+    dds::Participant participant(static_cast<dds_domainid_t>(config.dds.domain_id),
+                                 [](const std::string& m) { spdlog::warn("DDS: {}", m); });
+    Tracker tracker(config, participant);
+    TrackerCore& core = tracker.core();
+
+    boost::asio::io_context io;
+    boost::asio::signal_set signals(io, SIGINT, SIGTERM, SIGHUP);
+    Timer status_timer(io), event_timer(io), watchdog_timer(io);
+    EventLog events;
+    std::uint32_t deadline_misses_seen = 0;
+    const auto status_period = seconds(config.daemon.status_period_s);
+    const auto event_period = seconds(config.loop.loop.ground.dt_s);
+
+    // systemd watchdog: ping at half the interval, and only while the
+    // real-time loop's heartbeat moves (a stuck loop gets the daemon restarted).
+    std::uint64_t watchdog_us = 0;
+    const bool watchdog = sd_watchdog_enabled(0, &watchdog_us) > 0 && watchdog_us > 0;
+    std::uint64_t last_beat = 0;
+    std::function<void(const ErrorCode&)> on_watchdog = [&](const ErrorCode& ec) {
+      if (ec) return;
+      const auto beat = tracker.heartbeat();
+      if (beat != last_beat) sd_notify(0, "WATCHDOG=1");
+      last_beat = beat;
+      watchdog_timer.expires_after(std::chrono::microseconds(watchdog_us / 2));
+      watchdog_timer.async_wait(on_watchdog);
+    };
+    if (watchdog) {
+      watchdog_timer.expires_after(std::chrono::microseconds(watchdog_us / 2));
+      watchdog_timer.async_wait(on_watchdog);
+    }
+
+    std::function<void(const ErrorCode&, int)> on_signal = [&](const ErrorCode& ec, int sig) {
+      if (ec) return;
+      if (sig == SIGHUP) {
+        try {
+          auto fresh = load_tracker_config(options.config_path, options.overrides);
+          for (const auto& key : needs_restart(config, fresh))
+            spdlog::warn("SIGHUP: {} changed: it takes a restart, the running value stays", key);
+          spdlog::set_level(spdlog::level::from_str(fresh.daemon.log_level));
+          core.set_pending_params(fresh.track_params());
+          spdlog::info("SIGHUP: configuration reloaded (log level {}; new tracks take the new parameters)",
+                       fresh.daemon.log_level);
+        } catch (const std::exception& e) {
+          spdlog::error("SIGHUP: reload failed, keeping the running configuration: {}", e.what());
+        }
+        signals.async_wait(on_signal);
+        return;
+      }
+      spdlog::info("signal {}: stopping", sig);
+      sd_notify(0, "STOPPING=1");
+      tracker.request_stop();
+      status_timer.cancel();
+      event_timer.cancel();
+      watchdog_timer.cancel();
+      signals.cancel();
+    };
+    signals.async_wait(on_signal);
+
+    // Events reach the log within a period of the real-time thread's making them.
+    std::function<void(const ErrorCode&)> on_events = [&](const ErrorCode& ec) {
+      if (ec) return;
+      core.drain_events([&](const Event& e) { events.log(e); });
+      event_timer.expires_after(event_period);
+      event_timer.async_wait(on_events);
+    };
+    event_timer.expires_after(event_period);
+    event_timer.async_wait(on_events);
+
+    std::function<void(const ErrorCode&)> on_status = [&](const ErrorCode& ec) {
+      if (ec) return;
+      if (const auto missed = tracker.radar_deadline_misses(); missed > deadline_misses_seen) {
+        spdlog::warn("radar silent past its DDS deadline ({} s): {} time(s) so far", 3 * config.loop.loop.ground.dt_s,
+                     missed);
+        deadline_misses_seen = missed;
+      }
+      if (const auto peers = tracker.poll_peer_status())
+        spdlog::log(peers->first < peers->second ? spdlog::level::warn : spdlog::level::info,
+                    "radar writers alive: {} (was {}; DDS liveliness, lease {} s)", peers->first, peers->second,
+                    config.dds.peer_lease_s);
+      core.drain_events([&](const Event& e) { events.log(e); });
+      events.end_period();
+      const auto s = tracker.publish_status();
+      sd_notifyf(0, "STATUS=%zu aircraft, %llu ticks, %llu overruns, %llu deadline misses", core.active_tracks(),
+                 static_cast<unsigned long long>(s.ticks), static_cast<unsigned long long>(s.overruns),
+                 static_cast<unsigned long long>(s.deadline_misses));
+      spdlog::debug("status: {} ticks, {} overruns, {} deadline misses, tick compute p50 {} ns p99 {} ns", s.ticks,
+                    s.overruns, s.deadline_misses, s.tick_compute_p50_ns, s.tick_compute_p99_ns);
+      status_timer.expires_after(status_period);
+      status_timer.async_wait(on_status);
+    };
+    status_timer.expires_after(status_period);
+    status_timer.async_wait(on_status);
+
+    std::thread io_thread([&] { io.run(); });
+    if (config.realtime.fifo_priority > 0) {
+      sched_param normal{};
+      pthread_setschedparam(io_thread.native_handle(), SCHED_OTHER, &normal);
+    }
+    if (config.realtime.cpu >= 0) {
+      runtime::RealtimeSettings pin;
+      pin.cpu = config.realtime.cpu;
+      for (const auto& w : runtime::apply_realtime(pin)) spdlog::warn("{}", w);
+    }
+    sd_notifyf(0, "READY=1\nSTATUS=running on DDS domain %llu, dt %g s",
+               static_cast<unsigned long long>(config.dds.domain_id), config.loop.loop.ground.dt_s);
+    spdlog::info("running on DDS domain {}: Δt {} s, noise filter {}, coasting {}", config.dds.domain_id,
+                 config.loop.loop.ground.dt_s, config.loop.loop.ground.noise_filter_enabled ? "on" : "off",
+                 config.timing.coast_enabled ? "on" : "off");
+    tracker.run();
+    io.stop();
+    io_thread.join();
+
+    core.drain_events([&](const Event& e) { events.log(e); });
+    events.end_period();
+    tracker.publish_status();
+    log_summary(core);
+    if (!config.daemon.timing_json.empty()) write_timing_json(core, config.daemon.timing_json);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  spdlog::shutdown();
+  return 0;
+}
+
+}  // namespace als::tracker

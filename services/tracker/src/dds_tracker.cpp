@@ -1,0 +1,212 @@
+#include "als/tracker/dds_tracker.hpp"
+
+#include <vector>
+
+#include "als/runtime/clock.hpp"
+#include "als/runtime/wire_plan.hpp"
+
+namespace als::tracker {
+namespace {
+
+constexpr dds_attach_t kStopToken = 1;
+constexpr dds_attach_t kRadarToken = 2;
+constexpr dds_attach_t kPlanToken = 3;
+// With no track to coast, the loop still wakes this often to pick up
+// parameter hand-offs.
+constexpr std::int64_t kIdleWakeNs = to_ns(0.1);
+
+}  // namespace
+
+als_wire_TrackState to_wire(TrackState s) noexcept {
+  switch (s) {
+    case TrackState::kAcquiring: return als_wire_TRACK_ACQUIRING;
+    case TrackState::kTracking: return als_wire_TRACK_TRACKING;
+    case TrackState::kCoasting: return als_wire_TRACK_COASTING;
+    case TrackState::kLost: return als_wire_TRACK_LOST;
+  }
+  return als_wire_TRACK_LOST;
+}
+
+als_wire_PitchCommand to_wire(const Command& c) noexcept {
+  als_wire_PitchCommand w{};
+  w.aircraft_id = c.aircraft_id;
+  w.seq = c.seq;
+  w.answers_seq = c.answers_seq;
+  w.answers_measured_at_ns = c.answers_measured_at_ns;
+  w.pitch_cmd_rad = c.pitch_cmd_rad;
+  w.state = to_wire(c.state);
+  w.reference_m = c.reference_m;
+  w.position_m = c.position_m;
+  w.error_m = c.error_m;
+  w.ze_m = c.ze_m;
+  w.error_rate_m_s = c.error_rate_m_s;
+  w.error_acc_m_s2 = c.error_acc_m_s2;
+  return w;
+}
+
+bool DdsCommandSink::send(const Command& c) noexcept { return writer_.write(to_wire(c)) >= 0; }
+bool DdsCommandSink::send_final(const Command& c) noexcept { return writer_.write_then_dispose(to_wire(c)) >= 0; }
+
+Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participant)
+    : config_(config),
+      topics_(participant, config.dds.radar_reliable),
+      radar_reader_(participant, topics_.radar,
+                    dds::with_requested_lease(dds::radar_qos(config.dds.radar_reliable), config.dds.peer_lease_s,
+                                              config.loop.loop.ground.dt_s)),
+      plan_reader_(participant, topics_.plan, dds::plan_qos()),
+      command_writer_(participant, topics_.command,
+                      dds::command_writer_qos(config.loop.loop.ground.dt_s, config.dds.offered_lease_s,
+                                              static_cast<std::int32_t>(config.dds.ownership_strength))),
+      status_writer_(participant, topics_.status, dds::status_qos()),
+      stop_(participant),
+      radar_ready_(radar_reader_),
+      plan_ready_(plan_reader_),
+      waitset_(participant),
+      sink_(command_writer_),
+      core_(config, sink_, clock_) {
+  waitset_.attach(stop_, kStopToken);
+  waitset_.attach(radar_ready_, kRadarToken);
+  waitset_.attach(plan_ready_, kPlanToken);
+}
+
+void Tracker::request_stop() noexcept {
+  stopping_.store(true);
+  stop_.trigger();
+}
+
+void Tracker::run() {
+  std::array<dds_attach_t, 4> triggered{};
+  while (!stopping_.load(std::memory_order_relaxed)) {
+    core_.adopt_pending_params();
+    heartbeat_.fetch_add(1, std::memory_order_relaxed);
+    std::int64_t now = clock_.now_ns();
+    waitset_.wait(core_.next_wake_ns(now, kIdleWakeNs) - now, triggered);
+    if (stop_.triggered()) break;
+    now = clock_.now_ns();
+    take_plans();  // before samples: a plan acknowledged before sample 0 applies to it
+    take_samples(now);
+    core_.coast_due(clock_.now_ns());
+  }
+}
+
+void Tracker::take_plans() {
+  std::array<als_wire_ApproachPlan, 8> plans{};
+  std::array<dds_sample_info_t, 8> infos{};
+  for (;;) {
+    const std::size_t n = plan_reader_.take(plans, infos);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!infos[i].valid_data) continue;
+      const auto& w = plans[i];
+      core_.on_plan({w.aircraft_id, w.revision, w.epoch_seq, runtime::from_wire(w), w.lockstep});
+    }
+    if (n < plans.size()) break;
+  }
+}
+
+void Tracker::take_samples(std::int64_t now_ns) {
+  for (;;) {
+    const std::size_t n = radar_reader_.take(samples_, infos_);
+    for (std::size_t i = 0; i < n; ++i) {
+      // The radar retires an aircraft's track by disposing its instance:
+      // with writedispose the sample carries data (the key, not a
+      // measurement); with a plain dispose (as some vendors send it) it is a
+      // key-only, invalid-data sample. Either way the key is filled in.
+      //
+      // The instance state is the instance's, not the sample's: samples
+      // written before the dispose and taken in the same batch say DISPOSED
+      // too. The dispose is the instance's last sample in the batch; the ones
+      // before it are data, and are accounted for like any other.
+      const auto& s = samples_[i];
+      if (infos_[i].instance_state == DDS_IST_NOT_ALIVE_DISPOSED) {
+        bool later = false;
+        for (std::size_t j = i + 1; j < n && !later; ++j) later = samples_[j].aircraft_id == s.aircraft_id;
+        if (!later) {
+          core_.on_retire(s.aircraft_id);
+          continue;
+        }
+      }
+      if (!infos_[i].valid_data) continue;
+      // Age at arrival: from the writer's DDS source timestamp to now, both
+      // CLOCK_REALTIME. On one host a true age (transport and queueing);
+      // across hosts it includes their clock offset. (The round trip needs no
+      // clock agreement: the sim measures it on its own clock.)
+      const std::int64_t age = dds_time() - infos_[i].source_timestamp;
+      core_.on_sample({s.aircraft_id, s.seq, s.measured_at_ns, s.altitude_m, s.range_m, age}, now_ns);
+    }
+    if (n < samples_.size()) break;
+  }
+}
+
+als_wire_TrackerStatus Tracker::publish_status() {
+  auto timing = core_.drain_timing();
+  const auto p = runtime::percentiles(std::move(timing.compute_ns));
+  const auto pa = runtime::percentiles(std::move(timing.age_ns));
+  // Live tracks first, then the aircraft accounted for without one, up to
+  // the sequence's bound.
+  std::vector<als_wire_AircraftStatus> aircraft;
+  const std::int64_t now = clock_.now_ns();
+  for (bool live : {true, false})
+    for (const auto& l : core_.ledgers()) {
+      if (!l.in_use.load(std::memory_order_acquire) || l.active.load(std::memory_order_acquire) != live) continue;
+      if (aircraft.size() == kMaxAircraft) break;
+      const auto ledger = l.snapshot();
+      als_wire_AircraftStatus a{};
+      a.aircraft_id = l.aircraft_id.load(std::memory_order_relaxed);
+      a.state = to_wire(static_cast<TrackState>(l.state.load(std::memory_order_relaxed)));
+      a.time_in_state_s = to_s(now - l.state_since_ns.load(std::memory_order_relaxed));
+      a.transitions = l.transitions.load(std::memory_order_relaxed);
+      a.reacquisitions = l.reacquisitions.load(std::memory_order_relaxed);
+      a.samples_received = ledger.received;
+      a.samples_used = ledger.of(SampleFate::kUsed);
+      a.samples_superseded = ledger.of(SampleFate::kSuperseded);
+      a.samples_rejected = ledger.rejected();
+      for (std::size_t k = 0; k < kSampleFates; ++k) a.samples_by_fate[k] = ledger.by_fate[k];
+      a.commands_sent = l.commands.load(std::memory_order_relaxed);
+      a.coasted_ticks = l.coasted.load(std::memory_order_relaxed);
+      a.lost_ticks = l.lost_ticks.load(std::memory_order_relaxed);
+      a.last_seq = l.last_seq.load(std::memory_order_relaxed);
+      a.last_pitch_cmd_rad = l.last_cmd_rad.load(std::memory_order_relaxed);
+      aircraft.push_back(a);
+    }
+  const auto t = core_.totals();
+  als_wire_TrackerStatus s{};
+  s.tracker_id = static_cast<std::uint32_t>(config_.daemon.id);
+  s.stamp_ns = now;
+  s.ticks = t.ticks;
+  s.overruns = t.overruns;
+  s.deadline_misses = t.deadline_misses;
+  s.samples_received = t.samples.received;
+  s.samples_used = t.samples.of(SampleFate::kUsed);
+  s.samples_superseded = t.samples.of(SampleFate::kSuperseded);
+  s.samples_rejected = t.samples.rejected();
+  s.aircraft_dropped = t.dropped;
+  s.tick_compute_p50_ns = static_cast<std::uint32_t>(p.p50_ns);
+  s.tick_compute_p99_ns = static_cast<std::uint32_t>(p.p99_ns);
+  s.tick_compute_max_ns = static_cast<std::uint32_t>(p.max_ns);
+  s.sample_age_p50_ns = static_cast<std::uint32_t>(pa.p50_ns);
+  s.sample_age_p99_ns = static_cast<std::uint32_t>(pa.p99_ns);
+  s.sample_age_max_ns = static_cast<std::uint32_t>(pa.max_ns);
+  s.aircraft._buffer = aircraft.data();
+  s.aircraft._length = static_cast<std::uint32_t>(aircraft.size());
+  s.aircraft._maximum = s.aircraft._length;
+  s.aircraft._release = false;
+  status_writer_.write(s);
+  s.aircraft._buffer = nullptr;  // the vector owned it; the returned copy carries no sequence
+  s.aircraft._length = s.aircraft._maximum = 0;
+  return s;
+}
+
+std::uint32_t Tracker::radar_deadline_misses() const noexcept {
+  return config_.dds.peer_lease_s > 0.0 ? radar_reader_.deadline_misses() : 0;
+}
+
+std::optional<std::pair<std::uint32_t, std::uint32_t>> Tracker::poll_peer_status() {
+  if (config_.dds.peer_lease_s <= 0.0) return std::nullopt;
+  const auto live = radar_reader_.liveliness();
+  if (!live || live->alive == radar_writers_alive_) return std::nullopt;
+  const std::pair<std::uint32_t, std::uint32_t> change{live->alive, radar_writers_alive_};
+  radar_writers_alive_ = live->alive;
+  return change;
+}
+
+}  // namespace als::tracker

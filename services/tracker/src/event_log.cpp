@@ -1,0 +1,55 @@
+#include "als/tracker/event_log.hpp"
+
+#include <spdlog/spdlog.h>
+
+namespace als::tracker {
+
+void EventLog::log(const Event& e) {
+  auto& slot = counts_[static_cast<std::size_t>(e.kind)];
+  if (++slot > kBurst) return;
+  switch (e.kind) {
+    case Event::Kind::kTrackCreated:
+      spdlog::info("aircraft {}: track created at {:.2f} m", e.aircraft_id, e.value);
+      break;
+    case Event::Kind::kTrackDropped:
+      spdlog::warn("aircraft {}: track dropped after silence (last seq {})", e.aircraft_id, e.seq);
+      break;
+    case Event::Kind::kRejected:
+      spdlog::warn("aircraft {}: sample {} rejected ({}), altitude {}", e.aircraft_id, e.seq,
+                   to_string(static_cast<SampleFate>(e.detail)), e.value);
+      break;
+    case Event::Kind::kStateChanged: {
+      const auto s = static_cast<TrackState>(e.detail);
+      const auto level = s == TrackState::kTracking ? spdlog::level::info : spdlog::level::warn;
+      spdlog::log(level, "aircraft {}: {} at radar slot {} (after {:.3f} s in the previous state)", e.aircraft_id,
+                  to_string(s), e.seq, e.value);
+      break;
+    }
+    case Event::Kind::kWriteFailed:
+      spdlog::error("aircraft {}: writing command {} failed", e.aircraft_id, e.seq);
+      break;
+    case Event::Kind::kOverrun:
+      spdlog::warn("aircraft {}: tick overran the period ({:.1f} us)", e.aircraft_id, e.value / 1e3);
+      break;
+    case Event::Kind::kTrackRetired:
+      spdlog::info("aircraft {}: track retired by the radar (last seq {})", e.aircraft_id, e.seq);
+      break;
+    case Event::Kind::kPlan:
+      spdlog::info("aircraft {}: approach plan revision {}", e.aircraft_id, e.seq);
+      break;
+    case Event::Kind::kPlanRejected:
+      spdlog::error("aircraft {}: approach plan revision {} rejected: {}", e.aircraft_id, e.seq, e.text.data());
+      break;
+  }
+}
+
+void EventLog::end_period() {
+  static constexpr const char* kNames[Event::kKinds] = {"track created", "track dropped", "sample rejected",
+                                                        "state changed", "write failed",  "overrun",
+                                                        "plan",          "track retired", "plan rejected"};
+  for (std::size_t k = 0; k < counts_.size(); ++k)
+    if (counts_[k] > kBurst) spdlog::warn("{} more '{}' log messages suppressed", counts_[k] - kBurst, kNames[k]);
+  counts_.fill(0);
+}
+
+}  // namespace als::tracker

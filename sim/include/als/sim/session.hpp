@@ -1,0 +1,56 @@
+#pragma once
+// The simulator's side of the wire: the radar and plan writers, the command
+// reader, and what it asks of DDS (the tracker's discovery, acks, its
+// writers' liveliness and deadlines).
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "als.h"
+#include "als_dds/topics.hpp"
+#include "als/sim/config.hpp"
+
+namespace als::sim {
+
+class Session {
+ public:
+  explicit Session(const SimConfig& c);
+
+  //! Until a tracker matches every endpoint; throws after
+  //! sim.discovery_timeout_s or when stop becomes true.
+  void wait_for_tracker(const std::atomic<bool>& stop);
+  //! Publishes the plans and waits until the tracker acknowledged them.
+  void publish_plans(std::span<const als_wire_ApproachPlan> plans);
+  //! Writes one radar sample with its source timestamp; throws on failure.
+  void send(const als_wire_RadarSample& s, dds_time_t stamp);
+  //! Retires every radar instance, as a radar does when its tracks end.
+  void retire(std::span<const std::uint32_t> aircraft_ids, std::uint64_t seq);
+  //! Takes up to commands.size() commands.
+  std::size_t take(std::span<als_wire_PitchCommand> commands, std::span<dds_sample_info_t> infos) noexcept {
+    return command_reader_.take(commands, infos);
+  }
+  //! Waits for commands or timeout_ns.
+  void wait(std::int64_t timeout_ns);
+
+  //! DDS liveliness of the trackers' command writers (dds.peer_lease_s > 0),
+  //! polled every period: returns the writers lost since the last poll.
+  std::uint32_t poll_tracker_liveliness();
+  std::uint64_t trackers_lost() const noexcept { return trackers_lost_; }
+  //! Command instances silent past the requested deadline (DDS).
+  std::uint64_t tracker_deadline_misses() const noexcept { return tracker_deadline_misses_; }
+
+ private:
+  SimConfig c_;
+  dds::Participant participant_;
+  dds::Topics topics_;
+  dds::Writer<als_wire_RadarSample> radar_writer_;
+  dds::Writer<als_wire_ApproachPlan> plan_writer_;
+  dds::Reader<als_wire_PitchCommand> command_reader_;
+  dds::ReadCondition commands_ready_;
+  dds::WaitSet waitset_;
+  std::uint64_t trackers_lost_{0};
+  std::uint64_t tracker_deadline_misses_{0};
+};
+
+}  // namespace als::sim

@@ -1,0 +1,93 @@
+#pragma once
+// The plant simulator: one or more aircraft (libals' SimulatedAircraft: the
+// AircraftModel, turbulence and radar noise) whose radar samples go to the
+// tracker and whose pitch commands come back over the Session.
+//
+//   lockstep (lockstep.cpp): publish sample n, wait for the command that
+//   answers it, integrate one Δt, repeat. Deterministic and faster than real
+//   time; with the same scenario, seed and config it equals `als-study
+//   simulate`, however slow the machine (the plans tell the tracker to
+//   release ticks by samples only).
+//
+//   real time (realtime.cpp): the radar publishes at 1/Δt on absolute
+//   deadlines; a command takes effect when it arrives (the RK4 interval is
+//   split at the arrival instant); the sim never waits for the tracker.
+
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+#include "als/io/csv_writer.hpp"
+#include "als/loop/closed_loop.hpp"
+#include "als/sim/command_ledger.hpp"
+#include "als/sim/config.hpp"
+#include "als/sim/fault_schedule.hpp"
+#include "als/sim/session.hpp"
+#include "als/sim/summary.hpp"
+
+namespace als::sim {
+
+//! Aircraft k (0-based) flies its own variant of the scenario: its own seed
+//! (seed + k) and a reference scaled by k + 1, so each has its own target.
+ScenarioParams for_aircraft(ScenarioParams s, std::uint64_t k);
+
+class Simulator {
+ public:
+  //! stop: set from a signal handler; the runs return at the next sample.
+  Simulator(const SimConfig& c, const ProcessFaults& faults, const std::atomic<bool>& stop);
+
+  //! Discovery, then (sim.plans) the plans, acknowledged.
+  void connect();
+  //! Runs samples samples in the configured mode, rows to csv when given.
+  void run(std::uint64_t samples, io::CsvWriter* csv);
+  //! Retires every radar instance, as a radar does when a track ends.
+  void retire();
+  Summary summary() const;
+
+ private:
+  struct Aircraft {
+    Aircraft(std::uint32_t id_, SimulatedAircraft world_, ScenarioParams settings_, FaultSchedule faults_)
+        : id(id_), world(std::move(world_)), settings(settings_), faults(std::move(faults_)) {}
+    std::uint32_t id;
+    SimulatedAircraft world;
+    ScenarioParams settings;
+    FaultSchedule faults;
+    CommandLedger commands{};
+    SimulatedAircraft::Measurement m{};  //!< the sample in flight
+    std::int64_t published_ns{0};        //!< when sample m.n left, sim clock
+    double cmd_rad{0.0};                 //!< the command being flown
+    double flown_s{0.0};                 //!< time of the current interval already integrated [s]
+    std::vector<double> altitude{}, tracking_error{};
+    std::uint64_t messages_sent{0};      //!< radar samples written, duplicates included
+    std::uint64_t nonfinite_messages{0}, outlier_messages{0}, finite_duplicates{0};
+  };
+
+  void run_lockstep(std::uint64_t samples);
+  void run_realtime(std::uint64_t samples);
+  //! Sample n of every aircraft: measure (step 1), inject the radar's faults,
+  //! publish, start the interval.
+  void publish_samples(std::uint64_t n);
+  void send(Aircraft& a, const als_wire_RadarSample& s, dds_time_t stamp);
+  //! Held-back samples due now; the next due time [ns] (INT64_MAX: none).
+  std::int64_t send_due(Aircraft& a, std::uint64_t slot, std::int64_t now_ns);
+  //! Takes every pending command; in real time the newest acts at its
+  //! arrival instant, in lockstep the answer is kept for the interval.
+  void take_commands();
+  //! Closes sample n of every aircraft: the rest of the interval (step 6), the record.
+  void finish_samples();
+  void progress(std::uint64_t n) const;
+  double range_m(const Aircraft& a, double t_s) const;
+
+  SimConfig c_;
+  double dt_s_;
+  ProcessFaults process_faults_;
+  const std::atomic<bool>& stop_;
+  Session session_;
+  std::vector<Aircraft> aircraft_;
+  io::CsvWriter* csv_{nullptr};
+  std::uint64_t samples_run_{0}, samples_planned_{0}, sim_overruns_{0};
+  std::int64_t started_ns_{0};
+  std::vector<std::int64_t> publish_lateness_ns_;
+};
+
+}  // namespace als::sim

@@ -1,0 +1,61 @@
+// The lockstep runner: publish sample n, wait for the command that answers
+// it, integrate one Δt. Waits have timeouts only to report a silent tracker;
+// nothing in the result depends on how long a wait took.
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "als/runtime/clock.hpp"
+#include "als/sim/simulator.hpp"
+
+namespace als::sim {
+
+void Simulator::run_lockstep(std::uint64_t samples) {
+  std::int64_t next_progress = started_ns_ + to_ns(2.0);
+  for (std::uint64_t n = 0; n < samples && !stop_; ++n) {
+    session_.poll_tracker_liveliness();
+    publish_samples(n);
+    const std::int64_t start = runtime::monotonic_ns();
+    const std::int64_t give_up = start + to_ns(c_.sim.answer_timeout_s);
+    // A faulted slot gets no answer, and by default the sim does not wait
+    // for one: the last command stays in force, and the tracker coasts the
+    // slot when the next sample shows it was skipped (the filters' time is
+    // the radar's seq). sim.fault_wait_s waits that long for what the
+    // tracker makes of the slot.
+    const std::int64_t faulted_give_up = start + to_ns(c_.sim.fault_wait_s);
+    for (;;) {
+      take_commands();
+      const std::int64_t now = runtime::monotonic_ns();
+      const auto open = std::find_if(aircraft_.begin(), aircraft_.end(), [&](const Aircraft& a) {
+        return !a.commands.answered() && (!a.commands.faulted() || now < faulted_give_up);
+      });
+      if (open == aircraft_.end() || stop_) break;
+      if (now > give_up)
+        throw std::runtime_error("no command for aircraft " + std::to_string(open->id) + ", radar sample " +
+                                 std::to_string(n) + " (t = " + std::to_string(static_cast<double>(n) * dt_s_) +
+                                 " s) within " + std::to_string(c_.sim.answer_timeout_s) + " s");
+      session_.wait(std::min<std::int64_t>(
+          {give_up - now, to_ns(0.05), std::max<std::int64_t>(faulted_give_up - now, to_ns(0.001))}));
+    }
+    // The answer is δc(n) for the whole interval (model.md, step 6); a
+    // refused sample leaves the last command in force.
+    for (auto& a : aircraft_)
+      if (a.commands.answered()) {
+        a.cmd_rad = a.commands.answer().pitch_cmd_rad;
+        a.commands.fly(a.commands.answer().seq);
+      }
+    finish_samples();
+    samples_run_ = n + 1;
+    if (process_faults_.pause_after && *process_faults_.pause_after == n)
+      std::this_thread::sleep_for(std::chrono::duration<double>(process_faults_.pause_s));
+    if (runtime::monotonic_ns() > next_progress) {
+      progress(n);
+      next_progress += to_ns(2.0);
+    }
+  }
+}
+
+}  // namespace als::sim

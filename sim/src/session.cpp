@@ -1,0 +1,85 @@
+#include "als/sim/session.hpp"
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "als/runtime/clock.hpp"
+
+namespace als::sim {
+
+Session::Session(const SimConfig& c)
+    : c_(c),
+      participant_(static_cast<dds_domainid_t>(c.dds.domain_id),
+                   [](const std::string& m) { spdlog::warn("DDS: {}", m); }),
+      topics_(participant_, c.dds.radar_reliable),
+      radar_writer_(participant_, topics_.radar,
+                    dds::with_offered_timing(dds::radar_qos(c.dds.radar_reliable), c.loop.loop.ground.dt_s,
+                                             c.dds.offered_lease_s)
+                        .no_autodispose()),  // a dead radar is not a retired track: retire() disposes explicitly
+      plan_writer_(participant_, topics_.plan, dds::plan_qos()),
+      command_reader_(participant_, topics_.command,
+                      dds::with_requested_lease(dds::command_qos(), c.dds.peer_lease_s, c.loop.loop.ground.dt_s)),
+      commands_ready_(command_reader_),
+      waitset_(participant_) {
+  waitset_.attach(commands_ready_, 1);
+}
+
+void Session::wait_for_tracker(const std::atomic<bool>& stop) {
+  const std::int64_t give_up = runtime::monotonic_ns() + to_ns(c_.sim.discovery_timeout_s);
+  while (radar_writer_.matched_readers() == 0 || plan_writer_.matched_readers() == 0 ||
+         command_reader_.matched_writers() == 0) {
+    if (stop) throw std::runtime_error("stopped while waiting for a tracker");
+    if (runtime::monotonic_ns() > give_up)
+      throw std::runtime_error("no tracker on DDS domain " + std::to_string(c_.dds.domain_id) + " after " +
+                               std::to_string(c_.sim.discovery_timeout_s) +
+                               " s (is als-tracker running with the same domain and CYCLONEDDS_URI?)");
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+void Session::publish_plans(std::span<const als_wire_ApproachPlan> plans) {
+  for (const auto& p : plans) dds::check(plan_writer_.write(p), "write approach plan");
+  plan_writer_.wait_for_acks(to_ns(c_.sim.answer_timeout_s), "wait for the tracker to acknowledge the approach plans");
+}
+
+void Session::send(const als_wire_RadarSample& s, dds_time_t stamp) {
+  dds::check(radar_writer_.write(s, stamp), "write radar sample");
+}
+
+void Session::retire(std::span<const std::uint32_t> aircraft_ids, std::uint64_t seq) {
+  for (const auto id : aircraft_ids) {
+    als_wire_RadarSample s{};
+    s.aircraft_id = id;
+    s.seq = seq;
+    radar_writer_.writedispose(s);
+  }
+  radar_writer_.try_wait_for_acks(to_ns(1.0));
+}
+
+void Session::wait(std::int64_t timeout_ns) {
+  std::array<dds_attach_t, 2> triggered{};
+  waitset_.wait(timeout_ns, triggered);
+}
+
+std::uint32_t Session::poll_tracker_liveliness() {
+  if (c_.dds.peer_lease_s <= 0.0) return 0;
+  const auto live = command_reader_.liveliness();
+  if (!live) return 0;
+  // A writer whose lease expires turns not alive (not alive +1, alive −1; a
+  // new writer appearing in the same period cannot hide that); one removed
+  // outright only lowers the alive count.
+  const std::uint32_t gone = live->lost();
+  if (gone > 0) {
+    trackers_lost_ += gone;
+    spdlog::warn("{} tracker command writer(s) lost liveliness (alive now {})", gone, live->alive);
+  }
+  tracker_deadline_misses_ = command_reader_.deadline_misses();
+  return gone;
+}
+
+}  // namespace als::sim

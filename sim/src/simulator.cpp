@@ -1,0 +1,230 @@
+#include "als/sim/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+#include "als/analysis/costs.hpp"
+#include "als/analysis/step_metrics.hpp"
+#include "als/runtime/clock.hpp"
+#include "als/runtime/wire_plan.hpp"
+
+namespace als::sim {
+
+ScenarioParams for_aircraft(ScenarioParams s, std::uint64_t k) {
+  const double scale = static_cast<double>(k + 1);
+  s.seed += k;
+  s.step_height_m *= scale;
+  s.sine_amplitude_m *= scale;
+  s.ramp_rate_m_s *= scale;
+  s.glide_start_m += 10.0 * static_cast<double>(k);
+  return s;
+}
+
+Simulator::Simulator(const SimConfig& c, const ProcessFaults& faults, const std::atomic<bool>& stop)
+    : c_(c), dt_s_(c.loop.loop.ground.dt_s), process_faults_(faults), stop_(stop), session_(c) {
+  for (std::uint64_t k = 0; k < c.sim.aircraft; ++k) {
+    const auto settings = for_aircraft(c.loop.scenario, k);
+    const auto loop = make_scenario(c.scenario, c.loop.loop, settings, c.disturbances);
+    auto fp = c.faults;
+    fp.seed += k;
+    aircraft_.emplace_back(static_cast<std::uint32_t>(k + 1), SimulatedAircraft(loop.world()), settings,
+                           FaultSchedule(fp, faults, k == 0));
+  }
+}
+
+void Simulator::connect() {
+  spdlog::info("{}, waiting for a tracker on DDS domain {}", to_string(c_.mode), c_.dds.domain_id);
+  session_.wait_for_tracker(stop_);
+  if (!c_.sim.plans) return;
+  // Sample 0 is answered on the plan: the tracker takes plans first, and the
+  // plan is acknowledged before sample 0 leaves.
+  std::vector<als_wire_ApproachPlan> plans;
+  for (const auto& a : aircraft_) {
+    auto plan = runtime::to_wire(a.world.params().reference, a.id, 1, 0);
+    plan.lockstep = c_.mode == Mode::kLockstep && c_.sim.plan_lockstep;
+    plans.push_back(plan);
+  }
+  session_.publish_plans(plans);
+}
+
+void Simulator::run(std::uint64_t samples, io::CsvWriter* csv) {
+  csv_ = csv;
+  samples_planned_ = samples;
+  started_ns_ = runtime::monotonic_ns();
+  if (c_.mode == Mode::kRealtime) run_realtime(samples);
+  else run_lockstep(samples);
+  const double wall_s = to_s(runtime::monotonic_ns() - started_ns_);
+  spdlog::info("done, {} samples of {} aircraft in {:.2f} s ({:.1f}x real time)", samples_run_, aircraft_.size(),
+               wall_s, static_cast<double>(samples_run_) * dt_s_ / std::max(wall_s, 1e-9));
+}
+
+void Simulator::retire() {
+  std::vector<std::uint32_t> ids;
+  for (const auto& a : aircraft_) ids.push_back(a.id);
+  session_.retire(ids, samples_run_);
+}
+
+void Simulator::publish_samples(std::uint64_t n) {
+  for (auto& a : aircraft_) {
+    a.m = a.world.measure();
+    als_wire_RadarSample s{};
+    s.aircraft_id = a.id;
+    s.seq = n;
+    s.range_m = range_m(a, a.m.t_s);
+    const auto d = a.faults.decide(n, a.m.t_s, a.m.measured_m);
+    s.altitude_m = d.altitude_m;
+    a.commands.begin_interval(n, !d.send || d.corrupted || d.delay_s > 0.0 || d.reorder);
+    a.flown_s = 0.0;
+    s.measured_at_ns = runtime::monotonic_ns();
+    a.published_ns = s.measured_at_ns;
+    const dds_time_t stamp = dds_time();
+    if (d.send) {
+      const int copies = d.duplicate ? 2 : 1;
+      if (d.duplicate && std::isfinite(d.altitude_m)) ++a.finite_duplicates;
+      for (int k = 0; k < copies; ++k) {
+        if (d.delay_s > 0.0 || d.reorder) a.faults.hold(s, stamp, d, n, a.published_ns, dt_s_);
+        else send(a, s, stamp);
+      }
+    }
+    // Samples held back from earlier slots go out after this slot's own.
+    if (c_.mode == Mode::kLockstep) send_due(a, n, 0);
+    a.world.begin_interval();
+  }
+}
+
+void Simulator::send(Aircraft& a, const als_wire_RadarSample& s, dds_time_t stamp) {
+  session_.send(s, stamp);
+  ++a.messages_sent;
+  if (!std::isfinite(s.altitude_m)) ++a.nonfinite_messages;
+  else if (a.faults.must_not_use(s.seq)) ++a.outlier_messages;
+}
+
+std::int64_t Simulator::send_due(Aircraft& a, std::uint64_t slot, std::int64_t now_ns) {
+  return a.faults.release(c_.mode, slot, now_ns,
+                          [&](const als_wire_RadarSample& s, dds_time_t stamp) { send(a, s, stamp); });
+}
+
+void Simulator::take_commands() {
+  std::array<als_wire_PitchCommand, 16> cmds{};
+  std::array<dds_sample_info_t, 16> infos{};
+  for (;;) {
+    const std::size_t got = session_.take(cmds, infos);
+    const std::int64_t now = runtime::monotonic_ns();
+    for (std::size_t i = 0; i < got; ++i) {
+      if (!infos[i].valid_data) continue;
+      const auto& c = cmds[i];
+      if (c.aircraft_id == 0 || c.aircraft_id > aircraft_.size()) continue;
+      auto& a = aircraft_[c.aircraft_id - 1];
+      const auto v = a.commands.on_command(c, infos[i].publication_handle, c_.mode, now,
+                                           a.faults.must_not_use(c.answers_seq));
+      if (c_.mode == Mode::kRealtime && v.newer) {
+        // Fly the old command up to the arrival instant, then the new one.
+        const double at_s = std::clamp(to_s(now - a.published_ns), a.flown_s, dt_s_);
+        a.world.advance(a.cmd_rad, at_s - a.flown_s);
+        a.flown_s = at_s;
+        a.cmd_rad = c.pitch_cmd_rad;
+        a.commands.fly(c.seq);
+      }
+    }
+    if (got < cmds.size()) break;
+  }
+}
+
+void Simulator::finish_samples() {
+  for (auto& a : aircraft_) {
+    a.commands.end_interval();
+    a.world.advance(a.cmd_rad, dt_s_ - a.flown_s);
+    a.world.end_interval();
+    ClosedLoop::Sample row;
+    row.n = a.m.n;
+    row.t_s = a.m.t_s;
+    row.reference_m = a.m.reference_m;
+    row.altitude_m = a.m.altitude_m;
+    row.measured_m = a.m.measured_m;
+    row.noise_m = a.m.noise_m;
+    row.pitch_cmd_rad = a.cmd_rad;
+    row.turbulence_rad = a.world.turbulence();
+    const bool answered = a.commands.answered();
+    if (answered) {
+      const auto& ans = a.commands.answer();
+      row.position_m = ans.position_m;
+      row.error_m = ans.error_m;
+      row.ze_m = ans.ze_m;
+      row.error_rate_m_s = ans.error_rate_m_s;
+      row.error_acc_m_s2 = ans.error_acc_m_s2;
+    }
+    a.altitude.push_back(row.altitude_m);
+    a.tracking_error.push_back(row.altitude_m - row.reference_m);
+    if (csv_) {
+      const double extra[] = {static_cast<double>(a.id),
+                              answered ? static_cast<double>(a.commands.answer_rtt_ns()) : std::nan(""),
+                              answered ? static_cast<double>(a.commands.answer().seq) : std::nan(""),
+                              answered ? 0.0 : 1.0};
+      csv_->write(row, extra);
+    }
+  }
+}
+
+void Simulator::progress(std::uint64_t n) const {
+  const auto& a = aircraft_.front();
+  spdlog::info("t = {:.1f} / {:.1f} s, {} aircraft, late {}, round trip {}", static_cast<double>(n) * dt_s_,
+               static_cast<double>(samples_planned_ - 1) * dt_s_, aircraft_.size(), a.commands.late,
+               runtime::percentiles(a.commands.rtt_ns).to_string());
+}
+
+double Simulator::range_m(const Aircraft& a, double t_s) const {
+  const auto& r = a.world.params().reference;
+  const bool glide = r.kind == Reference::Kind::kRamp && r.ramp_clamped && r.ramp_rate_m_s < 0.0;
+  if (!glide) return c_.sim.range_m;
+  const double to_go_s = r.start_time_s + (r.start_m - r.ramp_end_m) / -r.ramp_rate_m_s - t_s;
+  return c_.sim.approach_speed_m_s * std::max(0.0, to_go_s);
+}
+
+Summary Simulator::summary() const {
+  Summary s;
+  s.mode = c_.mode;
+  s.scenario = c_.sim.scenario;
+  s.dt_s = dt_s_;
+  s.samples = samples_run_;
+  s.stopped_early = samples_run_ < samples_planned_;
+  s.tracker_writers_lost_liveliness = session_.trackers_lost();
+  s.tracker_deadline_misses = session_.tracker_deadline_misses();
+  s.publish_lateness = runtime::percentiles(publish_lateness_ns_);
+  s.sim_overruns = sim_overruns_;
+  for (const auto& a : aircraft_) {
+    const auto& l = a.commands;
+    AircraftSummary x;
+    x.aircraft_id = a.id;
+    x.on_time = l.on_time;
+    x.late = l.late;
+    x.coasting = l.coasting;
+    x.stale = l.stale;
+    x.injected_nonfinite = a.faults.injected_nonfinite();
+    x.missing = l.missing;
+    x.lost = l.lost;
+    x.radar_messages_sent = a.messages_sent;
+    x.nonfinite_messages = a.nonfinite_messages;
+    x.outlier_messages = a.outlier_messages;
+    x.finite_duplicates = a.finite_duplicates;
+    x.bad_samples_used = l.bad_samples_used;
+    x.max_command_gap_s = to_s(l.max_command_gap_ns);
+    x.tracker_writers_seen = l.writers_seen;
+    x.faults = a.faults.record();
+    x.left_tracking = l.left_tracking;
+    x.commands_by_state = l.by_state;
+    x.round_trip = runtime::percentiles(l.rtt_ns);
+    x.final_altitude_m = a.altitude.empty() ? 0.0 : a.altitude.back();
+    x.final_reference_m = a.world.params().reference.at(static_cast<double>(samples_run_ - 1) * dt_s_);
+    if (c_.scenario == Scenario::kStep && !a.altitude.empty()) {
+      const auto m = step_metrics(a.altitude, dt_s_, a.settings.step_height_m);
+      x.step = AircraftSummary::Step{m.overshoot_pct, m.rise_10_90_s, m.settling_s};
+    }
+    x.tracking_cost_m2s = integral_square_error(a.tracking_error, dt_s_, 0.0);
+    s.aircraft.push_back(x);
+  }
+  return s;
+}
+
+}  // namespace als::sim

@@ -1,0 +1,90 @@
+#include "als/sim/summary.hpp"
+
+#include <cstdio>
+
+namespace als::sim {
+namespace {
+
+constexpr const char* kStateNames[4] = {"acquiring", "tracking", "coasting", "lost"};
+
+void print_percentiles(const char* label, const runtime::Percentiles& r) {
+  std::printf("    %s: p50 %.1f us, p90 %.1f us, p99 %.1f us, p99.9 %.1f us, max %.1f us (n = %llu)\n", label,
+              r.p50_ns / 1e3, r.p90_ns / 1e3, r.p99_ns / 1e3, r.p999_ns / 1e3, r.max_ns / 1e3,
+              static_cast<unsigned long long>(r.count));
+}
+
+}  // namespace
+
+nlohmann::json Summary::to_json() const {
+  nlohmann::json j;
+  j["mode"] = sim::to_string(mode);
+  j["scenario"] = scenario;
+  j["dt_s"] = dt_s;
+  j["samples"] = samples;
+  j["stopped_early"] = stopped_early;
+  j["tracker_writers_lost_liveliness"] = tracker_writers_lost_liveliness;
+  j["tracker_deadline_misses"] = tracker_deadline_misses;
+  if (mode == Mode::kRealtime) {
+    j["publish_lateness"] = publish_lateness.to_json();
+    j["sim_overruns"] = sim_overruns;
+  }
+  j["aircraft"] = nlohmann::json::array();
+  for (const auto& a : aircraft) {
+    nlohmann::json x;
+    x["aircraft_id"] = a.aircraft_id;
+    x["commands"] = a.on_time + a.late;
+    x["on_time"] = a.on_time;
+    x["late_commands"] = a.late;
+    x["coasting_commands"] = a.coasting;
+    x["stale_commands"] = a.stale;
+    x["injected_nonfinite"] = a.injected_nonfinite;
+    x["missing_commands"] = a.missing;
+    x["lost_commands"] = a.lost;
+    x["radar_messages_sent"] = a.radar_messages_sent;
+    x["nonfinite_messages"] = a.nonfinite_messages;
+    x["outlier_messages"] = a.outlier_messages;
+    x["finite_duplicates"] = a.finite_duplicates;
+    x["bad_samples_used"] = a.bad_samples_used;
+    x["max_command_gap_s"] = a.max_command_gap_s;
+    x["tracker_writers_seen"] = a.tracker_writers_seen;
+    const auto& f = a.faults;
+    x["faults"] = {{"samples", f.samples},     {"stopped", f.stopped},       {"bursts", f.bursts},
+                   {"burst_dropped", f.burst_dropped}, {"dropped", f.dropped}, {"frozen", f.frozen},
+                   {"nonfinite", f.nonfinite}, {"outliers", f.outliers},     {"duplicates", f.duplicates},
+                   {"delayed", f.delayed},     {"reordered", f.reordered}};
+    x["left_tracking"] = a.left_tracking;
+    for (std::size_t s = 0; s < 4; ++s) x["commands_by_state"][kStateNames[s]] = a.commands_by_state[s];
+    x["round_trip"] = a.round_trip.to_json();
+    x["final_altitude_m"] = a.final_altitude_m;
+    x["final_reference_m"] = a.final_reference_m;
+    if (a.step)
+      x["step"] = {{"overshoot_pct", a.step->overshoot_pct}, {"rise_10_90_s", a.step->rise_10_90_s},
+                   {"settling_5pct_s", a.step->settling_5pct_s}};
+    x["tracking_cost_m2s"] = a.tracking_cost_m2s;
+    j["aircraft"].push_back(x);
+  }
+  return j;
+}
+
+void Summary::print() const {
+  std::printf("als-sim %s, scenario %s: %llu samples%s\n", sim::to_string(mode), scenario.c_str(),
+              static_cast<unsigned long long>(samples), stopped_early ? " (stopped early)" : "");
+  if (mode == Mode::kRealtime) {
+    std::printf("  radar samples: %llu sim overruns\n", static_cast<unsigned long long>(sim_overruns));
+    print_percentiles("publish lateness", publish_lateness);
+  }
+  for (const auto& a : aircraft) {
+    std::printf("  aircraft %u: commands %llu (late %llu, coasting %llu), missing %llu, final altitude %.4f m "
+                "(reference %.4f m), cost int (r-z)^2 dt %.4f m^2 s\n",
+                a.aircraft_id, static_cast<unsigned long long>(a.on_time + a.late),
+                static_cast<unsigned long long>(a.late), static_cast<unsigned long long>(a.coasting),
+                static_cast<unsigned long long>(a.missing), a.final_altitude_m, a.final_reference_m,
+                a.tracking_cost_m2s);
+    print_percentiles("round trip", a.round_trip);
+    if (a.step)
+      std::printf("    step: overshoot %.1f %%, rise 10-90 %% %.2f s, settling %.2f s\n", a.step->overshoot_pct,
+                  a.step->rise_10_90_s, a.step->settling_5pct_s);
+  }
+}
+
+}  // namespace als::sim

@@ -1,0 +1,255 @@
+// The tracker's core without DDS: its table, ledgers, plans, retirement,
+// coasting by deadline and expiry, on a manual clock.
+
+#include "als/tracker/core.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <optional>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace als::tracker {
+namespace {
+
+class ManualClock final : public Clock {
+ public:
+  std::int64_t now_ns() const noexcept override { return now; }
+  std::int64_t now{1'000'000'000};
+};
+
+class RecordingSink final : public CommandSink {
+ public:
+  bool send(const Command& c) noexcept override {
+    sent.push_back(c);
+    return !fail;
+  }
+  bool send_final(const Command& c) noexcept override {
+    finals.push_back(c);
+    return !fail;
+  }
+  std::vector<Command> sent, finals;
+  bool fail{false};
+};
+
+constexpr std::int64_t kPeriodNs = 50'000'000;  // model.md's Δt = 0.05 s
+
+struct Fixture {
+  explicit Fixture(TrackerConfig c = {}) : config(finalized(c)), core(config, sink, clock) {}
+  static TrackerConfig finalized(TrackerConfig c) {
+    c.finalize();
+    return c;
+  }
+  // Sample seq of aircraft id at the clock's now; a steady aircraft at 100 m.
+  void sample(std::uint32_t id, std::uint64_t seq, std::optional<double> altitude_m = std::nullopt) {
+    const double z = altitude_m ? *altitude_m : 100.0 + 0.01 * std::sin(0.7 * static_cast<double>(seq));
+    core.on_sample({id, seq, 1000 + static_cast<std::int64_t>(seq), z, 1000.0, 1'000'000}, clock.now);
+  }
+  void advance(std::int64_t ns) { clock.now += ns; }
+  std::vector<Event> events() {
+    std::vector<Event> out;
+    core.drain_events([&](const Event& e) { out.push_back(e); });
+    return out;
+  }
+  const AircraftLedger* ledger(std::uint32_t id) const {
+    for (const auto& l : core.ledgers())
+      if (l.in_use.load() && l.aircraft_id.load() == id) return &l;
+    return nullptr;
+  }
+  TrackerConfig config;
+  ManualClock clock;
+  RecordingSink sink;
+  TrackerCore core;
+};
+
+PlanInput hold_plan(std::uint32_t id, double start_m = 100.0) {
+  PlanInput p;
+  p.aircraft_id = id;
+  p.revision = 1;
+  p.reference.kind = Reference::Kind::kHold;
+  p.reference.start_m = start_m;
+  return p;
+}
+
+TEST(TrackerCore, UsedSampleMakesOneCommandAnsweringIt) {
+  Fixture f;
+  f.sample(7, 0);
+  ASSERT_EQ(f.sink.sent.size(), 1U);
+  const auto& c = f.sink.sent[0];
+  EXPECT_EQ(c.aircraft_id, 7U);
+  EXPECT_EQ(c.seq, 1U);
+  EXPECT_EQ(c.answers_seq, 0U);
+  EXPECT_EQ(c.answers_measured_at_ns, 1000);
+  EXPECT_EQ(c.state, TrackState::kAcquiring);
+  EXPECT_EQ(f.core.active_tracks(), 1U);
+}
+
+TEST(TrackerCore, LedgerBalancesOverEveryFate) {
+  Fixture f;
+  for (std::uint64_t n = 0; n < 10; ++n) {
+    f.sample(1, n);
+    f.advance(kPeriodNs);
+  }
+  f.sample(1, 9);                            // duplicate
+  f.sample(1, 3);                            // old sequence
+  f.sample(1, 10, std::nan(""));             // non-finite
+  f.sample(1, 11, 1e9);                      // out of range
+  const auto t = f.core.totals();
+  EXPECT_EQ(t.samples.received, 14U);
+  EXPECT_EQ(t.samples.of(SampleFate::kUsed), 10U);
+  EXPECT_EQ(t.samples.of(SampleFate::kDuplicate), 1U);
+  EXPECT_EQ(t.samples.of(SampleFate::kOldSequence), 1U);
+  EXPECT_EQ(t.samples.of(SampleFate::kNonFinite), 1U);
+  EXPECT_EQ(t.samples.of(SampleFate::kOutOfRange), 1U);
+  EXPECT_TRUE(t.samples.balanced());
+  EXPECT_TRUE(f.ledger(1)->snapshot().balanced());
+  EXPECT_EQ(f.ledger(1)->commands.load(), 10U);
+  std::size_t rejected_events = 0;
+  for (const auto& e : f.events()) rejected_events += e.kind == Event::Kind::kRejected ? 1U : 0U;
+  EXPECT_EQ(rejected_events, 4U);
+}
+
+TEST(TrackerCore, UnknownAircraftRefusedWithoutPlan) {
+  TrackerConfig c;
+  c.accept_unknown = false;
+  Fixture f(c);
+  f.sample(5, 0);
+  EXPECT_TRUE(f.sink.sent.empty());
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kUnknownAircraft), 1U);
+  // An id without a ledger is accounted as unattributed: random ids cannot fill the table.
+  EXPECT_EQ(f.core.unattributed().snapshot().of(SampleFate::kUnknownAircraft), 1U);
+  f.core.on_plan(hold_plan(5));
+  f.sample(5, 1);
+  ASSERT_EQ(f.sink.sent.size(), 1U);
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kUsed), 1U);
+  EXPECT_TRUE(f.core.totals().samples.balanced());
+}
+
+TEST(TrackerCore, TableFullIsCountedNotDropped) {
+  Fixture f;
+  for (std::uint32_t id = 1; id <= kMaxAircraft; ++id) f.sample(id, 0);
+  EXPECT_EQ(f.core.active_tracks(), kMaxAircraft);
+  f.sample(kMaxAircraft + 1, 0);
+  EXPECT_EQ(f.core.active_tracks(), kMaxAircraft);
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kTableFull), 1U);
+  EXPECT_EQ(f.ledger(kMaxAircraft + 1)->snapshot().of(SampleFate::kTableFull), 1U);
+  EXPECT_TRUE(f.core.totals().samples.balanced());
+}
+
+TEST(TrackerCore, RetireSendsTheLastCommandAndRefusesUntilANewPlan) {
+  Fixture f;
+  f.core.on_plan(hold_plan(3));
+  f.sample(3, 0);
+  f.core.on_retire(3);
+  ASSERT_EQ(f.sink.finals.size(), 1U);
+  EXPECT_EQ(f.sink.finals[0].aircraft_id, 3U);
+  EXPECT_EQ(f.sink.finals[0].state, TrackState::kLost);
+  EXPECT_EQ(f.sink.finals[0].seq, 2U);  // after the one command it answered
+  EXPECT_EQ(f.core.active_tracks(), 0U);
+  EXPECT_EQ(f.core.totals().retired, 1U);
+  f.sample(3, 1);
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kRetired), 1U);
+  f.core.on_plan(hold_plan(3));  // back in the approach
+  f.sample(3, 2);
+  EXPECT_EQ(f.core.active_tracks(), 1U);
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kUsed), 2U);
+}
+
+TEST(TrackerCore, InvalidPlanIsCountedAndLoggedWithItsReason) {
+  Fixture f;
+  auto bad = hold_plan(4);
+  bad.reference.kind = Reference::Kind::kSine;
+  bad.reference.sine_frequency_rad_s = -1.0;
+  f.core.on_plan(bad);
+  const auto t = f.core.totals();
+  EXPECT_EQ(t.plans_rejected, 1U);
+  EXPECT_EQ(t.plans_accepted, 0U);
+  const auto ev = f.events();
+  ASSERT_EQ(ev.size(), 1U);
+  EXPECT_EQ(ev[0].kind, Event::Kind::kPlanRejected);
+  EXPECT_EQ(ev[0].aircraft_id, 4U);
+  EXPECT_GT(std::strlen(ev[0].text.data()), 0U) << "the reason is carried to the log";
+  EXPECT_NE(std::string(ev[0].text.data()).find("sine"), std::string::npos) << ev[0].text.data();
+}
+
+TEST(TrackerCore, PlanTableFullIsRejectedNotLost) {
+  Fixture f;
+  for (std::uint32_t id = 1; id <= kMaxAircraft; ++id) f.core.on_plan(hold_plan(id));
+  f.core.on_plan(hold_plan(kMaxAircraft + 1));
+  EXPECT_EQ(f.core.totals().plans_accepted, kMaxAircraft);
+  EXPECT_EQ(f.core.totals().plans_rejected, 1U);
+}
+
+TEST(TrackerCore, DeadlineReleasesACoastingTick) {
+  Fixture f;
+  for (std::uint64_t n = 0; n < 10; ++n) {
+    f.sample(1, n);
+    f.advance(kPeriodNs);
+  }
+  const std::size_t before = f.sink.sent.size();
+  // The next sample is late: Δt + margin (25 ms) after the last tick passes.
+  f.advance(25'000'000 - 1);
+  f.core.coast_due(f.clock.now);
+  EXPECT_EQ(f.sink.sent.size(), before) << "not before the deadline";
+  f.advance(1);
+  EXPECT_EQ(f.core.next_wake_ns(f.clock.now, 1'000'000'000), f.clock.now);
+  f.core.coast_due(f.clock.now);
+  ASSERT_EQ(f.sink.sent.size(), before + 1);
+  EXPECT_EQ(f.sink.sent.back().state, TrackState::kCoasting);
+  EXPECT_EQ(f.core.totals().deadline_misses, 1U);
+  EXPECT_EQ(f.ledger(1)->coasted.load(), 1U);
+}
+
+TEST(TrackerCore, LockstepPlanReleasesTicksBySamplesOnly) {
+  Fixture f;
+  auto plan = hold_plan(2);
+  plan.lockstep = true;
+  f.core.on_plan(plan);
+  for (std::uint64_t n = 0; n < 10; ++n) f.sample(2, n);
+  const std::size_t before = f.sink.sent.size();
+  f.advance(60'000'000'000);  // a minute's stall: longer than lost and expiry
+  f.core.coast_due(f.clock.now);
+  EXPECT_EQ(f.sink.sent.size(), before);
+  EXPECT_EQ(f.core.active_tracks(), 1U);
+  f.sample(2, 10);
+  ASSERT_EQ(f.sink.sent.size(), before + 1);
+  EXPECT_NE(f.sink.sent.back().state, TrackState::kCoasting);
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kUsed), 11U);
+}
+
+TEST(TrackerCore, SilentTrackExpiresAndKeepsItsLedger) {
+  Fixture f;
+  f.sample(9, 0);
+  f.advance(static_cast<std::int64_t>(f.config.track.expire_after_s * 1e9));
+  f.core.coast_due(f.clock.now);
+  EXPECT_EQ(f.core.active_tracks(), 0U);
+  EXPECT_EQ(f.core.totals().dropped, 1U);
+  ASSERT_EQ(f.sink.finals.size(), 1U);
+  EXPECT_EQ(f.ledger(9)->snapshot().received, 1U);
+}
+
+TEST(TrackerCore, WriteFailuresAreCounted) {
+  Fixture f;
+  f.sink.fail = true;
+  f.sample(1, 0);
+  EXPECT_EQ(f.core.totals().write_failures, 1U);
+  EXPECT_EQ(f.ledger(1)->commands.load(), 0U);
+}
+
+TEST(TrackerCore, PendingParamsApplyToNewTracksOnly) {
+  Fixture f;
+  f.sample(1, 0);
+  auto p = f.config.track_params();
+  p.acquire_samples = 1;
+  f.core.set_pending_params(p);
+  f.core.adopt_pending_params();
+  f.sample(2, 0);
+  f.sample(2, 1);
+  EXPECT_EQ(f.sink.sent.back().state, TrackState::kTracking) << "the new track acquires after one sample";
+  f.sample(1, 1);
+  EXPECT_EQ(f.sink.sent.back().state, TrackState::kAcquiring) << "the old track keeps its parameters";
+}
+
+}  // namespace
+}  // namespace als::tracker
