@@ -81,13 +81,7 @@ void SimConfig::finalize() {
   });
   mode = sim.mode == "realtime" ? Mode::kRealtime : Mode::kLockstep;
   scenario = parse_scenario(sim.scenario);
-  disturbances = {disturbance_mode(sim.turbulence), disturbance_mode(sim.radar_noise)};
-}
-
-DisturbanceOverride::Mode disturbance_mode(const std::string& s) {
-  if (s == "on") return DisturbanceOverride::Mode::kOn;
-  if (s == "off") return DisturbanceOverride::Mode::kOff;
-  return DisturbanceOverride::Mode::kScenario;
+  disturbances = {parse_disturbance_mode(sim.turbulence), parse_disturbance_mode(sim.radar_noise)};
 }
 
 const char* to_string(Mode m) noexcept { return m == Mode::kRealtime ? "realtime" : "lockstep"; }

@@ -38,6 +38,13 @@ Scenario parse_scenario(std::string_view name) {
   throw std::invalid_argument("unknown scenario '" + std::string(name) + "': expected one of " + names);
 }
 
+DisturbanceOverride::Mode parse_disturbance_mode(std::string_view name) {
+  if (name == "scenario") return DisturbanceOverride::Mode::kScenario;
+  if (name == "on") return DisturbanceOverride::Mode::kOn;
+  if (name == "off") return DisturbanceOverride::Mode::kOff;
+  throw std::invalid_argument("unknown disturbance mode '" + std::string(name) + "': expected one of scenario, on, off");
+}
+
 std::string_view to_string(Scenario scenario) noexcept {
   return kScenarioNames[static_cast<std::size_t>(scenario)];
 }

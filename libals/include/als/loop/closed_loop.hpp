@@ -181,6 +181,8 @@ struct DisturbanceOverride {
   Mode turbulence{Mode::kScenario};
   Mode radar_noise{Mode::kScenario};
 };
+//! "scenario", "on" or "off"; throws std::invalid_argument naming the others.
+DisturbanceOverride::Mode parse_disturbance_mode(std::string_view name);
 
 ClosedLoop::Params make_scenario(Scenario scenario, const ClosedLoop::Params& base,
                                  const ScenarioParams& settings,

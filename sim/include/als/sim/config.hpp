@@ -18,9 +18,6 @@ enum class Mode : std::uint8_t {
 };
 const char* to_string(Mode m) noexcept;
 
-//! "scenario", "on" or "off" (validated by the config) as the loop's override.
-DisturbanceOverride::Mode disturbance_mode(const std::string& s);
-
 struct SimConfig {
   LoopConfig loop{};
   runtime::DdsSettings dds{};
