@@ -57,3 +57,23 @@ if(ALS_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 add_subdirectory(deploy)
+
+# The Debian package: cpack -G DEB in a build configured with
+# -DCMAKE_INSTALL_PREFIX=/usr (scripts/package.sh does both).
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME als)
+set(CPACK_PACKAGE_VENDOR "als")
+set(CPACK_PACKAGE_CONTACT "als maintainers <als@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_DESCRIPTION "als-tracker, the fixed-rate tracker/controller daemon over Cyclone DDS; als-sim, \
+the plant simulator for hardware-in-the-loop runs; als-status; als-study, the offline study of the loop.")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION misc)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "cyclonedds-tools")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "gnuplot-nox, python3")
+configure_file(${PROJECT_SOURCE_DIR}/deploy/debian/conffiles ${PROJECT_BINARY_DIR}/debian/conffiles COPYONLY)
+set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${PROJECT_BINARY_DIR}/debian/conffiles)
+include(CPack)

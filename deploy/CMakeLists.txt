@@ -1,26 +1,48 @@
-# Deployment: systemd units, Cyclone DDS XML, example configs, and the
-# install target. Tests check the units with systemd-analyze verify and load
-# the example configs.
-include(GNUInstallDirs)
-# The units name the config directory of the configured prefix
-# (-DCMAKE_INSTALL_PREFIX=/usr gives /etc/als); files install relative to the
-# prefix, so `cmake --install --prefix DIR` stages them under DIR.
-set(ALS_CONFIG_DIR "${CMAKE_INSTALL_FULL_SYSCONFDIR}/als")
+# Deployment: systemd units, Cyclone DDS XML, example configs, man pages and
+# the install target; the Debian package. Tests check the units with
+# systemd-analyze verify, load the example configs, install into a scratch
+# root and build the package.
 
-# Installed units name the installed binaries.
-set(ALS_TRACKER_EXE "${CMAKE_INSTALL_FULL_BINDIR}/als-tracker")
-set(ALS_SIM_EXE "${CMAKE_INSTALL_FULL_BINDIR}/als-sim")
-foreach(unit als-tracker als-sim)
-  configure_file(systemd/${unit}.service.in ${CMAKE_CURRENT_BINARY_DIR}/install/${unit}.service @ONLY)
-endforeach()
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/install/als-tracker.service ${CMAKE_CURRENT_BINARY_DIR}/install/als-sim.service
-        DESTINATION lib/systemd/system)
-install(FILES config/tracker.toml config/tracker-standby.toml config/sim.toml dds/cyclonedds-two-hosts.xml dds/cyclonedds-loopback.xml
-        DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/als)
-install(FILES dds/cyclonedds-loopback.xml DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/als RENAME cyclonedds.xml)
-install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# The unit directory from systemd's pkg-config (Debian 12: /lib/systemd/system).
+find_package(PkgConfig REQUIRED)
+pkg_get_variable(ALS_SYSTEMD_UNITDIR systemd systemdsystemunitdir)
+if(NOT ALS_SYSTEMD_UNITDIR)
+  set(ALS_SYSTEMD_UNITDIR "/lib/systemd/system")
+endif()
+# Configuration and units depend on the prefix given at install time.
+install(CODE "
+  set(ALS_DEPLOY_SOURCE \"${CMAKE_CURRENT_SOURCE_DIR}\")
+  set(ALS_DEPLOY_BINARY \"${CMAKE_CURRENT_BINARY_DIR}\")
+  set(ALS_SYSTEMD_UNITDIR \"${ALS_SYSTEMD_UNITDIR}\")
+  set(ALS_DOC_SUBDIR \"${CMAKE_INSTALL_DOCDIR}\")
+  include(\"${CMAKE_CURRENT_SOURCE_DIR}/install_layout.cmake\")")
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/CHANGELOG.md ${PROJECT_SOURCE_DIR}/LICENSE
+        DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs
+        PATTERN "reproduction" EXCLUDE)
+
+# Man pages from the programs' own --help and --version.
+find_program(HELP2MAN help2man)
+if(HELP2MAN)
+  set(_pages)
+  foreach(prog als-tracker als-sim als-status als-study)
+    set(_page ${CMAKE_CURRENT_BINARY_DIR}/man/${prog}.1)
+    add_custom_command(OUTPUT ${_page}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/man
+      COMMAND ${HELP2MAN} --no-info --no-discard-stderr --section 1 --source "als ${PROJECT_VERSION}"
+              --output ${_page} $<TARGET_FILE:${prog}>
+      DEPENDS ${prog}
+      COMMENT "help2man ${prog}")
+    list(APPEND _pages ${_page})
+  endforeach()
+  add_custom_target(als_man_pages ALL DEPENDS ${_pages})
+  install(FILES ${_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(WARNING "help2man not found: the man pages are not built (apt-get install help2man)")
+endif()
 
 # The same units naming the build tree's binaries, for systemd-analyze verify.
+set(ALS_CONFIG_DIR "${CMAKE_INSTALL_FULL_SYSCONFDIR}/als")
 set(ALS_TRACKER_EXE "$<TARGET_FILE:als-tracker>")
 set(ALS_SIM_EXE "$<TARGET_FILE:als-sim>")
 foreach(unit als-tracker als-sim)
@@ -29,17 +51,31 @@ foreach(unit als-tracker als-sim)
        INPUT ${CMAKE_CURRENT_BINARY_DIR}/verify/${unit}.service.in)
 endforeach()
 
+find_package(Python3 COMPONENTS Interpreter)
 if(ALS_BUILD_TESTS)
   find_program(SYSTEMD_ANALYZE systemd-analyze)
   if(SYSTEMD_ANALYZE)
     add_test(NAME deploy_units_verify
       COMMAND ${SYSTEMD_ANALYZE} verify ${CMAKE_CURRENT_BINARY_DIR}/verify/als-tracker.service
               ${CMAKE_CURRENT_BINARY_DIR}/verify/als-sim.service)
+    set_tests_properties(deploy_units_verify PROPERTIES LABELS deploy)
   endif()
-  add_test(NAME deploy_tracker_config_loads
-    COMMAND als-tracker --config ${CMAKE_CURRENT_SOURCE_DIR}/config/tracker.toml --print-config)
-  add_test(NAME deploy_standby_config_loads
-    COMMAND als-tracker --config ${CMAKE_CURRENT_SOURCE_DIR}/config/tracker-standby.toml --print-config)
+  foreach(cfg tracker tracker-standby)
+    add_test(NAME deploy_${cfg}_config_loads
+      COMMAND als-tracker --config ${CMAKE_CURRENT_SOURCE_DIR}/config/${cfg}.toml --print-config)
+  endforeach()
   add_test(NAME deploy_sim_config_loads
     COMMAND als-sim --config ${CMAKE_CURRENT_SOURCE_DIR}/config/sim.toml --print-config)
+  # --print-config's output loads back with --config, for every program that has one.
+  add_test(NAME deploy_print_config_round_trip
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/print_config_round_trip.py
+            $<TARGET_FILE:als-tracker> $<TARGET_FILE:als-sim> $<TARGET_FILE:als-study>
+            ${CMAKE_CURRENT_SOURCE_DIR}/config)
+  # cmake --install --prefix /usr into a scratch DESTDIR, the .deb, --version
+  # and man pages, and find_package(als) from the installed prefix.
+  add_test(NAME deploy_install_layout
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(deploy_tracker_config_loads deploy_tracker-standby_config_loads deploy_sim_config_loads
+    deploy_print_config_round_trip deploy_install_layout PROPERTIES LABELS deploy)
+  set_tests_properties(deploy_install_layout PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 endif()

@@ -52,3 +52,20 @@ add_library(als_version INTERFACE)
 add_library(als::version ALIAS als_version)
 target_include_directories(als_version INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:include>)
+
+# The library for other projects: find_package(als) from an installed prefix
+# gives als::core, als::config and als::analysis.
+include(CMakePackageConfigHelpers)
+install(TARGETS als_core als_config als_analysis als_version als_warnings EXPORT alsTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/als DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/als/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/als)
+install(EXPORT alsTargets NAMESPACE als:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/als)
+configure_package_config_file(alsConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/alsConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/als)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/alsConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/alsConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/alsConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/als)
+foreach(t core config analysis version warnings)
+  set_target_properties(als_${t} PROPERTIES EXPORT_NAME ${t})
+endforeach()

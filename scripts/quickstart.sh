@@ -2,8 +2,9 @@
 # The README's Quick start: install what is missing, build once, then
 #   run   the main job: als-tracker and als-sim closing the loop over DDS on
 #         loopback in real time (two aircraft on a glide path to touchdown),
-#         a progress line every second, round trips and costs at the end
-#   test  every test (ctest, two at a time)
+#         a progress line every second, round trips and costs at the end;
+#         installs only what building and running the programs needs
+#   test  every test (ctest, two at a time; then the sanitizer and fuzz runs)
 #   reproduce  the paper's tables and figures into out/reproduction (reproduction.md, PNG, SVG)
 #   soak  (not in CI) one hour of simulated flight in lockstep and ten minutes
 #         in real time with every radar fault on (tests/dds/soak.py)
@@ -17,15 +18,22 @@ usage() { echo "usage: $0 run|test|reproduce|soak" >&2; exit 2; }
 [ $# -eq 1 ] || usage
 case "$1" in run|test|reproduce|soak) ;; *) usage ;; esac
 
+# What building and running the programs needs.
 packages=(
-  cmake ninja-build g++ python3
+  cmake ninja-build g++ pkg-config
   libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev
-  libspdlog-dev libboost-dev libsystemd-dev pkg-config cyclonedds-dev cyclonedds-tools
-  libgtest-dev libgmock-dev libbenchmark-dev
-  libfastrtps-dev fastddsgen   # the cross-vendor test's Fast DDS peer
-  gnuplot-nox                  # the reproduction's figures
-  clang libclang-rt-14-dev     # libFuzzer and the sanitizer runtimes
+  libspdlog-dev libboost-dev libsystemd-dev cyclonedds-dev cyclonedds-tools
 )
+case "$1" in
+  test|soak|reproduce)
+    packages+=(
+      python3 libgtest-dev libgmock-dev libbenchmark-dev
+      systemd help2man dpkg-dev  # units verified, man pages, the .deb
+      libfastrtps-dev fastddsgen   # the cross-vendor test's Fast DDS peer
+      gnuplot-nox                  # the reproduction's figures
+      clang libclang-rt-14-dev     # libFuzzer and the sanitizer runtimes
+    ) ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do
@@ -39,14 +47,17 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-cmake --preset release >/dev/null
-cmake --build --preset release
+# run: the programs only; everything else: with tests and benchmarks.
+preset=release
+[ "$1" = run ] && preset=app
+cmake --preset $preset >/dev/null
+cmake --build --preset $preset
 
 # Every DDS process of this project stays on loopback (no multicast).
 export CYCLONEDDS_URI="file://$root/deploy/dds/cyclonedds-loopback.xml"
 
 run_loop() {
-  local bin=$root/build/release domain=17
+  local bin=$root/build/app domain=17
   "$bin/services/als-tracker/als-tracker" --set dds.domain_id=$domain \
     --set daemon.timing_json="$bin/als-tracker-timing.json" &
   local tracker=$!
@@ -63,17 +74,16 @@ case "$1" in
   run)  run_loop ;;
   test)
     ctest --preset release
-    # The unit suite and the lockstep DDS cases under ASan + UBSan (the
-    # real-time ones are timing tests, run above without instrumentation).
+    # The unit suites and the lockstep DDS cases (labels unit, dds) under
+    # ASan + UBSan; the real-time ones are timing tests, run above.
     cmake --preset asan >/dev/null
     cmake --build --preset asan
-    ctest --preset asan -E "realtime|kill|standby|two_hosts|interop|coasts|reproduce|deploy"
-    # The tracker's threads (real-time loop, Asio status thread, SIGHUP
-    # hand-off) under TSan, on the DDS cases that exercise them.
+    ctest --preset asan
+    # The tracker's threads (real-time loop, Asio thread, SIGHUP hand-off)
+    # under TSan, on the DDS cases that exercise them (label threads).
     cmake --preset tsan >/dev/null
-    cmake --build --preset tsan --target als-tracker als-sim als-status
-    TSAN_OPTIONS="halt_on_error=1 suppressions=$root/tests/tsan.supp" \
-      ctest --test-dir build/tsan -R "dds_(multi-aircraft|faults-accounted|sigterm)" --output-on-failure
+    cmake --build --preset tsan
+    TSAN_OPTIONS="halt_on_error=1 suppressions=$root/tests/tsan.supp" ctest --preset tsan
     # Fuzzers: a bounded run of each on a copy of the committed corpus.
     cmake --preset fuzz >/dev/null
     cmake --build --preset fuzz

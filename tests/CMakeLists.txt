@@ -22,11 +22,11 @@ add_executable(als_tests
   calibration_test.cpp
   config_test.cpp)
 target_link_libraries(als_tests PRIVATE als::core als::config als::analysis GTest::gtest_main als::warnings)
-gtest_discover_tests(als_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(als_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 add_executable(als_runtime_tests runtime_test.cpp tracker_core_test.cpp)
 target_link_libraries(als_runtime_tests PRIVATE als::runtime als::tracker_core GTest::gtest_main als::warnings)
-gtest_discover_tests(als_runtime_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(als_runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The CLI end to end: a CSV reproduced by an independent implementation of
 # model.md, and the analytic open-loop step.
@@ -37,23 +37,30 @@ if(GNUPLOT)
   add_test(NAME reproduce_paper
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_test.py $<TARGET_FILE:als-study>
           ${PROJECT_SOURCE_DIR}/docs/reproduction)
-  set_tests_properties(reproduce_paper PROPERTIES TIMEOUT 300)
+  set_tests_properties(reproduce_paper PROPERTIES TIMEOUT 300 LABELS reproduce)
 endif()
 
 add_test(NAME study_cli_reproduces_model
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/independent_model.py $<TARGET_FILE:als-study>)
+set_tests_properties(study_cli_reproduces_model PROPERTIES LABELS unit)
 
 # The loop over DDS: tracker and sim as processes on loopback, each case on
 # its own domain, Cyclone confined to lo by the project's XML.
+# Labels: dds (lockstep: the same result however slow the machine), realtime
+# (timing tests), threads (the cases the TSan run takes).
 set(ALS_LOOPBACK_URI "file://${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
-set(_domain 101)  # 101..108; two_hosts 110, interop 120, process faults 140..142
+set(_domain 101)  # 101..110 (daemon-survives names 111 in a reload); two_hosts 112, interop 120, process faults 140..142
 foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite coasts-when-late faults-accounted unknown-and-retired
-             realtime sigterm)
+             realtime sigterm lockstep-stalled daemon-survives)
   add_test(NAME dds_${case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
   set_tests_properties(dds_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 300)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
+set_tests_properties(dds_lockstep-equals-study dds_multi-aircraft dds_rejects-nonfinite dds_faults-accounted
+  dds_unknown-and-retired dds_sigterm dds_lockstep-stalled dds_daemon-survives PROPERTIES LABELS dds)
+set_tests_properties(dds_multi-aircraft dds_faults-accounted dds_sigterm PROPERTIES LABELS "dds;threads")
+set_tests_properties(dds_realtime dds_coasts-when-late PROPERTIES LABELS realtime)
 # Timing-sensitive: alone on the machine, not beside the CPU-heavy tests.
 set_tests_properties(dds_realtime dds_coasts-when-late dds_faults-accounted dds_unknown-and-retired PROPERTIES
   RUN_SERIAL TRUE)
@@ -64,7 +71,8 @@ set(_domain 140)
 foreach(case kill-tracker kill-sim hot-standby)
   add_test(NAME dds_${case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/process_faults_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
-  set_tests_properties(dds_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 120 RUN_SERIAL TRUE)
+  set_tests_properties(dds_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 120 RUN_SERIAL TRUE
+    LABELS realtime)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
 
@@ -74,5 +82,5 @@ add_subdirectory(interop)
 # with the reason where namespaces cannot be made).
 add_test(NAME dds_two_hosts
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/two_hosts_test.py ${PROJECT_BINARY_DIR}
-          ${PROJECT_SOURCE_DIR} 110)
-set_tests_properties(dds_two_hosts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+          ${PROJECT_SOURCE_DIR} 112)
+set_tests_properties(dds_two_hosts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS realtime)

@@ -11,6 +11,12 @@ cases:
   coasts-when-late        a stalled radar releases coasting ticks on the deadline
   realtime                20 s in real time: no command lost or late, never out of tracking
   sigterm                 both processes stop cleanly on SIGTERM, output complete
+  lockstep-stalled        lockstep equals the study bit for bit with the sim stalled
+                          between samples (longer than the lost time) and the CPU loaded,
+                          the tracker's deadlines on as deployed
+  daemon-survives         the tracker outlives its stderr reader (SIGPIPE), refuses a
+                          reload from a directory, names what a reload cannot apply, and
+                          logs events within a period, not a status period
 
 CYCLONEDDS_URI must name a loopback-only config (ctest sets it); every case
 runs on its own DDS domain so parallel tests never see each other.
@@ -326,6 +332,85 @@ def case_sigterm(loop):
     check("SIGHUP: configuration reloaded" in log, "SIGHUP reloaded the configuration")
 
 
+def case_lockstep_stalled(loop):
+    # Two busy loops keep both cores loaded for the whole run.
+    burners = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(2)]
+    try:
+        loop.start_tracker("--set", "noise_filter.enabled=true", coast=True)
+        try:
+            out = os.path.join(loop.tmp, "stalled.csv")
+            r = loop.sim("--scenario", "turbulence", "--duration", "20", "--seed", "3", "--csv", out,
+                         "--set", "noise_filter.enabled=true", "--pause-after", "50", "--pause-s", "1.5",
+                         timeout=180)
+            check(r.returncode == 0, f"als-sim exits 0 ({r.stderr.strip()[-300:]})")
+        finally:
+            rc, log = loop.stop_tracker()
+    finally:
+        for b in burners:
+            b.kill()
+            b.wait()
+    study = subprocess.run([loop.exe("als-study"), "simulate", "--scenario", "turbulence", "--duration", "20",
+                            "--seed", "3", "--noise-filter", "--csv", "-"], capture_output=True, text=True, check=True)
+    want = read_csv(study.stdout, True)
+    got = [row for row in read_csv(out) if row["aircraft_id"] == "1"]
+    check(len(got) == len(want) == 401, "401 rows from both")
+    differing = [(i, k) for i, (g, w) in enumerate(zip(got, want)) for k in STUDY_COLUMNS if g[k] != w[k]]
+    check(not differing, f"stalled 1.5 s under load, the sim equals the study bit for bit (first differences: "
+                         f"{differing[:3]})")
+    check("0 coasting ticks, 0 lost ticks; samples received 401 = used 401" in log,
+          "the tracker neither coasted nor lost the track, and used every sample")
+    check(rc == 0, "tracker exits 0")
+
+
+def case_daemon_survives(loop):
+    cfg = os.path.join(loop.tmp, "tracker.toml")
+
+    def write_config(domain):
+        with open(cfg, "w") as f:
+            f.write(f"[dds]\ndomain_id = {domain}\n[daemon]\nstatus_period_s = 30.0\n")
+
+    write_config(loop.domain)
+    # stdout and stderr into a pipe that is closed once the tracker runs.
+    tracker = subprocess.Popen([loop.exe("als-tracker"), "--config", cfg, "--set", "timing.coast_enabled=false"],
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    first = tracker.stdout.readline()
+    check("running on DDS domain" in first or first, f"the tracker started ({first.strip()})")
+    tracker.stdout.close()
+    r = loop.sim("--scenario", "step", "--duration", "5")
+    check(r.returncode == 0, f"with its log reader gone, the tracker still answers every sample "
+                             f"({r.stderr.strip()[-200:]})")
+    check(tracker.poll() is None, "the tracker is alive (SIGPIPE did not kill it)")
+    tracker.send_signal(signal.SIGTERM)
+    check(tracker.wait(timeout=10) == 0, "and exits 0 on SIGTERM")
+
+    # Reloads, with the log in a file.
+    write_config(loop.domain)
+    log_path = os.path.join(loop.tmp, "reload.log")
+    with open(log_path, "w") as log_file:
+        tracker = subprocess.Popen([loop.exe("als-tracker"), "--config", cfg, "--set", "timing.coast_enabled=false"],
+                                   stdout=log_file, stderr=subprocess.STDOUT)
+        r = loop.sim("--scenario", "step", "--duration", "2")
+        check(r.returncode == 0, "a flight before the reloads")
+        time.sleep(0.3)
+        early = open(log_path).read()
+        check("aircraft 1: track created" in early and "aircraft 1: track retired" in early,
+              "events reach the log within a period (the status period is 30 s)")
+        write_config(int(loop.domain) + 1)
+        tracker.send_signal(signal.SIGHUP)
+        time.sleep(0.5)
+        os.remove(cfg)
+        os.mkdir(cfg)
+        tracker.send_signal(signal.SIGHUP)
+        time.sleep(0.5)
+        tracker.send_signal(signal.SIGTERM)
+        rc = tracker.wait(timeout=10)
+    text = open(log_path).read()
+    check("dds.domain_id changed: it takes a restart" in text, "a reload names the domain change it cannot apply")
+    check("reload failed" in text and "is not a regular file" in text,
+          "a reload from a directory fails and keeps the running configuration")
+    check(rc == 0, "tracker exits 0")
+
+
 def main():
     build, domain, case = sys.argv[1], sys.argv[2], sys.argv[3]
     uri = os.environ.get("CYCLONEDDS_URI", "")
@@ -335,7 +420,8 @@ def main():
     cases = {"lockstep-equals-study": case_lockstep_equals_study, "multi-aircraft": case_multi_aircraft,
              "rejects-nonfinite": case_rejects_nonfinite,
              "faults-accounted": case_faults_accounted, "unknown-and-retired": case_unknown_and_retired, "coasts-when-late": case_coasts_when_late,
-             "realtime": case_realtime, "sigterm": case_sigterm}
+             "realtime": case_realtime, "sigterm": case_sigterm, "lockstep-stalled": case_lockstep_stalled,
+             "daemon-survives": case_daemon_survives}
     with tempfile.TemporaryDirectory() as tmp:
         loop = Loop(build, domain, tmp)
         try:

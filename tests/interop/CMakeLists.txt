@@ -21,4 +21,5 @@ target_link_libraries(fastdds_peer PRIVATE als::core fastrtps fastcdr)
 
 add_test(NAME dds_interop_fastdds
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/interop_test.py ${PROJECT_BINARY_DIR} 120)
-set_tests_properties(dds_interop_fastdds PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 120)
+set_tests_properties(dds_interop_fastdds PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 120
+  LABELS interop)

@@ -3,9 +3,7 @@ add_executable(als-study main.cpp study.cpp simulate.cpp config.cpp summary.cpp 
   surface.cpp calibrate.cpp step.cpp cost.cpp reproduce.cpp)
 target_link_libraries(als-study PRIVATE als::core als::config als::analysis als::cli als::warnings)
 # `als-study reproduce` runs the reproduction driver: from the source tree in
-# a build, from share/als once installed.
-target_compile_definitions(als-study PRIVATE
-  ALS_REPRODUCE_SOURCE="${PROJECT_SOURCE_DIR}/tools/reproduce/reproduce.py"
-  ALS_REPRODUCE_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/als/reproduce.py")
+# a build, from share/als beside bin/ once installed.
+target_compile_definitions(als-study PRIVATE ALS_REPRODUCE_SOURCE="${PROJECT_SOURCE_DIR}/tools/reproduce/reproduce.py")
 install(FILES ${PROJECT_SOURCE_DIR}/tools/reproduce/reproduce.py DESTINATION ${CMAKE_INSTALL_DATADIR}/als)
 install(TARGETS als-study RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# The install layout as a Debian admin gets it:
+#   1. cmake --install --prefix /usr into a scratch DESTDIR: the configuration
+#      in /etc/als where the units read it, the units in systemd's directory,
+#      man pages, --version on every program;
+#   2. find_package(als) from that prefix builds and runs a tiny consumer;
+#   3. cpack -G DEB builds the package, dpkg installs it into a scratch root
+#      (dpkg --root) with the same layout.
+set -euo pipefail
+src=$1 build=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+ok() { echo "ok: $*"; }
+
+check_layout() {  # root
+  local root=$1
+  local unit=$root/lib/systemd/system/als-tracker.service
+  [ -f "$root/etc/als/tracker.toml" ] || fail "$root/etc/als/tracker.toml missing"
+  [ ! -e "$root/usr/etc" ] || fail "configuration under /usr/etc"
+  [ -f "$unit" ] || fail "$unit missing"
+  grep -q '^ExecStart=/usr/bin/als-tracker --config /etc/als/tracker.toml$' "$unit" \
+    || fail "the tracker unit does not run /usr/bin/als-tracker on /etc/als/tracker.toml: $(grep ExecStart "$unit")"
+  grep -q 'CYCLONEDDS_URI=file:///etc/als/cyclonedds.xml' "$unit" || fail "the unit's DDS XML is not /etc/als/cyclonedds.xml"
+  [ -f "$root/etc/als/cyclonedds.xml" ] || fail "/etc/als/cyclonedds.xml missing"
+  local sim=$root/lib/systemd/system/als-sim.service
+  [ -f "$sim" ] || fail "$sim missing"
+  ! grep -q '^\[Install\]' "$sim" || fail "als-sim.service can be enabled at boot"
+  for p in als-tracker als-sim als-status als-study; do
+    [ -x "$root/usr/bin/$p" ] || fail "/usr/bin/$p missing"
+    [ -f "$root/usr/share/man/man1/$p.1" ] || [ -f "$root/usr/share/man/man1/$p.1.gz" ] || fail "man page of $p missing"
+    v=$("$root/usr/bin/$p" --version) || fail "$p --version failed"
+    [[ "$v" =~ ^$p\ [0-9]+\.[0-9]+\.[0-9]+$ ]] || fail "$p --version printed '$v'"
+  done
+  [ -f "$root/usr/share/doc/als/README.md" ] && [ -f "$root/usr/share/doc/als/docs/model.md" ] || fail "docs missing"
+  [ -f "$root/usr/share/als/reproduce.py" ] || fail "the reproduction driver is missing"
+  ok "layout under $root: /etc/als, $(basename "$(dirname "$unit")") units, man pages, --version"
+}
+
+# 1. cmake --install --prefix /usr into a scratch DESTDIR.
+DESTDIR=$work/root cmake --install "$build" --prefix /usr >/dev/null
+check_layout "$work/root"
+
+# 2. find_package(als) from the installed prefix.
+cmake -S "$src/deploy/tests/consumer" -B "$work/consumer" -G Ninja -DCMAKE_PREFIX_PATH="$work/root/usr" >/dev/null \
+  || fail "find_package(als) failed"
+cmake --build "$work/consumer" >/dev/null || fail "the consumer does not build against the installed library"
+out=$("$work/consumer/als_consumer")
+[[ "$out" == *"step overshoot 37.8 %"* ]] || fail "the consumer printed '$out'"
+ok "find_package(als): $out"
+
+# 3. The Debian package, installed by dpkg into a scratch root.
+(cd "$work" && cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work/deb" >/dev/null) || fail "cpack -G DEB failed"
+deb=$(ls "$work"/deb/als_*.deb)
+dpkg-deb -I "$deb" | grep -q 'Package: als' || fail "not an als package"
+dpkg-deb -I "$deb" conffiles | grep -q '^/etc/als/tracker.toml$' || fail "/etc/als/tracker.toml is not a conffile"
+r=$work/dpkgroot
+mkdir -p "$r/var/lib/dpkg/info" "$r/var/lib/dpkg/updates"
+touch "$r/var/lib/dpkg/status"
+dpkg --root="$r" --force-depends --force-script-chrootless --log=/dev/null -i "$deb" >/dev/null \
+  || fail "dpkg -i $(basename "$deb") into a scratch root failed"
+dpkg --root="$r" -s als | grep -q '^Status: install ok installed' || fail "dpkg does not list als as installed"
+check_layout "$r"
+ok "$(basename "$deb") installs ($(dpkg-deb -f "$deb" Depends | cut -c1-80)...)"
+echo "1 passed, 0 failed: install layout, find_package(als), Debian package"

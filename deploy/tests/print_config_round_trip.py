@@ -1,0 +1,47 @@
+#!/usr/bin/env python3
+"""--print-config (als-study: config --toml) output loads back with --config and
+prints the same again, for every program, from the defaults and from each
+deployed config."""
+import os
+import subprocess
+import sys
+import tempfile
+
+tracker, sim, study, config_dir = sys.argv[1:5]
+failures = []
+attempts = 0
+
+
+def round_trip(name, printer, loader):
+    global attempts
+    attempts += 1
+    with tempfile.TemporaryDirectory() as tmp:
+        first = subprocess.run(printer, capture_output=True, text=True)
+        if first.returncode != 0:
+            failures.append(f"{name}: printing exited {first.returncode}: {first.stderr.strip()}")
+            return
+        path = os.path.join(tmp, "printed.toml")
+        with open(path, "w") as f:
+            f.write(first.stdout)
+        second = subprocess.run(loader(path), capture_output=True, text=True)
+        if second.returncode != 0:
+            failures.append(f"{name}: the printed config does not load back: {second.stderr.strip()}")
+        elif second.stdout != first.stdout:
+            failures.append(f"{name}: loading the printed config prints something else")
+        else:
+            print(f"ok: {name}")
+
+
+round_trip("als-tracker defaults", [tracker, "--print-config"], lambda p: [tracker, "--config", p, "--print-config"])
+for cfg in ("tracker.toml", "tracker-standby.toml"):
+    round_trip(f"als-tracker {cfg}", [tracker, "--config", os.path.join(config_dir, cfg), "--print-config"],
+               lambda p: [tracker, "--config", p, "--print-config"])
+round_trip("als-sim defaults", [sim, "--print-config"], lambda p: [sim, "--config", p, "--print-config"])
+round_trip("als-sim sim.toml", [sim, "--config", os.path.join(config_dir, "sim.toml"), "--print-config"],
+           lambda p: [sim, "--config", p, "--print-config"])
+round_trip("als-study defaults", [study, "config", "--toml"], lambda p: [study, "config", "--config", p, "--toml"])
+
+for f in failures:
+    print("FAIL:", f)
+print(f"{attempts - len(failures)} passed, {len(failures)} failed")
+sys.exit(1 if failures else 0)
