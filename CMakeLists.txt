@@ -33,13 +33,13 @@ target_compile_options(als_warnings INTERFACE
 add_library(als::warnings ALIAS als_warnings)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+include(GNUInstallDirs)
 
 add_subdirectory(libals)
 if(ALS_BUILD_FUZZERS)
   add_subdirectory(fuzz)
   return()
 endif()
-include(GNUInstallDirs)
 add_subdirectory(cli)
 add_subdirectory(tools/als-study)
 add_subdirectory(idl)
