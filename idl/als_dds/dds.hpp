@@ -143,12 +143,14 @@ class Writer : public Entity {
   //! Retires the instance of sample's key (write + dispose in one message:
   //! a reader of another vendor may see only the dispose).
   dds_return_t writedispose(const T& sample) noexcept { return dds_writedispose(get(), &sample); }
-  //! Writes the sample, then disposes its instance: every reader sees the
-  //! last state as data before the instance goes.
+  //! Writes the sample, then retires its instance with the same sample:
+  //! every reader sees the last state as data before the instance goes.
+  //! (Fast DDS 2.9 drops the data of a writedispose, and the key-only
+  //! message of a plain dispose: the two messages reach both.)
   dds_return_t write_then_dispose(const T& sample) noexcept {
     const dds_return_t rc = dds_write(get(), &sample);
     if (rc < 0) return rc;
-    return dds_dispose(get(), &sample);
+    return dds_writedispose(get(), &sample);
   }
   //! Matched readers, for waiting on discovery.
   std::uint32_t matched_readers() const {

@@ -121,6 +121,12 @@ int main(int argc, char** argv) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   std::printf("fastdds_peer: discovered als-tracker (Cyclone DDS)\n");
+  // A reader that asks for shared ownership on the exclusive command topic
+  // never matches; the tracker must say why (its log names OWNERSHIP).
+  DataReaderQos shared_q = rq;
+  shared_q.ownership().kind = SHARED_OWNERSHIP_QOS;
+  DataReader* shared_reader = sub->create_datareader(command_topic, shared_q);
+  if (!shared_reader) fail("create the shared-ownership reader");
 
   // The step scenario of als-study, aircraft id 42.
   als::ClosedLoop::Params base;
@@ -189,6 +195,24 @@ int main(int argc, char** argv) {
   last.seq(static_cast<std::uint64_t>(samples));
   radar_writer->dispose(&last, radar_writer->register_instance(&last));
   radar_writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+
+  // The tracker's last command of the retired track arrives as data (state
+  // lost), and then its instance is disposed.
+  bool final_data = false, disposed = false;
+  const std::int64_t final_deadline = now_ns() + 5'000'000'000;
+  while (!disposed && now_ns() < final_deadline) {
+    if (!command_reader->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000))) continue;
+    als::wire::PitchCommand c;
+    SampleInfo info;
+    while (command_reader->take_next_sample(&c, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data && c.aircraft_id() == kAircraft && c.state() == als::wire::TRACK_LOST) final_data = true;
+      if (info.instance_state == NOT_ALIVE_DISPOSED_INSTANCE_STATE) disposed = true;
+    }
+  }
+  if (!final_data || !disposed)
+    fail(std::string("the retired track's final command: ") + (final_data ? "" : "no lost command as data; ") +
+         (disposed ? "" : "no dispose"));
+  std::printf("fastdds_peer: the retired track's final command arrived as data (lost), then its dispose\n");
 
   p->delete_contained_entities();
   DomainParticipantFactory::get_instance()->delete_participant(p);

@@ -28,7 +28,9 @@ def main():
     ok = (peer.returncode == 0 and tracker.returncode == 0
           and "all equal to libals bit for bit" in peer.stdout
           and "samples received 600 = used 600" in log
-          and "track retired by the radar" in log)
+          and "track retired by the radar" in log
+          and "final command arrived as data" in peer.stdout
+          and "incompatible OWNERSHIP QoS" in log)
     print("1 passed, 0 failed" if ok else "0 passed, 1 failed")
     return 0 if ok else 1
 
