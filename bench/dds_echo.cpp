@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     std::array<dds_attach_t, 2> triggered{};
     std::uint64_t seq = 0, answered = 0;
     while (!g_stop) {
-      ws.wait(1'000'000'000, triggered);
+      ws.wait(als::to_ns(1.0), triggered);
       const std::size_t n = reader.take(samples, infos);
       for (std::size_t i = 0; i < n; ++i) {
         if (!infos[i].valid_data || infos[i].instance_state != DDS_IST_ALIVE) continue;

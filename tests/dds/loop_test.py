@@ -391,10 +391,16 @@ def case_daemon_survives(loop):
                                    stdout=log_file, stderr=subprocess.STDOUT)
         r = loop.sim("--scenario", "step", "--duration", "2")
         check(r.returncode == 0, "a flight before the reloads")
-        time.sleep(0.3)
-        early = open(log_path).read()
+        # The status period is 30 s: events must not wait for it.
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < 5.0:
+            early = open(log_path).read()
+            if "aircraft 1: track created" in early and "aircraft 1: track retired" in early:
+                break
+            time.sleep(0.05)
         check("aircraft 1: track created" in early and "aircraft 1: track retired" in early,
-              "events reach the log within a period (the status period is 30 s)")
+              f"events reach the log long before the 30 s status period "
+              f"({time.monotonic() - t0:.2f} s after the sim ended)")
         write_config(int(loop.domain) + 1)
         tracker.send_signal(signal.SIGHUP)
         time.sleep(0.5)
