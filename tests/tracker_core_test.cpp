@@ -218,6 +218,36 @@ TEST(TrackerCore, LockstepPlanReleasesTicksBySamplesOnly) {
   EXPECT_EQ(f.core.totals().samples.of(SampleFate::kUsed), 11U);
 }
 
+TEST(TrackerCore, LockstepRefusedSampleIsAnsweredByACoastingTickForItsSlot) {
+  Fixture f;
+  auto plan = hold_plan(2);
+  plan.lockstep = true;
+  f.core.on_plan(plan);
+  for (std::uint64_t n = 0; n < 10; ++n) f.sample(2, n);
+  const std::size_t before = f.sink.sent.size();
+  f.sample(2, 10, std::nan(""));  // refused: its slot is answered at once
+  ASSERT_EQ(f.sink.sent.size(), before + 1);
+  EXPECT_EQ(f.sink.sent.back().state, TrackState::kCoasting);
+  EXPECT_EQ(f.sink.sent.back().answers_seq, 9U) << "the prediction from the last used sample";
+  f.sample(2, 10, std::nan(""));  // the same slot again: nothing new to answer
+  EXPECT_EQ(f.sink.sent.size(), before + 1);
+  f.sample(2, 13, std::nan(""));  // slots 11 and 12 skipped: coasted through, one tick for 13
+  EXPECT_EQ(f.sink.sent.size(), before + 2);
+  f.sample(2, 14);
+  EXPECT_EQ(f.sink.sent.size(), before + 3);
+  EXPECT_EQ(f.sink.sent.back().answers_seq, 14U);
+  EXPECT_EQ(f.core.totals().deadline_misses, 0U) << "no deadline in lockstep";
+  EXPECT_EQ(f.ledger(2)->coasted.load(), 2U);
+}
+
+TEST(TrackerCore, RealTimeRefusedSampleWaitsForTheDeadline) {
+  Fixture f;
+  for (std::uint64_t n = 0; n < 10; ++n) f.sample(1, n);
+  const std::size_t before = f.sink.sent.size();
+  f.sample(1, 10, std::nan(""));
+  EXPECT_EQ(f.sink.sent.size(), before) << "without lockstep the deadline releases the coasting tick";
+}
+
 TEST(TrackerCore, SilentTrackExpiresAndKeepsItsLedger) {
   Fixture f;
   f.sample(9, 0);

@@ -23,7 +23,12 @@ ScenarioParams for_aircraft(ScenarioParams s, std::uint64_t k) {
 }
 
 Simulator::Simulator(const SimConfig& c, const ProcessFaults& faults, const std::atomic<bool>& stop)
-    : c_(c), dt_s_(c.loop.loop.ground.dt_s), process_faults_(faults), stop_(stop), session_(c) {
+    : c_(c),
+      dt_s_(c.loop.loop.ground.dt_s),
+      lockstep_plans_(c.mode == Mode::kLockstep && c.sim.plan_lockstep && c.sim.plans),
+      process_faults_(faults),
+      stop_(stop),
+      session_(c) {
   for (std::uint64_t k = 0; k < c.sim.aircraft; ++k) {
     const auto settings = for_aircraft(c.loop.scenario, k);
     const auto loop = make_scenario(c.scenario, c.loop.loop, settings, c.disturbances);
@@ -43,7 +48,7 @@ void Simulator::connect() {
   std::vector<als_wire_ApproachPlan> plans;
   for (const auto& a : aircraft_) {
     auto plan = runtime::to_wire(a.world.params().reference, a.id, 1, 0);
-    plan.lockstep = c_.mode == Mode::kLockstep && c_.sim.plan_lockstep;
+    plan.lockstep = lockstep_plans_;
     plans.push_back(plan);
   }
   session_.publish_plans(plans);
@@ -75,7 +80,11 @@ void Simulator::publish_samples(std::uint64_t n) {
     s.range_m = range_m(a, a.m.t_s);
     const auto d = a.faults.decide(n, a.m.t_s, a.m.measured_m);
     s.altitude_m = d.altitude_m;
-    a.commands.begin_interval(n, !d.send || d.corrupted || d.delay_s > 0.0 || d.reorder);
+    // Faulted: no answer is waited for. A corrupted sample that goes out in
+    // its slot is answered by a lockstep tracker all the same (it coasts
+    // the slot it refused).
+    const bool answered_anyway = lockstep_plans_ && d.send && d.delay_s <= 0.0 && !d.reorder;
+    a.commands.begin_interval(n, !d.send || (d.corrupted && !answered_anyway) || d.delay_s > 0.0 || d.reorder);
     a.flown_s = 0.0;
     s.measured_at_ns = runtime::monotonic_ns();
     a.published_ns = s.measured_at_ns;

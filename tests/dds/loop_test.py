@@ -187,7 +187,7 @@ FAULTS = ["--set", "faults.from_s=1.0", "--set", "faults.drop_probability=0.02",
 def case_faults_accounted(loop):
     # Every fault type at once, seeded, in lockstep with coasting on: the
     # tracker must account for every message the sim sent, refuse every bad
-    # one, and keep flying.
+    # one, answer the slot of each refused one, and keep flying.
     summary, rc, log = loop.fly("faults", ["--scenario", "turbulence", "--duration", "60", *FAULTS], coast=True)
     s = summary["aircraft"][0]
     f = s["faults"]
@@ -209,8 +209,12 @@ def case_faults_accounted(loop):
     check(0 < fate["outlier"] <= s["outlier_messages"], f"outliers gated ({fate['outlier']} of {s['outlier_messages']})")
     check(fate["frozen"] > 0 and fate["old-sequence"] + fate["superseded"] > 0, "frozen and reordered ones refused")
     check(s["bad_samples_used"] == 0, "no NaN, Inf or outlier answered by a command")
-    check(s["coasting_commands"] == 0 and s["lost_commands"] == 0,
-          "lockstep: no real-time deadline passed (the skipped slots are coasted by seq), never lost")
+    refused_in_slot = fate["non-finite"] + fate["outlier"] + fate["frozen"]
+    check(t["deadline_misses"] == 0 and s["lost_commands"] == 0,
+          "lockstep: no deadline counted (skipped slots are coasted by seq), never lost")
+    check(0 < s["coasting_commands"] == a["coasted_ticks"] <= refused_in_slot,
+          f"each refused sample's slot answered by a coasting tick at once ({s['coasting_commands']} coasting "
+          f"commands, {refused_in_slot} refused as non-finite, outlier or frozen, some of them late copies)")
     check(abs(s["final_altitude_m"]) < 2.0, f"the aircraft keeps flying its approach (final {s['final_altitude_m']:.3f} m)")
     check(rc == 0 and "UNBALANCED" not in log, "tracker exits 0, its ledger balanced")
 
@@ -285,7 +289,7 @@ def case_realtime(loop):
     check(s["sim_overruns"] <= slack, f"the radar fell a period behind its deadlines {s['sim_overruns']} times (at most {slack})")
     rows = read_csv(out)
     check(len(rows) == 2 * n and open(out).read().endswith("\n"), "the CSV holds every sample, complete")
-    m = re.search(r"(\d+) coasting ticks, (\d+) lost ticks; samples received (\d+) = used (\d+) \+ "
+    m = re.search(r"(\d+) coasting ticks \(\d+ on a deadline\), (\d+) lost ticks; samples received (\d+) = used (\d+) \+ "
                   r"superseded (\d+) \+ rejected (\d+)", log)
     check(m is not None, "the tracker's exit line accounts for the samples")
     coasting, lost, received, used, superseded, rejected = map(int, m.groups())
@@ -357,7 +361,7 @@ def case_lockstep_stalled(loop):
     differing = [(i, k) for i, (g, w) in enumerate(zip(got, want)) for k in STUDY_COLUMNS if g[k] != w[k]]
     check(not differing, f"stalled 1.5 s under load, the sim equals the study bit for bit (first differences: "
                          f"{differing[:3]})")
-    check("0 coasting ticks, 0 lost ticks; samples received 401 = used 401" in log,
+    check("0 coasting ticks (0 on a deadline), 0 lost ticks; samples received 401 = used 401" in log,
           "the tracker neither coasted nor lost the track, and used every sample")
     check(rc == 0, "tracker exits 0")
 

@@ -148,7 +148,14 @@ void TrackerCore::on_sample(const RadarInput& s, std::int64_t now_ns) noexcept {
   (ledger != nullptr ? *ledger : unattributed_).count(fate);
   if (is_rejection(fate))
     emit({Event::Kind::kRejected, static_cast<std::uint8_t>(fate), s.aircraft_id, s.seq, s.altitude_m, {}});
-  if (fate != SampleFate::kUsed) return;
+  if (fate != SampleFate::kUsed) {
+    // A lockstep radar waits for an answer to every slot it sends, and a
+    // refused sample still marks its slot: coast to it at once, as the
+    // deadline would in real time, but released by the sample.
+    if (track != nullptr && track->lockstep && is_rejection(fate) && s.seq > track->track.status().slot)
+      coast_to(*track, s.seq, start);
+    return;
+  }
   track->last_measured_at_ns = s.measured_at_ns;
   track->last_sample_ns = start;
   track->next_deadline_ns = start + deadline_ns_;
@@ -258,6 +265,19 @@ void TrackerCore::publish(Track& t, const AircraftTrack::Output& o, std::int64_t
   compute_ns_.push(static_cast<std::uint32_t>(std::clamp<std::int64_t>(compute, 0, 0xFFFFFFFF)));
 }
 
+void TrackerCore::coast_to(Track& t, std::uint64_t slot, std::int64_t start_ns) noexcept {
+  AircraftTrack::Output o;
+  while (t.track.status().slot < slot) o = t.track.coast();
+  if (o.state == TrackState::kLost) {
+    lost_ticks_.fetch_add(1, std::memory_order_relaxed);
+    t.ledger->lost_ticks.fetch_add(1, std::memory_order_relaxed);
+  } else {
+    coasted_.fetch_add(1, std::memory_order_relaxed);
+    t.ledger->coasted.fetch_add(1, std::memory_order_relaxed);
+  }
+  publish(t, o, start_ns);
+}
+
 void TrackerCore::coast_due(std::int64_t now_ns) noexcept {
   for (auto& t : tracks_) {
     // A lockstep radar waits for us: its slots are released by its samples
@@ -273,6 +293,7 @@ void TrackerCore::coast_due(std::int64_t now_ns) noexcept {
         t.ledger->lost_ticks.fetch_add(1, std::memory_order_relaxed);
       } else {
         deadline_misses_.fetch_add(1, std::memory_order_relaxed);
+        coasted_.fetch_add(1, std::memory_order_relaxed);
         t.ledger->coasted.fetch_add(1, std::memory_order_relaxed);
       }
       t.next_deadline_ns += period_ns_;
@@ -312,6 +333,7 @@ TrackerCore::Totals TrackerCore::totals() const {
   t.ticks = ticks_.load();
   t.overruns = overruns_.load();
   t.deadline_misses = deadline_misses_.load();
+  t.coasted_ticks = coasted_.load();
   t.dropped = dropped_.load();
   t.retired = retired_.load();
   t.write_failures = write_failures_.load();

@@ -63,6 +63,7 @@ void write_timing_json(const TrackerCore& core, const std::string& path) {
   nlohmann::json j = {{"ticks", t.ticks},
                       {"overruns", t.overruns},
                       {"deadline_misses", t.deadline_misses},
+                      {"coasted_ticks", t.coasted_ticks},
                       {"lost_ticks", t.lost_ticks},
                       {"tracks_dropped", t.dropped},
                       {"tracks_retired", t.retired},
@@ -97,10 +98,10 @@ void log_summary(const TrackerCore& core) {
     fates += (k > 2 ? ", " : "") + std::string(to_string(static_cast<SampleFate>(k))) + " " +
              std::to_string(t.samples.by_fate[k]);
   spdlog::info(
-      "stopped: {} ticks, {} overruns, {} coasting ticks, {} lost ticks; samples received {} = used {} + "
+      "stopped: {} ticks, {} overruns, {} coasting ticks ({} on a deadline), {} lost ticks; samples received {} = used {} + "
       "superseded {} + rejected {} ({}){}; tracks dropped {}, retired {}; plans accepted {}, rejected {}; "
       "write failures {}, log events lost {}",
-      t.ticks, t.overruns, t.deadline_misses, t.lost_ticks, t.samples.received, t.samples.of(SampleFate::kUsed),
+      t.ticks, t.overruns, t.coasted_ticks, t.deadline_misses, t.lost_ticks, t.samples.received, t.samples.of(SampleFate::kUsed),
       t.samples.of(SampleFate::kSuperseded), t.samples.rejected(), fates, t.samples.balanced() ? "" : " UNBALANCED",
       t.dropped, t.retired, t.plans_accepted, t.plans_rejected, t.write_failures, t.events_lost);
   spdlog::info("tick compute: {}", core.compute_histogram().percentiles().to_string());

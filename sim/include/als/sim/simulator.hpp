@@ -80,6 +80,7 @@ class Simulator {
 
   SimConfig c_;
   double dt_s_;
+  bool lockstep_plans_;  //!< the plans tell the tracker to release ticks by samples only
   ProcessFaults process_faults_;
   const std::atomic<bool>& stop_;
   Session session_;

@@ -11,6 +11,12 @@
 // (retired, unknown-aircraft, table-full), then the track's own checks
 // (stale ... outlier), and counted in exactly one ledger.
 //
+// Ticks: a used sample releases one; a passed deadline releases a coasting
+// one. An aircraft whose plan says lockstep (the radar waits for every
+// answer) has no deadlines: a refused sample of a new slot releases the
+// coasting tick for that slot instead, so every slot that reached the
+// tracker is answered, whatever the wall clock did.
+//
 // Threads: the real-time thread calls on_plan, on_sample, on_retire,
 // coast_due and adopt_pending_params; the status thread reads the ledgers
 // (relaxed atomics), drains events and the timing queues. Nothing here
@@ -162,8 +168,8 @@ class TrackerCore {
 
   //! Totals over the life of the tracker.
   struct Totals {
-    std::uint64_t ticks, overruns, deadline_misses, lost_ticks, dropped, retired, write_failures, events_lost,
-        plans_accepted, plans_rejected;
+    std::uint64_t ticks, overruns, deadline_misses, coasted_ticks, lost_ticks, dropped, retired, write_failures,
+        events_lost, plans_accepted, plans_rejected;
     SampleLedger samples;  //!< every aircraft and the unattributed
   };
   Totals totals() const;
@@ -201,6 +207,8 @@ class TrackerCore {
   //! silent: dropped after silence (counted), else retired by the radar.
   void drop(Track& t, bool silent) noexcept;
   void publish(Track& t, const AircraftTrack::Output& o, std::int64_t start_ns) noexcept;
+  //! Lockstep: coasts the track up to slot and publishes that tick.
+  void coast_to(Track& t, std::uint64_t slot, std::int64_t start_ns) noexcept;
   void reject_plan(const PlanInput& p, const char* why) noexcept;
   void emit(const Event& e) noexcept;
 
@@ -227,7 +235,8 @@ class TrackerCore {
   boost::lockfree::spsc_queue<std::uint32_t, boost::lockfree::capacity<65536>> compute_ns_;
   boost::lockfree::spsc_queue<std::uint32_t, boost::lockfree::capacity<65536>> age_ns_;
   runtime::LatencyHistogram compute_hist_, age_hist_;  // status thread only
-  std::atomic<std::uint64_t> ticks_{0}, overruns_{0}, deadline_misses_{0}, lost_ticks_{0}, dropped_{0}, retired_{0},
+  std::atomic<std::uint64_t> ticks_{0}, overruns_{0}, deadline_misses_{0}, coasted_{0}, lost_ticks_{0}, dropped_{0},
+      retired_{0},
       write_failures_{0}, events_lost_{0}, plans_accepted_{0}, plans_rejected_{0};
 };
 
