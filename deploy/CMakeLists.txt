@@ -75,7 +75,13 @@ if(ALS_BUILD_TESTS)
   # and man pages, and find_package(als) from the installed prefix.
   add_test(NAME deploy_install_layout
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  # Under systemd the log goes to journald with its priorities (a private
+  # journald in a mount namespace; skipped where one cannot be made).
+  add_test(NAME deploy_journald_priorities
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/journald_test.sh $<TARGET_FILE:als-tracker>)
+  set_tests_properties(deploy_journald_priorities PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60
+    ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
   set_tests_properties(deploy_tracker_config_loads deploy_tracker-standby_config_loads deploy_sim_config_loads
-    deploy_print_config_round_trip deploy_install_layout PROPERTIES LABELS deploy)
+    deploy_print_config_round_trip deploy_install_layout deploy_journald_priorities PROPERTIES LABELS deploy)
   set_tests_properties(deploy_install_layout PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
