@@ -2,10 +2,10 @@
 
 #include <cstdio>
 
+#include "als/loop/aircraft_track.hpp"
+
 namespace als::sim {
 namespace {
-
-constexpr const char* kStateNames[4] = {"acquiring", "tracking", "coasting", "lost"};
 
 void print_percentiles(const char* label, const runtime::Percentiles& r) {
   std::printf("    %s: p50 %.1f us, p90 %.1f us, p99 %.1f us, p99.9 %.1f us, max %.1f us (n = %llu)\n", label,
@@ -53,7 +53,9 @@ nlohmann::json Summary::to_json() const {
                    {"nonfinite", f.nonfinite}, {"outliers", f.outliers},     {"duplicates", f.duplicates},
                    {"delayed", f.delayed},     {"reordered", f.reordered}};
     x["left_tracking"] = a.left_tracking;
-    for (std::size_t s = 0; s < 4; ++s) x["commands_by_state"][kStateNames[s]] = a.commands_by_state[s];
+    // The wire's TrackState has libals' order (dds_tracker.cpp's to_wire).
+    for (std::size_t s = 0; s < 4; ++s)
+      x["commands_by_state"][std::string(to_string(static_cast<TrackState>(s)))] = a.commands_by_state[s];
     x["round_trip"] = a.round_trip.to_json();
     x["final_altitude_m"] = a.final_altitude_m;
     x["final_reference_m"] = a.final_reference_m;

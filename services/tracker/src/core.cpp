@@ -268,10 +268,16 @@ void TrackerCore::publish(Track& t, const AircraftTrack::Output& o, std::int64_t
 void TrackerCore::coast_to(Track& t, std::uint64_t slot, std::int64_t start_ns) noexcept {
   AircraftTrack::Output o;
   while (t.track.status().slot < slot) o = t.track.coast();
+  publish_coasting(t, o, start_ns, false);
+}
+
+void TrackerCore::publish_coasting(Track& t, const AircraftTrack::Output& o, std::int64_t start_ns,
+                                   bool on_deadline) noexcept {
   if (o.state == TrackState::kLost) {
     lost_ticks_.fetch_add(1, std::memory_order_relaxed);
     t.ledger->lost_ticks.fetch_add(1, std::memory_order_relaxed);
   } else {
+    if (on_deadline) deadline_misses_.fetch_add(1, std::memory_order_relaxed);
     coasted_.fetch_add(1, std::memory_order_relaxed);
     t.ledger->coasted.fetch_add(1, std::memory_order_relaxed);
   }
@@ -288,16 +294,8 @@ void TrackerCore::coast_due(std::int64_t now_ns) noexcept {
     while (config_.timing.coast_enabled && now_ns >= t.next_deadline_ns && !t.track.expired()) {
       const std::int64_t start = clock_.now_ns();
       const auto o = t.track.coast();
-      if (o.state == TrackState::kLost) {
-        lost_ticks_.fetch_add(1, std::memory_order_relaxed);
-        t.ledger->lost_ticks.fetch_add(1, std::memory_order_relaxed);
-      } else {
-        deadline_misses_.fetch_add(1, std::memory_order_relaxed);
-        coasted_.fetch_add(1, std::memory_order_relaxed);
-        t.ledger->coasted.fetch_add(1, std::memory_order_relaxed);
-      }
       t.next_deadline_ns += period_ns_;
-      publish(t, o, start);
+      publish_coasting(t, o, start, true);
     }
     if (t.track.expired() || now_ns - t.last_sample_ns >= expire_ns_) drop(t, true);
   }

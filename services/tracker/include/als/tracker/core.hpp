@@ -207,6 +207,8 @@ class TrackerCore {
   //! silent: dropped after silence (counted), else retired by the radar.
   void drop(Track& t, bool silent) noexcept;
   void publish(Track& t, const AircraftTrack::Output& o, std::int64_t start_ns) noexcept;
+  //! Counts a coasting or lost tick (on_deadline: a deadline miss too) and publishes it.
+  void publish_coasting(Track& t, const AircraftTrack::Output& o, std::int64_t start_ns, bool on_deadline) noexcept;
   //! Lockstep: coasts the track up to slot and publishes that tick.
   void coast_to(Track& t, std::uint64_t slot, std::int64_t start_ns) noexcept;
   void reject_plan(const PlanInput& p, const char* why) noexcept;
