@@ -62,8 +62,9 @@ set_tests_properties(dds_lockstep-equals-study dds_multi-aircraft dds_rejects-no
 set_tests_properties(dds_multi-aircraft dds_faults-accounted dds_sigterm PROPERTIES LABELS "dds;threads")
 set_tests_properties(dds_realtime dds_coasts-when-late PROPERTIES LABELS realtime)
 # Timing-sensitive: alone on the machine, not beside the CPU-heavy tests.
-set_tests_properties(dds_realtime dds_coasts-when-late dds_faults-accounted dds_unknown-and-retired PROPERTIES
-  RUN_SERIAL TRUE)
+# dds_lockstep-stalled loads both cores on purpose: alone too.
+set_tests_properties(dds_realtime dds_coasts-when-late dds_faults-accounted dds_unknown-and-retired
+  dds_lockstep-stalled PROPERTIES RUN_SERIAL TRUE)
 
 # Process faults in real time (kill -9 of tracker, sim, primary tracker):
 # alone, like the other real-time tests.

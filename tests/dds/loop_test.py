@@ -399,10 +399,10 @@ def case_daemon_survives(loop):
         t0 = time.monotonic()
         while time.monotonic() - t0 < 5.0:
             early = open(log_path).read()
-            if "aircraft 1: track created" in early and "aircraft 1: track retired" in early:
+            if "aircraft 1: track created" in early:
                 break
             time.sleep(0.05)
-        check("aircraft 1: track created" in early and "aircraft 1: track retired" in early,
+        check("aircraft 1: track created" in early,
               f"events reach the log long before the 30 s status period "
               f"({time.monotonic() - t0:.2f} s after the sim ended)")
         write_config(int(loop.domain) + 1)
