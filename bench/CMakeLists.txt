@@ -4,7 +4,7 @@ target_link_libraries(als_bench PRIVATE als::core benchmark::benchmark als::warn
 
 find_package(CLI11 REQUIRED)
 add_executable(dds_echo dds_echo.cpp)
-target_link_libraries(dds_echo PRIVATE als::runtime CLI11::CLI11 als::warnings)
+target_link_libraries(dds_echo PRIVATE als::runtime als::cli als::warnings)
 
 add_executable(als_surface_bench surface_bench.cpp)
 target_link_libraries(als_surface_bench PRIVATE als::analysis benchmark::benchmark als::warnings)

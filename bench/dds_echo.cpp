@@ -12,9 +12,11 @@
 #include <csignal>
 #include <cstdio>
 
-#include <CLI/CLI.hpp>
+#include "als/cli/cli.hpp"
 
 #include "als_dds/topics.hpp"
+#include "als/runtime/dds_settings.hpp"
+#include "als/runtime/logging.hpp"
 #include "als/runtime/realtime.hpp"
 
 namespace {
@@ -32,10 +34,16 @@ int main(int argc, char** argv) {
   als::runtime::RealtimeSettings rt;
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 230));
   app.add_option("--fifo-priority", rt.fifo_priority, "SCHED_FIFO priority (0: off)");
-  CLI11_PARSE(app, argc, argv);
+  als::cli::SecurityOptions sec;
+  als::cli::add_security_options(app, sec, "tracker-primary");  // it plays the tracker
+  if (const auto rc = als::cli::parse(app, argc, argv)) return *rc;
+  als::runtime::setup_logging("dds_echo");
   for (const auto& w : als::runtime::apply_realtime(rt)) std::fprintf(stderr, "dds_echo: warning: %s\n", w.c_str());
   try {
-    als::dds::Participant participant(static_cast<dds_domainid_t>(domain));
+    auto security = als::runtime::SecuritySettings::of(sec.identity);
+    security.enabled = !sec.open;
+    security.pki_dir = sec.pki_dir;
+    als::dds::Participant participant = als::runtime::open_participant(domain, security, "dds_echo");
     als::dds::Topics topics(participant, true);
     als::dds::Reader<als_wire_RadarSample> reader(participant, topics.radar, als::dds::radar_qos(true));
     als::dds::Writer<als_wire_PitchCommand> writer(participant, topics.command, als::dds::command_qos());

@@ -3,7 +3,8 @@
 #   1. ddsperf ping/pong at 20 Hz on a waitset (Cyclone's own tool)
 #   2. als-sim --mode realtime against dds_echo (same types, QoS and pattern, no control code)
 #   3. als-sim --mode realtime against als-tracker (the real loop)
-# Targets (issue 5): loop median within 15 us of the echo's, loop p99 within
+# The echo and the loop run secured (the build's PKI); ddsperf open.
+# Targets: loop median within 15 us of the echo's, loop p99 within
 # 1.3x the echo's, no deadline miss.
 #
 #   bench/latency_compare.sh [DURATION_S] [FIFO_PRIORITY]      (defaults: 60, 0 = no SCHED_FIFO)
@@ -18,6 +19,8 @@ export CYCLONEDDS_URI="file://$PWD/deploy/dds/cyclonedds-loopback.xml"
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null || true; done; }
 trap cleanup EXIT
+"$bin/bin/als-pki" ensure "$bin/pki" >/dev/null
+sec=(--set security.pki_dir="$bin/pki")
 rt=()
 [ "$fifo" -gt 0 ] && rt=(--set realtime.fifo_priority="$fifo")
 
@@ -32,19 +35,19 @@ ddsperf -i 31 -D "$pd" ping 20Hz waitset > "$out/ping.txt" 2>&1 || true
 wait $pong || true
 
 # 2. the bare echo
-"$bin/bench/dds_echo" --domain 32 --fifo-priority "$fifo" 2> "$out/echo.log" &
+"$bin/bench/dds_echo" --domain 32 --pki-dir "$bin/pki" --fifo-priority "$fifo" 2> "$out/echo.log" &
 echo_pid=$!
 pids+=($echo_pid)
-"$bin/sim/als-sim" --set dds.domain_id=32 --mode realtime --scenario turbulence --duration "$duration" \
+"$bin/sim/als-sim" --set dds.domain_id=32 "${sec[@]}" --mode realtime --scenario turbulence --duration "$duration" \
   "${rt[@]}" --summary-json "$out/echo.json" > "$out/echo-sim.txt" 2> "$out/echo-sim.log"
 kill -TERM $echo_pid; wait $echo_pid || true
 
 # 3. the loop
-"$bin/services/als-tracker/als-tracker" --set dds.domain_id=33 "${rt[@]}" \
+"$bin/services/als-tracker/als-tracker" --set dds.domain_id=33 "${sec[@]}" "${rt[@]}" \
   --set daemon.timing_json="$out/tracker-timing.json" 2> "$out/tracker.log" &
 tracker=$!
 pids+=($tracker)
-"$bin/sim/als-sim" --set dds.domain_id=33 --mode realtime --scenario turbulence --duration "$duration" \
+"$bin/sim/als-sim" --set dds.domain_id=33 "${sec[@]}" --mode realtime --scenario turbulence --duration "$duration" \
   "${rt[@]}" --summary-json "$out/loop.json" > "$out/loop-sim.txt" 2> "$out/loop-sim.log"
 kill -TERM $tracker; wait $tracker || true
 

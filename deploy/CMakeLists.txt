@@ -21,17 +21,36 @@ install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/CHANGELOG.md
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs
         PATTERN "reproduction" EXCLUDE)
 
+# The PKI tool: CAs, identities, signed governance and permissions (openssl),
+# in the build tree as bin/als-pki.
+set(ALS_PKI ${PROJECT_BINARY_DIR}/bin/als-pki)
+configure_file(pki/als-pki.in ${ALS_PKI} @ONLY
+  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+install(PROGRAMS ${ALS_PKI} DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(ALS_BUILD_TESTS)
+  # The tests' throw-away PKI in the build tree, made once (fixture pki).
+  add_test(NAME pki_build_tree COMMAND ${ALS_PKI} ensure ${PROJECT_BINARY_DIR}/pki)
+  set_tests_properties(pki_build_tree PROPERTIES FIXTURES_SETUP pki LABELS deploy)
+endif()
+
 # Man pages from the programs' own --help and --version.
 find_program(HELP2MAN help2man)
 if(HELP2MAN)
   set(_pages)
-  foreach(prog als-tracker als-sim als-status als-study)
+  foreach(prog als-tracker als-sim als-status als-study als-pki)
     set(_page ${CMAKE_CURRENT_BINARY_DIR}/man/${prog}.1)
+    if(prog STREQUAL "als-pki")
+      set(_exe ${ALS_PKI})
+      set(_dep ${CMAKE_CURRENT_SOURCE_DIR}/pki/als-pki.in)
+    else()
+      set(_exe $<TARGET_FILE:${prog}>)
+      set(_dep ${prog})
+    endif()
     add_custom_command(OUTPUT ${_page}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/man
       COMMAND ${HELP2MAN} --no-info --no-discard-stderr --section 1 --source "als ${PROJECT_VERSION}"
-              --output ${_page} $<TARGET_FILE:${prog}>
-      DEPENDS ${prog}
+              --output ${_page} ${_exe}
+      DEPENDS ${_dep}
       COMMENT "help2man ${prog}")
     list(APPEND _pages ${_page})
   endforeach()
@@ -78,8 +97,8 @@ if(ALS_BUILD_TESTS)
   # Under systemd the log goes to journald with its priorities (a private
   # journald in a mount namespace; skipped where one cannot be made).
   add_test(NAME deploy_journald_priorities
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/journald_test.sh $<TARGET_FILE:als-tracker>)
-  set_tests_properties(deploy_journald_priorities PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/journald_test.sh $<TARGET_FILE:als-tracker> ${PROJECT_BINARY_DIR}/pki)
+  set_tests_properties(deploy_journald_priorities PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 FIXTURES_REQUIRED pki
     ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
   set_tests_properties(deploy_tracker_config_loads deploy_tracker-standby_config_loads deploy_sim_config_loads
     deploy_print_config_round_trip deploy_install_layout deploy_journald_priorities PROPERTIES LABELS deploy)

@@ -23,6 +23,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev
   libspdlog-dev libboost-dev libsystemd-dev cyclonedds-dev cyclonedds-tools
+  openssl  # als-pki: the DDS Security identities
 )
 case "$1" in
   test|soak|reproduce)
@@ -58,11 +59,14 @@ export CYCLONEDDS_URI="file://$root/deploy/dds/cyclonedds-loopback.xml"
 
 run_loop() {
   local bin=$root/build/app domain=17
-  "$bin/services/als-tracker/als-tracker" --set dds.domain_id=$domain \
+  # Secured: a throw-away PKI under the build folder, made on first use.
+  "$bin/bin/als-pki" ensure "$bin/pki" | tail -1
+  local sec=(--set security.pki_dir="$bin/pki")
+  "$bin/services/als-tracker/als-tracker" --set dds.domain_id=$domain "${sec[@]}" \
     --set daemon.timing_json="$bin/als-tracker-timing.json" &
   local tracker=$!
   trap 'kill -TERM $tracker 2>/dev/null || true' EXIT
-  "$bin/sim/als-sim" --set dds.domain_id=$domain --mode realtime --scenario glide --aircraft 2 --duration 60 \
+  "$bin/sim/als-sim" --set dds.domain_id=$domain "${sec[@]}" --mode realtime --scenario glide --aircraft 2 --duration 60 \
     --summary-json "$bin/als-sim-summary.json"
   kill -TERM $tracker
   wait $tracker

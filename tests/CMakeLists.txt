@@ -45,7 +45,9 @@ add_test(NAME study_cli_reproduces_model
 set_tests_properties(study_cli_reproduces_model PROPERTIES LABELS unit)
 
 # The loop over DDS: tracker and sim as processes on loopback, each case on
-# its own domain, Cyclone confined to lo by the project's XML.
+# its own domain, Cyclone confined to lo by the project's XML, every
+# program secured with the build tree's throw-away PKI (fixture pki,
+# deploy/CMakeLists.txt).
 # Labels: dds (lockstep: the same result however slow the machine), realtime
 # (timing tests), threads (the cases the TSan run takes).
 set(ALS_LOOPBACK_URI "file://${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
@@ -54,7 +56,8 @@ foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite coasts-when-
              realtime sigterm lockstep-stalled daemon-survives)
   add_test(NAME dds_${case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
-  set_tests_properties(dds_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 300)
+  set_tests_properties(dds_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 300
+    FIXTURES_REQUIRED pki)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
 set_tests_properties(dds_lockstep-equals-study dds_multi-aircraft dds_rejects-nonfinite dds_faults-accounted
@@ -73,7 +76,7 @@ foreach(case kill-tracker kill-sim hot-standby)
   add_test(NAME dds_${case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/process_faults_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
   set_tests_properties(dds_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 120 RUN_SERIAL TRUE
-    LABELS realtime)
+    LABELS realtime FIXTURES_REQUIRED pki)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
 
@@ -84,4 +87,5 @@ add_subdirectory(interop)
 add_test(NAME dds_two_hosts
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/two_hosts_test.py ${PROJECT_BINARY_DIR}
           ${PROJECT_SOURCE_DIR} 112)
-set_tests_properties(dds_two_hosts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS realtime)
+set_tests_properties(dds_two_hosts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS realtime
+  FIXTURES_REQUIRED pki)

@@ -19,14 +19,16 @@ check_layout() {  # root
   [ -f "$root/etc/als/tracker.toml" ] || fail "$root/etc/als/tracker.toml missing"
   [ ! -e "$root/usr/etc" ] || fail "configuration under /usr/etc"
   [ -f "$unit" ] || fail "$unit missing"
-  grep -q '^ExecStart=/usr/bin/als-tracker --config /etc/als/tracker.toml$' "$unit" \
+  grep -q '^ExecStart=/usr/bin/als-tracker --config /etc/als/tracker.toml --set security.private_key=${CREDENTIALS_DIRECTORY}/als-private-key$' "$unit" \
     || fail "the tracker unit does not run /usr/bin/als-tracker on /etc/als/tracker.toml: $(grep ExecStart "$unit")"
   grep -q 'CYCLONEDDS_URI=file:///etc/als/cyclonedds.xml' "$unit" || fail "the unit's DDS XML is not /etc/als/cyclonedds.xml"
   [ -f "$root/etc/als/cyclonedds.xml" ] || fail "/etc/als/cyclonedds.xml missing"
   local sim=$root/lib/systemd/system/als-sim.service
   [ -f "$sim" ] || fail "$sim missing"
   ! grep -q '^\[Install\]' "$sim" || fail "als-sim.service can be enabled at boot"
-  for p in als-tracker als-sim als-status als-study; do
+  grep -q '^LoadCredential=als-private-key:/etc/als/pki/tracker-primary.key$' "$unit" \
+    || fail "the tracker unit does not hand its private key over as a credential"
+  for p in als-tracker als-sim als-status als-study als-pki; do
     [ -x "$root/usr/bin/$p" ] || fail "/usr/bin/$p missing"
     [ -f "$root/usr/share/man/man1/$p.1" ] || [ -f "$root/usr/share/man/man1/$p.1.gz" ] || fail "man page of $p missing"
     v=$("$root/usr/bin/$p" --version) || fail "$p --version failed"

@@ -1,5 +1,10 @@
 #include "als_dds/dds.hpp"
 
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
 namespace als::dds {
 
 Error::Error(const std::string& what, dds_return_t rc)
@@ -66,23 +71,84 @@ void on_requested_incompatible(dds_entity_t reader, const dds_requested_incompat
           policy_name(static_cast<dds_qos_policy_id_t>(st.last_policy_id)) + " QoS (" + std::to_string(st.total_count) + " time(s) so far)");
 }
 
-dds_entity_t create_participant(dds_domainid_t domain_id, const IncompatibleQosHandler* handler) {
+// Cyclone's error lines while a secured participant is made: the plugins
+// say there why an identity or a document was refused.
+void collect_log(void* arg, const dds_log_data_t* data) {
+  auto& text = *static_cast<std::string*>(arg);
+  if ((data->priority & (DDS_LC_ERROR | DDS_LC_FATAL | DDS_LC_WARNING)) == 0) return;
+  std::string line(data->message, data->size);
+  std::replace(line.begin(), line.end(), '\n', ' ');
+  while (!line.empty() && line.back() == ' ') line.pop_back();
+  if (!line.empty()) text += (text.empty() ? "" : "; ") + line;
+}
+
+void set_security_properties(dds_qos_t* qos, const SecurityFiles& files) {
+  for (const auto& [name, path] : files.named()) {
+    if (path->empty()) throw SecurityError(std::string("security: ") + name + " is not set (expected a file path)");
+    std::FILE* f = std::fopen(path->c_str(), "rb");
+    if (f == nullptr)
+      throw SecurityError(std::string("security: cannot read ") + name + " file " + *path + " (" +
+                          std::strerror(errno) + ")");
+    std::fclose(f);
+  }
+  // The builtin plugins, by the short names Cyclone loads them by.
+  struct Plugin {
+    const char *prefix, *library, *init, *finalize;
+  };
+  static constexpr Plugin kPlugins[] = {
+      {"dds.sec.auth", "dds_security_auth", "init_authentication", "finalize_authentication"},
+      {"dds.sec.access", "dds_security_ac", "init_access_control", "finalize_access_control"},
+      {"dds.sec.crypto", "dds_security_crypto", "init_crypto", "finalize_crypto"}};
+  for (const auto& p : kPlugins) {
+    const std::string prefix = p.prefix;
+    dds_qset_prop(qos, (prefix + ".library.path").c_str(), p.library);
+    dds_qset_prop(qos, (prefix + ".library.init").c_str(), p.init);
+    dds_qset_prop(qos, (prefix + ".library.finalize").c_str(), p.finalize);
+  }
+  // The files, in the order of SecurityFiles::named().
+  static constexpr const char* kFileProperties[] = {
+      "dds.sec.auth.identity_ca",      "dds.sec.auth.identity_certificate", "dds.sec.auth.private_key",
+      "dds.sec.access.permissions_ca", "dds.sec.access.governance",         "dds.sec.access.permissions"};
+  const auto named = files.named();
+  for (std::size_t i = 0; i < named.size(); ++i)
+    dds_qset_prop(qos, kFileProperties[i], ("file:" + *named[i].second).c_str());
+}
+
+dds_entity_t create_participant(dds_domainid_t domain_id, const IncompatibleQosHandler* handler,
+                                const SecurityFiles* security) {
   dds_listener_t* listener = nullptr;
   if (handler != nullptr && *handler) {
     listener = dds_create_listener(const_cast<IncompatibleQosHandler*>(handler));
     dds_lset_offered_incompatible_qos(listener, on_offered_incompatible);
     dds_lset_requested_incompatible_qos(listener, on_requested_incompatible);
   }
-  const dds_entity_t p = dds_create_participant(domain_id, nullptr, listener);
+  std::unique_ptr<dds_qos_t, void (*)(dds_qos_t*)> qos(dds_create_qos(), dds_delete_qos);
+  std::string refused;
+  if (security != nullptr) {
+    try {
+      set_security_properties(qos.get(), *security);
+    } catch (...) {
+      if (listener != nullptr) dds_delete_listener(listener);
+      throw;
+    }
+    dds_set_log_sink(collect_log, &refused);
+  }
+  const dds_entity_t p = dds_create_participant(domain_id, qos.get(), listener);
+  if (security != nullptr) dds_set_log_sink(nullptr, nullptr);
   if (listener != nullptr) dds_delete_listener(listener);  // the participant keeps its own copy
+  if (p < 0 && security != nullptr)
+    throw SecurityError("create secured participant on domain " + std::to_string(domain_id) + " with identity " +
+                    security->identity_certificate + " and permissions " + security->permissions + " (" +
+                        (refused.empty() ? "the security plugins refused it" : refused) + ")");
   return check(p, "create participant (check CYCLONEDDS_URI and the domain id)");
 }
 
 }  // namespace
 
-Participant::Participant(dds_domainid_t domain_id, IncompatibleQosHandler on_incompatible)
-    : handler_(std::make_unique<IncompatibleQosHandler>(std::move(on_incompatible))) {
-  Entity::operator=(Entity(create_participant(domain_id, handler_.get())));
+Participant::Participant(dds_domainid_t domain_id, IncompatibleQosHandler on_incompatible,
+                         const SecurityFiles* security)
+    : handler_(std::make_unique<IncompatibleQosHandler>(std::move(on_incompatible))), secured_(security != nullptr) {
+  Entity::operator=(Entity(create_participant(domain_id, handler_.get(), security)));
 }
 
 dds_entity_t create_topic(const Participant& p, const dds_topic_descriptor_t* d, const char* name, const Qos& qos) {

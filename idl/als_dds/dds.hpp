@@ -7,6 +7,7 @@
 // becomes an Error whose message says what was being done and
 // dds_strretcode's text. The programs make no raw DDS calls of their own.
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -27,6 +28,13 @@ class Error : public std::runtime_error {
 
  private:
   dds_return_t rc_;
+};
+
+//! A secured participant that cannot be made: the message names the file
+//! or the document and the security plugins' reason.
+class SecurityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 //! Returns rc when it is not negative; throws Error(what, rc) otherwise.
@@ -98,15 +106,46 @@ const char* policy_name(dds_qos_policy_id_t id) noexcept;
 //! reader) and the policy. Called on a Cyclone thread.
 using IncompatibleQosHandler = std::function<void(const std::string& message)>;
 
+//! The files of one DDS Security identity (OMG DDS Security 1.1, the
+//! builtin PKI-DH, Permissions and AES-GCM-GMAC plugins, which Cyclone
+//! loads as dds_security_auth, dds_security_ac and dds_security_crypto).
+//! Paths on the local file system; PEM certificates and key, S/MIME-signed
+//! governance and permissions documents.
+struct SecurityFiles {
+  std::string identity_ca;           //!< the CA that signs every participant's identity
+  std::string identity_certificate;  //!< this participant's certificate
+  std::string private_key;           //!< its key
+  std::string permissions_ca;        //!< the CA that signs governance and permissions
+  std::string governance;            //!< the domain's rules
+  std::string permissions;           //!< this participant's grants
+  bool operator==(const SecurityFiles&) const = default;
+  //! Each file as (name, path), in the order above.
+  std::array<std::pair<const char*, const std::string*>, 6> named() const noexcept {
+    return {{{"identity_ca", &identity_ca},
+             {"identity_certificate", &identity_certificate},
+             {"private_key", &private_key},
+             {"permissions_ca", &permissions_ca},
+             {"governance", &governance},
+             {"permissions", &permissions}}};
+  }
+};
+
 class Participant : public Entity {
  public:
   //! domain_id: DDS_DOMAIN_DEFAULT or 0..230; the configuration comes from
   //! CYCLONEDDS_URI. on_incompatible, when given, hears every
   //! offered/requested-incompatible-QoS event of every endpoint made on it.
-  explicit Participant(dds_domainid_t domain_id, IncompatibleQosHandler on_incompatible = {});
+  //! security, when given, makes the participant secured with that identity
+  //! (as QoS properties): a file that cannot be read, or an identity or a
+  //! document the plugins refuse, throws SecurityError naming it, with Cyclone's
+  //! reason; it never falls back to an open participant.
+  explicit Participant(dds_domainid_t domain_id, IncompatibleQosHandler on_incompatible = {},
+                       const SecurityFiles* security = nullptr);
+  bool secured() const noexcept { return secured_; }
 
  private:
   std::unique_ptr<IncompatibleQosHandler> handler_;  // the listener's argument: a stable address
+  bool secured_{false};
 };
 
 //! What a wire type's topic is: its name and its descriptor from idlc.

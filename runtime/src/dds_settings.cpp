@@ -1,6 +1,9 @@
 #include "als/runtime/dds_settings.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include "als/blocks/parameter_error.hpp"
+#include "als/config/config.hpp"
 
 namespace als::runtime {
 
@@ -9,6 +12,44 @@ void DdsSettings::validate() const {
   require_closed("peer_lease_s", peer_lease_s, 0.0, 3600.0);
   require_closed("offered_lease_s", offered_lease_s, 0.001, 3600.0);
   require_closed("ownership_strength", static_cast<double>(ownership_strength), -2147483648.0, 2147483647.0);
+}
+
+std::optional<dds::SecurityFiles> SecuritySettings::files() const {
+  if (!enabled) return std::nullopt;
+  const auto in_dir = [this](const std::string& set, const std::string& name) {
+    return !set.empty() ? set : pki_dir + "/" + name;
+  };
+  dds::SecurityFiles f;
+  f.identity_ca = in_dir(identity_ca, "identity_ca.pem");
+  f.identity_certificate = in_dir(identity_certificate, identity + ".pem");
+  f.private_key = in_dir(private_key, identity + ".key");
+  f.permissions_ca = in_dir(permissions_ca, "permissions_ca.pem");
+  f.governance = in_dir(governance, "governance.p7s");
+  f.permissions = in_dir(permissions, "permissions_" + identity + ".p7s");
+  return f;
+}
+
+void SecuritySettings::validate() const {
+  if (!enabled) return;
+  const bool derived = identity_certificate.empty() || private_key.empty() || permissions.empty() ||
+                       identity_ca.empty() || permissions_ca.empty() || governance.empty();
+  if (derived && pki_dir.empty())
+    throw ConfigError("security.pki_dir = \"\": expected the folder als-pki made (or every file named)");
+  if ((identity_certificate.empty() || private_key.empty() || permissions.empty()) && identity.empty())
+    throw ConfigError("security.identity = \"\": expected an identity's name in pki_dir (for example tracker-primary)");
+}
+
+dds::Participant open_participant(std::uint64_t domain_id, const SecuritySettings& s, const char* program) {
+  const auto files = s.files();
+  if (!files)
+    spdlog::warn("{} RUNS OPEN: security.enabled=false. Any process on the DDS domain can read every sample and "
+               "publish radar samples, approach plans and pitch commands; nothing is authenticated or encrypted. "
+               "Run secured (security.enabled=true, an identity from als-pki) beside a real radar.",
+               program);
+  dds::Participant p(static_cast<dds_domainid_t>(domain_id), [](const std::string& m) { spdlog::warn("DDS: {}", m); },
+                     files ? &*files : nullptr);
+  if (files) spdlog::info("DDS Security on: identity {}, permissions {}", files->identity_certificate, files->permissions);
+  return p;
 }
 
 }  // namespace als::runtime

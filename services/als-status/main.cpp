@@ -13,6 +13,8 @@
 #include "als/cli/cli.hpp"
 #include "als/loop/aircraft_track.hpp"
 #include "als/runtime/clock.hpp"
+#include "als/runtime/dds_settings.hpp"
+#include "als/runtime/logging.hpp"
 #include "als_dds/topics.hpp"
 
 namespace {
@@ -73,11 +75,17 @@ int main(int argc, char** argv) {
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 230));
   app.add_option("--count", count, "exit after this many status samples");
   app.add_option("--timeout", timeout_s, "exit with status 1 when nothing arrives for this long [s] (0: wait forever)");
+  als::cli::SecurityOptions sec;
+  als::cli::add_security_options(app, sec, "monitor");
   if (const auto rc = als::cli::parse(app, argc, argv)) return *rc;
+  als::runtime::setup_logging("als-status");  // stderr: stdout carries the JSON
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
-    als::dds::Participant participant(static_cast<dds_domainid_t>(domain));
+    auto security = als::runtime::SecuritySettings::of(sec.identity);
+    security.enabled = !sec.open;
+    security.pki_dir = sec.pki_dir;
+    als::dds::Participant participant = als::runtime::open_participant(domain, security, "als-status");
     als::dds::Topic<als_wire_TrackerStatus> topic(participant, als::dds::status_qos());
     als::dds::Reader<als_wire_TrackerStatus> reader(participant, topic, als::dds::status_qos());
     als::dds::ReadCondition ready(reader);

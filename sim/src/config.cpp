@@ -8,6 +8,7 @@ ParameterTable<SimConfig> make_table() {
   ParameterTable<C> t;
   t.add_all<LoopConfig>(loop_parameter_table(), [](C& c) -> LoopConfig& { return c.loop; });
   runtime::add_dds_entries<C>(t, [](C& c) -> runtime::DdsSettings& { return c.dds; });
+  runtime::add_security_entries<C>(t, [](C& c) -> runtime::SecuritySettings& { return c.security; });
   runtime::add_realtime_entries<C>(t, [](C& c) -> runtime::RealtimeSettings& { return c.realtime; });
   t.add("sim", "mode", "-",
         "lockstep: publish sample n, wait for its command, integrate; realtime: samples at 1/Δt, commands act "
@@ -64,6 +65,7 @@ const ParameterTable<SimConfig>& sim_parameter_table() {
 void SimConfig::finalize() {
   loop.finalize();
   validate_section("dds", [&] { dds.validate(); });
+  security.validate();
   validate_section("faults", [&] { faults.validate(); });
   require_one_of("sim.mode", sim.mode, {"lockstep", "realtime"});
   validate_section("realtime", [&] { realtime.validate(); });

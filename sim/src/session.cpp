@@ -14,8 +14,7 @@ namespace als::sim {
 
 Session::Session(const SimConfig& c)
     : c_(c),
-      participant_(static_cast<dds_domainid_t>(c.dds.domain_id),
-                   [](const std::string& m) { spdlog::warn("DDS: {}", m); }),
+      participant_(runtime::open_participant(c.dds.domain_id, c.security, "als-sim")),
       topics_(participant_, c.dds.radar_reliable),
       radar_writer_(participant_, topics_.radar,
                     dds::with_offered_timing(dds::radar_qos(c.dds.radar_reliable), c.loop.loop.ground.dt_s,

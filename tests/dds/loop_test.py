@@ -43,6 +43,10 @@ class Loop:
         self.tracker = None
         self.tracker_log = os.path.join(tmp, "tracker.log")
 
+    def dds_args(self):
+        """Domain and identity: every DDS program runs secured with the build's PKI."""
+        return ["--set", f"dds.domain_id={self.domain}", "--set", f"security.pki_dir={self.build}/pki"]
+
     def exe(self, name):
         return {"als-tracker": f"{self.build}/services/als-tracker/als-tracker",
                 "als-sim": f"{self.build}/sim/als-sim",
@@ -52,7 +56,7 @@ class Loop:
     def start_tracker(self, *extra, coast=False):
         # Lockstep has no real-time deadline: a sample that is slow to come
         # must not release a coasting tick (README, HIL testing).
-        args = [self.exe("als-tracker"), "--set", f"dds.domain_id={self.domain}",
+        args = [self.exe("als-tracker"), *self.dds_args(),
                 "--set", f"timing.coast_enabled={'true' if coast else 'false'}",
                 "--set", f"daemon.timing_json={os.path.join(self.tmp, 'tracker.json')}", *extra]
         self.log_file = open(self.tracker_log, "w")
@@ -78,7 +82,7 @@ class Loop:
         return json.load(open(summary)), rc, log
 
     def sim(self, *extra, timeout=120):
-        args = [self.exe("als-sim"), "--set", f"dds.domain_id={self.domain}", *extra]
+        args = [self.exe("als-sim"), *self.dds_args(), *extra]
         return subprocess.run(args, capture_output=True, text=True, timeout=timeout)
 
 
@@ -258,7 +262,7 @@ def case_realtime(loop):
     loop.start_tracker("--set", "timing.coast_margin_s=0.045", coast=True)
     summary = os.path.join(loop.tmp, "rt.json")
     out = os.path.join(loop.tmp, "rt.csv")
-    sim = subprocess.Popen([loop.exe("als-sim"), "--set", f"dds.domain_id={loop.domain}", "--mode", "realtime",
+    sim = subprocess.Popen([loop.exe("als-sim"), *loop.dds_args(), "--mode", "realtime",
                             "--scenario", "turbulence", "--aircraft", "2", "--duration", "60",
                             "--summary-json", summary, "--csv", out],
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -305,12 +309,12 @@ def case_sigterm(loop):
     loop.tracker.send_signal(signal.SIGHUP)  # reload: must not disturb the run
     out = os.path.join(loop.tmp, "long.csv")
     summary = os.path.join(loop.tmp, "long.json")
-    sim = subprocess.Popen([loop.exe("als-sim"), "--set", f"dds.domain_id={loop.domain}", "--scenario", "turbulence",
+    sim = subprocess.Popen([loop.exe("als-sim"), *loop.dds_args(), "--scenario", "turbulence",
                             "--duration", "100000", "--csv", out, "--summary-json", summary],
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     time.sleep(2.0)
     # The status topic, read by als-status while the loop runs.
-    st = subprocess.run([loop.exe("als-status"), "--domain", str(loop.domain), "--count", "1", "--timeout", "5"],
+    st = subprocess.run([loop.exe("als-status"), "--domain", str(loop.domain), "--pki-dir", f"{loop.build}/pki", "--count", "1", "--timeout", "5"],
                         capture_output=True, text=True, timeout=20)
     check(st.returncode == 0, f"als-status reads the tracker's status ({st.stderr.strip()})")
     status = json.loads(st.stdout.splitlines()[0])
@@ -371,7 +375,8 @@ def case_daemon_survives(loop):
 
     def write_config(domain):
         with open(cfg, "w") as f:
-            f.write(f"[dds]\ndomain_id = {domain}\n[daemon]\nstatus_period_s = 30.0\n")
+            f.write(f"[dds]\ndomain_id = {domain}\n[daemon]\nstatus_period_s = 30.0\n"
+                    f"[security]\npki_dir = \"{loop.build}/pki\"\n")
 
     write_config(loop.domain)
     # stdout and stderr into a pipe that is closed once the tracker runs.
@@ -436,13 +441,15 @@ def main():
         loop = Loop(build, domain, tmp)
         try:
             cases[case](loop)
-        except AssertionError as e:
-            print("FAIL:", e)
-            if loop.tracker and loop.tracker.poll() is None:
-                loop.tracker.kill()
+        except Exception as e:  # a failed check or a broken expectation: never leave a tracker behind
+            print("FAIL:", e if isinstance(e, AssertionError) else repr(e))
             if os.path.exists(loop.tracker_log):
                 print("--- tracker log ---\n" + open(loop.tracker_log).read()[-3000:])
             return 1
+        finally:
+            if loop.tracker and loop.tracker.poll() is None:
+                loop.tracker.kill()
+                loop.tracker.wait()
     return 0
 
 

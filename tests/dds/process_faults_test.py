@@ -43,7 +43,7 @@ class Procs:
 
     def tracker(self, name, *extra):
         log = open(os.path.join(self.tmp, f"{name}.log"), "w")
-        p = subprocess.Popen([self.exe("als-tracker"), "--set", f"dds.domain_id={self.domain}",
+        p = subprocess.Popen([self.exe("als-tracker"), "--set", f"dds.domain_id={self.domain}", "--set", f"security.pki_dir={self.build}/pki",
                               "--set", "timing.coast_margin_s=0.045",
                               "--set", f"daemon.timing_json={os.path.join(self.tmp, name + '.json')}", *extra],
                              stdout=log, stderr=subprocess.STDOUT)
@@ -51,7 +51,8 @@ class Procs:
         return p
 
     def sim(self, name, duration, *extra):
-        p = subprocess.Popen([self.exe("als-sim"), "--set", f"dds.domain_id={self.domain}", "--mode", "realtime",
+        p = subprocess.Popen([self.exe("als-sim"), "--set", f"dds.domain_id={self.domain}",
+                              "--set", f"security.pki_dir={self.build}/pki", "--mode", "realtime",
                               "--scenario", "glide", "--duration", str(duration),
                               "--summary-json", os.path.join(self.tmp, name + ".json"),
                               "--csv", os.path.join(self.tmp, name + ".csv"), *extra],
@@ -143,7 +144,7 @@ def case_hot_standby(pr):
     runs = {}
     for name, kill in (("undisturbed", False), ("failover", True)):
         p = pr.tracker(f"primary-{name}", "--set", "dds.ownership_strength=10", "--set", "daemon.id=1", *lease)
-        s = pr.tracker(f"standby-{name}", "--set", "dds.ownership_strength=5", "--set", "daemon.id=2", *lease)
+        s = pr.tracker(f"standby-{name}", "--set", "dds.ownership_strength=5", "--set", "daemon.id=2", "--set", "security.identity=tracker-standby", *lease)
         time.sleep(0.5)
         sim = pr.sim(name, 10, "--set", "dds.peer_lease_s=0.1")
         time.sleep(5.0)

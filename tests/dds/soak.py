@@ -33,10 +33,12 @@ def main():
     build, lockstep_s, realtime_s = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
     os.environ.setdefault("CYCLONEDDS_URI", "file://" + os.path.abspath(
         os.path.join(os.path.dirname(__file__), "../../deploy/dds/cyclonedds-loopback.xml")))
+    subprocess.run([f"{build}/bin/als-pki", "ensure", f"{build}/pki"],
+                   check=True)
     failures = []
     with tempfile.TemporaryDirectory() as tmp:
         tj = os.path.join(tmp, "tracker.json")
-        tracker = subprocess.Popen([f"{build}/services/als-tracker/als-tracker", "--set", "dds.domain_id=190",
+        tracker = subprocess.Popen([f"{build}/services/als-tracker/als-tracker", "--set", "dds.domain_id=190", "--set", f"security.pki_dir={build}/pki",
                                     "--set", "timing.coast_margin_s=0.045", "--set", f"daemon.timing_json={tj}"],
                                    stdout=open(os.path.join(tmp, "tracker.log"), "w"), stderr=subprocess.STDOUT)
         samples, stop = [], threading.Event()
@@ -52,7 +54,7 @@ def main():
         for mode, duration in (("lockstep", lockstep_s), ("realtime", realtime_s)):
             summary = os.path.join(tmp, f"{mode}.json")
             t0 = time.monotonic()
-            r = subprocess.run([f"{build}/sim/als-sim", "--set", "dds.domain_id=190", "--mode", mode,
+            r = subprocess.run([f"{build}/sim/als-sim", "--set", "dds.domain_id=190", "--set", f"security.pki_dir={build}/pki", "--mode", mode,
                                 "--scenario", "turbulence", "--aircraft", "2", "--duration", str(duration),
                                 "--summary-json", summary, *FAULTS], capture_output=True, text=True)
             wall = time.monotonic() - t0

@@ -92,7 +92,7 @@ def main():
                 log = open(log_path, "w")
                 tracker = subprocess.Popen(
                     hosts.run_in("a", {**base, **hosts.env("a", multicast)},
-                                 [tracker_exe, "--set", f"dds.domain_id={domain}",
+                                 [tracker_exe, "--set", f"dds.domain_id={domain}", "--set", f"security.pki_dir={build}/pki",
                                   "--set", f"timing.coast_enabled={coast}",
                                   # 45 ms, not 25: VM wake-ups of the sim reach 15-35 ms (see loop_test.py)
                                   "--set", "timing.coast_margin_s=0.045"]),
@@ -102,7 +102,8 @@ def main():
                 duration = "30" if mode == "lockstep" else "12"
                 r = subprocess.run(
                     hosts.run_in("b", {**base, **hosts.env("b", multicast)},
-                                 [sim_exe, "--set", f"dds.domain_id={domain}", "--mode", mode, "--scenario",
+                                 [sim_exe, "--set", f"dds.domain_id={domain}", "--set", f"security.pki_dir={build}/pki",
+                                  "--mode", mode, "--scenario",
                                   "turbulence", "--duration", duration, "--seed", "4", "--csv", out,
                                   "--summary-json", summary]),
                     capture_output=True, text=True, timeout=120)

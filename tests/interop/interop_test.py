@@ -15,7 +15,7 @@ def main():
         print("CYCLONEDDS_URI must name the loopback-only config")
         return 1
     tracker = subprocess.Popen([f"{build}/services/als-tracker/als-tracker", "--set", f"dds.domain_id={domain}",
-                                "--set", "timing.coast_enabled=false"],
+                                "--set", "timing.coast_enabled=false", "--set", "security.enabled=false"],
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     try:
         peer = subprocess.run([f"{build}/tests/interop/fastdds_peer", domain, "600"],

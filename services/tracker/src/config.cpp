@@ -8,6 +8,7 @@ ParameterTable<TrackerConfig> make_table() {
   ParameterTable<C> t;
   t.add_all<LoopConfig>(loop_parameter_table(), [](C& c) -> LoopConfig& { return c.loop; });
   runtime::add_dds_entries<C>(t, [](C& c) -> runtime::DdsSettings& { return c.dds; });
+  runtime::add_security_entries<C>(t, [](C& c) -> runtime::SecuritySettings& { return c.security; });
   runtime::add_realtime_entries<C>(t, [](C& c) -> runtime::RealtimeSettings& { return c.realtime; });
   t.add("daemon", "id", "-", "tracker id in the status topic", [](C& c) { return &c.daemon.id; });
   t.add("daemon", "log_level", "-", "trace, debug, info, warn or error", [](C& c) { return &c.daemon.log_level; });
@@ -68,6 +69,7 @@ const ParameterTable<TrackerConfig>& tracker_parameter_table() {
 void TrackerConfig::finalize() {
   loop.finalize();
   validate_section("dds", [&] { dds.validate(); });
+  security.validate();
   validate_section("realtime", [&] { realtime.validate(); });
   validate_section("daemon", [&] {
     require_one_of("daemon.log_level", daemon.log_level, {"trace", "debug", "info", "warn", "error"});

@@ -39,6 +39,7 @@ std::vector<std::string> needs_restart(const TrackerConfig& running, const Track
   diff(running.dds.peer_lease_s != fresh.dds.peer_lease_s, "dds.peer_lease_s");
   diff(running.dds.offered_lease_s != fresh.dds.offered_lease_s, "dds.offered_lease_s");
   diff(running.dds.ownership_strength != fresh.dds.ownership_strength, "dds.ownership_strength");
+  diff(running.security.files() != fresh.security.files(), "security");
   diff(running.realtime.fifo_priority != fresh.realtime.fifo_priority, "realtime.fifo_priority");
   diff(running.realtime.lock_memory != fresh.realtime.lock_memory, "realtime.lock_memory");
   diff(running.realtime.cpu != fresh.realtime.cpu, "realtime.cpu");
@@ -124,8 +125,7 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
   for (const auto& w : runtime::apply_realtime(rt_process)) spdlog::warn("{}", w);
 
   try {
-    dds::Participant participant(static_cast<dds_domainid_t>(config.dds.domain_id),
-                                 [](const std::string& m) { spdlog::warn("DDS: {}", m); });
+    dds::Participant participant = runtime::open_participant(config.dds.domain_id, config.security, "als-tracker");
     Tracker tracker(config, participant);
     TrackerCore& core = tracker.core();
 

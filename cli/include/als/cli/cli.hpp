@@ -22,6 +22,21 @@ inline void add_version(CLI::App& app, const std::string& program) {
   app.set_version_flag("--version", program + " " + kVersion, "print the version and exit");
 }
 
+//! The DDS Security options of a program without a config file:
+//! --pki-dir, --identity (default_identity), --open.
+struct SecurityOptions {
+  std::string pki_dir{"/etc/als/pki"};
+  std::string identity;
+  bool open{false};
+};
+inline void add_security_options(CLI::App& app, SecurityOptions& o, const std::string& default_identity) {
+  o.identity = default_identity;
+  app.add_option("--pki-dir", o.pki_dir, "the folder als-pki made (CAs, governance, identities)")
+      ->capture_default_str();
+  app.add_option("--identity", o.identity, "this program's identity in --pki-dir")->capture_default_str();
+  app.add_flag("--open", o.open, "run without DDS Security (unauthenticated, plaintext; warned)");
+}
+
 //! Parses; returns the exit code when the program should stop now (help,
 //! version: 0; a parse error: 2 with the message and a pointer to --help).
 inline std::optional<int> parse(CLI::App& app, int argc, char** argv) {

@@ -1,10 +1,13 @@
 #pragma once
-// The [dds] section that every DDS program of als reads.
+// The [dds] and [security] sections that every DDS program of als reads.
 
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <string>
 
 #include "als/config/parameter_table.hpp"
+#include "als_dds/dds.hpp"
 
 namespace als::runtime {
 
@@ -34,5 +37,51 @@ void add_dds_entries(ParameterTable<Root>& t, std::function<DdsSettings&(Root&)>
         "strength of the command writer under exclusive ownership: the standby runs lower than the primary",
         [dds](Root& r) { return &dds(r).ownership_strength; });
 }
+
+//! [security] section: the participant's DDS Security identity. Secured by
+//! default; the files default to the layout als-pki writes under pki_dir.
+struct SecuritySettings {
+  bool enabled{true};                //!< false: an open participant (warned loudly)
+  std::string pki_dir{"/etc/als/pki"};
+  std::string identity;              //!< the identity's name in pki_dir: tracker-primary, simulator, ...
+  // Each empty: derived from pki_dir and identity.
+  std::string identity_ca, identity_certificate, private_key, permissions_ca, governance, permissions;
+
+  //! Secured as identity, from the installation's PKI.
+  static SecuritySettings of(std::string identity) {
+    SecuritySettings s;
+    s.identity = std::move(identity);
+    return s;
+  }
+  //! The files to secure the participant with; nullopt when open.
+  std::optional<dds::SecurityFiles> files() const;
+  void validate() const;
+};
+template <class Root>
+void add_security_entries(ParameterTable<Root>& t, std::function<SecuritySettings&(Root&)> sec) {
+  t.add("security", "enabled", "-",
+        "DDS Security on (authenticated, access-controlled, encrypted); false runs open, with a warning",
+        [sec](Root& r) { return &sec(r).enabled; });
+  t.add("security", "pki_dir", "-", "the folder als-pki made: CAs, governance, identities and permissions",
+        [sec](Root& r) { return &sec(r).pki_dir; });
+  t.add("security", "identity", "-", "this program's identity in pki_dir (its .pem, .key and permissions_*.p7s)",
+        [sec](Root& r) { return &sec(r).identity; });
+  const auto file = [&t, sec](const char* key, const char* what, std::string SecuritySettings::*m) {
+    t.add("security", key, "-", std::string(what) + " (empty: from pki_dir and identity)",
+          [sec, m](Root& r) { return &(sec(r).*m); });
+  };
+  file("identity_ca", "the identity CA's certificate", &SecuritySettings::identity_ca);
+  file("identity_certificate", "this program's certificate", &SecuritySettings::identity_certificate);
+  file("private_key", "this program's private key", &SecuritySettings::private_key);
+  file("permissions_ca", "the permissions CA's certificate", &SecuritySettings::permissions_ca);
+  file("governance", "the signed governance document", &SecuritySettings::governance);
+  file("permissions", "this program's signed permissions document", &SecuritySettings::permissions);
+}
+
+//! The program's participant on domain_id, secured as s says (a file or a
+//! document refused: throws dds::SecurityError naming it; never falls back to
+//! open). Logs the identity it runs with, or a loud warning when it runs
+//! open; incompatible-QoS events go to the log as warnings.
+dds::Participant open_participant(std::uint64_t domain_id, const SecuritySettings& s, const char* program);
 
 }  // namespace als::runtime

@@ -21,6 +21,7 @@ const char* to_string(Mode m) noexcept;
 struct SimConfig {
   LoopConfig loop{};
   runtime::DdsSettings dds{};
+  runtime::SecuritySettings security{runtime::SecuritySettings::of("simulator")};
   runtime::RealtimeSettings realtime{};
   struct Sim {
     std::string mode{"lockstep"};      //!< lockstep or realtime

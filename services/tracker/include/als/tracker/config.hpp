@@ -15,6 +15,7 @@ namespace als::tracker {
 struct TrackerConfig {
   LoopConfig loop{};
   runtime::DdsSettings dds{};
+  runtime::SecuritySettings security{runtime::SecuritySettings::of("tracker-primary")};
   runtime::RealtimeSettings realtime{};
   struct Daemon {
     std::uint64_t id{1};                 //!< tracker_id in the status topic
