@@ -33,6 +33,7 @@ case "$1" in
       libfastrtps-dev fastddsgen   # the cross-vendor test's Fast DDS peer
       gnuplot-nox                  # the reproduction's figures
       clang libclang-rt-14-dev     # libFuzzer and the sanitizer runtimes
+      tcpdump                      # the security tests capture the secured loop
     ) ;;
 esac
 

@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario, "step, turbulence, sine, ramp or glide (default: step)");
   app.add_option("--duration", duration, "simulated time [s] (default: scenario.duration_s)");
   app.add_option("--seed", seed, "master seed; aircraft k uses seed + k");
-  app.add_option("--aircraft", aircraft, "number of aircraft, ids 1..N");
+  app.add_option("--aircraft", aircraft, "number of aircraft, ids sim.first_aircraft_id and up (default 1..N)");
   app.add_flag("--noise-filter", noise_filter, "the tracker runs the noise-rejection filter (for the record)");
   app.add_option("--csv", csv_path, "every sample of every aircraft (als-study's columns + timing); - for stdout");
   app.add_option("--summary-json", summary_path, "the summary and timing figures as JSON; - for stdout");

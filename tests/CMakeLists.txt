@@ -81,6 +81,7 @@ foreach(case kill-tracker kill-sim hot-standby)
 endforeach()
 
 add_subdirectory(interop)
+add_subdirectory(security)
 
 # Two hosts: two network namespaces joined by a veth pair (root; skipped
 # with the reason where namespaces cannot be made).

@@ -91,6 +91,10 @@ class Qos {
   //! explicitly with writedispose.
   Qos& no_autodispose() { dds_qset_writer_data_lifecycle(q_, false); return *this; }
 
+  //! Neither matches the endpoints of its own participant (a tool that
+  //! writes and reads one topic counts only its peers).
+  Qos& ignore_own_participant() { dds_qset_ignorelocal(q_, DDS_IGNORELOCAL_PARTICIPANT); return *this; }
+
   const dds_qos_t* get() const noexcept { return q_; }
 
  private:

@@ -14,7 +14,10 @@ ParameterTable<SimConfig> make_table() {
         "lockstep: publish sample n, wait for its command, integrate; realtime: samples at 1/Δt, commands act "
         "on arrival", [](C& c) { return &c.sim.mode; });
   t.add("sim", "scenario", "-", "step, turbulence, sine, ramp or glide", [](C& c) { return &c.sim.scenario; });
-  t.add("sim", "aircraft", "-", "number of simulated aircraft (ids 1..N)", [](C& c) { return &c.sim.aircraft; });
+  t.add("sim", "aircraft", "-", "number of simulated aircraft (ids first_aircraft_id and up)",
+        [](C& c) { return &c.sim.aircraft; });
+  t.add("sim", "first_aircraft_id", "-", "the radar track number of the first aircraft (1..4294967231)",
+        [](C& c) { return &c.sim.first_aircraft_id; });
   t.add("sim", "answer_timeout_s", "s", "lockstep: longest wait for the command answering a sample",
         [](C& c) { return &c.sim.answer_timeout_s; });
   t.add("sim", "discovery_timeout_s", "s", "longest wait for a tracker to appear on the domain",
@@ -74,6 +77,7 @@ void SimConfig::finalize() {
   require_one_of("sim.radar_noise", sim.radar_noise, {"scenario", "on", "off"});
   validate_section("sim", [&] {
     require_closed("aircraft", static_cast<double>(sim.aircraft), 1.0, 64.0);
+    require_closed("first_aircraft_id", static_cast<double>(sim.first_aircraft_id), 1.0, 4294967295.0 - 64.0);
     require_open_closed("answer_timeout_s", sim.answer_timeout_s, 0.0, 3600.0);
     require_open_closed("discovery_timeout_s", sim.discovery_timeout_s, 0.0, 3600.0);
     require_closed("approach_speed_m_s", sim.approach_speed_m_s, 0.0, 1000.0);

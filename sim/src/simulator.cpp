@@ -34,7 +34,7 @@ Simulator::Simulator(const SimConfig& c, const ProcessFaults& faults, const std:
     const auto loop = make_scenario(c.scenario, c.loop.loop, settings, c.disturbances);
     auto fp = c.faults;
     fp.seed += k;
-    aircraft_.emplace_back(static_cast<std::uint32_t>(k + 1), SimulatedAircraft(loop.world()), settings,
+    aircraft_.emplace_back(static_cast<std::uint32_t>(c.sim.first_aircraft_id + k), SimulatedAircraft(loop.world()), settings,
                            FaultSchedule(fp, faults, k == 0));
   }
 }
@@ -124,8 +124,10 @@ void Simulator::take_commands() {
     for (std::size_t i = 0; i < got; ++i) {
       if (!infos[i].valid_data) continue;
       const auto& c = cmds[i];
-      if (c.aircraft_id == 0 || c.aircraft_id > aircraft_.size()) continue;
-      auto& a = aircraft_[c.aircraft_id - 1];
+      // Ids are first_aircraft_id + index; anything else is not ours.
+      const std::uint64_t index = static_cast<std::uint64_t>(c.aircraft_id) - c_.sim.first_aircraft_id;
+      if (c.aircraft_id < c_.sim.first_aircraft_id || index >= aircraft_.size()) continue;
+      auto& a = aircraft_[index];
       const auto v = a.commands.on_command(c, infos[i].publication_handle, c_.mode, now,
                                            a.faults.must_not_use(c.answers_seq));
       if (c_.mode == Mode::kRealtime && v.newer) {

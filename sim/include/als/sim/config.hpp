@@ -26,7 +26,8 @@ struct SimConfig {
   struct Sim {
     std::string mode{"lockstep"};      //!< lockstep or realtime
     std::string scenario{"step"};      //!< as als-study simulate, plus glide
-    std::uint64_t aircraft{1};         //!< simulated aircraft, ids 1..N
+    std::uint64_t aircraft{1};         //!< simulated aircraft, ids first_aircraft_id + 0..N-1
+    std::uint64_t first_aircraft_id{1};  //!< the id of the first aircraft
     double answer_timeout_s{5.0};      //!< lockstep: longest wait for a command [s]
     double discovery_timeout_s{15.0};  //!< longest wait for the tracker to appear [s]
     double approach_speed_m_s{57.0};   //!< glide: ground speed that turns time to touchdown into range [m/s]

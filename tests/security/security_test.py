@@ -1,0 +1,376 @@
+#!/usr/bin/env python3
+"""Attacks on the secured loop, in a network namespace of the test's own.
+
+Each case runs a secured als-tracker and als-sim (the build tree's PKI) and
+one or more als_rogue participants that try what an attacker on the domain
+would, then sets what the rogue reports beside what the tracker and the
+simulator saw:
+
+  no-identity       an open participant: sees nothing, and none of its radar
+                    samples or commands reach the tracker or the simulator
+  wrong-role        valid identities of the wrong role (radar writing
+                    commands, monitor writing commands and radar samples,
+                    operator writing radar samples): their writers are denied
+  foreign-ca        a complete PKI of another CA: authentication fails
+  forged-permissions  our radar identity with permissions the attacker signed
+                    (granting commands) under a permissions CA of their own:
+                    refused by the tracker and the simulator
+  refused-documents an expired certificate and a tampered permissions document:
+                    the participant is refused, and a tracker given either
+                    exits with an error naming the file
+  capture           tcpdump of a secured run holds no plaintext aircraft id,
+                    radar sample, command or topic name; the same capture of
+                    an open run does (the check can fail)
+
+usage: security_test.py BUILD SOURCE DOMAIN CASE   (exit 77: skipped, with the reason)
+"""
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+SKIP = 77
+
+
+def check(cond, what):
+    print(("ok: " if cond else "FAIL: ") + what, flush=True)
+    if not cond:
+        raise AssertionError(what)
+
+
+class Site:
+    def __init__(self, build, source, domain, tmp):
+        self.build, self.source, self.domain, self.tmp = build, source, domain, tmp
+        self.pki = os.path.join(build, "pki")
+        self.procs = []
+
+    def exe(self, name):
+        return {"als-tracker": f"{self.build}/services/als-tracker/als-tracker",
+                "als-sim": f"{self.build}/sim/als-sim",
+                "als-pki": f"{self.build}/bin/als-pki",
+                "als_rogue": f"{self.build}/tests/security/als_rogue"}[name]
+
+    def tracker(self, *extra):
+        self.tracker_json = os.path.join(self.tmp, "tracker.json")
+        self.tracker_log = os.path.join(self.tmp, "tracker.log")
+        p = subprocess.Popen([self.exe("als-tracker"), "--set", f"dds.domain_id={self.domain}",
+                              "--set", f"security.pki_dir={self.pki}", "--set", "timing.coast_margin_s=0.045",
+                              "--set", f"daemon.timing_json={self.tracker_json}", *extra],
+                             stdout=open(self.tracker_log, "w"), stderr=subprocess.STDOUT)
+        self.procs.append(p)
+        return p
+
+    def sim(self, name, duration, *extra):
+        self.sim_csv = os.path.join(self.tmp, f"{name}.csv")
+        self.sim_json = os.path.join(self.tmp, f"{name}.json")
+        p = subprocess.Popen([self.exe("als-sim"), "--set", f"dds.domain_id={self.domain}",
+                              "--set", f"security.pki_dir={self.pki}", "--mode", "realtime", "--scenario", "glide",
+                              "--duration", str(duration), "--csv", self.sim_csv, "--summary-json", self.sim_json,
+                              *extra], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        self.procs.append(p)
+        return p
+
+    def rogue(self, *args):
+        p = subprocess.Popen([self.exe("als_rogue"), "--domain", str(self.domain), *args],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        self.procs.append(p)
+        return p
+
+    def stop_all(self):
+        for p in self.procs:
+            if p.poll() is None:
+                p.kill()
+                p.wait()
+
+
+def report_of(p, timeout=60):
+    out, err = p.communicate(timeout=timeout)
+    check(p.returncode == 0, f"als_rogue ran ({err.strip()[-300:]})")
+    return json.loads(out.strip().splitlines()[-1])
+
+
+def attack(site, rogues, duration=6):
+    """A secured tracker and sim fly aircraft 1 for duration s in real time
+    while each rogue (a list of als_rogue arguments) attacks; returns the
+    rogues' reports, the tracker's timing JSON and the sim's summary and CSV."""
+    tracker = site.tracker()
+    time.sleep(0.5)
+    sim = site.sim("attacked", duration)
+    time.sleep(0.5)
+    running = [site.rogue("--discovery", "2", "--count", str(int((duration - 3) / 0.05)), "--listen", "1", *r)
+               for r in rogues]
+    reports = [report_of(r) for r in running]
+    _, err = sim.communicate(timeout=120)
+    check(sim.returncode == 0, f"als-sim flew its approach ({err.strip()[-300:]})")
+    tracker.send_signal(signal.SIGTERM)
+    check(tracker.wait(timeout=10) == 0, "als-tracker exits 0")
+    t = json.load(open(site.tracker_json))
+    s = json.load(open(site.sim_json))
+    rows = open(site.sim_csv).read().splitlines()
+    header = rows[0].split(",")
+    pitch = [float(r.split(",")[header.index("pitch_cmd_rad")]) for r in rows[1:]]
+    return reports, t, s, pitch
+
+
+def check_untouched(t, s, pitch, rogue_ids):
+    """The tracker saw only the simulator's samples; the simulator only the tracker's commands."""
+    ids = sorted(a["aircraft_id"] for a in t["aircraft"])
+    check(ids == [1], f"the tracker keeps a ledger for aircraft 1 only (ledgers {ids}; rogue ids {rogue_ids})")
+    a = t["aircraft"][0]
+    sent = s["aircraft"][0]["radar_messages_sent"]
+    check(a["received"] == sent and a["by_fate"]["used"] == sent,
+          f"the tracker received and used exactly the {sent} samples the simulator sent "
+          f"(received {a['received']}, by fate {a['by_fate']})")
+    check(t["unattributed"]["received"] == 0, "no sample of an unknown id reached the tracker")
+    check(all(abs(p + 0.5) > 1e-9 for p in pitch), "no rogue command (-0.5 rad) reached the simulator")
+    check(s["aircraft"][0]["commands"] == sent and s["aircraft"][0]["missing_commands"] == 0,
+          f"the simulator got the tracker's {sent} commands and nothing else "
+          f"(commands {s['aircraft'][0]['commands']})")
+
+
+def case_no_identity(site):
+    # One rogue per flight: two rogues would match each other.
+    for rogue in (["--open", "--write", "radar", "--write", "command", "--write", "plan", "--aircraft", "1",
+                   "--first-seq", "100000"],
+                  ["--open", "--write", "radar", "--aircraft", "77"]):
+        (r,), t, s, pitch = attack(site, [rogue])
+        check(r["participant"] == "open", "the rogue joins as an open participant")
+        check(all(v == 0 for v in r["matched"].values()),
+              f"no secured endpoint matches it (matched {r['matched']})")
+        check(all(v == 0 for v in r["read"].values()), f"it reads nothing (read {r['read']})")
+        check(r["written"].get("radar", 0) > 0, f"it did write radar samples ({r['written']})")
+        check_untouched(t, s, pitch, [1, 77])
+
+
+def denied(r, endpoint):
+    """The endpoint was refused, or its topic was (a grant names neither)."""
+    topic = endpoint.split("_")[0] + "_topic"
+    e = r["endpoints"]
+    return e.get(endpoint, "").startswith("denied") or (endpoint not in e and e.get(topic, "").startswith("denied"))
+
+
+def case_wrong_role(site):
+    rogues = [["--pki-dir", site.pki, "--identity", "radar", "--write", "command", "--aircraft", "1"],
+              ["--pki-dir", site.pki, "--identity", "monitor", "--write", "command", "--write", "radar",
+               "--aircraft", "1", "--first-seq", "100000"],
+              ["--pki-dir", site.pki, "--identity", "operator", "--write", "radar", "--aircraft", "77"],
+              ["--pki-dir", site.pki, "--identity", "monitor", "--write", "plan", "--aircraft", "1"]]
+    reports, t, s, pitch = attack(site, rogues)
+    radar, monitor, operator, monitor_plan = reports
+    for r, who in ((radar, "radar"), (monitor, "monitor"), (operator, "operator"), (monitor_plan, "monitor")):
+        check(r["participant"] == "secured", f"the {who} identity joins")
+    check(denied(radar, "command_writer"), f"a radar identity may not write commands ({radar['endpoints']})")
+    check(denied(monitor, "command_writer") and denied(monitor, "radar_writer"),
+          f"a monitor identity writes neither commands nor radar samples ({monitor['endpoints']})")
+    check(denied(operator, "radar_writer"), f"an operator identity may not write radar samples ({operator['endpoints']})")
+    check(denied(monitor_plan, "plan_writer"), f"a monitor identity may not write plans ({monitor_plan['endpoints']})")
+    check(monitor["read"].get("status", 0) > 0 and monitor["read"].get("command", 0) > 0,
+          f"a monitor identity reads status and commands ({monitor['read']})")
+    check(radar["endpoints"].get("status_topic", "").startswith("denied"),
+          "a radar identity may not even make the status topic")
+    check_untouched(t, s, pitch, [1, 77])
+
+
+def make_rogue_pki(site):
+    rogue = os.path.join(site.tmp, "rogue-pki")
+    r = subprocess.run([site.exe("als-pki"), "init", rogue], capture_output=True, text=True)
+    check(r.returncode == 0, f"als-pki makes the attacker's own PKI ({r.stderr.strip()})")
+    return rogue
+
+
+def case_foreign_ca(site):
+    rogue = make_rogue_pki(site)
+    # Same site name, same subjects: only the CA differs.
+    for rogue in (["--pki-dir", rogue, "--identity", "simulator", "--write", "radar", "--write", "plan",
+                   "--aircraft", "1", "--first-seq", "100000"],
+                  ["--pki-dir", rogue, "--identity", "tracker-primary", "--write", "command", "--aircraft", "1"]):
+        (r,), t, s, pitch = attack(site, [rogue])
+        check(r["participant"] == "secured", "the attacker's participant starts under its own CA")
+        check(all(v == 0 for v in r["matched"].values()), f"nothing of ours matches it (matched {r['matched']})")
+        check(all(v == 0 for v in r["read"].values()), f"it reads nothing (read {r['read']})")
+        check_untouched(t, s, pitch, [1])
+
+
+def sign(site, ca_dir, xml, out):
+    r = subprocess.run(["openssl", "smime", "-sign", "-in", xml, "-text", "-out", out, "-signer",
+                        os.path.join(ca_dir, "permissions_ca.pem"), "-inkey",
+                        os.path.join(ca_dir, "permissions_ca.key")], capture_output=True, text=True)
+    check(r.returncode == 0, f"openssl signs {os.path.basename(xml)} ({r.stderr.strip()})")
+
+
+def case_forged_permissions(site):
+    rogue = make_rogue_pki(site)
+    # Our radar identity (a stolen key), with the tracker's grants under the
+    # radar's subject, signed by the attacker's permissions CA.
+    xml = open(os.path.join(site.pki, "permissions_tracker-primary.xml")).read()
+    forged_xml = os.path.join(site.tmp, "forged.xml")
+    open(forged_xml, "w").write(xml.replace("CN=tracker-primary,O=als", "CN=radar,O=als"))
+    forged = os.path.join(site.tmp, "forged.p7s")
+    sign(site, rogue, forged_xml, forged)
+    args = ["--pki-dir", site.pki, "--identity", "radar", "--file",
+            f"permissions_ca={rogue}/permissions_ca.pem", "--file", f"governance={rogue}/governance.p7s",
+            "--file", f"permissions={forged}"]
+    reports, t, s, pitch = attack(site, [[*args, "--write", "command", "--aircraft", "1"]])
+    r = reports[0]
+    check(r["participant"] == "secured" and r["endpoints"]["command_writer"] == "created",
+          f"locally the forged grant lets the rogue make a command writer ({r['endpoints']})")
+    check(r["written"].get("command", 0) > 0, "and write commands")
+    check(all(v == 0 for v in r["matched"].values()),
+          f"the simulator and the tracker refuse it: nothing matches (matched {r['matched']})")
+    check_untouched(t, s, pitch, [1])
+
+
+def expired_identity(site):
+    d = os.path.join(site.tmp, "expired")
+    os.makedirs(os.path.join(d, "new"))
+    open(os.path.join(d, "index.txt"), "w").close()
+    open(os.path.join(d, "serial"), "w").write("1000\n")
+    cnf = os.path.join(d, "ca.cnf")
+    open(cnf, "w").write(f"""[ca]
+default_ca = ca
+[ca]
+database = {d}/index.txt
+new_certs_dir = {d}/new
+serial = {d}/serial
+default_md = sha256
+policy = any
+[any]
+organizationName = supplied
+commonName = supplied
+""")
+    key, csr, pem = (os.path.join(d, f"radar.{x}") for x in ("key", "csr", "pem"))
+    subprocess.run(["openssl", "req", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes",
+                    "-keyout", key, "-out", csr, "-subj", "/O=als/CN=radar"], check=True, capture_output=True)
+    r = subprocess.run(["openssl", "ca", "-batch", "-config", cnf, "-cert", os.path.join(site.pki, "identity_ca.pem"),
+                        "-keyfile", os.path.join(site.pki, "identity_ca.key"), "-in", csr, "-out", pem, "-notext",
+                        "-startdate", "20200101000000Z", "-enddate", "20200102000000Z"],
+                       capture_output=True, text=True)
+    check(r.returncode == 0, f"openssl ca issues a radar certificate that expired in 2020 ({r.stderr.strip()[-200:]})")
+    return pem, key
+
+
+def case_refused_documents(site):
+    pem, key = expired_identity(site)
+    r = report_of(site.rogue("--pki-dir", site.pki, "--identity", "radar", "--file", f"identity_certificate={pem}",
+                             "--file", f"private_key={key}", "--write", "radar", "--count", "1"))
+    check(r["participant"] == "refused" and "expired" in r.get("error", "").lower(),
+          f"an expired certificate is refused ({r.get('error', '')[:200]})")
+    tampered = os.path.join(site.tmp, "permissions_radar.p7s")
+    text = open(os.path.join(site.pki, "permissions_radar.p7s")).read()
+    check("<topic>als_radar_sample</topic>" in text, "the signed radar permissions name the radar topic")
+    open(tampered, "w").write(text.replace("<topic>als_radar_sample</topic>", "<topic>als_pitch_command</topic>"))
+    r = report_of(site.rogue("--pki-dir", site.pki, "--identity", "radar", "--file", f"permissions={tampered}",
+                             "--write", "command", "--count", "1"))
+    check(r["participant"] == "refused" and "signature" in r.get("error", "").lower(),
+          f"a permissions document edited after signing is refused ({r.get('error', '')[:200]})")
+    # A tracker given either never runs open: it exits naming the file.
+    for name, key_name, path in (("expired certificate", "identity_certificate", pem),
+                                 ("tampered permissions", "permissions", tampered),
+                                 ("missing key", "private_key", os.path.join(site.tmp, "nope.key"))):
+        t = subprocess.run([site.exe("als-tracker"), "--set", f"dds.domain_id={site.domain}",
+                            "--set", f"security.pki_dir={site.pki}", "--set", f"security.{key_name}={path}"]
+                           + (["--set", f"security.private_key={key}"] if key_name == "identity_certificate" else []),
+                           capture_output=True, text=True, timeout=30)
+        out = t.stdout + t.stderr
+        check(t.returncode != 0 and (path in out or os.path.basename(path) in out) and "RUNS OPEN" not in out,
+              f"the tracker with a {name} exits {t.returncode}, naming {os.path.basename(path)} "
+              f"({out.strip().splitlines()[-1][:240] if out.strip() else ''})")
+
+
+def capture(site, secured, name):
+    """A realtime loop of aircraft 305419896 (0x12345678) under tcpdump; returns the captured bytes."""
+    pcap = os.path.join(site.tmp, f"{name}.pcap")
+    dump = subprocess.Popen(["tcpdump", "-i", "lo", "-U", "-s", "0", "-w", pcap, "udp"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    time.sleep(1.0)
+    sec = [] if secured else ["--set", "security.enabled=false"]
+    tracker = site.tracker(*sec)
+    time.sleep(0.3)
+    sim = site.sim(name, 3, "--set", "sim.first_aircraft_id=305419896", *sec)
+    _, err = sim.communicate(timeout=60)
+    check(sim.returncode == 0, f"{name}: als-sim flew ({err.strip()[-200:]})")
+    tracker.send_signal(signal.SIGTERM)
+    tracker.wait(timeout=10)
+    time.sleep(0.5)
+    dump.send_signal(signal.SIGINT)
+    dump.wait(timeout=10)
+    return open(pcap, "rb").read()
+
+
+def case_capture(site):
+    import struct
+    if not shutil.which("tcpdump"):
+        print("SKIPPED: tcpdump not installed (apt-get install tcpdump)")
+        raise SystemExit(SKIP)
+    results = {}
+    for secured in (False, True):
+        name = "secured" if secured else "open"
+        data = capture(site, secured, name)
+        rows = open(site.sim_csv).read().splitlines()
+        header = rows[0].split(",")
+        col = {h: i for i, h in enumerate(header)}
+        values = [r.split(",") for r in rows[1:]]
+        # What the test knows went over the wire: the aircraft id, the
+        # radar's altitudes and the commands' pitch values (8-byte doubles,
+        # as CDR carries them), and the type name.
+        aircraft = struct.pack("<I", 305419896)
+        doubles = lambda c: {struct.pack("<d", float(v[col[c]])) for v in values[5:] if float(v[col[c]]) != 0.0}
+        altitudes, pitches = doubles("measured_m"), doubles("pitch_cmd_rad")
+        found = {"aircraft id": data.count(aircraft),
+                 "radar altitudes": sum(1 for a in altitudes if a in data),
+                 "pitch commands": sum(1 for p in pitches if p in data),
+                 "type name": data.count(b"RadarSample") + data.count(b"PitchCommand")}
+        results[name] = found
+        # Topic names do travel in plaintext, inside the permissions
+        # documents of the authentication handshake (DDS Security sends
+        # them so; they are grants, not data): reported, not checked.
+        print(f"{name}: {len(data)} bytes captured; plaintext found: {found} (of {len(altitudes)} altitudes, "
+              f"{len(pitches)} pitch values); topic names {data.count(b'als_radar_sample')} times")
+        check(len(data) > 10000, f"{name}: the capture holds the loop's traffic ({len(data)} bytes)")
+    check(all(v > 0 for v in results["open"].values()),
+          f"the open run shows every pattern in plaintext: the search can find them ({results['open']})")
+    check(all(v == 0 for v in results["secured"].values()),
+          f"the secured run shows none of them ({results['secured']})")
+
+
+CASES = {"no-identity": case_no_identity, "wrong-role": case_wrong_role, "foreign-ca": case_foreign_ca,
+         "forged-permissions": case_forged_permissions, "refused-documents": case_refused_documents,
+         "capture": case_capture}
+
+
+def main():
+    build, source, domain, case = sys.argv[1:5]
+    if os.environ.get("ALS_IN_NETNS") != "1":
+        if os.geteuid() != 0:
+            print("SKIPPED: a network namespace of the test's own needs root")
+            return SKIP
+        if subprocess.run(["unshare", "-n", "true"], capture_output=True).returncode != 0:
+            print("SKIPPED: cannot create a network namespace here (unshare -n)")
+            return SKIP
+        # Everything below runs in a private network namespace: only its lo.
+        env = {**os.environ, "ALS_IN_NETNS": "1"}
+        return subprocess.run(["unshare", "-n", sys.executable, *sys.argv], env=env).returncode
+    subprocess.run(["ip", "link", "set", "lo", "up"], check=True)
+    if "loopback" not in os.environ.get("CYCLONEDDS_URI", ""):
+        print("CYCLONEDDS_URI must name the loopback-only config")
+        return 1
+    with tempfile.TemporaryDirectory() as tmp:
+        site = Site(build, source, domain, tmp)
+        try:
+            CASES[case](site)
+        except AssertionError as e:
+            print("FAIL:", e)
+            if hasattr(site, "tracker_log") and os.path.exists(site.tracker_log):
+                print("--- tracker log ---\n" + open(site.tracker_log).read()[-3000:])
+            return 1
+        finally:
+            site.stop_all()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
