@@ -37,6 +37,10 @@ include(GNUInstallDirs)
 
 add_subdirectory(libals)
 if(ALS_BUILD_FUZZERS)
+  # libals and the tracker's core (with what it links), instrumented.
+  add_subdirectory(idl)
+  add_subdirectory(runtime)
+  add_subdirectory(services/tracker)
   add_subdirectory(fuzz)
   return()
 endif()

@@ -92,7 +92,7 @@ case "$1" in
     # Fuzzers: a bounded run of each on a copy of the committed corpus.
     cmake --preset fuzz >/dev/null
     cmake --build --preset fuzz
-    for f in track config; do
+    for f in track tracker_core config; do
       work=$(mktemp -d)
       cp -r "fuzz/corpus/$f/." "$work/"
       "build/fuzz/fuzz/fuzz_$f" "$work" -max_total_time="${ALS_FUZZ_SECONDS:-60}" -print_final_stats=1 2>&1 | tail -5

@@ -41,10 +41,18 @@ struct Fixture {
     c.finalize();
     return c;
   }
-  // Sample seq of aircraft id at the clock's now; a steady aircraft at 100 m.
-  void sample(std::uint32_t id, std::uint64_t seq, std::optional<double> altitude_m = std::nullopt) {
+  // Sample seq of aircraft id at the clock's now, from writer; a steady
+  // aircraft at 100 m, 1 ms old on arrival.
+  void sample(std::uint32_t id, std::uint64_t seq, std::optional<double> altitude_m = std::nullopt,
+              std::uint64_t writer = 1, std::int64_t age_ns = 1'000'000) {
     const double z = altitude_m ? *altitude_m : 100.0 + 0.01 * std::sin(0.7 * static_cast<double>(seq));
-    core.on_sample({id, seq, 1000 + static_cast<std::int64_t>(seq), z, 1000.0, 1'000'000}, clock.now);
+    core.on_sample({id, seq, 1000 + static_cast<std::int64_t>(seq), z, 1000.0, age_ns, writer}, clock.now);
+  }
+  SampleFate last_fate_of(std::uint32_t id) {
+    SampleFate f = SampleFate::kUsed;
+    for (const auto& e : events())
+      if (e.aircraft_id == id && e.kind == Event::Kind::kRejected) f = static_cast<SampleFate>(e.detail);
+    return f;
   }
   void advance(std::int64_t ns) { clock.now += ns; }
   std::vector<Event> events() {
@@ -141,7 +149,7 @@ TEST(TrackerCore, RetireSendsTheLastCommandAndRefusesUntilANewPlan) {
   Fixture f;
   f.core.on_plan(hold_plan(3));
   f.sample(3, 0);
-  f.core.on_retire(3);
+  f.core.on_retire(3, 1, f.clock.now);
   ASSERT_EQ(f.sink.finals.size(), 1U);
   EXPECT_EQ(f.sink.finals[0].aircraft_id, 3U);
   EXPECT_EQ(f.sink.finals[0].state, TrackState::kLost);
@@ -171,14 +179,6 @@ TEST(TrackerCore, InvalidPlanIsCountedAndLoggedWithItsReason) {
   EXPECT_EQ(ev[0].aircraft_id, 4U);
   EXPECT_GT(std::strlen(ev[0].text.data()), 0U) << "the reason is carried to the log";
   EXPECT_NE(std::string(ev[0].text.data()).find("sine"), std::string::npos) << ev[0].text.data();
-}
-
-TEST(TrackerCore, PlanTableFullIsRejectedNotLost) {
-  Fixture f;
-  for (std::uint32_t id = 1; id <= kMaxAircraft; ++id) f.core.on_plan(hold_plan(id));
-  f.core.on_plan(hold_plan(kMaxAircraft + 1));
-  EXPECT_EQ(f.core.totals().plans_accepted, kMaxAircraft);
-  EXPECT_EQ(f.core.totals().plans_rejected, 1U);
 }
 
 TEST(TrackerCore, DeadlineReleasesACoastingTick) {
@@ -279,6 +279,141 @@ TEST(TrackerCore, PendingParamsApplyToNewTracksOnly) {
   EXPECT_EQ(f.sink.sent.back().state, TrackState::kTracking) << "the new track acquires after one sample";
   f.sample(1, 1);
   EXPECT_EQ(f.sink.sent.back().state, TrackState::kAcquiring) << "the old track keeps its parameters";
+}
+
+// A known but broken or hostile feed (core.hpp's rules).
+
+TEST(TrackerCoreFeed, AnotherWriterCannotFeedOrRetireALiveTrack) {
+  Fixture f;
+  for (std::uint64_t n = 0; n < 5; ++n, f.advance(kPeriodNs)) f.sample(1, n);
+  f.events();
+  f.sample(1, 5, 150.0, /*writer=*/2);
+  EXPECT_EQ(f.last_fate_of(1), SampleFate::kForeignWriter);
+  f.core.on_retire(1, /*writer=*/2, f.clock.now);
+  EXPECT_EQ(f.core.active_tracks(), 1U) << "a foreign dispose does not retire the track";
+  EXPECT_EQ(f.core.totals().disposes_refused, 1U);
+  f.sample(1, 5);  // the owner goes on
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kUsed), 6U);
+  // The owner falls silent until the track is lost: another writer (a
+  // restarted radar) may take it over.
+  for (int k = 0; k < 40; ++k) {
+    f.advance(kPeriodNs);
+    f.core.coast_due(f.clock.now);
+  }
+  ASSERT_EQ(f.ledger(1)->state.load(), static_cast<int>(TrackState::kLost));
+  f.sample(1, 0, 100.0, /*writer=*/3);
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kUsed), 7U);
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kForeignWriter), 1U);
+  EXPECT_TRUE(f.core.totals().samples.balanced());
+}
+
+TEST(TrackerCoreFeed, ASequenceJumpIsRefusedAndTheRadarGoesOn) {
+  Fixture f;
+  for (std::uint64_t n = 0; n < 5; ++n, f.advance(kPeriodNs)) f.sample(1, n);
+  f.sample(1, 5000);
+  EXPECT_EQ(f.last_fate_of(1), SampleFate::kSequenceJump);
+  const std::size_t commands = f.sink.sent.size();
+  f.sample(1, 5);  // not old-sequence: the jump was not taken
+  EXPECT_EQ(f.sink.sent.size(), commands + 1);
+  EXPECT_EQ(f.sink.sent.back().answers_seq, 5U);
+  // What elapsed time and lateness allow passes: 1 s of silence, 20 slots.
+  f.advance(20 * kPeriodNs);
+  f.sample(1, 26);
+  EXPECT_EQ(f.sink.sent.back().answers_seq, 26U);
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kSequenceJump), 1U);
+}
+
+TEST(TrackerCoreFeed, ALockstepJumpIsRefusedWithoutCoastingToIt) {
+  Fixture f;
+  auto plan = hold_plan(1);
+  plan.lockstep = true;
+  f.core.on_plan(plan);
+  for (std::uint64_t n = 0; n < 5; ++n) f.sample(1, n);  // lockstep: no time passes
+  const std::size_t commands = f.sink.sent.size();
+  f.sample(1, 1'000'000);
+  EXPECT_EQ(f.last_fate_of(1), SampleFate::kSequenceJump);
+  EXPECT_EQ(f.sink.sent.size(), commands) << "no coasting tick for a slot that is not the radar's";
+  f.sample(1, 8);  // a real skip of 3 slots: within lost_after_s
+  EXPECT_EQ(f.sink.sent.back().answers_seq, 8U);
+}
+
+TEST(TrackerCoreFeed, AFutureStampIsRefused) {
+  Fixture f;
+  f.sample(1, 0, std::nullopt, 1, /*age_ns=*/-1'000'000'000);
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kFuture), 1U);
+  f.sample(1, 1, std::nullopt, 1, /*age_ns=*/-20'000'000);  // 20 ms of clock offset: allowed
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kUsed), 1U);
+}
+
+TEST(TrackerCoreFeed, ExpiredLedgersAreReclaimedAndTheirCountsKept) {
+  Fixture f;
+  for (std::uint32_t id = 1; id <= kMaxLedgers; ++id) {
+    f.sample(id, 0);
+    if (id % kMaxAircraft == 0) {  // the track table holds 64: let them expire in batches
+      f.advance(to_ns(f.config.track.expire_after_s) + kPeriodNs);
+      f.core.coast_due(f.clock.now);
+    }
+  }
+  f.advance(to_ns(f.config.track.expire_after_s) + kPeriodNs);
+  f.core.coast_due(f.clock.now);
+  EXPECT_EQ(f.core.active_tracks(), 0U);
+  f.sample(5000, 0);
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kTableFull), 0U) << "a new aircraft after every track expired";
+  EXPECT_EQ(f.core.active_tracks(), 1U);
+  EXPECT_EQ(f.core.totals().ledgers_reclaimed, 1U);
+  EXPECT_EQ(f.core.reclaimed().snapshot().received, 1U);
+  const auto t = f.core.totals();
+  EXPECT_EQ(t.samples.received, kMaxLedgers + 1) << "no count lost with the reclaimed ledger";
+  EXPECT_TRUE(t.samples.balanced());
+}
+
+TEST(TrackerCoreFeed, APlanWithAnOlderRevisionIsRefused) {
+  Fixture f;
+  auto p = hold_plan(1, 100.0);
+  p.revision = 5;
+  f.core.on_plan(p);
+  p.revision = 4;
+  p.reference.start_m = -50.0;
+  f.core.on_plan(p);
+  EXPECT_EQ(f.core.totals().plans_rejected, 1U);
+  bool logged = false;
+  for (const auto& e : f.events())
+    logged |= e.kind == Event::Kind::kPlanRejected && std::strstr(e.text.data(), "below the stored revision 5");
+  EXPECT_TRUE(logged);
+  f.sample(1, 0);
+  EXPECT_DOUBLE_EQ(f.sink.sent.back().reference_m, 100.0);
+}
+
+TEST(TrackerCoreFeed, AFullPlanTableMakesRoomForARealPlan) {
+  Fixture f;
+  for (std::uint32_t id = 1000; id < 1000 + kMaxAircraft; ++id, f.advance(1)) f.core.on_plan(hold_plan(id));
+  f.core.on_plan(hold_plan(1, 80.0));  // a real aircraft's plan
+  EXPECT_EQ(f.core.totals().plans_rejected, 0U);
+  EXPECT_EQ(f.core.totals().plans_replaced, 1U);
+  f.sample(1, 0);
+  EXPECT_DOUBLE_EQ(f.sink.sent.back().reference_m, 80.0);
+  // Plans of tracked aircraft are never replaced: with every plan tracked, a new one is refused.
+  Fixture g;
+  for (std::uint32_t id = 1; id <= kMaxAircraft; ++id) {
+    g.core.on_plan(hold_plan(id));
+    g.sample(id, 0);
+  }
+  g.core.on_plan(hold_plan(500));
+  EXPECT_EQ(g.core.totals().plans_rejected, 1U);
+  EXPECT_EQ(g.core.totals().plans_replaced, 0U);
+}
+
+TEST(TrackerCoreFeed, ARetirementLapsesAfterSilence) {
+  Fixture f;
+  f.sample(3, 0);
+  f.core.on_retire(3, 1, f.clock.now);
+  f.advance(kPeriodNs);
+  f.sample(3, 1);
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kRetired), 1U);
+  f.advance(to_ns(f.config.track.expire_after_s));
+  f.sample(3, 500);  // a new approach of the same aircraft
+  EXPECT_EQ(f.core.active_tracks(), 1U);
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kUsed), 2U);
 }
 
 }  // namespace

@@ -30,6 +30,9 @@ std::string_view to_string(SampleFate f) noexcept {
     case SampleFate::kUnknownAircraft: return "unknown-aircraft";
     case SampleFate::kRetired: return "retired";
     case SampleFate::kTableFull: return "table-full";
+    case SampleFate::kFuture: return "future";
+    case SampleFate::kForeignWriter: return "foreign-writer";
+    case SampleFate::kSequenceJump: return "sequence-jump";
   }
   return "?";
 }
@@ -50,6 +53,7 @@ void SampleValidation::validate() const {
   require_open("max_altitude_m", max_altitude_m, min_altitude_m, 1e6);
   require_open("max_range_m", max_range_m, 0.0, 1e9);
   require_closed("max_age_s", max_age_s, 0.0, 3600.0);
+  require_closed("max_future_s", max_future_s, 0.0, 3600.0);
 }
 
 SampleFate check_measurement(const RadarMeasurement& m, const SampleValidation& v) noexcept {
@@ -58,6 +62,7 @@ SampleFate check_measurement(const RadarMeasurement& m, const SampleValidation& 
         m.range_m <= v.max_range_m))
     return SampleFate::kOutOfRange;
   if (v.max_age_s > 0.0 && !(m.age_s <= v.max_age_s)) return SampleFate::kStale;
+  if (v.max_future_s > 0.0 && !(m.age_s >= -v.max_future_s)) return SampleFate::kFuture;
   return SampleFate::kUsed;
 }
 

@@ -42,6 +42,9 @@ ParameterTable<TrackerConfig> make_table() {
         [](C& c) { return &c.track.validation.max_range_m; });
   t.add("validation", "max_age_s", "s", "samples older on arrival are rejected as stale (0: no check)",
         [](C& c) { return &c.track.validation.max_age_s; });
+  t.add("validation", "max_future_s", "s",
+        "samples stamped this much after their arrival are rejected as future (clock offset allowance; 0: no check)",
+        [](C& c) { return &c.track.validation.max_future_s; });
   t.add("validation", "accept_unknown", "-", "track aircraft without an approach plan",
         [](C& c) { return &c.accept_unknown; });
   t.add("track", "radar_sigma_m", "m", "the radar's altitude noise σr (sets the gate)",

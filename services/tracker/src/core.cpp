@@ -1,6 +1,7 @@
 #include "als/tracker/core.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 
@@ -24,6 +25,8 @@ TrackerCore::TrackerCore(const TrackerConfig& config, CommandSink& sink, const C
       period_ns_(to_ns(config.loop.loop.ground.dt_s)),
       deadline_ns_(to_ns(config.loop.loop.ground.dt_s + config.timing.coast_margin_s)),
       expire_ns_(to_ns(config.track.expire_after_s)),
+      late_slots_(static_cast<std::uint64_t>(std::ceil(config.track.validation.max_age_s / config.loop.loop.ground.dt_s))),
+      lost_slots_(static_cast<std::uint64_t>(std::ceil(config.track.lost_after_s / config.loop.loop.ground.dt_s))),
       params_(config.track_params()) {}
 
 void TrackerCore::set_pending_params(const AircraftTrack::Params& params) {
@@ -75,28 +78,45 @@ void TrackerCore::on_plan(const PlanInput& w) noexcept {
     reject_plan(w, ex.what());
     return;
   }
-  Plan* slot = const_cast<Plan*>(plan_of(w.aircraft_id));
-  if (slot == nullptr)
-    for (auto& p : plans_)
-      if (!p.valid) {
-        slot = &p;
-        break;
-      }
-  if (slot == nullptr) {
-    reject_plan(w, "the plan table is full (kMaxAircraft aircraft have plans)");
+  const std::int64_t now = clock_.now_ns();
+  if (const Plan* stored = plan_of(w.aircraft_id); stored != nullptr && w.revision < stored->input.revision) {
+    char why[96];
+    std::snprintf(why, sizeof why, "its revision is below the stored revision %llu",
+                  static_cast<unsigned long long>(stored->input.revision));
+    reject_plan(w, why);
     return;
   }
-  *slot = Plan{true, w};
+  Plan* slot = plan_slot_for(w.aircraft_id, now);
+  if (slot == nullptr) {
+    reject_plan(w, "the plan table is full, every plan of a tracked aircraft");
+    return;
+  }
+  *slot = Plan{true, w, now};
   plans_accepted_.fetch_add(1, std::memory_order_relaxed);
   emit({Event::Kind::kPlan, 0, w.aircraft_id, w.revision, w.reference.start_m, {}});
-  if (AircraftLedger* l = ledger_for(w.aircraft_id)) {
+  if (AircraftLedger* l = ledger_for(w.aircraft_id, now)) {
     l->has_plan = true;
     l->retired = false;  // a new plan after retirement: the aircraft is back in the approach
+    l->last_active_ns = now;
   }
   if (Track* t = find(w.aircraft_id)) {
     t->track.set_plan(w.reference, w.epoch_seq);
     t->lockstep = w.lockstep;
   }
+}
+
+TrackerCore::Plan* TrackerCore::plan_slot_for(std::uint32_t id, std::int64_t now_ns) noexcept {
+  if (const Plan* own = plan_of(id)) return const_cast<Plan*>(own);
+  for (auto& p : plans_)
+    if (!p.valid) return &p;
+  Plan* oldest = nullptr;
+  for (auto& p : plans_)
+    if (find(p.input.aircraft_id) == nullptr && (oldest == nullptr || p.stored_ns < oldest->stored_ns)) oldest = &p;
+  if (oldest == nullptr) return nullptr;
+  plans_replaced_.fetch_add(1, std::memory_order_relaxed);
+  emit({Event::Kind::kPlanReplaced, 0, id, oldest->input.aircraft_id, to_s(now_ns - oldest->stored_ns), {}});
+  if (AircraftLedger* l = find_ledger(oldest->input.aircraft_id)) l->has_plan = false;
+  return oldest;
 }
 
 AircraftLedger* TrackerCore::find_ledger(std::uint32_t id) noexcept {
@@ -105,15 +125,50 @@ AircraftLedger* TrackerCore::find_ledger(std::uint32_t id) noexcept {
   return nullptr;
 }
 
-AircraftLedger* TrackerCore::ledger_for(std::uint32_t id) noexcept {
+AircraftLedger* TrackerCore::ledger_for(std::uint32_t id, std::int64_t now_ns) noexcept {
   if (AircraftLedger* l = find_ledger(id)) return l;
+  AircraftLedger* take = nullptr;
   for (auto& l : ledgers_)
     if (!l.in_use.load(std::memory_order_relaxed)) {
-      l.aircraft_id.store(id, std::memory_order_relaxed);
-      l.in_use.store(true, std::memory_order_release);
-      return &l;
+      take = &l;
+      break;
     }
-  return nullptr;
+  if (take == nullptr) {
+    // Reclaim the longest-silent ledger of an aircraft with no track and no
+    // plan, silent for expire_after_s; its counts stay in reclaimed_.
+    for (auto& l : ledgers_)
+      if (!l.active.load(std::memory_order_relaxed) && !l.has_plan && now_ns - l.last_active_ns >= expire_ns_ &&
+          (take == nullptr || l.last_active_ns < take->last_active_ns))
+        take = &l;
+    if (take == nullptr) return nullptr;
+    reclaim(*take);
+    ledgers_reclaimed_.fetch_add(1, std::memory_order_relaxed);
+    emit({Event::Kind::kLedgerReclaimed, 0, id, take->aircraft_id.load(std::memory_order_relaxed),
+          to_s(now_ns - take->last_active_ns), {}});
+  }
+  take->in_use.store(false, std::memory_order_release);
+  take->aircraft_id.store(id, std::memory_order_relaxed);
+  take->retired = false;
+  take->has_plan = false;
+  take->owner = 0;
+  take->last_active_ns = now_ns;
+  take->in_use.store(true, std::memory_order_release);
+  return take;
+}
+
+void TrackerCore::reclaim(AircraftLedger& l) noexcept {
+  const auto move = [](std::atomic<std::uint64_t>& from, std::atomic<std::uint64_t>& to) {
+    to.fetch_add(from.exchange(0, std::memory_order_relaxed), std::memory_order_relaxed);
+  };
+  move(l.received, reclaimed_.received);
+  for (std::size_t k = 0; k < kSampleFates; ++k) move(l.by_fate[k], reclaimed_.by_fate[k]);
+  move(l.commands, reclaimed_.commands);
+  move(l.coasted, reclaimed_.coasted);
+  move(l.lost_ticks, reclaimed_.lost_ticks);
+  move(l.transitions, reclaimed_.transitions);
+  move(l.reacquisitions, reclaimed_.reacquisitions);
+  l.last_seq.store(0, std::memory_order_relaxed);
+  l.last_cmd_rad.store(0.0, std::memory_order_relaxed);
 }
 
 SampleFate TrackerCore::admit(const RadarInput& s, const RadarMeasurement& m, std::int64_t now_ns, Track** track,
@@ -128,13 +183,35 @@ SampleFate TrackerCore::admit(const RadarInput& s, const RadarMeasurement& m, st
   const SampleFate checked = check_measurement(m, params_.validation);
   if (checked != SampleFate::kUsed) return checked;
   if (*track == nullptr) {
-    if (*ledger == nullptr && config_.accept_unknown) *ledger = ledger_for(s.aircraft_id);
-    if (*ledger != nullptr && (*ledger)->retired) return SampleFate::kRetired;
+    if (*ledger == nullptr && config_.accept_unknown) *ledger = ledger_for(s.aircraft_id, now_ns);
+    if (*ledger != nullptr && (*ledger)->retired) {
+      if (now_ns - (*ledger)->retired_ns < expire_ns_) return SampleFate::kRetired;
+      (*ledger)->retired = false;  // silent since: a new approach
+    }
     if (!config_.accept_unknown && (*ledger == nullptr || !(*ledger)->has_plan)) return SampleFate::kUnknownAircraft;
-    if (*ledger == nullptr || (*track = create(s.aircraft_id, m, *ledger, now_ns)) == nullptr)
-      return SampleFate::kTableFull;
+    if (*ledger == nullptr || (*track = create(s, m, *ledger, now_ns)) == nullptr) return SampleFate::kTableFull;
+  } else if (const SampleFate fed = check_feed(**track, s, now_ns); fed != SampleFate::kUsed) {
+    return fed;
   }
   return (*track)->track.on_sample(m, out);
+}
+
+SampleFate TrackerCore::check_feed(Track& t, const RadarInput& s, std::int64_t now_ns) noexcept {
+  const auto& st = t.track.status();
+  const bool lost = st.state == TrackState::kLost;
+  AircraftLedger& l = *t.ledger;
+  if (l.owner != 0 && s.writer != 0 && s.writer != l.owner) {
+    if (!lost) return SampleFate::kForeignWriter;
+    emit({Event::Kind::kOwnerChanged, 0, t.id, s.seq, 0.0, {}});
+    l.owner = s.writer;  // the owner fell silent: a restarted radar is a new writer
+  }
+  if (!lost && s.seq > st.last_used_seq) {
+    const std::int64_t elapsed_ns = std::max<std::int64_t>(0, now_ns - t.last_sample_ns);
+    std::uint64_t allowed = static_cast<std::uint64_t>((elapsed_ns + period_ns_ - 1) / period_ns_) + late_slots_ + 1;
+    if (t.lockstep) allowed = std::max(allowed, lost_slots_);  // a lockstep radar's time is its own
+    if (s.seq - st.last_used_seq > allowed) return SampleFate::kSequenceJump;
+  }
+  return SampleFate::kUsed;
 }
 
 void TrackerCore::on_sample(const RadarInput& s, std::int64_t now_ns) noexcept {
@@ -146,13 +223,16 @@ void TrackerCore::on_sample(const RadarInput& s, std::int64_t now_ns) noexcept {
   AircraftTrack::Output out;
   const SampleFate fate = admit(s, m, now_ns, &track, &ledger, &out);
   (ledger != nullptr ? *ledger : unattributed_).count(fate);
+  if (ledger != nullptr) ledger->last_active_ns = now_ns;
   if (is_rejection(fate))
     emit({Event::Kind::kRejected, static_cast<std::uint8_t>(fate), s.aircraft_id, s.seq, s.altitude_m, {}});
   if (fate != SampleFate::kUsed) {
     // A lockstep radar waits for an answer to every slot it sends, and a
     // refused sample still marks its slot: coast to it at once, as the
     // deadline would in real time, but released by the sample.
-    if (track != nullptr && track->lockstep && is_rejection(fate) && s.seq > track->track.status().slot)
+    // Not for a foreign writer's or a jumping seq: that slot is not the radar's.
+    const bool radar_slot = fate != SampleFate::kForeignWriter && fate != SampleFate::kSequenceJump;
+    if (track != nullptr && track->lockstep && is_rejection(fate) && radar_slot && s.seq > track->track.status().slot)
       coast_to(*track, s.seq, start);
     return;
   }
@@ -162,16 +242,30 @@ void TrackerCore::on_sample(const RadarInput& s, std::int64_t now_ns) noexcept {
   publish(*track, out, start);
 }
 
-void TrackerCore::on_retire(std::uint32_t id) noexcept {
+void TrackerCore::on_retire(std::uint32_t id, std::uint64_t writer, std::int64_t now_ns) noexcept {
+  Track* t = find(id);
+  AircraftLedger* l = find_ledger(id);
+  // Only the owner retires a live track.
+  if (t != nullptr && l->owner != 0 && writer != 0 && writer != l->owner &&
+      t->track.status().state != TrackState::kLost) {
+    disposes_refused_.fetch_add(1, std::memory_order_relaxed);
+    emit({Event::Kind::kDisposeRefused, 0, id, t->track.status().last_used_seq, 0.0, {}});
+    return;
+  }
   retired_.fetch_add(1, std::memory_order_relaxed);
-  if (Track* t = find(id)) {
+  if (t != nullptr) {
     emit({Event::Kind::kTrackRetired, 0, id, t->track.status().last_used_seq, 0.0, {}});
     drop(*t, false);
   }
-  if (AircraftLedger* l = find_ledger(id)) {
-    l->retired = true;  // until a new plan for it arrives
+  if (l != nullptr) {
+    l->retired = true;  // until a new plan for it arrives, or expire_after_s of silence
+    l->retired_ns = now_ns;
+    l->last_active_ns = now_ns;
     l->has_plan = false;
   }
+  // The approach is over: its plan goes (a new approach brings its own).
+  for (auto& p : plans_)
+    if (p.valid && p.input.aircraft_id == id) p.valid = false;
 }
 
 TrackerCore::Track* TrackerCore::find(std::uint32_t id) noexcept {
@@ -180,8 +274,9 @@ TrackerCore::Track* TrackerCore::find(std::uint32_t id) noexcept {
   return nullptr;
 }
 
-TrackerCore::Track* TrackerCore::create(std::uint32_t id, const RadarMeasurement& first, AircraftLedger* ledger,
+TrackerCore::Track* TrackerCore::create(const RadarInput& s, const RadarMeasurement& first, AircraftLedger* ledger,
                                         std::int64_t now_ns) noexcept {
+  const std::uint32_t id = s.aircraft_id;
   for (auto& t : tracks_) {
     if (t.active) continue;
     // params_ were validated at load or reload: no throw here.
@@ -199,6 +294,7 @@ TrackerCore::Track* TrackerCore::create(std::uint32_t id, const RadarMeasurement
       t.track.set_plan(p->input.reference, p->input.epoch_seq);
       t.lockstep = p->input.lockstep;
     }
+    ledger->owner = s.writer;  // the writer whose sample made the track owns it
     ledger->state.store(static_cast<int>(TrackState::kAcquiring), std::memory_order_relaxed);
     ledger->state_since_ns.store(now_ns, std::memory_order_relaxed);
     ledger->active.store(true, std::memory_order_release);
@@ -339,6 +435,9 @@ TrackerCore::Totals TrackerCore::totals() const {
   t.events_lost = events_lost_.load();
   t.plans_accepted = plans_accepted_.load();
   t.plans_rejected = plans_rejected_.load();
+  t.plans_replaced = plans_replaced_.load();
+  t.disposes_refused = disposes_refused_.load();
+  t.ledgers_reclaimed = ledgers_reclaimed_.load();
   auto add = [&](const AircraftLedger& l) {
     const auto x = l.snapshot();
     t.samples.received += x.received;
@@ -347,6 +446,7 @@ TrackerCore::Totals TrackerCore::totals() const {
   for (const auto& l : ledgers_)
     if (l.in_use.load(std::memory_order_acquire)) add(l);
   add(unattributed_);
+  add(reclaimed_);
   return t;
 }
 

@@ -70,6 +70,9 @@ void write_timing_json(const TrackerCore& core, const std::string& path) {
                       {"tracks_retired", t.retired},
                       {"plans_accepted", t.plans_accepted},
                       {"plans_rejected", t.plans_rejected},
+                      {"plans_replaced", t.plans_replaced},
+                      {"disposes_refused", t.disposes_refused},
+                      {"ledgers_reclaimed", t.ledgers_reclaimed},
                       {"samples_received", t.samples.received},
                       {"samples_used", t.samples.of(SampleFate::kUsed)},
                       {"samples_rejected", t.samples.rejected()},
@@ -89,6 +92,7 @@ void write_timing_json(const TrackerCore& core, const std::string& path) {
     j["aircraft"].push_back(a);
   }
   j["unattributed"] = ledger_json(core.unattributed().snapshot());
+  j["reclaimed"] = ledger_json(core.reclaimed().snapshot());
   io::write_text_file(path, j.dump(2) + "\n");
 }
 
@@ -100,11 +104,12 @@ void log_summary(const TrackerCore& core) {
              std::to_string(t.samples.by_fate[k]);
   spdlog::info(
       "stopped: {} ticks, {} overruns, {} coasting ticks ({} on a deadline), {} lost ticks; samples received {} = used {} + "
-      "superseded {} + rejected {} ({}){}; tracks dropped {}, retired {}; plans accepted {}, rejected {}; "
-      "write failures {}, log events lost {}",
+      "superseded {} + rejected {} ({}){}; tracks dropped {}, retired {}; plans accepted {}, rejected {}, "
+      "replaced {}; foreign disposes refused {}; ledgers reclaimed {}; write failures {}, log events lost {}",
       t.ticks, t.overruns, t.coasted_ticks, t.deadline_misses, t.lost_ticks, t.samples.received, t.samples.of(SampleFate::kUsed),
       t.samples.of(SampleFate::kSuperseded), t.samples.rejected(), fates, t.samples.balanced() ? "" : " UNBALANCED",
-      t.dropped, t.retired, t.plans_accepted, t.plans_rejected, t.write_failures, t.events_lost);
+      t.dropped, t.retired, t.plans_accepted, t.plans_rejected, t.plans_replaced, t.disposes_refused,
+      t.ledgers_reclaimed, t.write_failures, t.events_lost);
   spdlog::info("tick compute: {}", core.compute_histogram().percentiles().to_string());
   spdlog::info("sample age at tick start: {}", core.age_histogram().percentiles().to_string());
 }

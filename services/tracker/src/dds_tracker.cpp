@@ -121,7 +121,7 @@ void Tracker::take_samples(std::int64_t now_ns) {
         bool later = false;
         for (std::size_t j = i + 1; j < n && !later; ++j) later = samples_[j].aircraft_id == s.aircraft_id;
         if (!later) {
-          core_.on_retire(s.aircraft_id);
+          core_.on_retire(s.aircraft_id, infos_[i].publication_handle, now_ns);
           continue;
         }
       }
@@ -131,7 +131,8 @@ void Tracker::take_samples(std::int64_t now_ns) {
       // across hosts it includes their clock offset. (The round trip needs no
       // clock agreement: the sim measures it on its own clock.)
       const std::int64_t age = dds_time() - infos_[i].source_timestamp;
-      core_.on_sample({s.aircraft_id, s.seq, s.measured_at_ns, s.altitude_m, s.range_m, age}, now_ns);
+      core_.on_sample(
+          {s.aircraft_id, s.seq, s.measured_at_ns, s.altitude_m, s.range_m, age, infos_[i].publication_handle}, now_ns);
     }
     if (n < samples_.size()) break;
   }

@@ -40,13 +40,30 @@ void EventLog::log(const Event& e) {
     case Event::Kind::kPlanRejected:
       spdlog::error("aircraft {}: approach plan revision {} rejected: {}", e.aircraft_id, e.seq, e.text.data());
       break;
+    case Event::Kind::kPlanReplaced:
+      spdlog::warn("aircraft {}: the plan table is full: its plan replaces aircraft {}'s (no live track, stored "
+                   "{:.1f} s ago)", e.aircraft_id, e.seq, e.value);
+      break;
+    case Event::Kind::kDisposeRefused:
+      spdlog::warn("aircraft {}: a dispose from a writer that does not own its radar instance: the track stays",
+                   e.aircraft_id);
+      break;
+    case Event::Kind::kOwnerChanged:
+      spdlog::warn("aircraft {}: lost track taken over by another radar writer at seq {}", e.aircraft_id, e.seq);
+      break;
+    case Event::Kind::kLedgerReclaimed:
+      spdlog::info("aircraft {}: takes the ledger of aircraft {} (no track, no plan, silent {:.1f} s); its counts "
+                   "stay in the totals", e.aircraft_id, e.seq, e.value);
+      break;
   }
 }
 
 void EventLog::end_period() {
   static constexpr const char* kNames[Event::kKinds] = {"track created", "track dropped", "sample rejected",
                                                         "state changed", "write failed",  "overrun",
-                                                        "plan",          "track retired", "plan rejected"};
+                                                        "plan",          "track retired", "plan rejected",
+                                                        "plan replaced", "dispose refused", "owner changed",
+                                                        "ledger reclaimed"};
   for (std::size_t k = 0; k < counts_.size(); ++k)
     if (counts_[k] > kBurst) spdlog::warn("{} more '{}' log messages suppressed", counts_[k] - kBurst, kNames[k]);
   counts_.fill(0);

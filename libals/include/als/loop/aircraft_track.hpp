@@ -25,6 +25,9 @@
 //   non-finite     altitude or range NaN/Inf
 //   out-of-range   outside [min, max] altitude, range outside [0, max]
 //   stale          older than max_age_s on arrival
+//   future         stamped more than max_future_s after its arrival (the
+//                  sender's clock is ahead, or the stamp is forged): an age
+//                  can be wrong both ways
 //   duplicate      seq equal to the last sample received
 //   old-sequence   seq below the last sample received (reordered or replayed)
 //   superseded     a valid sample whose slot was already coasted over
@@ -32,7 +35,12 @@
 //   outlier        innovation outside the gate (below)
 //   used           fed to the filters
 // Three more are decided before a track exists (the tracker's table):
-//   unknown-aircraft, retired, table-full.
+//   unknown-aircraft, retired, table-full;
+// and two by the tracker before the track's own checks:
+//   foreign-writer  another writer than the one that owns the aircraft's track
+//   sequence-jump   seq further ahead than the time since the last used
+//                   sample allows (a forged or corrupt seq would otherwise
+//                   make the real radar's samples old-sequence)
 //
 // Innovation gate. The α-β-γ filter is the steady-state Kalman filter of a
 // constant-acceleration target, whose gain α = P/(P + R) for the prediction
@@ -81,8 +89,11 @@ enum class SampleFate : std::uint8_t {
   kUnknownAircraft,
   kRetired,
   kTableFull,
+  kFuture,
+  kForeignWriter,
+  kSequenceJump,
 };
-inline constexpr std::size_t kSampleFates = 12;
+inline constexpr std::size_t kSampleFates = 15;
 std::string_view to_string(SampleFate f) noexcept;
 constexpr bool is_rejection(SampleFate f) noexcept { return f != SampleFate::kUsed && f != SampleFate::kSuperseded; }
 
@@ -113,10 +124,11 @@ struct SampleValidation {
   double max_altitude_m{20000.0};  //!< highest plausible altitude [m]
   double max_range_m{1.0e6};       //!< farthest plausible range [m]
   double max_age_s{0.5};           //!< older on arrival: stale [s]; 0: no check
+  double max_future_s{0.1};        //!< stamped further ahead of arrival: future [s]; 0: no check
   void validate() const;
 };
 
-//! The checks that need no track: non-finite, out of range, stale.
+//! The checks that need no track: non-finite, out of range, stale, future.
 //! Returns kUsed when the sample passes them.
 SampleFate check_measurement(const RadarMeasurement& m, const SampleValidation& v) noexcept;
 

@@ -8,8 +8,31 @@
 //
 // Every sample's fate is decided in admit(), in the order of
 // aircraft_track.hpp's checks: the measurement checks, then the table
-// (retired, unknown-aircraft, table-full), then the track's own checks
-// (stale ... outlier), and counted in exactly one ledger.
+// (retired, unknown-aircraft, table-full), then the tracker's rules for a
+// live track (foreign-writer, sequence-jump), then the track's own checks
+// (duplicate ... outlier), and counted in exactly one ledger.
+//
+// Rules against a known but broken or hostile feed (authentication does not
+// make a feed correct):
+//   - One writer owns an aircraft's radar instance: the writer whose sample
+//     made the track. Another writer's samples are foreign-writer, and its
+//     dispose does not retire the track, while the track lives; once the
+//     track is lost (its owner silent for track.lost_after_s) the next
+//     writer takes it over (a restarted radar is a new writer).
+//   - A sequence jump beyond what the elapsed time allows is refused:
+//     seq − last used seq ≤ ⌈elapsed / Δt⌉ + ⌈max_age_s / Δt⌉ + 1 (a sample
+//     may be up to max_age_s late). A lockstep radar's time is its own: it
+//     may jump by up to track.lost_after_s / Δt slots.
+//   - A retirement (the owner's dispose) holds for track.expire_after_s of
+//     silence or until a new plan: then the aircraft may start a new track.
+//   - Bounded tables reclaim expired entries: a ledger of an aircraft with
+//     no track and no plan, silent for track.expire_after_s, is reused for
+//     a new aircraft (its counts move into the reclaimed ledger, so every
+//     total stays exact); a full plan table replaces the oldest plan of an
+//     aircraft without a live track (logged). Plans of tracked aircraft are
+//     never replaced.
+//   - A plan whose revision is below the stored one is refused (counted and
+//     logged); the same revision again is a re-delivery and changes nothing.
 //
 // Ticks: a used sample releases one; a passed deadline releases a coasting
 // one. An aircraft whose plan says lockstep (the radar waits for every
@@ -61,6 +84,7 @@ struct RadarInput {
   double altitude_m{0.0};            //!< [m]
   double range_m{0.0};               //!< [m]
   std::int64_t age_ns{0};            //!< [ns] source timestamp to arrival
+  std::uint64_t writer{0};           //!< the DDS writer's instance handle (0: not known)
 };
 
 //! One approach plan, off the wire.
@@ -98,13 +122,13 @@ class CommandSink {
 struct Event {
   enum class Kind : std::uint8_t {
     kTrackCreated, kTrackDropped, kRejected, kStateChanged, kWriteFailed, kOverrun, kPlan, kTrackRetired,
-    kPlanRejected
+    kPlanRejected, kPlanReplaced, kDisposeRefused, kOwnerChanged, kLedgerReclaimed
   };
-  static constexpr std::size_t kKinds = 9;
+  static constexpr std::size_t kKinds = 13;
   Kind kind{};
   std::uint8_t detail{0};    //!< SampleFate for kRejected; the new TrackState for kStateChanged
   std::uint32_t aircraft_id{0};
-  std::uint64_t seq{0};
+  std::uint64_t seq{0};      //!< the sample's seq, the plan's revision; kPlanReplaced, kLedgerReclaimed: the id replaced
   double value{0.0};         //!< the offending altitude, the time in the old state [s], the overrun [ns], ...
   std::array<char, 120> text{};  //!< kPlanRejected: why
 };
@@ -124,8 +148,11 @@ struct AircraftLedger {
   std::array<std::atomic<std::uint64_t>, kSampleFates> by_fate{};
   std::atomic<double> last_cmd_rad{0.0};
   // Real-time thread only.
-  bool retired{false};               //!< disposed by the radar; a new plan lifts it
+  bool retired{false};               //!< disposed by the radar; a new plan or expiry lifts it
   bool has_plan{false};
+  std::int64_t retired_ns{0};        //!< when it was retired [ns]
+  std::uint64_t owner{0};            //!< the writer that owns its radar instance (0: none yet)
+  std::int64_t last_active_ns{0};    //!< its last sample or plan [ns]
 
   void count(SampleFate f) noexcept {
     received.fetch_add(1, std::memory_order_relaxed);
@@ -143,8 +170,9 @@ class TrackerCore {
   void on_plan(const PlanInput& plan) noexcept;
   //! A sample: its fate decided and counted; a command when it is used.
   void on_sample(const RadarInput& sample, std::int64_t now_ns) noexcept;
-  //! The radar disposed the aircraft's instance: its track ends.
-  void on_retire(std::uint32_t aircraft_id) noexcept;
+  //! A writer disposed the aircraft's instance: its track ends, if that
+  //! writer owns it (writer 0: not known, taken as the owner).
+  void on_retire(std::uint32_t aircraft_id, std::uint64_t writer, std::int64_t now_ns) noexcept;
   //! Coasting ticks for tracks whose deadline passed; drops silent tracks.
   void coast_due(std::int64_t now_ns) noexcept;
   //! The earliest deadline or expiry of a live track, or now + idle_ns.
@@ -169,13 +197,15 @@ class TrackerCore {
   //! Totals over the life of the tracker.
   struct Totals {
     std::uint64_t ticks, overruns, deadline_misses, coasted_ticks, lost_ticks, dropped, retired, write_failures,
-        events_lost, plans_accepted, plans_rejected;
+        events_lost, plans_accepted, plans_rejected, plans_replaced, disposes_refused, ledgers_reclaimed;
     SampleLedger samples;  //!< every aircraft and the unattributed
   };
   Totals totals() const;
-  //! Per aircraft id (in_use entries), and the samples of ids beyond kMaxLedgers.
+  //! Per aircraft id (in_use entries), the samples of ids beyond kMaxLedgers,
+  //! and the counts of ledgers reclaimed for other aircraft.
   const std::array<AircraftLedger, kMaxLedgers>& ledgers() const noexcept { return ledgers_; }
   const AircraftLedger& unattributed() const noexcept { return unattributed_; }
+  const AircraftLedger& reclaimed() const noexcept { return reclaimed_; }
   std::size_t active_tracks() const noexcept;
 
  private:
@@ -194,6 +224,7 @@ class TrackerCore {
   struct Plan {
     bool valid{false};
     PlanInput input{};
+    std::int64_t stored_ns{0};
   };
 
   //! The one place a sample's fate is decided; *track is set when it is used.
@@ -201,9 +232,15 @@ class TrackerCore {
                    AircraftLedger** ledger, AircraftTrack::Output* out) noexcept;
   Track* find(std::uint32_t id) noexcept;
   const Plan* plan_of(std::uint32_t id) const noexcept;
-  Track* create(std::uint32_t id, const RadarMeasurement& first, AircraftLedger* ledger, std::int64_t now_ns) noexcept;
+  Track* create(const RadarInput& s, const RadarMeasurement& first, AircraftLedger* ledger, std::int64_t now_ns) noexcept;
+  //! The rules for a live track before its own checks: kUsed when they pass.
+  SampleFate check_feed(Track& t, const RadarInput& s, std::int64_t now_ns) noexcept;
   AircraftLedger* find_ledger(std::uint32_t id) noexcept;
-  AircraftLedger* ledger_for(std::uint32_t id) noexcept;  //!< finds or takes one; nullptr when the table is full
+  //! Finds or takes one (reclaiming an expired one); nullptr when the table is full.
+  AircraftLedger* ledger_for(std::uint32_t id, std::int64_t now_ns) noexcept;
+  //! A slot for a plan of id: its own, a free one, or the oldest plan of an
+  //! aircraft without a live track (replaced); nullptr when none.
+  Plan* plan_slot_for(std::uint32_t id, std::int64_t now_ns) noexcept;
   //! silent: dropped after silence (counted), else retired by the radar.
   void drop(Track& t, bool silent) noexcept;
   void publish(Track& t, const AircraftTrack::Output& o, std::int64_t start_ns) noexcept;
@@ -212,6 +249,7 @@ class TrackerCore {
   //! Lockstep: coasts the track up to slot and publishes that tick.
   void coast_to(Track& t, std::uint64_t slot, std::int64_t start_ns) noexcept;
   void reject_plan(const PlanInput& p, const char* why) noexcept;
+  void reclaim(AircraftLedger& l) noexcept;  //!< moves its counts into reclaimed_ and zeroes them
   void emit(const Event& e) noexcept;
 
   TrackerConfig config_;
@@ -220,11 +258,14 @@ class TrackerCore {
   std::int64_t period_ns_;
   std::int64_t deadline_ns_;
   std::int64_t expire_ns_;
+  std::uint64_t late_slots_;  //!< ⌈max_age_s / Δt⌉: how late a sample may be, in slots
+  std::uint64_t lost_slots_;  //!< ⌈lost_after_s / Δt⌉
 
   std::array<Track, kMaxAircraft> tracks_{};
   std::array<Plan, kMaxAircraft> plans_{};
   std::array<AircraftLedger, kMaxLedgers> ledgers_{};
   AircraftLedger unattributed_{};  //!< samples of ids beyond kMaxLedgers
+  AircraftLedger reclaimed_{};     //!< the counts of ledgers reused for other aircraft
 
   // Parameter hand-off: the status thread writes pending_ and sets the flag;
   // the real-time thread copies it when the flag is set (try-lock box).
@@ -239,7 +280,8 @@ class TrackerCore {
   runtime::LatencyHistogram compute_hist_, age_hist_;  // status thread only
   std::atomic<std::uint64_t> ticks_{0}, overruns_{0}, deadline_misses_{0}, coasted_{0}, lost_ticks_{0}, dropped_{0},
       retired_{0},
-      write_failures_{0}, events_lost_{0}, plans_accepted_{0}, plans_rejected_{0};
+      write_failures_{0}, events_lost_{0}, plans_accepted_{0}, plans_rejected_{0}, plans_replaced_{0},
+      disposes_refused_{0}, ledgers_reclaimed_{0};
 };
 
 }  // namespace als::tracker
