@@ -48,7 +48,9 @@ auto attempt(Json& report, const std::string& what, Make&& make) -> std::optiona
 int main(int argc, char** argv) {
   CLI::App app{"als_rogue: tries to join an als domain and inject or read samples; reports what it could"};
   std::uint64_t domain = 0, aircraft = 77, count = 100, first_seq = 1;
-  double period_s = 0.05, listen_s = 2.0, discovery_s = 2.0, strength = 1000;
+  double period_s = 0.05, listen_s = 2.0, discovery_s = 2.0, strength = 1000, future_s = 0.0;
+  std::uint64_t seq_step = 1;
+  bool dispose = false;
   std::set<std::string> writes;
   std::vector<std::string> files;
   als::cli::SecurityOptions sec;
@@ -64,6 +66,9 @@ int main(int argc, char** argv) {
   app.add_option("--period", period_s, "between writes [s]");
   app.add_option("--discovery", discovery_s, "wait this long for matches before writing [s]");
   app.add_option("--listen", listen_s, "read every als topic this long after writing [s]");
+  app.add_option("--seq-step", seq_step, "radar seq increment per sample");
+  app.add_option("--future", future_s, "stamp radar samples this far in the future [s]");
+  app.add_flag("--dispose", dispose, "writedispose the aircraft's radar instance after writing");
   app.add_option("--strength", strength, "ownership strength of the command writer (above any tracker's)");
   if (const auto rc = als::cli::parse(app, argc, argv)) return *rc;
 
@@ -147,11 +152,12 @@ int main(int argc, char** argv) {
     if (radar_w) {
       als_wire_RadarSample s{};
       s.aircraft_id = static_cast<std::uint32_t>(aircraft);
-      s.seq = first_seq + i;
+      s.seq = first_seq + i * seq_step;
       s.measured_at_ns = als::runtime::monotonic_ns();
       s.altitude_m = 321.0;  // plausible: passes every measurement check
       s.range_m = 4321.0;
-      if (radar_w->write(s) >= 0) ++written["radar"];
+      const dds_time_t stamp = dds_time() + als::to_ns(future_s);
+      if (radar_w->write(s, stamp) >= 0) ++written["radar"];
     }
     if (command_w) {
       als_wire_PitchCommand c{};
@@ -172,6 +178,11 @@ int main(int argc, char** argv) {
     }
     drain();
     sleep_s(period_s);
+  }
+  if (dispose && radar_w) {
+    als_wire_RadarSample s{};
+    s.aircraft_id = static_cast<std::uint32_t>(aircraft);
+    if (radar_w->writedispose(s) >= 0) ++written["dispose"];
   }
   const std::int64_t until = als::runtime::monotonic_ns() + als::to_ns(listen_s);
   while (als::runtime::monotonic_ns() < until) {

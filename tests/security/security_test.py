@@ -15,6 +15,9 @@ simulator saw:
   forged-permissions  our radar identity with permissions the attacker signed
                     (granting commands) under a permissions CA of their own:
                     refused by the tracker and the simulator
+  hostile-radar     a permitted radar identity that lies (a second writer with
+                    seqs far ahead, stamps in the future, a dispose): the
+                    real radar keeps its track, every hostile sample is refused
   refused-documents an expired certificate and a tampered permissions document:
                     the participant is refused, and a tracker given either
                     exits with an error naming the file
@@ -173,6 +176,33 @@ def case_wrong_role(site):
     check(radar["endpoints"].get("status_topic", "").startswith("denied"),
           "a radar identity may not even make the status topic")
     check_untouched(t, s, pitch, [1, 77])
+
+
+def case_hostile_radar(site):
+    """A radar identity (authenticated, permitted) that lies: a second writer
+    of aircraft 1 with seqs far ahead, then stamps in the future, then a
+    dispose. The tracker's rules keep the real radar's track."""
+    base = ["--pki-dir", site.pki, "--identity", "radar", "--write", "radar", "--aircraft", "1"]
+    for what, extra, fate in (("second writer, seq far ahead", ["--first-seq", "100000", "--seq-step", "1000",
+                                                                 "--dispose"], "foreign-writer"),
+                              ("future stamps", ["--future", "3600", "--dispose"], "future")):
+        (r,), t, s, pitch = attack(site, [[*base, *extra]])
+        check(r["participant"] == "secured" and r["endpoints"]["radar_writer"] == "created"
+              and r["matched"].get("radar_writer", 0) >= 1 and r["written"].get("dispose") == 1,
+              f"{what}: the hostile radar is matched and writes ({r['written']}, matched {r['matched']})")
+        a = t["aircraft"][0]
+        sent = s["aircraft"][0]["radar_messages_sent"]
+        check(a["aircraft_id"] == 1 and a["by_fate"]["used"] == sent,
+              f"{what}: every one of the real radar's {sent} samples is used (by fate {a['by_fate']})")
+        check(a["by_fate"][fate] == r["written"]["radar"],
+              f"{what}: each of the {r['written']['radar']} hostile samples is refused as {fate} "
+              f"({a['by_fate'][fate]})")
+        check(t["disposes_refused"] == 1 and t["tracks_retired"] == 1,
+              f"{what}: its dispose is refused; the real radar's retires the track at the end "
+              f"(refused {t['disposes_refused']}, retired {t['tracks_retired']})")
+        sa = s["aircraft"][0]
+        check(sa["commands"] == sent and sa["missing_commands"] == 0 and sa["coasting_commands"] == 0,
+              f"{what}: the simulator got a command for each of its samples, none coasting ({sa['commands']})")
 
 
 def make_rogue_pki(site):
@@ -337,7 +367,7 @@ def case_capture(site):
           f"the secured run shows none of them ({results['secured']})")
 
 
-CASES = {"no-identity": case_no_identity, "wrong-role": case_wrong_role, "foreign-ca": case_foreign_ca,
+CASES = {"hostile-radar": case_hostile_radar, "no-identity": case_no_identity, "wrong-role": case_wrong_role, "foreign-ca": case_foreign_ca,
          "forged-permissions": case_forged_permissions, "refused-documents": case_refused_documents,
          "capture": case_capture}
 
