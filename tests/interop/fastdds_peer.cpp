@@ -17,6 +17,8 @@
 #include <mutex>
 #include <thread>
 
+#include <string>
+
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -48,8 +50,8 @@ std::int64_t now_ns() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: fastdds_peer DOMAIN SAMPLES\n");
+  if (argc != 3 && argc != 4) {
+    std::fprintf(stderr, "usage: fastdds_peer DOMAIN SAMPLES [PKI_DIR]  (PKI_DIR: secured, as the simulator identity)\n");
     return 2;
   }
   const int domain = std::atoi(argv[1]);
@@ -72,6 +74,22 @@ int main(int argc, char** argv) {
   pq.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(meta);
   pq.wire_protocol().default_unicast_locator_list.push_back(meta);
 
+  if (argc == 4) {
+    // DDS Security with Fast DDS's builtin plugins, the simulator's identity
+    // (it writes radar samples and plans, reads commands).
+    const std::string pki = std::string("file://") + argv[3] + "/";  // Fast DDS: file:// and an absolute path
+    auto& props = pq.properties().properties();
+    props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", pki + "identity_ca.pem");
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", pki + "simulator.pem");
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", pki + "simulator.key");
+    props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", pki + "permissions_ca.pem");
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", pki + "governance.p7s");
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", pki + "permissions_simulator.p7s");
+    props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+    std::printf("fastdds_peer: secured, identity %ssimulator.pem\n", pki.c_str());
+  }
   DomainParticipant* p = DomainParticipantFactory::get_instance()->create_participant(domain, pq);
   if (!p) fail("create participant");
   TypeSupport radar_type(new als::wire::RadarSamplePubSubType());
@@ -189,17 +207,24 @@ int main(int argc, char** argv) {
               samples, answered);
   std::printf("fastdds_peer: final altitude %.6f m (reference 1 m)\n", world.aircraft().altitude_m());
 
-  // Retire the track the way another vendor reads it: write the sample, then dispose.
-  als::wire::RadarSample last;
-  last.aircraft_id(kAircraft);
-  last.seq(static_cast<std::uint64_t>(samples));
-  radar_writer->dispose(&last, radar_writer->register_instance(&last));
-  radar_writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+  // Retire the track the way another vendor reads it: write the sample, then
+  // dispose. On a secured domain Fast DDS 2.9's key-only dispose does not
+  // reach Cyclone DDS 0.10.2's reader (the open domain carries it): the
+  // radar falls silent instead, and the tracker drops the track after
+  // track.expire_after_s (the test sets 2 s), with the same final command.
+  const bool secured = argc == 4;
+  if (!secured) {
+    als::wire::RadarSample last;
+    last.aircraft_id(kAircraft);
+    last.seq(static_cast<std::uint64_t>(samples));
+    radar_writer->dispose(&last, radar_writer->register_instance(&last));
+    radar_writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+  }
 
   // The tracker's last command of the retired track arrives as data (state
   // lost), and then its instance is disposed.
   bool final_data = false, disposed = false;
-  const std::int64_t final_deadline = now_ns() + 5'000'000'000;
+  const std::int64_t final_deadline = now_ns() + (secured ? 15'000'000'000 : 5'000'000'000);
   while (!disposed && now_ns() < final_deadline) {
     if (!command_reader->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000))) continue;
     als::wire::PitchCommand c;
@@ -212,7 +237,8 @@ int main(int argc, char** argv) {
   if (!final_data || !disposed)
     fail(std::string("the retired track's final command: ") + (final_data ? "" : "no lost command as data; ") +
          (disposed ? "" : "no dispose"));
-  std::printf("fastdds_peer: the retired track's final command arrived as data (lost), then its dispose\n");
+  std::printf("fastdds_peer: the %s track's final command arrived as data (lost), then its dispose\n",
+              secured ? "silent (expired)" : "retired");
 
   p->delete_contained_entities();
   DomainParticipantFactory::get_instance()->delete_participant(p);

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """als-tracker (Cyclone DDS) against a Fast DDS radar/aircraft peer.
 
-usage: interop_test.py BUILD_DIR DOMAIN_ID
+usage: interop_test.py BUILD_DIR DOMAIN_ID [secured]
+  secured: both sides with DDS Security (the build tree's PKI; the peer as
+  the simulator identity, with Fast DDS's builtin plugins)
 """
 import os
 import signal
@@ -11,14 +13,18 @@ import sys
 
 def main():
     build, domain = sys.argv[1], sys.argv[2]
+    secured = len(sys.argv) > 3 and sys.argv[3] == "secured"
+    pki = f"{build}/pki"
     if "loopback" not in os.environ.get("CYCLONEDDS_URI", ""):
         print("CYCLONEDDS_URI must name the loopback-only config")
         return 1
     tracker = subprocess.Popen([f"{build}/services/als-tracker/als-tracker", "--set", f"dds.domain_id={domain}",
-                                "--set", "timing.coast_enabled=false", "--set", "security.enabled=false"],
+                                "--set", "timing.coast_enabled=false",
+                                *(["--set", f"security.pki_dir={pki}", "--set", "track.expire_after_s=2"] if secured
+                                  else ["--set", "security.enabled=false"])],
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     try:
-        peer = subprocess.run([f"{build}/tests/interop/fastdds_peer", domain, "600"],
+        peer = subprocess.run([f"{build}/tests/interop/fastdds_peer", domain, "600", *([pki] if secured else [])],
                               capture_output=True, text=True, timeout=90)
     finally:
         tracker.send_signal(signal.SIGTERM)
@@ -28,7 +34,7 @@ def main():
     ok = (peer.returncode == 0 and tracker.returncode == 0
           and "all equal to libals bit for bit" in peer.stdout
           and "samples received 600 = used 600" in log
-          and "track retired by the radar" in log
+          and ("track dropped after silence" in log if secured else "track retired by the radar" in log)
           and "final command arrived as data" in peer.stdout
           and "incompatible OWNERSHIP QoS" in log)
     print("1 passed, 0 failed" if ok else "0 passed, 1 failed")
