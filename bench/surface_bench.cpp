@@ -1,4 +1,4 @@
-// Issue 3's surface benchmark: a 101 × 101 grid of 100 s turbulence runs
+// The surface benchmark: a 101 × 101 grid of 100 s turbulence runs
 // (Figure 12's KI × KD axes, with the noise filter), on one thread and two,
 // one loop per point (the scalar ClosedLoop) and kBatchLanes loops per step
 // (ClosedLoopT<BatchScalar>, the default of cost_surface).

@@ -337,6 +337,24 @@ TEST(TrackerCoreFeed, ALockstepJumpIsRefusedWithoutCoastingToIt) {
   EXPECT_EQ(f.sink.sent.back().answers_seq, 8U);
 }
 
+TEST(TrackerCoreFeed, ALockstepRefusedSampleFarAheadCoastsNoFurtherThanTheJumpRule) {
+  Fixture f;
+  auto plan = hold_plan(1);
+  plan.lockstep = true;
+  f.core.on_plan(plan);
+  for (std::uint64_t n = 0; n < 5; ++n) f.sample(1, n);
+  const std::size_t commands = f.sink.sent.size();
+  // Refused before the jump rule (non-finite), a billion slots on: no coasting at all.
+  f.sample(1, 1'000'000'000, std::nan(""));
+  EXPECT_EQ(f.sink.sent.size(), commands);
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kNonFinite), 1U);
+  // The same a few slots on: one coasting tick for that slot, as before.
+  f.sample(1, 7, std::nan(""));
+  ASSERT_EQ(f.sink.sent.size(), commands + 1);
+  EXPECT_EQ(f.sink.sent.back().answers_seq, 4U);
+  EXPECT_EQ(f.sink.sent.back().state, TrackState::kCoasting);
+}
+
 TEST(TrackerCoreFeed, AFutureStampIsRefused) {
   Fixture f;
   f.sample(1, 0, std::nullopt, 1, /*age_ns=*/-1'000'000'000);

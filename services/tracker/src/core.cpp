@@ -205,13 +205,16 @@ SampleFate TrackerCore::check_feed(Track& t, const RadarInput& s, std::int64_t n
     emit({Event::Kind::kOwnerChanged, 0, t.id, s.seq, 0.0, {}});
     l.owner = s.writer;  // the owner fell silent: a restarted radar is a new writer
   }
-  if (!lost && s.seq > st.last_used_seq) {
-    const std::int64_t elapsed_ns = std::max<std::int64_t>(0, now_ns - t.last_sample_ns);
-    std::uint64_t allowed = static_cast<std::uint64_t>((elapsed_ns + period_ns_ - 1) / period_ns_) + late_slots_ + 1;
-    if (t.lockstep) allowed = std::max(allowed, lost_slots_);  // a lockstep radar's time is its own
-    if (s.seq - st.last_used_seq > allowed) return SampleFate::kSequenceJump;
-  }
+  if (!lost && s.seq > st.last_used_seq && s.seq - st.last_used_seq > allowed_jump(t, now_ns))
+    return SampleFate::kSequenceJump;
   return SampleFate::kUsed;
+}
+
+std::uint64_t TrackerCore::allowed_jump(const Track& t, std::int64_t now_ns) const noexcept {
+  const std::int64_t elapsed_ns = std::max<std::int64_t>(0, now_ns - t.last_sample_ns);
+  const std::uint64_t allowed =
+      static_cast<std::uint64_t>((elapsed_ns + period_ns_ - 1) / period_ns_) + late_slots_ + 1;
+  return t.lockstep ? std::max(allowed, lost_slots_) : allowed;  // a lockstep radar's time is its own
 }
 
 void TrackerCore::on_sample(const RadarInput& s, std::int64_t now_ns) noexcept {
@@ -230,10 +233,13 @@ void TrackerCore::on_sample(const RadarInput& s, std::int64_t now_ns) noexcept {
     // A lockstep radar waits for an answer to every slot it sends, and a
     // refused sample still marks its slot: coast to it at once, as the
     // deadline would in real time, but released by the sample.
-    // Not for a foreign writer's or a jumping seq: that slot is not the radar's.
-    const bool radar_slot = fate != SampleFate::kForeignWriter && fate != SampleFate::kSequenceJump;
-    if (track != nullptr && track->lockstep && is_rejection(fate) && radar_slot && s.seq > track->track.status().slot)
-      coast_to(*track, s.seq, start);
+    // Not for a foreign writer's sample, nor for a slot further ahead than
+    // the jump rule allows (whatever else was wrong with the sample: a NaN
+    // with a seq a billion slots on must not coast a billion ticks).
+    if (track != nullptr && track->lockstep && is_rejection(fate) && fate != SampleFate::kForeignWriter) {
+      const std::uint64_t slot = track->track.status().slot;
+      if (s.seq > slot && s.seq - slot <= allowed_jump(*track, now_ns)) coast_to(*track, s.seq, start);
+    }
     return;
   }
   track->last_measured_at_ns = s.measured_at_ns;
@@ -244,7 +250,7 @@ void TrackerCore::on_sample(const RadarInput& s, std::int64_t now_ns) noexcept {
 
 void TrackerCore::on_retire(std::uint32_t id, std::uint64_t writer, std::int64_t now_ns) noexcept {
   Track* t = find(id);
-  AircraftLedger* l = find_ledger(id);
+  AircraftLedger* l = t != nullptr ? t->ledger : find_ledger(id);
   // Only the owner retires a live track.
   if (t != nullptr && l->owner != 0 && writer != 0 && writer != l->owner &&
       t->track.status().state != TrackState::kLost) {

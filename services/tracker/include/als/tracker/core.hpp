@@ -235,6 +235,9 @@ class TrackerCore {
   Track* create(const RadarInput& s, const RadarMeasurement& first, AircraftLedger* ledger, std::int64_t now_ns) noexcept;
   //! The rules for a live track before its own checks: kUsed when they pass.
   SampleFate check_feed(Track& t, const RadarInput& s, std::int64_t now_ns) noexcept;
+  //! How many slots a sample may be ahead of the track's last used one (the
+  //! sequence-jump rule); also the most a refused lockstep sample may coast.
+  std::uint64_t allowed_jump(const Track& t, std::int64_t now_ns) const noexcept;
   AircraftLedger* find_ledger(std::uint32_t id) noexcept;
   //! Finds or takes one (reclaiming an expired one); nullptr when the table is full.
   AircraftLedger* ledger_for(std::uint32_t id, std::int64_t now_ns) noexcept;
