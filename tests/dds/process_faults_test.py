@@ -160,8 +160,12 @@ def case_hot_standby(pr):
     a = runs["failover"]
     print(f"failover: max command gap {a['max_command_gap_s'] * 1e3:.1f} ms, missing {a['missing_commands']}, "
           f"writers seen {a['tracker_writers_seen']}")
-    check(a["max_command_gap_s"] <= 2 * DT, f"the standby's commands arrive within two periods "
-                                             f"(longest gap {a['max_command_gap_s'] * 1e3:.1f} ms)")
+    # Two periods: the command of the sample in flight at the kill may be
+    # lost (the standby's answer to it can arrive before the primary's lease
+    # expires), never two; plus the arrivals' own jitter.
+    check(a["max_command_gap_s"] <= 2 * DT + 0.005, f"the standby's commands arrive within two periods, 5 ms of "
+                                                     f"arrival jitter aside (longest gap "
+                                                     f"{a['max_command_gap_s'] * 1e3:.1f} ms)")
     check(a["tracker_writers_seen"] >= 2, "the sim flew the standby's commands after the primary's")
     check(pr.summary("failover")["tracker_writers_lost_liveliness"] >= 1, "DDS liveliness told the sim the primary died")
     x, y = altitudes(os.path.join(pr.tmp, "undisturbed.csv")), altitudes(os.path.join(pr.tmp, "failover.csv"))
