@@ -314,8 +314,8 @@ def case_sigterm(loop):
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     time.sleep(2.0)
     # The status topic, read by als-status while the loop runs.
-    st = subprocess.run([loop.exe("als-status"), "--domain", str(loop.domain), "--pki-dir", f"{loop.build}/pki", "--count", "1", "--timeout", "5"],
-                        capture_output=True, text=True, timeout=20)
+    st = subprocess.run([loop.exe("als-status"), "--domain", str(loop.domain), "--pki-dir", f"{loop.build}/pki", "--count", "1", "--timeout", "20"],
+                        capture_output=True, text=True, timeout=40)  # secured discovery under TSan is slow
     check(st.returncode == 0, f"als-status reads the tracker's status ({st.stderr.strip()})")
     status = json.loads(st.stdout.splitlines()[0])
     a = status["aircraft"][0] if status["aircraft"] else {}
