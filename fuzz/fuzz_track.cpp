@@ -14,21 +14,14 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "fuzz_input.hpp"
+
 #include "als/loop/aircraft_track.hpp"
 
 namespace {
 
-template <class T>
-T take(const std::uint8_t*& p) {
-  T v;
-  std::memcpy(&v, p, sizeof v);
-  p += sizeof v;
-  return v;
-}
-
-void require(bool ok) {
-  if (!ok) std::abort();
-}
+using als::fuzz::require;
+using als::fuzz::take;
 
 }  // namespace
 

@@ -16,6 +16,8 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+
+#include "fuzz_input.hpp"
 #include <map>
 #include <set>
 
@@ -23,17 +25,8 @@
 
 namespace {
 
-template <class T>
-T take(const std::uint8_t*& p) {
-  T v;
-  std::memcpy(&v, p, sizeof v);
-  p += sizeof v;
-  return v;
-}
-
-void require(bool ok) {
-  if (!ok) std::abort();
-}
+using als::fuzz::require;
+using als::fuzz::take;
 
 class ManualClock final : public als::tracker::Clock {
  public:
