@@ -1,12 +1,16 @@
 # als::runtime: what the programs share beyond libals and the wire contract:
 # the clock, real-time thread set-up, the [dds] settings, the plan on the
-# wire, latency percentiles and histograms, and the log.
+# wire, latency percentiles and histograms, the log, and the operator's
+# HTTP endpoints (Prometheus metrics, health; Boost.Beast).
 find_package(spdlog REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 add_library(als_runtime src/clock.cpp src/realtime.cpp src/dds_settings.cpp src/wire_plan.cpp src/latency.cpp
-  src/logging.cpp)
+  src/logging.cpp src/metrics.cpp src/http_server.cpp)
 add_library(als::runtime ALIAS als_runtime)
 target_include_directories(als_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(als_runtime PUBLIC als::core als::config als::dds spdlog::spdlog PkgConfig::SYSTEMD
+  Boost::headers Threads::Threads
   PRIVATE als::warnings)

@@ -7,6 +7,7 @@
 // | als_pitch_command   | reliable    | keep last 8  | volatile        | a command is never silently lost; the sim measures each one |
 // | als_approach_plan   | reliable    | keep last 1  | transient local | a tracker that starts late still gets the plan |
 // | als_tracker_status  | reliable    | keep last 1  | volatile        | monitoring wants the latest only |
+// | als_aircraft_truth  | best effort | keep last 1  | volatile        | a view of the test rig; never slows the sim |
 //
 // * configurable (dds.radar_reliable): a real radar that publishes best
 //   effort does not match a reliable reader; a best-effort reader matches both.
@@ -34,6 +35,7 @@ inline constexpr const char* kRadarTopic = "als_radar_sample";
 inline constexpr const char* kCommandTopic = "als_pitch_command";
 inline constexpr const char* kPlanTopic = "als_approach_plan";
 inline constexpr const char* kStatusTopic = "als_tracker_status";
+inline constexpr const char* kTruthTopic = "als_aircraft_truth";
 
 template <>
 struct TopicTraits<als_wire_RadarSample> {
@@ -55,6 +57,11 @@ struct TopicTraits<als_wire_TrackerStatus> {
   static constexpr const char* kName = kStatusTopic;
   static const dds_topic_descriptor_t* descriptor() noexcept { return &als_wire_TrackerStatus_desc; }
 };
+template <>
+struct TopicTraits<als_wire_AircraftTruth> {
+  static constexpr const char* kName = kTruthTopic;
+  static const dds_topic_descriptor_t* descriptor() noexcept { return &als_wire_AircraftTruth_desc; }
+};
 
 inline constexpr std::int64_t kMaxBlockingNs = to_ns(0.1);
 
@@ -74,6 +81,7 @@ inline Qos command_qos() {
 }
 inline Qos plan_qos() { return Qos().reliable(kMaxBlockingNs).keep_last(1).transient_local(); }
 inline Qos status_qos() { return Qos().reliable(kMaxBlockingNs).keep_last(1).volatile_durability(); }
+inline Qos truth_qos() { return Qos().best_effort().keep_last(1).volatile_durability(); }
 
 //! What a writer of periodic data offers on top of its topic's QoS.
 inline Qos with_offered_timing(Qos q, double period_s, double lease_s) {

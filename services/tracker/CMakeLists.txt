@@ -9,6 +9,6 @@ add_library(als::tracker_core ALIAS als_tracker_core)
 target_include_directories(als_tracker_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(als_tracker_core PUBLIC als::runtime Boost::headers PRIVATE als::warnings)
 
-add_library(als_tracker src/dds_tracker.cpp src/event_log.cpp src/daemon.cpp)
+add_library(als_tracker src/dds_tracker.cpp src/event_log.cpp src/daemon.cpp src/operator_endpoints.cpp)
 add_library(als::tracker ALIAS als_tracker)
-target_link_libraries(als_tracker PUBLIC als::tracker_core als::dds Threads::Threads PRIVATE als::warnings)
+target_link_libraries(als_tracker PUBLIC als::tracker_core als::dds Threads::Threads PRIVATE als::version als::warnings)

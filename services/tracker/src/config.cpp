@@ -10,6 +10,8 @@ ParameterTable<TrackerConfig> make_table() {
   runtime::add_dds_entries<C>(t, [](C& c) -> runtime::DdsSettings& { return c.dds; });
   runtime::add_security_entries<C>(t, [](C& c) -> runtime::SecuritySettings& { return c.security; });
   runtime::add_realtime_entries<C>(t, [](C& c) -> runtime::RealtimeSettings& { return c.realtime; });
+  runtime::add_http_entries<C>(t, "http", [](C& c) -> runtime::HttpSettings& { return c.http; },
+                               "/metrics (Prometheus), /healthz and /readyz");
   t.add("daemon", "id", "-", "tracker id in the status topic", [](C& c) { return &c.daemon.id; });
   t.add("daemon", "log_level", "-", "trace, debug, info, warn or error", [](C& c) { return &c.daemon.log_level; });
   t.add("daemon", "status_period_s", "s", "status topic and log summary period",
@@ -74,6 +76,7 @@ void TrackerConfig::finalize() {
   validate_section("dds", [&] { dds.validate(); });
   security.validate();
   validate_section("realtime", [&] { realtime.validate(); });
+  validate_section("http", [&] { http.validate(); });
   validate_section("daemon", [&] {
     require_one_of("daemon.log_level", daemon.log_level, {"trace", "debug", "info", "warn", "error"});
     require_closed("status_period_s", daemon.status_period_s, 0.01, 3600.0);

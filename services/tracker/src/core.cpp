@@ -96,6 +96,7 @@ void TrackerCore::on_plan(const PlanInput& w) noexcept {
   emit({Event::Kind::kPlan, 0, w.aircraft_id, w.revision, w.reference.start_m, {}});
   if (AircraftLedger* l = ledger_for(w.aircraft_id, now)) {
     l->has_plan = true;
+    l->plan_revision.store(w.revision, std::memory_order_relaxed);
     l->retired = false;  // a new plan after retirement: the aircraft is back in the approach
     l->last_active_ns = now;
   }
@@ -115,7 +116,10 @@ TrackerCore::Plan* TrackerCore::plan_slot_for(std::uint32_t id, std::int64_t now
   if (oldest == nullptr) return nullptr;
   plans_replaced_.fetch_add(1, std::memory_order_relaxed);
   emit({Event::Kind::kPlanReplaced, 0, id, oldest->input.aircraft_id, to_s(now_ns - oldest->stored_ns), {}});
-  if (AircraftLedger* l = find_ledger(oldest->input.aircraft_id)) l->has_plan = false;
+  if (AircraftLedger* l = find_ledger(oldest->input.aircraft_id)) {
+    l->has_plan = false;
+    l->plan_revision.store(0, std::memory_order_relaxed);
+  }
   return oldest;
 }
 
@@ -150,6 +154,7 @@ AircraftLedger* TrackerCore::ledger_for(std::uint32_t id, std::int64_t now_ns) n
   take->aircraft_id.store(id, std::memory_order_relaxed);
   take->retired = false;
   take->has_plan = false;
+  take->plan_revision.store(0, std::memory_order_relaxed);
   take->owner = 0;
   take->last_active_ns = now_ns;
   take->in_use.store(true, std::memory_order_release);
@@ -167,6 +172,7 @@ void TrackerCore::reclaim(AircraftLedger& l) noexcept {
   move(l.lost_ticks, reclaimed_.lost_ticks);
   move(l.transitions, reclaimed_.transitions);
   move(l.reacquisitions, reclaimed_.reacquisitions);
+  for (std::size_t k = 0; k < kTrackStates; ++k) move(l.commands_by_state[k], reclaimed_.commands_by_state[k]);
   l.last_seq.store(0, std::memory_order_relaxed);
   l.last_cmd_rad.store(0.0, std::memory_order_relaxed);
 }
@@ -220,6 +226,7 @@ std::uint64_t TrackerCore::allowed_jump(const Track& t, std::int64_t now_ns) con
 void TrackerCore::on_sample(const RadarInput& s, std::int64_t now_ns) noexcept {
   const std::int64_t start = clock_.now_ns();
   age_ns_.push(static_cast<std::uint32_t>(std::clamp<std::int64_t>(s.age_ns, 0, 0xFFFFFFFF)));
+  age_buckets_.observe_ns(s.age_ns);
   const RadarMeasurement m{s.seq, s.altitude_m, s.range_m, to_s(s.age_ns)};
   Track* track = nullptr;
   AircraftLedger* ledger = nullptr;
@@ -268,6 +275,7 @@ void TrackerCore::on_retire(std::uint32_t id, std::uint64_t writer, std::int64_t
     l->retired_ns = now_ns;
     l->last_active_ns = now_ns;
     l->has_plan = false;
+    l->plan_revision.store(0, std::memory_order_relaxed);
   }
   // The approach is over: its plan goes (a new approach brings its own).
   for (auto& p : plans_)
@@ -345,6 +353,7 @@ void TrackerCore::publish(Track& t, const AircraftTrack::Output& o, std::int64_t
     emit({Event::Kind::kWriteFailed, 0, t.id, cmd.seq, 0.0, {}});
   } else {
     l.commands.fetch_add(1, std::memory_order_relaxed);
+    l.commands_by_state[static_cast<std::size_t>(o.state)].fetch_add(1, std::memory_order_relaxed);
   }
   const auto& st = t.track.status();
   if (o.state != t.last_state) {
@@ -365,6 +374,7 @@ void TrackerCore::publish(Track& t, const AircraftTrack::Output& o, std::int64_t
     emit({Event::Kind::kOverrun, 0, t.id, cmd.seq, static_cast<double>(compute), {}});
   }
   compute_ns_.push(static_cast<std::uint32_t>(std::clamp<std::int64_t>(compute, 0, 0xFFFFFFFF)));
+  compute_buckets_.observe_ns(compute);
 }
 
 void TrackerCore::coast_to(Track& t, std::uint64_t slot, std::int64_t start_ns) noexcept {

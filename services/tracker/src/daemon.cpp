@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <functional>
+#include <optional>
 #include <thread>
 
 #include <boost/asio.hpp>
@@ -17,6 +18,7 @@
 #include "als/runtime/realtime.hpp"
 #include "als/tracker/dds_tracker.hpp"
 #include "als/tracker/event_log.hpp"
+#include "als/tracker/operator_endpoints.hpp"
 
 namespace als::tracker {
 namespace {
@@ -43,6 +45,9 @@ std::vector<std::string> needs_restart(const TrackerConfig& running, const Track
   diff(running.realtime.fifo_priority != fresh.realtime.fifo_priority, "realtime.fifo_priority");
   diff(running.realtime.lock_memory != fresh.realtime.lock_memory, "realtime.lock_memory");
   diff(running.realtime.cpu != fresh.realtime.cpu, "realtime.cpu");
+  diff(running.http.enabled != fresh.http.enabled || running.http.address != fresh.http.address ||
+           running.http.port != fresh.http.port,
+       "http");
   diff(running.daemon.id != fresh.daemon.id, "daemon.id");
   diff(running.daemon.status_period_s != fresh.daemon.status_period_s, "daemon.status_period_s");
   diff(running.loop.loop.ground.dt_s != fresh.loop.loop.ground.dt_s, "loop.dt_s");
@@ -135,6 +140,11 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
     TrackerCore& core = tracker.core();
 
     boost::asio::io_context io;
+    std::optional<OperatorEndpoints> endpoints;
+    if (config.http.enabled) {
+      endpoints.emplace(io, config.http, tracker);
+      spdlog::info("serving /metrics, /healthz and /readyz on http://{}:{}", config.http.address, endpoints->port());
+    }
     boost::asio::signal_set signals(io, SIGINT, SIGTERM, SIGHUP);
     Timer status_timer(io), event_timer(io), watchdog_timer(io);
     EventLog events;
@@ -180,6 +190,7 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
       spdlog::info("signal {}: stopping", sig);
       sd_notify(0, "STOPPING=1");
       tracker.request_stop();
+      if (endpoints) endpoints->stop();
       status_timer.cancel();
       event_timer.cancel();
       watchdog_timer.cancel();

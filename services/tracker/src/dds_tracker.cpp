@@ -167,6 +167,7 @@ als_wire_TrackerStatus Tracker::publish_status() {
       a.lost_ticks = l.lost_ticks.load(std::memory_order_relaxed);
       a.last_seq = l.last_seq.load(std::memory_order_relaxed);
       a.last_pitch_cmd_rad = l.last_cmd_rad.load(std::memory_order_relaxed);
+      a.plan_revision = l.plan_revision.load(std::memory_order_relaxed);
       aircraft.push_back(a);
     }
   const auto t = core_.totals();

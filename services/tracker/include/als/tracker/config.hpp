@@ -8,6 +8,7 @@
 #include "als/config/config.hpp"
 #include "als/loop/aircraft_track.hpp"
 #include "als/runtime/dds_settings.hpp"
+#include "als/runtime/http_settings.hpp"
 #include "als/runtime/realtime.hpp"
 
 namespace als::tracker {
@@ -17,6 +18,7 @@ struct TrackerConfig {
   runtime::DdsSettings dds{};
   runtime::SecuritySettings security{runtime::SecuritySettings::of("tracker-primary")};
   runtime::RealtimeSettings realtime{};
+  runtime::HttpSettings http{};  //!< /metrics, /healthz, /readyz (operator_endpoints.hpp)
   struct Daemon {
     std::uint64_t id{1};                 //!< tracker_id in the status topic
     std::string log_level{"info"};       //!< trace, debug, info, warn, error

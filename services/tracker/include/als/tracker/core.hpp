@@ -56,12 +56,14 @@
 #include "als/loop/aircraft_track.hpp"
 #include "als/loop/reference.hpp"
 #include "als/runtime/latency.hpp"
+#include "als/runtime/metrics.hpp"
 #include "als/tracker/config.hpp"
 
 namespace als::tracker {
 
 inline constexpr std::size_t kMaxAircraft = 64;   //!< live tracks and plans
 inline constexpr std::size_t kMaxLedgers = 256;   //!< aircraft ids accounted for separately
+inline constexpr std::size_t kTrackStates = 4;    //!< TrackState's values
 
 //! The time the core runs on [ns, monotonic].
 class Clock {
@@ -146,7 +148,9 @@ struct AircraftLedger {
   std::atomic<std::uint64_t> received{0}, commands{0}, coasted{0}, lost_ticks{0}, last_seq{0}, transitions{0},
       reacquisitions{0};
   std::array<std::atomic<std::uint64_t>, kSampleFates> by_fate{};
+  std::array<std::atomic<std::uint64_t>, kTrackStates> commands_by_state{};  //!< commands sent, by the state that made them
   std::atomic<double> last_cmd_rad{0.0};
+  std::atomic<std::uint64_t> plan_revision{0};  //!< of the plan in force (0: none)
   // Real-time thread only.
   bool retired{false};               //!< disposed by the radar; a new plan or expiry lifts it
   bool has_plan{false};
@@ -193,6 +197,10 @@ class TrackerCore {
   PeriodTiming drain_timing();
   const runtime::LatencyHistogram& compute_histogram() const noexcept { return compute_hist_; }
   const runtime::LatencyHistogram& age_histogram() const noexcept { return age_hist_; }
+  //! The same timings as Prometheus histograms, fed by the real-time thread
+  //! (wait-free), read from any thread.
+  const runtime::BucketHistogram& compute_buckets() const noexcept { return compute_buckets_; }
+  const runtime::BucketHistogram& age_buckets() const noexcept { return age_buckets_; }
 
   //! Totals over the life of the tracker.
   struct Totals {
@@ -281,6 +289,8 @@ class TrackerCore {
   boost::lockfree::spsc_queue<std::uint32_t, boost::lockfree::capacity<65536>> compute_ns_;
   boost::lockfree::spsc_queue<std::uint32_t, boost::lockfree::capacity<65536>> age_ns_;
   runtime::LatencyHistogram compute_hist_, age_hist_;  // status thread only
+  runtime::BucketHistogram compute_buckets_{runtime::compute_time_histogram()};
+  runtime::BucketHistogram age_buckets_{runtime::latency_histogram()};
   std::atomic<std::uint64_t> ticks_{0}, overruns_{0}, deadline_misses_{0}, coasted_{0}, lost_ticks_{0}, dropped_{0},
       retired_{0},
       write_failures_{0}, events_lost_{0}, plans_accepted_{0}, plans_rejected_{0}, plans_replaced_{0},

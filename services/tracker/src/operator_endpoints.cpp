@@ -1,0 +1,180 @@
+#include "als/tracker/operator_endpoints.hpp"
+
+#include <array>
+#include <chrono>
+
+#include "als/runtime/clock.hpp"
+#include "als/runtime/metrics.hpp"
+#include "als/version.hpp"
+
+namespace als::tracker {
+namespace {
+
+using runtime::Exposition;
+using runtime::Labels;
+
+std::string state_label(std::size_t k) { return std::string(to_string(static_cast<TrackState>(k))); }
+std::string fate_label(std::size_t k) { return std::string(to_string(static_cast<SampleFate>(k))); }
+
+}  // namespace
+
+OperatorEndpoints::OperatorEndpoints(boost::asio::io_context& io, const runtime::HttpSettings& settings,
+                                     const Tracker& tracker)
+    : tracker_(tracker),
+      beat_timer_(io),
+      beat_moved_ns_(runtime::monotonic_ns()),
+      server_(io, settings, [this](const runtime::HttpRequest& r) { return handle(r); }) {
+  watch_heartbeat();
+}
+
+void OperatorEndpoints::stop() {
+  stopping_ = true;
+  beat_timer_.cancel();
+  server_.stop();
+}
+
+void OperatorEndpoints::watch_heartbeat() {
+  const auto beat = tracker_.heartbeat();
+  if (beat != last_beat_) {
+    last_beat_ = beat;
+    beat_moved_ns_ = runtime::monotonic_ns();
+  }
+  beat_timer_.expires_after(std::chrono::milliseconds(100));
+  beat_timer_.async_wait([this](const boost::system::error_code& ec) {
+    if (!ec) watch_heartbeat();
+  });
+}
+
+double OperatorEndpoints::heartbeat_age_s() const { return to_s(runtime::monotonic_ns() - beat_moved_ns_); }
+
+runtime::HttpResponse OperatorEndpoints::handle(const runtime::HttpRequest& req) const {
+  const auto target = req.target();
+  const auto path = target.substr(0, target.find('?'));
+  if (path == "/metrics") return {200, Exposition::kContentType, metrics()};
+  const double age = heartbeat_age_s();
+  const bool beating = age < kStallS;
+  char why[128];
+  if (path == "/healthz") {
+    std::snprintf(why, sizeof why, "%s: the real-time loop's heartbeat moved %.3f s ago\n",
+                  beating ? "ok" : "stalled", age);
+    return {beating ? 200U : 503U, "text/plain; charset=utf-8", why};
+  }
+  if (path == "/readyz") {
+    const bool ready = beating && !stopping_;
+    std::snprintf(why, sizeof why, "%s: DDS participant up, loop %s%s\n", ready ? "ready" : "not ready",
+                  beating ? "running" : "stalled", stopping_ ? ", stopping" : "");
+    return {ready ? 200U : 503U, "text/plain; charset=utf-8", why};
+  }
+  if (path == "/")
+    return {200, "text/plain; charset=utf-8", "als-tracker: /metrics (Prometheus), /healthz, /readyz\n"};
+  return {404, "text/plain; charset=utf-8", "not found; try /metrics, /healthz or /readyz\n"};
+}
+
+std::string OperatorEndpoints::metrics() const {
+  const TrackerCore& core = tracker_.core();
+  const auto t = core.totals();
+  Exposition e;
+  e.family("als_build_info", "gauge", "The als version this tracker runs (always 1).");
+  e.sample("als_build_info", {{"version", kVersion}}, 1);
+
+  e.counter("als_ticks_total", "Control ticks run (each makes one pitch command).", static_cast<double>(t.ticks));
+  e.counter("als_tick_overruns_total", "Ticks whose compute time exceeded the control period.",
+            static_cast<double>(t.overruns));
+  e.counter("als_deadline_misses_total", "Coasting ticks released by a deadline (the sample was late or missing).",
+            static_cast<double>(t.deadline_misses));
+  e.counter("als_lost_ticks_total", "Commands made by the lost policy.", static_cast<double>(t.lost_ticks));
+  e.counter("als_command_write_failures_total", "Pitch commands DDS refused to write.",
+            static_cast<double>(t.write_failures));
+  e.counter("als_radar_deadline_misses_total", "Radar instances silent past the requested DDS deadline.",
+            static_cast<double>(tracker_.radar_deadline_misses()));
+  e.counter("als_log_events_lost_total", "Events the real-time thread could not queue for the log.",
+            static_cast<double>(t.events_lost));
+  e.counter("als_tracks_dropped_total", "Tracks dropped after silence.", static_cast<double>(t.dropped));
+  e.counter("als_tracks_retired_total", "Tracks retired by their radar's dispose.", static_cast<double>(t.retired));
+  e.counter("als_disposes_refused_total", "Disposes by a writer that does not own the track.",
+            static_cast<double>(t.disposes_refused));
+  e.counter("als_ledgers_reclaimed_total", "Aircraft ledgers reused for another aircraft after expiry.",
+            static_cast<double>(t.ledgers_reclaimed));
+  e.family("als_plans_total", "counter", "Approach plans by what became of them.");
+  e.sample("als_plans_total", {{"result", "accepted"}}, static_cast<double>(t.plans_accepted));
+  e.sample("als_plans_total", {{"result", "rejected"}}, static_cast<double>(t.plans_rejected));
+  e.sample("als_plans_total", {{"result", "replaced"}}, static_cast<double>(t.plans_replaced));
+
+  // Samples: received = used + superseded + rejected, exactly.
+  e.counter("als_samples_received_total", "Radar samples taken from DDS, every aircraft and the unattributed.",
+            static_cast<double>(t.samples.received));
+  e.counter("als_samples_used_total", "Radar samples fed to a tracking filter.",
+            static_cast<double>(t.samples.of(SampleFate::kUsed)));
+  e.counter("als_samples_superseded_total", "Valid radar samples whose slot had already been coasted over.",
+            static_cast<double>(t.samples.of(SampleFate::kSuperseded)));
+  e.family("als_samples_rejected_total", "counter", "Radar samples refused before any filter, by reason.");
+  for (std::size_t k = 2; k < kSampleFates; ++k)
+    e.sample("als_samples_rejected_total", {{"reason", fate_label(k)}}, static_cast<double>(t.samples.by_fate[k]));
+
+  // Per aircraft (ledgers in use).
+  std::vector<std::pair<std::string, SampleLedger>> per;
+  std::array<double, kTrackStates> commands{}, tracks{};
+  std::vector<std::pair<std::string, std::array<double, kTrackStates>>> per_commands;
+  const auto add_commands = [&](const AircraftLedger& l) {
+    std::array<double, kTrackStates> c{};
+    for (std::size_t k = 0; k < kTrackStates; ++k) {
+      c[k] = static_cast<double>(l.commands_by_state[k].load(std::memory_order_relaxed));
+      commands[k] += c[k];
+    }
+    return c;
+  };
+  for (const auto& l : core.ledgers()) {
+    if (!l.in_use.load(std::memory_order_acquire)) continue;
+    const auto id = std::to_string(l.aircraft_id.load(std::memory_order_relaxed));
+    per.emplace_back(id, l.snapshot());
+    per_commands.emplace_back(id, add_commands(l));
+    if (l.active.load(std::memory_order_relaxed))
+      tracks[static_cast<std::size_t>(l.state.load(std::memory_order_relaxed))] += 1;
+  }
+  add_commands(core.reclaimed());
+  e.family("als_commands_total", "counter", "Pitch commands sent, by the track state that made them.");
+  for (std::size_t k = 0; k < kTrackStates; ++k) e.sample("als_commands_total", {{"state", state_label(k)}}, commands[k]);
+  e.family("als_tracks", "gauge", "Live tracks by state.");
+  for (std::size_t k = 0; k < kTrackStates; ++k) e.sample("als_tracks", {{"state", state_label(k)}}, tracks[k]);
+
+  e.family("als_aircraft_samples_received_total", "counter", "Radar samples taken from DDS, per aircraft.");
+  for (const auto& [id, l] : per)
+    e.sample("als_aircraft_samples_received_total", {{"aircraft_id", id}}, static_cast<double>(l.received));
+  e.family("als_aircraft_samples_used_total", "counter", "Radar samples fed to the filter, per aircraft.");
+  for (const auto& [id, l] : per)
+    e.sample("als_aircraft_samples_used_total", {{"aircraft_id", id}}, static_cast<double>(l.of(SampleFate::kUsed)));
+  e.family("als_aircraft_samples_superseded_total", "counter", "Superseded radar samples, per aircraft.");
+  for (const auto& [id, l] : per)
+    e.sample("als_aircraft_samples_superseded_total", {{"aircraft_id", id}},
+             static_cast<double>(l.of(SampleFate::kSuperseded)));
+  e.family("als_aircraft_samples_rejected_total", "counter", "Refused radar samples, per aircraft and reason.");
+  for (const auto& [id, l] : per)
+    for (std::size_t k = 2; k < kSampleFates; ++k)
+      e.sample("als_aircraft_samples_rejected_total", {{"aircraft_id", id}, {"reason", fate_label(k)}},
+               static_cast<double>(l.by_fate[k]));
+  e.family("als_aircraft_commands_total", "counter", "Pitch commands sent, per aircraft and track state.");
+  for (const auto& [id, c] : per_commands)
+    for (std::size_t k = 0; k < kTrackStates; ++k)
+      e.sample("als_aircraft_commands_total", {{"aircraft_id", id}, {"state", state_label(k)}}, c[k]);
+
+  e.family("als_tick_compute_seconds", "histogram", "Compute time of one control tick (sample to command written).");
+  e.histogram("als_tick_compute_seconds", {}, core.compute_buckets().snapshot());
+  e.family("als_sample_age_seconds", "histogram",
+           "Radar sample age at its tick: the writer's source timestamp to the tick start.");
+  e.histogram("als_sample_age_seconds", {}, core.age_buckets().snapshot());
+  e.gauge("als_loop_heartbeat_age_seconds", "Time since the real-time loop's heartbeat last moved.", heartbeat_age_s());
+
+  const auto& h = server_.counters();
+  e.family("als_http_connections_total", "counter", "HTTP connections to these endpoints, by what became of them.");
+  e.sample("als_http_connections_total", {{"result", "accepted"}}, static_cast<double>(h.accepted.load()));
+  e.sample("als_http_connections_total", {{"result", "refused"}}, static_cast<double>(h.refused.load()));
+  e.counter("als_http_requests_total", "HTTP requests answered.", static_cast<double>(h.requests.load()));
+  e.counter("als_http_bad_requests_total", "HTTP requests refused as malformed or too large.",
+            static_cast<double>(h.bad_requests.load()));
+  e.counter("als_http_timeouts_total", "HTTP connections cut off by the request or idle timeout.",
+            static_cast<double>(h.timeouts.load()));
+  e.gauge("als_http_connections_open", "HTTP connections open now.", static_cast<double>(h.open.load()));
+  return e.text();
+}
+
+}  // namespace als::tracker
