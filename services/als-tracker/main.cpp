@@ -8,6 +8,7 @@
 //   CYCLONEDDS_URI=file://$PWD/deploy/dds/cyclonedds-loopback.xml als-tracker
 //   als-tracker --config deploy/config/tracker.toml --set noise_filter.enabled=true
 
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -26,6 +27,10 @@ int main(int argc, char** argv) {
   app.add_flag("--print-config", print_config, "print the effective configuration as TOML and exit");
   if (const auto rc = als::cli::parse(app, argc, argv)) return *rc;
 
+  // A reload asked for while the daemon starts (the secured participant
+  // takes a while) is ignored, not fatal: SIGHUP's default action ends the
+  // process. The daemon's own handler takes over once its loop is set up.
+  std::signal(SIGHUP, SIG_IGN);
   als::runtime::setup_logging("als-tracker");
   als::tracker::TrackerConfig config;
   try {

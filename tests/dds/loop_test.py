@@ -62,6 +62,14 @@ class Loop:
         self.log_file = open(self.tracker_log, "w")
         self.tracker = subprocess.Popen(args, stdout=self.log_file, stderr=subprocess.STDOUT)
 
+    def wait_for_log(self, text, timeout_s=60):
+        """Until the tracker's log holds text (a secured start under TSan takes seconds)."""
+        end = time.monotonic() + timeout_s
+        while text not in open(self.tracker_log).read():
+            check(self.tracker.poll() is None, f"the tracker runs while we wait for '{text}'")
+            check(time.monotonic() < end, f"the tracker logs '{text}' within {timeout_s} s")
+            time.sleep(0.05)
+
     def stop_tracker(self):
         self.tracker.send_signal(signal.SIGTERM)
         rc = self.tracker.wait(timeout=10)
@@ -306,6 +314,8 @@ def case_realtime(loop):
 def case_sigterm(loop):
     loop.start_tracker("--set", "daemon.status_period_s=0.2")
     time.sleep(0.5)
+    loop.tracker.send_signal(signal.SIGHUP)  # while it starts: ignored, not fatal
+    loop.wait_for_log("running on DDS domain")
     loop.tracker.send_signal(signal.SIGHUP)  # reload: must not disturb the run
     out = os.path.join(loop.tmp, "long.csv")
     summary = os.path.join(loop.tmp, "long.json")
