@@ -16,6 +16,7 @@
 #include "als/cli/cli.hpp"
 #include "als/io/text_file.hpp"
 #include "als/runtime/logging.hpp"
+#include "als/sim/metrics_endpoint.hpp"
 #include "als/sim/simulator.hpp"
 
 namespace {
@@ -73,6 +74,11 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, on_signal);
   try {
     als::sim::Simulator sim(c, faults, g_stop);
+    std::optional<als::sim::MetricsEndpoint> metrics;
+    if (c.http.enabled) {
+      metrics.emplace(c.http, sim.metrics());
+      spdlog::info("serving /metrics on http://{}:{}", c.http.address, metrics->port());
+    }
     std::optional<als::io::CsvWriter> csv;
     if (csv_path)
       csv.emplace(*csv_path, std::vector<std::string>{"aircraft_id", "round_trip_ns", "command_seq", "late"});

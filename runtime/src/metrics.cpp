@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "als/units.hpp"
@@ -55,7 +56,10 @@ std::string prometheus_number(double v) {
   if (v == std::floor(v) && std::fabs(v) < 9.007199254740992e15)
     std::snprintf(buf, sizeof buf, "%.0f", v);
   else
-    std::snprintf(buf, sizeof buf, "%.17g", v);
+    for (int precision = 6; precision <= 17; ++precision) {  // the shortest that reads back as v
+      std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+      if (std::strtod(buf, nullptr) == v) break;
+    }
   return buf;
 }
 

@@ -2,67 +2,81 @@
 //
 //   als-status --count 1 --timeout 5     # the next status, then exit
 //   als-status                           # follow until SIGINT
+//   als-status --table                   # a live table on the terminal, most urgent first
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <ctime>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "als/cli/cli.hpp"
-#include "als/loop/aircraft_track.hpp"
 #include "als/runtime/clock.hpp"
 #include "als/runtime/dds_settings.hpp"
 #include "als/runtime/logging.hpp"
+#include "als/runtime/wire_json.hpp"
 #include "als_dds/topics.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop.store(true); }
 
-const char* state_name(als_wire_TrackState s) {
-  switch (s) {
-    case als_wire_TRACK_ACQUIRING: return "acquiring";
-    case als_wire_TRACK_TRACKING: return "tracking";
-    case als_wire_TRACK_COASTING: return "coasting";
-    case als_wire_TRACK_LOST: return "lost";
-  }
-  return "?";
+// Wall-clock time, ISO 8601 UTC with milliseconds: when the record arrived.
+std::string wall_time() {
+  const auto now = std::chrono::system_clock::now();
+  const auto t = std::chrono::system_clock::to_time_t(now);
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[40];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
+  char out[48];
+  std::snprintf(out, sizeof out, "%s.%03lldZ", buf, static_cast<long long>(ms));
+  return out;
 }
 
-nlohmann::json to_json(const als_wire_TrackerStatus& s) {
-  nlohmann::json j = {{"tracker_id", s.tracker_id},
-                      {"stamp_ns", s.stamp_ns},
-                      {"ticks", s.ticks},
-                      {"overruns", s.overruns},
-                      {"deadline_misses", s.deadline_misses},
-                      {"samples_received", s.samples_received},
-                      {"samples_used", s.samples_used},
-                      {"samples_superseded", s.samples_superseded},
-                      {"samples_rejected", s.samples_rejected},
-                      {"aircraft_dropped", s.aircraft_dropped},
-                      {"tick_compute_ns", {{"p50", s.tick_compute_p50_ns}, {"p99", s.tick_compute_p99_ns},
-                                           {"max", s.tick_compute_max_ns}}},
-                      {"sample_age_ns", {{"p50", s.sample_age_p50_ns}, {"p99", s.sample_age_p99_ns},
-                                         {"max", s.sample_age_max_ns}}},
-                      {"aircraft", nlohmann::json::array()}};
-  for (std::uint32_t i = 0; i < s.aircraft._length; ++i) {
-    const auto& a = s.aircraft._buffer[i];
-    nlohmann::json fates;
-    for (std::size_t k = 0; k < als::kSampleFates; ++k)
-      fates[std::string(als::to_string(static_cast<als::SampleFate>(k)))] = a.samples_by_fate[k];
-    j["aircraft"].push_back({{"aircraft_id", a.aircraft_id}, {"state", state_name(a.state)},
-                             {"time_in_state_s", a.time_in_state_s}, {"transitions", a.transitions},
-                             {"reacquisitions", a.reacquisitions},
-                             {"samples_received", a.samples_received}, {"samples_used", a.samples_used},
-                             {"samples_superseded", a.samples_superseded},
-                             {"samples_rejected", a.samples_rejected}, {"samples_by_fate", fates},
-                             {"commands_sent", a.commands_sent}, {"coasted_ticks", a.coasted_ticks},
-                             {"lost_ticks", a.lost_ticks}, {"last_seq", a.last_seq},
-                             {"last_pitch_cmd_rad", a.last_pitch_cmd_rad}});
+// Most urgent first: lost, coasting, acquiring, tracking; then the most rejections.
+int urgency(const std::string& state) {
+  if (state == "lost") return 0;
+  if (state == "coasting") return 1;
+  if (state == "acquiring") return 2;
+  return 3;
+}
+
+// The live table: the terminal cleared and redrawn on every status.
+void print_table(const nlohmann::json& j) {
+  std::vector<nlohmann::json> rows(j["aircraft"].begin(), j["aircraft"].end());
+  std::stable_sort(rows.begin(), rows.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    const int ua = urgency(a["state"].get<std::string>()), ub = urgency(b["state"].get<std::string>());
+    if (ua != ub) return ua < ub;
+    return a["samples_rejected"].get<std::uint64_t>() > b["samples_rejected"].get<std::uint64_t>();
+  });
+  std::printf("\033[H\033[2J");
+  std::printf("als tracker %u   %s   ticks %llu   overruns %llu   deadline misses %llu   tick p99 %.1f us   "
+              "age p99 %.1f us\n\n",
+              j["tracker_id"].get<unsigned>(), j["wall_time"].get<std::string>().c_str(),
+              j["ticks"].get<unsigned long long>(), j["overruns"].get<unsigned long long>(),
+              j["deadline_misses"].get<unsigned long long>(), j["tick_compute_ns"]["p99"].get<double>() / 1e3,
+              j["sample_age_ns"]["p99"].get<double>() / 1e3);
+  std::printf("%8s  %-9s %9s %10s %10s %10s %10s %9s %9s %12s %5s\n", "aircraft", "state", "in state", "received",
+              "used", "rejected", "commands", "coasted", "lost", "pitch [mrad]", "plan");
+  for (const auto& a : rows) {
+    const bool alarm = urgency(a["state"].get<std::string>()) < 2;
+    std::printf("%s%8u  %-9s %8.1fs %10llu %10llu %10llu %10llu %9llu %9llu %12.2f %5llu%s\n", alarm ? "\033[1;31m" : "",
+                a["aircraft_id"].get<unsigned>(), a["state"].get<std::string>().c_str(),
+                a["time_in_state_s"].get<double>(), a["samples_received"].get<unsigned long long>(),
+                a["samples_used"].get<unsigned long long>(), a["samples_rejected"].get<unsigned long long>(),
+                a["commands_sent"].get<unsigned long long>(), a["coasted_ticks"].get<unsigned long long>(),
+                a["lost_ticks"].get<unsigned long long>(), a["last_pitch_cmd_rad"].get<double>() * 1e3,
+                a["plan_revision"].get<unsigned long long>(), alarm ? "\033[0m" : "");
   }
-  return j;
+  std::fflush(stdout);
 }
 }  // namespace
 
@@ -74,6 +88,8 @@ int main(int argc, char** argv) {
   double timeout_s = 0.0;
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 230));
   app.add_option("--count", count, "exit after this many status samples");
+  bool table = false;
+  app.add_flag("--table", table, "a live table on the terminal (most urgent aircraft first) instead of JSON lines");
   app.add_option("--timeout", timeout_s, "exit with status 1 when nothing arrives for this long [s] (0: wait forever)");
   als::cli::SecurityOptions sec;
   als::cli::add_security_options(app, sec, "monitor");
@@ -82,9 +98,7 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
-    auto security = als::runtime::SecuritySettings::of(sec.identity);
-    security.enabled = !sec.open;
-    security.pki_dir = sec.pki_dir;
+    const auto security = als::runtime::SecuritySettings::of(sec.identity, sec.pki_dir, !sec.open);
     als::dds::Participant participant = als::runtime::open_participant(domain, security, "als-status");
     als::dds::Topic<als_wire_TrackerStatus> topic(participant, als::dds::status_qos());
     als::dds::Reader<als_wire_TrackerStatus> reader(participant, topic, als::dds::status_qos());
@@ -98,8 +112,14 @@ int main(int argc, char** argv) {
       ws.wait(als::to_ns(0.1), triggered);
       reader.take_loaned([&](const als_wire_TrackerStatus& s, const dds_sample_info_t& info) {
         if (!info.valid_data || (count && printed >= *count)) return;
-        std::printf("%s\n", to_json(s).dump().c_str());
-        std::fflush(stdout);
+        auto j = als::runtime::to_json(s);
+        j["wall_time"] = wall_time();
+        if (table) {
+          print_table(j);
+        } else {
+          std::printf("%s\n", j.dump().c_str());
+          std::fflush(stdout);
+        }
         ++printed;
         last = als::runtime::monotonic_ns();
       });

@@ -10,6 +10,8 @@ ParameterTable<SimConfig> make_table() {
   runtime::add_dds_entries<C>(t, [](C& c) -> runtime::DdsSettings& { return c.dds; });
   runtime::add_security_entries<C>(t, [](C& c) -> runtime::SecuritySettings& { return c.security; });
   runtime::add_realtime_entries<C>(t, [](C& c) -> runtime::RealtimeSettings& { return c.realtime; });
+  runtime::add_http_entries<C>(t, "http", [](C& c) -> runtime::HttpSettings& { return c.http; },
+                               "/metrics (Prometheus: round trip, lateness)");
   t.add("sim", "mode", "-",
         "lockstep: publish sample n, wait for its command, integrate; realtime: samples at 1/Δt, commands act "
         "on arrival", [](C& c) { return &c.sim.mode; });
@@ -51,6 +53,8 @@ ParameterTable<SimConfig> make_table() {
         [](C& c) { return &c.sim.plans; });
   t.add("sim", "fault_wait_s", "s", "lockstep: longest wait for the tracker's coasting command on a faulted slot",
         [](C& c) { return &c.sim.fault_wait_s; });
+  t.add("sim", "publish_truth", "-", "publish each aircraft's true state beside its radar samples (als-console)",
+        [](C& c) { return &c.sim.publish_truth; });
   t.add("sim", "plan_lockstep", "-",
         "lockstep: the plans tell the tracker to release ticks by samples only (false: it keeps its deadlines)",
         [](C& c) { return &c.sim.plan_lockstep; });
@@ -72,6 +76,7 @@ void SimConfig::finalize() {
   validate_section("faults", [&] { faults.validate(); });
   require_one_of("sim.mode", sim.mode, {"lockstep", "realtime"});
   validate_section("realtime", [&] { realtime.validate(); });
+  validate_section("http", [&] { http.validate(); });
   require_one_of("sim.scenario", sim.scenario, {"step", "turbulence", "sine", "ramp", "glide"});
   require_one_of("sim.turbulence", sim.turbulence, {"scenario", "on", "off"});
   require_one_of("sim.radar_noise", sim.radar_noise, {"scenario", "on", "off"});

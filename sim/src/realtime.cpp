@@ -36,6 +36,7 @@ void Simulator::run_realtime(std::uint64_t samples) {
     if (stop_) break;
     const std::int64_t lateness = runtime::monotonic_ns() - deadline;
     publish_lateness_ns_.push_back(lateness);
+    metrics_.lateness.observe_ns(lateness);
     if (lateness > period) ++sim_overruns_;
     session_.poll_tracker_liveliness();
     publish_samples(n);

@@ -21,6 +21,8 @@ Session::Session(const SimConfig& c)
                                              c.dds.offered_lease_s)
                         .no_autodispose()),  // a dead radar is not a retired track: retire() disposes explicitly
       plan_writer_(participant_, topics_.plan, dds::plan_qos()),
+      truth_topic_(participant_, dds::truth_qos()),
+      truth_writer_(participant_, truth_topic_, dds::truth_qos()),
       command_reader_(participant_, topics_.command,
                       dds::with_requested_lease(dds::command_qos(), c.dds.peer_lease_s, c.loop.loop.ground.dt_s)),
       commands_ready_(command_reader_),
@@ -39,6 +41,10 @@ void Session::wait_for_tracker(const std::atomic<bool>& stop) {
                                " s (is als-tracker running with the same domain and CYCLONEDDS_URI?)");
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+}
+
+void Session::send_truth(const als_wire_AircraftTruth& t) noexcept {
+  if (truth_writer_.write(t) < 0) ++truth_write_failures_;
 }
 
 void Session::publish_plans(std::span<const als_wire_ApproachPlan> plans) {

@@ -29,6 +29,7 @@ Simulator::Simulator(const SimConfig& c, const ProcessFaults& faults, const std:
       process_faults_(faults),
       stop_(stop),
       session_(c) {
+  metrics_.aircraft.store(c.sim.aircraft, std::memory_order_relaxed);
   for (std::uint64_t k = 0; k < c.sim.aircraft; ++k) {
     const auto settings = for_aircraft(c.loop.scenario, k);
     const auto loop = make_scenario(c.scenario, c.loop.loop, settings, c.disturbances);
@@ -99,6 +100,17 @@ void Simulator::publish_samples(std::uint64_t n) {
     }
     // Samples held back from earlier slots go out after this slot's own.
     if (c_.mode == Mode::kLockstep) send_due(a, n, 0);
+    if (c_.sim.publish_truth) {
+      als_wire_AircraftTruth t{};
+      t.aircraft_id = a.id;
+      t.seq = n;
+      t.time_s = a.m.t_s;
+      t.altitude_m = a.m.altitude_m;
+      t.range_m = s.range_m;
+      t.pitch_cmd_rad = a.cmd_rad;
+      t.round_trip_ns = a.commands.rtt_ns.empty() ? -1 : a.commands.rtt_ns.back();
+      session_.send_truth(t);
+    }
     a.world.begin_interval();
   }
 }
@@ -106,6 +118,7 @@ void Simulator::publish_samples(std::uint64_t n) {
 void Simulator::send(Aircraft& a, const als_wire_RadarSample& s, dds_time_t stamp) {
   session_.send(s, stamp);
   ++a.messages_sent;
+  metrics_.samples_sent.fetch_add(1, std::memory_order_relaxed);
   if (!std::isfinite(s.altitude_m)) ++a.nonfinite_messages;
   else if (a.faults.must_not_use(s.seq)) ++a.outlier_messages;
 }
@@ -128,8 +141,13 @@ void Simulator::take_commands() {
       const std::uint64_t index = static_cast<std::uint64_t>(c.aircraft_id) - c_.sim.first_aircraft_id;
       if (c.aircraft_id < c_.sim.first_aircraft_id || index >= aircraft_.size()) continue;
       auto& a = aircraft_[index];
+      const auto timed = a.commands.rtt_ns.size();
+      const auto late = a.commands.late;
       const auto v = a.commands.on_command(c, infos[i].publication_handle, c_.mode, now,
                                            a.faults.must_not_use(c.answers_seq));
+      metrics_.commands_taken.fetch_add(1, std::memory_order_relaxed);
+      if (a.commands.rtt_ns.size() > timed) metrics_.round_trip.observe_ns(a.commands.rtt_ns.back());
+      if (a.commands.late > late) metrics_.late_commands.fetch_add(1, std::memory_order_relaxed);
       if (c_.mode == Mode::kRealtime && v.newer) {
         // Fly the old command up to the arrival instant, then the new one.
         const double at_s = std::clamp(to_s(now - a.published_ns), a.flown_s, dt_s_);

@@ -53,6 +53,13 @@ struct SecuritySettings {
     s.identity = std::move(identity);
     return s;
   }
+  //! As a command line gives it (--identity, --pki-dir, --open).
+  static SecuritySettings of(std::string identity, std::string pki_dir, bool enabled) {
+    SecuritySettings s = of(std::move(identity));
+    s.pki_dir = std::move(pki_dir);
+    s.enabled = enabled;
+    return s;
+  }
   //! The files to secure the participant with; nullopt when open.
   std::optional<dds::SecurityFiles> files() const;
   void validate() const;

@@ -7,6 +7,7 @@
 #include "als/loop/radar_faults.hpp"
 #include "als/loop/closed_loop.hpp"
 #include "als/runtime/dds_settings.hpp"
+#include "als/runtime/http_settings.hpp"
 #include "als/runtime/realtime.hpp"
 
 namespace als::sim {
@@ -23,6 +24,7 @@ struct SimConfig {
   runtime::DdsSettings dds{};
   runtime::SecuritySettings security{runtime::SecuritySettings::of("simulator")};
   runtime::RealtimeSettings realtime{};
+  runtime::HttpSettings http{};  //!< /metrics: round trip and lateness histograms
   struct Sim {
     std::string mode{"lockstep"};      //!< lockstep or realtime
     std::string scenario{"step"};      //!< as als-study simulate, plus glide
@@ -40,6 +42,7 @@ struct SimConfig {
     //! lockstep: mark the plans lockstep, so the tracker releases ticks by
     //! samples only (false: it keeps its deadlines, as for a radar that stalls)
     bool plan_lockstep{true};
+    bool publish_truth{true};  //!< publish als_aircraft_truth beside every radar sample (for als-console)
   } sim{};
   //! Radar faults injected between measurement and wire (aircraft k: seed + k).
   RadarFaults::Params faults{};

@@ -24,6 +24,9 @@ class Session {
   void publish_plans(std::span<const als_wire_ApproachPlan> plans);
   //! Writes one radar sample with its source timestamp; throws on failure.
   void send(const als_wire_RadarSample& s, dds_time_t stamp);
+  //! The aircraft's true state, for a console (best effort; a failure is counted, never thrown).
+  void send_truth(const als_wire_AircraftTruth& t) noexcept;
+  std::uint64_t truth_write_failures() const noexcept { return truth_write_failures_; }
   //! Retires every radar instance, as a radar does when its tracks end.
   void retire(std::span<const std::uint32_t> aircraft_ids, std::uint64_t seq);
   //! Takes up to commands.size() commands.
@@ -46,11 +49,14 @@ class Session {
   dds::Topics topics_;
   dds::Writer<als_wire_RadarSample> radar_writer_;
   dds::Writer<als_wire_ApproachPlan> plan_writer_;
+  dds::Topic<als_wire_AircraftTruth> truth_topic_;
+  dds::Writer<als_wire_AircraftTruth> truth_writer_;
   dds::Reader<als_wire_PitchCommand> command_reader_;
   dds::ReadCondition commands_ready_;
   dds::WaitSet waitset_;
   std::uint64_t trackers_lost_{0};
   std::uint64_t tracker_deadline_misses_{0};
+  std::uint64_t truth_write_failures_{0};
 };
 
 }  // namespace als::sim

@@ -19,6 +19,7 @@
 
 #include "als/io/csv_writer.hpp"
 #include "als/loop/closed_loop.hpp"
+#include "als/runtime/metrics.hpp"
 #include "als/sim/command_ledger.hpp"
 #include "als/sim/config.hpp"
 #include "als/sim/fault_schedule.hpp"
@@ -43,6 +44,17 @@ class Simulator {
   //! Retires every radar instance, as a radar does when a track ends.
   void retire();
   Summary summary() const;
+
+  //! Live figures for /metrics, read from another thread (wait-free updates).
+  struct Metrics {
+    runtime::BucketHistogram round_trip{runtime::latency_histogram()};  //!< sample sent to its command back
+    runtime::BucketHistogram lateness{runtime::latency_histogram()};    //!< real time: publish after its deadline
+    std::atomic<std::uint64_t> samples_sent{0};      //!< radar samples written
+    std::atomic<std::uint64_t> commands_taken{0};    //!< pitch commands taken from DDS (ours)
+    std::atomic<std::uint64_t> late_commands{0};     //!< answered a sample after the next one left
+    std::atomic<std::uint64_t> aircraft{0};
+  };
+  const Metrics& metrics() const noexcept { return metrics_; }
 
  private:
   struct Aircraft {
@@ -89,6 +101,7 @@ class Simulator {
   std::uint64_t samples_run_{0}, samples_planned_{0}, sim_overruns_{0};
   std::int64_t started_ns_{0};
   std::vector<std::int64_t> publish_lateness_ns_;
+  Metrics metrics_;
 };
 
 }  // namespace als::sim

@@ -1,0 +1,29 @@
+#pragma once
+// The wire types as JSON, one conversion for every tool that shows them
+// (als-status, als-console, als-plan), and a JSON Schema of each for
+// clients that want one (the Foxglove WebSocket protocol's channels).
+// Field names are the IDL's; enums are their lower-case names.
+
+#include <nlohmann/json.hpp>
+
+#include "als.h"
+
+namespace als::runtime {
+
+const char* state_name(als_wire_TrackState s) noexcept;  //!< "acquiring", "tracking", "coasting", "lost"
+const char* plan_kind_name(als_wire_PlanKind k) noexcept;  //!< "hold", "step", "sine", "ramp"
+
+nlohmann::json to_json(const als_wire_RadarSample& s);
+nlohmann::json to_json(const als_wire_PitchCommand& c);
+nlohmann::json to_json(const als_wire_ApproachPlan& p);
+nlohmann::json to_json(const als_wire_TrackerStatus& s);
+nlohmann::json to_json(const als_wire_AircraftTruth& t);
+
+//! A JSON Schema (draft 2020-12) of what to_json makes of each type.
+nlohmann::json radar_sample_schema();
+nlohmann::json pitch_command_schema();
+nlohmann::json approach_plan_schema();
+nlohmann::json tracker_status_schema();
+nlohmann::json aircraft_truth_schema();
+
+}  // namespace als::runtime

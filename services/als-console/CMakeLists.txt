@@ -1,0 +1,5 @@
+add_executable(als-console main.cpp)
+target_link_libraries(als-console PRIVATE als::console als::cli als::warnings)
+target_compile_definitions(als-console PRIVATE ALS_CONSOLE_WEB_SOURCE_DIR="${PROJECT_SOURCE_DIR}/services/console/web")
+install(TARGETS als-console RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/services/console/web/ DESTINATION ${CMAKE_INSTALL_DATADIR}/als/console)

@@ -1,0 +1,14 @@
+# The operator's seat with the real clients: Prometheus (Debian's
+# prometheus), headless Chromium (chromium, chromium-driver,
+# python3-selenium), the Foxglove reference client (npm, installed into the
+# build tree on first use), als-plan, and hostile HTTP clients. Real time:
+# each alone on the machine.
+set(_domain 180)  # 180..185
+foreach(case prometheus browser foxglove plan abuse console-load)
+  add_test(NAME operator_${case}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/operator_test.py ${PROJECT_BINARY_DIR}
+            ${PROJECT_SOURCE_DIR} ${_domain} ${case})
+  set_tests_properties(operator_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 300
+    RUN_SERIAL TRUE LABELS operator FIXTURES_REQUIRED pki)
+  math(EXPR _domain "${_domain} + 1")
+endforeach()

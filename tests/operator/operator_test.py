@@ -1,0 +1,501 @@
+#!/usr/bin/env python3
+"""The operator's seat with the real clients: Prometheus, headless Chromium,
+the Foxglove reference client, als-plan, and hostile HTTP clients.
+
+usage: operator_test.py BUILD_DIR SOURCE_DIR DOMAIN_ID CASE
+cases:
+  prometheus    a real Prometheus scrapes tracker and sim every second; PromQL
+                over its HTTP API returns the sample counts of the tracker's exit line
+  browser       headless Chromium (selenium) shows each aircraft, its state and a
+                rising point count; silencing the radar raises the lost alarm
+  foxglove      @foxglove/ws-protocol's client (npm) gets every channel, each with
+                a JSON schema, and messages on each data channel
+  plan          als-plan changes aircraft 1's reference mid-flight; the tracker
+                applies it and the sim's aircraft follows
+  abuse         malformed HTTP, oversized headers, a one-byte-a-second client and a
+                connection flood against the tracker and the console: refused,
+                counted, nothing stalls, and the loop's commands stay on time
+  console-load  64 aircraft at 20 Hz through the console with a client that never
+                reads: every sample reaches the console, the stalled client's frames
+                are dropped (counted), a live client keeps receiving
+
+CYCLONEDDS_URI must name a loopback-only config (ctest sets it).
+"""
+import json
+import os
+import re
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.parse
+import urllib.request
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what, flush=True)
+    if not cond:
+        raise SystemExit(1)
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def http_get(url, timeout=5.0):
+    with urllib.request.urlopen(url, timeout=timeout) as r:
+        return r.status, r.read().decode()
+
+
+def wait_for(predicate, timeout_s, what, every=0.1):
+    end = time.monotonic() + timeout_s
+    while time.monotonic() < end:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(every)
+    check(False, f"{what} within {timeout_s} s")
+
+
+def metric(text, name, labels=None):
+    """The value of one sample of a /metrics text."""
+    for line in text.splitlines():
+        if line.startswith("#"):
+            continue
+        m = re.match(r'^([a-zA-Z_:][a-zA-Z0-9_:]*)(\{[^}]*\})? (\S+)$', line)
+        if not m or m.group(1) != name:
+            continue
+        got = dict(re.findall(r'(\w+)="([^"]*)"', m.group(2) or ""))
+        if labels is None or all(got.get(k) == v for k, v in labels.items()):
+            return float(m.group(3))
+    return None
+
+
+class Rig:
+    """Tracker, sim and console on one domain, secured with the build's PKI."""
+
+    def __init__(self, build, source, domain, tmp):
+        self.build, self.source, self.domain, self.tmp = build, source, domain, tmp
+        self.procs = []
+
+    def exe(self, name):
+        return {"als-tracker": f"{self.build}/services/als-tracker/als-tracker",
+                "als-sim": f"{self.build}/sim/als-sim",
+                "als-console": f"{self.build}/services/als-console/als-console",
+                "als-plan": f"{self.build}/services/als-plan/als-plan"}[name]
+
+    def dds(self):
+        return ["--set", f"dds.domain_id={self.domain}", "--set", f"security.pki_dir={self.build}/pki"]
+
+    def cli_dds(self):
+        return ["--domain", str(self.domain), "--pki-dir", f"{self.build}/pki"]
+
+    def spawn(self, name, args, log):
+        f = open(os.path.join(self.tmp, log), "w")
+        p = subprocess.Popen(args, stdout=f, stderr=subprocess.STDOUT)
+        p.log_path = f.name
+        self.procs.append(p)
+        return p
+
+    def log(self, p):
+        return open(p.log_path).read()
+
+    def tracker(self, port, *extra):
+        p = self.spawn("als-tracker", [self.exe("als-tracker"), *self.dds(), "--set", "http.enabled=true",
+                                       "--set", f"http.port={port}", "--set", "daemon.status_period_s=0.5",
+                                       *extra], "tracker.log")
+        wait_for(lambda: "running on DDS domain" in self.log(p), 60, "the tracker runs")
+        return p
+
+    def console(self, port, *extra):
+        p = self.spawn("als-console", [self.exe("als-console"), *self.cli_dds(), "--port", str(port), *extra],
+                       "console.log")
+        wait_for(lambda: "console on http://" in self.log(p), 60, "the console serves")
+        return p
+
+    def sim(self, *args, log="sim.log"):
+        return self.spawn("als-sim", [self.exe("als-sim"), *self.dds(), *args], log)
+
+    def stop(self, p, sig=signal.SIGTERM, timeout=20):
+        if p.poll() is None:
+            p.send_signal(sig)
+        rc = p.wait(timeout=timeout)
+        return rc, self.log(p)
+
+    def close(self):
+        for p in self.procs:
+            if p.poll() is None:
+                p.kill()
+                p.wait()
+
+
+def exit_counts(log):
+    m = re.search(r"samples received (\d+) = used (\d+) \+ superseded (\d+) \+ rejected (\d+)", log)
+    check(m is not None, "the tracker's exit line counts its samples")
+    return [int(x) for x in m.groups()]
+
+
+def case_prometheus(rig):
+    prom = shutil.which("prometheus")
+    check(prom is not None, "Debian's prometheus is installed (quickstart.sh test installs it)")
+    tport, sport, pport = free_port(), free_port(), free_port()
+    tracker = rig.tracker(tport)
+    config = os.path.join(rig.tmp, "prometheus.yml")
+    with open(config, "w") as f:
+        f.write(f"""global:
+  scrape_interval: 1s
+  scrape_timeout: 900ms
+scrape_configs:
+  - job_name: als-tracker
+    static_configs: [{{targets: ["127.0.0.1:{tport}"]}}]
+  - job_name: als-sim
+    static_configs: [{{targets: ["127.0.0.1:{sport}"]}}]
+""")
+    server = rig.spawn("prometheus", [prom, f"--config.file={config}", f"--storage.tsdb.path={rig.tmp}/tsdb",
+                                      f"--web.listen-address=127.0.0.1:{pport}"], "prometheus.log")
+    api = f"http://127.0.0.1:{pport}/api/v1"
+    wait_for(lambda: _up(api), 60, "Prometheus answers its API")
+
+    def query(q):
+        _, body = http_get(f"{api}/query?query={urllib.parse.quote(q)}")
+        r = json.loads(body)["data"]["result"]
+        return {json.dumps(x["metric"], sort_keys=True): float(x["value"][1]) for x in r}
+
+    sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "12",
+                  "--set", "http.enabled=true", "--set", f"http.port={sport}")
+    # While the sim flies, Prometheus scrapes its round trips.
+    wait_for(lambda: query('als_sim_round_trip_seconds_count{job="als-sim"}') and
+             list(query('als_sim_round_trip_seconds_count{job="als-sim"}').values())[0] > 20, 40,
+             "Prometheus scrapes the sim's round-trip histogram")
+    check(sim.wait(timeout=60) == 0, "als-sim flies 12 s and exits 0")
+    # The counts stop moving once the sim is done; Prometheus must see the final ones.
+    last = {}
+
+    def settled():
+        got = query('als_samples_received_total{job="als-tracker"}')
+        value = list(got.values())[0] if got else None
+        stable = value is not None and value == last.get("v") and value > 0
+        last["v"] = value
+        return stable
+    wait_for(settled, 30, "the scraped sample count settles", every=2.5)
+    received = query('als_samples_received_total')
+    used = query('als_samples_used_total')
+    superseded = query('als_samples_superseded_total')
+    rejected = query('sum(als_samples_rejected_total)')
+    per_aircraft = query('sum(als_aircraft_samples_received_total)')
+    buckets = query('als_tick_compute_seconds_count')
+    rc, log = rig.stop(tracker)
+    check(rc == 0, "the tracker exits 0")
+    want = exit_counts(log)
+    got = [int(list(d.values())[0]) for d in (received, used, superseded, rejected)]
+    print(f"exit line {want}, PromQL {got}")
+    check(got == want, f"PromQL's received/used/superseded/rejected equal the exit line ({got} == {want})")
+    check(int(list(per_aircraft.values())[0]) == want[0], "the per-aircraft counts sum to the total")
+    check(int(list(buckets.values())[0]) > 0, "the tick compute histogram was scraped")
+    rig.stop(server)
+
+
+def _up(api):
+    try:
+        return http_get(f"{api}/status/buildinfo", timeout=1)[0] == 200
+    except OSError:
+        return False
+
+
+def case_browser(rig):
+    from selenium import webdriver  # Debian's python3-selenium
+    from selenium.webdriver.chrome.options import Options
+    from selenium.webdriver.chrome.service import Service
+    from selenium.webdriver.common.by import By
+    tport, cport = free_port(), free_port()
+    rig.tracker(tport, "--set", "track.lost_after_s=1.0")
+    rig.console(cport)
+    sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "600")
+    opts = Options()
+    for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--window-size=1400,1800",
+              f"--user-data-dir={rig.tmp}/chromium"):
+        opts.add_argument(a)
+    opts.binary_location = "/usr/bin/chromium"
+    driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=opts)
+    try:
+        driver.get(f"http://127.0.0.1:{cport}/")
+        for k in (1, 2):
+            wait_for(lambda: driver.find_elements(By.ID, f"aircraft-{k}"), 30, f"the page shows aircraft {k}")
+            wait_for(lambda: driver.find_element(By.ID, f"aircraft-{k}").get_attribute("data-state") == "tracking",
+                     30, f"aircraft {k} shows tracking")
+        points = lambda: int(driver.find_element(By.ID, "aircraft-1").get_attribute("data-points") or 0)
+        first = wait_for(points, 20, "aircraft 1's plot has points")
+        time.sleep(2.0)
+        second = points()
+        check(second > first, f"aircraft 1's point count rises ({first} -> {second})")
+        rows = driver.find_elements(By.CSS_SELECTOR, "#overview tbody tr")
+        check(len(rows) == 2, f"the table lists both aircraft ({len(rows)} rows)")
+        shot = os.environ.get("ALS_CONSOLE_SCREENSHOT", os.path.join(rig.tmp, "console.png"))
+        driver.save_screenshot(shot)
+        print(f"screenshot: {shot}")
+        # The radar falls silent (the sim killed: no dispose): coasting, then lost.
+        sim.kill()
+        sim.wait()
+        wait_for(lambda: driver.find_elements(By.CSS_SELECTOR, '#alarms .alarm[data-kind="lost"][data-aircraft-id="1"]'),
+                 30, "the lost alarm for aircraft 1 stands out")
+        card = driver.find_element(By.ID, "aircraft-1")
+        wait_for(lambda: card.get_attribute("data-alarm") == "true" and card.get_attribute("data-state") == "lost",
+                 5, "aircraft 1's card shows the alarm and the lost state")
+        alarm = driver.find_element(By.CSS_SELECTOR, '#alarms .alarm[data-kind="lost"]')
+        color = alarm.value_of_css_property("background-color")
+        check("198, 40, 40" in color, f"the lost alarm is drawn in red ({color})")
+        wait_for(lambda: driver.find_element(By.CSS_SELECTOR, "#overview tbody tr").get_attribute("data-state") == "lost",
+                 5, "the table puts a lost aircraft first")
+        driver.save_screenshot(shot.replace(".png", "-alarm.png"))
+    finally:
+        driver.quit()
+
+
+def node_client(rig, port, seconds):
+    """The Foxglove reference client, installed from npm into the build tree."""
+    npm_dir = os.path.join(rig.build, "npm-operator-test")
+    if not os.path.exists(os.path.join(npm_dir, "node_modules", "@foxglove", "ws-protocol")):
+        os.makedirs(npm_dir, exist_ok=True)
+        for f in ("package.json", "package-lock.json"):
+            shutil.copy(os.path.join(HERE, f), npm_dir)
+        r = subprocess.run(["npm", "ci", "--no-audit", "--no-fund", "--silent"], cwd=npm_dir,
+                           capture_output=True, text=True, timeout=300)
+        check(r.returncode == 0, f"npm ci installs the Foxglove client ({r.stderr.strip()[-300:]})")
+    shutil.copy(os.path.join(HERE, "foxglove_client.mjs"), npm_dir)
+    return subprocess.Popen(["node", os.path.join(npm_dir, "foxglove_client.mjs"), f"ws://127.0.0.1:{port}/",
+                             str(seconds)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=npm_dir)
+
+
+def case_foxglove(rig):
+    tport, cport = free_port(), free_port()
+    rig.tracker(tport)
+    rig.console(cport)
+    sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "600")
+    time.sleep(2.0)
+    client = node_client(rig, cport, 4)
+    out, err = client.communicate(timeout=120)
+    check(client.returncode == 0, f"the Foxglove client runs ({err.strip()[-300:]})")
+    d = json.loads(out)
+    print(json.dumps({t: c["messages"] for t, c in d["channels"].items()}))
+    check(d["serverInfo"] and d["serverInfo"]["name"].startswith("als-console"), "serverInfo names als-console")
+    want = ["als_radar_sample", "als_pitch_command", "als_approach_plan", "als_tracker_status", "als_aircraft_truth",
+            "als_console_alarm"]
+    check(sorted(d["channels"]) == sorted(want), f"every channel is advertised ({sorted(d['channels'])})")
+    for t, c in d["channels"].items():
+        check(c["encoding"] == "json" and c["schemaEncoding"] == "jsonschema" and c["schemaValid"],
+              f"{t}: JSON encoding with a JSON schema")
+    for t in want[:5]:
+        check(d["channels"][t]["messages"] > 0, f"{t}: messages received ({d['channels'][t]['messages']})")
+    radar = d["channels"]["als_radar_sample"]
+    check(radar["messages"] >= 2 * 20 * 3, f"the radar channel streams at 20 Hz per aircraft ({radar['messages']} in 4 s)")
+    check(set(radar["first"]) >= {"aircraft_id", "seq", "altitude_m", "range_m"}, "a radar message has its fields")
+    check(not d["errors"], f"no protocol errors ({d['errors']})")
+    sim.kill()
+
+
+def case_plan(rig):
+    tport = free_port()
+    tracker = rig.tracker(tport)
+    summary = os.path.join(rig.tmp, "plan.json")
+    sim = rig.sim("--mode", "realtime", "--scenario", "turbulence", "--aircraft", "1", "--duration", "25",
+                  "--set", "sim.turbulence=off", "--summary-json", summary)
+    time.sleep(4.0)
+    r = subprocess.run([rig.exe("als-plan"), *rig.cli_dds(), "--aircraft", "1", "step", "--height", "20"],
+                       capture_output=True, text=True, timeout=60)
+    check(r.returncode == 0, f"als-plan applies a step of 20 m ({r.stderr.strip()[-300:]})")
+    applied = json.loads(r.stdout)
+    start = applied["plan"]["start_m"]
+    print(f"applied after {applied['after_s']:.2f} s: revision {applied['plan']['revision']}, from {start:.2f} m")
+    check(applied["applied"] and applied["plan"]["revision"] >= 2, "the tracker reports the new revision in force")
+    check(sim.wait(timeout=60) == 0, "the sim flies on to its end")
+    s = json.load(open(summary))["aircraft"][0]
+    # The sim's summary names its own scenario's reference; the aircraft
+    # flies the tracker's, which als-plan changed.
+    alt = s["final_altitude_m"]
+    print(f"final altitude {alt:.2f} m; the scenario's reference {s['final_reference_m']:.2f} m, the plan's {start + 20:.2f} m")
+    check(abs(alt - (start + 20.0)) < 2.5 and abs(alt - s["final_reference_m"]) > 15.0,
+          "the sim's aircraft follows the new reference, not the scenario's")
+    rig.stop(tracker)
+    bad = subprocess.run([rig.exe("als-plan"), *rig.cli_dds(), "--aircraft", "1", "--timeout", "2", "--from", "100",
+                          "ramp", "--rate", "-3"], capture_output=True, text=True, timeout=60)
+    check(bad.returncode == 1 and "did not apply revision" in bad.stderr,
+          f"with no tracker to apply it, als-plan exits 1 and says so ({bad.stderr.strip()[-200:]})")
+
+
+def raw(port, data, read=True, timeout=5.0):
+    with socket.create_connection(("127.0.0.1", port), timeout=timeout) as s:
+        s.sendall(data)
+        if not read:
+            return b""
+        chunks = []
+        try:
+            while True:
+                c = s.recv(65536)
+                if not c:
+                    break
+                chunks.append(c)
+        except socket.timeout:
+            pass
+        return b"".join(chunks)
+
+
+def abuse(port, name, request_timeout_s):
+    def status_of(reply):
+        m = re.match(rb"HTTP/1\.1 (\d{3})", reply)
+        return int(m.group(1)) if m else None
+    check(status_of(raw(port, b"GARBAGE \x01\x02 nonsense\r\n\r\n")) == 400, f"{name}: malformed request: 400")
+    big = b"GET /metrics HTTP/1.1\r\nHost: x\r\nX-Big: " + b"a" * 20000 + b"\r\n\r\n"
+    check(status_of(raw(port, big)) == 431, f"{name}: a 20 kB header: 431")
+    check(status_of(raw(port, b"POST /metrics HTTP/1.1\r\nHost: x\r\nContent-Length: 100000\r\n\r\n")) == 413,
+          f"{name}: a 100 kB body: 413")
+    # One byte a second: cut off at the request timeout.
+    with socket.create_connection(("127.0.0.1", port)) as s:
+        t0 = time.monotonic()
+        closed = False
+        for b in b"GET /metrics HTTP/1.1\r\nHost: slow\r\n":
+            try:
+                s.sendall(bytes([b]))
+                s.settimeout(1.0)
+                if s.recv(1) == b"":
+                    closed = True
+                    break
+            except socket.timeout:
+                continue
+            except OSError:
+                closed = True
+                break
+        elapsed = time.monotonic() - t0
+    check(closed and elapsed < request_timeout_s + 3, f"{name}: a one-byte-a-second client is cut off ({elapsed:.1f} s)")
+    # A flood: more connections than the cap, all held open.
+    flood = []
+    for _ in range(200):
+        try:
+            flood.append(socket.create_connection(("127.0.0.1", port), timeout=2))
+        except OSError:
+            break
+    status, _ = http_get(f"http://127.0.0.1:{port}/healthz", timeout=5) if name == "console" else (None, None)
+    for s in flood:
+        s.close()
+    time.sleep(0.5)
+    status, text = http_get(f"http://127.0.0.1:{port}/metrics")
+    check(status == 200, f"{name}: /metrics answers after the flood of {len(flood)} connections")
+    refused = metric(text, "als_http_connections_total", {"result": "refused"})
+    bad = metric(text, "als_http_bad_requests_total")
+    timeouts = metric(text, "als_http_timeouts_total")
+    check(refused >= 200 - 64 - 1 and bad >= 3 and timeouts >= 1,
+          f"{name}: refusals counted (refused {refused:.0f}, bad {bad:.0f}, timeouts {timeouts:.0f})")
+
+
+def case_abuse(rig):
+    tport, cport = free_port(), free_port()
+    tracker = rig.tracker(tport, "--set", "http.request_timeout_s=2", "--set", "http.max_connections=64")
+    rig.console(cport, "--request-timeout", "2", "--max-connections", "64")
+    summary = os.path.join(rig.tmp, "abuse.json")
+    sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "40",
+                  "--summary-json", summary)
+    time.sleep(2.0)
+    abuse(tport, "tracker", 2.0)
+    abuse(cport, "console", 2.0)
+    check(http_get(f"http://127.0.0.1:{tport}/healthz")[0] == 200, "the tracker is healthy after it all")
+    check(sim.wait(timeout=90) == 0, "the sim flies its 40 s")
+    s = json.load(open(summary))
+    for a in s["aircraft"]:
+        check(a["late_commands"] == 0 and a["missing_commands"] == 0 and a["coasting_commands"] == 0,
+              f"aircraft {a['aircraft_id']}: every command on time while the endpoints were attacked "
+              f"(late {a['late_commands']}, missing {a['missing_commands']}, coasting {a['coasting_commands']})")
+    rc, log = rig.stop(tracker)
+    check(rc == 0 and " 0 overruns" in log, "the tracker had no overrun and exits 0")
+
+
+def ws_handshake(port):
+    s = socket.create_connection(("127.0.0.1", port), timeout=5)
+    s.sendall(b"GET / HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+              b"Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n"
+              b"Sec-WebSocket-Protocol: foxglove.websocket.v1\r\n\r\n")
+    reply = s.recv(4096)
+    check(reply.startswith(b"HTTP/1.1 101"), "the console upgrades a WebSocket")
+    return s
+
+
+def ws_send_text(s, text):
+    payload = text.encode()
+    mask = os.urandom(4)
+    header = bytes([0x81])
+    n = len(payload)
+    header += bytes([0x80 | n]) if n < 126 else bytes([0x80 | 126]) + n.to_bytes(2, "big")
+    s.sendall(header + mask + bytes(b ^ mask[i % 4] for i, b in enumerate(payload)))
+
+
+def case_console_load(rig):
+    tport, cport = free_port(), free_port()
+    rig.tracker(tport)
+    console = rig.console(cport, "--client-queue", "256")
+    # A client that subscribes to everything and then never reads.
+    stalled = ws_handshake(cport)
+    stalled.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
+    subs = [{"id": k, "channelId": k} for k in range(1, 7)]
+    ws_send_text(stalled, json.dumps({"op": "subscribe", "subscriptions": subs}))
+    summary = os.path.join(rig.tmp, "load.json")
+    n_aircraft, duration = 64, 15
+    sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", str(n_aircraft), "--duration",
+                  str(duration), "--summary-json", summary)
+    time.sleep(3.0)
+    live = node_client(rig, cport, 5)
+    out, err = live.communicate(timeout=120)
+    check(live.returncode == 0, f"a live Foxglove client runs beside the stalled one ({err.strip()[-200:]})")
+    got = json.loads(out)["channels"]["als_radar_sample"]["messages"]
+    check(got >= n_aircraft * 20 * 5 * 0.9,
+          f"the live client receives the radar of {n_aircraft} aircraft at 20 Hz ({got} in 5 s)")
+    check(sim.wait(timeout=120) == 0, "the sim flies its 64 aircraft")
+    s = json.load(open(summary))
+    sent = sum(a["radar_messages_sent"] for a in s["aircraft"])
+    late = sum(a["late_commands"] for a in s["aircraft"])
+    time.sleep(1.0)
+    _, text = http_get(f"http://127.0.0.1:{cport}/metrics")
+    received = metric(text, "als_console_samples_received_total", {"channel": "radar"})
+    dropped = metric(text, "als_console_frames_dropped_total")
+    print(f"sim sent {sent} radar samples, console received {received:.0f}, frames dropped {dropped:.0f}, late {late}")
+    check(received == sent, f"the console takes every radar sample the sim sent ({received:.0f} of {sent})")
+    check(dropped > 0, "the stalled client's frames are dropped, counted")
+    check(http_get(f"http://127.0.0.1:{cport}/healthz")[0] == 200, "the console answers with the stalled client on")
+    stalled.close()
+    rc, log = rig.stop(console)
+    check(rc == 0 and "stopped:" in log, "the console stops on SIGTERM with its counts")
+
+
+def main():
+    build, source, domain, case = sys.argv[1:5]
+    if case == "browser":
+        try:
+            import selenium  # noqa: F401
+        except ImportError:
+            # Debian's python3-selenium lives with Debian's python3, which
+            # another python3 earlier on PATH (pyenv, a venv) does not see.
+            debian = "/usr/bin/python3"
+            check(sys.executable != debian and os.path.exists(debian),
+                  "python3-selenium is installed (quickstart.sh test installs it)")
+            os.execv(debian, [debian, *sys.argv])
+    cases = {"prometheus": case_prometheus, "browser": case_browser, "foxglove": case_foxglove, "plan": case_plan,
+             "abuse": case_abuse, "console-load": case_console_load}
+    with tempfile.TemporaryDirectory(prefix=f"als-operator-{case}-") as tmp:
+        rig = Rig(build, source, domain, tmp)
+        try:
+            cases[case](rig)
+        except SystemExit:
+            for p in rig.procs:
+                print(f"--- {os.path.basename(p.log_path)} ---\n" + rig.log(p)[-2500:])
+            raise
+        finally:
+            rig.close()
+    print(f"PASS {case}")
+
+
+if __name__ == "__main__":
+    main()
