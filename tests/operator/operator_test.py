@@ -380,17 +380,21 @@ def abuse(port, name, request_timeout_s):
             flood.append(socket.create_connection(("127.0.0.1", port), timeout=2))
         except OSError:
             break
-    status, _ = http_get(f"http://127.0.0.1:{port}/healthz", timeout=5) if name == "console" else (None, None)
     for s in flood:
         s.close()
     time.sleep(0.5)
     status, text = http_get(f"http://127.0.0.1:{port}/metrics")
     check(status == 200, f"{name}: /metrics answers after the flood of {len(flood)} connections")
+    accepted = metric(text, "als_http_connections_total", {"result": "accepted"})
     refused = metric(text, "als_http_connections_total", {"result": "refused"})
     bad = metric(text, "als_http_bad_requests_total")
     timeouts = metric(text, "als_http_timeouts_total")
-    check(refused >= 200 - 64 - 1 and bad >= 3 and timeouts >= 1,
-          f"{name}: refusals counted (refused {refused:.0f}, bad {bad:.0f}, timeouts {timeouts:.0f})")
+    # The cap is 64: of the flood held open, the connections beyond it were
+    # closed at once (those still in the kernel's backlog when the flood
+    # ended are accepted afterwards, so the split depends on timing).
+    check(refused >= 1 and accepted + refused >= len(flood) and bad >= 3 and timeouts >= 1,
+          f"{name}: refusals counted (accepted {accepted:.0f}, refused {refused:.0f}, bad {bad:.0f}, "
+          f"timeouts {timeouts:.0f})")
 
 
 def case_abuse(rig):
@@ -462,7 +466,10 @@ def case_console_load(rig):
     received = metric(text, "als_console_samples_received_total", {"channel": "radar"})
     dropped = metric(text, "als_console_frames_dropped_total")
     print(f"sim sent {sent} radar samples, console received {received:.0f}, frames dropped {dropped:.0f}, late {late}")
-    check(received == sent, f"the console takes every radar sample the sim sent ({received:.0f} of {sent})")
+    # The sim ends each track with a writedispose, which carries the key: one more per aircraft.
+    check(received == sent + n_aircraft,
+          f"the console takes every radar sample the sim sent, and each aircraft's retirement "
+          f"({received:.0f} = {sent} + {n_aircraft})")
     check(dropped > 0, "the stalled client's frames are dropped, counted")
     check(http_get(f"http://127.0.0.1:{cport}/healthz")[0] == 200, "the console answers with the stalled client on")
     stalled.close()
