@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   als::runtime::setup_logging("dds_echo");
   for (const auto& w : als::runtime::apply_realtime(rt)) std::fprintf(stderr, "dds_echo: warning: %s\n", w.c_str());
   try {
-    const auto security = als::runtime::SecuritySettings::of(sec.identity, sec.pki_dir, !sec.open);
+    const auto security = als::runtime::SecuritySettings::of(sec.identity, sec.pki_dir, !sec.open, sec.private_key);
     als::dds::Participant participant = als::runtime::open_participant(domain, security, "dds_echo");
     als::dds::Topics topics(participant, true);
     als::dds::Reader<als_wire_RadarSample> reader(participant, topics.radar, als::dds::radar_qos(true));

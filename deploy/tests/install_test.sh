@@ -28,7 +28,12 @@ check_layout() {  # root
   ! grep -q '^\[Install\]' "$sim" || fail "als-sim.service can be enabled at boot"
   grep -q '^LoadCredential=als-private-key:/etc/als/pki/tracker-primary.key$' "$unit" \
     || fail "the tracker unit does not hand its private key over as a credential"
-  for p in als-tracker als-sim als-status als-study als-pki; do
+  local console=$root/lib/systemd/system/als-console.service
+  grep -q '^ExecStart=/usr/bin/als-console --domain 0 --pki-dir /etc/als/pki --identity monitor ' "$console" \
+    || fail "the console unit does not run /usr/bin/als-console as the monitor: $(grep ExecStart "$console")"
+  [ -f "$root/usr/share/als/console/index.html" ] && [ -f "$root/usr/share/als/console/vendor/uplot/LICENSE" ] \
+    || fail "the console's page (and uPlot's licence) is not under /usr/share/als/console"
+  for p in als-tracker als-sim als-status als-study als-pki als-console als-plan; do
     [ -x "$root/usr/bin/$p" ] || fail "/usr/bin/$p missing"
     [ -f "$root/usr/share/man/man1/$p.1" ] || [ -f "$root/usr/share/man/man1/$p.1.gz" ] || fail "man page of $p missing"
     v=$("$root/usr/bin/$p" --version) || fail "$p --version failed"

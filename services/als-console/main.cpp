@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
   als::cli::add_security_options(app, sec, "monitor");
   if (const auto rc = als::cli::parse(app, argc, argv)) return *rc;
   als::runtime::setup_logging("als-console");
-  s.security = als::runtime::SecuritySettings::of(sec.identity, sec.pki_dir, !sec.open);
+  s.security = als::runtime::SecuritySettings::of(sec.identity, sec.pki_dir, !sec.open, sec.private_key);
   s.web_root = web_root ? *web_root : find_web_root();
   try {
     s.http.validate();

@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
   als::runtime::setup_logging("als-plan");  // stderr; stdout carries the result as JSON
 
   try {
-    const auto security = als::runtime::SecuritySettings::of(sec.identity, sec.pki_dir, !sec.open);
+    const auto security = als::runtime::SecuritySettings::of(sec.identity, sec.pki_dir, !sec.open, sec.private_key);
     als::dds::Participant p = als::runtime::open_participant(domain, security, "als-plan");
     als::dds::Topics topics(p, true);
     als::dds::Reader<als_wire_RadarSample> radar(p, topics.radar, als::dds::Qos(als::dds::radar_qos(true)).best_effort());

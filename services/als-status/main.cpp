@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
-    const auto security = als::runtime::SecuritySettings::of(sec.identity, sec.pki_dir, !sec.open);
+    const auto security = als::runtime::SecuritySettings::of(sec.identity, sec.pki_dir, !sec.open, sec.private_key);
     als::dds::Participant participant = als::runtime::open_participant(domain, security, "als-status");
     als::dds::Topic<als_wire_TrackerStatus> topic(participant, als::dds::status_qos());
     als::dds::Reader<als_wire_TrackerStatus> reader(participant, topic, als::dds::status_qos());

@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
   app.add_option("--strength", strength, "ownership strength of the command writer (above any tracker's)");
   if (const auto rc = als::cli::parse(app, argc, argv)) return *rc;
 
-  auto security = als::runtime::SecuritySettings::of(sec.identity, sec.pki_dir, !sec.open);
+  auto security = als::runtime::SecuritySettings::of(sec.identity, sec.pki_dir, !sec.open, sec.private_key);
   const std::map<std::string, std::string als::runtime::SecuritySettings::*> by_name = {
       {"identity_ca", &als::runtime::SecuritySettings::identity_ca},
       {"identity_certificate", &als::runtime::SecuritySettings::identity_certificate},

@@ -27,6 +27,7 @@ inline void add_version(CLI::App& app, const std::string& program) {
 struct SecurityOptions {
   std::string pki_dir{"/etc/als/pki"};
   std::string identity;
+  std::string private_key;  //!< empty: <pki_dir>/<identity>.key
   bool open{false};
 };
 inline void add_security_options(CLI::App& app, SecurityOptions& o, const std::string& default_identity) {
@@ -34,6 +35,8 @@ inline void add_security_options(CLI::App& app, SecurityOptions& o, const std::s
   app.add_option("--pki-dir", o.pki_dir, "the folder als-pki made (CAs, governance, identities)")
       ->capture_default_str();
   app.add_option("--identity", o.identity, "this program's identity in --pki-dir")->capture_default_str();
+  app.add_option("--private-key", o.private_key,
+                 "the identity's key, when not in --pki-dir (a systemd credential: ${CREDENTIALS_DIRECTORY}/...)");
   app.add_flag("--open", o.open, "run without DDS Security (unauthenticated, plaintext; warned)");
 }
 

@@ -53,11 +53,12 @@ struct SecuritySettings {
     s.identity = std::move(identity);
     return s;
   }
-  //! As a command line gives it (--identity, --pki-dir, --open).
-  static SecuritySettings of(std::string identity, std::string pki_dir, bool enabled) {
+  //! As a command line gives it (--identity, --pki-dir, --open, --private-key).
+  static SecuritySettings of(std::string identity, std::string pki_dir, bool enabled, std::string private_key = {}) {
     SecuritySettings s = of(std::move(identity));
     s.pki_dir = std::move(pki_dir);
     s.enabled = enabled;
+    s.private_key = std::move(private_key);
     return s;
   }
   //! The files to secure the participant with; nullopt when open.
