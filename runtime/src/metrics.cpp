@@ -37,7 +37,7 @@ BucketHistogram::Snapshot BucketHistogram::snapshot() const {
     s.cumulative.push_back(running);
   }
   s.count = running;
-  s.sum_s = to_s(static_cast<std::int64_t>(sum_ns_.load(std::memory_order_relaxed)));
+  s.sum_s = static_cast<double>(sum_ns_.load(std::memory_order_relaxed)) / 1e9;  // divided: 100 ns reads 1e-07
   return s;
 }
 
