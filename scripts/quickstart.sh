@@ -34,7 +34,13 @@ case "$1" in
       gnuplot-nox                  # the reproduction's figures
       clang libclang-rt-14-dev     # libFuzzer and the sanitizer runtimes
       tcpdump                      # the security tests capture the secured loop
+      prometheus                   # the operator tests: a real Prometheus scrapes the tracker
+      chromium chromium-driver python3-selenium  # ... and a real browser opens the console
     ) ;;
+esac
+# The operator tests install the Foxglove reference client with npm.
+case "$1" in
+  test|soak) command -v npm >/dev/null || packages+=(nodejs npm) ;;
 esac
 
 missing=()

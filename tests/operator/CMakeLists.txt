@@ -12,3 +12,5 @@ foreach(case prometheus browser foxglove plan abuse console-load)
     RUN_SERIAL TRUE LABELS operator FIXTURES_REQUIRED pki)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
+# The console's and the tracker's endpoint threads under TSan too.
+set_tests_properties(operator_foxglove PROPERTIES LABELS "operator;threads")
