@@ -1,0 +1,180 @@
+#!/usr/bin/env python3
+"""The price of the operator's seat, measured: the loop's round trip with
+/metrics scraped every second and the console open, against without, in one
+run.
+
+ROUNDS rounds, each two DURATION_S segments of the real-time loop (als-sim
+--mode realtime, 2 aircraft, secured, 20 Hz) against a fresh als-tracker:
+  off: no HTTP endpoint, no console;
+  on:  the tracker and the sim serve /metrics, scraped every second; als-console
+       runs with one WebSocket client subscribed to every channel, reading all.
+Segments alternate (off, on, off, on, ...) so drift of the machine falls on
+both. Reports each segment's round-trip p50/p99 (the sim's own clock) and the
+medians; the spread of the off segments' p50 is the run-to-run spread the
+on-off difference is judged against.
+
+usage: bench/operator_price.py [BUILD] [DURATION_S] [ROUNDS]   (defaults: build/release 30 3)
+"""
+import json
+import os
+import signal
+import socket
+import statistics
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import urllib.request
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def wait_listening(port, timeout_s=30):
+    end = time.monotonic() + timeout_s
+    while time.monotonic() < end:
+        try:
+            with socket.create_connection(("127.0.0.1", port), timeout=0.2):
+                return
+        except OSError:
+            time.sleep(0.05)
+    raise RuntimeError(f"nothing listens on port {port}")
+
+
+class Reader(threading.Thread):
+    """A WebSocket client of the console: subscribes to every channel and reads everything."""
+
+    def __init__(self, port):
+        super().__init__(daemon=True)
+        self.port, self.bytes, self.stop = port, 0, False
+
+    def run(self):
+        s = socket.create_connection(("127.0.0.1", self.port))
+        s.sendall(b"GET / HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+                  b"Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n"
+                  b"Sec-WebSocket-Protocol: foxglove.websocket.v1\r\n\r\n")
+        payload = json.dumps({"op": "subscribe", "subscriptions": [{"id": k, "channelId": k} for k in range(1, 7)]})
+        data = payload.encode()
+        mask = os.urandom(4)
+        s.sendall(bytes([0x81, 0x80 | 126]) + len(data).to_bytes(2, "big") + mask +
+                  bytes(b ^ mask[i % 4] for i, b in enumerate(data)))
+        s.settimeout(0.5)
+        while not self.stop:
+            try:
+                chunk = s.recv(1 << 16)
+            except socket.timeout:
+                continue
+            if not chunk:
+                break
+            self.bytes += len(chunk)
+        s.close()
+
+
+class Scraper(threading.Thread):
+    def __init__(self, urls):
+        super().__init__(daemon=True)
+        self.urls, self.scrapes, self.stop = urls, 0, False
+
+    def run(self):
+        while not self.stop:
+            for u in self.urls:
+                with urllib.request.urlopen(u, timeout=2) as r:
+                    r.read()
+                self.scrapes += 1
+            time.sleep(1.0)
+
+
+def segment(build, domain, duration, on, tmp):
+    pki = ["--set", f"security.pki_dir={build}/pki"]
+    dds = ["--set", f"dds.domain_id={domain}", *pki]
+    tport, sport, cport = free_port(), free_port(), free_port()
+    http_t = ["--set", "http.enabled=true", "--set", f"http.port={tport}"] if on else []
+    http_s = ["--set", "http.enabled=true", "--set", f"http.port={sport}"] if on else []
+    procs = []
+    tracker = subprocess.Popen([f"{build}/services/als-tracker/als-tracker", *dds, *http_t,
+                                "--set", "timing.coast_margin_s=0.045"],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    procs.append(tracker)
+    helpers = []
+    try:
+        if on:
+            console = subprocess.Popen([f"{build}/services/als-console/als-console", "--domain", str(domain),
+                                        "--pki-dir", f"{build}/pki", "--port", str(cport)],
+                                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            procs.append(console)
+            wait_listening(cport)
+            wait_listening(tport)
+            reader = Reader(cport)
+            reader.start()
+            helpers.append(reader)
+        time.sleep(1.0)
+        summary = os.path.join(tmp, f"seg-{domain}.json")
+        sim = subprocess.Popen([f"{build}/sim/als-sim", *dds, *http_s, "--mode", "realtime", "--scenario", "glide",
+                                "--aircraft", "2", "--duration", str(duration), "--summary-json", summary],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        if on:
+            wait_listening(sport)
+            scraper = Scraper([f"http://127.0.0.1:{tport}/metrics", f"http://127.0.0.1:{sport}/metrics"])
+            scraper.start()
+            helpers.append(scraper)
+        if sim.wait() != 0:
+            raise RuntimeError("als-sim failed")
+        s = json.load(open(summary))
+        rtt = [a["round_trip"] for a in s["aircraft"]]
+        result = {"p50_us": statistics.median(r["p50_ns"] for r in rtt) / 1e3,
+                  "p99_us": max(r["p99_ns"] for r in rtt) / 1e3,
+                  "late": sum(a["late_commands"] for a in s["aircraft"]),
+                  "missing": sum(a["missing_commands"] for a in s["aircraft"])}
+        if on:
+            result["scrapes"] = helpers[1].scrapes
+            result["console_bytes"] = helpers[0].bytes
+        return result
+    finally:
+        for h in helpers:
+            h.stop = True
+        for p in procs:
+            p.send_signal(signal.SIGTERM)
+            p.wait(timeout=20)
+
+
+def main():
+    build = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build/release"))
+    duration = float(sys.argv[2]) if len(sys.argv) > 2 else 30.0
+    rounds = int(sys.argv[3]) if len(sys.argv) > 3 else 3
+    os.environ.setdefault("CYCLONEDDS_URI", f"file://{ROOT}/deploy/dds/cyclonedds-loopback.xml")
+    subprocess.run([f"{build}/bin/als-pki", "ensure", f"{build}/pki"], check=True, stdout=subprocess.DEVNULL)
+    results = {"off": [], "on": []}
+    with tempfile.TemporaryDirectory(prefix="als-operator-price-") as tmp:
+        domain = 60
+        for k in range(rounds):
+            for mode in ("off", "on"):
+                r = segment(build, domain, duration, mode == "on", tmp)
+                domain += 1
+                results[mode].append(r)
+                extra = f", {r['scrapes']} scrapes, console sent {r['console_bytes'] / 1e6:.1f} MB" if mode == "on" else ""
+                print(f"round {k + 1} {mode:3}: round trip p50 {r['p50_us']:.1f} us, p99 {r['p99_us']:.1f} us, "
+                      f"late {r['late']}, missing {r['missing']}{extra}", flush=True)
+    off50 = [r["p50_us"] for r in results["off"]]
+    on50 = [r["p50_us"] for r in results["on"]]
+    off99 = [r["p99_us"] for r in results["off"]]
+    on99 = [r["p99_us"] for r in results["on"]]
+    print("\n| | round trip p50 (median of segments) | p99 (median) | p50 spread over segments |")
+    print("|---|---|---|---|")
+    print(f"| off | {statistics.median(off50):.1f} µs | {statistics.median(off99):.1f} µs | "
+          f"{min(off50):.1f}–{max(off50):.1f} µs |")
+    print(f"| on (scraped 1 Hz, console open) | {statistics.median(on50):.1f} µs | {statistics.median(on99):.1f} µs | "
+          f"{min(on50):.1f}–{max(on50):.1f} µs |")
+    diff = statistics.median(on50) - statistics.median(off50)
+    spread = max(off50) - min(off50)
+    print(f"\nmedian p50 on − off: {diff:+.1f} µs; off segments' p50 spread: {spread:.1f} µs "
+          f"({'within' if abs(diff) <= spread else 'beyond'} the run-to-run spread)")
+
+
+if __name__ == "__main__":
+    main()
