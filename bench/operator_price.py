@@ -14,6 +14,7 @@ medians; the spread of the off segments' p50 is the run-to-run spread the
 on-off difference is judged against.
 
 usage: bench/operator_price.py [BUILD] [DURATION_S] [ROUNDS]   (defaults: build/release 30 3)
+       ALS_PRICE_MODES=off,scrape,console,on to measure the parts apart (default off,on)
 """
 import json
 import os
@@ -90,12 +91,15 @@ class Scraper(threading.Thread):
             time.sleep(1.0)
 
 
-def segment(build, domain, duration, on, tmp):
+def segment(build, domain, duration, mode, tmp):
+    """mode: off, on (both), scrape (metrics only), console (console only)."""
+    scrape, watch = mode in ("on", "scrape"), mode in ("on", "console")
+    on = scrape or watch
     pki = ["--set", f"security.pki_dir={build}/pki"]
     dds = ["--set", f"dds.domain_id={domain}", *pki]
     tport, sport, cport = free_port(), free_port(), free_port()
-    http_t = ["--set", "http.enabled=true", "--set", f"http.port={tport}"] if on else []
-    http_s = ["--set", "http.enabled=true", "--set", f"http.port={sport}"] if on else []
+    http_t = ["--set", "http.enabled=true", "--set", f"http.port={tport}"] if scrape else []
+    http_s = ["--set", "http.enabled=true", "--set", f"http.port={sport}"] if scrape else []
     procs = []
     tracker = subprocess.Popen([f"{build}/services/als-tracker/als-tracker", *dds, *http_t,
                                 "--set", "timing.coast_margin_s=0.045"],
@@ -103,13 +107,12 @@ def segment(build, domain, duration, on, tmp):
     procs.append(tracker)
     helpers = []
     try:
-        if on:
+        if watch:
             console = subprocess.Popen([f"{build}/services/als-console/als-console", "--domain", str(domain),
                                         "--pki-dir", f"{build}/pki", "--port", str(cport)],
                                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
             procs.append(console)
             wait_listening(cport)
-            wait_listening(tport)
             reader = Reader(cport)
             reader.start()
             helpers.append(reader)
@@ -118,7 +121,8 @@ def segment(build, domain, duration, on, tmp):
         sim = subprocess.Popen([f"{build}/sim/als-sim", *dds, *http_s, "--mode", "realtime", "--scenario", "glide",
                                 "--aircraft", "2", "--duration", str(duration), "--summary-json", summary],
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        if on:
+        if scrape:
+            wait_listening(tport)
             wait_listening(sport)
             scraper = Scraper([f"http://127.0.0.1:{tport}/metrics", f"http://127.0.0.1:{sport}/metrics"])
             scraper.start()
@@ -131,9 +135,11 @@ def segment(build, domain, duration, on, tmp):
                   "p99_us": max(r["p99_ns"] for r in rtt) / 1e3,
                   "late": sum(a["late_commands"] for a in s["aircraft"]),
                   "missing": sum(a["missing_commands"] for a in s["aircraft"])}
-        if on:
-            result["scrapes"] = helpers[1].scrapes
-            result["console_bytes"] = helpers[0].bytes
+        for h in helpers:
+            if isinstance(h, Scraper):
+                result["scrapes"] = h.scrapes
+            else:
+                result["console_bytes"] = h.bytes
         return result
     finally:
         for h in helpers:
@@ -149,31 +155,35 @@ def main():
     rounds = int(sys.argv[3]) if len(sys.argv) > 3 else 3
     os.environ.setdefault("CYCLONEDDS_URI", f"file://{ROOT}/deploy/dds/cyclonedds-loopback.xml")
     subprocess.run([f"{build}/bin/als-pki", "ensure", f"{build}/pki"], check=True, stdout=subprocess.DEVNULL)
-    results = {"off": [], "on": []}
+    modes = os.environ.get("ALS_PRICE_MODES", "off,on").split(",")
+    results = {m: [] for m in modes}
     with tempfile.TemporaryDirectory(prefix="als-operator-price-") as tmp:
         domain = 60
         for k in range(rounds):
-            for mode in ("off", "on"):
-                r = segment(build, domain, duration, mode == "on", tmp)
+            for mode in modes:
+                r = segment(build, domain, duration, mode, tmp)
                 domain += 1
                 results[mode].append(r)
-                extra = f", {r['scrapes']} scrapes, console sent {r['console_bytes'] / 1e6:.1f} MB" if mode == "on" else ""
+                extra = (f", {r['scrapes']} scrapes" if "scrapes" in r else "") + \
+                        (f", console sent {r['console_bytes'] / 1e6:.1f} MB" if "console_bytes" in r else "")
                 print(f"round {k + 1} {mode:3}: round trip p50 {r['p50_us']:.1f} us, p99 {r['p99_us']:.1f} us, "
                       f"late {r['late']}, missing {r['missing']}{extra}", flush=True)
-    off50 = [r["p50_us"] for r in results["off"]]
-    on50 = [r["p50_us"] for r in results["on"]]
-    off99 = [r["p99_us"] for r in results["off"]]
-    on99 = [r["p99_us"] for r in results["on"]]
+    names = {"off": "off", "on": "on (scraped 1 Hz, console open)", "scrape": "scraped 1 Hz", "console": "console open"}
     print("\n| | round trip p50 (median of segments) | p99 (median) | p50 spread over segments |")
     print("|---|---|---|---|")
-    print(f"| off | {statistics.median(off50):.1f} µs | {statistics.median(off99):.1f} µs | "
-          f"{min(off50):.1f}–{max(off50):.1f} µs |")
-    print(f"| on (scraped 1 Hz, console open) | {statistics.median(on50):.1f} µs | {statistics.median(on99):.1f} µs | "
-          f"{min(on50):.1f}–{max(on50):.1f} µs |")
-    diff = statistics.median(on50) - statistics.median(off50)
-    spread = max(off50) - min(off50)
-    print(f"\nmedian p50 on − off: {diff:+.1f} µs; off segments' p50 spread: {spread:.1f} µs "
-          f"({'within' if abs(diff) <= spread else 'beyond'} the run-to-run spread)")
+    p50 = {m: [r["p50_us"] for r in results[m]] for m in modes}
+    for m in modes:
+        p99 = [r["p99_us"] for r in results[m]]
+        print(f"| {names[m]} | {statistics.median(p50[m]):.1f} µs | {statistics.median(p99):.1f} µs | "
+              f"{min(p50[m]):.1f}–{max(p50[m]):.1f} µs |")
+    if "off" in modes:
+        spread = max(p50["off"]) - min(p50["off"])
+        for m in modes:
+            if m == "off":
+                continue
+            diff = statistics.median(p50[m]) - statistics.median(p50["off"])
+            print(f"median p50 {m} − off: {diff:+.1f} µs; off segments' p50 spread: {spread:.1f} µs "
+                  f"({'within' if abs(diff) <= spread else 'beyond'} the run-to-run spread)")
 
 
 if __name__ == "__main__":

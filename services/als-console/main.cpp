@@ -5,7 +5,11 @@
 //   export CYCLONEDDS_URI=file://$PWD/deploy/dds/cyclonedds-loopback.xml
 //   als-console --domain 17 --pki-dir build/app/pki      # then open http://127.0.0.1:8470/
 
+#include <sched.h>
+
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -55,6 +59,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.01, 86400.0));
   app.add_option("--tracker-silent", s.tracker_silent_s, "no tracker status this long raises an alarm [s]")
       ->check(CLI::Range(0.1, 3600.0));
+  std::string scheduling = "idle";
+  app.add_option("--scheduling", scheduling,
+                 "idle (default: runs only on CPU time the loop leaves), batch or other (the kernel's default)")
+      ->check(CLI::IsMember({"idle", "batch", "other"}));
   app.add_option("--web-root", web_root, "the page's files (default: installed share/als/console)")
       ->check(CLI::ExistingDirectory);
   als::cli::SecurityOptions sec;
@@ -63,6 +71,14 @@ int main(int argc, char** argv) {
   als::runtime::setup_logging("als-console");
   s.security = als::runtime::SecuritySettings::of(sec.identity, sec.pki_dir, !sec.open, sec.private_key);
   s.web_root = web_root ? *web_root : find_web_root();
+  // A monitor must not take CPU from the loop it watches: before any thread
+  // exists (Cyclone's included, which inherit it), the whole console goes
+  // to SCHED_IDLE. On a saturated machine the view lags (and counts its
+  // drops); the loop does not.
+  const int policy = scheduling == "idle" ? SCHED_IDLE : scheduling == "batch" ? SCHED_BATCH : SCHED_OTHER;
+  sched_param param{};
+  if (sched_setscheduler(0, policy, &param) != 0)
+    spdlog::warn("scheduling {}: {} (the console runs with the default policy)", scheduling, std::strerror(errno));
   try {
     s.http.validate();
     als::console::Console console(s);

@@ -47,6 +47,7 @@ void Simulator::run_lockstep(std::uint64_t samples) {
         a.cmd_rad = a.commands.answer().pitch_cmd_rad;
         a.commands.fly(a.commands.answer().seq);
       }
+    publish_truth();
     finish_samples();
     samples_run_ = n + 1;
     if (process_faults_.pause_after && *process_faults_.pause_after == n)

@@ -19,11 +19,19 @@ void Simulator::run_realtime(std::uint64_t samples) {
   std::int64_t next_progress = t0 + to_ns(1.0);
   for (std::uint64_t n = 0; n < samples && !stop_; ++n) {
     const std::int64_t deadline = t0 + static_cast<std::int64_t>(n) * period;
-    // Until sample n is due: commands for sample n − 1 act as they arrive.
+    // Until sample n is due: commands for sample n − 1 act as they arrive;
+    // half-way, the truth of sample n − 1 goes out.
+    bool truth_due = n > 0;
+    const std::int64_t truth_at = deadline - period / 2;
     for (;;) {
       take_commands();
-      const std::int64_t now = runtime::monotonic_ns();
-      std::int64_t next_due = INT64_MAX;
+      std::int64_t now = runtime::monotonic_ns();
+      if (truth_due && now >= truth_at) {
+        publish_truth();
+        truth_due = false;
+        now = runtime::monotonic_ns();
+      }
+      std::int64_t next_due = truth_due ? truth_at : INT64_MAX;
       for (auto& a : aircraft_) next_due = std::min(next_due, send_due(a, n, now));
       if (now >= deadline - guard || stop_) break;
       session_.wait(std::min(deadline - guard, next_due) - now);
@@ -56,6 +64,7 @@ void Simulator::run_realtime(std::uint64_t samples) {
       if (now >= end) break;
       session_.wait(end - now);
     }
+    publish_truth();
     finish_samples();
     samples_run_ = samples;
   }

@@ -100,18 +100,22 @@ void Simulator::publish_samples(std::uint64_t n) {
     }
     // Samples held back from earlier slots go out after this slot's own.
     if (c_.mode == Mode::kLockstep) send_due(a, n, 0);
-    if (c_.sim.publish_truth) {
-      als_wire_AircraftTruth t{};
-      t.aircraft_id = a.id;
-      t.seq = n;
-      t.time_s = a.m.t_s;
-      t.altitude_m = a.m.altitude_m;
-      t.range_m = s.range_m;
-      t.pitch_cmd_rad = a.cmd_rad;
-      t.round_trip_ns = a.commands.rtt_ns.empty() ? -1 : a.commands.rtt_ns.back();
-      session_.send_truth(t);
-    }
     a.world.begin_interval();
+  }
+}
+
+void Simulator::publish_truth() {
+  if (!c_.sim.publish_truth) return;
+  for (const auto& a : aircraft_) {
+    als_wire_AircraftTruth t{};
+    t.aircraft_id = a.id;
+    t.seq = a.m.n;
+    t.time_s = a.m.t_s;
+    t.altitude_m = a.m.altitude_m;
+    t.range_m = range_m(a, a.m.t_s);
+    t.pitch_cmd_rad = a.cmd_rad;
+    t.round_trip_ns = a.commands.rtt_ns.empty() ? -1 : a.commands.rtt_ns.back();
+    session_.send_truth(t);
   }
 }
 

@@ -80,6 +80,10 @@ class Simulator {
   //! publish, start the interval.
   void publish_samples(std::uint64_t n);
   void send(Aircraft& a, const als_wire_RadarSample& s, dds_time_t stamp);
+  //! The true state at the sample in flight, for a console: off the round
+  //! trip's path (real time: half a period after the sample; lockstep: after
+  //! its command), so a watching console never delays a command.
+  void publish_truth();
   //! Held-back samples due now; the next due time [ns] (INT64_MAX: none).
   std::int64_t send_due(Aircraft& a, std::uint64_t slot, std::int64_t now_ns);
   //! Takes every pending command; in real time the newest acts at its
