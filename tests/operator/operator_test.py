@@ -9,7 +9,7 @@ cases:
   browser       headless Chromium (selenium) shows each aircraft, its state and a
                 rising point count; silencing the radar raises the lost alarm
   foxglove      @foxglove/ws-protocol's client (npm) gets every channel, each with
-                a JSON schema, and messages on each data channel
+                a JSON schema, and messages on each (the radar silenced mid-way: an alarm)
   plan          als-plan changes aircraft 1's reference mid-flight; the tracker
                 applies it and the sim's aircraft follows
   abuse         malformed HTTP, oversized headers, a one-byte-a-second client and a
@@ -279,7 +279,11 @@ def case_foxglove(rig):
     rig.console(cport)
     sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "600")
     time.sleep(2.0)
-    client = node_client(rig, cport, 4)
+    client = node_client(rig, cport, 8)
+    # Mid-way the radar falls silent (the sim killed): the alarm channel speaks too.
+    time.sleep(4.0)
+    sim.kill()
+    sim.wait()
     out, err = client.communicate(timeout=120)
     check(client.returncode == 0, f"the Foxglove client runs ({err.strip()[-300:]})")
     d = json.loads(out)
@@ -291,13 +295,14 @@ def case_foxglove(rig):
     for t, c in d["channels"].items():
         check(c["encoding"] == "json" and c["schemaEncoding"] == "jsonschema" and c["schemaValid"],
               f"{t}: JSON encoding with a JSON schema")
-    for t in want[:5]:
+    for t in want:
         check(d["channels"][t]["messages"] > 0, f"{t}: messages received ({d['channels'][t]['messages']})")
+    check(d["channels"]["als_console_alarm"]["first"]["kind"] in ("coasting", "lost"),
+          f"the alarm says the track coasts ({d['channels']['als_console_alarm']['first']})")
     radar = d["channels"]["als_radar_sample"]
     check(radar["messages"] >= 2 * 20 * 3, f"the radar channel streams at 20 Hz per aircraft ({radar['messages']} in 4 s)")
     check(set(radar["first"]) >= {"aircraft_id", "seq", "altitude_m", "range_m"}, "a radar message has its fields")
     check(not d["errors"], f"no protocol errors ({d['errors']})")
-    sim.kill()
 
 
 def case_plan(rig):
