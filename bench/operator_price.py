@@ -53,13 +53,29 @@ class Reader(threading.Thread):
 
     def __init__(self, port):
         super().__init__(daemon=True)
-        self.port, self.bytes, self.stop = port, 0, False
+        self.port, self.bytes, self.stop, self.error = port, 0, False, None
 
     def run(self):
+        try:
+            self.read()
+        except OSError as e:
+            self.error = str(e)
+
+    def read(self):
         s = socket.create_connection(("127.0.0.1", self.port))
         s.sendall(b"GET / HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
                   b"Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n"
                   b"Sec-WebSocket-Protocol: foxglove.websocket.v1\r\n\r\n")
+        # RFC 6455 4.1: no frame before the server's handshake response.
+        reply = b""
+        while b"\r\n\r\n" not in reply:
+            chunk = s.recv(4096)
+            if not chunk:
+                raise OSError("the console closed the connection during the handshake")
+            reply += chunk
+        if not reply.startswith(b"HTTP/1.1 101"):
+            raise OSError(f"the console refused the WebSocket: {reply[:40]!r}")
+        self.bytes += len(reply)
         payload = json.dumps({"op": "subscribe", "subscriptions": [{"id": k, "channelId": k} for k in range(1, 7)]})
         data = payload.encode()
         mask = os.urandom(4)
@@ -110,7 +126,7 @@ def segment(build, domain, duration, mode, tmp):
         if watch:
             console = subprocess.Popen([f"{build}/services/als-console/als-console", "--domain", str(domain),
                                         "--pki-dir", f"{build}/pki", "--port", str(cport)],
-                                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                                       stdout=subprocess.DEVNULL, stderr=open(os.path.join(tmp, f"console-{domain}.log"), "w"))
             procs.append(console)
             wait_listening(cport)
             reader = Reader(cport)
@@ -140,6 +156,8 @@ def segment(build, domain, duration, mode, tmp):
                 result["scrapes"] = h.scrapes
             else:
                 result["console_bytes"] = h.bytes
+                if h.error:
+                    result["console_error"] = h.error
         return result
     finally:
         for h in helpers:
