@@ -30,11 +30,12 @@ int main(int argc, char** argv) {
   std::optional<std::string> config_path, mode, scenario, csv_path, summary_path;
   std::vector<std::string> overrides;
   std::optional<double> duration;
-  std::optional<std::uint64_t> seed, aircraft;
+  std::optional<std::uint64_t> seed, aircraft, domain;
   bool noise_filter = false, print_config = false;
   als::sim::ProcessFaults faults;
   app.add_option("--config", config_path, "TOML configuration file")->check(CLI::ExistingFile);
   app.add_option("--set", overrides, "override one parameter: section.key=value (repeatable)")->allow_extra_args(false);
+  app.add_option("--domain", domain, "DDS domain id (the same as --set dds.domain_id=N)")->check(CLI::Range(0, 230));
   app.add_option("--mode", mode, "lockstep (default) or realtime");
   app.add_option("--scenario", scenario, "step, turbulence, sine, ramp or glide (default: step)");
   app.add_option("--duration", duration, "simulated time [s] (default: scenario.duration_s)");
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
 
   als::runtime::setup_logging("als-sim");
   std::vector<std::string> all = overrides;
+  if (domain) all.push_back("dds.domain_id=" + std::to_string(*domain));
   if (mode) all.push_back("sim.mode=" + *mode);
   if (scenario) all.push_back("sim.scenario=" + *scenario);
   if (duration) all.push_back("scenario.duration_s=" + std::to_string(*duration));

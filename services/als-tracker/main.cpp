@@ -10,6 +10,8 @@
 
 #include <csignal>
 #include <cstdio>
+#include <optional>
+#include <string>
 #include <iostream>
 
 #include "als/cli/cli.hpp"
@@ -24,8 +26,11 @@ int main(int argc, char** argv) {
   app.add_option("--config", options.config_path, "TOML configuration file")->check(CLI::ExistingFile);
   app.add_option("--set", options.overrides, "override one parameter: section.key=value (repeatable)")
       ->allow_extra_args(false);
+  std::optional<std::uint64_t> domain;
+  app.add_option("--domain", domain, "DDS domain id (the same as --set dds.domain_id=N)")->check(CLI::Range(0, 230));
   app.add_flag("--print-config", print_config, "print the effective configuration as TOML and exit");
   if (const auto rc = als::cli::parse(app, argc, argv)) return *rc;
+  if (domain) options.overrides.push_back("dds.domain_id=" + std::to_string(*domain));  // kept on reload
 
   // A reload asked for while the daemon starts (the secured participant
   // takes a while) is ignored, not fatal: SIGHUP's default action ends the
