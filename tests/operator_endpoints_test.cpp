@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -196,6 +197,9 @@ TEST_F(HttpServerTest, CutsOffARequestThatNeverEnds) {
   s.request_timeout_s = 0.2;
   start(s);
   EXPECT_EQ(exchange("GET / HTTP/1.1\r\nHost: x\r\n"), "");  // no blank line: closed at the timeout
+  // The socket closes on the timer; the count follows on the server's thread.
+  for (int i = 0; i < 200 && server_->counters().timeouts.load() == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_EQ(server_->counters().timeouts.load(), 1U);
 }
 
