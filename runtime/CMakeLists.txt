@@ -8,7 +8,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 add_library(als_runtime src/clock.cpp src/realtime.cpp src/dds_settings.cpp src/wire_plan.cpp src/latency.cpp
-  src/logging.cpp src/metrics.cpp src/http_server.cpp src/wire_json.cpp)
+  src/logging.cpp src/metrics.cpp src/http_server.cpp src/wire_json.cpp src/plan_request.cpp)
 add_library(als::runtime ALIAS als_runtime)
 target_include_directories(als_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(als_runtime PUBLIC als::core als::config als::dds spdlog::spdlog PkgConfig::SYSTEMD

@@ -23,26 +23,12 @@
 #include <spdlog/spdlog.h>
 
 #include "als/cli/cli.hpp"
-#include "als/loop/reference.hpp"
 #include "als/runtime/clock.hpp"
 #include "als/runtime/dds_settings.hpp"
 #include "als/runtime/logging.hpp"
 #include "als/runtime/wire_json.hpp"
-#include "als/runtime/wire_plan.hpp"
+#include "als/runtime/plan_request.hpp"
 #include "als_dds/topics.hpp"
-
-namespace {
-
-// What the wire says of the aircraft now.
-struct Seen {
-  std::optional<std::uint64_t> radar_seq;     //!< the latest radar sample's seq
-  std::optional<double> reference_m;          //!< the latest command's reference
-  std::optional<als_wire_ApproachPlan> plan;  //!< the plan on the topic
-  std::uint64_t status_revision{0};           //!< the tracker's plan revision in force
-  bool status_seen{false};
-};
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"als-plan: publish or change an aircraft's approach plan and wait for the tracker to apply it",
@@ -52,33 +38,36 @@ int main(int argc, char** argv) {
   std::uint64_t domain = 0;
   std::uint32_t aircraft = 0;
   double timeout_s = 10.0;
-  std::optional<double> from_m, to_m;
   std::optional<bool> lockstep;
   std::optional<std::uint64_t> revision;
-  double altitude_m = std::nan(""), height_m = 0.0, rate_m_s = 0.0, angle_deg = 3.0, speed_m_s = 57.0, start_s = 0.0;
+  als::runtime::PlanRequest q;
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 230));
   app.add_option("--aircraft", aircraft, "the aircraft id")->required();
   app.add_option("--timeout", timeout_s, "give up after this long without the tracker applying it [s]")
       ->check(CLI::Range(0.1, 3600.0));
-  app.add_option("--from", from_m, "r(0) [m] (default: the aircraft's current reference)");
-  app.add_option("--start", start_s, "plan time at which the manoeuvre starts [s] (default 0: now)")
+  app.add_option("--from", q.from_m, "r(0) [m] (default: the aircraft's current reference)");
+  app.add_option("--start", q.start_s, "plan time at which the manoeuvre starts [s] (default 0: now)")
       ->check(CLI::Range(0.0, 3600.0));
   app.add_option("--revision", revision, "the plan's revision (default: one above the highest seen)");
   app.add_option("--lockstep", lockstep, "true: ticks by samples only (default: as the plan in force)");
   als::cli::SecurityOptions sec;
   als::cli::add_security_options(app, sec, "operator");
   auto* hold = app.add_subcommand("hold", "r = altitude");
-  hold->add_option("--altitude", altitude_m, "[m] (default: the current reference)");
+  hold->add_option("--altitude", q.altitude_m, "[m] (default: the current reference)");
   auto* step = app.add_subcommand("step", "r = from + height, from --start");
-  step->add_option("--height", height_m, "[m]")->required();
+  step->add_option("--height", q.height_m, "[m]")->required();
   auto* ramp = app.add_subcommand("ramp", "r = from + rate (t − start), stopped at --to");
-  ramp->add_option("--rate", rate_m_s, "[m/s] (negative: descent)")->required();
-  ramp->add_option("--to", to_m, "[m] where the ramp stops (default: it does not)");
+  ramp->add_option("--rate", q.rate_m_s, "[m/s] (negative: descent)")->required();
+  ramp->add_option("--to", q.to_m, "[m] where the ramp stops (default: it does not)");
   auto* glide = app.add_subcommand("glide", "a glide slope: a ramp at −speed·tan(angle), down to --to");
-  glide->add_option("--angle", angle_deg, "glide slope [deg] (default 3)")->check(CLI::Range(0.1, 30.0));
-  glide->add_option("--speed", speed_m_s, "ground speed [m/s] (default 57)")->check(CLI::Range(1.0, 500.0));
-  glide->add_option("--to", to_m, "[m] where the descent stops (default 15)");
+  glide->add_option("--angle", q.angle_deg, "glide slope [deg] (default 3)")->check(CLI::Range(0.1, 30.0));
+  glide->add_option("--speed", q.speed_m_s, "ground speed [m/s] (default 57)")->check(CLI::Range(1.0, 500.0));
+  glide->add_option("--to", q.to_m, "[m] where the descent stops (default 15)");
   if (const auto rc = als::cli::parse(app, argc, argv)) return *rc;
+  q.kind = hold->parsed()   ? als::runtime::PlanRequest::Kind::kHold
+           : step->parsed() ? als::runtime::PlanRequest::Kind::kStep
+           : ramp->parsed() ? als::runtime::PlanRequest::Kind::kRamp
+                            : als::runtime::PlanRequest::Kind::kGlide;
   als::runtime::setup_logging("als-plan");  // stderr; stdout carries the result as JSON
 
   try {
@@ -91,7 +80,8 @@ int main(int argc, char** argv) {
     als::dds::Reader<als_wire_TrackerStatus> status(p, topics.status, als::dds::status_qos());
     als::dds::Writer<als_wire_ApproachPlan> writer(p, topics.plan, als::dds::Qos(als::dds::plan_qos()).no_autodispose());
 
-    Seen seen;
+    als::runtime::PlanContext seen;
+    bool status_seen = false;
     const auto look = [&] {
       radar.take_loaned([&](const als_wire_RadarSample& s, const dds_sample_info_t& i) {
         if (i.valid_data && s.aircraft_id == aircraft) seen.radar_seq = std::max(seen.radar_seq.value_or(0), s.seq);
@@ -105,7 +95,7 @@ int main(int argc, char** argv) {
       });
       status.take_loaned([&](const als_wire_TrackerStatus& s, const dds_sample_info_t& i) {
         if (!i.valid_data) return;
-        seen.status_seen = true;
+        status_seen = true;
         for (std::uint32_t k = 0; k < s.aircraft._length; ++k)
           if (s.aircraft._buffer[k].aircraft_id == aircraft) seen.status_revision = s.aircraft._buffer[k].plan_revision;
       });
@@ -114,38 +104,13 @@ int main(int argc, char** argv) {
     // comes once a period, so wait for one too).
     const std::int64_t t0 = als::runtime::monotonic_ns();
     const std::int64_t look_until = t0 + als::to_ns(std::min(timeout_s, 3.0));
-    while (als::runtime::monotonic_ns() < look_until && !(seen.radar_seq && seen.reference_m && seen.status_seen)) {
+    while (als::runtime::monotonic_ns() < look_until && !(seen.radar_seq && seen.reference_m && status_seen)) {
       look();
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
 
-    als::Reference r;
-    const double current = from_m ? *from_m : seen.reference_m ? *seen.reference_m : seen.plan ? seen.plan->start_m : std::nan("");
-    if (!std::isfinite(current) && !(hold->parsed() && std::isfinite(altitude_m)))
-      throw std::runtime_error("aircraft " + std::to_string(aircraft) +
-                               ": no current reference seen on DDS (no commands or plan for it): give --from");
-    r.start_m = current;
-    r.start_time_s = start_s;
-    if (hold->parsed()) {
-      r.kind = als::Reference::Kind::kHold;
-      if (std::isfinite(altitude_m)) r.start_m = altitude_m;
-    } else if (step->parsed()) {
-      r.kind = als::Reference::Kind::kStep;
-      r.step_height_m = height_m;
-    } else {
-      r.kind = als::Reference::Kind::kRamp;
-      r.ramp_rate_m_s = ramp->parsed() ? rate_m_s : -speed_m_s * std::tan(angle_deg * M_PI / 180.0);
-      if (glide->parsed() && !to_m) to_m = 15.0;
-      r.ramp_clamped = to_m.has_value();
-      r.ramp_end_m = to_m.value_or(0.0);
-    }
-    r.validate();
-
-    const std::uint64_t rev =
-        revision ? *revision : std::max(seen.plan ? seen.plan->revision : 0, seen.status_revision) + 1;
-    const std::int64_t epoch = seen.radar_seq ? static_cast<std::int64_t>(*seen.radar_seq) + 1 : 0;
-    auto wire = als::runtime::to_wire(r, aircraft, rev, epoch);
-    wire.lockstep = lockstep ? *lockstep : seen.plan ? seen.plan->lockstep : false;
+    const auto wire = als::runtime::make_plan(als::runtime::make_reference(q, seen), aircraft, seen, revision, lockstep);
+    const std::uint64_t rev = wire.revision;
     if (!seen.radar_seq)
       spdlog::warn("aircraft {}: no radar sample seen: the plan's time 0 is radar seq 0", aircraft);
     als::dds::check(writer.write(wire), "write the approach plan");
@@ -158,7 +123,7 @@ int main(int argc, char** argv) {
                      "als-plan: the tracker did not apply revision %llu for aircraft %u within %.1f s (%s; see the "
                      "tracker's log for a rejected plan)\n",
                      static_cast<unsigned long long>(rev), aircraft, timeout_s,
-                     seen.status_seen ? "its status shows another revision" : "no tracker status seen");
+                     status_seen ? "its status shows another revision" : "no tracker status seen");
         return 1;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
