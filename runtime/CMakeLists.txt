@@ -12,5 +12,5 @@ add_library(als_runtime src/clock.cpp src/realtime.cpp src/dds_settings.cpp src/
 add_library(als::runtime ALIAS als_runtime)
 target_include_directories(als_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(als_runtime PUBLIC als::core als::config als::dds spdlog::spdlog PkgConfig::SYSTEMD
-  Boost::headers Threads::Threads
+  Boost::headers Threads::Threads als::version
   PRIVATE als::warnings)

@@ -1,5 +1,6 @@
 #include "als/runtime/http_server.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 #include <boost/beast/websocket/rfc6455.hpp>
 
 #include "als/blocks/parameter_error.hpp"
+#include "als/runtime/metrics.hpp"
 
 namespace als::runtime {
 
@@ -170,6 +172,24 @@ HttpServer::~HttpServer() {
 }
 
 const HttpServer::Counters& HttpServer::counters() const noexcept { return state_->counters; }
+
+std::string_view request_path(const HttpRequest& req) noexcept {
+  const auto target = req.target();
+  return {target.data(), std::min(target.size(), target.find('?'))};
+}
+
+void HttpServer::write_metrics(Exposition& e) const {
+  const auto& h = state_->counters;
+  e.family("als_http_connections_total", "counter", "HTTP connections, by what became of them.");
+  e.sample("als_http_connections_total", {{"result", "accepted"}}, static_cast<double>(h.accepted.load()));
+  e.sample("als_http_connections_total", {{"result", "refused"}}, static_cast<double>(h.refused.load()));
+  e.counter("als_http_requests_total", "HTTP requests answered.", static_cast<double>(h.requests.load()));
+  e.counter("als_http_bad_requests_total", "HTTP requests refused as malformed or too large.",
+            static_cast<double>(h.bad_requests.load()));
+  e.counter("als_http_timeouts_total", "HTTP connections cut off by the request or idle timeout.",
+            static_cast<double>(h.timeouts.load()));
+  e.gauge("als_http_connections_open", "HTTP connections open now.", static_cast<double>(h.open.load()));
+}
 
 void HttpServer::stop() {
   net::post(state_->acceptor.get_executor(), [s = state_] {

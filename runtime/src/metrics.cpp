@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "als/units.hpp"
+#include "als/version.hpp"
 
 namespace als::runtime {
 
@@ -134,6 +135,11 @@ void Exposition::histogram(std::string_view name, const Labels& l, const BucketH
   }
   sample(std::string(name) + "_sum", l, h.sum_s);
   sample(std::string(name) + "_count", l, static_cast<double>(h.count));
+}
+
+void write_build_info(Exposition& e, std::string_view program) {
+  e.family("als_build_info", "gauge", "The als version " + std::string(program) + " runs (always 1).");
+  e.sample("als_build_info", {{"version", kVersion}}, 1);
 }
 
 }  // namespace als::runtime

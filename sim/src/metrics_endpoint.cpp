@@ -6,14 +6,12 @@
 #include <boost/asio/io_context.hpp>
 
 #include "als/runtime/http_server.hpp"
-#include "als/version.hpp"
 
 namespace als::sim {
 
 std::string render_metrics(const Simulator::Metrics& m) {
   runtime::Exposition e;
-  e.family("als_build_info", "gauge", "The als version this simulator runs (always 1).");
-  e.sample("als_build_info", {{"version", kVersion}}, 1);
+  runtime::write_build_info(e, "als-sim");
   e.gauge("als_sim_aircraft", "Simulated aircraft.", static_cast<double>(m.aircraft.load()));
   e.counter("als_sim_samples_sent_total", "Radar samples written (duplicates included).",
             static_cast<double>(m.samples_sent.load()));
@@ -33,8 +31,7 @@ std::string render_metrics(const Simulator::Metrics& m) {
 struct MetricsEndpoint::Impl {
   Impl(const runtime::HttpSettings& s, const Simulator::Metrics& m)
       : work(io.get_executor()), server(io, s, [&m](const runtime::HttpRequest& req) -> runtime::HttpResponse {
-          const auto target = req.target();
-          if (target.substr(0, target.find('?')) == "/metrics")
+          if (runtime::request_path(req) == "/metrics")
             return {200, runtime::Exposition::kContentType, render_metrics(m)};
           return {404, "text/plain; charset=utf-8", "not found; try /metrics\n"};
         }) {

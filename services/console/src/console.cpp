@@ -375,8 +375,7 @@ void Console::Impl::upgrade(beast::tcp_stream&& stream, runtime::HttpRequest&& r
 }
 
 runtime::HttpResponse Console::Impl::handle(const runtime::HttpRequest& req) {
-  const auto target = req.target();
-  const std::string path(target.substr(0, target.find('?')));
+  const auto path = runtime::request_path(req);
   if (path == "/metrics") return {200, runtime::Exposition::kContentType, metrics()};
   if (path == "/healthz") return {200, "text/plain; charset=utf-8", "ok\n"};
   if (const auto it = files.find(path); it != files.end()) return {200, it->second.content_type, it->second.body};
@@ -385,8 +384,7 @@ runtime::HttpResponse Console::Impl::handle(const runtime::HttpRequest& req) {
 
 std::string Console::Impl::metrics() const {
   runtime::Exposition e;
-  e.family("als_build_info", "gauge", "The als version this console runs (always 1).");
-  e.sample("als_build_info", {{"version", kVersion}}, 1);
+  runtime::write_build_info(e, "als-console");
   e.family("als_console_samples_received_total", "counter", "DDS samples taken, and alarms raised, by channel.");
   for (std::uint32_t k = 1; k <= kChannels; ++k)
     e.sample("als_console_samples_received_total", {{"channel", kChannelNames[k]}},
@@ -400,14 +398,7 @@ std::string Console::Impl::metrics() const {
   e.sample("als_console_clients_total", {{"result", "accepted"}}, static_cast<double>(counters.clients_total.load()));
   e.sample("als_console_clients_total", {{"result", "refused"}}, static_cast<double>(counters.clients_refused.load()));
   e.counter("als_console_alarms_total", "Alarms raised.", static_cast<double>(counters.alarms.load()));
-  const auto& h = server->counters();
-  e.family("als_http_connections_total", "counter", "HTTP connections, by what became of them.");
-  e.sample("als_http_connections_total", {{"result", "accepted"}}, static_cast<double>(h.accepted.load()));
-  e.sample("als_http_connections_total", {{"result", "refused"}}, static_cast<double>(h.refused.load()));
-  e.counter("als_http_bad_requests_total", "HTTP requests refused as malformed or too large.",
-            static_cast<double>(h.bad_requests.load()));
-  e.counter("als_http_timeouts_total", "HTTP connections cut off by the request or idle timeout.",
-            static_cast<double>(h.timeouts.load()));
+  server->write_metrics(e);
   return e.text();
 }
 

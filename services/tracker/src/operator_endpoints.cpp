@@ -5,7 +5,6 @@
 
 #include "als/runtime/clock.hpp"
 #include "als/runtime/metrics.hpp"
-#include "als/version.hpp"
 
 namespace als::tracker {
 namespace {
@@ -48,8 +47,7 @@ void OperatorEndpoints::watch_heartbeat() {
 double OperatorEndpoints::heartbeat_age_s() const { return to_s(runtime::monotonic_ns() - beat_moved_ns_); }
 
 runtime::HttpResponse OperatorEndpoints::handle(const runtime::HttpRequest& req) const {
-  const auto target = req.target();
-  const auto path = target.substr(0, target.find('?'));
+  const auto path = runtime::request_path(req);
   if (path == "/metrics") return {200, Exposition::kContentType, metrics()};
   const double age = heartbeat_age_s();
   const bool beating = age < kStallS;
@@ -74,8 +72,7 @@ std::string OperatorEndpoints::metrics() const {
   const TrackerCore& core = tracker_.core();
   const auto t = core.totals();
   Exposition e;
-  e.family("als_build_info", "gauge", "The als version this tracker runs (always 1).");
-  e.sample("als_build_info", {{"version", kVersion}}, 1);
+  runtime::write_build_info(e, "als-tracker");
 
   e.counter("als_ticks_total", "Control ticks run (each makes one pitch command).", static_cast<double>(t.ticks));
   e.counter("als_tick_overruns_total", "Ticks whose compute time exceeded the control period.",
@@ -164,16 +161,7 @@ std::string OperatorEndpoints::metrics() const {
   e.histogram("als_sample_age_seconds", {}, core.age_buckets().snapshot());
   e.gauge("als_loop_heartbeat_age_seconds", "Time since the real-time loop's heartbeat last moved.", heartbeat_age_s());
 
-  const auto& h = server_.counters();
-  e.family("als_http_connections_total", "counter", "HTTP connections to these endpoints, by what became of them.");
-  e.sample("als_http_connections_total", {{"result", "accepted"}}, static_cast<double>(h.accepted.load()));
-  e.sample("als_http_connections_total", {{"result", "refused"}}, static_cast<double>(h.refused.load()));
-  e.counter("als_http_requests_total", "HTTP requests answered.", static_cast<double>(h.requests.load()));
-  e.counter("als_http_bad_requests_total", "HTTP requests refused as malformed or too large.",
-            static_cast<double>(h.bad_requests.load()));
-  e.counter("als_http_timeouts_total", "HTTP connections cut off by the request or idle timeout.",
-            static_cast<double>(h.timeouts.load()));
-  e.gauge("als_http_connections_open", "HTTP connections open now.", static_cast<double>(h.open.load()));
+  server_.write_metrics(e);
   return e.text();
 }
 

@@ -24,12 +24,16 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "als/runtime/http_settings.hpp"
 
 namespace als::runtime {
 
 using HttpRequest = boost::beast::http::request<boost::beast::http::string_body>;
+
+//! The request's path, without its query string.
+std::string_view request_path(const HttpRequest& req) noexcept;
 
 struct HttpResponse {
   unsigned status{200};
@@ -61,6 +65,9 @@ class HttpServer {
     std::atomic<std::uint32_t> open{0};
   };
   const Counters& counters() const noexcept;
+
+  //! The server's counters as /metrics families (als_http_*).
+  void write_metrics(class Exposition& e) const;
 
   struct State;
 

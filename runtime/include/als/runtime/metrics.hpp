@@ -83,6 +83,9 @@ class Exposition {
   std::string text_;
 };
 
+//! als_build_info{version="..."} 1, naming the program.
+void write_build_info(Exposition& e, std::string_view program);
+
 //! A number as Prometheus writes it: integers exactly, +Inf, -Inf, NaN.
 std::string prometheus_number(double v);
 
