@@ -24,6 +24,7 @@ CYCLONEDDS_URI must name a loopback-only config (ctest sets it).
 import json
 import os
 import re
+import select
 import shutil
 import signal
 import socket
@@ -385,6 +386,18 @@ def abuse(port, name, request_timeout_s):
             flood.append(socket.create_connection(("127.0.0.1", port), timeout=2))
         except OSError:
             break
+    # Hold the flood open until the server has closed the ones beyond the cap
+    # (or the request timeout the held ones): closing at once would let the
+    # server find them all already ended in its backlog, and refuse none.
+    closed, deadline = set(), time.monotonic() + request_timeout_s + 5
+    while len(closed) < len(flood) - 64 and time.monotonic() < deadline:
+        readable, _, _ = select.select([s for s in flood if s not in closed], [], [], 0.2)
+        for s in readable:
+            try:
+                if s.recv(1) == b"":
+                    closed.add(s)
+            except OSError:
+                closed.add(s)
     for s in flood:
         s.close()
     time.sleep(0.5)
