@@ -15,3 +15,13 @@ add_library(als_dds als_dds/dds.cpp)
 add_library(als::dds ALIAS als_dds)
 target_include_directories(als_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(als_dds PUBLIC als_wire als::core CycloneDDS::ddsc PRIVATE als::warnings)
+
+# The wire types' declarations alone (the generated header, Cyclone's
+# headers, no DDS library): for code that reads recorded CDR without a
+# participant.
+add_library(als_wire_types INTERFACE)
+add_library(als::wire_types ALIAS als_wire_types)
+add_dependencies(als_wire_types als_wire_idlc)
+get_target_property(_dds_includes CycloneDDS::ddsc INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(als_wire_types INTERFACE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}
+  ${_dds_includes})

@@ -28,6 +28,10 @@ add_executable(als_runtime_tests runtime_test.cpp tracker_core_test.cpp)
 target_link_libraries(als_runtime_tests PRIVATE als::runtime als::tracker_core GTest::gtest_main als::warnings)
 gtest_discover_tests(als_runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+add_executable(als_record_tests record_test.cpp)
+target_link_libraries(als_record_tests PRIVATE als::record GTest::gtest_main als::warnings)
+gtest_discover_tests(als_record_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
 add_executable(als_operator_tests operator_endpoints_test.cpp)
 target_link_libraries(als_operator_tests PRIVATE als::console GTest::gtest_main als::warnings)
 gtest_discover_tests(als_operator_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

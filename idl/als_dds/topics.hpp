@@ -28,14 +28,10 @@
 #include "als.h"
 #include "als/units.hpp"
 #include "als_dds/dds.hpp"
+#include "als_dds/topic_names.hpp"
 
 namespace als::dds {
 
-inline constexpr const char* kRadarTopic = "als_radar_sample";
-inline constexpr const char* kCommandTopic = "als_pitch_command";
-inline constexpr const char* kPlanTopic = "als_approach_plan";
-inline constexpr const char* kStatusTopic = "als_tracker_status";
-inline constexpr const char* kTruthTopic = "als_aircraft_truth";
 
 template <>
 struct TopicTraits<als_wire_RadarSample> {

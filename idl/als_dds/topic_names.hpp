@@ -1,0 +1,13 @@
+#pragma once
+// The topic names of als.idl, apart from any DDS header: the recorder's
+// readers, a recording's channels and its readers all name them from here.
+
+namespace als::dds {
+
+inline constexpr const char* kRadarTopic = "als_radar_sample";
+inline constexpr const char* kCommandTopic = "als_pitch_command";
+inline constexpr const char* kPlanTopic = "als_approach_plan";
+inline constexpr const char* kStatusTopic = "als_tracker_status";
+inline constexpr const char* kTruthTopic = "als_aircraft_truth";
+
+}  // namespace als::dds

@@ -1,0 +1,214 @@
+#include "als/record/wire_cdr.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <cstring>
+#include <type_traits>
+
+#include "als_dds/topic_names.hpp"
+
+namespace als::record {
+
+namespace {
+
+// Reads members in order, aligned as the encapsulation's representation asks.
+class CdrIn {
+ public:
+  explicit CdrIn(std::span<const std::uint8_t> cdr) : b_(cdr) {
+    if (b_.size() < 4) throw CdrError("CDR payload of " + std::to_string(b_.size()) + " bytes: no encapsulation header");
+    const unsigned id = (static_cast<unsigned>(b_[0]) << 8) | b_[1];
+    switch (id) {
+      case 0x0000: big_ = true; break;
+      case 0x0001: break;
+      case 0x0006: big_ = true; xcdr2_ = true; break;
+      case 0x0007: xcdr2_ = true; break;
+      default: {
+        char h[8];
+        std::snprintf(h, sizeof h, "0x%04x", id);
+        throw CdrError(std::string("CDR representation ") + h + " is not plain XCDR1 or XCDR2");
+      }
+    }
+    pos_ = 4;
+  }
+
+  template <class T>
+  void operator()(T& v) {
+    if constexpr (std::is_enum_v<T>) {
+      std::uint32_t raw = 0;
+      prim(raw);
+      v = static_cast<T>(raw);
+    } else if constexpr (std::is_same_v<T, bool>) {
+      std::uint8_t raw = 0;
+      prim(raw);
+      if (raw > 1) throw CdrError("a boolean of value " + std::to_string(raw) + " at byte " + std::to_string(pos_ - 1));
+      v = raw != 0;
+    } else if constexpr (std::is_array_v<T>) {
+      for (auto& e : v) (*this)(e);
+    } else {
+      prim(v);
+    }
+  }
+  //! A sequence's length, after the DHEADER XCDR2 puts before a sequence of structs.
+  std::uint32_t sequence_length(std::size_t min_element_bytes) {
+    if (xcdr2_) {
+      std::uint32_t dheader = 0;
+      prim(dheader);
+    }
+    std::uint32_t n = 0;
+    prim(n);
+    if (n > (b_.size() - pos_) / min_element_bytes)
+      throw CdrError("a sequence of " + std::to_string(n) + " elements in " + std::to_string(b_.size() - pos_) +
+                     " bytes");
+    return n;
+  }
+  void enumerator_max(std::uint32_t value, std::uint32_t max, const char* what) const {
+    if (value > max) throw CdrError(std::string(what) + " " + std::to_string(value) + " is no enumerator of als.idl");
+  }
+
+ private:
+  template <class T>
+  void prim(T& v) {
+    const std::size_t size = sizeof(T);
+    const std::size_t align = std::min<std::size_t>(size, xcdr2_ ? 4 : 8);
+    const std::size_t body = pos_ - 4;
+    pos_ += (align - body % align) % align;
+    if (pos_ > b_.size() || b_.size() - pos_ < size)
+      throw CdrError("CDR payload of " + std::to_string(b_.size()) + " bytes ends inside a member at byte " +
+                     std::to_string(pos_));
+    std::array<std::uint8_t, sizeof(T)> raw;
+    std::memcpy(raw.data(), b_.data() + pos_, size);
+    if (big_) std::reverse(raw.begin(), raw.end());
+    std::memcpy(&v, raw.data(), size);
+    pos_ += size;
+  }
+  std::span<const std::uint8_t> b_;
+  std::size_t pos_{0};
+  bool big_{false}, xcdr2_{false};
+};
+
+// Writes members in order: XCDR1, little-endian.
+class CdrOut {
+ public:
+  CdrOut() : b_{0x00, 0x01, 0x00, 0x00} {}
+  template <class T>
+  void operator()(const T& v) {
+    if constexpr (std::is_enum_v<T>) {
+      prim(static_cast<std::uint32_t>(v));
+    } else if constexpr (std::is_same_v<T, bool>) {
+      prim(static_cast<std::uint8_t>(v ? 1 : 0));
+    } else if constexpr (std::is_array_v<T>) {
+      for (const auto& e : v) (*this)(e);
+    } else {
+      prim(v);
+    }
+  }
+  void length(std::uint32_t n) { prim(n); }
+  std::vector<std::uint8_t> take() { return std::move(b_); }
+
+ private:
+  template <class T>
+  void prim(T v) {
+    const std::size_t size = sizeof(T);
+    while ((b_.size() - 4) % size != 0) b_.push_back(0);
+    std::uint8_t raw[sizeof(T)];
+    std::memcpy(raw, &v, size);  // little-endian host (x86-64, aarch64)
+    b_.insert(b_.end(), raw, raw + size);
+  }
+  std::vector<std::uint8_t> b_;
+};
+
+// als.idl's members, in its order: one list for reading and writing.
+template <class Io, class S>
+void members(Io& io, S& s) {
+  using T = std::remove_const_t<S>;
+  if constexpr (std::is_same_v<T, als_wire_RadarSample>) {
+    io(s.aircraft_id), io(s.seq), io(s.measured_at_ns), io(s.altitude_m), io(s.range_m);
+  } else if constexpr (std::is_same_v<T, als_wire_PitchCommand>) {
+    io(s.aircraft_id), io(s.seq), io(s.answers_seq), io(s.answers_measured_at_ns), io(s.pitch_cmd_rad), io(s.state);
+    io(s.reference_m), io(s.position_m), io(s.error_m), io(s.ze_m), io(s.error_rate_m_s), io(s.error_acc_m_s2);
+  } else if constexpr (std::is_same_v<T, als_wire_ApproachPlan>) {
+    io(s.aircraft_id), io(s.revision), io(s.epoch_seq), io(s.kind), io(s.start_m), io(s.start_time_s);
+    io(s.step_height_m), io(s.sine_amplitude_m), io(s.sine_frequency_rad_s), io(s.ramp_rate_m_s);
+    io(s.ramp_clamped), io(s.ramp_end_m), io(s.lockstep);
+  } else if constexpr (std::is_same_v<T, als_wire_AircraftTruth>) {
+    io(s.aircraft_id), io(s.seq), io(s.time_s), io(s.altitude_m), io(s.range_m), io(s.pitch_cmd_rad);
+    io(s.round_trip_ns);
+  } else if constexpr (std::is_same_v<T, als_wire_AircraftStatus>) {
+    io(s.aircraft_id), io(s.state), io(s.time_in_state_s), io(s.transitions), io(s.reacquisitions);
+    io(s.samples_received), io(s.samples_used), io(s.samples_superseded), io(s.samples_rejected);
+    io(s.samples_by_fate), io(s.commands_sent), io(s.coasted_ticks), io(s.lost_ticks), io(s.last_seq);
+    io(s.last_pitch_cmd_rad), io(s.plan_revision);
+  } else if constexpr (std::is_same_v<T, als_wire_TrackerStatus>) {
+    // Everything before the aircraft sequence.
+    io(s.tracker_id), io(s.stamp_ns), io(s.ticks), io(s.overruns), io(s.deadline_misses), io(s.samples_received);
+    io(s.samples_used), io(s.samples_superseded), io(s.samples_rejected), io(s.aircraft_dropped);
+    io(s.tick_compute_p50_ns), io(s.tick_compute_p99_ns), io(s.tick_compute_max_ns);
+    io(s.sample_age_p50_ns), io(s.sample_age_p99_ns), io(s.sample_age_max_ns);
+  }
+}
+
+constexpr std::uint32_t kMaxTrackState = als_wire_TRACK_LOST;
+constexpr std::uint32_t kMaxPlanKind = als_wire_PLAN_RAMP;
+
+template <class S>
+void decode_plain(std::span<const std::uint8_t> cdr, S& out) {
+  CdrIn in(cdr);
+  S s{};
+  members(in, s);
+  if constexpr (std::is_same_v<S, als_wire_PitchCommand>)
+    in.enumerator_max(static_cast<std::uint32_t>(s.state), kMaxTrackState, "TrackState");
+  if constexpr (std::is_same_v<S, als_wire_ApproachPlan>)
+    in.enumerator_max(static_cast<std::uint32_t>(s.kind), kMaxPlanKind, "PlanKind");
+  out = s;
+}
+
+template <class S>
+std::vector<std::uint8_t> encode_plain(const S& s) {
+  CdrOut out;
+  members(out, s);
+  return out.take();
+}
+
+constexpr RecordedTopic kTopics[] = {
+    {dds::kRadarTopic, "als::wire::RadarSample"},     {dds::kCommandTopic, "als::wire::PitchCommand"},
+    {dds::kPlanTopic, "als::wire::ApproachPlan"},     {dds::kStatusTopic, "als::wire::TrackerStatus"},
+    {dds::kTruthTopic, "als::wire::AircraftTruth"},
+};
+
+}  // namespace
+
+void decode(std::span<const std::uint8_t> cdr, als_wire_RadarSample& out) { decode_plain(cdr, out); }
+void decode(std::span<const std::uint8_t> cdr, als_wire_PitchCommand& out) { decode_plain(cdr, out); }
+void decode(std::span<const std::uint8_t> cdr, als_wire_ApproachPlan& out) { decode_plain(cdr, out); }
+void decode(std::span<const std::uint8_t> cdr, als_wire_AircraftTruth& out) { decode_plain(cdr, out); }
+
+void decode(std::span<const std::uint8_t> cdr, DecodedStatus& out) {
+  CdrIn in(cdr);
+  DecodedStatus d;
+  members(in, d.status);
+  const std::uint32_t n = in.sequence_length(sizeof(als_wire_AircraftStatus) / 2);
+  d.aircraft.resize(n);
+  for (auto& a : d.aircraft) {
+    members(in, a);
+    in.enumerator_max(static_cast<std::uint32_t>(a.state), kMaxTrackState, "TrackState");
+  }
+  out = std::move(d);
+}
+
+std::vector<std::uint8_t> encode(const als_wire_RadarSample& s) { return encode_plain(s); }
+std::vector<std::uint8_t> encode(const als_wire_PitchCommand& s) { return encode_plain(s); }
+std::vector<std::uint8_t> encode(const als_wire_ApproachPlan& s) { return encode_plain(s); }
+std::vector<std::uint8_t> encode(const als_wire_AircraftTruth& s) { return encode_plain(s); }
+
+std::vector<std::uint8_t> encode(const DecodedStatus& s) {
+  CdrOut out;
+  members(out, s.status);
+  out.length(static_cast<std::uint32_t>(s.aircraft.size()));
+  for (const auto& a : s.aircraft) members(out, a);
+  return out.take();
+}
+
+std::span<const RecordedTopic> recorded_topics() noexcept { return kTopics; }
+
+}  // namespace als::record
