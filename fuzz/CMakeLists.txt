@@ -1,8 +1,8 @@
 # libFuzzer targets (clang only): the sample checks + AircraftTrack path, the
-# tracker's core under several writers, plans and disposes, and the
-# configuration parser. `cmake --preset fuzz && cmake --build --preset fuzz`,
-# then e.g. build/fuzz/fuzz/fuzz_track fuzz/corpus/track -max_total_time=60.
-foreach(target fuzz_track fuzz_tracker_core fuzz_config)
+# tracker's core under several writers, plans and disposes, the
+# configuration parser, and the recordings' MCAP reader and CDR decoder.
+# `cmake --preset fuzz && cmake --build --preset fuzz`, then e.g. build/fuzz/fuzz/fuzz_track fuzz/corpus/track -max_total_time=60.
+foreach(target fuzz_track fuzz_tracker_core fuzz_config fuzz_mcap)
   add_executable(${target} ${target}.cpp)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
@@ -10,3 +10,4 @@ endforeach()
 target_link_libraries(fuzz_track PRIVATE als::core)
 target_link_libraries(fuzz_config PRIVATE als::config)
 target_link_libraries(fuzz_tracker_core PRIVATE als::tracker_core)
+target_link_libraries(fuzz_mcap PRIVATE als::record)

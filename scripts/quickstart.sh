@@ -23,6 +23,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev
   libspdlog-dev libboost-dev libsystemd-dev cyclonedds-dev cyclonedds-tools
+  libzstd-dev zlib1g-dev  # recordings: zstd chunks, CRC32
   openssl  # als-pki: the DDS Security identities
 )
 case "$1" in
@@ -98,7 +99,7 @@ case "$1" in
     # Fuzzers: a bounded run of each on a copy of the committed corpus.
     cmake --preset fuzz >/dev/null
     cmake --build --preset fuzz
-    for f in track tracker_core config; do
+    for f in track tracker_core config mcap; do
       work=$(mktemp -d)
       cp -r "fuzz/corpus/$f/." "$work/"
       # -timeout: an input slower than 10 s is a finding (a hang), not a wait.

@@ -91,6 +91,7 @@ endforeach()
 add_subdirectory(interop)
 add_subdirectory(security)
 add_subdirectory(operator)
+add_subdirectory(record)
 
 # Two hosts: two network namespaces joined by a veth pair (root; skipped
 # with the reason where namespaces cannot be made).

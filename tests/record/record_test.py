@@ -1,0 +1,307 @@
+#!/usr/bin/env python3
+"""Recordings end to end: als-record beside a real tracker and simulator.
+
+  independent  a lockstep approach recorded; Foxglove's MCAP reader and OMG IDL
+               decoder (npm, not this project's) find every channel, schema and
+               message, through the index and record by record, and decode the
+               same values as `als-record export --csv`
+  kill9        the recorder killed with SIGKILL mid-run: the file reads up to its
+               last complete chunk (ours and the independent reader agree), and
+               `als-record recover` makes it whole
+  disk-full    the recording's file system fills up: the recorder ends with an
+               error naming it, and the file reads (never a corrupt file)
+  keep-up      256 aircraft at 20 Hz in real time: every radar sample the
+               simulator sent is in the recording, DDS lost none, and the
+               recorder's CPU per message is printed
+
+usage: record_test.py BUILD SOURCE DOMAIN CASE
+"""
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import csv
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def check(cond, msg):
+    if not cond:
+        raise AssertionError(msg)
+    print("ok  ", msg, flush=True)
+
+
+class Rig:
+    def __init__(self, build, domain, tmp):
+        self.build, self.domain, self.tmp = build, domain, tmp
+        self.procs = []
+
+    def exe(self, name):
+        return {"als-tracker": f"{self.build}/services/als-tracker/als-tracker",
+                "als-sim": f"{self.build}/sim/als-sim",
+                "als-record": f"{self.build}/services/als-record/als-record"}[name]
+
+    def dds(self):
+        return ["--set", f"dds.domain_id={self.domain}", "--set", f"security.pki_dir={self.build}/pki"]
+
+    def start(self, name, args, log, prefix=()):
+        f = open(os.path.join(self.tmp, log), "w")
+        p = subprocess.Popen([*prefix, self.exe(name), *args], stdout=f, stderr=subprocess.STDOUT)
+        self.procs.append((p, f))
+        return p
+
+    def tracker(self, *extra):
+        p = self.start("als-tracker", [*self.dds(), "--set", "timing.coast_enabled=false", *extra], "tracker.log")
+        self.wait_log("tracker.log", "running on DDS domain", p)
+        return p
+
+    def recorder(self, out, *extra, prefix=()):
+        p = self.start("als-record", ["record", "--domain", str(self.domain), "--pki-dir", f"{self.build}/pki",
+                                      "--output", out, "--stats-json", os.path.join(self.tmp, "stats.json"), *extra],
+                       "record.log", prefix)
+        self.wait_log("record.log", "recording DDS domain", p)
+        return p
+
+    def sim(self, *extra, timeout=300):
+        summary = os.path.join(self.tmp, "sim.json")
+        r = subprocess.run([self.exe("als-sim"), *self.dds(), "--summary-json", summary, *extra],
+                           capture_output=True, text=True, timeout=timeout)
+        check(r.returncode == 0, f"als-sim exits 0 ({r.stderr.strip()[-300:]})")
+        return json.load(open(summary))
+
+    def wait_log(self, log, text, proc, timeout_s=60):
+        end = time.monotonic() + timeout_s
+        path = os.path.join(self.tmp, log)
+        while text not in open(path).read():
+            if proc.poll() is not None or time.monotonic() > end:
+                print(open(path).read())
+                raise AssertionError(f"{log} shows '{text}'")
+            time.sleep(0.05)
+
+    def stop(self, p, sig=signal.SIGTERM):
+        if p.poll() is None:
+            p.send_signal(sig)
+        return p.wait(timeout=30)
+
+    def log(self, name):
+        return open(os.path.join(self.tmp, name)).read()
+
+    def cleanup(self):
+        for p, f in self.procs:
+            if p.poll() is None:
+                p.kill()
+                p.wait()
+            f.close()
+
+    def run(self, *args):
+        r = subprocess.run([self.exe("als-record"), *args], capture_output=True, text=True, timeout=120)
+        return r
+
+    def info(self, path):
+        r = self.run("info", path)
+        check(r.returncode == 0, f"als-record info reads {os.path.basename(path)} ({r.stderr.strip()[-300:]})")
+        return json.loads(r.stdout), r.stderr
+
+
+def independent(rig, mode, path):
+    """Foxglove's reader, installed from npm into the build tree on first use."""
+    npm_dir = os.path.join(rig.build, "npm-record-test")
+    if not os.path.exists(os.path.join(npm_dir, "node_modules", "@mcap", "core")):
+        os.makedirs(npm_dir, exist_ok=True)
+        for f in ("package.json", "package-lock.json"):
+            shutil.copy(os.path.join(HERE, f), npm_dir)
+        r = subprocess.run(["npm", "ci", "--no-audit", "--no-fund", "--silent"], cwd=npm_dir,
+                           capture_output=True, text=True, timeout=600)
+        check(r.returncode == 0, f"npm ci installs @mcap/core and the OMG IDL decoder ({r.stderr.strip()[-300:]})")
+    shutil.copy(os.path.join(HERE, "independent_reader.mjs"), npm_dir)
+    r = subprocess.run(["node", os.path.join(npm_dir, "independent_reader.mjs"), mode, path], capture_output=True,
+                       text=True, timeout=300, cwd=npm_dir)
+    check(r.returncode == 0, f"the independent reader ({mode}) opens {os.path.basename(path)} ({r.stderr.strip()[-400:]})")
+    return json.loads(r.stdout)
+
+
+def export(rig, path):
+    out = os.path.join(rig.tmp, "csv-" + os.path.basename(path))
+    r = rig.run("export", "--csv", out, path)
+    check(r.returncode == 0, f"als-record export --csv ({r.stderr.strip()[-300:]})")
+    return {name: list(csv.DictReader(open(os.path.join(out, name + ".csv"))))
+            for name in ("radar", "commands", "plans", "truth", "status")}
+
+
+TOPICS = {"als_radar_sample": ("radar", "altitude_m"), "als_pitch_command": ("commands", "pitch_cmd_rad"),
+          "als_approach_plan": ("plans", "start_m"), "als_aircraft_truth": ("truth", "altitude_m")}
+SCHEMAS = {"als_radar_sample": "als::wire::RadarSample", "als_pitch_command": "als::wire::PitchCommand",
+           "als_approach_plan": "als::wire::ApproachPlan", "als_tracker_status": "als::wire::TrackerStatus",
+           "als_aircraft_truth": "als::wire::AircraftTruth"}
+
+
+def case_independent(rig):
+    out = os.path.join(rig.tmp, "lockstep.mcap")
+    tracker = rig.tracker()
+    rec = rig.recorder(out)
+    s = rig.sim("--scenario", "glide", "--aircraft", "2", "--duration", "20")
+    time.sleep(1.5)  # the last commands and a status reach the recorder
+    check(rig.stop(rec) == 0, "the recorder exits 0 on SIGTERM")
+    rig.stop(tracker)
+    ours, _ = rig.info(out)
+    check(ours["complete"], "our reader: the recording is complete")
+    counts = {c["topic"]: c["messages"] for c in ours["channels"]}
+    # Each aircraft's last sample is written twice: as data, then with its
+    # dispose (write_then_dispose), and the recorder keeps both writes.
+    sent = sum(a["radar_messages_sent"] for a in s["aircraft"]) + len(s["aircraft"])
+    check(counts["als_radar_sample"] == sent, f"every radar sample the sim sent is recorded ({sent})")
+    check(counts["als_pitch_command"] >= sum(a["commands"] for a in s["aircraft"]),
+          "every command the sim received is recorded")
+    csvs = export(rig, out)
+    meta = ours["metadata"]["als_recording"]
+    check(meta["dds_domain"] == str(rig.domain) and meta["als_version"] and meta["host"] and meta["start_time"],
+          f"the metadata names host, domain, start time and version ({meta})")
+    for mode in ("indexed", "stream"):
+        theirs = independent(rig, mode, out)
+        check(theirs["complete"], f"{mode}: the independent reader reads the file to its end")
+        check(theirs["messages"] == ours["messages"], f"{mode}: {theirs['messages']} messages, as ours")
+        check(set(theirs["channels"]) == set(SCHEMAS), f"{mode}: every channel found ({sorted(theirs['channels'])})")
+        for topic, schema in SCHEMAS.items():
+            got = theirs["channels"][topic]
+            check(got["schema"] == schema and got["count"] == counts[topic],
+                  f"{mode}: {topic}: schema {got['schema']}, {got['count']} messages")
+        check(theirs["metadata"]["als_recording"] == meta, f"{mode}: the same metadata")
+        # Decoded with the embedded IDL, the values are ours.
+        for topic, (name, field) in TOPICS.items():
+            for aid, a in theirs["channels"][topic]["aircraft"].items():
+                rows = [r for r in csvs[name] if r["aircraft_id"] == aid]
+                want = sum(float(r[field]) for r in rows)
+                check(a["count"] == len(rows) and abs(a["sum"] - want) <= 1e-9 * max(1.0, abs(want)),
+                      f"{mode}: {topic} aircraft {aid}: {a['count']} messages, Σ {field} {a['sum']:.9g} as ours")
+    if mode == "indexed":
+        check(theirs["chunk_indexes"] >= 1, "the chunks are indexed")
+
+
+def case_kill9(rig):
+    out = os.path.join(rig.tmp, "killed.mcap")
+    tracker = rig.tracker()
+    rec = rig.recorder(out, "--chunk-kb", "8")
+    sim = subprocess.Popen([rig.exe("als-sim"), *rig.dds(), "--mode", "realtime", "--scenario", "glide",
+                            "--aircraft", "2", "--duration", "30"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    time.sleep(8.0)
+    rec.send_signal(signal.SIGKILL)
+    rec.wait()
+    sim.wait(timeout=60)
+    rig.stop(tracker)
+    ours, err = rig.info(out)
+    check(not ours["complete"] and "truncated_at" in ours, f"our reader: incomplete, cut at {ours.get('truncated_at')}")
+    check("incomplete recording" in err, f"... and says so ({err.strip()[-200:]})")
+    radar = next(c["messages"] for c in ours["channels"] if c["topic"] == "als_radar_sample")
+    check(ours["chunks"] >= 3 and radar >= 2 * 20 * 5,
+          f"{ours['chunks']} complete chunks, {radar} radar samples (> 5 s of 2 aircraft at 20 Hz)")
+    theirs = independent(rig, "stream", out)
+    check(theirs["messages"] == ours["messages"],
+          f"the independent reader finds the same {theirs['messages']} messages before the cut")
+    fixed = os.path.join(rig.tmp, "recovered.mcap")
+    r = rig.run("recover", out, fixed)
+    check(r.returncode == 0, f"als-record recover ({r.stderr.strip()[-300:]})")
+    whole, _ = rig.info(fixed)
+    check(whole["complete"] and whole["messages"] == ours["messages"], "the recovered file is whole, every message kept")
+    check(independent(rig, "indexed", fixed)["messages"] == ours["messages"], "and the independent reader indexes it")
+
+
+def case_disk_full(rig):
+    mnt = os.path.join(rig.tmp, "small")
+    os.makedirs(mnt)
+    out = os.path.join(mnt, "full.mcap")
+    info = os.path.join(rig.tmp, "full-info.json")
+    tracker = rig.tracker()
+    # A 192 KiB file system of the recorder's own (a private mount namespace,
+    # gone with it): the recorder runs there, then `als-record info` reads
+    # what it left.
+    shell = ["unshare", "-m", "--propagation", "private", "sh", "-c",
+             f'mount -t tmpfs -o size=192k tmpfs "{mnt}" || exit 9; "$0" "$@"; rc=$?; '
+             f'"$0" info "{out}" > "{info}" 2> "{info}.err"; echo "info exit $?" >> "{info}.err"; exit $rc']
+    rec = rig.recorder(out, "--chunk-kb", "16", prefix=shell)
+    sim = subprocess.Popen([rig.exe("als-sim"), *rig.dds(), "--scenario", "glide", "--aircraft", "2",
+                            "--duration", "300"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    rc = rec.wait(timeout=180)
+    sim.send_signal(signal.SIGINT)
+    sim.wait(timeout=60)
+    rig.stop(tracker)
+    log = rig.log("record.log")
+    check(rc == 1, f"the recorder exits 1 when the disk is full (rc {rc})")
+    check("No space left on device" in log and "reads as a truncated recording" in log,
+          "it names the reason and what the file keeps: " +
+          next((l for l in log.splitlines() if "No space" in l), "")[-300:])
+    err = open(info + ".err").read()
+    check("info exit 0" in err, f"the file it left reads ({err.strip()[-300:]})")
+    got = json.load(open(info))
+    check(got["messages"] > 0 and got["chunks"] > 0,
+          f"{got['messages']} messages in {got['chunks']} chunks, complete {got['complete']}")
+
+
+def proc_cpu_s(pid):
+    with open(f"/proc/{pid}/stat") as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def case_keep_up(rig):
+    """256 aircraft from four simulators of 64 (the tracker tracks the first
+    64 it sees, the sims fly on without the others' commands): the recorder
+    takes every radar sample, truth and command of the domain."""
+    out = os.path.join(rig.tmp, "fleet.mcap")
+    tracker = rig.tracker()
+    rec = rig.recorder(out)
+    cpu0 = proc_cpu_s(rec.pid)
+    sims = []
+    for k in range(4):
+        summary = os.path.join(rig.tmp, f"sim{k}.json")
+        sims.append((summary, subprocess.Popen(
+            [rig.exe("als-sim"), *rig.dds(), "--mode", "realtime", "--scenario", "glide", "--aircraft", "64",
+             "--set", f"sim.first_aircraft_id={1 + 64 * k}", "--duration", "20", "--summary-json", summary],
+            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)))
+    for summary, p in sims:
+        _, err = p.communicate(timeout=120)
+        check(p.returncode == 0, f"als-sim exits 0 ({err.strip()[-200:]})")
+    time.sleep(2.0)
+    cpu1 = proc_cpu_s(rec.pid)
+    check(rig.stop(rec) == 0, "the recorder exits 0")
+    rig.stop(tracker)
+    stats = json.load(open(os.path.join(rig.tmp, "stats.json")))
+    aircraft = [a for summary, _ in sims for a in json.load(open(summary))["aircraft"]]
+    check(len({a["aircraft_id"] for a in aircraft}) == 256, "256 aircraft flew")
+    sent = sum(a["radar_messages_sent"] for a in aircraft) + len(aircraft)  # + the closing write of each
+    radar = stats["topics"]["als_radar_sample"]
+    check(radar["recorded"] == sent, f"every one of {sent} radar samples recorded ({radar['recorded']})")
+    for topic, t in stats["topics"].items():
+        check(t["dds_sample_lost"] == 0 and t["dds_sample_rejected"] == 0, f"{topic}: DDS lost and rejected none")
+    total = sum(t["recorded"] for t in stats["topics"].values())
+    ours, _ = rig.info(out)
+    check(ours["complete"] and ours["messages"] == total, f"the file holds all {total} messages")
+    print(f"recorder CPU: {cpu1 - cpu0:.2f} s for {total} messages, {1e6 * (cpu1 - cpu0) / total:.1f} us per message",
+          flush=True)
+
+
+def main():
+    build, source, domain, case = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
+    cases = {"independent": case_independent, "kill9": case_kill9, "disk-full": case_disk_full,
+             "keep-up": case_keep_up}
+    tmp = tempfile.mkdtemp(prefix=f"als-record-{case}-")
+    rig = Rig(build, domain, tmp)
+    try:
+        cases[case](rig)
+    except AssertionError as e:
+        print("FAIL", e)
+        for log in ("tracker.log", "record.log"):
+            p = os.path.join(tmp, log)
+            if os.path.exists(p):
+                print(f"--- {log} ---\n" + open(p).read()[-3000:])
+        sys.exit(1)
+    finally:
+        rig.cleanup()
+    shutil.rmtree(tmp, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
