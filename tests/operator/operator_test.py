@@ -36,6 +36,8 @@ import urllib.parse
 import urllib.request
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+import npm_client  # noqa: E402
 
 
 def check(cond, what):
@@ -261,15 +263,8 @@ def case_browser(rig):
 
 def node_client(rig, port, seconds):
     """The Foxglove reference client, installed from npm into the build tree."""
-    npm_dir = os.path.join(rig.build, "npm-operator-test")
-    if not os.path.exists(os.path.join(npm_dir, "node_modules", "@foxglove", "ws-protocol")):
-        os.makedirs(npm_dir, exist_ok=True)
-        for f in ("package.json", "package-lock.json"):
-            shutil.copy(os.path.join(HERE, f), npm_dir)
-        r = subprocess.run(["npm", "ci", "--no-audit", "--no-fund", "--silent"], cwd=npm_dir,
-                           capture_output=True, text=True, timeout=300)
-        check(r.returncode == 0, f"npm ci installs the Foxglove client ({r.stderr.strip()[-300:]})")
-    shutil.copy(os.path.join(HERE, "foxglove_client.mjs"), npm_dir)
+    npm_dir = npm_client.npm_dir(rig.build, "operator-test", HERE, "foxglove_client.mjs",
+                                 os.path.join("@foxglove", "ws-protocol"), check)
     return subprocess.Popen(["node", os.path.join(npm_dir, "foxglove_client.mjs"), f"ws://127.0.0.1:{port}/",
                              str(seconds)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=npm_dir)
 

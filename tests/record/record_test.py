@@ -16,6 +16,7 @@
 
 usage: record_test.py BUILD SOURCE DOMAIN CASE
 """
+import csv
 import json
 import os
 import shutil
@@ -24,9 +25,10 @@ import subprocess
 import sys
 import tempfile
 import time
-import csv
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+import npm_client  # noqa: E402
 
 
 def check(cond, msg):
@@ -109,15 +111,8 @@ class Rig:
 
 def independent(rig, mode, path):
     """Foxglove's reader, installed from npm into the build tree on first use."""
-    npm_dir = os.path.join(rig.build, "npm-record-test")
-    if not os.path.exists(os.path.join(npm_dir, "node_modules", "@mcap", "core")):
-        os.makedirs(npm_dir, exist_ok=True)
-        for f in ("package.json", "package-lock.json"):
-            shutil.copy(os.path.join(HERE, f), npm_dir)
-        r = subprocess.run(["npm", "ci", "--no-audit", "--no-fund", "--silent"], cwd=npm_dir,
-                           capture_output=True, text=True, timeout=600)
-        check(r.returncode == 0, f"npm ci installs @mcap/core and the OMG IDL decoder ({r.stderr.strip()[-300:]})")
-    shutil.copy(os.path.join(HERE, "independent_reader.mjs"), npm_dir)
+    npm_dir = npm_client.npm_dir(rig.build, "record-test", HERE, "independent_reader.mjs",
+                                 os.path.join("@mcap", "core"), check)
     r = subprocess.run(["node", os.path.join(npm_dir, "independent_reader.mjs"), mode, path], capture_output=True,
                        text=True, timeout=300, cwd=npm_dir)
     check(r.returncode == 0, f"the independent reader ({mode}) opens {os.path.basename(path)} ({r.stderr.strip()[-400:]})")
