@@ -28,7 +28,7 @@ target_compile_options(als_core PUBLIC -ffp-contract=off)
 # the effective set as JSON. I/O lives here, not in als::core.
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
-add_library(als_config src/config/parameter_table.cpp src/config/config.cpp src/io/csv_writer.cpp
+add_library(als_config src/config/parameter_table.cpp src/config/config.cpp src/config/track_config.cpp src/io/csv_writer.cpp
   src/io/text_file.cpp)
 target_include_directories(als_config PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 add_library(als::config ALIAS als_config)

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "als/config/config.hpp"
+#include "als/config/track_config.hpp"
 #include "als/loop/aircraft_track.hpp"
 #include "als/runtime/dds_settings.hpp"
 #include "als/runtime/http_settings.hpp"
@@ -13,7 +14,10 @@
 
 namespace als::tracker {
 
-struct TrackerConfig {
+//! The track state machine, the sample checks and the gate come from
+//! TrackConfig (track, lost_policy, accept_unknown; its control set is
+//! loop.ground).
+struct TrackerConfig : TrackConfig {
   LoopConfig loop{};
   runtime::DdsSettings dds{};
   runtime::SecuritySettings security{runtime::SecuritySettings::of("tracker-primary")};
@@ -29,11 +33,6 @@ struct TrackerConfig {
     bool coast_enabled{true};            //!< a late sample releases a coasting tick
     double coast_margin_s{0.025};        //!< deadline = previous tick + Δt + margin [s]
   } timing{};
-  //! The track state machine, the sample checks and the gate
-  //! (AircraftTrack::Params; its control set is loop.ground).
-  AircraftTrack::Params track{};
-  std::string lost_policy{"hold-decaying"};  //!< "hold-decaying" or "wave-off"
-  bool accept_unknown{true};           //!< false: only aircraft with an approach plan are tracked
 
   //! The track parameters with the loop's control set.
   AircraftTrack::Params track_params() const;
