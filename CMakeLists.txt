@@ -57,6 +57,7 @@ add_subdirectory(services/console)
 add_subdirectory(services/als-console)
 add_subdirectory(services/als-plan)
 add_subdirectory(services/als-record)
+add_subdirectory(services/als-replay)
 add_subdirectory(sim)
 
 if(ALS_BUILD_TESTS)

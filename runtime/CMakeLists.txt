@@ -7,10 +7,17 @@ find_package(PkgConfig REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
-add_library(als_runtime src/clock.cpp src/realtime.cpp src/dds_settings.cpp src/wire_plan.cpp src/latency.cpp
+# The plan on the wire and back, apart from any DDS library (the offline
+# study re-runs recorded plans with it).
+add_library(als_wire_plan src/wire_plan.cpp)
+add_library(als::wire_plan ALIAS als_wire_plan)
+target_include_directories(als_wire_plan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(als_wire_plan PUBLIC als::wire_types als::core PRIVATE als::warnings)
+
+add_library(als_runtime src/clock.cpp src/realtime.cpp src/dds_settings.cpp src/latency.cpp
   src/logging.cpp src/metrics.cpp src/http_server.cpp src/wire_json.cpp src/plan_request.cpp)
 add_library(als::runtime ALIAS als_runtime)
 target_include_directories(als_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(als_runtime PUBLIC als::core als::config als::dds spdlog::spdlog PkgConfig::SYSTEMD
+target_link_libraries(als_runtime PUBLIC als::wire_plan als::core als::config als::dds spdlog::spdlog PkgConfig::SYSTEMD
   Boost::headers Threads::Threads als::version
   PRIVATE als::warnings)

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <type_traits>
 
+#include <nlohmann/json.hpp>
+
 #include "als_dds/topic_names.hpp"
 
 namespace als::record {
@@ -210,5 +212,35 @@ std::vector<std::uint8_t> encode(const DecodedStatus& s) {
 }
 
 std::span<const RecordedTopic> recorded_topics() noexcept { return kTopics; }
+
+std::uint32_t key_of(std::span<const std::uint8_t> cdr) {
+  CdrIn in(cdr);
+  std::uint32_t key = 0;
+  in(key);
+  return key;
+}
+
+std::string_view dispose_json_schema() noexcept {
+  return R"js({"type":"object","title":"als.InstanceDisposed","required":["topic","key"],)js"
+         R"js("properties":{"topic":{"type":"string","description":"the DDS topic of the disposed instance"},)js"
+         R"js("key":{"type":"integer","description":"its key: aircraft_id (tracker_id for the status)"},)js"
+         R"js("sequence":{"type":"integer","description":"the recorded data message that carried the dispose"}}})js";
+}
+
+std::string dispose_json(std::string_view topic, std::uint32_t key, std::optional<std::uint32_t> sequence) {
+  nlohmann::json j = {{"topic", topic}, {"key", key}};
+  if (sequence) j["sequence"] = *sequence;
+  return j.dump();
+}
+
+Dispose parse_dispose(std::span<const std::uint8_t> json) {
+  const auto j = nlohmann::json::parse(json.begin(), json.end(), nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("topic") || !j["topic"].is_string() || !j.contains("key") ||
+      !j["key"].is_number_unsigned())
+    throw CdrError("a dispose record is not {\"topic\": string, \"key\": integer, ...}");
+  Dispose d{j["topic"].get<std::string>(), j["key"].get<std::uint32_t>(), std::nullopt};
+  if (j.contains("sequence") && j["sequence"].is_number_unsigned()) d.sequence = j["sequence"].get<std::uint32_t>();
+  return d;
+}
 
 }  // namespace als::record

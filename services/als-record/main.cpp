@@ -83,7 +83,8 @@ struct Stream {
   dds::Entity reader;
   dds::Entity ready;
   std::uint64_t received{0};  // valid samples taken
-  std::uint64_t instance_changes{0};  // disposes and unregisters (not recorded)
+  std::uint64_t disposes{0};          // recorded on the dispose channel
+  std::uint64_t instance_changes{0};  // unregisters without data (not recorded)
   std::uint32_t sequence{0};
   std::uint16_t channel{0};
 };
@@ -132,6 +133,7 @@ class Files {
     writer_.reset();
   }
   void abandon() { writer_.reset(); }
+  std::uint16_t dispose_channel() const noexcept { return dispose_channel_; }
   const std::vector<std::string>& paths() const noexcept { return paths_; }
 
  private:
@@ -163,6 +165,10 @@ class Files {
       const auto id = writer_->add_schema(s.type_name, "omgidl", schema);
       s.channel = writer_->add_channel(id, s.topic, "cdr", {{"dds_topic", s.topic}});
     }
+    const auto js = record::dispose_json_schema();
+    const auto dispose_schema =
+        writer_->add_schema(record::kDisposeSchemaName, "jsonschema", std::vector<std::uint8_t>(js.begin(), js.end()));
+    dispose_channel_ = writer_->add_channel(dispose_schema, record::kDisposeTopic, "json");
     paths_.push_back(path);
     opened_ns_ = runtime::monotonic_ns();
     spdlog::info("recording into {}", path);
@@ -173,6 +179,7 @@ class Files {
   std::unique_ptr<record::Writer> writer_;
   std::vector<std::string> paths_;
   std::int64_t opened_ns_{0};
+  std::uint16_t dispose_channel_{0};
 };
 
 int run_record(const RecordOptions& o) {
@@ -205,6 +212,7 @@ int run_record(const RecordOptions& o) {
   std::int64_t last_progress = start, last_flush = start;
   std::uint64_t last_total = 0;
   std::vector<std::uint8_t> buf;
+  std::uint32_t disposes = 0;
   std::array<ddsi_serdata*, 64> data{};
   std::array<dds_sample_info_t, 64> infos{};
   std::array<dds_attach_t, 8> triggered{};
@@ -217,20 +225,34 @@ int run_record(const RecordOptions& o) {
           const dds_return_t n = dds_takecdr(s.reader.get(), data.data(), static_cast<std::uint32_t>(data.size()),
                                              infos.data(), DDS_ANY_STATE);
           if (n <= 0) break;
-          const std::int64_t received_at = realtime_ns();
-          for (dds_return_t i = 0; i < n; ++i) {
-            if (infos[static_cast<std::size_t>(i)].valid_data) {
-              const std::uint32_t size = ddsi_serdata_size(data[static_cast<std::size_t>(i)]);
-              buf.resize(size);
-              ddsi_serdata_to_ser(data[static_cast<std::size_t>(i)], 0, size, buf.data());
-              files.current().write(s.channel, s.sequence++, static_cast<std::uint64_t>(received_at),
-                                    static_cast<std::uint64_t>(infos[static_cast<std::size_t>(i)].source_timestamp),
-                                    buf);
+          const auto received_at = static_cast<std::uint64_t>(realtime_ns());
+          for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
+            const dds_sample_info_t& info = infos[i];
+            const std::uint32_t size = ddsi_serdata_size(data[i]);
+            buf.resize(size);
+            ddsi_serdata_to_ser(data[i], 0, size, buf.data());
+            ddsi_serdata_unref(data[i]);
+            std::optional<std::uint32_t> sequence;
+            if (info.valid_data) {
+              sequence = s.sequence++;
+              files.current().write(s.channel, *sequence, received_at,
+                                    static_cast<std::uint64_t>(info.source_timestamp), buf);
               ++s.received;
-            } else {
+            }
+            // The instance state is the instance's: only its last sample of
+            // the batch is the dispose (as the tracker reads it).
+            bool later = false;
+            for (std::size_t j = i + 1; j < static_cast<std::size_t>(n) && !later; ++j)
+              later = infos[j].instance_handle == info.instance_handle;
+            if (info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED && !later) {
+              const std::string d = record::dispose_json(s.topic, record::key_of(buf), sequence);
+              files.current().write(files.dispose_channel(), disposes++, received_at,
+                                    static_cast<std::uint64_t>(info.source_timestamp),
+                                    std::span(reinterpret_cast<const std::uint8_t*>(d.data()), d.size()));
+              ++s.disposes;
+            } else if (!info.valid_data) {
               ++s.instance_changes;
             }
-            ddsi_serdata_unref(data[static_cast<std::size_t>(i)]);
           }
         }
       }
@@ -272,6 +294,7 @@ int run_record(const RecordOptions& o) {
     dds_get_sample_lost_status(s.reader.get(), &lost);
     dds_get_sample_rejected_status(s.reader.get(), &rejected);
     stats["topics"][s.topic] = {{"recorded", s.received},
+                                {"disposes", s.disposes},
                                 {"instance_changes", s.instance_changes},
                                 {"dds_sample_lost", lost.total_count},
                                 {"dds_sample_rejected", rejected.total_count}};

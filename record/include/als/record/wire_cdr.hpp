@@ -15,6 +15,7 @@
 // recordings with it.
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -53,6 +54,26 @@ std::vector<std::uint8_t> encode(const DecodedStatus& s);
 
 //! als.idl's text, the schema a recording embeds (encoding "omgidl").
 std::string_view wire_idl() noexcept;
+
+//! The key of any als type: its first member (aircraft_id, or the status's
+//! tracker_id), also all a key-only (dispose) payload holds.
+std::uint32_t key_of(std::span<const std::uint8_t> cdr);
+
+//! Disposes are recorded on a channel of their own, one JSON message each:
+//!   {"topic": "als_radar_sample", "key": 7, "sequence": 401}
+//! sequence: the recorded data message of the same topic that carried the
+//! dispose (a write-and-dispose); absent for a plain (key-only) dispose.
+inline constexpr const char* kDisposeTopic = "als_instance_disposed";
+inline constexpr const char* kDisposeSchemaName = "als.InstanceDisposed";
+std::string_view dispose_json_schema() noexcept;
+std::string dispose_json(std::string_view topic, std::uint32_t key, std::optional<std::uint32_t> sequence);
+struct Dispose {
+  std::string topic;
+  std::uint32_t key{0};
+  std::optional<std::uint32_t> sequence;
+};
+//! Throws CdrError for a message that is not such an object.
+Dispose parse_dispose(std::span<const std::uint8_t> json);
 
 //! One recorded topic: its DDS topic name and the fully qualified IDL name
 //! of its type, the recording's channel topic and schema name.

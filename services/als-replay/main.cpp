@@ -1,0 +1,317 @@
+// als-replay: plays a recording's radar samples and plans into a tracker
+// and compares the tracker's commands with the recorded ones.
+//
+//   als-replay approach.mcap                    # lockstep: each sample after the last one's answer
+//   als-replay approach.mcap --speed 1          # at the recorded timing (--speed 4: four times faster)
+//   als-replay approach.mcap --report-json r.json --require-identical
+//
+// The tracker is whatever runs on the domain: start it with the gains to
+// try (als-tracker --set controller.kp=...) and the report shows what they
+// would have commanded against the same radar feed. A fresh tracker (or
+// one whose tracks of these aircraft have ended) gives the recorded
+// tracker's start. In lockstep the plans are sent with their lockstep flag
+// set, so the tracker releases ticks by samples only and the answer does not
+// depend on how fast this machine is; each plan is sent, then awaited in the
+// tracker's status, before the samples that follow it.
+//
+// Per aircraft: commands compared (matched by the tracker's command
+// number), equal (bit for bit), missing, extra, max |difference|, the first
+// divergence, and the costs of both series (record/approach.hpp).
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <spdlog/spdlog.h>
+
+#include "als/cli/cli.hpp"
+#include "als/record/approach.hpp"
+#include "als/runtime/clock.hpp"
+#include "als/runtime/dds_settings.hpp"
+#include "als/runtime/logging.hpp"
+#include "als/runtime/wire_json.hpp"
+#include "als_dds/topics.hpp"
+
+using namespace als;
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop.store(true); }
+
+struct Options {
+  std::string recording;
+  std::uint64_t domain{0};
+  double speed{0.0};  // 0: lockstep
+  std::vector<std::uint32_t> aircraft;
+  double dt_s{0.05};
+  double answer_timeout_s{0.5};
+  double discovery_timeout_s{30.0};
+  double plan_timeout_s{10.0};
+  std::string report_json, commands_csv;
+  bool require_identical{false};
+  cli::SecurityOptions security;
+};
+
+class Replay {
+ public:
+  Replay(const Options& o, dds::Participant& p)
+      : o_(o),
+        radar_topic_(p, dds::radar_qos(true)),
+        plan_topic_(p, dds::plan_qos()),
+        command_topic_(p, dds::command_qos()),
+        status_topic_(p, dds::status_qos()),
+        radar_(p, radar_topic_, dds::radar_qos(true)),
+        plans_(p, plan_topic_, dds::plan_qos()),
+        commands_(p, command_topic_, dds::command_qos().keep_last(1024)),
+        status_(p, status_topic_, dds::status_qos()),
+        ready_(commands_),
+        ws_(p) {
+    ws_.attach(ready_, 1);
+  }
+
+  void wait_for_tracker() {
+    const std::int64_t give_up = runtime::monotonic_ns() + to_ns(o_.discovery_timeout_s);
+    while (radar_.matched_readers() == 0 || plans_.matched_readers() == 0 || commands_.matched_writers() == 0) {
+      if (g_stop) throw std::runtime_error("stopped while waiting for a tracker");
+      if (runtime::monotonic_ns() > give_up)
+        throw std::runtime_error("no tracker on DDS domain " + std::to_string(o_.domain) + " within " +
+                                 std::to_string(o_.discovery_timeout_s) + " s");
+      runtime::sleep_until_ns(runtime::monotonic_ns() + to_ns(0.02));
+    }
+  }
+
+  void send_plan(als_wire_ApproachPlan plan, bool await) {
+    if (o_.speed == 0.0) plan.lockstep = true;
+    if (plans_.write(plan) < 0) throw std::runtime_error("writing the plan of aircraft " + std::to_string(plan.aircraft_id));
+    if (!await) return;
+    // Applied when the tracker's status shows its revision.
+    const std::int64_t give_up = runtime::monotonic_ns() + to_ns(o_.plan_timeout_s);
+    while (plan_revision_[plan.aircraft_id] < plan.revision) {
+      if (g_stop) return;
+      if (runtime::monotonic_ns() > give_up)
+        throw std::runtime_error("the tracker did not apply revision " + std::to_string(plan.revision) +
+                                 " of aircraft " + std::to_string(plan.aircraft_id) + "'s plan within " +
+                                 std::to_string(o_.plan_timeout_s) + " s (is it a fresh tracker?)");
+      drain(to_ns(0.02));
+    }
+  }
+
+  void send_sample(const als_wire_RadarSample& s, bool retires) {
+    if ((retires ? radar_.writedispose(s) : radar_.write(s)) < 0) ++write_failures_;
+    if (retires) last_sample_.erase(s.aircraft_id);
+    else last_sample_[s.aircraft_id] = s;
+  }
+  void send_dispose(const als_wire_RadarSample& key) {
+    if (dds_dispose(radar_.get(), &key) < 0) ++write_failures_;
+    last_sample_.erase(key.aircraft_id);
+  }
+
+  //! Lockstep: until the aircraft has one more command than before, or the
+  //! answer timeout (a refused sample may have no answer).
+  void await_answer(std::uint32_t id, std::size_t before) {
+    const std::int64_t give_up = runtime::monotonic_ns() + to_ns(o_.answer_timeout_s);
+    while (got_[id].size() <= before && !g_stop && runtime::monotonic_ns() < give_up) drain(to_ns(0.01));
+  }
+  std::size_t commands_of(std::uint32_t id) { return got_[id].size(); }
+
+  //! Takes what arrived, waiting at most timeout_ns for the first of it.
+  void drain(std::int64_t timeout_ns) {
+    std::array<dds_attach_t, 1> triggered{};
+    ws_.wait(timeout_ns, triggered);
+    std::array<als_wire_PitchCommand, 64> cmds{};
+    std::array<dds_sample_info_t, 64> infos{};
+    for (std::size_t n; (n = commands_.take(cmds, infos)) > 0;)
+      for (std::size_t i = 0; i < n; ++i)
+        if (infos[i].valid_data && selected(cmds[i].aircraft_id)) {
+          got_[cmds[i].aircraft_id].push_back(cmds[i]);
+          last_command_ns_ = runtime::monotonic_ns();
+        }
+    status_.take_loaned([&](const als_wire_TrackerStatus& st, const dds_sample_info_t& info) {
+      if (!info.valid_data) return;
+      for (std::uint32_t k = 0; k < st.aircraft._length; ++k)
+        plan_revision_[st.aircraft._buffer[k].aircraft_id] = st.aircraft._buffer[k].plan_revision;
+    });
+  }
+
+  //! Until no command has come for quiet_s (at most max_s).
+  void settle(double quiet_s, double max_s) {
+    const std::int64_t start = runtime::monotonic_ns();
+    last_command_ns_ = std::max(last_command_ns_, start);
+    while (!g_stop && runtime::monotonic_ns() - last_command_ns_ < to_ns(quiet_s) &&
+           runtime::monotonic_ns() - start < to_ns(max_s))
+      drain(to_ns(0.02));
+  }
+
+  //! The approach is over: each aircraft the recording left live is disposed.
+  void retire() {
+    for (const auto& [id, s] : last_sample_) dds_dispose(radar_.get(), &s);
+    radar_.try_wait_for_acks(to_ns(2.0));
+  }
+
+  bool selected(std::uint32_t id) const {
+    return o_.aircraft.empty() || std::find(o_.aircraft.begin(), o_.aircraft.end(), id) != o_.aircraft.end();
+  }
+  const std::map<std::uint32_t, std::vector<als_wire_PitchCommand>>& got() const { return got_; }
+  std::uint64_t write_failures() const { return write_failures_; }
+
+ private:
+  const Options& o_;
+  dds::Topic<als_wire_RadarSample> radar_topic_;
+  dds::Topic<als_wire_ApproachPlan> plan_topic_;
+  dds::Topic<als_wire_PitchCommand> command_topic_;
+  dds::Topic<als_wire_TrackerStatus> status_topic_;
+  dds::Writer<als_wire_RadarSample> radar_;
+  dds::Writer<als_wire_ApproachPlan> plans_;
+  dds::Reader<als_wire_PitchCommand> commands_;
+  dds::Reader<als_wire_TrackerStatus> status_;
+  dds::ReadCondition ready_;
+  dds::WaitSet ws_;
+  std::map<std::uint32_t, std::vector<als_wire_PitchCommand>> got_;
+  std::map<std::uint32_t, std::uint64_t> plan_revision_;
+  std::map<std::uint32_t, als_wire_RadarSample> last_sample_;
+  std::int64_t last_command_ns_{0};
+  std::uint64_t write_failures_{0};
+};
+
+int run(const Options& o) {
+  record::Recording rec = record::load_recording(o.recording);
+  if (rec.summary.truncated_at) spdlog::warn("{}: {}", o.recording, rec.summary.note);
+  std::vector<record::PlayEvent> events;
+  std::set<std::uint32_t> ids;
+  for (const auto& e : rec.events) {
+    const std::uint32_t id = e.aircraft_id();
+    if (!o.aircraft.empty() && std::find(o.aircraft.begin(), o.aircraft.end(), id) == o.aircraft.end()) continue;
+    events.push_back(e);
+    ids.insert(id);
+  }
+  for (auto it = rec.aircraft.begin(); it != rec.aircraft.end();)
+    it = ids.contains(it->first) ? std::next(it) : rec.aircraft.erase(it);
+  if (events.empty()) throw std::runtime_error(o.recording + ": no radar samples or plans of the aircraft asked for");
+
+  const auto security = runtime::SecuritySettings::of(o.security.identity, o.security.pki_dir, !o.security.open,
+                                                      o.security.private_key);
+  dds::Participant participant = runtime::open_participant(o.domain, security, "als-replay");
+  Replay replay(o, participant);
+  spdlog::info("{}: {} aircraft, {} samples and plans; waiting for a tracker on DDS domain {}", o.recording,
+               ids.size(), events.size(), o.domain);
+  replay.wait_for_tracker();
+  spdlog::info("replaying {}", o.speed == 0.0 ? std::string("in lockstep") : fmt::format("at x{}", o.speed));
+
+  // The plans before the first sample are in force when the feed starts.
+  std::size_t first = 0;
+  for (; first < events.size() && events[first].is_plan(); ++first) replay.send_plan(events[first].plan, false);
+  for (std::size_t k = 0; k < first; ++k) replay.send_plan(events[k].plan, true);
+
+  const std::int64_t t0 = runtime::monotonic_ns();
+  const std::uint64_t log0 = events[first < events.size() ? first : 0].log_time_ns;
+  std::int64_t last_progress = t0;
+  std::size_t played = 0;
+  for (std::size_t k = first; k < events.size() && !g_stop; ++k) {
+    const auto& e = events[k];
+    if (o.speed > 0.0) {
+      const auto offset = static_cast<double>(e.log_time_ns - log0) / o.speed;
+      runtime::sleep_until_ns(t0 + static_cast<std::int64_t>(offset));
+    }
+    if (e.kind == record::PlayEvent::Kind::kPlan) {
+      replay.send_plan(e.plan, o.speed == 0.0);
+    } else if (e.kind == record::PlayEvent::Kind::kDispose || e.retires) {
+      // The tracker answers a retirement with its last command at once.
+      const std::size_t before = replay.commands_of(e.sample.aircraft_id);
+      if (e.retires) replay.send_sample(e.sample, true);
+      else replay.send_dispose(e.sample);
+      if (o.speed == 0.0) replay.await_answer(e.sample.aircraft_id, before);
+    } else {
+      const std::size_t before = replay.commands_of(e.sample.aircraft_id);
+      replay.send_sample(e.sample, false);
+      if (o.speed == 0.0) replay.await_answer(e.sample.aircraft_id, before);
+      else replay.drain(0);
+    }
+    ++played;
+    if (const std::int64_t now = runtime::monotonic_ns(); now - last_progress >= to_ns(1.0)) {
+      spdlog::info("{} / {} samples and plans played", played, events.size() - first);
+      last_progress = now;
+    }
+  }
+  replay.settle(0.5, 10.0);
+  replay.retire();
+
+  auto report = record::report(rec, replay.got(), o.dt_s, "replayed");
+  report["mode"] = o.speed == 0.0 ? "lockstep" : "timed";
+  report["speed"] = o.speed;
+  report["radar_write_failures"] = replay.write_failures();
+  for (const auto& a : report["aircraft"]) {
+    const auto& c = a["comparison"];
+    std::string first_div = "none";
+    if (!c["first_divergence"].is_null()) {
+      const auto& d = c["first_divergence"];
+      first_div = fmt::format("command {} (answers sample {}): recorded {:.9g} rad {}, replayed {:.9g} rad {}",
+                              d["seq"].get<std::uint64_t>(), d["answers_seq"].get<std::uint64_t>(),
+                              d["recorded_rad"].get<double>(), d["recorded_state"].get<std::string>(),
+                              d["got_rad"].get<double>(), d["got_state"].get<std::string>());
+    }
+    spdlog::info("aircraft {}: {} commands compared, {} equal, {} missing, {} extra, max |difference| {:.3g} rad; "
+                 "cost recorded {:.6g} m²s, replayed {:.6g} m²s; first divergence: {}",
+                 a["aircraft_id"].get<std::uint32_t>(), c["compared"].get<std::uint64_t>(),
+                 c["equal"].get<std::uint64_t>(), c["missing"].get<std::uint64_t>(), c["extra"].get<std::uint64_t>(),
+                 c["max_abs_difference_rad"].get<double>(), a["recorded"]["cost_m2s"].get<double>(),
+                 a["replayed"]["cost_m2s"].get<double>(), first_div);
+  }
+  if (!o.report_json.empty()) std::ofstream(o.report_json) << report.dump(2) << "\n";
+  if (!o.commands_csv.empty()) {
+    std::ofstream f(o.commands_csv);
+    f.precision(17);
+    f << "aircraft_id,seq,answers_seq,state,pitch_cmd_rad,error_m\n";
+    for (const auto& [id, cmds] : replay.got())
+      for (const auto& c : cmds)
+        f << id << "," << c.seq << "," << c.answers_seq << "," << runtime::state_name(c.state) << ","
+          << c.pitch_cmd_rad << "," << c.error_m << "\n";
+  }
+  const bool identical = report["identical"].get<bool>();
+  spdlog::info("{}", identical ? "every command equal to the recording, bit for bit"
+                               : "the commands differ from the recording (see above)");
+  return o.require_identical && !identical ? 3 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"als-replay: play a recording's radar samples and plans into a tracker and compare its commands",
+               "als-replay"};
+  cli::add_version(app, "als-replay");
+  Options o;
+  app.add_option("recording", o.recording, "the .mcap recording (als-record)")->required()->check(CLI::ExistingFile);
+  app.add_option("--domain", o.domain, "DDS domain id of the tracker")->check(CLI::Range(0, 230));
+  app.add_option("--speed", o.speed, "play at the recorded timing, this many times faster (0: lockstep)")
+      ->check(CLI::Range(0.0, 1000.0));
+  app.add_option("--aircraft", o.aircraft, "only these aircraft ids (default: all)");
+  app.add_option("--dt", o.dt_s, "the radar period for the costs [s]")->check(CLI::Range(1e-4, 10.0));
+  app.add_option("--answer-timeout", o.answer_timeout_s,
+                 "lockstep: the longest wait for a sample's answer before the next sample [s]")
+      ->check(CLI::Range(0.001, 60.0));
+  app.add_option("--discovery-timeout", o.discovery_timeout_s, "the longest wait for a tracker [s]")
+      ->check(CLI::Range(0.1, 3600.0));
+  app.add_option("--plan-timeout", o.plan_timeout_s, "the longest wait for the tracker to apply a plan [s]")
+      ->check(CLI::Range(0.1, 3600.0));
+  app.add_option("--report-json", o.report_json, "write the per-aircraft report here");
+  app.add_option("--commands-csv", o.commands_csv, "write the tracker's commands here (full precision)");
+  app.add_flag("--require-identical", o.require_identical, "exit 3 unless every command equals the recording");
+  cli::add_security_options(app, o.security, "simulator");
+  if (const auto rc = cli::parse(app, argc, argv)) return *rc;
+  runtime::setup_logging("als-replay");
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    return run(o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "als-replay: error: %s\n", e.what());
+    return 1;
+  }
+}
