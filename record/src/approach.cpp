@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstdio>
 #include <cmath>
 #include <string_view>
 
@@ -176,6 +177,28 @@ nlohmann::json to_json(const Comparison& c) {
   return j;
 }
 
+std::vector<als_wire_PitchCommand> one_per_seq(std::vector<als_wire_PitchCommand> v) {
+  std::stable_sort(v.begin(), v.end(),
+                   [](const als_wire_PitchCommand& x, const als_wire_PitchCommand& y) { return x.seq < y.seq; });
+  v.erase(std::unique(v.begin(), v.end(),
+                      [](const als_wire_PitchCommand& x, const als_wire_PitchCommand& y) { return x.seq == y.seq; }),
+          v.end());
+  return v;
+}
+
+std::string commands_csv(const std::map<std::uint32_t, std::vector<als_wire_PitchCommand>>& commands) {
+  std::string csv = "aircraft_id,seq,answers_seq,state,pitch_cmd_rad,error_m\n";
+  char line[256];
+  for (const auto& [id, cmds] : commands)
+    for (const auto& c : one_per_seq(cmds)) {
+      std::snprintf(line, sizeof line, "%u,%llu,%llu,%s,%.17g,%.17g\n", id, static_cast<unsigned long long>(c.seq),
+                    static_cast<unsigned long long>(c.answers_seq), state_of(c.state).c_str(), c.pitch_cmd_rad,
+                    c.error_m);
+      csv += line;
+    }
+  return csv;
+}
+
 nlohmann::json report(const Recording& r, const std::map<std::uint32_t, std::vector<als_wire_PitchCommand>>& got,
                       double dt_s, const char* got_name) {
   nlohmann::json j = {{"recording", r.path}, {"complete", r.summary.complete}, {"dt_s", dt_s},
@@ -184,13 +207,14 @@ nlohmann::json report(const Recording& r, const std::map<std::uint32_t, std::vec
   for (const auto& [id, a] : r.aircraft) {
     static const std::vector<als_wire_PitchCommand> none;
     const auto it = got.find(id);
-    const auto& mine = it != got.end() ? it->second : none;
-    const Comparison c = compare(a.commands, mine);
+    const auto mine = one_per_seq(it != got.end() ? it->second : none);
+    const auto recorded = one_per_seq(a.commands);
+    const Comparison c = compare(recorded, mine);
     all = all && c.identical();
     nlohmann::json x = {{"aircraft_id", id},
                         {"samples", a.samples},
                         {"plans", a.plans},
-                        {"recorded", to_json(figures(a.commands, dt_s))},
+                        {"recorded", to_json(figures(recorded, dt_s))},
                         {got_name, to_json(figures(mine, dt_s))},
                         {"comparison", to_json(c)}};
     if (a.last_status) {

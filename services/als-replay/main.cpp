@@ -265,15 +265,7 @@ int run(const Options& o) {
                  a["replayed"]["cost_m2s"].get<double>(), first_div);
   }
   if (!o.report_json.empty()) std::ofstream(o.report_json) << report.dump(2) << "\n";
-  if (!o.commands_csv.empty()) {
-    std::ofstream f(o.commands_csv);
-    f.precision(17);
-    f << "aircraft_id,seq,answers_seq,state,pitch_cmd_rad,error_m\n";
-    for (const auto& [id, cmds] : replay.got())
-      for (const auto& c : cmds)
-        f << id << "," << c.seq << "," << c.answers_seq << "," << runtime::state_name(c.state) << ","
-          << c.pitch_cmd_rad << "," << c.error_m << "\n";
-  }
+  if (!o.commands_csv.empty()) std::ofstream(o.commands_csv) << record::commands_csv(replay.got());
   const bool identical = report["identical"].get<bool>();
   spdlog::info("{}", identical ? "every command equal to the recording, bit for bit"
                                : "the commands differ from the recording (see above)");

@@ -13,6 +13,12 @@
   keep-up      256 aircraft at 20 Hz in real time: every radar sample the
                simulator sent is in the recording, DDS lost none, and the
                recorder's CPU per message is printed
+  replay       a lockstep approach replayed in lockstep into a fresh tracker:
+               every command equal, bit for bit (twice, into the same tracker);
+               into a tracker with other gains: the report shows the
+               difference, and its commands and figures equal those of
+               `als-study recording` with the same gains on the same feed
+  replay-timed a real-time approach replayed at the recorded timing
 
 usage: record_test.py BUILD SOURCE DOMAIN CASE
 """
@@ -45,7 +51,9 @@ class Rig:
     def exe(self, name):
         return {"als-tracker": f"{self.build}/services/als-tracker/als-tracker",
                 "als-sim": f"{self.build}/sim/als-sim",
-                "als-record": f"{self.build}/services/als-record/als-record"}[name]
+                "als-record": f"{self.build}/services/als-record/als-record",
+                "als-replay": f"{self.build}/services/als-replay/als-replay",
+                "als-study": f"{self.build}/tools/als-study/als-study"}[name]
 
     def dds(self):
         return ["--set", f"dds.domain_id={self.domain}", "--set", f"security.pki_dir={self.build}/pki"]
@@ -235,6 +243,86 @@ def case_disk_full(rig):
           f"{got['messages']} messages in {got['chunks']} chunks, complete {got['complete']}")
 
 
+def replay(rig, recording, name, *extra):
+    report = os.path.join(rig.tmp, f"{name}.json")
+    csv_path = os.path.join(rig.tmp, f"{name}.csv")
+    r = subprocess.run([rig.exe("als-replay"), recording, "--domain", str(rig.domain), "--pki-dir",
+                        f"{rig.build}/pki", "--report-json", report, "--commands-csv", csv_path, *extra],
+                       capture_output=True, text=True, timeout=300)
+    return r, (json.load(open(report)) if os.path.exists(report) else None), csv_path
+
+
+def record_lockstep(rig, out, *sim_args):
+    tracker = rig.tracker()
+    rec = rig.recorder(out)
+    rig.sim(*sim_args)
+    time.sleep(1.5)
+    check(rig.stop(rec) == 0, "the recorder exits 0")
+    rig.stop(tracker)
+
+
+def case_replay(rig):
+    out = os.path.join(rig.tmp, "approach.mcap")
+    record_lockstep(rig, out, "--scenario", "glide", "--aircraft", "2", "--duration", "20")
+    tracker = rig.tracker()
+    for attempt in ("a fresh tracker", "the same tracker again"):
+        r, rep, _ = replay(rig, out, f"same-{attempt[4:8]}", "--require-identical")
+        check(r.returncode == 0 and rep["identical"],
+              f"replayed in lockstep into {attempt}: every command equal ({r.stderr.strip()[-400:]})")
+        for a in rep["aircraft"]:
+            c = a["comparison"]
+            check(c["compared"] == a["recorded"]["commands"] > 400 and c["equal"] == c["compared"]
+                  and c["max_abs_difference_rad"] == 0.0 and c["first_divergence"] is None,
+                  f"aircraft {a['aircraft_id']}: {c['equal']} of {c['compared']} equal, bit for bit")
+    rig.stop(tracker)
+    # Other gains: what they would have commanded against the same feed.
+    gains = ["controller.kp=0.3", "controller.kd_s=0.9"]
+    tracker = rig.tracker(*[x for g in gains for x in ("--set", g)])
+    r, rep, replay_csv = replay(rig, out, "gains")
+    rig.stop(tracker)
+    check(r.returncode == 0 and not rep["identical"], "with other gains the replay runs and reports a difference")
+    study_json = os.path.join(rig.tmp, "study.json")
+    study_csv = os.path.join(rig.tmp, "study.csv")
+    st = subprocess.run([rig.exe("als-study"), "recording", out, *[x for g in gains for x in ("--set", g)],
+                         "--json", study_json, "--commands-csv", study_csv], capture_output=True, text=True,
+                        timeout=120)
+    check(st.returncode == 0, f"als-study recording with the same gains ({st.stderr.strip()[-300:]})")
+    study = json.load(open(study_json))
+    check(open(replay_csv).read() == open(study_csv).read(),
+          "the replayed commands equal the offline re-run's, bit for bit (%.17g CSV)")
+    for a, b in zip(rep["aircraft"], study["aircraft"]):
+        ca, cb = a["comparison"], b["comparison"]
+        check(ca["max_abs_difference_rad"] > 1e-3 and ca["first_divergence"]["seq"] <= 3,
+              f"aircraft {a['aircraft_id']}: the difference shows from command {ca['first_divergence']['seq']}, "
+              f"max |difference| {ca['max_abs_difference_rad']:.4f} rad")
+        check(ca == cb and a["replayed"] == b["rerun"] and a["recorded"] == b["recorded"],
+              f"aircraft {a['aircraft_id']}: the replay's report equals als-study's (pitch RMS "
+              f"{a['replayed']['pitch_rms_rad']:.6f} rad, recorded {a['recorded']['pitch_rms_rad']:.6f})")
+    check(study["metadata"]["dds_domain"] == str(rig.domain), "als-study shows the recording's metadata")
+
+
+def case_replay_timed(rig):
+    out = os.path.join(rig.tmp, "realtime.mcap")
+    tracker = rig.tracker("--set", "timing.coast_enabled=true")
+    rec = rig.recorder(out)
+    rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "15")
+    time.sleep(1.5)
+    rig.stop(rec)
+    rig.stop(tracker)
+    tracker = rig.tracker("--set", "timing.coast_enabled=true")
+    t0 = time.monotonic()
+    r, rep, _ = replay(rig, out, "timed", "--speed", "1")
+    elapsed = time.monotonic() - t0
+    rig.stop(tracker)
+    check(r.returncode == 0, f"als-replay --speed 1 ({r.stderr.strip()[-300:]})")
+    check(elapsed >= 14.0, f"it took the recorded time ({elapsed:.1f} s for 15 s of flight)")
+    for a in rep["aircraft"]:
+        c = a["comparison"]
+        check(c["compared"] >= 0.95 * a["recorded"]["commands"] and c["equal"] >= 0.9 * c["compared"],
+              f"aircraft {a['aircraft_id']}: {c['equal']} of {c['compared']} commands equal at the recorded timing "
+              f"(recorded {a['recorded']['commands']}, max |difference| {c['max_abs_difference_rad']:.3g} rad)")
+
+
 def proc_cpu_s(pid):
     with open(f"/proc/{pid}/stat") as f:
         fields = f.read().rsplit(")", 1)[1].split()
@@ -281,7 +369,7 @@ def case_keep_up(rig):
 def main():
     build, source, domain, case = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
     cases = {"independent": case_independent, "kill9": case_kill9, "disk-full": case_disk_full,
-             "keep-up": case_keep_up}
+             "keep-up": case_keep_up, "replay": case_replay, "replay-timed": case_replay_timed}
     tmp = tempfile.mkdtemp(prefix=f"als-record-{case}-")
     rig = Rig(build, domain, tmp)
     try:
@@ -295,7 +383,8 @@ def main():
         sys.exit(1)
     finally:
         rig.cleanup()
-    shutil.rmtree(tmp, ignore_errors=True)
+    if not os.environ.get("ALS_KEEP_TMP"):
+        shutil.rmtree(tmp, ignore_errors=True)
 
 
 if __name__ == "__main__":

@@ -77,5 +77,6 @@ Subcommand add_calibrate(CLI::App& parent);
 Subcommand add_step(CLI::App& parent);
 Subcommand add_cost(CLI::App& parent);
 Subcommand add_reproduce(CLI::App& parent);
+Subcommand add_recording(CLI::App& parent);
 
 }  // namespace als::study

@@ -84,6 +84,14 @@ struct Comparison {
 };
 Comparison compare(const std::vector<als_wire_PitchCommand>& expected, const std::vector<als_wire_PitchCommand>& got);
 
+//! One command per seq, in seq order: a retirement's last command comes
+//! twice (written, then written with its dispose).
+std::vector<als_wire_PitchCommand> one_per_seq(std::vector<als_wire_PitchCommand> commands);
+
+//! aircraft_id,seq,answers_seq,state,pitch_cmd_rad,error_m at full
+//! precision (%.17g), one command per seq: two series compare as text.
+std::string commands_csv(const std::map<std::uint32_t, std::vector<als_wire_PitchCommand>>& commands);
+
 nlohmann::json to_json(const SeriesFigures& f);
 nlohmann::json to_json(const Comparison& c);
 
