@@ -1,6 +1,10 @@
 #include "als/record/approach.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <type_traits>
 #include <bit>
 #include <cstdio>
 #include <cmath>
@@ -13,6 +17,8 @@
 
 namespace als::record {
 
+namespace fs = std::filesystem;
+
 namespace {
 
 std::string state_of(als_wire_TrackState s) {
@@ -23,76 +29,229 @@ std::string state_of(als_wire_TrackState s) {
 
 }  // namespace
 
+namespace {
+
+// Gathers a recording's messages, from the MCAP file or its CSV export.
+class Builder {
+ public:
+  explicit Builder(std::string path) { r_.path = std::move(path); }
+  void radar(std::uint64_t log_time_ns, std::uint32_t sequence, const als_wire_RadarSample& s) {
+    PlayEvent e;
+    e.log_time_ns = log_time_ns;
+    e.sample = s;
+    of(s.aircraft_id).samples++;
+    radar_event_[sequence] = r_.events.size();
+    r_.events.push_back(e);
+  }
+  void plan(std::uint64_t log_time_ns, const als_wire_ApproachPlan& p) {
+    PlayEvent e;
+    e.kind = PlayEvent::Kind::kPlan;
+    e.log_time_ns = log_time_ns;
+    e.plan = p;
+    of(p.aircraft_id).plans++;
+    r_.events.push_back(e);
+  }
+  void command(const als_wire_PitchCommand& c) { of(c.aircraft_id).commands.push_back(c); }
+  void status(const DecodedStatus& s) {
+    for (const auto& st : s.aircraft)
+      if (auto it = r_.aircraft.find(st.aircraft_id); it != r_.aircraft.end()) it->second.last_status = st;
+  }
+  void dispose(std::uint64_t log_time_ns, const Dispose& d) {
+    if (d.topic != dds::kRadarTopic) return;  // the radar's disposes retire aircraft; others are not played
+    if (d.sequence) {
+      if (const auto it = radar_event_.find(*d.sequence); it != radar_event_.end()) r_.events[it->second].retires = true;
+      return;
+    }
+    PlayEvent e;
+    e.kind = PlayEvent::Kind::kDispose;
+    e.log_time_ns = log_time_ns;
+    e.sample.aircraft_id = d.key;
+    r_.events.push_back(e);
+  }
+  Recording& recording() { return r_; }
+
+  Recording finish() {
+    // Reception order, a plan before a sample taken in the same instant (the
+    // recorder takes a batch of each topic at one reception time).
+    std::stable_sort(r_.events.begin(), r_.events.end(), [](const PlayEvent& a, const PlayEvent& b) {
+      if (a.log_time_ns != b.log_time_ns) return a.log_time_ns < b.log_time_ns;
+      return a.is_plan() && !b.is_plan();
+    });
+    for (auto& [id, a] : r_.aircraft)
+      std::stable_sort(a.commands.begin(), a.commands.end(),
+                       [](const als_wire_PitchCommand& x, const als_wire_PitchCommand& y) { return x.seq < y.seq; });
+    return std::move(r_);
+  }
+
+ private:
+  RecordedAircraft& of(std::uint32_t id) {
+    auto& a = r_.aircraft[id];
+    a.id = id;
+    return a;
+  }
+  Recording r_;
+  std::map<std::uint32_t, std::size_t> radar_event_;  // recorded sequence -> index in events
+};
+
+// The CSV export (als-record export --csv): one file per topic, a header
+// naming the columns, numbers at full precision.
+class Csv {
+ public:
+  Csv(const fs::path& dir, const char* name) : path_((dir / name).string()), in_(path_) {
+    if (!in_) throw std::runtime_error(path_ + ": cannot be read");
+    std::string header;
+    std::getline(in_, header);
+    std::size_t k = 0;
+    for (const auto& c : split(header)) columns_[c] = k++;
+  }
+  bool next() {
+    std::string line;
+    do {
+      if (!std::getline(in_, line)) return false;
+      ++line_;
+    } while (line.empty());
+    cells_ = split(line);
+    return true;
+  }
+  const std::string& cell(const char* column) const {
+    const auto it = columns_.find(column);
+    if (it == columns_.end()) throw std::runtime_error(path_ + ": no column " + column);
+    if (it->second >= cells_.size())
+      throw std::runtime_error(path_ + ":" + std::to_string(line_ + 1) + ": no value for " + column);
+    return cells_[it->second];
+  }
+  template <class T>
+  T get(const char* column) const {
+    const std::string& v = cell(column);
+    T out{};
+    if constexpr (std::is_floating_point_v<T>) {
+      char* end = nullptr;
+      out = static_cast<T>(std::strtod(v.c_str(), &end));
+      if (end == v.c_str() || *end != '\0') bad(column, v);
+    } else {
+      const auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
+      if (ec != std::errc() || p != v.data() + v.size()) bad(column, v);
+    }
+    return out;
+  }
+
+ private:
+  [[noreturn]] void bad(const char* column, const std::string& v) const {
+    throw std::runtime_error(path_ + ":" + std::to_string(line_ + 1) + ": " + column + " = '" + v +
+                             "' is not a number");
+  }
+  static std::vector<std::string> split(const std::string& line) {
+    std::vector<std::string> out(1);
+    for (const char c : line)
+      if (c == ',') out.emplace_back();
+      else if (c != '\r') out.back() += c;
+    return out;
+  }
+  std::string path_;
+  std::ifstream in_;
+  std::map<std::string, std::size_t> columns_;
+  std::vector<std::string> cells_;
+  std::size_t line_{0};
+};
+
+als_wire_TrackState state_named(const std::string& name, const std::string& where) {
+  for (unsigned s = 0; s <= static_cast<unsigned>(als_wire_TRACK_LOST); ++s)
+    if (name == to_string(static_cast<TrackState>(s))) return static_cast<als_wire_TrackState>(s);
+  throw std::runtime_error(where + ": state '" + name + "' is not acquiring, tracking, coasting or lost");
+}
+
+Recording load_csv(const std::string& dir) {
+  Builder b(dir);
+  const fs::path d(dir);
+  for (Csv c(d, "radar.csv"); c.next();) {
+    als_wire_RadarSample s{c.get<std::uint32_t>("aircraft_id"), c.get<std::uint64_t>("seq"),
+                           c.get<std::int64_t>("measured_at_ns"), c.get<double>("altitude_m"), c.get<double>("range_m")};
+    b.radar(c.get<std::uint64_t>("log_time_ns"), c.get<std::uint32_t>("sequence"), s);
+  }
+  for (Csv c(d, "plans.csv"); c.next();) {
+    als_wire_ApproachPlan p{};
+    p.aircraft_id = c.get<std::uint32_t>("aircraft_id");
+    p.revision = c.get<std::uint64_t>("revision");
+    p.epoch_seq = c.get<std::int64_t>("epoch_seq");
+    const auto kind = c.get<unsigned>("kind");
+    if (kind > static_cast<unsigned>(als_wire_PLAN_RAMP)) throw std::runtime_error(dir + "/plans.csv: kind out of range");
+    p.kind = static_cast<als_wire_PlanKind>(kind);
+    p.start_m = c.get<double>("start_m");
+    p.start_time_s = c.get<double>("start_time_s");
+    p.step_height_m = c.get<double>("step_height_m");
+    p.sine_amplitude_m = c.get<double>("sine_amplitude_m");
+    p.sine_frequency_rad_s = c.get<double>("sine_frequency_rad_s");
+    p.ramp_rate_m_s = c.get<double>("ramp_rate_m_s");
+    p.ramp_clamped = c.get<int>("ramp_clamped") != 0;
+    p.ramp_end_m = c.get<double>("ramp_end_m");
+    p.lockstep = c.get<int>("lockstep") != 0;
+    b.plan(c.get<std::uint64_t>("log_time_ns"), p);
+  }
+  for (Csv c(d, "commands.csv"); c.next();) {
+    als_wire_PitchCommand x{};
+    x.aircraft_id = c.get<std::uint32_t>("aircraft_id");
+    x.seq = c.get<std::uint64_t>("seq");
+    x.answers_seq = c.get<std::uint64_t>("answers_seq");
+    x.answers_measured_at_ns = c.get<std::int64_t>("answers_measured_at_ns");
+    x.pitch_cmd_rad = c.get<double>("pitch_cmd_rad");
+    x.state = state_named(c.cell("state"), dir + "/commands.csv");
+    x.reference_m = c.get<double>("reference_m");
+    x.position_m = c.get<double>("position_m");
+    x.error_m = c.get<double>("error_m");
+    x.ze_m = c.get<double>("ze_m");
+    x.error_rate_m_s = c.get<double>("error_rate_m_s");
+    x.error_acc_m_s2 = c.get<double>("error_acc_m_s2");
+    b.command(x);
+  }
+  if (fs::exists(d / "disposes.csv"))
+    for (Csv c(d, "disposes.csv"); c.next();) {
+      Dispose x{c.cell("topic"), c.get<std::uint32_t>("key"), std::nullopt};
+      if (!c.cell("data_sequence").empty()) x.sequence = c.get<std::uint32_t>("data_sequence");
+      b.dispose(c.get<std::uint64_t>("log_time_ns"), x);
+    }
+  b.recording().summary.complete = true;
+  return b.finish();
+}
+
+}  // namespace
+
 Recording load_recording(const std::string& path) {
-  Recording r;
-  r.path = path;
+  if (fs::is_directory(path)) return load_csv(path);
+  Builder b(path);
   Reader reader(path);
   std::map<std::uint16_t, std::string> topic_of;
-  std::map<std::uint32_t, std::size_t> radar_event;  // recorded sequence -> index in r.events
   Reader::Handlers h;
   h.channel = [&](const Channel& c) { topic_of[c.id] = c.topic; };
-  h.metadata = [&](const Metadata& m) { r.metadata[m.name] = m.entries; };
+  h.metadata = [&](const Metadata& m) { b.recording().metadata[m.name] = m.entries; };
   h.message = [&](const MessageView& m) {
     const std::string& topic = topic_of[m.channel_id];
     try {
       if (topic == dds::kRadarTopic) {
-        PlayEvent e;
-        e.log_time_ns = m.log_time_ns;
-        decode(m.data, e.sample);
-        auto& a = r.aircraft[e.sample.aircraft_id];
-        a.id = e.sample.aircraft_id;
-        ++a.samples;
-        radar_event[m.sequence] = r.events.size();
-        r.events.push_back(e);
+        als_wire_RadarSample s{};
+        decode(m.data, s);
+        b.radar(m.log_time_ns, m.sequence, s);
       } else if (topic == dds::kPlanTopic) {
-        PlayEvent e;
-        e.kind = PlayEvent::Kind::kPlan;
-        e.log_time_ns = m.log_time_ns;
-        decode(m.data, e.plan);
-        auto& a = r.aircraft[e.plan.aircraft_id];
-        a.id = e.plan.aircraft_id;
-        ++a.plans;
-        r.events.push_back(e);
+        als_wire_ApproachPlan p{};
+        decode(m.data, p);
+        b.plan(m.log_time_ns, p);
       } else if (topic == dds::kCommandTopic) {
         als_wire_PitchCommand c{};
         decode(m.data, c);
-        auto& a = r.aircraft[c.aircraft_id];
-        a.id = c.aircraft_id;
-        a.commands.push_back(c);
+        b.command(c);
       } else if (topic == kDisposeTopic) {
-        const Dispose d = parse_dispose(m.data);
-        if (d.topic != dds::kRadarTopic) return;  // the radar's disposes retire aircraft; others are not played
-        if (d.sequence) {
-          if (const auto it = radar_event.find(*d.sequence); it != radar_event.end()) r.events[it->second].retires = true;
-        } else {
-          PlayEvent e;
-          e.kind = PlayEvent::Kind::kDispose;
-          e.log_time_ns = m.log_time_ns;
-          e.sample.aircraft_id = d.key;
-          r.events.push_back(e);
-        }
+        b.dispose(m.log_time_ns, parse_dispose(m.data));
       } else if (topic == dds::kStatusTopic) {
         DecodedStatus s;
         decode(m.data, s);
-        for (const auto& st : s.aircraft)
-          if (auto it = r.aircraft.find(st.aircraft_id); it != r.aircraft.end()) it->second.last_status = st;
+        b.status(s);
       }
     } catch (const CdrError& e) {
       throw std::runtime_error(path + ": the " + topic + " message of sequence " + std::to_string(m.sequence) +
                                " does not decode: " + e.what());
     }
   };
-  r.summary = reader.read(h);
-  // Reception order, a plan before a sample taken in the same instant (the
-  // recorder takes a batch of each topic at one reception time).
-  std::stable_sort(r.events.begin(), r.events.end(), [](const PlayEvent& a, const PlayEvent& b) {
-    if (a.log_time_ns != b.log_time_ns) return a.log_time_ns < b.log_time_ns;
-    return a.is_plan() && !b.is_plan();
-  });
-  for (auto& [id, a] : r.aircraft)
-    std::stable_sort(a.commands.begin(), a.commands.end(),
-                     [](const als_wire_PitchCommand& x, const als_wire_PitchCommand& y) { return x.seq < y.seq; });
-  return r;
+  b.recording().summary = reader.read(h);
+  return b.finish();
 }
 
 SeriesFigures figures(const std::vector<als_wire_PitchCommand>& commands, double dt_s) {

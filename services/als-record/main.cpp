@@ -368,18 +368,19 @@ int run_export(const std::string& path, const std::string& dir) {
     *f << std::setprecision(17) << header << "\n";
     return f;
   };
-  auto radar = open("radar.csv", "log_time_ns,publish_time_ns,aircraft_id,seq,measured_at_ns,altitude_m,range_m");
+  auto radar = open("radar.csv", "log_time_ns,publish_time_ns,sequence,aircraft_id,seq,measured_at_ns,altitude_m,range_m");
   auto cmd = open("commands.csv",
-                  "log_time_ns,publish_time_ns,aircraft_id,seq,answers_seq,answers_measured_at_ns,pitch_cmd_rad,state,"
+                  "log_time_ns,publish_time_ns,sequence,aircraft_id,seq,answers_seq,answers_measured_at_ns,pitch_cmd_rad,state,"
                   "reference_m,position_m,error_m,ze_m,error_rate_m_s,error_acc_m_s2");
   auto plan = open("plans.csv",
-                   "log_time_ns,publish_time_ns,aircraft_id,revision,epoch_seq,kind,start_m,start_time_s,step_height_m,"
+                   "log_time_ns,publish_time_ns,sequence,aircraft_id,revision,epoch_seq,kind,start_m,start_time_s,step_height_m,"
                    "sine_amplitude_m,sine_frequency_rad_s,ramp_rate_m_s,ramp_clamped,ramp_end_m,lockstep");
   auto truth = open("truth.csv",
-                    "log_time_ns,publish_time_ns,aircraft_id,seq,time_s,altitude_m,range_m,pitch_cmd_rad,round_trip_ns");
+                    "log_time_ns,publish_time_ns,sequence,aircraft_id,seq,time_s,altitude_m,range_m,pitch_cmd_rad,round_trip_ns");
   auto status = open("status.csv",
-                     "log_time_ns,publish_time_ns,tracker_id,stamp_ns,ticks,overruns,deadline_misses,samples_received,"
+                     "log_time_ns,publish_time_ns,sequence,tracker_id,stamp_ns,ticks,overruns,deadline_misses,samples_received,"
                      "samples_used,samples_superseded,samples_rejected,aircraft_dropped,aircraft");
+  auto disposes = open("disposes.csv", "log_time_ns,publish_time_ns,sequence,topic,key,data_sequence");
   std::map<std::uint16_t, std::string> topic_of;
   for (const auto& [id, ch] : o.contents.channels) topic_of[id] = ch.topic;
   std::uint64_t rows = 0;
@@ -389,29 +390,33 @@ int run_export(const std::string& path, const std::string& dir) {
       if (t == dds::kRadarTopic) {
         als_wire_RadarSample s{};
         record::decode(m.data, s);
-        row(*radar, m.log_time_ns, m.publish_time_ns, s.aircraft_id, s.seq, s.measured_at_ns, s.altitude_m, s.range_m);
+        row(*radar, m.log_time_ns, m.publish_time_ns, m.sequence, s.aircraft_id, s.seq, s.measured_at_ns, s.altitude_m, s.range_m);
       } else if (t == dds::kCommandTopic) {
         als_wire_PitchCommand c{};
         record::decode(m.data, c);
-        row(*cmd, m.log_time_ns, m.publish_time_ns, c.aircraft_id, c.seq, c.answers_seq, c.answers_measured_at_ns,
+        row(*cmd, m.log_time_ns, m.publish_time_ns, m.sequence, c.aircraft_id, c.seq, c.answers_seq, c.answers_measured_at_ns,
             c.pitch_cmd_rad, runtime::state_name(c.state), c.reference_m, c.position_m, c.error_m, c.ze_m,
             c.error_rate_m_s, c.error_acc_m_s2);
       } else if (t == dds::kPlanTopic) {
         als_wire_ApproachPlan p{};
         record::decode(m.data, p);
-        row(*plan, m.log_time_ns, m.publish_time_ns, p.aircraft_id, p.revision, p.epoch_seq, static_cast<int>(p.kind),
+        row(*plan, m.log_time_ns, m.publish_time_ns, m.sequence, p.aircraft_id, p.revision, p.epoch_seq, static_cast<int>(p.kind),
             p.start_m, p.start_time_s, p.step_height_m, p.sine_amplitude_m, p.sine_frequency_rad_s, p.ramp_rate_m_s,
             p.ramp_clamped ? 1 : 0, p.ramp_end_m, p.lockstep ? 1 : 0);
       } else if (t == dds::kTruthTopic) {
         als_wire_AircraftTruth a{};
         record::decode(m.data, a);
-        row(*truth, m.log_time_ns, m.publish_time_ns, a.aircraft_id, a.seq, a.time_s, a.altitude_m, a.range_m,
+        row(*truth, m.log_time_ns, m.publish_time_ns, m.sequence, a.aircraft_id, a.seq, a.time_s, a.altitude_m, a.range_m,
             a.pitch_cmd_rad, a.round_trip_ns);
+      } else if (t == record::kDisposeTopic) {
+        const record::Dispose d = record::parse_dispose(m.data);
+        if (d.sequence) row(*disposes, m.log_time_ns, m.publish_time_ns, m.sequence, d.topic, d.key, *d.sequence);
+        else row(*disposes, m.log_time_ns, m.publish_time_ns, m.sequence, d.topic, d.key, "");
       } else if (t == dds::kStatusTopic) {
         record::DecodedStatus d;
         record::decode(m.data, d);
         const auto& s = d.status;
-        row(*status, m.log_time_ns, m.publish_time_ns, s.tracker_id, s.stamp_ns, s.ticks, s.overruns,
+        row(*status, m.log_time_ns, m.publish_time_ns, m.sequence, s.tracker_id, s.stamp_ns, s.ticks, s.overruns,
             s.deadline_misses, s.samples_received, s.samples_used, s.samples_superseded, s.samples_rejected,
             s.aircraft_dropped, d.aircraft.size());
       } else {
@@ -423,7 +428,7 @@ int run_export(const std::string& path, const std::string& dir) {
                                ") does not decode: " + e.what());
     }
   }
-  spdlog::info("{}: {} rows into {} (radar.csv, commands.csv, plans.csv, truth.csv, status.csv)", path, rows, dir);
+  spdlog::info("{}: {} rows into {} (radar, commands, plans, truth, status, disposes .csv)", path, rows, dir);
   return 0;
 }
 
@@ -466,7 +471,7 @@ int main(int argc, char** argv) {
 
   std::string export_path, export_dir;
   auto* exp = app.add_subcommand("export", "decode a recording into one CSV per topic");
-  exp->add_option("--csv", export_dir, "the directory for radar.csv, commands.csv, plans.csv, truth.csv, status.csv")
+  exp->add_option("--csv", export_dir, "the directory for radar.csv, commands.csv, plans.csv, truth.csv, status.csv, disposes.csv")
       ->required();
   exp->add_option("recording", export_path, "the .mcap file")->required()->check(CLI::ExistingFile);
 

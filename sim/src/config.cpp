@@ -24,6 +24,8 @@ ParameterTable<SimConfig> make_table() {
         [](C& c) { return &c.sim.answer_timeout_s; });
   t.add("sim", "discovery_timeout_s", "s", "longest wait for a tracker to appear on the domain",
         [](C& c) { return &c.sim.discovery_timeout_s; });
+  t.add("sim", "radar_readers", "-", "radar readers to wait for before the first sample (a tracker, and a recorder)",
+        [](C& c) { return &c.sim.radar_readers; });
   t.add("sim", "approach_speed_m_s", "m/s", "ground speed that turns time to touchdown into range",
         [](C& c) { return &c.sim.approach_speed_m_s; });
   t.add("sim", "range_m", "m", "range of the aircraft in the scenarios other than glide",
@@ -85,6 +87,7 @@ void SimConfig::finalize() {
     require_closed("first_aircraft_id", static_cast<double>(sim.first_aircraft_id), 1.0, 4294967295.0 - 64.0);
     require_open_closed("answer_timeout_s", sim.answer_timeout_s, 0.0, 3600.0);
     require_open_closed("discovery_timeout_s", sim.discovery_timeout_s, 0.0, 3600.0);
+    require_closed("radar_readers", static_cast<double>(sim.radar_readers), 1.0, 1000.0);
     require_closed("approach_speed_m_s", sim.approach_speed_m_s, 0.0, 1000.0);
     require_closed("range_m", sim.range_m, 0.0, 1e6);
     require_closed("start_delay_s", sim.start_delay_s, 0.0, 60.0);

@@ -32,13 +32,15 @@ Session::Session(const SimConfig& c)
 
 void Session::wait_for_tracker(const std::atomic<bool>& stop) {
   const std::int64_t give_up = runtime::monotonic_ns() + to_ns(c_.sim.discovery_timeout_s);
-  while (radar_writer_.matched_readers() == 0 || plan_writer_.matched_readers() == 0 ||
+  while (radar_writer_.matched_readers() < c_.sim.radar_readers || plan_writer_.matched_readers() == 0 ||
          command_reader_.matched_writers() == 0) {
     if (stop) throw std::runtime_error("stopped while waiting for a tracker");
     if (runtime::monotonic_ns() > give_up)
       throw std::runtime_error("no tracker on DDS domain " + std::to_string(c_.dds.domain_id) + " after " +
-                               std::to_string(c_.sim.discovery_timeout_s) +
-                               " s (is als-tracker running with the same domain and CYCLONEDDS_URI?)");
+                               std::to_string(c_.sim.discovery_timeout_s) + " s (radar readers " +
+                               std::to_string(radar_writer_.matched_readers()) + " of " +
+                               std::to_string(c_.sim.radar_readers) +
+                               "; is als-tracker running with the same domain and CYCLONEDDS_URI?)");
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
 }

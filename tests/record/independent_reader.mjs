@@ -24,10 +24,15 @@ function decoderOf(channelId) {
   if (!decoders.has(channelId)) {
     const ch = channels.get(channelId);
     const schema = schemas.get(ch.schemaId);
-    if (schema.encoding !== "omgidl" || ch.messageEncoding !== "cdr")
-      throw new Error(`channel ${ch.topic}: ${schema.encoding}/${ch.messageEncoding}, expected omgidl/cdr`);
-    const idl = new TextDecoder().decode(schema.data);
-    decoders.set(channelId, new MessageReader(schema.name, parseIDL(idl)));
+    if (schema.encoding === "jsonschema" && ch.messageEncoding === "json") {
+      JSON.parse(new TextDecoder().decode(schema.data));  // the schema itself is JSON
+      decoders.set(channelId, { readMessage: (data) => JSON.parse(new TextDecoder().decode(data)) });
+    } else if (schema.encoding === "omgidl" && ch.messageEncoding === "cdr") {
+      const idl = new TextDecoder().decode(schema.data);
+      decoders.set(channelId, new MessageReader(schema.name, parseIDL(idl)));
+    } else {
+      throw new Error(`channel ${ch.topic}: ${schema.encoding}/${ch.messageEncoding}, expected omgidl/cdr or jsonschema/json`);
+    }
   }
   return decoders.get(channelId);
 }
@@ -39,8 +44,8 @@ function onMessage(m) {
   entry.count += 1;
   out.messages += 1;
   // Per aircraft: the count and the sum of one field, to compare with ours.
-  if (value.aircraft_id !== undefined) {
-    const a = (entry.aircraft[value.aircraft_id] ??= { count: 0, sum: 0 });
+  if (value.aircraft_id !== undefined || value.key !== undefined) {
+    const a = (entry.aircraft[value.aircraft_id ?? value.key] ??= { count: 0, sum: 0 });
     a.count += 1;
     a.sum += value.altitude_m ?? value.pitch_cmd_rad ?? value.start_m ?? 0;
   }

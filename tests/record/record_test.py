@@ -47,6 +47,8 @@ class Rig:
     def __init__(self, build, domain, tmp):
         self.build, self.domain, self.tmp = build, domain, tmp
         self.procs = []
+        # The sim starts once the tracker and the recorder both listen.
+        self.readers = ["--set", "sim.radar_readers=2"]
 
     def exe(self, name):
         return {"als-tracker": f"{self.build}/services/als-tracker/als-tracker",
@@ -78,7 +80,7 @@ class Rig:
 
     def sim(self, *extra, timeout=300):
         summary = os.path.join(self.tmp, "sim.json")
-        r = subprocess.run([self.exe("als-sim"), *self.dds(), "--summary-json", summary, *extra],
+        r = subprocess.run([self.exe("als-sim"), *self.dds(), "--summary-json", summary, *self.readers, *extra],
                            capture_output=True, text=True, timeout=timeout)
         check(r.returncode == 0, f"als-sim exits 0 ({r.stderr.strip()[-300:]})")
         return json.load(open(summary))
@@ -139,7 +141,7 @@ TOPICS = {"als_radar_sample": ("radar", "altitude_m"), "als_pitch_command": ("co
           "als_approach_plan": ("plans", "start_m"), "als_aircraft_truth": ("truth", "altitude_m")}
 SCHEMAS = {"als_radar_sample": "als::wire::RadarSample", "als_pitch_command": "als::wire::PitchCommand",
            "als_approach_plan": "als::wire::ApproachPlan", "als_tracker_status": "als::wire::TrackerStatus",
-           "als_aircraft_truth": "als::wire::AircraftTruth"}
+           "als_aircraft_truth": "als::wire::AircraftTruth", "als_instance_disposed": "als.InstanceDisposed"}
 
 
 def case_independent(rig):
@@ -156,7 +158,8 @@ def case_independent(rig):
     # Each aircraft's last sample is written twice: as data, then with its
     # dispose (write_then_dispose), and the recorder keeps both writes.
     sent = sum(a["radar_messages_sent"] for a in s["aircraft"]) + len(s["aircraft"])
-    check(counts["als_radar_sample"] == sent, f"every radar sample the sim sent is recorded ({sent})")
+    check(counts["als_radar_sample"] == sent,
+          f"every radar sample the sim sent is recorded ({sent} sent, {counts['als_radar_sample']} recorded)")
     check(counts["als_pitch_command"] >= sum(a["commands"] for a in s["aircraft"]),
           "every command the sim received is recorded")
     csvs = export(rig, out)
@@ -188,7 +191,7 @@ def case_kill9(rig):
     out = os.path.join(rig.tmp, "killed.mcap")
     tracker = rig.tracker()
     rec = rig.recorder(out, "--chunk-kb", "8")
-    sim = subprocess.Popen([rig.exe("als-sim"), *rig.dds(), "--mode", "realtime", "--scenario", "glide",
+    sim = subprocess.Popen([rig.exe("als-sim"), *rig.dds(), *rig.readers, "--mode", "realtime", "--scenario", "glide",
                             "--aircraft", "2", "--duration", "30"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     time.sleep(8.0)
     rec.send_signal(signal.SIGKILL)
@@ -225,7 +228,7 @@ def case_disk_full(rig):
              f'mount -t tmpfs -o size=192k tmpfs "{mnt}" || exit 9; "$0" "$@"; rc=$?; '
              f'"$0" info "{out}" > "{info}" 2> "{info}.err"; echo "info exit $?" >> "{info}.err"; exit $rc']
     rec = rig.recorder(out, "--chunk-kb", "16", prefix=shell)
-    sim = subprocess.Popen([rig.exe("als-sim"), *rig.dds(), "--scenario", "glide", "--aircraft", "2",
+    sim = subprocess.Popen([rig.exe("als-sim"), *rig.dds(), *rig.readers, "--scenario", "glide", "--aircraft", "2",
                             "--duration", "300"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     rc = rec.wait(timeout=180)
     sim.send_signal(signal.SIGINT)
@@ -299,6 +302,16 @@ def case_replay(rig):
               f"aircraft {a['aircraft_id']}: the replay's report equals als-study's (pitch RMS "
               f"{a['replayed']['pitch_rms_rad']:.6f} rad, recorded {a['recorded']['pitch_rms_rad']:.6f})")
     check(study["metadata"]["dds_domain"] == str(rig.domain), "als-study shows the recording's metadata")
+    # The CSV export reads as the recording does.
+    csv_dir = os.path.join(rig.tmp, "export")
+    check(rig.run("export", "--csv", csv_dir, out).returncode == 0, "als-record export --csv")
+    st = subprocess.run([rig.exe("als-study"), "recording", csv_dir, *[x for g in gains for x in ("--set", g)],
+                         "--json", study_json + ".csv.json"], capture_output=True, text=True, timeout=120)
+    check(st.returncode == 0, f"als-study recording reads the CSV export ({st.stderr.strip()[-300:]})")
+    from_csv = json.load(open(study_json + ".csv.json"))
+    for a, b in zip(study["aircraft"], from_csv["aircraft"]):
+        check(a["comparison"] == b["comparison"] and a["rerun"] == b["rerun"] and a["recorded"] == b["recorded"],
+              f"aircraft {a['aircraft_id']}: the same report from the CSV export as from the recording")
 
 
 def case_replay_timed(rig):
@@ -341,7 +354,7 @@ def case_keep_up(rig):
     for k in range(4):
         summary = os.path.join(rig.tmp, f"sim{k}.json")
         sims.append((summary, subprocess.Popen(
-            [rig.exe("als-sim"), *rig.dds(), "--mode", "realtime", "--scenario", "glide", "--aircraft", "64",
+            [rig.exe("als-sim"), *rig.dds(), *rig.readers, "--mode", "realtime", "--scenario", "glide", "--aircraft", "64",
              "--set", f"sim.first_aircraft_id={1 + 64 * k}", "--duration", "20", "--summary-json", summary],
             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)))
     for summary, p in sims:
@@ -359,7 +372,7 @@ def case_keep_up(rig):
     check(radar["recorded"] == sent, f"every one of {sent} radar samples recorded ({radar['recorded']})")
     for topic, t in stats["topics"].items():
         check(t["dds_sample_lost"] == 0 and t["dds_sample_rejected"] == 0, f"{topic}: DDS lost and rejected none")
-    total = sum(t["recorded"] for t in stats["topics"].values())
+    total = sum(t["recorded"] + t["disposes"] for t in stats["topics"].values())
     ours, _ = rig.info(out)
     check(ours["complete"] and ours["messages"] == total, f"the file holds all {total} messages")
     print(f"recorder CPU: {cpu1 - cpu0:.2f} s for {total} messages, {1e6 * (cpu1 - cpu0) / total:.1f} us per message",

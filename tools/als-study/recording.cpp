@@ -110,7 +110,9 @@ Subcommand add_recording(CLI::App& parent) {
   auto o = std::make_shared<Options>();
   auto* app = parent.add_subcommand(
       "recording", "analyse a recorded approach (als-record) and re-run its radar feed with this configuration");
-  app->add_option("recording", o->recording, "the .mcap recording")->required()->check(CLI::ExistingFile);
+  app->add_option("recording", o->recording, "the .mcap recording, or the directory of its CSV export")
+      ->required()
+      ->check(CLI::ExistingPath);
   app->add_option("--config", o->config_path, "TOML with the loop's and the track's sections")
       ->check(CLI::ExistingFile);
   app->add_option("--set", o->overrides, "override one parameter: section.key=value (repeatable)")

@@ -53,8 +53,10 @@ struct Recording {
 };
 
 //! Reads and decodes a recording (complete, or cut short: then
-//! summary.truncated_at is set). A message that does not decode throws
-//! std::runtime_error naming the file, the topic and the message.
+//! summary.truncated_at is set), or its CSV export when path is a directory
+//! (`als-record export --csv`: radar, plans, commands and disposes .csv).
+//! A message or a row that does not decode throws std::runtime_error naming
+//! the file and the message or line.
 Recording load_recording(const std::string& path);
 
 //! Figures of one command series.

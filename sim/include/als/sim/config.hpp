@@ -32,6 +32,7 @@ struct SimConfig {
     std::uint64_t first_aircraft_id{1};  //!< the id of the first aircraft
     double answer_timeout_s{5.0};      //!< lockstep: longest wait for a command [s]
     double discovery_timeout_s{15.0};  //!< longest wait for the tracker to appear [s]
+    std::uint64_t radar_readers{1};   //!< radar readers to wait for before the first sample (a tracker, a recorder, ...)
     double approach_speed_m_s{57.0};   //!< glide: ground speed that turns time to touchdown into range [m/s]
     double range_m{10000.0};           //!< other scenarios: a constant range [m]
     std::string turbulence{"scenario"};   //!< scenario, on or off
