@@ -8,3 +8,6 @@ target_link_libraries(dds_echo PRIVATE als::runtime als::cli als::warnings)
 
 add_executable(als_surface_bench surface_bench.cpp)
 target_link_libraries(als_surface_bench PRIVATE als::analysis benchmark::benchmark als::warnings)
+
+add_executable(als_record_bench record_bench.cpp)
+target_link_libraries(als_record_bench PRIVATE als::record benchmark::benchmark als::warnings)
