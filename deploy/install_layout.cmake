@@ -16,12 +16,14 @@ endif()
 set(ALS_TRACKER_EXE "${CMAKE_INSTALL_PREFIX}/bin/als-tracker")
 set(ALS_SIM_EXE "${CMAKE_INSTALL_PREFIX}/bin/als-sim")
 set(ALS_CONSOLE_EXE "${CMAKE_INSTALL_PREFIX}/bin/als-console")
+set(ALS_RECORD_EXE "${CMAKE_INSTALL_PREFIX}/bin/als-record")
 set(CMAKE_INSTALL_FULL_DOCDIR "${CMAKE_INSTALL_PREFIX}/${ALS_DOC_SUBDIR}")
-foreach(unit als-tracker als-sim als-console)
+foreach(unit als-tracker als-sim als-console als-record)
   configure_file("${ALS_DEPLOY_SOURCE}/systemd/${unit}.service.in" "${ALS_DEPLOY_BINARY}/install/${unit}.service" @ONLY)
 endforeach()
 file(INSTALL "${ALS_DEPLOY_BINARY}/install/als-tracker.service" "${ALS_DEPLOY_BINARY}/install/als-sim.service"
-     "${ALS_DEPLOY_BINARY}/install/als-console.service" DESTINATION "${_unitdir}")
+     "${ALS_DEPLOY_BINARY}/install/als-console.service" "${ALS_DEPLOY_BINARY}/install/als-record.service"
+     DESTINATION "${_unitdir}")
 file(INSTALL "${ALS_DEPLOY_SOURCE}/config/tracker.toml" "${ALS_DEPLOY_SOURCE}/config/tracker-standby.toml"
      "${ALS_DEPLOY_SOURCE}/config/sim.toml" "${ALS_DEPLOY_SOURCE}/dds/cyclonedds-two-hosts.xml"
      "${ALS_DEPLOY_SOURCE}/dds/cyclonedds-loopback.xml" DESTINATION "${ALS_CONFIG_DIR}")

@@ -33,7 +33,10 @@ check_layout() {  # root
     || fail "the console unit does not run /usr/bin/als-console as the monitor: $(grep ExecStart "$console")"
   [ -f "$root/usr/share/als/console/index.html" ] && [ -f "$root/usr/share/als/console/vendor/uplot/LICENSE" ] \
     || fail "the console's page (and uPlot's licence) is not under /usr/share/als/console"
-  for p in als-tracker als-sim als-status als-study als-pki als-console als-plan; do
+  local recorder=$root/lib/systemd/system/als-record.service
+  grep -q '^ExecStart=/usr/bin/als-record record --domain 0 --pki-dir /etc/als/pki --identity monitor ' "$recorder" \
+    || fail "the recorder unit does not run /usr/bin/als-record as the monitor: $(grep ExecStart "$recorder")"
+  for p in als-tracker als-sim als-status als-study als-pki als-console als-plan als-record als-replay; do
     [ -x "$root/usr/bin/$p" ] || fail "/usr/bin/$p missing"
     [ -f "$root/usr/share/man/man1/$p.1" ] || [ -f "$root/usr/share/man/man1/$p.1.gz" ] || fail "man page of $p missing"
     v=$("$root/usr/bin/$p" --version) || fail "$p --version failed"

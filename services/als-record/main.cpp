@@ -1,7 +1,8 @@
 // als-record: records every als topic into MCAP, and reads recordings back.
 //
 //   als-record record --output approach.mcap            # until SIGINT/SIGTERM
-//   als-record record --output day.mcap --max-size-mb 256 --max-duration-s 3600   # day-000.mcap, day-001.mcap, ...
+//   als-record record --output day.mcap --max-size-mb 256 --max-duration-s 3600
+//                                    # day-20261217T080000Z-000.mcap, ...-001.mcap, ...
 //   als-record info approach.mcap                        # what a recording holds (JSON)
 //   als-record export --csv out/ approach.mcap           # one CSV per topic
 //   als-record recover cut.mcap fixed.mcap               # a killed recording made whole
@@ -137,13 +138,23 @@ class Files {
   const std::vector<std::string>& paths() const noexcept { return paths_; }
 
  private:
+  // Rotated: STEM-<start, UTC>-NNN.mcap, so a restarted recorder never
+  // meets its earlier files.
   std::string next_path() const {
     if (o_.max_size_mb <= 0 && o_.max_duration_s <= 0) return o_.output;
     const fs::path p(o_.output);
     char n[16];
     std::snprintf(n, sizeof n, "-%03zu", paths_.size());
-    return (p.parent_path() / (p.stem().string() + n + p.extension().string())).string();
+    return (p.parent_path() / (p.stem().string() + "-" + started_ + n + p.extension().string())).string();
   }
+  std::string started_ = [] {
+    const std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char b[32];
+    std::strftime(b, sizeof b, "%Y%m%dT%H%M%SZ", &tm);
+    return std::string(b);
+  }();
   void open() {
     record::Writer::Options wo;
     wo.library = std::string("als-record ") + kVersion;

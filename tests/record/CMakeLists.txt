@@ -2,8 +2,8 @@
 # als-sim, read back by Foxglove's MCAP reader and OMG IDL decoder (npm,
 # installed into the build tree on first use). keep-up is real time at 256
 # aircraft: alone on the machine.
-set(_domain 190)  # 190..195
-foreach(case independent kill9 disk-full keep-up replay replay-timed)
+set(_domain 190)  # 190..196
+foreach(case independent kill9 disk-full keep-up replay replay-timed rotate)
   add_test(NAME record_${case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/record_test.py ${PROJECT_BINARY_DIR}
             ${PROJECT_SOURCE_DIR} ${_domain} ${case})
@@ -11,4 +11,5 @@ foreach(case independent kill9 disk-full keep-up replay replay-timed)
     LABELS record FIXTURES_REQUIRED pki)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
-set_tests_properties(record_keep-up record_kill9 record_replay-timed PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(record_keep-up record_kill9 record_replay-timed record_rotate PROPERTIES
+  RUN_SERIAL TRUE)

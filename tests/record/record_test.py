@@ -19,6 +19,8 @@
                difference, and its commands and figures equal those of
                `als-study recording` with the same gains on the same feed
   replay-timed a real-time approach replayed at the recorded timing
+  rotate       a new file every 4 s: each one whole, with its schemas, channels
+               and metadata, and together every radar sample
 
 usage: record_test.py BUILD SOURCE DOMAIN CASE
 """
@@ -336,6 +338,27 @@ def case_replay_timed(rig):
               f"(recorded {a['recorded']['commands']}, max |difference| {c['max_abs_difference_rad']:.3g} rad)")
 
 
+def case_rotate(rig):
+    out = os.path.join(rig.tmp, "day.mcap")
+    tracker = rig.tracker("--set", "timing.coast_enabled=true")
+    rec = rig.recorder(out, "--max-duration-s", "4")
+    s = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "12")
+    time.sleep(1.0)
+    check(rig.stop(rec) == 0, "the recorder exits 0")
+    rig.stop(tracker)
+    files = json.load(open(os.path.join(rig.tmp, "stats.json")))["files"]
+    check(len(files) >= 3 and all(f.startswith(os.path.join(rig.tmp, "day-")) for f in files),
+          f"{len(files)} files: {[os.path.basename(f) for f in files]}")
+    radar = 0
+    for k, f in enumerate(files):
+        info, _ = rig.info(f)
+        check(info["complete"] and info["metadata"]["als_recording"]["file_index"] == str(k)
+              and len(info["channels"]) == 6, f"{os.path.basename(f)}: whole, file {k}, every channel")
+        radar += next(c["messages"] for c in info["channels"] if c["topic"] == "als_radar_sample")
+    sent = sum(a["radar_messages_sent"] for a in s["aircraft"]) + len(s["aircraft"])
+    check(radar == sent, f"together they hold every radar sample ({radar} of {sent})")
+
+
 def proc_cpu_s(pid):
     with open(f"/proc/{pid}/stat") as f:
         fields = f.read().rsplit(")", 1)[1].split()
@@ -382,7 +405,8 @@ def case_keep_up(rig):
 def main():
     build, source, domain, case = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
     cases = {"independent": case_independent, "kill9": case_kill9, "disk-full": case_disk_full,
-             "keep-up": case_keep_up, "replay": case_replay, "replay-timed": case_replay_timed}
+             "keep-up": case_keep_up, "replay": case_replay, "replay-timed": case_replay_timed,
+             "rotate": case_rotate}
     tmp = tempfile.mkdtemp(prefix=f"als-record-{case}-")
     rig = Rig(build, domain, tmp)
     try:
