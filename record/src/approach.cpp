@@ -307,6 +307,14 @@ Comparison compare(const std::vector<als_wire_PitchCommand>& expected, const std
   return c;
 }
 
+nlohmann::json fates_json(std::span<const std::uint64_t, 15> by_fate) {
+  static_assert(kSampleFates == 15, "the wire's samples_by_fate has 15 entries");
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t k = 0; k < kSampleFates; ++k)
+    if (by_fate[k] > 0) j[std::string(to_string(static_cast<SampleFate>(k)))] = by_fate[k];
+  return j;
+}
+
 nlohmann::json to_json(const SeriesFigures& f) {
   return {{"commands", f.commands},
           {"commands_by_state",
@@ -376,13 +384,7 @@ nlohmann::json report(const Recording& r, const std::map<std::uint32_t, std::vec
                         {"recorded", to_json(figures(recorded, dt_s))},
                         {got_name, to_json(figures(mine, dt_s))},
                         {"comparison", to_json(c)}};
-    if (a.last_status) {
-      nlohmann::json fates;
-      for (std::size_t k = 0; k < kSampleFates; ++k)
-        if (a.last_status->samples_by_fate[k] > 0)
-          fates[std::string(to_string(static_cast<SampleFate>(k)))] = a.last_status->samples_by_fate[k];
-      x["recorded_sample_fates"] = fates;
-    }
+    if (a.last_status) x["recorded_sample_fates"] = fates_json(a.last_status->samples_by_fate);
     j["aircraft"].push_back(x);
   }
   j["identical"] = all;

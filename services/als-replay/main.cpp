@@ -4,12 +4,13 @@
 //   als-replay approach.mcap                    # lockstep: each sample after the last one's answer
 //   als-replay approach.mcap --speed 1          # at the recorded timing (--speed 4: four times faster)
 //   als-replay approach.mcap --report-json r.json --require-identical
+//   als-replay approach.mcap --set controller.kp=0.3   # into a tracker of its own, with these settings
 //
-// The tracker is whatever runs on the domain: start it with the gains to
-// try (als-tracker --set controller.kp=...) and the report shows what they
-// would have commanded against the same radar feed. A fresh tracker (or
-// one whose tracks of these aircraft have ended) gives the recorded
-// tracker's start. In lockstep the plans are sent with their lockstep flag
+// The tracker is whatever runs on the domain, or, with --tracker (or any
+// --set or --tracker-config), an als-tracker this program starts for the
+// replay and stops after it: the report shows what those settings would
+// have commanded against the same radar feed. A fresh tracker (or one whose
+// tracks of these aircraft have ended) gives the recorded tracker's start. In lockstep the plans are sent with their lockstep flag
 // set, so the tracker releases ticks by samples only and the answer does not
 // depend on how fast this machine is; each plan is sent, then awaited in the
 // tracker's status, before the samples that follow it.
@@ -18,10 +19,17 @@
 // number), equal (bit for bit), missing, extra, max |difference|, the first
 // divergence, and the costs of both series (record/approach.hpp).
 
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
+#include <filesystem>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -58,6 +66,61 @@ struct Options {
   std::string report_json, commands_csv;
   bool require_identical{false};
   cli::SecurityOptions security;
+  bool own_tracker{false};
+  std::optional<std::string> tracker_config;
+  std::vector<std::string> tracker_sets;
+  std::string tracker_exe;
+};
+
+extern "C" char** environ;
+
+// An als-tracker of the replay's own, on its domain and PKI, with the
+// settings to try; stopped (SIGTERM) when the replay is done.
+class PrivateTracker {
+ public:
+  explicit PrivateTracker(const Options& o) {
+    std::string exe = o.tracker_exe;
+    if (exe.empty()) {
+      // Installed beside this program, or in the build tree's sibling folder.
+      const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe").parent_path();
+      for (const auto& candidate : {self / "als-tracker", self.parent_path() / "als-tracker" / "als-tracker"})
+        if (exe.empty() && ::access(candidate.c_str(), X_OK) == 0) exe = candidate.string();
+      if (exe.empty()) exe = "als-tracker";
+    }
+    std::vector<std::string> args = {exe, "--set", "dds.domain_id=" + std::to_string(o.domain), "--set",
+                                     "daemon.log_level=warn"};
+    if (o.security.open) args.insert(args.end(), {"--set", "security.enabled=false"});
+    else args.insert(args.end(), {"--set", "security.pki_dir=" + o.security.pki_dir});
+    if (o.tracker_config) args.insert(args.end(), {"--config", *o.tracker_config});
+    for (const auto& kv : o.tracker_sets) args.insert(args.end(), {"--set", kv});
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (const int rc = ::posix_spawnp(&pid_, exe.c_str(), nullptr, nullptr, argv.data(), environ); rc != 0)
+      throw std::runtime_error("cannot start " + exe + ": " + std::strerror(rc));
+    spdlog::info("started {} (pid {}) with {} setting(s) of its own", exe, pid_, o.tracker_sets.size());
+  }
+  ~PrivateTracker() {
+    if (pid_ <= 0) return;
+    ::kill(pid_, SIGTERM);
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+  }
+  PrivateTracker(const PrivateTracker&) = delete;
+  PrivateTracker& operator=(const PrivateTracker&) = delete;
+  //! Throws if the tracker has exited (a setting it refused, say).
+  void check_running() {
+    int status = 0;
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+      pid_ = 0;
+      throw std::runtime_error("the replay's tracker exited with status " +
+                               std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status)) +
+                               " before the replay (its message is above)");
+    }
+  }
+
+ private:
+  pid_t pid_{0};
 };
 
 class Replay {
@@ -77,10 +140,11 @@ class Replay {
     ws_.attach(ready_, 1);
   }
 
-  void wait_for_tracker() {
+  void wait_for_tracker(PrivateTracker* own) {
     const std::int64_t give_up = runtime::monotonic_ns() + to_ns(o_.discovery_timeout_s);
     while (radar_.matched_readers() == 0 || plans_.matched_readers() == 0 || commands_.matched_writers() == 0) {
       if (g_stop) throw std::runtime_error("stopped while waiting for a tracker");
+      if (own != nullptr) own->check_running();
       if (runtime::monotonic_ns() > give_up)
         throw std::runtime_error("no tracker on DDS domain " + std::to_string(o_.domain) + " within " +
                                  std::to_string(o_.discovery_timeout_s) + " s");
@@ -199,10 +263,12 @@ int run(const Options& o) {
   const auto security = runtime::SecuritySettings::of(o.security.identity, o.security.pki_dir, !o.security.open,
                                                       o.security.private_key);
   dds::Participant participant = runtime::open_participant(o.domain, security, "als-replay");
+  std::optional<PrivateTracker> own;
+  if (o.own_tracker) own.emplace(o);
   Replay replay(o, participant);
   spdlog::info("{}: {} aircraft, {} samples and plans; waiting for a tracker on DDS domain {}", o.recording,
                ids.size(), events.size(), o.domain);
-  replay.wait_for_tracker();
+  replay.wait_for_tracker(own ? &*own : nullptr);
   spdlog::info("replaying {}", o.speed == 0.0 ? std::string("in lockstep") : fmt::format("at x{}", o.speed));
 
   // The plans before the first sample are in force when the feed starts.
@@ -295,8 +361,15 @@ int main(int argc, char** argv) {
   app.add_option("--report-json", o.report_json, "write the per-aircraft report here");
   app.add_option("--commands-csv", o.commands_csv, "write the tracker's commands here (full precision)");
   app.add_flag("--require-identical", o.require_identical, "exit 3 unless every command equals the recording");
+  app.add_flag("--tracker", o.own_tracker, "start an als-tracker of its own for the replay (and stop it after)");
+  app.add_option("--set", o.tracker_sets, "a setting of that tracker, section.key=value (repeatable; implies --tracker)")
+      ->allow_extra_args(false);
+  app.add_option("--tracker-config", o.tracker_config, "that tracker's TOML (implies --tracker)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--tracker-exe", o.tracker_exe, "the als-tracker to start (default: beside this program, or PATH)");
   cli::add_security_options(app, o.security, "simulator");
   if (const auto rc = cli::parse(app, argc, argv)) return *rc;
+  o.own_tracker = o.own_tracker || !o.tracker_sets.empty() || o.tracker_config.has_value();
   runtime::setup_logging("als-replay");
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

@@ -281,11 +281,15 @@ def case_replay(rig):
                   f"aircraft {a['aircraft_id']}: {c['equal']} of {c['compared']} equal, bit for bit")
     rig.stop(tracker)
     # Other gains: what they would have commanded against the same feed.
+    # Other gains: what they would have commanded against the same feed,
+    # from a tracker of the replay's own.
     gains = ["controller.kp=0.3", "controller.kd_s=0.9"]
-    tracker = rig.tracker(*[x for g in gains for x in ("--set", g)])
-    r, rep, replay_csv = replay(rig, out, "gains")
-    rig.stop(tracker)
-    check(r.returncode == 0 and not rep["identical"], "with other gains the replay runs and reports a difference")
+    r, rep, replay_csv = replay(rig, out, "gains", *[x for g in gains for x in ("--set", g)])
+    check(r.returncode == 0 and not rep["identical"] and "started" in r.stderr,
+          f"als-replay --set starts a tracker with other gains, runs and reports a difference ({r.stderr.strip()[-300:]})")
+    bad, _, _ = replay(rig, out, "bad-key", "--set", "controller.no_such_gain=1", "--discovery-timeout", "20")
+    check(bad.returncode == 1 and "exited with status 2" in bad.stderr,
+          f"a setting the tracker refuses ends the replay at once ({bad.stderr.strip()[-200:]})")
     study_json = os.path.join(rig.tmp, "study.json")
     study_csv = os.path.join(rig.tmp, "study.csv")
     st = subprocess.run([rig.exe("als-study"), "recording", out, *[x for g in gains for x in ("--set", g)],
@@ -304,6 +308,11 @@ def case_replay(rig):
               f"aircraft {a['aircraft_id']}: the replay's report equals als-study's (pitch RMS "
               f"{a['replayed']['pitch_rms_rad']:.6f} rad, recorded {a['recorded']['pitch_rms_rad']:.6f})")
     check(study["metadata"]["dds_domain"] == str(rig.domain), "als-study shows the recording's metadata")
+    for a in study["aircraft"]:
+        # Every sample used but the last, which the radar wrote with its dispose.
+        check(a["rerun_sample_fates"] == {"used": a["samples"] - 1},
+              f"aircraft {a['aircraft_id']}: the re-run's sample fates ({a['rerun_sample_fates']}; the recorded "
+              f"tracker's last status: {a.get('recorded_sample_fates')})")
     # The CSV export reads as the recording does.
     csv_dir = os.path.join(rig.tmp, "export")
     check(rig.run("export", "--csv", csv_dir, out).returncode == 0, "als-record export --csv")

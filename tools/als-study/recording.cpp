@@ -60,8 +60,12 @@ als_wire_PitchCommand to_wire(const AircraftTrack::Output& o, std::uint32_t id, 
 // One aircraft's commands from the recorded feed, as the tracker makes them
 // for a lockstep radar (a new track per approach; a retirement answered by
 // the final lost command, as the tracker sends it).
-std::map<std::uint32_t, std::vector<als_wire_PitchCommand>> rerun(const record::Recording& r,
-                                                                  const AircraftTrack::Params& params) {
+struct Rerun {
+  std::map<std::uint32_t, std::vector<als_wire_PitchCommand>> commands;
+  std::map<std::uint32_t, SampleLedger> fates;
+};
+
+Rerun rerun(const record::Recording& r, const AircraftTrack::Params& params) {
   struct Aircraft {
     std::unique_ptr<LockstepTrack> track;
     std::uint64_t seq{0};
@@ -69,7 +73,8 @@ std::map<std::uint32_t, std::vector<als_wire_PitchCommand>> rerun(const record::
     std::optional<als_wire_ApproachPlan> plan;
   };
   std::map<std::uint32_t, Aircraft> live;
-  std::map<std::uint32_t, std::vector<als_wire_PitchCommand>> out;
+  Rerun result;
+  auto& out = result.commands;
   for (const auto& e : r.events) {
     const std::uint32_t id = e.aircraft_id();
     Aircraft& a = live[id];
@@ -92,10 +97,11 @@ std::map<std::uint32_t, std::vector<als_wire_PitchCommand>> rerun(const record::
     }
     std::optional<AircraftTrack::Output> cmd;
     const SampleFate fate = a.track->on_sample(e.sample.seq, e.sample.altitude_m, e.sample.range_m, &cmd);
+    result.fates[id].count(fate);
     if (fate == SampleFate::kUsed) a.measured_at_ns = e.sample.measured_at_ns;
     if (cmd) out[id].push_back(to_wire(*cmd, id, ++a.seq, a.measured_at_ns));
   }
-  return out;
+  return result;
 }
 
 }  // namespace
@@ -127,9 +133,13 @@ Subcommand add_recording(CLI::App& parent) {
             const record::Recording rec = record::load_recording(o->recording);
             if (rec.summary.truncated_at) std::fprintf(stderr, "als-study: %s: %s\n", o->recording.c_str(),
                                                        rec.summary.note.c_str());
-            const auto commands = rerun(rec, c.track.params(c.loop.loop.ground));
+            const Rerun run = rerun(rec, c.track.params(c.loop.loop.ground));
+            const auto& commands = run.commands;
             const double dt = c.loop.loop.ground.dt_s;
             auto report = record::report(rec, commands, dt, "rerun");
+            for (auto& a : report["aircraft"])
+              if (const auto it = run.fates.find(a["aircraft_id"].get<std::uint32_t>()); it != run.fates.end())
+                a["rerun_sample_fates"] = record::fates_json(it->second.by_fate);
             if (const auto m = rec.metadata.find("als_recording"); m != rec.metadata.end())
               report["metadata"] = m->second;
             if (o->commands_csv) io::write_text_file(*o->commands_csv, record::commands_csv(commands));

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -93,6 +94,9 @@ std::vector<als_wire_PitchCommand> one_per_seq(std::vector<als_wire_PitchCommand
 //! aircraft_id,seq,answers_seq,state,pitch_cmd_rad,error_m at full
 //! precision (%.17g), one command per seq: two series compare as text.
 std::string commands_csv(const std::map<std::uint32_t, std::vector<als_wire_PitchCommand>>& commands);
+
+//! Sample fates by name, the non-zero ones: {"used": 400, "outlier": 1}.
+nlohmann::json fates_json(std::span<const std::uint64_t, 15> by_fate);
 
 nlohmann::json to_json(const SeriesFigures& f);
 nlohmann::json to_json(const Comparison& c);
