@@ -122,7 +122,10 @@ class Files {
   }
   void maybe_rotate(std::int64_t now_mono_ns) {
     if (!writer_) return;
-    const bool by_size = o_.max_size_mb > 0 && static_cast<double>(writer_->size_bytes()) >= o_.max_size_mb * 1e6;
+    // Each file holds at least one chunk: a limit below the schemas' own
+    // size still rotates once a second, not at every batch.
+    const bool by_size = o_.max_size_mb > 0 && writer_->chunks() > 0 &&
+                         static_cast<double>(writer_->size_bytes()) >= o_.max_size_mb * 1e6;
     const bool by_time = o_.max_duration_s > 0 && now_mono_ns - opened_ns_ >= to_ns(o_.max_duration_s);
     if (by_size || by_time) close();
   }
@@ -463,7 +466,8 @@ int main(int argc, char** argv) {
   auto* rec = app.add_subcommand("record", "record the DDS domain until SIGINT/SIGTERM (or --duration)");
   rec->add_option("--output,-o", ro.output, "the recording (.mcap); it must not exist")->required();
   rec->add_option("--domain", ro.domain, "DDS domain id")->check(CLI::Range(0, 230));
-  rec->add_option("--max-size-mb", ro.max_size_mb, "start a new file at this size [MB] (0: never)")
+  rec->add_option("--max-size-mb", ro.max_size_mb,
+                  "start a new file at this size [MB], once the file holds a chunk (0: never)")
       ->check(CLI::NonNegativeNumber);
   rec->add_option("--max-duration-s", ro.max_duration_s, "start a new file after this long [s] (0: never)")
       ->check(CLI::NonNegativeNumber);

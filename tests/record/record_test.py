@@ -19,8 +19,8 @@
                difference, and its commands and figures equal those of
                `als-study recording` with the same gains on the same feed
   replay-timed a real-time approach replayed at the recorded timing
-  rotate       a new file every 4 s: each one whole, with its schemas, channels
-               and metadata, and together every radar sample
+  rotate       a new file every 4 s, and every 40 kB: each one whole, with its
+               schemas, channels and metadata, and together every radar sample
 
 usage: record_test.py BUILD SOURCE DOMAIN CASE
 """
@@ -73,11 +73,11 @@ class Rig:
         self.wait_log("tracker.log", "running on DDS domain", p)
         return p
 
-    def recorder(self, out, *extra, prefix=()):
+    def recorder(self, out, *extra, prefix=(), name="record"):
         p = self.start("als-record", ["record", "--domain", str(self.domain), "--pki-dir", f"{self.build}/pki",
-                                      "--output", out, "--stats-json", os.path.join(self.tmp, "stats.json"), *extra],
-                       "record.log", prefix)
-        self.wait_log("record.log", "recording DDS domain", p)
+                                      "--output", out, "--stats-json", os.path.join(self.tmp, f"{name}-stats.json"),
+                                      *extra], f"{name}.log", prefix)
+        self.wait_log(f"{name}.log", "recording DDS domain", p)
         return p
 
     def sim(self, *extra, timeout=300):
@@ -348,24 +348,31 @@ def case_replay_timed(rig):
 
 
 def case_rotate(rig):
-    out = os.path.join(rig.tmp, "day.mcap")
+    """Two recorders of one flight: a new file every 4 s, and every 40 kB."""
     tracker = rig.tracker("--set", "timing.coast_enabled=true")
-    rec = rig.recorder(out, "--max-duration-s", "4")
+    by_time = rig.recorder(os.path.join(rig.tmp, "day.mcap"), "--max-duration-s", "4")
+    by_size = rig.recorder(os.path.join(rig.tmp, "disk.mcap"), "--max-size-mb", "0.04", "--chunk-kb", "8",
+                           name="by-size")
+    rig.readers = ["--set", "sim.radar_readers=3"]
     s = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "12")
     time.sleep(1.0)
-    check(rig.stop(rec) == 0, "the recorder exits 0")
+    check(rig.stop(by_time) == 0 and rig.stop(by_size) == 0, "both recorders exit 0")
     rig.stop(tracker)
-    files = json.load(open(os.path.join(rig.tmp, "stats.json")))["files"]
-    check(len(files) >= 3 and all(f.startswith(os.path.join(rig.tmp, "day-")) for f in files),
-          f"{len(files)} files: {[os.path.basename(f) for f in files]}")
-    radar = 0
-    for k, f in enumerate(files):
-        info, _ = rig.info(f)
-        check(info["complete"] and info["metadata"]["als_recording"]["file_index"] == str(k)
-              and len(info["channels"]) == 6, f"{os.path.basename(f)}: whole, file {k}, every channel")
-        radar += next(c["messages"] for c in info["channels"] if c["topic"] == "als_radar_sample")
     sent = sum(a["radar_messages_sent"] for a in s["aircraft"]) + len(s["aircraft"])
-    check(radar == sent, f"together they hold every radar sample ({radar} of {sent})")
+    # The schemas alone (als.idl, once per type) take ~60 kB: at 40 kB a file
+    # closes after its first chunk, about a second.
+    for name, stem, least, most in (("record", "day-", 3, 4), ("by-size", "disk-", 6, 40)):
+        files = json.load(open(os.path.join(rig.tmp, f"{name}-stats.json")))["files"]
+        check(least <= len(files) <= most and all(os.path.basename(f).startswith(stem) for f in files),
+              f"{name}: {len(files)} files: {[os.path.basename(f) for f in files]}")
+        radar = 0
+        for k, f in enumerate(files):
+            info, _ = rig.info(f)
+            check(info["complete"] and info["metadata"]["als_recording"]["file_index"] == str(k)
+                  and len(info["channels"]) == 6, f"{os.path.basename(f)}: whole, file {k}, every channel, "
+                                                  f"{os.path.getsize(f) / 1e3:.1f} kB")
+            radar += next(c["messages"] for c in info["channels"] if c["topic"] == "als_radar_sample")
+        check(radar == sent, f"{name}: together they hold every radar sample ({radar} of {sent})")
 
 
 def proc_cpu_s(pid):
@@ -396,7 +403,7 @@ def case_keep_up(rig):
     cpu1 = proc_cpu_s(rec.pid)
     check(rig.stop(rec) == 0, "the recorder exits 0")
     rig.stop(tracker)
-    stats = json.load(open(os.path.join(rig.tmp, "stats.json")))
+    stats = json.load(open(os.path.join(rig.tmp, "record-stats.json")))
     aircraft = [a for summary, _ in sims for a in json.load(open(summary))["aircraft"]]
     check(len({a["aircraft_id"] for a in aircraft}) == 256, "256 aircraft flew")
     sent = sum(a["radar_messages_sent"] for a in aircraft) + len(aircraft)  # + the closing write of each
