@@ -14,6 +14,12 @@ namespace als::record {
 
 namespace {
 
+// The enumerations of als.idl: the largest enumerator and the name.
+constexpr std::uint32_t max_enumerator(als_wire_TrackState) { return als_wire_TRACK_LOST; }
+constexpr std::uint32_t max_enumerator(als_wire_PlanKind) { return als_wire_PLAN_RAMP; }
+constexpr const char* enum_name(als_wire_TrackState) { return "TrackState"; }
+constexpr const char* enum_name(als_wire_PlanKind) { return "PlanKind"; }
+
 // Reads members in order, aligned as the encapsulation's representation asks.
 class CdrIn {
  public:
@@ -37,8 +43,11 @@ class CdrIn {
   template <class T>
   void operator()(T& v) {
     if constexpr (std::is_enum_v<T>) {
+      // Checked before the cast: an enum holding no enumerator is undefined.
       std::uint32_t raw = 0;
       prim(raw);
+      if (raw > max_enumerator(T{}))
+        throw CdrError(std::string(enum_name(T{})) + " " + std::to_string(raw) + " is no enumerator of als.idl");
       v = static_cast<T>(raw);
     } else if constexpr (std::is_same_v<T, bool>) {
       std::uint8_t raw = 0;
@@ -63,9 +72,6 @@ class CdrIn {
       throw CdrError("a sequence of " + std::to_string(n) + " elements in " + std::to_string(b_.size() - pos_) +
                      " bytes");
     return n;
-  }
-  void enumerator_max(std::uint32_t value, std::uint32_t max, const char* what) const {
-    if (value > max) throw CdrError(std::string(what) + " " + std::to_string(value) + " is no enumerator of als.idl");
   }
 
  private:
@@ -150,18 +156,12 @@ void members(Io& io, S& s) {
   }
 }
 
-constexpr std::uint32_t kMaxTrackState = als_wire_TRACK_LOST;
-constexpr std::uint32_t kMaxPlanKind = als_wire_PLAN_RAMP;
 
 template <class S>
 void decode_plain(std::span<const std::uint8_t> cdr, S& out) {
   CdrIn in(cdr);
   S s{};
   members(in, s);
-  if constexpr (std::is_same_v<S, als_wire_PitchCommand>)
-    in.enumerator_max(static_cast<std::uint32_t>(s.state), kMaxTrackState, "TrackState");
-  if constexpr (std::is_same_v<S, als_wire_ApproachPlan>)
-    in.enumerator_max(static_cast<std::uint32_t>(s.kind), kMaxPlanKind, "PlanKind");
   out = s;
 }
 
@@ -191,10 +191,7 @@ void decode(std::span<const std::uint8_t> cdr, DecodedStatus& out) {
   members(in, d.status);
   const std::uint32_t n = in.sequence_length(sizeof(als_wire_AircraftStatus) / 2);
   d.aircraft.resize(n);
-  for (auto& a : d.aircraft) {
-    members(in, a);
-    in.enumerator_max(static_cast<std::uint32_t>(a.state), kMaxTrackState, "TrackState");
-  }
+  for (auto& a : d.aircraft) members(in, a);
   out = std::move(d);
 }
 
