@@ -340,11 +340,15 @@ def case_replay_timed(rig):
     rig.stop(tracker)
     check(r.returncode == 0, f"als-replay --speed 1 ({r.stderr.strip()[-300:]})")
     check(elapsed >= 14.0, f"it took the recorded time ({elapsed:.1f} s for 15 s of flight)")
+    # In real time a sample the replay's tracker finds late is coasted where
+    # the recorded one was not (or the other way), and every command after
+    # it differs a little: the claim is that each recorded command has its
+    # replayed one, close to it.
     for a in rep["aircraft"]:
         c = a["comparison"]
-        check(c["compared"] >= 0.95 * a["recorded"]["commands"] and c["equal"] >= 0.9 * c["compared"],
-              f"aircraft {a['aircraft_id']}: {c['equal']} of {c['compared']} commands equal at the recorded timing "
-              f"(recorded {a['recorded']['commands']}, max |difference| {c['max_abs_difference_rad']:.3g} rad)")
+        check(c["compared"] >= 0.95 * a["recorded"]["commands"] and c["max_abs_difference_rad"] < 0.05,
+              f"aircraft {a['aircraft_id']}: {c['compared']} of {a['recorded']['commands']} commands replayed at the "
+              f"recorded timing, {c['equal']} equal bit for bit, max |difference| {c['max_abs_difference_rad']:.3g} rad")
 
 
 def case_rotate(rig):
