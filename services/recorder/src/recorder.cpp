@@ -1,0 +1,435 @@
+// The recorder and the readers of recordings behind als-record (recorder.hpp).
+#include <unistd.h>
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <dds/ddsi/ddsi_serdata.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "als/record/mcap.hpp"
+#include "als/record/wire_cdr.hpp"
+#include "als/runtime/clock.hpp"
+#include "als/runtime/dds_settings.hpp"
+#include "als/runtime/logging.hpp"
+#include "als/runtime/wire_json.hpp"
+#include "als/version.hpp"
+#include "als_dds/topics.hpp"
+
+#include "als/recorder/recorder.hpp"
+
+namespace als::recorder {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::int64_t realtime_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+std::string iso_utc(std::int64_t ns) {
+  const std::time_t t = static_cast<std::time_t>(ns / 1'000'000'000);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[40];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
+  char out[64];
+  std::snprintf(out, sizeof out, "%s.%03dZ", buf, static_cast<int>((ns / 1'000'000) % 1000));
+  return out;
+}
+
+std::string hostname() {
+  char h[256] = {};
+  ::gethostname(h, sizeof h - 1);
+  return h;
+}
+
+// One recorded topic: its DDS reader (serialized samples are taken, never
+// decoded) and its counts.
+struct Stream {
+  const char* topic;
+  const char* type_name;
+  dds::Entity topic_entity;
+  dds::Entity reader;
+  dds::Entity ready;
+  std::uint64_t received{0};  // valid samples taken
+  std::uint64_t disposes{0};          // recorded on the dispose channel
+  std::uint64_t instance_changes{0};  // unregisters without data (not recorded)
+  std::uint32_t sequence{0};
+  std::uint16_t channel{0};
+};
+
+template <class T>
+void open_stream(const dds::Participant& p, Stream& s, const dds::Qos& topic_qos, dds::Qos reader_qos) {
+  s.topic_entity = dds::Entity(dds::create_topic(p, dds::TopicTraits<T>::descriptor(), s.topic, topic_qos));
+  s.reader = dds::Entity(dds::check(dds_create_reader(p.get(), s.topic_entity.get(), reader_qos.get(), nullptr),
+                                    (std::string("create reader on ") + s.topic).c_str()));
+  s.ready = dds::Entity(dds::check(dds_create_readcondition(s.reader.get(), DDS_ANY_STATE), "create read condition"));
+}
+
+// The recording in files, rotated by size or duration.
+class Files {
+ public:
+  Files(const RecordOptions& o, std::vector<Stream>& streams) : o_(o), streams_(streams) {}
+
+  record::Writer& current() {
+    if (!writer_) open();
+    return *writer_;
+  }
+  void maybe_rotate(std::int64_t now_mono_ns) {
+    if (!writer_) return;
+    // Each file holds at least one chunk: a limit below the schemas' own
+    // size still rotates once a second, not at every batch.
+    const bool by_size = o_.max_size_mb > 0 && writer_->chunks() > 0 &&
+                         static_cast<double>(writer_->size_bytes()) >= o_.max_size_mb * 1e6;
+    const bool by_time = o_.max_duration_s > 0 && now_mono_ns - opened_ns_ >= to_ns(o_.max_duration_s);
+    if (by_size || by_time) close();
+  }
+  void close() {
+    if (!writer_) return;
+    writer_->close();
+    spdlog::info("closed {}: {} messages in {} chunks, {:.1f} kB", writer_->path(), writer_->messages(),
+                 writer_->chunks(), static_cast<double>(writer_->size_bytes()) / 1e3);
+    writer_.reset();
+  }
+  void abandon() { writer_.reset(); }
+  std::uint16_t dispose_channel() const noexcept { return dispose_channel_; }
+  const std::vector<std::string>& paths() const noexcept { return paths_; }
+
+ private:
+  // Rotated: STEM-<start, UTC>-NNN.mcap, so a restarted recorder never
+  // meets its earlier files.
+  std::string next_path() const {
+    if (o_.max_size_mb <= 0 && o_.max_duration_s <= 0) return o_.output;
+    const fs::path p(o_.output);
+    char n[16];
+    std::snprintf(n, sizeof n, "-%03zu", paths_.size());
+    return (p.parent_path() / (p.stem().string() + "-" + started_ + n + p.extension().string())).string();
+  }
+  std::string started_ = [] {
+    const std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char b[32];
+    std::strftime(b, sizeof b, "%Y%m%dT%H%M%SZ", &tm);
+    return std::string(b);
+  }();
+  void open() {
+    record::Writer::Options wo;
+    wo.library = std::string("als-record ") + kVersion;
+    wo.chunk_bytes = o_.chunk_kb * 1024;
+    wo.zstd_level = o_.zstd_level;
+    const std::string path = next_path();
+    writer_ = std::make_unique<record::Writer>(path, wo);
+    const std::int64_t now = realtime_ns();
+    writer_->add_metadata("als_recording", {{"host", hostname()},
+                                            {"dds_domain", std::to_string(o_.domain)},
+                                            {"start_time", iso_utc(now)},
+                                            {"start_time_ns", std::to_string(now)},
+                                            {"als_version", kVersion},
+                                            {"file_index", std::to_string(paths_.size())},
+                                            {"identity", o_.security.open ? "" : o_.security.identity}});
+    const auto idl = record::wire_idl();
+    const std::vector<std::uint8_t> schema(idl.begin(), idl.end());
+    for (auto& s : streams_) {
+      const auto id = writer_->add_schema(s.type_name, "omgidl", schema);
+      s.channel = writer_->add_channel(id, s.topic, "cdr", {{"dds_topic", s.topic}});
+    }
+    const auto js = record::dispose_json_schema();
+    const auto dispose_schema =
+        writer_->add_schema(record::kDisposeSchemaName, "jsonschema", std::vector<std::uint8_t>(js.begin(), js.end()));
+    dispose_channel_ = writer_->add_channel(dispose_schema, record::kDisposeTopic, "json");
+    paths_.push_back(path);
+    opened_ns_ = runtime::monotonic_ns();
+    spdlog::info("recording into {}", path);
+  }
+
+  const RecordOptions& o_;
+  std::vector<Stream>& streams_;
+  std::unique_ptr<record::Writer> writer_;
+  std::vector<std::string> paths_;
+  std::int64_t opened_ns_{0};
+  std::uint16_t dispose_channel_{0};
+};
+
+}  // namespace
+
+int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
+  const auto security = runtime::SecuritySettings::of(o.security.identity, o.security.pki_dir, !o.security.open,
+                                                      o.security.private_key);
+  dds::Participant participant = runtime::open_participant(o.domain, security, "als-record");
+
+  std::vector<Stream> streams;
+  for (const auto& t : record::recorded_topics()) streams.push_back(Stream{t.topic, t.type_name, {}, {}, {}});
+  // Each reader matches the writers of its topic; a deep history per
+  // instance rides out a slow disk without losing a sample.
+  const dds::Qos radar = dds::radar_qos(!o.radar_best_effort);
+  open_stream<als_wire_RadarSample>(participant, streams[0], radar, dds::Qos(radar).keep_last(1024));
+  open_stream<als_wire_PitchCommand>(participant, streams[1], dds::command_qos(), dds::command_qos().keep_last(1024));
+  open_stream<als_wire_ApproachPlan>(participant, streams[2], dds::plan_qos(), dds::plan_qos().keep_last(16));
+  open_stream<als_wire_TrackerStatus>(participant, streams[3], dds::status_qos(), dds::status_qos().keep_last(16));
+  open_stream<als_wire_AircraftTruth>(participant, streams[4], dds::truth_qos(), dds::truth_qos().keep_last(1024));
+
+  dds::WaitSet ws(participant);
+  for (std::size_t k = 0; k < streams.size(); ++k) ws.attach(streams[k].ready, static_cast<dds_attach_t>(k + 1));
+
+  Files files(o, streams);
+  files.current();
+  spdlog::info("recording DDS domain {}: {} topics", o.domain, streams.size());
+  const std::int64_t start = runtime::monotonic_ns();
+  std::int64_t last_progress = start, last_flush = start;
+  std::uint64_t last_total = 0;
+  std::vector<std::uint8_t> buf;
+  std::uint32_t disposes = 0;
+  std::array<ddsi_serdata*, 64> data{};
+  std::array<dds_sample_info_t, 64> infos{};
+  std::array<dds_attach_t, 8> triggered{};
+  int rc = 0;
+  try {
+    while (!stop) {
+      ws.wait(to_ns(0.1), triggered);
+      for (auto& s : streams) {
+        for (;;) {
+          const dds_return_t n = dds_takecdr(s.reader.get(), data.data(), static_cast<std::uint32_t>(data.size()),
+                                             infos.data(), DDS_ANY_STATE);
+          if (n <= 0) break;
+          const auto received_at = static_cast<std::uint64_t>(realtime_ns());
+          for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
+            const dds_sample_info_t& info = infos[i];
+            const std::uint32_t size = ddsi_serdata_size(data[i]);
+            buf.resize(size);
+            ddsi_serdata_to_ser(data[i], 0, size, buf.data());
+            ddsi_serdata_unref(data[i]);
+            std::optional<std::uint32_t> sequence;
+            if (info.valid_data) {
+              sequence = s.sequence++;
+              files.current().write(s.channel, *sequence, received_at,
+                                    static_cast<std::uint64_t>(info.source_timestamp), buf);
+              ++s.received;
+            }
+            // The instance state is the instance's: only its last sample of
+            // the batch is the dispose (as the tracker reads it).
+            bool later = false;
+            for (std::size_t j = i + 1; j < static_cast<std::size_t>(n) && !later; ++j)
+              later = infos[j].instance_handle == info.instance_handle;
+            if (info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED && !later) {
+              const std::string d = record::dispose_json(s.topic, record::key_of(buf), sequence);
+              files.current().write(files.dispose_channel(), disposes++, received_at,
+                                    static_cast<std::uint64_t>(info.source_timestamp),
+                                    std::span(reinterpret_cast<const std::uint8_t*>(d.data()), d.size()));
+              ++s.disposes;
+            } else if (!info.valid_data) {
+              ++s.instance_changes;
+            }
+          }
+        }
+      }
+      const std::int64_t now = runtime::monotonic_ns();
+      if (now - last_flush >= to_ns(1.0)) {  // an idle second still reaches the file
+        files.current().flush_chunk();
+        last_flush = now;
+      }
+      files.maybe_rotate(now);
+      if (now - last_progress >= to_ns(1.0)) {
+        std::uint64_t total = 0;
+        for (const auto& s : streams) total += s.received;
+        spdlog::info("t = {:.0f} s, {:.0f} messages/s, radar {}, commands {}, plans {}, status {}, truth {}, file {:.1f} MB",
+                     to_s(now - start), static_cast<double>(total - last_total) / to_s(now - last_progress),
+                     streams[0].received, streams[1].received, streams[2].received, streams[3].received,
+                     streams[4].received, static_cast<double>(files.current().size_bytes()) / 1e6);
+        last_total = total;
+        last_progress = now;
+      }
+      if (o.duration_s > 0 && now - start >= to_ns(o.duration_s)) break;
+    }
+    files.close();
+  } catch (const record::WriteError& e) {
+    spdlog::error("{}", e.what());
+    try {
+      files.close();  // the summary, when it still fits
+    } catch (const std::exception& e2) {
+      spdlog::error("the recording ends without its summary ({}); `als-record recover` makes it whole", e2.what());
+      files.abandon();
+    }
+    rc = 1;
+  }
+
+  // What DDS itself lost or refused, beside the recorder's own counts.
+  nlohmann::json stats = {{"files", files.paths()}, {"topics", nlohmann::json::object()}};
+  for (const auto& s : streams) {
+    dds_sample_lost_status_t lost{};
+    dds_sample_rejected_status_t rejected{};
+    dds_get_sample_lost_status(s.reader.get(), &lost);
+    dds_get_sample_rejected_status(s.reader.get(), &rejected);
+    stats["topics"][s.topic] = {{"recorded", s.received},
+                                {"disposes", s.disposes},
+                                {"instance_changes", s.instance_changes},
+                                {"dds_sample_lost", lost.total_count},
+                                {"dds_sample_rejected", rejected.total_count}};
+    spdlog::info("{}: {} recorded, {} lost and {} rejected by DDS", s.topic, s.received, lost.total_count,
+                 rejected.total_count);
+  }
+  if (!o.stats_json.empty()) std::ofstream(o.stats_json) << stats.dump(2) << "\n";
+  return rc;
+}
+
+// --- reading ---------------------------------------------------------------
+
+namespace {
+
+struct Opened {
+  std::unique_ptr<record::Reader> reader;
+  record::Reader::Contents contents;
+};
+
+Opened open_recording(const std::string& path) {
+  Opened o;
+  o.reader = std::make_unique<record::Reader>(path);
+  o.contents = o.reader->read_all();
+  if (o.contents.summary.truncated_at) spdlog::warn("{}: {}", path, o.contents.summary.note);
+  return o;
+}
+
+}  // namespace
+
+int run_info(const std::string& path) {
+  const Opened o = open_recording(path);
+  const auto& c = o.contents;
+  nlohmann::json j;
+  j["file"] = path;
+  j["complete"] = c.summary.complete;
+  if (c.summary.truncated_at) j["truncated_at"] = *c.summary.truncated_at;
+  j["library"] = c.summary.library;
+  j["chunks"] = c.summary.chunks;
+  j["messages"] = c.summary.messages;
+  std::map<std::uint16_t, std::uint64_t> counts;
+  std::uint64_t first = 0, last = 0;
+  for (const auto& m : c.messages) {
+    ++counts[m.channel_id];
+    first = first == 0 ? m.log_time_ns : std::min(first, m.log_time_ns);
+    last = std::max(last, m.log_time_ns);
+  }
+  for (const auto& [id, ch] : c.channels)
+    j["channels"].push_back({{"id", id},
+                             {"topic", ch.topic},
+                             {"schema", c.schemas.contains(ch.schema_id) ? c.schemas.at(ch.schema_id).name : ""},
+                             {"message_encoding", ch.message_encoding},
+                             {"messages", counts[id]}});
+  j["duration_s"] = last > first ? static_cast<double>(last - first) / 1e9 : 0.0;
+  for (const auto& m : c.metadata) j["metadata"][m.name] = m.entries;
+  std::printf("%s\n", j.dump(2).c_str());
+  return 0;
+}
+
+namespace {
+
+// Every field at full precision: a CSV row reads back as the same double.
+template <class... Ts>
+void row(std::ofstream& f, const Ts&... v) {
+  bool first = true;
+  ((f << (first ? "" : ",") << v, first = false), ...);
+  f << "\n";
+}
+
+}  // namespace
+
+int run_export(const std::string& path, const std::string& dir) {
+  const Opened o = open_recording(path);
+  fs::create_directories(dir);
+  std::map<std::string, std::uint16_t> channel_of;
+  for (const auto& [id, ch] : o.contents.channels) channel_of[ch.topic] = id;
+  const auto open = [&](const char* name, const char* header) {
+    auto f = std::make_unique<std::ofstream>(fs::path(dir) / name);
+    if (!*f) throw std::runtime_error("cannot write " + (fs::path(dir) / name).string());
+    *f << std::setprecision(17) << header << "\n";
+    return f;
+  };
+  auto radar = open("radar.csv", "log_time_ns,publish_time_ns,sequence,aircraft_id,seq,measured_at_ns,altitude_m,range_m");
+  auto cmd = open("commands.csv",
+                  "log_time_ns,publish_time_ns,sequence,aircraft_id,seq,answers_seq,answers_measured_at_ns,pitch_cmd_rad,state,"
+                  "reference_m,position_m,error_m,ze_m,error_rate_m_s,error_acc_m_s2");
+  auto plan = open("plans.csv",
+                   "log_time_ns,publish_time_ns,sequence,aircraft_id,revision,epoch_seq,kind,start_m,start_time_s,step_height_m,"
+                   "sine_amplitude_m,sine_frequency_rad_s,ramp_rate_m_s,ramp_clamped,ramp_end_m,lockstep");
+  auto truth = open("truth.csv",
+                    "log_time_ns,publish_time_ns,sequence,aircraft_id,seq,time_s,altitude_m,range_m,pitch_cmd_rad,round_trip_ns");
+  auto status = open("status.csv",
+                     "log_time_ns,publish_time_ns,sequence,tracker_id,stamp_ns,ticks,overruns,deadline_misses,samples_received,"
+                     "samples_used,samples_superseded,samples_rejected,aircraft_dropped,aircraft");
+  auto disposes = open("disposes.csv", "log_time_ns,publish_time_ns,sequence,topic,key,data_sequence");
+  std::map<std::uint16_t, std::string> topic_of;
+  for (const auto& [id, ch] : o.contents.channels) topic_of[id] = ch.topic;
+  std::uint64_t rows = 0;
+  for (const auto& m : o.contents.messages) {
+    const std::string& t = topic_of[m.channel_id];
+    try {
+      if (t == dds::kRadarTopic) {
+        als_wire_RadarSample s{};
+        record::decode(m.data, s);
+        row(*radar, m.log_time_ns, m.publish_time_ns, m.sequence, s.aircraft_id, s.seq, s.measured_at_ns, s.altitude_m, s.range_m);
+      } else if (t == dds::kCommandTopic) {
+        als_wire_PitchCommand c{};
+        record::decode(m.data, c);
+        row(*cmd, m.log_time_ns, m.publish_time_ns, m.sequence, c.aircraft_id, c.seq, c.answers_seq, c.answers_measured_at_ns,
+            c.pitch_cmd_rad, runtime::state_name(c.state), c.reference_m, c.position_m, c.error_m, c.ze_m,
+            c.error_rate_m_s, c.error_acc_m_s2);
+      } else if (t == dds::kPlanTopic) {
+        als_wire_ApproachPlan p{};
+        record::decode(m.data, p);
+        row(*plan, m.log_time_ns, m.publish_time_ns, m.sequence, p.aircraft_id, p.revision, p.epoch_seq, static_cast<int>(p.kind),
+            p.start_m, p.start_time_s, p.step_height_m, p.sine_amplitude_m, p.sine_frequency_rad_s, p.ramp_rate_m_s,
+            p.ramp_clamped ? 1 : 0, p.ramp_end_m, p.lockstep ? 1 : 0);
+      } else if (t == dds::kTruthTopic) {
+        als_wire_AircraftTruth a{};
+        record::decode(m.data, a);
+        row(*truth, m.log_time_ns, m.publish_time_ns, m.sequence, a.aircraft_id, a.seq, a.time_s, a.altitude_m, a.range_m,
+            a.pitch_cmd_rad, a.round_trip_ns);
+      } else if (t == record::kDisposeTopic) {
+        const record::Dispose d = record::parse_dispose(m.data);
+        if (d.sequence) row(*disposes, m.log_time_ns, m.publish_time_ns, m.sequence, d.topic, d.key, *d.sequence);
+        else row(*disposes, m.log_time_ns, m.publish_time_ns, m.sequence, d.topic, d.key, "");
+      } else if (t == dds::kStatusTopic) {
+        record::DecodedStatus d;
+        record::decode(m.data, d);
+        const auto& s = d.status;
+        row(*status, m.log_time_ns, m.publish_time_ns, m.sequence, s.tracker_id, s.stamp_ns, s.ticks, s.overruns,
+            s.deadline_misses, s.samples_received, s.samples_used, s.samples_superseded, s.samples_rejected,
+            s.aircraft_dropped, d.aircraft.size());
+      } else {
+        continue;
+      }
+      ++rows;
+    } catch (const record::CdrError& e) {
+      throw std::runtime_error(path + ": a " + t + " message (sequence " + std::to_string(m.sequence) +
+                               ") does not decode: " + e.what());
+    }
+  }
+  spdlog::info("{}: {} rows into {} (radar, commands, plans, truth, status, disposes .csv)", path, rows, dir);
+  return 0;
+}
+
+int run_recover(const std::string& in, const std::string& out) {
+  record::Writer::Options wo;
+  wo.library = std::string("als-record recover ") + kVersion;
+  const auto s = record::recover(in, out, wo);
+  if (s.truncated_at) spdlog::warn("{}: {}", in, s.note);
+  spdlog::info("{}: {} messages in {} chunks recovered into {}", in, s.messages, s.chunks, out);
+  return 0;
+}
+
+}  // namespace als::recorder
