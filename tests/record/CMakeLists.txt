@@ -11,5 +11,5 @@ foreach(case independent kill9 disk-full keep-up replay replay-timed rotate)
     LABELS record FIXTURES_REQUIRED pki)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
-set_tests_properties(record_keep-up record_kill9 record_replay-timed record_rotate PROPERTIES
+set_tests_properties(record_keep-up record_kill9 record_replay record_replay-timed record_rotate PROPERTIES
   RUN_SERIAL TRUE)

@@ -269,7 +269,8 @@ int run_replay(const Options& o, const std::atomic<bool>& stop_) {  // (the name
       last_progress = now;
     }
   }
-  replay.settle(0.5, 10.0);
+  // The last answers: until 2 s pass without one (a loaded machine may pause longer than a period).
+  replay.settle(2.0, 20.0);
   replay.retire();
 
   auto report = record::report(rec, replay.got(), o.dt_s, "replayed");
