@@ -15,7 +15,12 @@ add_library(als_core
   src/loop/lockstep_track.cpp
   src/loop/radar_faults.cpp
   src/loop/simulated_aircraft.cpp
-  src/loop/closed_loop.cpp)
+  src/loop/closed_loop.cpp
+  src/approach/approach_geometry.cpp
+  src/approach/approach_guidance.cpp
+  src/approach/aircraft_coupler.cpp
+  src/approach/approach_flight.cpp
+  src/approach/campaign.cpp)
 add_library(als::core ALIAS als_core)
 target_include_directories(als_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -29,7 +34,7 @@ target_compile_options(als_core PUBLIC -ffp-contract=off)
 # the effective set as JSON. I/O lives here, not in als::core.
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
-add_library(als_config src/config/parameter_table.cpp src/config/config.cpp src/config/track_config.cpp src/io/csv_writer.cpp
+add_library(als_config src/config/parameter_table.cpp src/config/config.cpp src/config/track_config.cpp src/config/approach_config.cpp src/io/csv_writer.cpp
   src/io/text_file.cpp)
 target_include_directories(als_config PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 add_library(als::config ALIAS als_config)
@@ -41,7 +46,7 @@ target_link_libraries(als_config
 # optimisation, surfaces and calibration.
 add_library(als_analysis src/analysis/step_metrics.cpp src/analysis/costs.cpp src/analysis/linear_loop.cpp
   src/analysis/frequency_response.cpp src/analysis/cost_functions.cpp src/analysis/steepest_descent.cpp
-  src/analysis/constrained_optimum.cpp src/analysis/surface.cpp src/analysis/calibration.cpp)
+  src/analysis/constrained_optimum.cpp src/analysis/surface.cpp src/analysis/calibration.cpp src/analysis/montecarlo.cpp)
 add_library(als::analysis ALIAS als_analysis)
 find_package(NLopt REQUIRED)
 find_package(Threads REQUIRED)

@@ -20,7 +20,8 @@ add_executable(als_tests
   surface_test.cpp
   lanes_test.cpp
   calibration_test.cpp
-  config_test.cpp)
+  config_test.cpp
+  approach_test.cpp)
 target_link_libraries(als_tests PRIVATE als::core als::config als::analysis GTest::gtest_main als::warnings)
 gtest_discover_tests(als_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 

@@ -1,6 +1,7 @@
 # als-study: the offline study CLI over libals (no DDS), one file per subcommand.
 add_executable(als-study main.cpp study.cpp simulate.cpp config.cpp summary.cpp bode.cpp optimize.cpp pareto.cpp
-  surface.cpp calibrate.cpp step.cpp cost.cpp reproduce.cpp recording.cpp)
+  surface.cpp calibrate.cpp step.cpp cost.cpp reproduce.cpp recording.cpp
+  montecarlo.cpp)
 target_link_libraries(als-study PRIVATE als::core als::config als::analysis als::record als::wire_plan als::cli als::warnings)
 # `als-study reproduce` runs the reproduction driver: from the source tree in
 # a build, from share/als beside bin/ once installed.

@@ -30,12 +30,9 @@ RadarNoise::RadarNoise(const Params& params, double dt_s, std::uint64_t seed)
   require_open_closed("dt_s", dt_s, 0.0, 10.0);
 }
 
-double RadarNoise::step() noexcept {
-  const double t = static_cast<double>(n_) * dt_s_;
-  ++n_;
-  // The white draw happens every sample, so the stream position is n whatever σn is.
-  const double white = params_.white_sigma_m * rng_.gaussian();
-  return params_.sine_amplitude_m * std::sin(params_.sine_frequency_rad_s * t + params_.sine_phase_rad) + white;
+double RadarNoise::sine_m(std::uint64_t n) const noexcept {
+  const double t = static_cast<double>(n) * dt_s_;
+  return params_.sine_amplitude_m * std::sin(params_.sine_frequency_rad_s * t + params_.sine_phase_rad);
 }
 
 }  // namespace als

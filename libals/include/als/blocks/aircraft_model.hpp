@@ -10,8 +10,11 @@
 // model copy, driven by δc alone.
 //
 // A template on the value type T of the state and input (lanes.hpp):
-// AircraftModel is the double one; with lanes, every lane flies the same
-// aircraft (one Params) with its own input.
+// AircraftModel is the double one; with lanes, each lane flies its own input
+// through one Params shared by every lane, or through its own (the
+// Monte-Carlo campaign's dispersed aircraft).
+
+#include <span>
 
 #include <Eigen/Core>
 
@@ -48,6 +51,16 @@ class AircraftModelT {
         inv_tau_product_(1.0 / (params.tau1_s * params.tau2_s)) {
     require_open_closed("dt_s", dt_s, 0.0, 10.0);
   }
+  //! One Params per lane (lane_count_v<T> of them); params() is lane 0's.
+  AircraftModelT(std::span<const Params> lanes, double dt_s) : AircraftModelT(first_lane<T>(lanes, "AircraftModel"), dt_s) {
+    for (std::size_t l = 0; l < lanes.size(); ++l) {
+      const auto& p = lanes[l];
+      p.validate();
+      set_lane(gain_, l, p.gain_m_per_rad_s);
+      set_lane(tau_sum_, l, p.tau1_s + p.tau2_s);
+      set_lane(inv_tau_product_, l, 1.0 / (p.tau1_s * p.tau2_s));
+    }
+  }
 
   void reset() noexcept { x_ = State::Zero(); }
   void reset(const State& state) noexcept { x_ = state; }
@@ -79,9 +92,9 @@ class AircraftModelT {
  private:
   Params params_;
   double dt_s_;
-  double gain_;
-  double tau_sum_;
-  double inv_tau_product_;
+  T gain_;
+  T tau_sum_;
+  T inv_tau_product_;
   State x_{State::Zero()};
 };
 

@@ -34,10 +34,13 @@ class Turbulence {
   }
 
   //! w(n) [rad]; call once per sample.
-  double step() noexcept {
-    w_ = b_ * w_ + (1.0 - b_) * (sigma_ * rng_.gaussian());
+  double step() noexcept { return step_with(rng_.gaussian()); }
+  //! step() with the draw g(n) made elsewhere from rng() (the campaign's lanes draw side by side).
+  double step_with(double g) noexcept {
+    w_ = b_ * w_ + (1.0 - b_) * (sigma_ * g);
     return w_;
   }
+  Xoshiro256ss& rng() noexcept { return rng_; }
 
   double state() const noexcept { return w_; }
   const Params& params() const noexcept { return params_; }
@@ -70,7 +73,15 @@ class RadarNoise {
   }
 
   //! noise(n) [m] for the next sample n = 0, 1, 2, ...
-  double step() noexcept;
+  double step() noexcept {
+    const double sine = sine_m(n_++);
+    return sine + white_m();
+  }
+  //! The sine part A sin(ωn t_n + φ) of sample n [m]: the same for every
+  //! radar with these Params.
+  double sine_m(std::uint64_t n) const noexcept;
+  //! The white part σn g'(n) [m], drawn from this radar's stream (nothing drawn when σn = 0).
+  double white_m() noexcept { return params_.white_sigma_m > 0.0 ? params_.white_sigma_m * rng_.gaussian() : 0.0; }
 
   const Params& params() const noexcept { return params_; }
 

@@ -1,0 +1,105 @@
+#pragma once
+// Where the approach goes: the glide slope through the aim point, the flare
+// (runway) and the heaving deck (carrier), as functions of the aircraft's
+// distance to the aim point along the approach course.
+//
+// Course coordinates. The radar measures the range along the course to its
+// datum, a point past the touchdown zone (beside a runway; the ship's
+// island), so the range stays positive to the stop:
+//
+//   d = range − (datum − aim)                distance to the aim point [m]
+//   h_gs(d) = d tan γ                         the glide slope's height [m]
+//
+// Runway: the touchdown point is measured from the threshold, the aim point
+// lies aim_point_m past it. Carrier: from the ramp; the aim point is the hook's
+// touchdown point, half a wire spacing before the target wire, and the wire
+// caught is the first one at or past the touchdown point (none: a bolter).
+//
+// The exponential flare (runway), as fixed-wing autopilots fly it (PX4's
+// FW_LND_FL_TIME, ArduPilot's LAND_FLARE_SEC): from the flare height h_f on,
+//
+//   ḣ = −(h + h0) / τ   so   h(t) = (h_f + h0) e^(−(t − t_f)/τ) − h0,
+//   h0 = v_td τ,  τ = h_f / (V tan γ − v_td)
+//
+// which leaves the glide slope without a kink (ḣ = −V tan γ at h_f) and
+// reaches the runway at the sink rate v_td. A flare from a time sets
+// h_f = V tan γ t_flare. Carrier: no flare; the deck heaves as
+// z_deck(t) = A sin(2π t / P + φ).
+
+#include <cstdint>
+#include <string_view>
+
+namespace als {
+
+enum class ApproachProfile : std::uint8_t { kRunway, kCarrier };
+std::string_view to_string(ApproachProfile p) noexcept;
+//! "runway" or "carrier"; throws std::invalid_argument naming both.
+ApproachProfile parse_approach_profile(std::string_view name);
+
+struct ApproachGeometryParams {
+  ApproachProfile profile{ApproachProfile::kRunway};
+  double glide_slope_deg{3.0};          //!< γ [deg], in (0, 10]
+  //! runway: the aim point past the threshold; carrier: the hook's aim point
+  //! past the ramp (set from the wires unless given) [m]
+  double aim_point_m{305.0};
+  double radar_datum_m{1500.0};         //!< the radar's range datum past the threshold or ramp [m]
+  double flare_height_m{30.0};          //!< runway: h_f [m], >= 0 (0: no flare)
+  double flare_time_s{0.0};             //!< runway: flare this long before the glide slope's touchdown [s] (0: by height)
+  double touchdown_sink_rate_m_s{0.6};  //!< runway: v_td, the flare's design sink rate [m/s]
+  double deck_heave_amplitude_m{0.0};   //!< carrier: A [m]
+  double deck_heave_period_s{9.0};      //!< carrier: P [s]
+  double deck_heave_phase_rad{0.0};     //!< carrier: φ [rad]
+  double first_wire_m{48.0};            //!< carrier: wire 1 past the ramp [m]
+  double wire_spacing_m{12.0};          //!< carrier: between wires [m]
+  std::uint64_t wire_count{4};          //!< carrier: arresting wires [-]
+  std::uint64_t target_wire{3};         //!< carrier: the wire aimed at [-]
+
+  //! The runway's defaults (3°, 305 m, a 30 m flare to 0.6 m/s).
+  static ApproachGeometryParams runway();
+  //! The carrier's defaults (3.5°, the 3-wire, no flare, the deck heaving 1 m every 9 s).
+  static ApproachGeometryParams carrier();
+
+  void validate() const;
+  bool operator==(const ApproachGeometryParams&) const = default;
+};
+
+class ApproachGeometry {
+ public:
+  using Params = ApproachGeometryParams;
+
+  ApproachGeometry() : ApproachGeometry(Params{}) {}
+  explicit ApproachGeometry(const Params& params);
+
+  const Params& params() const noexcept { return params_; }
+  double tan_glide_slope() const noexcept { return tan_gamma_; }
+
+  //! d, the distance to the aim point [m], from the radar's range [m].
+  double to_aim_m(double range_m) const noexcept { return range_m - datum_to_aim_m_; }
+  //! The radar's range [m] at the distance d [m] to the aim point.
+  double range_m(double to_aim_m) const noexcept { return to_aim_m + datum_to_aim_m_; }
+  //! The touchdown point past the threshold (or ramp) [m], from d at touchdown.
+  double touchdown_point_m(double to_aim_m) const noexcept { return params_.aim_point_m - to_aim_m; }
+  //! h_gs(d) [m].
+  double glide_slope_m(double to_aim_m) const noexcept { return to_aim_m * tan_gamma_; }
+
+  //! The flare height h_f [m] at ground speed V [m/s] (0: no flare).
+  double flare_height_m(double ground_speed_m_s) const noexcept;
+  //! τ [s] of the flare entered at h_f [m] at ground speed V [m/s].
+  double flare_tau_s(double flare_height_m, double ground_speed_m_s) const noexcept;
+  //! h0 = v_td τ [m].
+  double flare_offset_m(double tau_s) const noexcept { return params_.touchdown_sink_rate_m_s * tau_s; }
+
+  //! z_deck(t) [m] with the deck's phase φ [rad] (carrier; 0 on a runway).
+  double deck_m(double t_s, double phase_rad) const noexcept;
+  //! ż_deck(t) [m/s].
+  double deck_rate_m_s(double t_s, double phase_rad) const noexcept;
+  //! The wire caught by a hook touching down at x [m] past the ramp: 1..wire_count, 0: a bolter.
+  std::uint32_t wire_caught(double touchdown_point_m) const noexcept;
+
+ private:
+  Params params_;
+  double tan_gamma_;
+  double datum_to_aim_m_;
+};
+
+}  // namespace als

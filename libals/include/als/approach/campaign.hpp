@@ -1,0 +1,93 @@
+#pragma once
+// A Monte-Carlo certification campaign of approaches: what is dispersed, the
+// limits the touchdowns are judged by, and the statistics of the outcomes.
+//
+// Run i draws from its own stream, derive_seed(S, i + 1), so every run is
+// the same whatever the thread count or the batch it falls in:
+//   G, τ1, τ2      uniform within ± their dispersion (a fraction of the value)
+//   offset         gaussian, σ = offset_sigma_m, from the intercept altitude
+//   headwind       gaussian, mean and σ (negative: a tailwind)
+//   deck phase     uniform in [0, 2π)
+//   seed           the turbulence and radar-noise streams
+//
+// The limits' defaults are the automatic-landing certification criteria
+// (FAA AC 120-28D, AC 20-57A): touchdown short of 60 m or beyond 823 m
+// (2700 ft) from the threshold, and a sink rate above 3 m/s (10 ft/s), each
+// at most 1e-6. The fitted-tail probability is the normal tail of the
+// sample's mean and σ; a campaign of N runs shows an empirical probability
+// no finer than 1/N.
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "als/approach/approach_flight.hpp"
+
+namespace als {
+
+struct CampaignParams {
+  double gain_dispersion{0.2};        //!< G within ± this fraction [-], in [0, 0.9]
+  double tau1_dispersion{0.2};        //!< τ1 within ± this fraction [-]
+  double tau2_dispersion{0.2};        //!< τ2 within ± this fraction [-]
+  double offset_sigma_m{5.0};         //!< σ of the lock-on offset [m]
+  double headwind_mean_m_s{5.0};      //!< [m/s]
+  double headwind_sigma_m_s{5.0};     //!< [m/s]
+  bool deck_phase_dispersed{true};    //!< the deck's phase uniform in [0, 2π); false: the configured one
+  double short_limit_m{60.0};         //!< touchdown short of this past the threshold: short [m]
+  double long_limit_m{823.0};         //!< ... beyond it: long [m]
+  double max_sink_rate_m_s{3.0};      //!< touchdown sink rate limit [m/s]
+  double probability_limit{1e-6};     //!< each event at most this probability [-]
+  void validate() const;
+};
+
+//! Run `index` of the campaign with master seed `seed`, about `base` (the
+//! nominal aircraft).
+ApproachRun draw_run(const CampaignParams& c, const AircraftModelParams& base, std::uint64_t seed,
+                     std::uint64_t index);
+
+//! Mean, σ and the 2σ band of one figure.
+struct Dispersion {
+  std::uint64_t count{0};
+  double mean{0.0};
+  double sigma{0.0};
+  double low_2sigma{0.0};   //!< mean − 2σ
+  double high_2sigma{0.0};  //!< mean + 2σ
+  double min{0.0};
+  double max{0.0};
+};
+Dispersion dispersion_of(std::span<const double> values);
+
+//! One certification event: how often it happened and its fitted tail.
+struct Exceedance {
+  std::uint64_t count{0};       //!< runs in which it happened
+  double empirical{0.0};        //!< count / runs
+  double fitted{0.0};           //!< the normal tail of the landed runs' figure
+  bool within{false};           //!< both at most probability_limit (empirical: at most one in N)
+};
+
+struct CampaignSummary {
+  std::uint64_t runs{0};
+  std::uint64_t landed{0};
+  std::uint64_t waved_off{0};
+  std::uint64_t unfinished{0};
+  std::array<std::uint64_t, kWaveOffReasons> waveoffs_by_reason{};
+  Dispersion touchdown_point_m{};
+  Dispersion sink_rate_m_s{};
+  Dispersion touchdown_time_s{};
+  Exceedance short_landing{};
+  Exceedance long_landing{};
+  Exceedance hard_landing{};
+  //! carrier: by wire caught, [0] bolters; the target wire's share.
+  std::vector<std::uint64_t> wires{};
+  double target_wire_rate{0.0};
+  double any_wire_rate{0.0};
+};
+
+CampaignSummary summarize(std::span<const ApproachOutcome> outcomes, const CampaignParams& c,
+                          const ApproachGeometryParams& geometry);
+
+//! P(X > x) of a normal (mean, σ); P(X < x) is upper_tail(−x) of (−mean).
+double normal_upper_tail(double x, double mean, double sigma) noexcept;
+
+}  // namespace als

@@ -1,0 +1,43 @@
+#pragma once
+// The approach settings ([approach], [waveoff], [montecarlo],
+// [certification]): the geometry, the guidance and wave-off limits, what a
+// Monte-Carlo campaign disperses and the limits its touchdowns are judged
+// by. approach.profile picks the defaults of every other key (runway or
+// carrier); a key set in a file or with --set keeps its value.
+
+#include <set>
+#include <string>
+
+#include "als/approach/campaign.hpp"
+#include "als/config/config.hpp"
+#include "als/config/parameter_table.hpp"
+
+namespace als {
+
+struct ApproachConfig {
+  std::string profile{"runway"};      //!< "runway" or "carrier"
+  ApproachGuidanceParams guidance{};  //!< geometry, range filter, deck-motion compensation, wave-off
+  AircraftCouplerParams coupler{};
+  double airspeed_m_s{70.0};          //!< [m/s]
+  double start_to_aim_m{4200.0};      //!< lock-on distance to the aim point [m]
+  double max_duration_s{300.0};       //!< [s]
+  CampaignParams campaign{};
+  std::set<std::string> explicitly_set{};
+
+  //! The defaults of a profile ("runway" or "carrier").
+  static ApproachConfig defaults(const std::string& profile);
+
+  //! Applies the profile's defaults to every key not explicitly set, then
+  //! the derived ones (Δt, the nominal ground speed, the carrier's aim point
+  //! and limits from its wires), and validates; throws ConfigError naming
+  //! the key.
+  void finalize(const LoopConfig& loop);
+
+  //! The flight every approach of a campaign shares: the loop's control law
+  //! and disturbances (turbulence and radar noise on), this approach.
+  ApproachFlightParams flight(const LoopConfig& loop) const;
+};
+
+const ParameterTable<ApproachConfig>& approach_parameter_table();
+
+}  // namespace als

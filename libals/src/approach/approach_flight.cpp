@@ -1,0 +1,25 @@
+#include "als/approach/approach_flight.hpp"
+
+#include "als/blocks/parameter_error.hpp"
+
+namespace als {
+
+void ApproachFlightParams::validate() const {
+  ground.validate();
+  guidance.validate();
+  coupler.validate();
+  turbulence.validate();
+  radar_noise.validate();
+  if (guidance.dt_s != ground.dt_s) throw ParameterError("guidance.dt_s", guidance.dt_s, "equal to the loop's Δt");
+  require_closed("acquire_samples", static_cast<double>(acquire_samples), 1, 1000);
+  require_open_closed("airspeed_m_s", airspeed_m_s, 0.0, 500.0);
+  require_open_closed("start_to_aim_m", start_to_aim_m, 0.0, 1e5);
+  require_open_closed("max_duration_s", max_duration_s, 0.0, 1e5);
+}
+
+ApproachOutcome fly_approach(const ApproachFlightParams& params, const ApproachRun& run) {
+  ApproachFlight flight(params, std::span<const ApproachRun>(&run, 1));
+  return flight.fly()[0];
+}
+
+}  // namespace als

@@ -1,0 +1,90 @@
+#include "als/approach/approach_geometry.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "als/blocks/parameter_error.hpp"
+
+namespace als {
+
+std::string_view to_string(ApproachProfile p) noexcept {
+  return p == ApproachProfile::kCarrier ? "carrier" : "runway";
+}
+
+ApproachProfile parse_approach_profile(std::string_view name) {
+  if (name == "runway") return ApproachProfile::kRunway;
+  if (name == "carrier") return ApproachProfile::kCarrier;
+  throw std::invalid_argument("unknown approach profile '" + std::string(name) + "': expected runway or carrier");
+}
+
+ApproachGeometryParams ApproachGeometryParams::runway() { return {}; }
+
+ApproachGeometryParams ApproachGeometryParams::carrier() {
+  ApproachGeometryParams p;
+  p.profile = ApproachProfile::kCarrier;
+  p.glide_slope_deg = 3.5;
+  p.flare_height_m = 0.0;
+  p.flare_time_s = 0.0;
+  p.deck_heave_amplitude_m = 1.0;
+  p.deck_heave_period_s = 9.0;
+  // The hook aims half a spacing before the target wire.
+  p.aim_point_m = p.first_wire_m + static_cast<double>(p.target_wire - 1) * p.wire_spacing_m - 0.5 * p.wire_spacing_m;
+  p.radar_datum_m = 200.0;
+  return p;
+}
+
+void ApproachGeometryParams::validate() const {
+  require_open_closed("glide_slope_deg", glide_slope_deg, 0.0, 10.0);
+  require_closed("aim_point_m", aim_point_m, 0.0, 5000.0);
+  require_closed("radar_datum_m", radar_datum_m, aim_point_m, 1e5);
+  require_closed("flare_height_m", flare_height_m, 0.0, 100.0);
+  require_closed("flare_time_s", flare_time_s, 0.0, 60.0);
+  require_open_closed("touchdown_sink_rate_m_s", touchdown_sink_rate_m_s, 0.0, 10.0);
+  require_closed("deck_heave_amplitude_m", deck_heave_amplitude_m, 0.0, 20.0);
+  require_open_closed("deck_heave_period_s", deck_heave_period_s, 0.0, 1000.0);
+  require_closed("deck_heave_phase_rad", deck_heave_phase_rad, -1e3, 1e3);
+  require_closed("first_wire_m", first_wire_m, 0.0, 1000.0);
+  require_open_closed("wire_spacing_m", wire_spacing_m, 0.0, 100.0);
+  require_closed("wire_count", static_cast<double>(wire_count), 1, 10);
+  require_closed("target_wire", static_cast<double>(target_wire), 1, static_cast<double>(wire_count));
+}
+
+ApproachGeometry::ApproachGeometry(const Params& params)
+    : params_((params.validate(), params)),
+      tan_gamma_(std::tan(params.glide_slope_deg * std::numbers::pi / 180.0)),
+      datum_to_aim_m_(params.radar_datum_m - params.aim_point_m) {}
+
+double ApproachGeometry::flare_height_m(double ground_speed_m_s) const noexcept {
+  if (params_.profile != ApproachProfile::kRunway) return 0.0;
+  if (params_.flare_time_s > 0.0) return ground_speed_m_s * tan_gamma_ * params_.flare_time_s;
+  return params_.flare_height_m;
+}
+
+double ApproachGeometry::flare_tau_s(double flare_height_m, double ground_speed_m_s) const noexcept {
+  //   τ = h_f / (V tan γ − v_td): ḣ at entry is the glide slope's
+  const double excess_m_s = ground_speed_m_s * tan_gamma_ - params_.touchdown_sink_rate_m_s;
+  return excess_m_s > 0.0 ? flare_height_m / excess_m_s : 0.0;
+}
+
+double ApproachGeometry::deck_m(double t_s, double phase_rad) const noexcept {
+  if (params_.profile != ApproachProfile::kCarrier || params_.deck_heave_amplitude_m == 0.0) return 0.0;
+  //   z_deck(t) = A sin(2π t / P + φ)
+  return params_.deck_heave_amplitude_m *
+         std::sin(2.0 * std::numbers::pi * t_s / params_.deck_heave_period_s + phase_rad);
+}
+
+double ApproachGeometry::deck_rate_m_s(double t_s, double phase_rad) const noexcept {
+  if (params_.profile != ApproachProfile::kCarrier || params_.deck_heave_amplitude_m == 0.0) return 0.0;
+  const double omega = 2.0 * std::numbers::pi / params_.deck_heave_period_s;
+  return params_.deck_heave_amplitude_m * omega * std::cos(omega * t_s + phase_rad);
+}
+
+std::uint32_t ApproachGeometry::wire_caught(double touchdown_point_m) const noexcept {
+  for (std::uint32_t w = 1; w <= params_.wire_count; ++w)
+    if (touchdown_point_m <= params_.first_wire_m + static_cast<double>(w - 1) * params_.wire_spacing_m) return w;
+  return 0;
+}
+
+}  // namespace als

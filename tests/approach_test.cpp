@@ -1,0 +1,356 @@
+// The approach: the flare and touchdown against their closed forms, the
+// wave-off window and the tilt as ACLS has them, the campaign the same for
+// any thread count and with or without lanes, and its configuration.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "als/analysis/montecarlo.hpp"
+#include "als/approach/approach_flight.hpp"
+#include "als/blocks/random.hpp"
+#include "als/config/approach_config.hpp"
+
+namespace als {
+namespace {
+
+// The guidance on a runway at a constant ground speed V, with the range
+// filter started at V: the reference the ground would have a perfect
+// aircraft fly.
+struct PerfectRunway {
+  double v_m_s{70.0};
+  ApproachGuidance::Params params = [this] {
+    ApproachGuidance::Params p;
+    p.nominal_ground_speed_m_s = v_m_s;
+    p.intercept_altitude_m = 0.0;
+    return p;
+  }();
+  ApproachGuidance guidance{params};
+  ApproachGeometry geometry{params.geometry};
+};
+
+TEST(Flare, APerfectAircraftTouchesDownAtTheDesignedSinkRate) {
+  PerfectRunway w;
+  const double dt = w.params.dt_s, tan_g = w.geometry.tan_glide_slope();
+  const double h_f = w.params.geometry.flare_height_m, v_td = w.params.geometry.touchdown_sink_rate_m_s;
+  double d = 3000.0, prev_r = 0.0, prev_rate = 0.0;
+  bool was_flaring = false;
+  for (std::uint64_t n = 0; n < 100000; ++n) {
+    const auto g = w.guidance.reference(w.geometry.range_m(d), static_cast<double>(n) * dt, 0.0, 0.0);
+    if (!was_flaring && w.guidance.state().flaring) {
+      // The flare leaves the glide slope without a step or a kink.
+      EXPECT_NEAR(g.reference_rate_m_s, -w.v_m_s * tan_g, 0.2) << "ḣ at entry";
+      EXPECT_NEAR(prev_rate, -w.v_m_s * tan_g, 1e-9);
+      EXPECT_NEAR(g.reference_m, prev_r + prev_rate * dt, 1e-3 * h_f);
+      EXPECT_NEAR(w.guidance.state().flare_height_m, h_f, 1e-12);
+      EXPECT_NEAR(w.guidance.state().flare_tau_s, h_f / (w.v_m_s * tan_g - v_td), 1e-9);
+      was_flaring = true;
+    }
+    if (was_flaring && g.reference_m <= 0.0) {
+      // Touchdown: the crossing of r = 0 between two samples; ḣ = −(h + h0)/τ there is −v_td.
+      const double f = prev_r / (prev_r - g.reference_m);
+      const double rate_at_touchdown = prev_rate + f * (g.reference_rate_m_s - prev_rate);
+      EXPECT_NEAR(-rate_at_touchdown, v_td, 1e-3 * v_td);
+      EXPECT_NEAR(-(g.reference_m - prev_r) / dt, v_td, 0.01 * v_td) << "the sampled path sinks at v_td too";
+      const double tau = w.guidance.state().flare_tau_s;
+      const double h0 = v_td * tau;
+      // Closed form: the flare lasts τ ln((h_f + h0)/h0).
+      const double t_touch = static_cast<double>(n - 1) * dt + f * dt;
+      EXPECT_NEAR(t_touch - w.guidance.state().flare_start_s, tau * std::log((h_f + h0) / h0), 1e-3);
+      return;
+    }
+    prev_r = g.reference_m;
+    prev_rate = g.reference_rate_m_s;
+    d -= w.v_m_s * dt;
+  }
+  FAIL() << "the reference never reached the runway";
+}
+
+TEST(Flare, AFlareByTimeStartsThatLongBeforeTheGlideSlopesTouchdown) {
+  ApproachGeometryParams p;
+  p.flare_time_s = 5.0;
+  const ApproachGeometry g(p);
+  EXPECT_NEAR(g.flare_height_m(60.0), 60.0 * g.tan_glide_slope() * 5.0, 1e-12);
+  p.profile = ApproachProfile::kCarrier;
+  EXPECT_EQ(ApproachGeometry(p).flare_height_m(60.0), 0.0) << "no flare onto a deck";
+}
+
+TEST(Geometry, RangeAimPointAndWires) {
+  const ApproachGeometry runway(ApproachGeometryParams::runway());
+  EXPECT_DOUBLE_EQ(runway.to_aim_m(runway.range_m(1234.5)), 1234.5);
+  EXPECT_DOUBLE_EQ(runway.touchdown_point_m(-100.0), 405.0) << "100 m past a 305 m aim point";
+  EXPECT_NEAR(runway.glide_slope_m(1000.0), 1000.0 * std::tan(3.0 * std::numbers::pi / 180.0), 1e-12);
+  const ApproachGeometry carrier(ApproachGeometryParams::carrier());
+  EXPECT_DOUBLE_EQ(carrier.params().aim_point_m, 66.0) << "half a spacing before the 3-wire at 72 m";
+  EXPECT_EQ(carrier.wire_caught(40.0), 1U);
+  EXPECT_EQ(carrier.wire_caught(61.0), 3U);
+  EXPECT_EQ(carrier.wire_caught(84.0), 4U);
+  EXPECT_EQ(carrier.wire_caught(84.1), 0U) << "a bolter";
+  EXPECT_NEAR(carrier.deck_m(2.25, 0.0), 1.0 * std::sin(2.0 * std::numbers::pi * 2.25 / 9.0), 1e-15);
+}
+
+// The guidance flown to a time to go with benign observations, then one
+// observation out of limits.
+ApproachPhase out_of_limits_at(double time_to_go_s, double error_m) {
+  ApproachGuidance::Params p;
+  p.nominal_ground_speed_m_s = 70.0;
+  p.geometry.flare_height_m = 0.0;
+  ApproachGuidance g(p);
+  const ApproachGeometry geo(p.geometry);
+  const double dt = p.dt_s;
+  double d = 70.0 * 40.0;
+  for (std::uint64_t n = 0;; ++n) {
+    const auto ref = g.reference(geo.range_m(d), static_cast<double>(n) * dt, 0.0, 0.0);
+    ApproachObservation o;
+    o.tracking = o.coupled = o.flying_commands = true;
+    o.error_rate_m_s = 0.0;
+    const bool there = ref.time_to_go_s <= time_to_go_s;
+    o.error_m = there ? error_m : 0.0;
+    g.monitor(o);
+    if (there) return g.phase();
+    d -= 70.0 * dt;
+  }
+}
+
+TEST(WaveOff, OnlyInsideTheWindowFrom12_5To1_5SecondsToGo) {
+  EXPECT_EQ(out_of_limits_at(13.0, 10.0), ApproachPhase::kCommandControl) << "13 s out: too early";
+  EXPECT_EQ(out_of_limits_at(10.0, 10.0), ApproachPhase::kWaveOff);
+  EXPECT_EQ(out_of_limits_at(1.0, 10.0), ApproachPhase::kTenSecond) << "1 s out: committed";
+  EXPECT_EQ(out_of_limits_at(10.0, 1.0), ApproachPhase::kTenSecond) << "within limits";
+}
+
+TEST(WaveOff, TheReasonIsNamedAndTheReferenceClimbsAway) {
+  ApproachGuidance::Params p;
+  p.nominal_ground_speed_m_s = 70.0;
+  ApproachGuidance g(p);
+  const ApproachGeometry geo(p.geometry);
+  const double t_go = 8.0;
+  g.reference(geo.range_m(70.0 * t_go), 50.0, 0.0, 0.0);
+  ApproachObservation o;
+  o.tracking = o.coupled = o.flying_commands = true;
+  o.error_m = -5.0 - p.max_altitude_error_m;
+  o.position_m = 40.0;
+  EXPECT_TRUE(g.monitor(o));
+  EXPECT_EQ(g.phase(), ApproachPhase::kWaveOff);
+  EXPECT_EQ(g.state().waveoff_reason, WaveOffReason::kAltitudeHigh);
+  EXPECT_NEAR(g.state().waveoff_time_to_go_s, t_go, 1e-9);
+  const auto climb = g.reference(geo.range_m(70.0 * (t_go - 1.0)), 51.0, 0.0, 0.0);
+  EXPECT_DOUBLE_EQ(climb.reference_m, 40.0 + p.waveoff_climb_rate_m_s * 1.0);
+  o.error_m = 0.0;
+  o.on_ground = true;
+  EXPECT_FALSE(g.monitor(o)) << "a wave-off is final";
+}
+
+TEST(WaveOff, SinkRateBeyondItsLimit) {
+  ApproachGuidance::Params p;
+  p.nominal_ground_speed_m_s = 70.0;
+  ApproachGuidance g(p);
+  const ApproachGeometry geo(p.geometry);
+  const auto ref = g.reference(geo.range_m(70.0 * 6.0), 0.0, 0.0, 0.0);
+  ApproachObservation o;
+  o.tracking = o.coupled = o.flying_commands = true;
+  // ż = ṙ − że: an error rate of +3 m/s on the glide slope's −3.7 m/s is −6.7 m/s.
+  o.error_rate_m_s = p.max_sink_rate_m_s + ref.reference_rate_m_s + 0.5;
+  g.monitor(o);
+  EXPECT_EQ(g.state().waveoff_reason, WaveOffReason::kSinkRate);
+}
+
+TEST(Coupler, CouplesOnRequestAndTiltsAfterTwoSecondsOfSilence) {
+  AircraftCoupler a;
+  EXPECT_EQ(a.command(0.0, 0.1, false), 0.0) << "not asked: flies level";
+  EXPECT_FALSE(a.coupled());
+  EXPECT_EQ(a.command(0.05, 0.2, true), 0.2);
+  EXPECT_TRUE(a.coupled());
+  EXPECT_FALSE(a.flying_commands()) << "the coupling command was made before the ground knew";
+  a.command(0.10, 0.3, true);
+  EXPECT_TRUE(a.flying_commands());
+  a.tick(0.10 + 1.95);
+  EXPECT_TRUE(a.coupled()) << "1.95 s of silence";
+  a.tick(0.10 + 2.0);
+  EXPECT_FALSE(a.coupled());
+  EXPECT_EQ(a.state().reason, UncoupleReason::kTilt);
+  EXPECT_EQ(a.state().tilts, 1U);
+  EXPECT_EQ(a.flown_pitch_rad(), 0.3) << "holds the last command it flew";
+  EXPECT_EQ(a.command(2.2, 0.4, true), 0.4) << "commands again: couples again";
+  EXPECT_EQ(a.state().couples, 2U);
+}
+
+TEST(Coupler, AnUncoupleReturnsToReadyOutsideTheWindowAndWavesOffInside) {
+  for (const double t_go : {20.0, 8.0}) {
+    ApproachGuidance::Params p;
+    p.nominal_ground_speed_m_s = 70.0;
+    ApproachGuidance g(p);
+    const ApproachGeometry geo(p.geometry);
+    ApproachObservation o;
+    o.tracking = o.coupled = o.flying_commands = true;
+    // Fly in from 30 s out, coupled, to t_go.
+    const double dt = p.dt_s;
+    std::uint64_t n = 0;
+    for (double d = 70.0 * 30.0; d > 70.0 * t_go; d -= 70.0 * dt, ++n) {
+      g.reference(geo.range_m(d), static_cast<double>(n) * dt, 0.0, 0.0);
+      g.monitor(o);
+      if (n == 3) ASSERT_EQ(g.phase(), ApproachPhase::kCommandControl);
+    }
+    g.reference(geo.range_m(70.0 * t_go), static_cast<double>(n) * dt, 0.0, 0.0);
+    o.coupled = o.flying_commands = false;
+    g.monitor(o);
+    if (t_go > p.window_start_s) {
+      EXPECT_EQ(g.phase(), ApproachPhase::kReady);
+    } else {
+      EXPECT_EQ(g.phase(), ApproachPhase::kWaveOff);
+      EXPECT_EQ(g.state().waveoff_reason, WaveOffReason::kUncoupled);
+    }
+    EXPECT_EQ(g.state().uncouples, 1U);
+  }
+}
+
+TEST(ApproachFlight, ANominalApproachGoesThroughEveryPhaseToTouchdown) {
+  ApproachConfig c = ApproachConfig::defaults("runway");
+  LoopConfig loop;
+  loop.finalize();
+  c.finalize(loop);
+  auto f = c.flight(loop);
+  f.turbulence_enabled = f.radar_noise_enabled = false;
+  ApproachRun run;
+  ApproachFlight flight(f, std::span<const ApproachRun>(&run, 1));
+  ApproachPhase seen = ApproachPhase::kAcquired;
+  std::uint64_t n = 0;
+  for (; n < 5000 && !flight.guidance(0).finished(); ++n) {
+    flight.step(n);
+    const auto p = flight.guidance(0).phase();
+    if (p != seen) {
+      EXPECT_EQ(static_cast<int>(p), static_cast<int>(seen) + 1 + (p == ApproachPhase::kTouchdown ? 1 : 0))
+          << to_string(seen) << " → " << to_string(p);
+      seen = p;
+    }
+  }
+  EXPECT_EQ(seen, ApproachPhase::kTouchdown);
+  EXPECT_EQ(flight.guidance(0).state().transitions, 5U) << "acquired → ready → coupled → command → 10 s → touchdown";
+  const auto o = fly_approach(f, run);
+  EXPECT_TRUE(o.touched_down);
+  EXPECT_GT(o.touchdown_point_m, c.campaign.short_limit_m);
+  EXPECT_LT(o.touchdown_point_m, c.campaign.long_limit_m);
+  EXPECT_GT(o.sink_rate_m_s, 0.0);
+  EXPECT_LT(o.sink_rate_m_s, c.campaign.max_sink_rate_m_s);
+}
+
+TEST(Campaign, TheSameWhateverTheThreadsAndTheLanes) {
+  ApproachConfig c = ApproachConfig::defaults("carrier");
+  LoopConfig loop;
+  loop.finalize();
+  c.finalize(loop);
+  CampaignRun run;
+  run.flight = c.flight(loop);
+  run.campaign = c.campaign;
+  run.runs = 37;  // not a multiple of the lane count
+  run.seed = 7;
+  run.threads = 1;
+  const auto one = run_campaign(run);
+  run.threads = 2;
+  EXPECT_EQ(run_campaign(run), one);
+  run.threads = 3;
+  run.batched = false;
+  EXPECT_EQ(run_campaign(run), one) << "lane l of the batched flight is the scalar approach bit for bit";
+  run.seed = 8;
+  EXPECT_NE(run_campaign(run), one);
+  std::uint64_t touched = 0;
+  for (const auto& o : one) touched += o.touched_down || o.waved_off;
+  EXPECT_EQ(touched, one.size());
+}
+
+TEST(Campaign, StatisticsAndTheFittedTail) {
+  EXPECT_NEAR(normal_upper_tail(1.0, 0.0, 1.0), 0.158655253931457, 1e-12);
+  EXPECT_NEAR(normal_upper_tail(-4.0, 0.0, 1.0), 1.0 - 3.167124183311992e-05, 1e-12);
+  std::vector<ApproachOutcome> o(4);
+  const double points[] = {50.0, 300.0, 310.0, 900.0};
+  for (std::size_t i = 0; i < 4; ++i) {
+    o[i].touched_down = true;
+    o[i].touchdown_point_m = points[i];
+    o[i].sink_rate_m_s = 1.0 + static_cast<double>(i);
+  }
+  o.push_back({});
+  o.back().waved_off = true;
+  o.back().waveoff_reason = WaveOffReason::kSinkRate;
+  CampaignParams c;
+  const auto s = summarize(o, c, ApproachGeometryParams::runway());
+  EXPECT_EQ(s.runs, 5U);
+  EXPECT_EQ(s.landed, 4U);
+  EXPECT_EQ(s.waveoffs_by_reason[static_cast<std::size_t>(WaveOffReason::kSinkRate)], 1U);
+  EXPECT_EQ(s.short_landing.count, 1U);
+  EXPECT_EQ(s.long_landing.count, 1U);
+  EXPECT_EQ(s.hard_landing.count, 1U) << "4 m/s";
+  EXPECT_DOUBLE_EQ(s.short_landing.empirical, 0.2);
+  EXPECT_DOUBLE_EQ(s.touchdown_point_m.mean, 390.0);
+  EXPECT_FALSE(s.long_landing.within);
+}
+
+TEST(Campaign, DrawsStayInTheirBoundsAndDependOnlyOnSeedAndIndex) {
+  CampaignParams c;
+  const AircraftModelParams base;
+  for (std::uint64_t i = 0; i < 2000; ++i) {
+    const auto r = draw_run(c, base, 3, i);
+    EXPECT_LE(std::abs(r.aircraft.gain_m_per_rad_s / base.gain_m_per_rad_s - 1.0), c.gain_dispersion);
+    EXPECT_LE(std::abs(r.aircraft.tau1_s / base.tau1_s - 1.0), c.tau1_dispersion);
+    EXPECT_LE(std::abs(r.aircraft.tau2_s / base.tau2_s - 1.0), c.tau2_dispersion);
+    EXPECT_GE(r.deck_phase_rad, 0.0);
+    EXPECT_LT(r.deck_phase_rad, 2.0 * std::numbers::pi);
+  }
+  EXPECT_EQ(draw_run(c, base, 3, 5).seed, draw_run(c, base, 3, 5).seed);
+  EXPECT_NE(draw_run(c, base, 3, 5).seed, draw_run(c, base, 3, 6).seed);
+}
+
+TEST(Lanes, TheLanesLogarithmAndGaussianAreTheScalarOnesBitForBit) {
+  Xoshiro256ss src(11);
+  double x[8], y[8];
+  for (int rep = 0; rep < 2000; ++rep) {
+    for (auto& v : x) v = std::ldexp(src.uniform() + 1e-300, static_cast<int>(src.next_u64() % 200) - 100);
+    if (rep == 0) x[3] = 0.0, x[4] = -1.0, x[5] = 5e-320;  // the edge cases go the scalar way
+    deterministic_log_lanes(x, y);
+    for (int l = 0; l < 8; ++l) {
+      if (std::isnan(y[l])) EXPECT_TRUE(std::isnan(deterministic_log(x[l])));
+      else EXPECT_EQ(y[l], deterministic_log(x[l])) << x[l];
+    }
+  }
+  std::array<Xoshiro256ss, 8> a, b;
+  for (std::size_t l = 0; l < 8; ++l) a[l].reseed(100 + l), b[l].reseed(100 + l);
+  std::array<Xoshiro256ss*, 8> pa;
+  for (std::size_t l = 0; l < 8; ++l) pa[l] = &a[l];
+  b[2].gaussian();  // lanes out of step: some with a spare, some without
+  a[2].gaussian();
+  for (int rep = 0; rep < 1000; ++rep) {
+    double g[8];
+    gaussian_lanes(pa, g);
+    for (std::size_t l = 0; l < 8; ++l) ASSERT_EQ(g[l], b[l].gaussian()) << "lane " << l << " draw " << rep;
+  }
+}
+
+TEST(ApproachConfigTest, TheProfilePicksTheDefaultsAndASetKeyKeepsItsValue) {
+  const auto& table = approach_parameter_table();
+  LoopConfig loop;
+  loop.finalize();
+  ApproachConfig c;
+  c.explicitly_set.insert(table.apply_assignment(c, "approach.profile=carrier"));
+  c.explicitly_set.insert(table.apply_assignment(c, "approach.target_wire=2"));
+  c.finalize(loop);
+  EXPECT_EQ(c.guidance.geometry.profile, ApproachProfile::kCarrier);
+  EXPECT_DOUBLE_EQ(c.guidance.geometry.glide_slope_deg, 3.5);
+  EXPECT_DOUBLE_EQ(c.guidance.geometry.aim_point_m, 54.0) << "half a spacing before the 2-wire";
+  EXPECT_DOUBLE_EQ(c.campaign.long_limit_m, 84.0) << "the last wire";
+  EXPECT_DOUBLE_EQ(c.guidance.nominal_ground_speed_m_s, 65.0 - 13.0);
+  ApproachConfig bad;
+  table.apply_assignment(bad, "approach.profile=ship");
+  try {
+    bad.finalize(loop);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("approach.profile"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("carrier"), std::string::npos) << e.what();
+  }
+  ApproachConfig wide;
+  wide.explicitly_set.insert(table.apply_assignment(wide, "waveoff.window_end_s=20"));
+  EXPECT_THROW(wide.finalize(loop), ConfigError);
+}
+
+}  // namespace
+}  // namespace als

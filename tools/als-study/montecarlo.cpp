@@ -1,0 +1,259 @@
+// als-study montecarlo: a certification campaign of approaches. N runs with
+// dispersed aircraft (G, τ1, τ2), lock-on offsets, winds, deck phases and
+// turbulence and radar-noise seeds, flown eight per loop step on every core;
+// the touchdowns against the certification limits, the wave-offs by reason,
+// every run as CSV, the summary as JSON, histograms and a scatter as PNG and
+// SVG (gnuplot).
+
+#include "als/analysis/montecarlo.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "als/config/approach_config.hpp"
+#include "als/io/text_file.hpp"
+#include "study.hpp"
+
+namespace als::study {
+
+namespace {
+
+struct CampaignConfig {
+  LoopConfig loop;
+  ApproachConfig approach;
+};
+
+const ParameterTable<CampaignConfig>& campaign_table() {
+  static const auto table = [] {
+    ParameterTable<CampaignConfig> t;
+    t.add_all<LoopConfig>(loop_parameter_table(), [](CampaignConfig& c) -> LoopConfig& { return c.loop; });
+    t.add_all<ApproachConfig>(approach_parameter_table(), [](CampaignConfig& c) -> ApproachConfig& { return c.approach; });
+    return t;
+  }();
+  return table;
+}
+
+nlohmann::json dispersion_json(const Dispersion& d) {
+  return {{"count", d.count}, {"mean", d.mean}, {"sigma", d.sigma}, {"low_2sigma", d.low_2sigma},
+          {"high_2sigma", d.high_2sigma}, {"min", d.min}, {"max", d.max}};
+}
+
+nlohmann::json exceedance_json(const Exceedance& e) {
+  return {{"count", e.count}, {"empirical", e.empirical}, {"fitted", e.fitted}, {"within", e.within}};
+}
+
+std::string runs_csv(const std::vector<ApproachOutcome>& out, const CampaignRun& run) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "run,touched_down,waved_off,waveoff_reason,waveoff_time_to_go_s,touchdown_time_s,touchdown_point_m,"
+       "sink_rate_m_s,wire,max_abs_error_window_m,samples,phase,gain_m_per_rad_s,tau1_s,tau2_s,initial_offset_m,"
+       "headwind_m_s,deck_phase_rad,seed\n";
+  for (const auto& o : out) {
+    const auto d = draw_run(run.campaign, run.aircraft, run.seed, o.index);
+    s << o.index << ',' << o.touched_down << ',' << o.waved_off << ',' << to_string(o.waveoff_reason) << ','
+      << o.waveoff_time_to_go_s << ',' << o.touchdown_time_s << ',' << o.touchdown_point_m << ',' << o.sink_rate_m_s
+      << ',' << o.wire << ',' << o.max_abs_error_window_m << ',' << o.samples << ',' << to_string(o.phase) << ','
+      << d.aircraft.gain_m_per_rad_s << ',' << d.aircraft.tau1_s << ',' << d.aircraft.tau2_s << ','
+      << d.initial_offset_m << ',' << d.headwind_m_s << ',' << d.deck_phase_rad << ',' << d.seed << '\n';
+  }
+  return s.str();
+}
+
+void plot(const std::string& dir, const std::string& csv, const CampaignSummary& s, const CampaignParams& c,
+          const std::string& profile) {
+  const std::string where = profile == "carrier" ? "past the ramp" : "past the threshold";
+  for (const char* term : {"png", "svg"}) {
+    const std::string ext = term;
+    const std::string setup = ext == "png" ? "set terminal pngcairo size 900,600 noenhanced\n"
+                                           : "set terminal svg size 900,600 noenhanced\n";
+    const auto bin = [](const Dispersion& d) { return d.sigma > 0.0 ? d.sigma / 5.0 : 1.0; };
+    std::ostringstream script;
+    script.precision(10);
+    script << setup << "set datafile separator ','\n"
+           << "set output '" << dir << "/touchdown_point." << ext << "'\n"
+           << "set title '" << profile << ": touchdown point, " << s.landed << " landings'\n"
+           << "set xlabel 'touchdown point [m " << where << "]'\nset ylabel 'landings'\n"
+           << "set arrow from " << c.short_limit_m << ", graph 0 to " << c.short_limit_m
+           << ", graph 1 nohead lc rgb 'red'\n"
+           << "set arrow from " << c.long_limit_m << ", graph 0 to " << c.long_limit_m
+           << ", graph 1 nohead lc rgb 'red'\n"
+           << "w = " << bin(s.touchdown_point_m) << "\n"
+           << "plot '" << csv << "' skip 1 using (($2 == 1 && $3 == 0) ? w * floor($7 / w) + w / 2 : 1/0):(1.0) "
+              "smooth frequency with boxes fill solid 0.5 title 'landings'\n"
+           << "unset arrow\n"
+           << "set output '" << dir << "/sink_rate." << ext << "'\n"
+           << "set title '" << profile << ": sink rate at touchdown'\n"
+           << "set xlabel 'sink rate [m/s]'\n"
+           << "set arrow from " << c.max_sink_rate_m_s << ", graph 0 to " << c.max_sink_rate_m_s
+           << ", graph 1 nohead lc rgb 'red'\n"
+           << "w = " << bin(s.sink_rate_m_s) << "\n"
+           << "plot '" << csv << "' skip 1 using (($2 == 1 && $3 == 0) ? w * floor($8 / w) + w / 2 : 1/0):(1.0) "
+              "smooth frequency with boxes fill solid 0.5 title 'landings'\n"
+           << "unset arrow\n"
+           << "set output '" << dir << "/touchdown_scatter." << ext << "'\n"
+           << "set title '" << profile << ": touchdowns'\n"
+           << "set xlabel 'touchdown point [m " << where << "]'\nset ylabel 'sink rate [m/s]'\n"
+           << "plot '" << csv << "' skip 1 using ($3 == 0 && $2 == 1 ? $7 : 1/0):8 with points pt 7 ps 0.3 "
+              "title 'landing'\n";
+    std::FILE* gp = popen("gnuplot", "w");
+    if (!gp) throw std::runtime_error("cannot run gnuplot for --plots (apt-get install gnuplot-nox)");
+    std::fputs(script.str().c_str(), gp);
+    if (pclose(gp) != 0) throw std::runtime_error("gnuplot failed to draw into '" + dir + "'");
+  }
+}
+
+}  // namespace
+
+Subcommand add_montecarlo(CLI::App& parent) {
+  struct Options {
+    std::optional<std::string> config_path, json, profile;
+    std::vector<std::string> overrides;
+    std::uint64_t runs{1000}, seed{1};
+    unsigned threads{std::max(1U, std::thread::hardware_concurrency())};
+    bool one_lane{false};
+    std::string csv, plots;
+  };
+  auto o = std::make_shared<Options>();
+  auto* app = parent.add_subcommand("montecarlo", "a Monte-Carlo certification campaign of approaches");
+  app->add_option("--config", o->config_path, "TOML configuration file")->check(CLI::ExistingFile);
+  app->add_option("--set", o->overrides, "override one parameter: section.key=value (repeatable)")
+      ->allow_extra_args(false);
+  app->add_option("--profile", o->profile, "runway or carrier (approach.profile)")
+      ->check(CLI::IsMember({"runway", "carrier"}));
+  app->add_option("--runs", o->runs, "approaches to fly")->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100000000}));
+  app->add_option("--seed", o->seed, "master seed: run i draws from its own stream of it");
+  app->add_option("--threads", o->threads, "worker threads (default: every core)")->check(CLI::Range(1, 256));
+  app->add_flag("--one-lane", o->one_lane, "one approach per loop step instead of eight (the same outcomes, slower)");
+  app->add_option("--csv", o->csv, "every run as CSV to FILE (- for standard output)");
+  app->add_option("--plots", o->plots, "histograms and the touchdown scatter as PNG and SVG into DIR");
+  add_json_option(*app, o->json, "the summary");
+  return {app, [o] {
+            CampaignConfig c;
+            auto overrides = o->overrides;
+            if (o->profile) overrides.insert(overrides.begin(), "approach.profile=" + *o->profile);
+            const auto set_keys = load_settings(campaign_table(), c, o->config_path, overrides);
+            c.loop.explicitly_set = set_keys;
+            c.loop.finalize();
+            c.approach.explicitly_set = set_keys;
+            c.approach.finalize(c.loop);
+
+            CampaignRun run;
+            run.flight = c.approach.flight(c.loop);
+            run.campaign = c.approach.campaign;
+            run.aircraft = c.loop.loop.aircraft;
+            run.runs = o->runs;
+            run.seed = o->seed;
+            run.threads = o->threads;
+            run.batched = !o->one_lane;
+            const auto json_to = json_target(o->json);
+            std::FILE* out = (json_to == "-" || o->csv == "-") ? stderr : stdout;
+
+            const auto start = std::chrono::steady_clock::now();
+            std::uint64_t last_pct = 0;
+            const bool progress = progress_wanted();
+            const auto outcomes = run_campaign(run, [&](std::uint64_t done, std::uint64_t total) {
+              const std::uint64_t pct = done * 100 / total;
+              if (progress && pct >= last_pct + 5) {
+                last_pct = pct;
+                const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                std::fprintf(stderr, "\rmontecarlo: %llu / %llu approaches (%llu %%), %.1f s", static_cast<unsigned long long>(done),
+                             static_cast<unsigned long long>(total), static_cast<unsigned long long>(pct), s);
+              }
+            });
+            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            if (progress) std::fprintf(stderr, "\n");
+            const auto& geometry = run.flight.guidance.geometry;
+            const auto s = summarize(outcomes, run.campaign, geometry);
+            const auto& cp = run.campaign;
+
+            std::fprintf(out, "montecarlo: %s, %llu approaches (seed %llu), %u threads, %s: %.2f s (%.0f approaches/s)\n",
+                         c.approach.profile.c_str(), static_cast<unsigned long long>(s.runs),
+                         static_cast<unsigned long long>(run.seed), run.threads,
+                         run.batched ? "8 per loop step" : "1 per loop step", elapsed,
+                         static_cast<double>(s.runs) / elapsed);
+            std::fprintf(out, "landed %llu, waved off %llu (%.3g %%), unfinished %llu\n",
+                         static_cast<unsigned long long>(s.landed), static_cast<unsigned long long>(s.waved_off),
+                         100.0 * static_cast<double>(s.waved_off) / static_cast<double>(s.runs),
+                         static_cast<unsigned long long>(s.unfinished));
+            for (std::size_t r = 1; r < kWaveOffReasons; ++r)
+              if (s.waveoffs_by_reason[r] > 0)
+                std::fprintf(out, "  wave-off %-14s %llu\n", std::string(to_string(static_cast<WaveOffReason>(r))).c_str(),
+                             static_cast<unsigned long long>(s.waveoffs_by_reason[r]));
+            const bool carrier = geometry.profile == ApproachProfile::kCarrier;
+            const char* datum = carrier ? "ramp" : "threshold";
+            const auto row = [&](const char* what, const Dispersion& d) {
+              std::fprintf(out, "%-30s mean %8.2f  σ %7.2f  2σ band [%8.2f, %8.2f]  min %8.2f  max %8.2f\n", what, d.mean,
+                           d.sigma, d.low_2sigma, d.high_2sigma, d.min, d.max);
+            };
+            row(carrier ? "touchdown point [m past ramp]" : "touchdown point [m past thr.]", s.touchdown_point_m);
+            row("sink rate at touchdown [m/s]", s.sink_rate_m_s);
+            row("touchdown time [s]", s.touchdown_time_s);
+            std::fprintf(out, "%-32s %8s %12s %12s   limit %.0e\n", "certification", "count", "empirical", "fitted tail",
+                         cp.probability_limit);
+            const auto judge = [&](const std::string& what, const Exceedance& e) {
+              std::fprintf(out, "%-32s %8llu %12.3g %12.3g   %s\n", what.c_str(), static_cast<unsigned long long>(e.count),
+                           e.empirical, e.fitted, e.within ? "within" : "EXCEEDED");
+            };
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "short of %.0f m past the %s", cp.short_limit_m, datum);
+            judge(buf, s.short_landing);
+            std::snprintf(buf, sizeof buf, "long beyond %.0f m", cp.long_limit_m);
+            judge(buf, s.long_landing);
+            std::snprintf(buf, sizeof buf, "sink rate above %.2g m/s", cp.max_sink_rate_m_s);
+            judge(buf, s.hard_landing);
+            if (carrier) {
+              std::fprintf(out, "wires caught:");
+              for (std::size_t w = 1; w < s.wires.size(); ++w)
+                std::fprintf(out, " %zu: %llu", w, static_cast<unsigned long long>(s.wires[w]));
+              std::fprintf(out, ", bolters: %llu; the target wire (%llu) %.1f %%, any wire %.1f %%\n",
+                           static_cast<unsigned long long>(s.wires[0]),
+                           static_cast<unsigned long long>(geometry.target_wire), 100.0 * s.target_wire_rate,
+                           100.0 * s.any_wire_rate);
+            }
+            if (s.runs < static_cast<std::uint64_t>(1.0 / cp.probability_limit))
+              std::fprintf(out, "(%llu runs resolve an empirical probability of %.1e at best; the fitted tail "
+                                "extrapolates the normal fit)\n",
+                           static_cast<unsigned long long>(s.runs), 1.0 / static_cast<double>(s.runs));
+
+            std::string csv_path = o->csv;
+            if (csv_path.empty() && !o->plots.empty()) csv_path = o->plots + "/runs.csv";
+            if (!o->plots.empty()) std::filesystem::create_directories(o->plots);
+            if (!csv_path.empty()) io::write_text_file(csv_path, runs_csv(outcomes, run));
+            if (!o->plots.empty()) {
+              plot(o->plots, csv_path, s, cp, c.approach.profile);
+              std::fprintf(out, "plots: %s/{touchdown_point,sink_rate,touchdown_scatter}.{png,svg}\n", o->plots.c_str());
+            }
+            if (json_to) {
+              nlohmann::json reasons;
+              for (std::size_t r = 1; r < kWaveOffReasons; ++r)
+                reasons[std::string(to_string(static_cast<WaveOffReason>(r)))] = s.waveoffs_by_reason[r];
+              nlohmann::json j = {
+                  {"profile", c.approach.profile}, {"runs", s.runs}, {"seed", run.seed}, {"threads", run.threads},
+                  {"batched", run.batched}, {"elapsed_s", elapsed},
+                  {"approaches_per_s", static_cast<double>(s.runs) / elapsed}, {"landed", s.landed},
+                  {"waved_off", s.waved_off}, {"unfinished", s.unfinished}, {"waveoffs_by_reason", reasons},
+                  {"touchdown_point_m", dispersion_json(s.touchdown_point_m)},
+                  {"sink_rate_m_s", dispersion_json(s.sink_rate_m_s)},
+                  {"touchdown_time_s", dispersion_json(s.touchdown_time_s)},
+                  {"limits", {{"short_limit_m", cp.short_limit_m}, {"long_limit_m", cp.long_limit_m},
+                              {"max_sink_rate_m_s", cp.max_sink_rate_m_s}, {"probability_limit", cp.probability_limit}}},
+                  {"short_landing", exceedance_json(s.short_landing)},
+                  {"long_landing", exceedance_json(s.long_landing)},
+                  {"hard_landing", exceedance_json(s.hard_landing)},
+                  {"config", campaign_table().to_json(c)}};
+              if (carrier)
+                j["wires"] = {{"caught", s.wires}, {"target_wire", geometry.target_wire},
+                              {"target_wire_rate", s.target_wire_rate}, {"any_wire_rate", s.any_wire_rate}};
+              const std::string text = j.dump(2) + "\n";
+              if (*json_to == "-") std::fputs(text.c_str(), stdout);
+              else io::write_text_file(*json_to, text);
+            }
+            return 0;
+          }};
+}
+
+}  // namespace als::study
