@@ -19,6 +19,7 @@ add_library(als_core
   src/approach/approach_geometry.cpp
   src/approach/approach_guidance.cpp
   src/approach/aircraft_coupler.cpp
+  src/approach/approach_aircraft.cpp
   src/approach/approach_flight.cpp
   src/approach/campaign.cpp)
 add_library(als::core ALIAS als_core)
@@ -34,7 +35,7 @@ target_compile_options(als_core PUBLIC -ffp-contract=off)
 # the effective set as JSON. I/O lives here, not in als::core.
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
-add_library(als_config src/config/parameter_table.cpp src/config/config.cpp src/config/track_config.cpp src/config/approach_config.cpp src/io/csv_writer.cpp
+add_library(als_config src/config/parameter_table.cpp src/config/config.cpp src/config/track_config.cpp src/config/approach_config.cpp src/io/csv_writer.cpp src/io/approach_csv.cpp
   src/io/text_file.cpp)
 target_include_directories(als_config PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 add_library(als::config ALIAS als_config)

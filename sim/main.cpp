@@ -14,6 +14,7 @@
 #include <spdlog/spdlog.h>
 
 #include "als/cli/cli.hpp"
+#include "als/io/approach_csv.hpp"
 #include "als/io/text_file.hpp"
 #include "als/runtime/logging.hpp"
 #include "als/sim/metrics_endpoint.hpp"
@@ -27,7 +28,8 @@ void on_signal(int) { g_stop.store(true); }
 int main(int argc, char** argv) {
   CLI::App app{"als-sim: plant simulator for als-tracker (aircraft, turbulence, radar noise over DDS)", "als-sim"};
   als::cli::add_version(app, "als-sim");
-  std::optional<std::string> config_path, mode, scenario, csv_path, summary_path;
+  std::optional<std::string> config_path, mode, scenario, csv_path, summary_path, profile, runs_csv;
+  std::optional<std::uint64_t> runs;
   std::vector<std::string> overrides;
   std::optional<double> duration;
   std::optional<std::uint64_t> seed, aircraft, domain;
@@ -37,7 +39,12 @@ int main(int argc, char** argv) {
   app.add_option("--set", overrides, "override one parameter: section.key=value (repeatable)")->allow_extra_args(false);
   app.add_option("--domain", domain, "DDS domain id (the same as --set dds.domain_id=N)")->check(CLI::Range(0, 230));
   app.add_option("--mode", mode, "lockstep (default) or realtime");
-  app.add_option("--scenario", scenario, "step, turbulence, sine, ramp or glide (default: step)");
+  app.add_option("--scenario", scenario, "step, turbulence, sine, ramp, glide or approach (default: step)");
+  app.add_option("--profile", profile, "approach: runway or carrier (approach.profile)")
+      ->check(CLI::IsMember({"runway", "carrier"}));
+  app.add_option("--runs", runs, "approach: fly runs 0..N-1 of the campaign of --seed, up to 64 at a time")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000000}));
+  app.add_option("--runs-csv", runs_csv, "approach: every run as CSV (als-study montecarlo's columns)");
   app.add_option("--duration", duration, "simulated time [s] (default: scenario.duration_s)");
   app.add_option("--seed", seed, "master seed; aircraft k uses seed + k");
   app.add_option("--aircraft", aircraft, "number of aircraft, ids sim.first_aircraft_id and up (default 1..N)");
@@ -58,6 +65,14 @@ int main(int argc, char** argv) {
   if (duration) all.push_back("scenario.duration_s=" + std::to_string(*duration));
   if (seed) all.push_back("scenario.seed=" + std::to_string(*seed));
   if (aircraft) all.push_back("sim.aircraft=" + std::to_string(*aircraft));
+  if (profile) all.push_back("approach.profile=" + *profile);
+  if (runs) {
+    if (!scenario || *scenario != "approach") {
+      std::fprintf(stderr, "als-sim: --runs needs --scenario approach\n");
+      return als::cli::kUsage;
+    }
+    all.push_back("sim.aircraft=" + std::to_string(std::min<std::uint64_t>(*runs, 64)));
+  }
   if (noise_filter) all.push_back("noise_filter.enabled=true");
   als::sim::SimConfig c;
   try {
@@ -75,25 +90,49 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
-    als::sim::Simulator sim(c, faults, g_stop);
-    std::optional<als::sim::MetricsEndpoint> metrics;
-    if (c.http.enabled) {
-      metrics.emplace(c.http, sim.metrics());
-      spdlog::info("serving /metrics on http://{}:{}", c.http.address, metrics->port());
+    // An approach campaign flies in waves of up to 64 aircraft (the ids
+    // repeat: each wave's plans start new approaches); anything else is one run.
+    const std::uint64_t total = runs ? *runs : c.sim.aircraft;
+    std::vector<als::ApproachOutcome> outcomes;
+    std::vector<als::ApproachRun> draws;
+    nlohmann::json waves = nlohmann::json::array();
+    for (std::uint64_t first = 0; first < total && !g_stop; first += c.sim.aircraft) {
+      auto wc = c;
+      if (runs) {
+        wc.sim.first_run = first;
+        wc.sim.aircraft = std::min<std::uint64_t>(c.sim.aircraft, total - first);
+        if (total > c.sim.aircraft)
+          spdlog::info("approaches {}..{} of {}", first, first + wc.sim.aircraft - 1, total);
+      }
+      als::sim::Simulator sim(wc, faults, g_stop);
+      std::optional<als::sim::MetricsEndpoint> metrics;
+      if (wc.http.enabled) {
+        metrics.emplace(wc.http, sim.metrics());
+        spdlog::info("serving /metrics on http://{}:{}", wc.http.address, metrics->port());
+      }
+      std::optional<als::io::CsvWriter> csv;
+      if (csv_path)
+        csv.emplace(*csv_path, std::vector<std::string>{"aircraft_id", "round_trip_ns", "command_seq", "late"});
+      sim.connect();
+      if (wc.mode == als::sim::Mode::kRealtime)
+        for (const auto& w : als::runtime::apply_realtime(wc.realtime)) spdlog::warn("{}", w);
+      const double duration_s = wc.scenario_is_approach ? wc.approach.max_duration_s : wc.loop.scenario.duration_s;
+      const auto samples = static_cast<std::uint64_t>(std::llround(duration_s / wc.loop.loop.ground.dt_s)) + 1;
+      sim.run(samples, csv ? &*csv : nullptr);
+      sim.retire();
+      if (csv) csv->close();
+      const auto s = sim.summary();
+      for (const auto& a : s.aircraft)
+        if (a.approach) {
+          outcomes.push_back(*a.approach);
+          draws.push_back(a.run);
+        }
+      waves.push_back(s.to_json());
+      if (summary_path != "-") s.print();
     }
-    std::optional<als::io::CsvWriter> csv;
-    if (csv_path)
-      csv.emplace(*csv_path, std::vector<std::string>{"aircraft_id", "round_trip_ns", "command_seq", "late"});
-    sim.connect();
-    if (c.mode == als::sim::Mode::kRealtime)
-      for (const auto& w : als::runtime::apply_realtime(c.realtime)) spdlog::warn("{}", w);
-    const auto samples = static_cast<std::uint64_t>(std::llround(c.loop.scenario.duration_s / c.loop.loop.ground.dt_s)) + 1;
-    sim.run(samples, csv ? &*csv : nullptr);
-    sim.retire();
-    if (csv) csv->close();
-    const auto s = sim.summary();
-    if (summary_path) als::io::write_text_file(*summary_path, s.to_json().dump(2) + "\n");
-    if (summary_path != "-") s.print();
+    if (runs_csv) als::io::write_text_file(*runs_csv, als::io::approach_runs_csv(outcomes, draws));
+    if (summary_path)
+      als::io::write_text_file(*summary_path, (waves.size() == 1 ? waves[0] : nlohmann::json{{"waves", waves}}).dump(2) + "\n");
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return als::cli::kFailure;

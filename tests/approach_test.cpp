@@ -190,7 +190,9 @@ TEST(Coupler, AnUncoupleReturnsToReadyOutsideTheWindowAndWavesOffInside) {
     for (double d = 70.0 * 30.0; d > 70.0 * t_go; d -= 70.0 * dt, ++n) {
       g.reference(geo.range_m(d), static_cast<double>(n) * dt, 0.0, 0.0);
       g.monitor(o);
-      if (n == 3) ASSERT_EQ(g.phase(), ApproachPhase::kCommandControl);
+      if (n == 3) {
+        ASSERT_EQ(g.phase(), ApproachPhase::kCommandControl);
+      }
     }
     g.reference(geo.range_m(70.0 * t_go), static_cast<double>(n) * dt, 0.0, 0.0);
     o.coupled = o.flying_commands = false;

@@ -330,6 +330,30 @@ TEST(WireCdr, EveryTypeRoundTrips) {
   EXPECT_EQ(c2.state, c.state);
   EXPECT_EQ(c2.error_acc_m_s2, c.error_acc_m_s2);
   EXPECT_EQ(c2.answers_measured_at_ns, 77);
+  c.approach_phase = als_wire_PHASE_WAVE_OFF;
+  c.waveoff_reason = als_wire_WAVEOFF_SINK_RATE;
+  c.time_to_go_s = 7.25;
+  decode(encode(c), c2);
+  EXPECT_EQ(c2.approach_phase, als_wire_PHASE_WAVE_OFF);
+  EXPECT_EQ(c2.waveoff_reason, als_wire_WAVEOFF_SINK_RATE);
+  EXPECT_EQ(c2.time_to_go_s, 7.25);
+
+  als_wire_AircraftReport a{};
+  a.aircraft_id = 11;
+  a.seq = 99;
+  a.coupled = true;
+  a.uncouple_reason = als_wire_UNCOUPLE_TILT;
+  a.on_ground = true;
+  a.tilts = 2;
+  a.touchdown_sink_rate_m_s = 0.61;
+  als_wire_AircraftReport a2{};
+  decode(encode(a), a2);
+  EXPECT_EQ(a2.aircraft_id, 11u);
+  EXPECT_EQ(a2.seq, 99u);
+  EXPECT_TRUE(a2.coupled && a2.on_ground && !a2.flying_commands);
+  EXPECT_EQ(a2.uncouple_reason, als_wire_UNCOUPLE_TILT);
+  EXPECT_EQ(a2.tilts, 2u);
+  EXPECT_EQ(a2.touchdown_sink_rate_m_s, 0.61);
 
   als_wire_ApproachPlan p{};
   p.aircraft_id = 2;
@@ -339,11 +363,13 @@ TEST(WireCdr, EveryTypeRoundTrips) {
   p.ramp_rate_m_s = -3.0;
   p.ramp_clamped = true;
   p.lockstep = true;
+  p.deck_phase_rad = 1.5;
   als_wire_ApproachPlan p2{};
   decode(encode(p), p2);
   EXPECT_EQ(p2.kind, als_wire_PLAN_RAMP);
   EXPECT_TRUE(p2.ramp_clamped && p2.lockstep);
   EXPECT_EQ(p2.epoch_seq, -1);
+  EXPECT_EQ(p2.deck_phase_rad, 1.5);
 
   DecodedStatus s;
   s.status.tracker_id = 5;
@@ -413,7 +439,7 @@ TEST(WireCdr, TheSchemaIsAlsIdl) {
     const std::string_view name(t.type_name);
     EXPECT_NE(idl.find("struct " + std::string(name.substr(name.rfind(':') + 1))), std::string_view::npos) << name;
   }
-  EXPECT_EQ(recorded_topics().size(), 5u);
+  EXPECT_EQ(recorded_topics().size(), 6u);
 }
 
 }  // namespace

@@ -9,5 +9,6 @@ inline constexpr const char* kCommandTopic = "als_pitch_command";
 inline constexpr const char* kPlanTopic = "als_approach_plan";
 inline constexpr const char* kStatusTopic = "als_tracker_status";
 inline constexpr const char* kTruthTopic = "als_aircraft_truth";
+inline constexpr const char* kReportTopic = "als_aircraft_report";
 
 }  // namespace als::dds

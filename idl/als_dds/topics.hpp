@@ -8,6 +8,7 @@
 // | als_approach_plan   | reliable    | keep last 1  | transient local | a tracker that starts late still gets the plan |
 // | als_tracker_status  | reliable    | keep last 1  | volatile        | monitoring wants the latest only |
 // | als_aircraft_truth  | best effort | keep last 1  | volatile        | a view of the test rig; never slows the sim |
+// | als_aircraft_report | reliable    | keep last 4  | volatile        | the approach monitor must see a coupling, a tilt, a touchdown |
 //
 // * configurable (dds.radar_reliable): a real radar that publishes best
 //   effort does not match a reliable reader; a best-effort reader matches both.
@@ -59,6 +60,12 @@ struct TopicTraits<als_wire_AircraftTruth> {
   static const dds_topic_descriptor_t* descriptor() noexcept { return &als_wire_AircraftTruth_desc; }
 };
 
+template <>
+struct TopicTraits<als_wire_AircraftReport> {
+  static constexpr const char* kName = kReportTopic;
+  static const dds_topic_descriptor_t* descriptor() noexcept { return &als_wire_AircraftReport_desc; }
+};
+
 inline constexpr std::int64_t kMaxBlockingNs = to_ns(0.1);
 
 inline Qos radar_qos(bool reliable) {
@@ -78,6 +85,7 @@ inline Qos command_qos() {
 inline Qos plan_qos() { return Qos().reliable(kMaxBlockingNs).keep_last(1).transient_local(); }
 inline Qos status_qos() { return Qos().reliable(kMaxBlockingNs).keep_last(1).volatile_durability(); }
 inline Qos truth_qos() { return Qos().best_effort().keep_last(1).volatile_durability(); }
+inline Qos report_qos() { return Qos().reliable(kMaxBlockingNs).keep_last(4).volatile_durability(); }
 
 //! What a writer of periodic data offers on top of its topic's QoS.
 inline Qos with_offered_timing(Qos q, double period_s, double lease_s) {

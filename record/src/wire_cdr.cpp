@@ -16,9 +16,15 @@ namespace {
 
 // The enumerations of als.idl: the largest enumerator and the name.
 constexpr std::uint32_t max_enumerator(als_wire_TrackState) { return als_wire_TRACK_LOST; }
-constexpr std::uint32_t max_enumerator(als_wire_PlanKind) { return als_wire_PLAN_RAMP; }
+constexpr std::uint32_t max_enumerator(als_wire_PlanKind) { return als_wire_PLAN_APPROACH; }
+constexpr std::uint32_t max_enumerator(als_wire_ApproachPhase) { return als_wire_PHASE_TOUCHDOWN; }
+constexpr std::uint32_t max_enumerator(als_wire_WaveOffReason) { return als_wire_WAVEOFF_TRACK_LOST; }
+constexpr std::uint32_t max_enumerator(als_wire_UncoupleReason) { return als_wire_UNCOUPLE_TOUCHDOWN; }
 constexpr const char* enum_name(als_wire_TrackState) { return "TrackState"; }
 constexpr const char* enum_name(als_wire_PlanKind) { return "PlanKind"; }
+constexpr const char* enum_name(als_wire_ApproachPhase) { return "ApproachPhase"; }
+constexpr const char* enum_name(als_wire_WaveOffReason) { return "WaveOffReason"; }
+constexpr const char* enum_name(als_wire_UncoupleReason) { return "UncoupleReason"; }
 
 // Reads members in order, aligned as the encapsulation's representation asks.
 class CdrIn {
@@ -135,10 +141,11 @@ void members(Io& io, S& s) {
   } else if constexpr (std::is_same_v<T, als_wire_PitchCommand>) {
     io(s.aircraft_id), io(s.seq), io(s.answers_seq), io(s.answers_measured_at_ns), io(s.pitch_cmd_rad), io(s.state);
     io(s.reference_m), io(s.position_m), io(s.error_m), io(s.ze_m), io(s.error_rate_m_s), io(s.error_acc_m_s2);
+    io(s.approach_phase), io(s.waveoff_reason), io(s.time_to_go_s);
   } else if constexpr (std::is_same_v<T, als_wire_ApproachPlan>) {
     io(s.aircraft_id), io(s.revision), io(s.epoch_seq), io(s.kind), io(s.start_m), io(s.start_time_s);
     io(s.step_height_m), io(s.sine_amplitude_m), io(s.sine_frequency_rad_s), io(s.ramp_rate_m_s);
-    io(s.ramp_clamped), io(s.ramp_end_m), io(s.lockstep);
+    io(s.ramp_clamped), io(s.ramp_end_m), io(s.lockstep), io(s.deck_phase_rad);
   } else if constexpr (std::is_same_v<T, als_wire_AircraftTruth>) {
     io(s.aircraft_id), io(s.seq), io(s.time_s), io(s.altitude_m), io(s.range_m), io(s.pitch_cmd_rad);
     io(s.round_trip_ns);
@@ -146,7 +153,11 @@ void members(Io& io, S& s) {
     io(s.aircraft_id), io(s.state), io(s.time_in_state_s), io(s.transitions), io(s.reacquisitions);
     io(s.samples_received), io(s.samples_used), io(s.samples_superseded), io(s.samples_rejected);
     io(s.samples_by_fate), io(s.commands_sent), io(s.coasted_ticks), io(s.lost_ticks), io(s.last_seq);
-    io(s.last_pitch_cmd_rad), io(s.plan_revision);
+    io(s.last_pitch_cmd_rad), io(s.plan_revision), io(s.approach_phase), io(s.waveoff_reason), io(s.time_to_go_s);
+    io(s.approach_transitions), io(s.waveoffs), io(s.uncouples);
+  } else if constexpr (std::is_same_v<T, als_wire_AircraftReport>) {
+    io(s.aircraft_id), io(s.seq), io(s.coupled), io(s.flying_commands), io(s.uncouple_reason), io(s.on_ground);
+    io(s.commands_received), io(s.commands_flown), io(s.tilts), io(s.touchdown_point_m), io(s.touchdown_sink_rate_m_s);
   } else if constexpr (std::is_same_v<T, als_wire_TrackerStatus>) {
     // Everything before the aircraft sequence.
     io(s.tracker_id), io(s.stamp_ns), io(s.ticks), io(s.overruns), io(s.deadline_misses), io(s.samples_received);
@@ -175,7 +186,7 @@ std::vector<std::uint8_t> encode_plain(const S& s) {
 constexpr RecordedTopic kTopics[] = {
     {dds::kRadarTopic, "als::wire::RadarSample"},     {dds::kCommandTopic, "als::wire::PitchCommand"},
     {dds::kPlanTopic, "als::wire::ApproachPlan"},     {dds::kStatusTopic, "als::wire::TrackerStatus"},
-    {dds::kTruthTopic, "als::wire::AircraftTruth"},
+    {dds::kTruthTopic, "als::wire::AircraftTruth"},   {dds::kReportTopic, "als::wire::AircraftReport"},
 };
 
 }  // namespace
@@ -184,6 +195,7 @@ void decode(std::span<const std::uint8_t> cdr, als_wire_RadarSample& out) { deco
 void decode(std::span<const std::uint8_t> cdr, als_wire_PitchCommand& out) { decode_plain(cdr, out); }
 void decode(std::span<const std::uint8_t> cdr, als_wire_ApproachPlan& out) { decode_plain(cdr, out); }
 void decode(std::span<const std::uint8_t> cdr, als_wire_AircraftTruth& out) { decode_plain(cdr, out); }
+void decode(std::span<const std::uint8_t> cdr, als_wire_AircraftReport& out) { decode_plain(cdr, out); }
 
 void decode(std::span<const std::uint8_t> cdr, DecodedStatus& out) {
   CdrIn in(cdr);
@@ -199,6 +211,7 @@ std::vector<std::uint8_t> encode(const als_wire_RadarSample& s) { return encode_
 std::vector<std::uint8_t> encode(const als_wire_PitchCommand& s) { return encode_plain(s); }
 std::vector<std::uint8_t> encode(const als_wire_ApproachPlan& s) { return encode_plain(s); }
 std::vector<std::uint8_t> encode(const als_wire_AircraftTruth& s) { return encode_plain(s); }
+std::vector<std::uint8_t> encode(const als_wire_AircraftReport& s) { return encode_plain(s); }
 
 std::vector<std::uint8_t> encode(const DecodedStatus& s) {
   CdrOut out;

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "als/approach/approach_guidance.hpp"
 #include "als/loop/aircraft_track.hpp"
 
 namespace als::runtime {
@@ -24,8 +25,19 @@ const char* plan_kind_name(als_wire_PlanKind k) noexcept {
     case als_wire_PLAN_STEP: return "step";
     case als_wire_PLAN_SINE: return "sine";
     case als_wire_PLAN_RAMP: return "ramp";
+    case als_wire_PLAN_APPROACH: return "approach";
   }
   return "unknown";
+}
+
+std::string phase_name(als_wire_ApproachPhase p) {
+  if (p == als_wire_PHASE_NONE || p > als_wire_PHASE_TOUCHDOWN) return "none";
+  return std::string(to_string(static_cast<ApproachPhase>(static_cast<int>(p) - 1)));
+}
+
+std::string waveoff_name(als_wire_WaveOffReason r) {
+  if (r > als_wire_WAVEOFF_TRACK_LOST) return "unknown";
+  return std::string(to_string(static_cast<WaveOffReason>(r)));
 }
 
 json to_json(const als_wire_RadarSample& s) {
@@ -38,7 +50,8 @@ json to_json(const als_wire_PitchCommand& c) {
           {"answers_measured_at_ns", c.answers_measured_at_ns}, {"pitch_cmd_rad", c.pitch_cmd_rad},
           {"state", state_name(c.state)}, {"reference_m", c.reference_m}, {"position_m", c.position_m},
           {"error_m", c.error_m}, {"ze_m", c.ze_m}, {"error_rate_m_s", c.error_rate_m_s},
-          {"error_acc_m_s2", c.error_acc_m_s2}};
+          {"error_acc_m_s2", c.error_acc_m_s2}, {"approach_phase", phase_name(c.approach_phase)},
+          {"waveoff_reason", waveoff_name(c.waveoff_reason)}, {"time_to_go_s", c.time_to_go_s}};
 }
 
 json to_json(const als_wire_ApproachPlan& p) {
@@ -46,7 +59,8 @@ json to_json(const als_wire_ApproachPlan& p) {
           {"kind", plan_kind_name(p.kind)}, {"start_m", p.start_m}, {"start_time_s", p.start_time_s},
           {"step_height_m", p.step_height_m}, {"sine_amplitude_m", p.sine_amplitude_m},
           {"sine_frequency_rad_s", p.sine_frequency_rad_s}, {"ramp_rate_m_s", p.ramp_rate_m_s},
-          {"ramp_clamped", p.ramp_clamped}, {"ramp_end_m", p.ramp_end_m}, {"lockstep", p.lockstep}};
+          {"ramp_clamped", p.ramp_clamped}, {"ramp_end_m", p.ramp_end_m}, {"lockstep", p.lockstep},
+          {"deck_phase_rad", p.deck_phase_rad}};
 }
 
 json to_json(const als_wire_TrackerStatus& s) {
@@ -76,7 +90,11 @@ json to_json(const als_wire_TrackerStatus& s) {
                              {"samples_rejected", a.samples_rejected}, {"samples_by_fate", fates},
                              {"commands_sent", a.commands_sent}, {"coasted_ticks", a.coasted_ticks},
                              {"lost_ticks", a.lost_ticks}, {"last_seq", a.last_seq},
-                             {"last_pitch_cmd_rad", a.last_pitch_cmd_rad}, {"plan_revision", a.plan_revision}});
+                             {"last_pitch_cmd_rad", a.last_pitch_cmd_rad}, {"plan_revision", a.plan_revision},
+                             {"approach_phase", phase_name(a.approach_phase)},
+                             {"waveoff_reason", waveoff_name(a.waveoff_reason)}, {"time_to_go_s", a.time_to_go_s},
+                             {"approach_transitions", a.approach_transitions}, {"waveoffs", a.waveoffs},
+                             {"uncouples", a.uncouples}});
   }
   return j;
 }
@@ -110,6 +128,12 @@ json one_of(std::initializer_list<const char*> values) {
   return {{"type", "string"}, {"enum", e}};
 }
 json states() { return one_of({"acquiring", "tracking", "coasting", "lost"}); }
+json phases() {
+  return one_of({"none", "acquired", "ready", "coupled", "command-control", "ten-second", "wave-off", "touchdown"});
+}
+json waveoff_reasons() {
+  return one_of({"none", "altitude-high", "altitude-low", "sink-rate", "uncoupled", "track-lost", "unknown"});
+}
 
 }  // namespace
 
@@ -124,17 +148,20 @@ json pitch_command_schema() {
                        {{"aircraft_id", integer()}, {"seq", integer()}, {"answers_seq", integer()},
                         {"answers_measured_at_ns", integer()}, {"pitch_cmd_rad", number("rad")}, {"state", states()},
                         {"reference_m", number("m")}, {"position_m", number("m")}, {"error_m", number("m")},
-                        {"ze_m", number("m")}, {"error_rate_m_s", number("m/s")}, {"error_acc_m_s2", number("m/s²")}});
+                        {"ze_m", number("m")}, {"error_rate_m_s", number("m/s")}, {"error_acc_m_s2", number("m/s²")},
+                        {"approach_phase", phases()}, {"waveoff_reason", waveoff_reasons()},
+                        {"time_to_go_s", number("s")}});
 }
 
 json approach_plan_schema() {
   return object_schema("als.wire.ApproachPlan",
                        {{"aircraft_id", integer()}, {"revision", integer()}, {"epoch_seq", integer()},
-                        {"kind", one_of({"hold", "step", "sine", "ramp"})}, {"start_m", number("m")},
+                        {"kind", one_of({"hold", "step", "sine", "ramp", "approach"})}, {"start_m", number("m")},
                         {"start_time_s", number("s")}, {"step_height_m", number("m")},
                         {"sine_amplitude_m", number("m")}, {"sine_frequency_rad_s", number("rad/s")},
                         {"ramp_rate_m_s", number("m/s")}, {"ramp_clamped", {{"type", "boolean"}}},
-                        {"ramp_end_m", number("m")}, {"lockstep", {{"type", "boolean"}}}});
+                        {"ramp_end_m", number("m")}, {"lockstep", {{"type", "boolean"}}},
+                        {"deck_phase_rad", number("rad")}});
 }
 
 json tracker_status_schema() {
@@ -147,7 +174,9 @@ json tracker_status_schema() {
        {"samples_superseded", integer()}, {"samples_rejected", integer()},
        {"samples_by_fate", {{"type", "object"}, {"additionalProperties", integer()}}}, {"commands_sent", integer()},
        {"coasted_ticks", integer()}, {"lost_ticks", integer()}, {"last_seq", integer()},
-       {"last_pitch_cmd_rad", number("rad")}, {"plan_revision", integer()}});
+       {"last_pitch_cmd_rad", number("rad")}, {"plan_revision", integer()}, {"approach_phase", phases()},
+       {"waveoff_reason", waveoff_reasons()}, {"time_to_go_s", number("s")}, {"approach_transitions", integer()},
+       {"waveoffs", integer()}, {"uncouples", integer()}});
   aircraft.erase("$schema");
   return object_schema("als.wire.TrackerStatus",
                        {{"tracker_id", integer()}, {"stamp_ns", integer()}, {"ticks", integer()},

@@ -64,17 +64,29 @@ void print_table(const nlohmann::json& j) {
               j["ticks"].get<unsigned long long>(), j["overruns"].get<unsigned long long>(),
               j["deadline_misses"].get<unsigned long long>(), j["tick_compute_ns"]["p99"].get<double>() / 1e3,
               j["sample_age_ns"]["p99"].get<double>() / 1e3);
-  std::printf("%8s  %-9s %9s %10s %10s %10s %10s %9s %9s %12s %5s\n", "aircraft", "state", "in state", "received",
-              "used", "rejected", "commands", "coasted", "lost", "pitch [mrad]", "plan");
+  std::printf("%8s  %-9s %9s %10s %10s %10s %10s %9s %9s %12s %5s  %-15s %7s %s\n", "aircraft", "state", "in state",
+              "received", "used", "rejected", "commands", "coasted", "lost", "pitch [mrad]", "plan", "approach",
+              "to go", "wave-offs");
   for (const auto& a : rows) {
-    const bool alarm = urgency(a["state"].get<std::string>()) < 2;
-    std::printf("%s%8u  %-9s %8.1fs %10llu %10llu %10llu %10llu %9llu %9llu %12.2f %5llu%s\n", alarm ? "\033[1;31m" : "",
+    const std::string phase = a.value("approach_phase", std::string("none"));
+    const bool alarm = urgency(a["state"].get<std::string>()) < 2 || phase == "wave-off";
+    std::string approach = "-", to_go = "", waveoffs = "";
+    if (phase != "none") {
+      approach = phase == "wave-off" ? "wave-off:" + a.value("waveoff_reason", std::string("?")) : phase;
+      char b[32];
+      std::snprintf(b, sizeof b, "%.1fs", a.value("time_to_go_s", 0.0));
+      to_go = b;
+      waveoffs = std::to_string(a.value("waveoffs", 0ULL));
+    }
+    std::printf("%s%8u  %-9s %8.1fs %10llu %10llu %10llu %10llu %9llu %9llu %12.2f %5llu  %-15s %7s %s%s\n",
+                alarm ? "\033[1;31m" : "",
                 a["aircraft_id"].get<unsigned>(), a["state"].get<std::string>().c_str(),
                 a["time_in_state_s"].get<double>(), a["samples_received"].get<unsigned long long>(),
                 a["samples_used"].get<unsigned long long>(), a["samples_rejected"].get<unsigned long long>(),
                 a["commands_sent"].get<unsigned long long>(), a["coasted_ticks"].get<unsigned long long>(),
                 a["lost_ticks"].get<unsigned long long>(), a["last_pitch_cmd_rad"].get<double>() * 1e3,
-                a["plan_revision"].get<unsigned long long>(), alarm ? "\033[0m" : "");
+                a["plan_revision"].get<unsigned long long>(), approach.c_str(), to_go.c_str(), waveoffs.c_str(),
+                alarm ? "\033[0m" : "");
   }
   std::fflush(stdout);
 }

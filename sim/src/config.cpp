@@ -15,7 +15,10 @@ ParameterTable<SimConfig> make_table() {
   t.add("sim", "mode", "-",
         "lockstep: publish sample n, wait for its command, integrate; realtime: samples at 1/Δt, commands act "
         "on arrival", [](C& c) { return &c.sim.mode; });
-  t.add("sim", "scenario", "-", "step, turbulence, sine, ramp or glide", [](C& c) { return &c.sim.scenario; });
+  t.add("sim", "scenario", "-", "step, turbulence, sine, ramp, glide or approach (the [approach] section's)",
+        [](C& c) { return &c.sim.scenario; });
+  t.add("sim", "first_run", "-", "approach: aircraft k flies run first_run + k of the campaign of scenario.seed",
+        [](C& c) { return &c.sim.first_run; });
   t.add("sim", "aircraft", "-", "number of simulated aircraft (ids first_aircraft_id and up)",
         [](C& c) { return &c.sim.aircraft; });
   t.add("sim", "first_aircraft_id", "-", "the radar track number of the first aircraft (1..4294967231)",
@@ -61,6 +64,7 @@ ParameterTable<SimConfig> make_table() {
         "lockstep: the plans tell the tracker to release ticks by samples only (false: it keeps its deadlines)",
         [](C& c) { return &c.sim.plan_lockstep; });
   t.add("sim", "radar_noise", "-", "scenario (default), on or off", [](C& c) { return &c.sim.radar_noise; });
+  t.add_all<ApproachConfig>(approach_parameter_table(), [](C& c) -> ApproachConfig& { return c.approach; });
   return t;
 }
 
@@ -79,7 +83,7 @@ void SimConfig::finalize() {
   require_one_of("sim.mode", sim.mode, {"lockstep", "realtime"});
   validate_section("realtime", [&] { realtime.validate(); });
   validate_section("http", [&] { http.validate(); });
-  require_one_of("sim.scenario", sim.scenario, {"step", "turbulence", "sine", "ramp", "glide"});
+  require_one_of("sim.scenario", sim.scenario, {"step", "turbulence", "sine", "ramp", "glide", "approach"});
   require_one_of("sim.turbulence", sim.turbulence, {"scenario", "on", "off"});
   require_one_of("sim.radar_noise", sim.radar_noise, {"scenario", "on", "off"});
   validate_section("sim", [&] {
@@ -94,7 +98,10 @@ void SimConfig::finalize() {
     require_closed("fault_wait_s", sim.fault_wait_s, 0.0, 60.0);
   });
   mode = sim.mode == "realtime" ? Mode::kRealtime : Mode::kLockstep;
-  scenario = parse_scenario(sim.scenario);
+  scenario_is_approach = sim.scenario == "approach";
+  scenario = scenario_is_approach ? Scenario::kGlide : parse_scenario(sim.scenario);
+  approach.explicitly_set = loop.explicitly_set;
+  approach.finalize(loop);
   disturbances = {parse_disturbance_mode(sim.turbulence), parse_disturbance_mode(sim.radar_noise)};
 }
 

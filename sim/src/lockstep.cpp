@@ -30,7 +30,7 @@ void Simulator::run_lockstep(std::uint64_t samples) {
       take_commands();
       const std::int64_t now = runtime::monotonic_ns();
       const auto open = std::find_if(aircraft_.begin(), aircraft_.end(), [&](const Aircraft& a) {
-        return !a.commands.answered() && (!a.commands.faulted() || now < faulted_give_up);
+        return !a.finished && !a.commands.answered() && (!a.commands.faulted() || now < faulted_give_up);
       });
       if (open == aircraft_.end() || stop_) break;
       if (now > give_up)
@@ -43,13 +43,14 @@ void Simulator::run_lockstep(std::uint64_t samples) {
     // The answer is δc(n) for the whole interval (model.md, step 6); a
     // refused sample leaves the last command in force.
     for (auto& a : aircraft_)
-      if (a.commands.answered()) {
-        a.cmd_rad = a.commands.answer().pitch_cmd_rad;
+      if (!a.finished && a.commands.answered()) {
+        a.cmd_rad = fly_command(a, a.commands.answer(), n);
         a.commands.fly(a.commands.answer().seq);
       }
     publish_truth();
     finish_samples();
     samples_run_ = n + 1;
+    if (all_finished()) break;
     if (process_faults_.pause_after && *process_faults_.pause_after == n)
       std::this_thread::sleep_for(std::chrono::duration<double>(process_faults_.pause_s));
     if (runtime::monotonic_ns() > next_progress) {

@@ -41,7 +41,7 @@ void Simulator::run_realtime(std::uint64_t samples) {
       finish_samples();
       samples_run_ = n;
     }
-    if (stop_) break;
+    if (stop_ || all_finished()) break;
     const std::int64_t lateness = runtime::monotonic_ns() - deadline;
     publish_lateness_ns_.push_back(lateness);
     metrics_.lateness.observe_ns(lateness);
@@ -55,7 +55,7 @@ void Simulator::run_realtime(std::uint64_t samples) {
       next_progress += to_ns(1.0);
     }
   }
-  if (!stop_) {
+  if (!stop_ && !all_finished()) {
     // The last interval: fly it out, taking its answers as they come.
     const std::int64_t end = t0 + static_cast<std::int64_t>(samples) * period;
     for (;;) {

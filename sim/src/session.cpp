@@ -23,6 +23,8 @@ Session::Session(const SimConfig& c)
       plan_writer_(participant_, topics_.plan, dds::plan_qos()),
       truth_topic_(participant_, dds::truth_qos()),
       truth_writer_(participant_, truth_topic_, dds::truth_qos()),
+      report_topic_(participant_, dds::report_qos()),
+      report_writer_(participant_, report_topic_, dds::report_qos()),
       command_reader_(participant_, topics_.command,
                       dds::with_requested_lease(dds::command_qos(), c.dds.peer_lease_s, c.loop.loop.ground.dt_s)),
       commands_ready_(command_reader_),
@@ -32,8 +34,9 @@ Session::Session(const SimConfig& c)
 
 void Session::wait_for_tracker(const std::atomic<bool>& stop) {
   const std::int64_t give_up = runtime::monotonic_ns() + to_ns(c_.sim.discovery_timeout_s);
+  const bool approach = c_.scenario_is_approach;
   while (radar_writer_.matched_readers() < c_.sim.radar_readers || plan_writer_.matched_readers() == 0 ||
-         command_reader_.matched_writers() == 0) {
+         command_reader_.matched_writers() == 0 || (approach && report_writer_.matched_readers() == 0)) {
     if (stop) throw std::runtime_error("stopped while waiting for a tracker");
     if (runtime::monotonic_ns() > give_up)
       throw std::runtime_error("no tracker on DDS domain " + std::to_string(c_.dds.domain_id) + " after " +
@@ -47,6 +50,10 @@ void Session::wait_for_tracker(const std::atomic<bool>& stop) {
 
 void Session::send_truth(const als_wire_AircraftTruth& t) noexcept {
   if (truth_writer_.write(t) < 0) ++truth_write_failures_;
+}
+
+void Session::send_report(const als_wire_AircraftReport& r) {
+  dds::check(report_writer_.write(r), "write aircraft report");
 }
 
 void Session::publish_plans(std::span<const als_wire_ApproachPlan> plans) {

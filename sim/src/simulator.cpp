@@ -8,6 +8,7 @@
 #include "als/analysis/costs.hpp"
 #include "als/analysis/step_metrics.hpp"
 #include "als/runtime/clock.hpp"
+#include "als/approach/campaign.hpp"
 #include "als/runtime/wire_plan.hpp"
 
 namespace als::sim {
@@ -30,6 +31,38 @@ Simulator::Simulator(const SimConfig& c, const ProcessFaults& faults, const std:
       stop_(stop),
       session_(c) {
   metrics_.aircraft.store(c.sim.aircraft, std::memory_order_relaxed);
+  if (c.scenario_is_approach) {
+    // Aircraft k flies run first_run + k of the campaign: als-study
+    // montecarlo's run of that index, over DDS.
+    const auto flight = c.approach.flight(c.loop);
+    guidance_ = flight.guidance;
+    const ApproachGeometry geometry(flight.guidance.geometry);
+    const ApproachGuidance ground(flight.guidance);
+    for (std::uint64_t k = 0; k < c.sim.aircraft; ++k) {
+      const auto run = draw_run(c.approach.campaign, c.loop.loop.aircraft, c.loop.scenario.seed, c.sim.first_run + k);
+      SimulatedAircraftParams w;
+      w.dt_s = dt_s_;
+      w.aircraft = run.aircraft;
+      w.turbulence = flight.turbulence;
+      w.radar_noise = flight.radar_noise;
+      w.turbulence_enabled = flight.turbulence_enabled;
+      w.radar_noise_enabled = flight.radar_noise_enabled;
+      w.initial_altitude_m = ground.lock_on_altitude_m(flight.start_to_aim_m) + run.initial_offset_m;
+      w.reference.start_m = w.initial_altitude_m;
+      w.seed = run.seed;
+      const double ground_speed = flight.airspeed_m_s - run.headwind_m_s;
+      if (!(ground_speed > 1.0))
+        throw std::runtime_error("approach run " + std::to_string(run.index) + ": the headwind leaves no ground speed");
+      auto fp = c.faults;
+      fp.seed += k;
+      auto& a = aircraft_.emplace_back(static_cast<std::uint32_t>(c.sim.first_aircraft_id + k), SimulatedAircraft(w),
+                                       c.loop.scenario, FaultSchedule(fp, faults, k == 0));
+      a.run = run;
+      a.approach.emplace(geometry, flight.coupler, flight.start_to_aim_m, ground_speed,
+                         flight.guidance.geometry.deck_heave_phase_rad + run.deck_phase_rad, run.index);
+    }
+    return;
+  }
   for (std::uint64_t k = 0; k < c.sim.aircraft; ++k) {
     const auto settings = for_aircraft(c.loop.scenario, k);
     const auto loop = make_scenario(c.scenario, c.loop.loop, settings, c.disturbances);
@@ -50,6 +83,10 @@ void Simulator::connect() {
   for (const auto& a : aircraft_) {
     auto plan = runtime::to_wire(a.world.params().reference, a.id, 1, 0);
     plan.lockstep = lockstep_plans_;
+    if (a.approach) {
+      plan.kind = als_wire_PLAN_APPROACH;
+      plan.deck_phase_rad = a.run.deck_phase_rad;
+    }
     plans.push_back(plan);
   }
   session_.publish_plans(plans);
@@ -72,13 +109,52 @@ void Simulator::retire() {
   session_.retire(ids, samples_run_);
 }
 
+void Simulator::report(const Aircraft& a, std::uint64_t n) {
+  const auto& c = a.approach->coupler().state();
+  const auto& o = a.approach->outcome();
+  als_wire_AircraftReport r{};
+  r.aircraft_id = a.id;
+  r.seq = n;
+  r.coupled = c.coupled;
+  r.flying_commands = a.approach->coupler().flying_commands();
+  r.uncouple_reason = static_cast<als_wire_UncoupleReason>(c.reason);
+  r.on_ground = o.touched_down;
+  r.commands_received = c.commands;
+  r.commands_flown = c.commands_flown;
+  r.tilts = c.tilts;
+  r.touchdown_point_m = o.touchdown_point_m;
+  r.touchdown_sink_rate_m_s = o.sink_rate_m_s;
+  session_.send_report(r);
+}
+
+double Simulator::fly_command(Aircraft& a, const als_wire_PitchCommand& c, std::uint64_t n) {
+  if (!a.approach) return c.pitch_cmd_rad;
+  // The wire's phases start with PHASE_NONE; libals' with kAcquired.
+  const auto phase = c.approach_phase == als_wire_PHASE_NONE
+                         ? ApproachPhase::kAcquired
+                         : static_cast<ApproachPhase>(static_cast<int>(c.approach_phase) - 1);
+  a.approach->observe(guidance_, phase, static_cast<WaveOffReason>(c.waveoff_reason), c.time_to_go_s, c.error_m, n);
+  return a.approach->command(static_cast<double>(n) * dt_s_, c.pitch_cmd_rad, phase);
+}
+
+bool Simulator::all_finished() const noexcept {
+  return std::all_of(aircraft_.begin(), aircraft_.end(), [](const Aircraft& a) { return a.finished; });
+}
+
 void Simulator::publish_samples(std::uint64_t n) {
   for (auto& a : aircraft_) {
+    if (a.finished) continue;
+    if (a.approach) {
+      a.approach->tick(static_cast<double>(n) * dt_s_);
+      report(a, n);
+    }
     a.m = a.world.measure();
+    a.z0_m = a.world.aircraft().altitude_m();
+    a.climb0_m_s = a.world.aircraft().climb_rate_m_s();
     als_wire_RadarSample s{};
     s.aircraft_id = a.id;
     s.seq = n;
-    s.range_m = range_m(a, a.m.t_s);
+    s.range_m = a.approach ? a.approach->range_m() : range_m(a, a.m.t_s);
     const auto d = a.faults.decide(n, a.m.t_s, a.m.measured_m);
     s.altitude_m = d.altitude_m;
     // Faulted: no answer is waited for. A corrupted sample that goes out in
@@ -145,6 +221,7 @@ void Simulator::take_commands() {
       const std::uint64_t index = static_cast<std::uint64_t>(c.aircraft_id) - c_.sim.first_aircraft_id;
       if (c.aircraft_id < c_.sim.first_aircraft_id || index >= aircraft_.size()) continue;
       auto& a = aircraft_[index];
+      if (a.finished) continue;
       const auto timed = a.commands.rtt_ns.size();
       const auto late = a.commands.late;
       const auto v = a.commands.on_command(c, infos[i].publication_handle, c_.mode, now,
@@ -157,7 +234,7 @@ void Simulator::take_commands() {
         const double at_s = std::clamp(to_s(now - a.published_ns), a.flown_s, dt_s_);
         a.world.advance(a.cmd_rad, at_s - a.flown_s);
         a.flown_s = at_s;
-        a.cmd_rad = c.pitch_cmd_rad;
+        a.cmd_rad = fly_command(a, c, a.m.n);
         a.commands.fly(c.seq);
       }
     }
@@ -166,10 +243,30 @@ void Simulator::take_commands() {
 }
 
 void Simulator::finish_samples() {
+  std::vector<std::uint32_t> ended;
   for (auto& a : aircraft_) {
+    if (a.finished) continue;
     a.commands.end_interval();
     a.world.advance(a.cmd_rad, dt_s_ - a.flown_s);
     a.world.end_interval();
+    if (a.approach) {
+      const auto& x = a.world.aircraft();
+      // A touchdown is reported at once; a touched-down or waved-off aircraft's track is retired.
+      if (a.approach->close_interval(a.m.n, dt_s_, a.z0_m, a.climb0_m_s, x.altitude_m(), x.climb_rate_m_s()))
+        report(a, a.m.n + 1);
+      if (a.approach->done()) {
+        a.finished = true;
+        ended.push_back(a.id);
+        const auto& o = a.approach->outcome();
+        if (o.touched_down)
+          spdlog::info("aircraft {}: touchdown at {:.1f} m, sinking {:.2f} m/s, t = {:.2f} s{}", a.id,
+                       o.touchdown_point_m, o.sink_rate_m_s, o.touchdown_time_s,
+                       o.wire > 0 ? ", wire " + std::to_string(o.wire) : std::string());
+        else
+          spdlog::warn("aircraft {}: waved off ({}), {:.2f} s to go", a.id, to_string(o.waveoff_reason),
+                       o.waveoff_time_to_go_s);
+      }
+    }
     ClosedLoop::Sample row;
     row.n = a.m.n;
     row.t_s = a.m.t_s;
@@ -188,6 +285,8 @@ void Simulator::finish_samples() {
       row.error_rate_m_s = ans.error_rate_m_s;
       row.error_acc_m_s2 = ans.error_acc_m_s2;
     }
+    // An approach's reference is the tracker's, from the range: the one its answer used.
+    if (a.approach && answered) row.reference_m = a.commands.answer().reference_m;
     a.altitude.push_back(row.altitude_m);
     a.tracking_error.push_back(row.altitude_m - row.reference_m);
     if (csv_) {
@@ -198,6 +297,7 @@ void Simulator::finish_samples() {
       csv_->write(row, extra);
     }
   }
+  if (!ended.empty()) session_.retire(ended, samples_run_);
 }
 
 void Simulator::progress(std::uint64_t n) const {
@@ -221,7 +321,7 @@ Summary Simulator::summary() const {
   s.scenario = c_.sim.scenario;
   s.dt_s = dt_s_;
   s.samples = samples_run_;
-  s.stopped_early = samples_run_ < samples_planned_;
+  s.stopped_early = samples_run_ < samples_planned_ && !all_finished();
   s.tracker_writers_lost_liveliness = session_.trackers_lost();
   s.tracker_deadline_misses = session_.tracker_deadline_misses();
   s.publish_lateness = runtime::percentiles(publish_lateness_ns_);
@@ -249,12 +349,18 @@ Summary Simulator::summary() const {
     x.commands_by_state = l.by_state;
     x.round_trip = runtime::percentiles(l.rtt_ns);
     x.final_altitude_m = a.altitude.empty() ? 0.0 : a.altitude.back();
-    x.final_reference_m = a.world.params().reference.at(static_cast<double>(samples_run_ - 1) * dt_s_);
+    x.final_reference_m = a.approach ? a.commands.answer().reference_m
+                                     : a.world.params().reference.at(static_cast<double>(samples_run_ - 1) * dt_s_);
     if (c_.scenario == Scenario::kStep && !a.altitude.empty()) {
       const auto m = step_metrics(a.altitude, dt_s_, a.settings.step_height_m);
       x.step = AircraftSummary::Step{m.overshoot_pct, m.rise_10_90_s, m.settling_s};
     }
     x.tracking_cost_m2s = integral_square_error(a.tracking_error, dt_s_, 0.0);
+    if (a.approach) {
+      x.approach = a.approach->outcome();
+      x.run = a.run;
+      x.tilts = a.approach->coupler().state().tilts;
+    }
     s.aircraft.push_back(x);
   }
   return s;

@@ -63,6 +63,15 @@ nlohmann::json Summary::to_json() const {
       x["step"] = {{"overshoot_pct", a.step->overshoot_pct}, {"rise_10_90_s", a.step->rise_10_90_s},
                    {"settling_5pct_s", a.step->settling_5pct_s}};
     x["tracking_cost_m2s"] = a.tracking_cost_m2s;
+    if (a.approach) {
+      const auto& o = *a.approach;
+      x["approach"] = {{"run", o.index}, {"touched_down", o.touched_down}, {"waved_off", o.waved_off},
+                       {"waveoff_reason", to_string(o.waveoff_reason)}, {"waveoff_time_to_go_s", o.waveoff_time_to_go_s},
+                       {"touchdown_time_s", o.touchdown_time_s}, {"touchdown_point_m", o.touchdown_point_m},
+                       {"sink_rate_m_s", o.sink_rate_m_s}, {"wire", o.wire},
+                       {"max_abs_error_window_m", o.max_abs_error_window_m}, {"samples", o.samples},
+                       {"phase", to_string(o.phase)}, {"tilts", a.tilts}};
+    }
     j["aircraft"].push_back(x);
   }
   return j;
@@ -86,6 +95,21 @@ void Summary::print() const {
     if (a.step)
       std::printf("    step: overshoot %.1f %%, rise 10-90 %% %.2f s, settling %.2f s\n", a.step->overshoot_pct,
                   a.step->rise_10_90_s, a.step->settling_5pct_s);
+    if (a.approach) {
+      const auto& o = *a.approach;
+      if (o.touched_down)
+        std::printf("    approach run %llu: touchdown at %.2f m, sink rate %.3f m/s, t = %.2f s%s\n",
+                    static_cast<unsigned long long>(o.index), o.touchdown_point_m, o.sink_rate_m_s, o.touchdown_time_s,
+                    o.wire > 0 ? (", wire " + std::to_string(o.wire)).c_str() : "");
+      else if (o.waved_off)
+        std::printf("    approach run %llu: waved off (%s), %.2f s to go\n", static_cast<unsigned long long>(o.index),
+                    std::string(to_string(o.waveoff_reason)).c_str(), o.waveoff_time_to_go_s);
+      else
+        std::printf("    approach run %llu: not ended (%s)\n", static_cast<unsigned long long>(o.index),
+                    std::string(to_string(o.phase)).c_str());
+      if (a.tilts > 0) std::printf("    the aircraft uncoupled on a stale data link %llu times (tilt)\n",
+                                   static_cast<unsigned long long>(a.tilts));
+    }
   }
 }
 

@@ -12,9 +12,11 @@
 #include <filesystem>
 #include <memory>
 #include <sstream>
+#include <vector>
 #include <thread>
 
 #include "als/config/approach_config.hpp"
+#include "als/io/approach_csv.hpp"
 #include "als/io/text_file.hpp"
 #include "study.hpp"
 
@@ -44,23 +46,6 @@ nlohmann::json dispersion_json(const Dispersion& d) {
 
 nlohmann::json exceedance_json(const Exceedance& e) {
   return {{"count", e.count}, {"empirical", e.empirical}, {"fitted", e.fitted}, {"within", e.within}};
-}
-
-std::string runs_csv(const std::vector<ApproachOutcome>& out, const CampaignRun& run) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "run,touched_down,waved_off,waveoff_reason,waveoff_time_to_go_s,touchdown_time_s,touchdown_point_m,"
-       "sink_rate_m_s,wire,max_abs_error_window_m,samples,phase,gain_m_per_rad_s,tau1_s,tau2_s,initial_offset_m,"
-       "headwind_m_s,deck_phase_rad,seed\n";
-  for (const auto& o : out) {
-    const auto d = draw_run(run.campaign, run.aircraft, run.seed, o.index);
-    s << o.index << ',' << o.touched_down << ',' << o.waved_off << ',' << to_string(o.waveoff_reason) << ','
-      << o.waveoff_time_to_go_s << ',' << o.touchdown_time_s << ',' << o.touchdown_point_m << ',' << o.sink_rate_m_s
-      << ',' << o.wire << ',' << o.max_abs_error_window_m << ',' << o.samples << ',' << to_string(o.phase) << ','
-      << d.aircraft.gain_m_per_rad_s << ',' << d.aircraft.tau1_s << ',' << d.aircraft.tau2_s << ','
-      << d.initial_offset_m << ',' << d.headwind_m_s << ',' << d.deck_phase_rad << ',' << d.seed << '\n';
-  }
-  return s.str();
 }
 
 void plot(const std::string& dir, const std::string& csv, const CampaignSummary& s, const CampaignParams& c,
@@ -222,7 +207,11 @@ Subcommand add_montecarlo(CLI::App& parent) {
             std::string csv_path = o->csv;
             if (csv_path.empty() && !o->plots.empty()) csv_path = o->plots + "/runs.csv";
             if (!o->plots.empty()) std::filesystem::create_directories(o->plots);
-            if (!csv_path.empty()) io::write_text_file(csv_path, runs_csv(outcomes, run));
+            if (!csv_path.empty()) {
+              std::vector<ApproachRun> draws;
+              for (const auto& x : outcomes) draws.push_back(draw_run(run.campaign, run.aircraft, run.seed, x.index));
+              io::write_text_file(csv_path, io::approach_runs_csv(outcomes, draws));
+            }
             if (!o->plots.empty()) {
               plot(o->plots, csv_path, s, cp, c.approach.profile);
               std::fprintf(out, "plots: %s/{touchdown_point,sink_rate,touchdown_scatter}.{png,svg}\n", o->plots.c_str());

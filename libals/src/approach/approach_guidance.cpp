@@ -69,8 +69,20 @@ GuidanceReference ApproachGuidance::reference(double range_m, double t_s, double
     s.ground_speed_m_s -= params_.range_beta / dt * innovation;      // V̂ = V̂ − (β/Δt) ν
   }
   ++s.n;
-  s.t_s = t_s;
+  return law(t_s, deck_m, deck_rate_m_s);
+}
 
+GuidanceReference ApproachGuidance::coast_reference(double t_s, double deck_m, double deck_rate_m_s) noexcept {
+  auto& s = state_;
+  if (s.n == 0) return law(t_s, deck_m, deck_rate_m_s);
+  s.to_aim_m -= s.ground_speed_m_s * params_.dt_s;  // d̂ = d̂ − V̂ Δt
+  ++s.n;
+  return law(t_s, deck_m, deck_rate_m_s);
+}
+
+GuidanceReference ApproachGuidance::law(double t_s, double deck_m, double deck_rate_m_s) noexcept {
+  auto& s = state_;
+  s.t_s = t_s;
   GuidanceReference g;
   g.to_aim_m = s.to_aim_m;
   g.ground_speed_m_s = s.ground_speed_m_s;

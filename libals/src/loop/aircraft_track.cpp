@@ -122,6 +122,7 @@ void AircraftTrack::enter(TrackState s) noexcept {
 }
 
 double AircraftTrack::reference_at(std::uint64_t slot) const noexcept {
+  if (source_ != nullptr) return source_->predicted(slot);
   if (!has_plan_) return hold_altitude_m_;
   // Plan time is the radar's sample clock (als.idl, ApproachPlan).
   return plan_.at(static_cast<double>(static_cast<std::int64_t>(slot) - epoch_seq_) * dt_s_);
@@ -137,7 +138,8 @@ double AircraftTrack::predicted_position_m(std::uint64_t slot) const noexcept {
   const auto& f = controller_.tracker().state();
   const double ahead_s = static_cast<double>(slot - status_.slot) * dt_s_;
   const double zp = f.ze_m + ahead_s * f.ze_rate_m_s;  // eq 2 over (slot − s) periods
-  const bool continuous = has_plan_ && (plan_.kind == Reference::Kind::kRamp || plan_.kind == Reference::Kind::kSine);
+  const bool continuous = source_ != nullptr ||
+                          (has_plan_ && (plan_.kind == Reference::Kind::kRamp || plan_.kind == Reference::Kind::kSine));
   return (continuous ? reference_at(slot) : reference_at(status_.slot)) - zp;
 }
 
@@ -196,12 +198,12 @@ AircraftTrack::Output AircraftTrack::use(const RadarMeasurement& m) noexcept {
       restart(m);
       ++status_.reacquisitions;
     } else {
-      for (std::uint64_t s = status_.slot + 1; s < m.seq; ++s) controller_.coast(reference_at(s));
+      for (std::uint64_t s = status_.slot + 1; s < m.seq; ++s) controller_.coast(step_reference(s, nullptr));
     }
   }
   Output o;
   o.slot = m.seq;
-  o.reference_m = reference_at(m.seq);
+  o.reference_m = step_reference(m.seq, &m);
   o.command = controller_.step(m.altitude_m, o.reference_m);
   o.answers_seq = m.seq;
   last_used_altitude_m_ = m.altitude_m;
@@ -226,7 +228,7 @@ AircraftTrack::Output AircraftTrack::coast() noexcept {
   ++silent_slots_;
   Output o;
   o.slot = status_.slot;
-  o.reference_m = reference_at(status_.slot);
+  o.reference_m = step_reference(status_.slot, nullptr);
   o.answers_seq = status_.last_used_seq;
   if (status_.state != TrackState::kLost) {
     ++status_.coasted_slots;

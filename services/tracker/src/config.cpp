@@ -23,6 +23,7 @@ ParameterTable<TrackerConfig> make_table() {
   t.add("timing", "coast_margin_s", "s", "deadline = previous tick + Δt + this margin",
         [](C& c) { return &c.timing.coast_margin_s; });
   t.add_all<TrackConfig>(track_parameter_table(), [](C& c) -> TrackConfig& { return c; });
+  t.add_all<ApproachConfig>(approach_parameter_table(), [](C& c) -> ApproachConfig& { return c.approach; });
   return t;
 }
 
@@ -46,6 +47,8 @@ void TrackerConfig::finalize() {
   });
   validate_section("timing", [&] { require_closed("coast_margin_s", timing.coast_margin_s, 0.0, 10.0); });
   TrackConfig::finalize(loop.loop.ground);
+  approach.explicitly_set = loop.explicitly_set;
+  approach.finalize(loop);
 }
 
 AircraftTrack::Params TrackerConfig::track_params() const { return params(loop.loop.ground); }

@@ -27,7 +27,8 @@ TrackerCore::TrackerCore(const TrackerConfig& config, CommandSink& sink, const C
       expire_ns_(to_ns(config.track.expire_after_s)),
       late_slots_(static_cast<std::uint64_t>(std::ceil(config.track.validation.max_age_s / config.loop.loop.ground.dt_s))),
       lost_slots_(static_cast<std::uint64_t>(std::ceil(config.track.lost_after_s / config.loop.loop.ground.dt_s))),
-      params_(config.track_params()) {}
+      params_(config.track_params()),
+      approach_prototype_(config.approach.guidance) {}
 
 void TrackerCore::set_pending_params(const AircraftTrack::Params& params) {
   while (pending_busy_.test_and_set(std::memory_order_acquire)) {
@@ -100,10 +101,75 @@ void TrackerCore::on_plan(const PlanInput& w) noexcept {
     l->retired = false;  // a new plan after retirement: the aircraft is back in the approach
     l->last_active_ns = now;
   }
-  if (Track* t = find(w.aircraft_id)) {
-    t->track.set_plan(w.reference, w.epoch_seq);
-    t->lockstep = w.lockstep;
+  if (Track* t = find(w.aircraft_id)) apply_plan(*t, w);
+}
+
+void TrackerCore::apply_plan(Track& t, const PlanInput& p) noexcept {
+  t.track.set_plan(p.reference, p.epoch_seq);
+  t.lockstep = p.lockstep;
+  t.approach = p.approach;
+  if (p.approach) {
+    t.approach_reference.start(approach_prototype_, config_.approach.guidance.geometry.deck_heave_phase_rad + p.deck_phase_rad,
+                               p.epoch_seq);
+    t.track.set_reference_source(&t.approach_reference);
+    t.report = ApproachObservation{};
+    t.ledger->approach_phase.store(static_cast<int>(ApproachPhase::kAcquired), std::memory_order_relaxed);
+    t.ledger->waveoff_reason.store(0, std::memory_order_relaxed);
+  } else {
+    t.track.set_reference_source(nullptr);
+    t.ledger->approach_phase.store(-1, std::memory_order_relaxed);
   }
+}
+
+void TrackerCore::on_report(const ReportInput& r) noexcept {
+  Track* t = find(r.aircraft_id);
+  if (t == nullptr || !t->approach) return;
+  t->report.coupled = r.coupled;
+  t->report.flying_commands = r.flying_commands;
+  t->report.on_ground = r.on_ground;
+  if (r.on_ground) {
+    ApproachObservation o;
+    o.on_ground = true;
+    note_phase(*t, t->approach_reference.guidance().monitor(o));
+  }
+}
+
+void TrackerCore::note_phase(Track& t, bool changed) noexcept {
+  const auto& g = t.approach_reference.guidance();
+  AircraftLedger& l = *t.ledger;
+  l.time_to_go_s.store(g.state().last.time_to_go_s, std::memory_order_relaxed);
+  l.uncouples.store(g.state().uncouples, std::memory_order_relaxed);
+  if (!changed) return;
+  l.approach_transitions.fetch_add(1, std::memory_order_relaxed);
+  l.approach_phase.store(static_cast<int>(g.phase()), std::memory_order_relaxed);
+  l.waveoff_reason.store(static_cast<int>(g.state().waveoff_reason), std::memory_order_relaxed);
+  if (g.phase() == ApproachPhase::kWaveOff) l.waveoffs.fetch_add(1, std::memory_order_relaxed);
+  Event e{Event::Kind::kApproachPhase, static_cast<std::uint8_t>(g.phase()), t.id, t.track.status().slot,
+          g.state().last.time_to_go_s, {}};
+  e.text[0] = static_cast<char>(g.state().waveoff_reason);
+  emit(e);
+}
+
+void TrackerCore::monitor_approach(Track& t, const AircraftTrack::Output& o, Command& cmd) noexcept {
+  auto& g = t.approach_reference.guidance();
+  bool changed = false;
+  if (o.state == TrackState::kLost && params_.lost_policy == AircraftTrack::LostPolicy::kWaveOff && !g.finished()) {
+    g.wave_off(WaveOffReason::kTrackLost, o.command.position_m);
+    changed = true;
+  } else {
+    ApproachObservation obs = t.report;
+    obs.on_ground = false;  // a touchdown is taken when it is reported
+    obs.tracking = o.state == TrackState::kTracking || o.state == TrackState::kCoasting;
+    obs.error_m = o.command.error_m;
+    obs.position_m = o.command.position_m;
+    obs.error_rate_m_s = o.command.ze_rate_m_s;
+    changed = g.monitor(obs);
+  }
+  note_phase(t, changed);
+  cmd.approach = true;
+  cmd.phase = g.phase();
+  cmd.waveoff_reason = g.state().waveoff_reason;
+  cmd.time_to_go_s = g.state().last.time_to_go_s;
 }
 
 TrackerCore::Plan* TrackerCore::plan_slot_for(std::uint32_t id, std::int64_t now_ns) noexcept {
@@ -304,10 +370,9 @@ TrackerCore::Track* TrackerCore::create(const RadarInput& s, const RadarMeasurem
     t.command_seq = 0;
     t.last_sample_ns = now_ns;
     t.next_deadline_ns = now_ns + deadline_ns_;
-    if (const Plan* p = plan_of(id)) {
-      t.track.set_plan(p->input.reference, p->input.epoch_seq);
-      t.lockstep = p->input.lockstep;
-    }
+    t.approach = false;
+    ledger->approach_phase.store(-1, std::memory_order_relaxed);
+    if (const Plan* p = plan_of(id)) apply_plan(t, p->input);
     ledger->owner = s.writer;  // the writer whose sample made the track owns it
     ledger->state.store(static_cast<int>(TrackState::kAcquiring), std::memory_order_relaxed);
     ledger->state_since_ns.store(now_ns, std::memory_order_relaxed);
@@ -348,6 +413,7 @@ void TrackerCore::publish(Track& t, const AircraftTrack::Output& o, std::int64_t
   cmd.ze_m = o.command.ze_m;
   cmd.error_rate_m_s = o.command.ze_rate_m_s;
   cmd.error_acc_m_s2 = o.command.ze_acc_m_s2;
+  if (t.approach) monitor_approach(t, o, cmd);
   if (!sink_.send(cmd)) {
     write_failures_.fetch_add(1, std::memory_order_relaxed);
     emit({Event::Kind::kWriteFailed, 0, t.id, cmd.seq, 0.0, {}});

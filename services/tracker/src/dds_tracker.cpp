@@ -11,6 +11,7 @@ namespace {
 constexpr dds_attach_t kStopToken = 1;
 constexpr dds_attach_t kRadarToken = 2;
 constexpr dds_attach_t kPlanToken = 3;
+constexpr dds_attach_t kReportToken = 4;
 // With no track to coast, the loop still wakes this often to pick up
 // parameter hand-offs.
 constexpr std::int64_t kIdleWakeNs = to_ns(0.1);
@@ -41,6 +42,12 @@ als_wire_PitchCommand to_wire(const Command& c) noexcept {
   w.ze_m = c.ze_m;
   w.error_rate_m_s = c.error_rate_m_s;
   w.error_acc_m_s2 = c.error_acc_m_s2;
+  if (c.approach) {
+    // The wire's phases start with PHASE_NONE; libals' with kAcquired.
+    w.approach_phase = static_cast<als_wire_ApproachPhase>(static_cast<int>(c.phase) + 1);
+    w.waveoff_reason = static_cast<als_wire_WaveOffReason>(c.waveoff_reason);
+    w.time_to_go_s = c.time_to_go_s;
+  }
   return w;
 }
 
@@ -54,6 +61,8 @@ Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participan
                     dds::with_requested_lease(dds::radar_qos(config.dds.radar_reliable), config.dds.peer_lease_s,
                                               config.loop.loop.ground.dt_s)),
       plan_reader_(participant, topics_.plan, dds::plan_qos()),
+      report_topic_(participant, dds::report_qos()),
+      report_reader_(participant, report_topic_, dds::report_qos()),
       command_writer_(participant, topics_.command,
                       dds::command_writer_qos(config.loop.loop.ground.dt_s, config.dds.offered_lease_s,
                                               static_cast<std::int32_t>(config.dds.ownership_strength))),
@@ -61,12 +70,14 @@ Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participan
       stop_(participant),
       radar_ready_(radar_reader_),
       plan_ready_(plan_reader_),
+      report_ready_(report_reader_),
       waitset_(participant),
       sink_(command_writer_),
       core_(config, sink_, clock_) {
   waitset_.attach(stop_, kStopToken);
   waitset_.attach(radar_ready_, kRadarToken);
   waitset_.attach(plan_ready_, kPlanToken);
+  waitset_.attach(report_ready_, kReportToken);
 }
 
 void Tracker::request_stop() noexcept {
@@ -83,7 +94,8 @@ void Tracker::run() {
     waitset_.wait(core_.next_wake_ns(now, kIdleWakeNs) - now, triggered);
     if (stop_.triggered()) break;
     now = clock_.now_ns();
-    take_plans();  // before samples: a plan acknowledged before sample 0 applies to it
+    take_plans();    // before samples: a plan acknowledged before sample 0 applies to it
+    take_reports();  // the aircraft reports before its radar sample goes out
     take_samples(now);
     core_.coast_due(clock_.now_ns());
   }
@@ -97,9 +109,24 @@ void Tracker::take_plans() {
     for (std::size_t i = 0; i < n; ++i) {
       if (!infos[i].valid_data) continue;
       const auto& w = plans[i];
-      core_.on_plan({w.aircraft_id, w.revision, w.epoch_seq, runtime::from_wire(w), w.lockstep});
+      core_.on_plan({w.aircraft_id, w.revision, w.epoch_seq, runtime::from_wire(w), w.lockstep,
+                     w.kind == als_wire_PLAN_APPROACH, w.deck_phase_rad});
     }
     if (n < plans.size()) break;
+  }
+}
+
+void Tracker::take_reports() {
+  std::array<als_wire_AircraftReport, 16> reports{};
+  std::array<dds_sample_info_t, 16> infos{};
+  for (;;) {
+    const std::size_t n = report_reader_.take(reports, infos);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!infos[i].valid_data) continue;
+      const auto& r = reports[i];
+      core_.on_report({r.aircraft_id, r.seq, r.coupled, r.flying_commands, r.on_ground});
+    }
+    if (n < reports.size()) break;
   }
 }
 
@@ -168,6 +195,13 @@ als_wire_TrackerStatus Tracker::publish_status() {
       a.last_seq = l.last_seq.load(std::memory_order_relaxed);
       a.last_pitch_cmd_rad = l.last_cmd_rad.load(std::memory_order_relaxed);
       a.plan_revision = l.plan_revision.load(std::memory_order_relaxed);
+      const int phase = l.approach_phase.load(std::memory_order_relaxed);
+      a.approach_phase = static_cast<als_wire_ApproachPhase>(phase + 1);
+      a.waveoff_reason = static_cast<als_wire_WaveOffReason>(l.waveoff_reason.load(std::memory_order_relaxed));
+      a.time_to_go_s = phase >= 0 ? l.time_to_go_s.load(std::memory_order_relaxed) : 0.0;
+      a.approach_transitions = l.approach_transitions.load(std::memory_order_relaxed);
+      a.waveoffs = l.waveoffs.load(std::memory_order_relaxed);
+      a.uncouples = l.uncouples.load(std::memory_order_relaxed);
       aircraft.push_back(a);
     }
   const auto t = core_.totals();

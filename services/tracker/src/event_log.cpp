@@ -6,7 +6,8 @@ namespace als::tracker {
 
 void EventLog::log(const Event& e) {
   auto& slot = counts_[static_cast<std::size_t>(e.kind)];
-  if (++slot > kBurst) return;
+  // An approach has at most seven phases: each change is logged, never throttled.
+  if (++slot > kBurst && e.kind != Event::Kind::kApproachPhase) return;
   switch (e.kind) {
     case Event::Kind::kTrackCreated:
       spdlog::info("aircraft {}: track created at {:.2f} m", e.aircraft_id, e.value);
@@ -55,6 +56,16 @@ void EventLog::log(const Event& e) {
       spdlog::info("aircraft {}: takes the ledger of aircraft {} (no track, no plan, silent {:.1f} s); its counts "
                    "stay in the totals", e.aircraft_id, e.seq, e.value);
       break;
+    case Event::Kind::kApproachPhase: {
+      const auto phase = static_cast<ApproachPhase>(e.detail);
+      if (phase == ApproachPhase::kWaveOff)
+        spdlog::warn("aircraft {}: approach WAVE-OFF ({}) at radar slot {}, {:.2f} s to go", e.aircraft_id,
+                     to_string(static_cast<WaveOffReason>(e.text[0])), e.seq, e.value);
+      else
+        spdlog::info("aircraft {}: approach {} at radar slot {}, {:.2f} s to go", e.aircraft_id, to_string(phase),
+                     e.seq, e.value);
+      break;
+    }
   }
 }
 
@@ -63,9 +74,10 @@ void EventLog::end_period() {
                                                         "state changed", "write failed",  "overrun",
                                                         "plan",          "track retired", "plan rejected",
                                                         "plan replaced", "dispose refused", "owner changed",
-                                                        "ledger reclaimed"};
+                                                        "ledger reclaimed", "approach phase"};
   for (std::size_t k = 0; k < counts_.size(); ++k)
-    if (counts_[k] > kBurst) spdlog::warn("{} more '{}' log messages suppressed", counts_[k] - kBurst, kNames[k]);
+    if (counts_[k] > kBurst && k != static_cast<std::size_t>(Event::Kind::kApproachPhase))
+      spdlog::warn("{} more '{}' log messages suppressed", counts_[k] - kBurst, kNames[k]);
   counts_.fill(0);
 }
 

@@ -30,6 +30,7 @@
 #include <stdexcept>
 
 #include "als/approach/aircraft_coupler.hpp"
+#include "als/approach/approach_aircraft.hpp"
 #include "als/approach/approach_guidance.hpp"
 #include "als/blocks/aircraft_model.hpp"
 #include "als/blocks/disturbances.hpp"
@@ -65,22 +66,6 @@ struct ApproachRun {
   std::uint64_t seed{1};              //!< master seed of the turbulence and radar noise
 };
 
-struct ApproachOutcome {
-  std::uint64_t index{0};
-  bool touched_down{false};
-  bool waved_off{false};
-  WaveOffReason waveoff_reason{WaveOffReason::kNone};
-  double waveoff_time_to_go_s{0.0};   //!< [s]
-  double touchdown_time_s{0.0};       //!< from lock-on [s]
-  double touchdown_point_m{0.0};      //!< past the threshold (runway) or the ramp (carrier) [m]
-  double sink_rate_m_s{0.0};          //!< at touchdown, relative to the runway or deck [m/s]
-  std::uint32_t wire{0};              //!< carrier: the wire caught (0: a bolter, or a runway)
-  double max_abs_error_window_m{0.0}; //!< largest |e| in the wave-off window [m]
-  std::uint64_t samples{0};           //!< radar samples flown [-]
-  ApproachPhase phase{ApproachPhase::kAcquired};
-  bool operator==(const ApproachOutcome&) const = default;
-};
-
 template <class T>
 class ApproachFlightT {
  public:
@@ -93,19 +78,16 @@ class ApproachFlightT {
         ground_(same_lanes(params.ground)),
         aircraft_(aircraft_lanes(runs), params.ground.dt_s) {
     first_lane<T>(runs, "ApproachFlight");
+    const ApproachGeometry geometry(params.guidance.geometry);
     for (std::size_t l = 0; l < kLanes; ++l) {
       const auto& r = runs[l];
-      lanes_[l].run = r;
+      const double ground_speed = params.airspeed_m_s - r.headwind_m_s;
+      if (!(ground_speed > 1.0)) throw std::invalid_argument("ApproachFlight: the headwind leaves no ground speed");
       lanes_[l].guidance = ApproachGuidance(params.guidance);
-      lanes_[l].coupler = AircraftCoupler(params.coupler);
+      lanes_[l].aircraft = ApproachAircraft(geometry, params.coupler, params.start_to_aim_m, ground_speed,
+                                            params.guidance.geometry.deck_heave_phase_rad + r.deck_phase_rad, r.index);
       lanes_[l].turbulence = Turbulence(params.turbulence, dt_s_, derive_seed(r.seed, kTurbulenceStream));
       lanes_[l].radar_noise = RadarNoise(params.radar_noise, dt_s_, derive_seed(r.seed, kRadarNoiseStream));
-      lanes_[l].ground_speed_m_s = params.airspeed_m_s - r.headwind_m_s;
-      if (!(lanes_[l].ground_speed_m_s > 1.0))
-        throw std::invalid_argument("ApproachFlight: the headwind leaves no ground speed");
-      lanes_[l].to_aim_m = params.start_to_aim_m;
-      lanes_[l].deck_phase_rad = params.guidance.geometry.deck_heave_phase_rad + r.deck_phase_rad;
-      lanes_[l].outcome.index = r.index;
     }
     typename AircraftModelT<T>::State x0 = AircraftModelT<T>::State::Zero();
     T z0;
@@ -121,7 +103,7 @@ class ApproachFlightT {
     for (std::uint64_t n = 0; n < max_samples && !all_done(); ++n) step(n);
     std::array<ApproachOutcome, kLanes> out;
     for (std::size_t l = 0; l < kLanes; ++l) {
-      out[l] = lanes_[l].outcome;
+      out[l] = lanes_[l].aircraft.outcome();
       out[l].phase = lanes_[l].guidance.phase();
     }
     return out;
@@ -130,10 +112,6 @@ class ApproachFlightT {
   //! Runs sample n (in order, from 0).
   void step(std::uint64_t n) noexcept {
     const double t = static_cast<double>(n) * dt_s_;
-    const double t_next = static_cast<double>(n + 1) * dt_s_;
-    const auto& geometry = lanes_[0].guidance.geometry();
-    if (n == 0)
-      for (auto& a : lanes_) a.deck = deck_at(geometry, t, a.deck_phase_rad);
     T measured, reference;
     const T z = aircraft_.altitude_m();
     // The radar noise's sine is the same in every lane; its white part is each lane's own.
@@ -142,9 +120,8 @@ class ApproachFlightT {
       auto& a = lanes_[l];
       const double noise = params_.radar_noise_enabled ? sine + a.radar_noise.white_m() : 0.0;
       set_lane(measured, l, lane(z, l) + noise);
-      const double range = geometry.range_m(a.to_aim_m);
-      const Deck ahead = deck_at(geometry, t + params_.guidance.dmc_lead_s, a.deck_phase_rad);
-      const auto g = a.guidance.reference(range, t, ahead.height_m, ahead.rate_m_s);     // 2
+      const DeckState ahead = a.aircraft.deck_at(t + params_.guidance.dmc_lead_s);
+      const auto g = a.guidance.reference(a.aircraft.range_m(), t, ahead.height_m, ahead.rate_m_s);  // 2
       set_lane(reference, l, g.reference_m);
     }
     if (n == 0) ground_.reset(measured);
@@ -152,27 +129,18 @@ class ApproachFlightT {
     T flown;
     for (std::size_t l = 0; l < kLanes; ++l) {
       auto& a = lanes_[l];
-      if (!a.outcome.touched_down) {
-        ApproachObservation o;
-        o.tracking = static_cast<std::int64_t>(n) + 1 >= params_.acquire_samples;
-        o.coupled = a.coupler.coupled();
-        o.flying_commands = a.coupler.flying_commands();
+      if (!a.aircraft.outcome().touched_down) {
+        ApproachObservation o = a.aircraft.report();
+        // The track is tracking from its (acquire_samples + 1)-th used sample on (aircraft_track.hpp).
+        o.tracking = static_cast<std::int64_t>(n) + 1 > params_.acquire_samples;
         o.error_m = lane(c.error_m, l);
         o.position_m = lane(c.position_m, l);
         o.error_rate_m_s = lane(c.ze_rate_m_s, l);
         a.guidance.monitor(o);
-        const double t_go = a.guidance.state().last.time_to_go_s;
-        if (t_go <= params_.guidance.window_start_s && t_go > params_.guidance.window_end_s)
-          a.outcome.max_abs_error_window_m = std::max(a.outcome.max_abs_error_window_m, std::abs(o.error_m));
-        if (a.guidance.phase() == ApproachPhase::kWaveOff && !a.outcome.waved_off) {
-          a.outcome.waved_off = true;
-          a.outcome.waveoff_reason = a.guidance.state().waveoff_reason;
-          a.outcome.waveoff_time_to_go_s = a.guidance.state().waveoff_time_to_go_s;
-          a.outcome.samples = n + 1;
-        }
+        const auto& st = a.guidance.state();
+        a.aircraft.observe(params_.guidance, st.phase, st.waveoff_reason, st.last.time_to_go_s, o.error_m, n);
       }
-      const bool requested = a.guidance.phase() != ApproachPhase::kAcquired;                 // 3
-      set_lane(flown, l, a.coupler.command(t, lane(c.pitch_cmd_rad, l), requested));
+      set_lane(flown, l, a.aircraft.command(t, lane(c.pitch_cmd_rad, l), a.guidance.phase()));   // 3
     }
     T w{0.0};                                                                              // 4
     if (params_.turbulence_enabled) {
@@ -187,61 +155,30 @@ class ApproachFlightT {
     const auto& after = aircraft_.state();
     for (std::size_t l = 0; l < kLanes; ++l) {                                             // 5
       auto& a = lanes_[l];
-      const double d0 = a.to_aim_m;
-      a.to_aim_m -= a.ground_speed_m_s * dt_s_;
-      const Deck deck0 = a.deck;
-      a.deck = deck_at(geometry, t_next, a.deck_phase_rad);
-      if (done(a)) continue;
-      const double above0 = lane(before[0], l) - deck0.height_m;
-      const double above1 = lane(after[0], l) - a.deck.height_m;
-      if (above1 > 0.0) continue;
-      const double f = above0 > 0.0 ? above0 / (above0 - above1) : 0.0;
-      const double climb0 = lane(before[1], l) - deck0.rate_m_s;
-      const double climb1 = lane(after[1], l) - a.deck.rate_m_s;
-      a.outcome.touched_down = true;
-      a.outcome.touchdown_time_s = t + f * dt_s_;
-      a.outcome.touchdown_point_m = geometry.touchdown_point_m(d0 - f * a.ground_speed_m_s * dt_s_);
-      a.outcome.sink_rate_m_s = -(climb0 + f * (climb1 - climb0));
-      if (geometry.params().profile == ApproachProfile::kCarrier)
-        a.outcome.wire = geometry.wire_caught(a.outcome.touchdown_point_m);
-      a.outcome.samples = n + 1;
-      a.coupler.touchdown();
-      ApproachObservation o;
-      o.on_ground = true;
-      a.guidance.monitor(o);
+      if (a.aircraft.close_interval(n, dt_s_, lane(before[0], l), lane(before[1], l), lane(after[0], l),
+                                    lane(after[1], l))) {
+        ApproachObservation o;
+        o.on_ground = true;
+        a.guidance.monitor(o);
+      }
     }
   }
 
   const ApproachGuidance& guidance(std::size_t l) const noexcept { return lanes_[l].guidance; }
-  const AircraftCoupler& coupler(std::size_t l) const noexcept { return lanes_[l].coupler; }
+  const ApproachAircraft& approach_aircraft(std::size_t l) const noexcept { return lanes_[l].aircraft; }
   const AircraftModelT<T>& aircraft() const noexcept { return aircraft_; }
   const GroundControllerT<T>& ground() const noexcept { return ground_; }
 
  private:
-  struct Deck {
-    double height_m{0.0};   //!< z_deck [m]
-    double rate_m_s{0.0};   //!< ż_deck [m/s]
-  };
-  static Deck deck_at(const ApproachGeometry& g, double t_s, double phase_rad) noexcept {
-    return {g.deck_m(t_s, phase_rad), g.deck_rate_m_s(t_s, phase_rad)};
-  }
-
   struct Lane {
-    ApproachRun run{};
-    Deck deck{};
     ApproachGuidance guidance{};
-    AircraftCoupler coupler{};
+    ApproachAircraft aircraft{};
     Turbulence turbulence{};
     RadarNoise radar_noise{};
-    double ground_speed_m_s{0.0};
-    double to_aim_m{0.0};
-    double deck_phase_rad{0.0};
-    ApproachOutcome outcome{};
   };
 
-  static bool done(const Lane& a) noexcept { return a.outcome.touched_down || a.outcome.waved_off; }
   bool all_done() const noexcept {
-    return std::all_of(lanes_.begin(), lanes_.end(), [](const Lane& a) { return done(a); });
+    return std::all_of(lanes_.begin(), lanes_.end(), [](const Lane& a) { return a.aircraft.done(); });
   }
   static std::array<GroundControllerParams, kLanes> same_lanes(const GroundControllerParams& p) {
     std::array<GroundControllerParams, kLanes> a;

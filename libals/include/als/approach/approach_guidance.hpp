@@ -146,6 +146,9 @@ class ApproachGuidance {
   //! r(n) from the radar's range [m] at plan time t [s], with the deck's
   //! heave [m] and its rate [m/s] predicted for t + dmc_lead_s (0 on a runway).
   GuidanceReference reference(double range_m, double t_s, double deck_m, double deck_rate_m_s) noexcept;
+  //! r(n) for a slot without a usable sample: the range filter predicts
+  //! (d̂ = d̂ − V̂ Δt), the law is the same.
+  GuidanceReference coast_reference(double t_s, double deck_m, double deck_rate_m_s) noexcept;
 
   //! The phase after sample n's command; returns true when it changed.
   bool monitor(const ApproachObservation& o) noexcept;
@@ -168,6 +171,8 @@ class ApproachGuidance {
  private:
   void enter(ApproachPhase p) noexcept;
   bool level(double glide_m) const noexcept;
+  //! The reference law on the current d̂, V̂.
+  GuidanceReference law(double t_s, double deck_m, double deck_rate_m_s) noexcept;
 
   Params params_;
   ApproachGeometry geometry_;

@@ -132,6 +132,18 @@ struct SampleValidation {
 //! Returns kUsed when the sample passes them.
 SampleFate check_measurement(const RadarMeasurement& m, const SampleValidation& v) noexcept;
 
+//! Where a track's reference comes from when its plan is not a Reference of
+//! plan time alone (an approach: from the radar's range). Called in slot
+//! order, once per slot, on the real-time path: no allocation, no throw.
+class ReferenceSource {
+ public:
+  virtual ~ReferenceSource() = default;
+  //! r for slot, with its used sample (nullptr: a coasted slot).
+  virtual double reference(std::uint64_t slot, const RadarMeasurement* m) noexcept = 0;
+  //! The reference expected at a later slot, for the gate (no state change).
+  virtual double predicted(std::uint64_t slot) const noexcept = 0;
+};
+
 class AircraftTrack {
  public:
   enum class LostPolicy : std::uint8_t { kHoldDecaying, kWaveOff };
@@ -181,6 +193,9 @@ class AircraftTrack {
   //! A new track on its first valid sample (check_measurement passed).
   void start(const RadarMeasurement& first) noexcept;
   void set_plan(const Reference& plan, std::int64_t epoch_seq) noexcept;
+  //! The reference from source instead of the plan (nullptr: the plan's
+  //! again). Not owned; it must outlive the track's use of it.
+  void set_reference_source(ReferenceSource* source) noexcept { source_ = source; }
 
   //! A sample that passed check_measurement. Returns its fate; when kUsed,
   //! *out holds the command that answers it.
@@ -192,6 +207,7 @@ class AircraftTrack {
   const Status& status() const noexcept { return status_; }
   const GroundController& controller() const noexcept { return controller_; }
   const Params& params() const noexcept { return params_; }
+  //! The plan's r at slot (or the source's prediction).
   double reference_at(std::uint64_t slot) const noexcept;
   //! The current gate half-width [m] for a sample k slots after the last used one.
   double gate_m(std::uint64_t slots_ahead) const noexcept;
@@ -205,8 +221,14 @@ class AircraftTrack {
   Params params_;
   double dt_s_;
   GroundController controller_;
+  //! r for slot as the filters step it: the source's, or the plan's.
+  double step_reference(std::uint64_t slot, const RadarMeasurement* m) noexcept {
+    return source_ != nullptr ? source_->reference(slot, m) : reference_at(slot);
+  }
+
   Reference plan_{};
   bool has_plan_{false};
+  ReferenceSource* source_{nullptr};
   double hold_altitude_m_{0.0};
   std::int64_t epoch_seq_{0};
   Status status_{};

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "als/config/approach_config.hpp"
 #include "als/config/config.hpp"
 #include "als/loop/radar_faults.hpp"
 #include "als/loop/closed_loop.hpp"
@@ -21,13 +22,17 @@ const char* to_string(Mode m) noexcept;
 
 struct SimConfig {
   LoopConfig loop{};
+  ApproachConfig approach{};  //!< the approach scenario: geometry, dispersion (the tracker's [approach] too)
   runtime::DdsSettings dds{};
   runtime::SecuritySettings security{runtime::SecuritySettings::of("simulator")};
   runtime::RealtimeSettings realtime{};
   runtime::HttpSettings http{};  //!< /metrics: round trip and lateness histograms
   struct Sim {
     std::string mode{"lockstep"};      //!< lockstep or realtime
-    std::string scenario{"step"};      //!< as als-study simulate, plus glide
+    std::string scenario{"step"};      //!< as als-study simulate, plus glide and approach
+    //! approach: aircraft k flies run first_run + k of the campaign drawn
+    //! from scenario.seed (als-study montecarlo's run of that index)
+    std::uint64_t first_run{0};
     std::uint64_t aircraft{1};         //!< simulated aircraft, ids first_aircraft_id + 0..N-1
     std::uint64_t first_aircraft_id{1};  //!< the id of the first aircraft
     double answer_timeout_s{5.0};      //!< lockstep: longest wait for a command [s]
@@ -50,6 +55,7 @@ struct SimConfig {
   // Parsed from sim.* by finalize().
   Mode mode{Mode::kLockstep};
   Scenario scenario{Scenario::kStep};
+  bool scenario_is_approach{false};  //!< sim.scenario = approach: scenario is unused
   DisturbanceOverride disturbances{};
   void finalize();
 };

@@ -27,6 +27,8 @@ class Session {
   //! The aircraft's true state, for a console (best effort; a failure is counted, never thrown).
   void send_truth(const als_wire_AircraftTruth& t) noexcept;
   std::uint64_t truth_write_failures() const noexcept { return truth_write_failures_; }
+  //! The aircraft's report (approach scenario), before its radar sample; throws on failure.
+  void send_report(const als_wire_AircraftReport& r);
   //! Retires every radar instance, as a radar does when its tracks end.
   void retire(std::span<const std::uint32_t> aircraft_ids, std::uint64_t seq);
   //! Takes up to commands.size() commands.
@@ -51,6 +53,8 @@ class Session {
   dds::Writer<als_wire_ApproachPlan> plan_writer_;
   dds::Topic<als_wire_AircraftTruth> truth_topic_;
   dds::Writer<als_wire_AircraftTruth> truth_writer_;
+  dds::Topic<als_wire_AircraftReport> report_topic_;
+  dds::Writer<als_wire_AircraftReport> report_writer_;
   dds::Reader<als_wire_PitchCommand> command_reader_;
   dds::ReadCondition commands_ready_;
   dds::WaitSet waitset_;

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "als/approach/approach_aircraft.hpp"
 #include "als/io/csv_writer.hpp"
 #include "als/loop/closed_loop.hpp"
 #include "als/runtime/metrics.hpp"
@@ -72,6 +73,11 @@ class Simulator {
     std::vector<double> altitude{}, tracking_error{};
     std::uint64_t messages_sent{0};      //!< radar samples written, duplicates included
     std::uint64_t nonfinite_messages{0}, outlier_messages{0}, finite_duplicates{0};
+    // The approach scenario.
+    std::optional<ApproachAircraft> approach{};
+    ApproachRun run{};
+    double z0_m{0.0}, climb0_m_s{0.0};   //!< the aircraft at the sample in flight
+    bool finished{false};                //!< touched down or waved off: retired, no more samples
   };
 
   void run_lockstep(std::uint64_t samples);
@@ -92,10 +98,16 @@ class Simulator {
   //! Closes sample n of every aircraft: the rest of the interval (step 6), the record.
   void finish_samples();
   void progress(std::uint64_t n) const;
+  //! The approach scenario: the command c of sample n reaches the aircraft; returns what it flies [rad].
+  double fly_command(Aircraft& a, const als_wire_PitchCommand& c, std::uint64_t n);
+  //! The aircraft's report, before its radar sample n (and at once on touchdown).
+  void report(const Aircraft& a, std::uint64_t n);
+  bool all_finished() const noexcept;
   double range_m(const Aircraft& a, double t_s) const;
 
   SimConfig c_;
   double dt_s_;
+  ApproachGuidanceParams guidance_{};  //!< the approach scenario's (the wave-off window)
   bool lockstep_plans_;  //!< the plans tell the tracker to release ticks by samples only
   ProcessFaults process_faults_;
   const std::atomic<bool>& stop_;

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "als/approach/approach_flight.hpp"
 #include "als/loop/radar_faults.hpp"
 #include "als/runtime/latency.hpp"
 #include "als/sim/config.hpp"
@@ -32,6 +33,10 @@ struct AircraftSummary {
   };
   std::optional<Step> step;       //!< the step scenario's figures
   double tracking_cost_m2s{0.0};  //!< ∫ (r − z)² dt: eq 12 when r = 0, eq 13 for a unit step
+  //! The approach scenario: how it ended, and its draw.
+  std::optional<ApproachOutcome> approach;
+  ApproachRun run{};
+  std::uint64_t tilts{0};           //!< the aircraft disconnected on a stale data link
 };
 
 struct Summary {

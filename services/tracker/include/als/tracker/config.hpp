@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "als/config/approach_config.hpp"
 #include "als/config/config.hpp"
 #include "als/config/track_config.hpp"
 #include "als/loop/aircraft_track.hpp"
@@ -19,6 +20,7 @@ namespace als::tracker {
 //! loop.ground).
 struct TrackerConfig : TrackConfig {
   LoopConfig loop{};
+  ApproachConfig approach{};  //!< PLAN_APPROACH: the geometry, guidance and wave-off limits
   runtime::DdsSettings dds{};
   runtime::SecuritySettings security{runtime::SecuritySettings::of("tracker-primary")};
   runtime::RealtimeSettings realtime{};

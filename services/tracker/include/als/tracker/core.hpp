@@ -53,6 +53,7 @@
 
 #include <boost/lockfree/spsc_queue.hpp>
 
+#include "als/approach/approach_reference.hpp"
 #include "als/loop/aircraft_track.hpp"
 #include "als/loop/reference.hpp"
 #include "als/runtime/latency.hpp"
@@ -96,6 +97,17 @@ struct PlanInput {
   std::int64_t epoch_seq{0};
   Reference reference{};
   bool lockstep{false};              //!< ticks by samples only (ApproachPlan.lockstep)
+  bool approach{false};              //!< PLAN_APPROACH: r from the range (the config's [approach])
+  double deck_phase_rad{0.0};        //!< [rad] added to approach.deck_heave_phase_rad
+};
+
+//! The aircraft's last report (AircraftReport), off the wire.
+struct ReportInput {
+  std::uint32_t aircraft_id{0};
+  std::uint64_t seq{0};              //!< [-] the radar sample it precedes
+  bool coupled{false};
+  bool flying_commands{false};
+  bool on_ground{false};
 };
 
 //! One pitch command, for the wire.
@@ -109,6 +121,10 @@ struct Command {
   double reference_m{0.0}, position_m{0.0}, error_m{0.0}, ze_m{0.0};  //!< [m]
   double error_rate_m_s{0.0};             //!< [m/s]
   double error_acc_m_s2{0.0};             //!< [m/s²]
+  bool approach{false};                   //!< the plan is an approach: the fields below apply
+  ApproachPhase phase{ApproachPhase::kAcquired};
+  WaveOffReason waveoff_reason{WaveOffReason::kNone};
+  double time_to_go_s{0.0};               //!< [s]
 };
 
 //! Where commands go. Both return false when the write failed (counted).
@@ -124,11 +140,13 @@ class CommandSink {
 struct Event {
   enum class Kind : std::uint8_t {
     kTrackCreated, kTrackDropped, kRejected, kStateChanged, kWriteFailed, kOverrun, kPlan, kTrackRetired,
-    kPlanRejected, kPlanReplaced, kDisposeRefused, kOwnerChanged, kLedgerReclaimed
+    kPlanRejected, kPlanReplaced, kDisposeRefused, kOwnerChanged, kLedgerReclaimed, kApproachPhase
   };
-  static constexpr std::size_t kKinds = 13;
+  static constexpr std::size_t kKinds = 14;
   Kind kind{};
-  std::uint8_t detail{0};    //!< SampleFate for kRejected; the new TrackState for kStateChanged
+  //! SampleFate for kRejected; the new TrackState for kStateChanged; the new
+  //! ApproachPhase for kApproachPhase (its WaveOffReason in text[0])
+  std::uint8_t detail{0};
   std::uint32_t aircraft_id{0};
   std::uint64_t seq{0};      //!< the sample's seq, the plan's revision; kPlanReplaced, kLedgerReclaimed: the id replaced
   double value{0.0};         //!< the offending altitude, the time in the old state [s], the overrun [ns], ...
@@ -151,6 +169,11 @@ struct AircraftLedger {
   std::array<std::atomic<std::uint64_t>, kTrackStates> commands_by_state{};  //!< commands sent, by the state that made them
   std::atomic<double> last_cmd_rad{0.0};
   std::atomic<std::uint64_t> plan_revision{0};  //!< of the plan in force (0: none)
+  // The approach (PLAN_APPROACH): phase −1 when the plan is none.
+  std::atomic<int> approach_phase{-1};
+  std::atomic<int> waveoff_reason{0};
+  std::atomic<double> time_to_go_s{0.0};
+  std::atomic<std::uint64_t> approach_transitions{0}, waveoffs{0}, uncouples{0};
   // Real-time thread only.
   bool retired{false};               //!< disposed by the radar; a new plan or expiry lifts it
   bool has_plan{false};
@@ -177,6 +200,9 @@ class TrackerCore {
   //! A writer disposed the aircraft's instance: its track ends, if that
   //! writer owns it (writer 0: not known, taken as the owner).
   void on_retire(std::uint32_t aircraft_id, std::uint64_t writer, std::int64_t now_ns) noexcept;
+  //! The aircraft's report: what the approach monitor reads after the next
+  //! command; a touchdown ends the approach at once.
+  void on_report(const ReportInput& report) noexcept;
   //! Coasting ticks for tracks whose deadline passed; drops silent tracks.
   void coast_due(std::int64_t now_ns) noexcept;
   //! The earliest deadline or expiry of a live track, or now + idle_ns.
@@ -228,6 +254,9 @@ class TrackerCore {
     std::int64_t last_measured_at_ns{0};
     std::int64_t next_deadline_ns{0};
     std::int64_t last_sample_ns{0};
+    bool approach{false};             //!< its reference is approach's
+    ApproachReference approach_reference{};
+    ApproachObservation report{};     //!< the aircraft's last report
   };
   struct Plan {
     bool valid{false};
@@ -260,6 +289,12 @@ class TrackerCore {
   //! Lockstep: coasts the track up to slot and publishes that tick.
   void coast_to(Track& t, std::uint64_t slot, std::int64_t start_ns) noexcept;
   void reject_plan(const PlanInput& p, const char* why) noexcept;
+  //! The plan p applied to track t (its reference: the plan's or the approach's).
+  void apply_plan(Track& t, const PlanInput& p) noexcept;
+  //! The approach monitor after command cmd; fills its approach fields.
+  void monitor_approach(Track& t, const AircraftTrack::Output& o, Command& cmd) noexcept;
+  //! The ledger's approach figures; an event when the phase changed.
+  void note_phase(Track& t, bool changed) noexcept;
   void reclaim(AircraftLedger& l) noexcept;  //!< moves its counts into reclaimed_ and zeroes them
   void emit(const Event& e) noexcept;
 
@@ -284,6 +319,7 @@ class TrackerCore {
   std::atomic_flag pending_busy_ = ATOMIC_FLAG_INIT;
   AircraftTrack::Params pending_{};
   AircraftTrack::Params params_{};
+  ApproachGuidance approach_prototype_;
 
   boost::lockfree::spsc_queue<Event, boost::lockfree::capacity<4096>> events_;
   boost::lockfree::spsc_queue<std::uint32_t, boost::lockfree::capacity<65536>> compute_ns_;

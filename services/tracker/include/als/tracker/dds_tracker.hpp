@@ -59,17 +59,21 @@ class Tracker {
 
  private:
   void take_plans();
+  void take_reports();
   void take_samples(std::int64_t now_ns);
 
   TrackerConfig config_;
   dds::Topics topics_;
   dds::Reader<als_wire_RadarSample> radar_reader_;
   dds::Reader<als_wire_ApproachPlan> plan_reader_;
+  dds::Topic<als_wire_AircraftReport> report_topic_;
+  dds::Reader<als_wire_AircraftReport> report_reader_;
   dds::Writer<als_wire_PitchCommand> command_writer_;
   dds::Writer<als_wire_TrackerStatus> status_writer_;
   dds::GuardCondition stop_;
   dds::ReadCondition radar_ready_;
   dds::ReadCondition plan_ready_;
+  dds::ReadCondition report_ready_;
   dds::WaitSet waitset_;
   DdsCommandSink sink_;
   MonotonicClock clock_;

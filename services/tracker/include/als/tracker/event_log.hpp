@@ -1,5 +1,5 @@
 #pragma once
-// The tracker's events in the log, throttled: at most kBurst messages of one
+// The tracker's events in the log, throttled (approach phases excepted): at most kBurst messages of one
 // kind per status period; the rest are counted and summarised, so a stream
 // of bad samples cannot flood the log.
 

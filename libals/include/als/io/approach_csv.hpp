@@ -1,0 +1,16 @@
+#pragma once
+// Approaches as CSV, one row per run: how it ended and what was drawn for
+// it. als-study montecarlo and als-sim --runs write the same columns, at
+// full precision, so the offline and the DDS campaigns compare by text.
+
+#include <span>
+#include <string>
+
+#include "als/approach/approach_flight.hpp"
+
+namespace als::io {
+
+//! outcomes[k] was flown with draws[k].
+std::string approach_runs_csv(std::span<const ApproachOutcome> outcomes, std::span<const ApproachRun> draws);
+
+}  // namespace als::io
