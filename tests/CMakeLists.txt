@@ -89,6 +89,19 @@ foreach(case kill-tracker kill-sim hot-standby)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
 
+# Approaches over DDS: a lockstep campaign equal to the offline one, and the
+# tilt of an aircraft whose tracker dies (real time: alone).
+set(_domain 150)
+foreach(case lockstep-campaign tilt)
+  add_test(NAME dds_approach-${case}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/approach_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
+  set_tests_properties(dds_approach-${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 600
+    FIXTURES_REQUIRED pki)
+  math(EXPR _domain "${_domain} + 1")
+endforeach()
+set_tests_properties(dds_approach-lockstep-campaign PROPERTIES LABELS dds)
+set_tests_properties(dds_approach-tilt PROPERTIES LABELS realtime RUN_SERIAL TRUE)
+
 add_subdirectory(interop)
 add_subdirectory(security)
 add_subdirectory(operator)

@@ -145,7 +145,11 @@ void Simulator::publish_samples(std::uint64_t n) {
   for (auto& a : aircraft_) {
     if (a.finished) continue;
     if (a.approach) {
+      const auto tilts = a.approach->coupler().state().tilts;
       a.approach->tick(static_cast<double>(n) * dt_s_);
+      if (a.approach->coupler().state().tilts > tilts)
+        spdlog::warn("aircraft {}: uncoupled (tilt): no command for {:.2f} s", a.id,
+                     static_cast<double>(n) * dt_s_ - a.approach->coupler().state().last_command_s);
       report(a, n);
     }
     a.m = a.world.measure();

@@ -1,0 +1,128 @@
+#!/usr/bin/env python3
+"""Approaches over DDS: als-tracker and als-sim --scenario approach.
+
+usage: approach_test.py BUILD_DIR DOMAIN_ID CASE
+cases:
+  lockstep-campaign  campaigns of lockstep approaches over DDS (runway in two
+                     waves, carrier, and one with tight wave-off limits) equal
+                     als-study montecarlo's runs of the same seed bit for bit;
+                     the tracker logs every phase of every approach
+  tilt               real time: the tracker is killed mid-approach; the
+                     aircraft uncouples ("tilt") once 2 s pass without a command
+"""
+import csv
+import datetime
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from loop_test import Loop, check  # noqa: E402
+
+
+def campaign(loop, name, runs, seed, settings):
+    """The same runs over DDS in lockstep and offline; returns the rows and the tracker's log."""
+    dds_csv = os.path.join(loop.tmp, f"{name}-dds.csv")
+    study_csv = os.path.join(loop.tmp, f"{name}-study.csv")
+    loop.start_tracker(*settings)
+    try:
+        loop.wait_for_log("running on DDS domain")
+        r = loop.sim("--scenario", "approach", "--runs", str(runs), "--seed", str(seed), "--runs-csv", dds_csv,
+                     *settings, timeout=600)
+        check(r.returncode == 0, f"{name}: als-sim exits 0 ({r.stderr.strip()[-300:]})")
+    finally:
+        rc, log = loop.stop_tracker()
+    check(rc == 0, f"{name}: the tracker exits 0 on SIGTERM")
+    subprocess.run([loop.exe("als-study"), "montecarlo", "--runs", str(runs), "--seed", str(seed), "--csv", study_csv,
+                    *settings], check=True, capture_output=True, text=True)
+    got, want = open(dds_csv).read(), open(study_csv).read()
+    rows = list(csv.DictReader(open(dds_csv)))
+    check(len(rows) == runs, f"{name}: {runs} approaches flown over DDS")
+    differing = [a["run"] for a, b in zip(rows, csv.DictReader(open(study_csv))) if a != b]
+    check(got == want, f"{name}: every run equals als-study montecarlo's bit for bit (differing: {differing[:5]})")
+    return rows, log
+
+
+def phases_logged(log, aircraft_id):
+    return [line.split(": approach ", 1)[1].split(" ")[0] for line in log.splitlines()
+            if f"aircraft {aircraft_id}: approach " in line and "plan" not in line]
+
+
+def case_lockstep_campaign(loop):
+    rows, log = campaign(loop, "runway", 70, 3, ["--set", "approach.profile=runway"])
+    landed = [r for r in rows if r["touched_down"] == "1"]
+    check(len(landed) == 70, "runway: every approach lands")
+    # Aircraft 1 flew runs 0 and 64: every phase of each, in order.
+    check(phases_logged(log, 1) == ["ready", "coupled", "command-control", "ten-second", "touchdown"] * 2,
+          f"runway: the tracker logs each phase of both of aircraft 1's approaches ({phases_logged(log, 1)})")
+
+    rows, log = campaign(loop, "carrier", 16, 4, ["--set", "approach.profile=carrier"])
+    wires = [int(r["wire"]) for r in rows if r["touched_down"] == "1"]
+    check(len(wires) == 16 and all(1 <= w <= 4 for w in wires), f"carrier: every approach catches a wire ({wires})")
+
+    tight = ["--set", "approach.profile=runway", "--set", "waveoff.max_altitude_error_m=3.5"]
+    rows, log = campaign(loop, "tight", 24, 5, tight)
+    waved = [r for r in rows if r["waved_off"] == "1"]
+    check(0 < len(waved) < 24, f"tight limits: some approaches wave off ({len(waved)} of 24)")
+    for r in waved:
+        t_go = float(r["waveoff_time_to_go_s"])
+        check(1.5 < t_go <= 12.5, f"run {r['run']} waved off ({r['waveoff_reason']}) inside the window, {t_go:.2f} s out")
+    check(log.count("approach WAVE-OFF") == len(waved), "the tracker logs each wave-off")
+
+
+def case_tilt(loop):
+    summary = os.path.join(loop.tmp, "tilt.json")
+    loop.start_tracker(coast=True)
+    loop.wait_for_log("running on DDS domain")
+    sim = subprocess.Popen([loop.exe("als-sim"), *loop.dds_args(), "--mode", "realtime", "--scenario", "approach",
+                            "--set", "approach.start_to_aim_m=1500", "--set", "approach.max_duration_s=12",
+                            "--summary-json", summary], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        loop.wait_for_log("approach command-control", timeout_s=30)
+        time.sleep(2.0)
+        killed_at = datetime.datetime.now()
+        loop.tracker.send_signal(signal.SIGKILL)
+        loop.tracker.wait(timeout=10)
+        out, err = sim.communicate(timeout=60)
+    finally:
+        if sim.poll() is None:
+            sim.kill()
+    check(sim.returncode == 0, f"als-sim exits 0 without its tracker ({err.strip()[-300:]})")
+    a = json.load(open(summary))["aircraft"][0]
+    check(a["approach"]["tilts"] == 1, "the aircraft uncoupled once on the stale data link")
+    check("uncoupled on a stale data link" in out, "the sim's summary says so")
+    # The sim logs the tilt with its wall-clock time: 2 s (and at most a period or two) after the kill.
+    line = next((l for l in err.splitlines() if "uncoupled (tilt)" in l), "")
+    check(line != "", f"the sim logs the tilt ({line.strip()})")
+    tilt_at = datetime.datetime.strptime(line.split(" ", 1)[0], "%Y-%m-%dT%H:%M:%S.%f")
+    after_s = (tilt_at - killed_at).total_seconds()
+    check(1.9 <= after_s <= 2.6, f"the tilt came {after_s:.2f} s after the tracker's kill")
+
+
+def main():
+    build, domain, case = sys.argv[1], sys.argv[2], sys.argv[3]
+    if "loopback" not in os.environ.get("CYCLONEDDS_URI", ""):
+        print("CYCLONEDDS_URI must name the loopback-only config (deploy/dds/cyclonedds-loopback.xml)")
+        return 1
+    cases = {"lockstep-campaign": case_lockstep_campaign, "tilt": case_tilt}
+    with tempfile.TemporaryDirectory() as tmp:
+        loop = Loop(build, domain, tmp)
+        try:
+            cases[case](loop)
+        except Exception as e:
+            print("FAIL:", e if isinstance(e, AssertionError) else repr(e))
+            if loop.tracker is not None and loop.tracker.poll() is None:
+                loop.tracker.kill()
+            print("--- tracker log ---")
+            print(open(loop.tracker_log).read()[-3000:] if os.path.exists(loop.tracker_log) else "")
+            return 1
+    print("PASS")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
