@@ -11,3 +11,6 @@ target_link_libraries(als_surface_bench PRIVATE als::analysis benchmark::benchma
 
 add_executable(als_record_bench record_bench.cpp)
 target_link_libraries(als_record_bench PRIVATE als::record benchmark::benchmark als::warnings)
+
+add_executable(als_montecarlo_bench montecarlo_bench.cpp)
+target_link_libraries(als_montecarlo_bench PRIVATE als::analysis als::config benchmark::benchmark als::warnings)

@@ -12,7 +12,8 @@ ApproachAircraft::ApproachAircraft(const ApproachGeometry& geometry, const Aircr
       coupler_(coupler),
       to_aim_m_(start_to_aim_m),
       ground_speed_m_s_(ground_speed_m_s),
-      deck_phase_rad_(deck_phase_rad) {
+      deck_phase_rad_(deck_phase_rad),
+      phase_(ApproachGeometry::phase_angle(deck_phase_rad)) {
   outcome_.index = index;
 }
 
@@ -39,12 +40,11 @@ void ApproachAircraft::observe(const ApproachGuidanceParams& p, ApproachPhase ph
 }
 
 bool ApproachAircraft::close_interval(std::uint64_t n, double dt_s, double z0_m, double climb0_m_s, double z1_m,
-                                      double climb1_m_s) noexcept {
+                                      double climb1_m_s, const ApproachGeometry::Angle& wt_next) noexcept {
   const double t = static_cast<double>(n) * dt_s;
-  const double t_next = static_cast<double>(n + 1) * dt_s;
   if (!deck_known_) deck_ = deck_at(t);
   const DeckState deck0 = deck_;
-  deck_ = deck_at(t_next);
+  deck_ = deck_at(wt_next);
   deck_known_ = true;
   const double d0 = to_aim_m_;
   to_aim_m_ -= ground_speed_m_s_ * dt_s;

@@ -54,7 +54,8 @@ void ApproachGeometryParams::validate() const {
 ApproachGeometry::ApproachGeometry(const Params& params)
     : params_((params.validate(), params)),
       tan_gamma_(std::tan(params.glide_slope_deg * std::numbers::pi / 180.0)),
-      datum_to_aim_m_(params.radar_datum_m - params.aim_point_m) {}
+      datum_to_aim_m_(params.radar_datum_m - params.aim_point_m),
+      omega_rad_s_(2.0 * std::numbers::pi / params.deck_heave_period_s) {}
 
 double ApproachGeometry::flare_height_m(double ground_speed_m_s) const noexcept {
   if (params_.profile != ApproachProfile::kRunway) return 0.0;
@@ -68,17 +69,26 @@ double ApproachGeometry::flare_tau_s(double flare_height_m, double ground_speed_
   return excess_m_s > 0.0 ? flare_height_m / excess_m_s : 0.0;
 }
 
-double ApproachGeometry::deck_m(double t_s, double phase_rad) const noexcept {
-  if (params_.profile != ApproachProfile::kCarrier || params_.deck_heave_amplitude_m == 0.0) return 0.0;
-  //   z_deck(t) = A sin(2π t / P + φ)
-  return params_.deck_heave_amplitude_m *
-         std::sin(2.0 * std::numbers::pi * t_s / params_.deck_heave_period_s + phase_rad);
+ApproachGeometry::Angle ApproachGeometry::deck_angle(double t_s) const noexcept {
+  if (!heaves()) return {};
+  const double wt = omega_rad_s_ * t_s;
+  return {std::sin(wt), std::cos(wt)};
 }
 
-double ApproachGeometry::deck_rate_m_s(double t_s, double phase_rad) const noexcept {
-  if (params_.profile != ApproachProfile::kCarrier || params_.deck_heave_amplitude_m == 0.0) return 0.0;
-  const double omega = 2.0 * std::numbers::pi / params_.deck_heave_period_s;
-  return params_.deck_heave_amplitude_m * omega * std::cos(omega * t_s + phase_rad);
+ApproachGeometry::Angle ApproachGeometry::phase_angle(double phase_rad) noexcept {
+  return {std::sin(phase_rad), std::cos(phase_rad)};
+}
+
+double ApproachGeometry::deck_m(const Angle& wt, const Angle& phi) const noexcept {
+  if (!heaves()) return 0.0;
+  //   z_deck = A (sin ωt cos φ + cos ωt sin φ)
+  return params_.deck_heave_amplitude_m * (wt.sin * phi.cos + wt.cos * phi.sin);
+}
+
+double ApproachGeometry::deck_rate_m_s(const Angle& wt, const Angle& phi) const noexcept {
+  if (!heaves()) return 0.0;
+  //   ż_deck = A ω (cos ωt cos φ − sin ωt sin φ)
+  return params_.deck_heave_amplitude_m * omega_rad_s_ * (wt.cos * phi.cos - wt.sin * phi.sin);
 }
 
 std::uint32_t ApproachGeometry::wire_caught(double touchdown_point_m) const noexcept {

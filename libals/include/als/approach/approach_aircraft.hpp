@@ -56,9 +56,12 @@ class ApproachAircraft {
   double ground_speed_m_s() const noexcept { return ground_speed_m_s_; }
   double deck_phase_rad() const noexcept { return deck_phase_rad_; }
   //! The deck at t [s] (the ship's prediction: t + lead).
-  DeckState deck_at(double t_s) const noexcept {
-    return {geometry_.deck_m(t_s, deck_phase_rad_), geometry_.deck_rate_m_s(t_s, deck_phase_rad_)};
+  DeckState deck_at(double t_s) const noexcept { return deck_at(geometry_.deck_angle(t_s)); }
+  //! The deck at the heave's angle ωt (geometry().deck_angle(t)), shared by many aircraft.
+  DeckState deck_at(const ApproachGeometry::Angle& wt) const noexcept {
+    return {geometry_.deck_m(wt, phase_), geometry_.deck_rate_m_s(wt, phase_)};
   }
+  const ApproachGeometry& geometry() const noexcept { return geometry_; }
 
   //! A command arrived at t [s] with the ground's phase; returns what the aircraft flies [rad].
   double command(double t_s, double pitch_cmd_rad, ApproachPhase phase) noexcept {
@@ -77,7 +80,13 @@ class ApproachAircraft {
   //! Closes the interval [t_n, t_n+1] of sample n with the aircraft's
   //! altitude and climb rate at either end; returns true on touchdown.
   bool close_interval(std::uint64_t n, double dt_s, double z0_m, double climb0_m_s, double z1_m,
-                      double climb1_m_s) noexcept;
+                      double climb1_m_s) noexcept {
+    return close_interval(n, dt_s, z0_m, climb0_m_s, z1_m, climb1_m_s,
+                          geometry_.deck_angle(static_cast<double>(n + 1) * dt_s));
+  }
+  //! ... with the heave's angle at t_n+1 given.
+  bool close_interval(std::uint64_t n, double dt_s, double z0_m, double climb0_m_s, double z1_m, double climb1_m_s,
+                      const ApproachGeometry::Angle& wt_next) noexcept;
 
   bool done() const noexcept { return outcome_.touched_down || outcome_.waved_off; }
   const ApproachOutcome& outcome() const noexcept { return outcome_; }
@@ -89,6 +98,7 @@ class ApproachAircraft {
   double to_aim_m_{0.0};
   double ground_speed_m_s_{1.0};
   double deck_phase_rad_{0.0};
+  ApproachGeometry::Angle phase_{};
   DeckState deck_{};       //!< at t_n of the sample in flight
   bool deck_known_{false};
   ApproachOutcome outcome_{};

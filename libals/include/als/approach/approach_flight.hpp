@@ -114,13 +114,17 @@ class ApproachFlightT {
     const double t = static_cast<double>(n) * dt_s_;
     T measured, reference;
     const T z = aircraft_.altitude_m();
-    // The radar noise's sine is the same in every lane; its white part is each lane's own.
+    // The radar noise's sine and the heave's angle are the same in every
+    // lane; the noise's white part and the deck's phase are each lane's own.
     const double sine = params_.radar_noise_enabled ? lanes_[0].radar_noise.sine_m(n) : 0.0;
+    const auto& geometry = lanes_[0].aircraft.geometry();
+    const auto wt_ahead = geometry.deck_angle(t + params_.guidance.dmc_lead_s);
+    const auto wt_next = geometry.deck_angle(static_cast<double>(n + 1) * dt_s_);
     for (std::size_t l = 0; l < kLanes; ++l) {                                        // 1
       auto& a = lanes_[l];
       const double noise = params_.radar_noise_enabled ? sine + a.radar_noise.white_m() : 0.0;
       set_lane(measured, l, lane(z, l) + noise);
-      const DeckState ahead = a.aircraft.deck_at(t + params_.guidance.dmc_lead_s);
+      const DeckState ahead = a.aircraft.deck_at(wt_ahead);
       const auto g = a.guidance.reference(a.aircraft.range_m(), t, ahead.height_m, ahead.rate_m_s);  // 2
       set_lane(reference, l, g.reference_m);
     }
@@ -156,7 +160,7 @@ class ApproachFlightT {
     for (std::size_t l = 0; l < kLanes; ++l) {                                             // 5
       auto& a = lanes_[l];
       if (a.aircraft.close_interval(n, dt_s_, lane(before[0], l), lane(before[1], l), lane(after[0], l),
-                                    lane(after[1], l))) {
+                                    lane(after[1], l), wt_next)) {
         ApproachObservation o;
         o.on_ground = true;
         a.guidance.monitor(o);

@@ -24,7 +24,12 @@
 // which leaves the glide slope without a kink (ḣ = −V tan γ at h_f) and
 // reaches the runway at the sink rate v_td. A flare from a time sets
 // h_f = V tan γ t_flare. Carrier: no flare; the deck heaves as
-// z_deck(t) = A sin(2π t / P + φ).
+//
+//   z_deck(t) = A sin(ω t + φ) = A (sin ωt cos φ + cos ωt sin φ),  ω = 2π / P
+//
+// computed in that expanded form everywhere, so that a campaign shares
+// sin ωt and cos ωt among its lanes (each with its own φ) and still computes
+// exactly what the tracker computes for one aircraft.
 
 #include <cstdint>
 #include <string_view>
@@ -89,17 +94,35 @@ class ApproachGeometry {
   //! h0 = v_td τ [m].
   double flare_offset_m(double tau_s) const noexcept { return params_.touchdown_sink_rate_m_s * tau_s; }
 
-  //! z_deck(t) [m] with the deck's phase φ [rad] (carrier; 0 on a runway).
-  double deck_m(double t_s, double phase_rad) const noexcept;
+  //! sin ωt and cos ωt of the heave at t, and sin φ, cos φ of a phase.
+  struct Angle {
+    double sin{0.0}, cos{1.0};
+  };
+  Angle deck_angle(double t_s) const noexcept;
+  static Angle phase_angle(double phase_rad) noexcept;
+  //! z_deck [m] and ż_deck [m/s] at the angle ωt with the phase φ (carrier; 0 on a runway).
+  double deck_m(const Angle& wt, const Angle& phi) const noexcept;
+  double deck_rate_m_s(const Angle& wt, const Angle& phi) const noexcept;
+  //! z_deck(t) [m] with the deck's phase φ [rad].
+  double deck_m(double t_s, double phase_rad) const noexcept {
+    return deck_m(deck_angle(t_s), phase_angle(phase_rad));
+  }
   //! ż_deck(t) [m/s].
-  double deck_rate_m_s(double t_s, double phase_rad) const noexcept;
+  double deck_rate_m_s(double t_s, double phase_rad) const noexcept {
+    return deck_rate_m_s(deck_angle(t_s), phase_angle(phase_rad));
+  }
   //! The wire caught by a hook touching down at x [m] past the ramp: 1..wire_count, 0: a bolter.
   std::uint32_t wire_caught(double touchdown_point_m) const noexcept;
 
  private:
+  bool heaves() const noexcept {
+    return params_.profile == ApproachProfile::kCarrier && params_.deck_heave_amplitude_m != 0.0;
+  }
+
   Params params_;
   double tan_gamma_;
   double datum_to_aim_m_;
+  double omega_rad_s_;
 };
 
 }  // namespace als
