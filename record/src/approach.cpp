@@ -174,7 +174,7 @@ Recording load_csv(const std::string& dir) {
     p.revision = c.get<std::uint64_t>("revision");
     p.epoch_seq = c.get<std::int64_t>("epoch_seq");
     const auto kind = c.get<unsigned>("kind");
-    if (kind > static_cast<unsigned>(als_wire_PLAN_RAMP)) throw std::runtime_error(dir + "/plans.csv: kind out of range");
+    if (kind > static_cast<unsigned>(als_wire_PLAN_APPROACH)) throw std::runtime_error(dir + "/plans.csv: kind out of range");
     p.kind = static_cast<als_wire_PlanKind>(kind);
     p.start_m = c.get<double>("start_m");
     p.start_time_s = c.get<double>("start_time_s");
@@ -185,6 +185,7 @@ Recording load_csv(const std::string& dir) {
     p.ramp_clamped = c.get<int>("ramp_clamped") != 0;
     p.ramp_end_m = c.get<double>("ramp_end_m");
     p.lockstep = c.get<int>("lockstep") != 0;
+    p.deck_phase_rad = c.get<double>("deck_phase_rad");
     b.plan(c.get<std::uint64_t>("log_time_ns"), p);
   }
   for (Csv c(d, "commands.csv"); c.next();) {
@@ -201,6 +202,12 @@ Recording load_csv(const std::string& dir) {
     x.ze_m = c.get<double>("ze_m");
     x.error_rate_m_s = c.get<double>("error_rate_m_s");
     x.error_acc_m_s2 = c.get<double>("error_acc_m_s2");
+    const auto phase = c.get<unsigned>("approach_phase"), reason = c.get<unsigned>("waveoff_reason");
+    if (phase > static_cast<unsigned>(als_wire_PHASE_TOUCHDOWN) || reason > static_cast<unsigned>(als_wire_WAVEOFF_TRACK_LOST))
+      throw std::runtime_error(dir + "/commands.csv: approach_phase or waveoff_reason out of range");
+    x.approach_phase = static_cast<als_wire_ApproachPhase>(phase);
+    x.waveoff_reason = static_cast<als_wire_WaveOffReason>(reason);
+    x.time_to_go_s = c.get<double>("time_to_go_s");
     b.command(x);
   }
   if (fs::exists(d / "disposes.csv"))

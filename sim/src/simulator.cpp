@@ -105,7 +105,9 @@ void Simulator::run(std::uint64_t samples, io::CsvWriter* csv) {
 
 void Simulator::retire() {
   std::vector<std::uint32_t> ids;
-  for (const auto& a : aircraft_) ids.push_back(a.id);
+  for (const auto& a : aircraft_)
+    if (!a.finished) ids.push_back(a.id);  // a finished approach was retired when it ended
+  if (ids.empty()) return;
   session_.retire(ids, samples_run_);
 }
 

@@ -136,14 +136,16 @@ def export(rig, path):
     r = rig.run("export", "--csv", out, path)
     check(r.returncode == 0, f"als-record export --csv ({r.stderr.strip()[-300:]})")
     return {name: list(csv.DictReader(open(os.path.join(out, name + ".csv"))))
-            for name in ("radar", "commands", "plans", "truth", "status")}
+            for name in ("radar", "commands", "plans", "truth", "reports", "status")}
 
 
 TOPICS = {"als_radar_sample": ("radar", "altitude_m"), "als_pitch_command": ("commands", "pitch_cmd_rad"),
-          "als_approach_plan": ("plans", "start_m"), "als_aircraft_truth": ("truth", "altitude_m")}
+          "als_approach_plan": ("plans", "start_m"), "als_aircraft_truth": ("truth", "altitude_m"),
+          "als_aircraft_report": ("reports", "commands_received")}
 SCHEMAS = {"als_radar_sample": "als::wire::RadarSample", "als_pitch_command": "als::wire::PitchCommand",
            "als_approach_plan": "als::wire::ApproachPlan", "als_tracker_status": "als::wire::TrackerStatus",
-           "als_aircraft_truth": "als::wire::AircraftTruth", "als_instance_disposed": "als.InstanceDisposed"}
+           "als_aircraft_truth": "als::wire::AircraftTruth", "als_aircraft_report": "als::wire::AircraftReport",
+           "als_instance_disposed": "als.InstanceDisposed"}
 
 
 def case_independent(rig):
@@ -151,6 +153,9 @@ def case_independent(rig):
     tracker = rig.tracker()
     rec = rig.recorder(out)
     s = rig.sim("--scenario", "glide", "--aircraft", "2", "--duration", "20")
+    # A short approach too, so the aircraft's reports are recorded and decoded.
+    s2 = rig.sim("--scenario", "approach", "--set", "approach.start_to_aim_m=2500", "--set", "sim.first_aircraft_id=10")
+    check(s2["aircraft"][0]["approach"]["touched_down"], "the approach lands")
     time.sleep(1.5)  # the last commands and a status reach the recorder
     check(rig.stop(rec) == 0, "the recorder exits 0 on SIGTERM")
     rig.stop(tracker)
@@ -159,10 +164,11 @@ def case_independent(rig):
     counts = {c["topic"]: c["messages"] for c in ours["channels"]}
     # Each aircraft's last sample is written twice: as data, then with its
     # dispose (write_then_dispose), and the recorder keeps both writes.
-    sent = sum(a["radar_messages_sent"] for a in s["aircraft"]) + len(s["aircraft"])
+    flown = s["aircraft"] + s2["aircraft"]
+    sent = sum(a["radar_messages_sent"] for a in flown) + len(flown)
     check(counts["als_radar_sample"] == sent,
           f"every radar sample the sim sent is recorded ({sent} sent, {counts['als_radar_sample']} recorded)")
-    check(counts["als_pitch_command"] >= sum(a["commands"] for a in s["aircraft"]),
+    check(counts["als_pitch_command"] >= sum(a["commands"] for a in flown),
           "every command the sim received is recorded")
     csvs = export(rig, out)
     meta = ours["metadata"]["als_recording"]
@@ -373,7 +379,7 @@ def case_rotate(rig):
         for k, f in enumerate(files):
             info, _ = rig.info(f)
             check(info["complete"] and info["metadata"]["als_recording"]["file_index"] == str(k)
-                  and len(info["channels"]) == 6, f"{os.path.basename(f)}: whole, file {k}, every channel, "
+                  and len(info["channels"]) == 7, f"{os.path.basename(f)}: whole, file {k}, every channel, "
                                                   f"{os.path.getsize(f) / 1e3:.1f} kB")
             radar += next(c["messages"] for c in info["channels"] if c["topic"] == "als_radar_sample")
         check(radar == sent, f"{name}: together they hold every radar sample ({radar} of {sent})")

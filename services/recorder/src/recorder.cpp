@@ -184,6 +184,7 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
   open_stream<als_wire_ApproachPlan>(participant, streams[2], dds::plan_qos(), dds::plan_qos().keep_last(16));
   open_stream<als_wire_TrackerStatus>(participant, streams[3], dds::status_qos(), dds::status_qos().keep_last(16));
   open_stream<als_wire_AircraftTruth>(participant, streams[4], dds::truth_qos(), dds::truth_qos().keep_last(1024));
+  open_stream<als_wire_AircraftReport>(participant, streams[5], dds::report_qos(), dds::report_qos().keep_last(1024));
 
   dds::WaitSet ws(participant);
   for (std::size_t k = 0; k < streams.size(); ++k) ws.attach(streams[k].ready, static_cast<dds_attach_t>(k + 1));
@@ -248,10 +249,11 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
       if (now - last_progress >= to_ns(1.0)) {
         std::uint64_t total = 0;
         for (const auto& s : streams) total += s.received;
-        spdlog::info("t = {:.0f} s, {:.0f} messages/s, radar {}, commands {}, plans {}, status {}, truth {}, file {:.1f} MB",
+        spdlog::info("t = {:.0f} s, {:.0f} messages/s, radar {}, commands {}, plans {}, status {}, truth {}, reports {}, "
+                     "file {:.1f} MB",
                      to_s(now - start), static_cast<double>(total - last_total) / to_s(now - last_progress),
                      streams[0].received, streams[1].received, streams[2].received, streams[3].received,
-                     streams[4].received, static_cast<double>(files.current().size_bytes()) / 1e6);
+                     streams[4].received, streams[5].received, static_cast<double>(files.current().size_bytes()) / 1e6);
         last_total = total;
         last_progress = now;
       }
@@ -362,15 +364,18 @@ int run_export(const std::string& path, const std::string& dir) {
   auto radar = open("radar.csv", "log_time_ns,publish_time_ns,sequence,aircraft_id,seq,measured_at_ns,altitude_m,range_m");
   auto cmd = open("commands.csv",
                   "log_time_ns,publish_time_ns,sequence,aircraft_id,seq,answers_seq,answers_measured_at_ns,pitch_cmd_rad,state,"
-                  "reference_m,position_m,error_m,ze_m,error_rate_m_s,error_acc_m_s2");
+                  "reference_m,position_m,error_m,ze_m,error_rate_m_s,error_acc_m_s2,approach_phase,waveoff_reason,time_to_go_s");
   auto plan = open("plans.csv",
                    "log_time_ns,publish_time_ns,sequence,aircraft_id,revision,epoch_seq,kind,start_m,start_time_s,step_height_m,"
-                   "sine_amplitude_m,sine_frequency_rad_s,ramp_rate_m_s,ramp_clamped,ramp_end_m,lockstep");
+                   "sine_amplitude_m,sine_frequency_rad_s,ramp_rate_m_s,ramp_clamped,ramp_end_m,lockstep,deck_phase_rad");
   auto truth = open("truth.csv",
                     "log_time_ns,publish_time_ns,sequence,aircraft_id,seq,time_s,altitude_m,range_m,pitch_cmd_rad,round_trip_ns");
   auto status = open("status.csv",
                      "log_time_ns,publish_time_ns,sequence,tracker_id,stamp_ns,ticks,overruns,deadline_misses,samples_received,"
                      "samples_used,samples_superseded,samples_rejected,aircraft_dropped,aircraft");
+  auto reports = open("reports.csv",
+                      "log_time_ns,publish_time_ns,sequence,aircraft_id,seq,coupled,flying_commands,uncouple_reason,on_ground,"
+                      "commands_received,commands_flown,tilts,touchdown_point_m,touchdown_sink_rate_m_s");
   auto disposes = open("disposes.csv", "log_time_ns,publish_time_ns,sequence,topic,key,data_sequence");
   std::map<std::uint16_t, std::string> topic_of;
   for (const auto& [id, ch] : o.contents.channels) topic_of[id] = ch.topic;
@@ -387,18 +392,25 @@ int run_export(const std::string& path, const std::string& dir) {
         record::decode(m.data, c);
         row(*cmd, m.log_time_ns, m.publish_time_ns, m.sequence, c.aircraft_id, c.seq, c.answers_seq, c.answers_measured_at_ns,
             c.pitch_cmd_rad, runtime::state_name(c.state), c.reference_m, c.position_m, c.error_m, c.ze_m,
-            c.error_rate_m_s, c.error_acc_m_s2);
+            c.error_rate_m_s, c.error_acc_m_s2, static_cast<int>(c.approach_phase), static_cast<int>(c.waveoff_reason),
+            c.time_to_go_s);
       } else if (t == dds::kPlanTopic) {
         als_wire_ApproachPlan p{};
         record::decode(m.data, p);
         row(*plan, m.log_time_ns, m.publish_time_ns, m.sequence, p.aircraft_id, p.revision, p.epoch_seq, static_cast<int>(p.kind),
             p.start_m, p.start_time_s, p.step_height_m, p.sine_amplitude_m, p.sine_frequency_rad_s, p.ramp_rate_m_s,
-            p.ramp_clamped ? 1 : 0, p.ramp_end_m, p.lockstep ? 1 : 0);
+            p.ramp_clamped ? 1 : 0, p.ramp_end_m, p.lockstep ? 1 : 0, p.deck_phase_rad);
       } else if (t == dds::kTruthTopic) {
         als_wire_AircraftTruth a{};
         record::decode(m.data, a);
         row(*truth, m.log_time_ns, m.publish_time_ns, m.sequence, a.aircraft_id, a.seq, a.time_s, a.altitude_m, a.range_m,
             a.pitch_cmd_rad, a.round_trip_ns);
+      } else if (t == dds::kReportTopic) {
+        als_wire_AircraftReport r{};
+        record::decode(m.data, r);
+        row(*reports, m.log_time_ns, m.publish_time_ns, m.sequence, r.aircraft_id, r.seq, r.coupled ? 1 : 0,
+            r.flying_commands ? 1 : 0, static_cast<int>(r.uncouple_reason), r.on_ground ? 1 : 0, r.commands_received,
+            r.commands_flown, r.tilts, r.touchdown_point_m, r.touchdown_sink_rate_m_s);
       } else if (t == record::kDisposeTopic) {
         const record::Dispose d = record::parse_dispose(m.data);
         if (d.sequence) row(*disposes, m.log_time_ns, m.publish_time_ns, m.sequence, d.topic, d.key, *d.sequence);
@@ -419,7 +431,7 @@ int run_export(const std::string& path, const std::string& dir) {
                                ") does not decode: " + e.what());
     }
   }
-  spdlog::info("{}: {} rows into {} (radar, commands, plans, truth, status, disposes .csv)", path, rows, dir);
+  spdlog::info("{}: {} rows into {} (radar, commands, plans, truth, reports, status, disposes .csv)", path, rows, dir);
   return 0;
 }
 
