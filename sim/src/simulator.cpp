@@ -307,7 +307,9 @@ void Simulator::finish_samples() {
 }
 
 void Simulator::progress(std::uint64_t n) const {
-  const auto& a = aircraft_.front();
+  // The first aircraft still flying (an approach that ended no longer counts).
+  const auto flying = std::find_if(aircraft_.begin(), aircraft_.end(), [](const Aircraft& x) { return !x.finished; });
+  const auto& a = flying != aircraft_.end() ? *flying : aircraft_.front();
   spdlog::info("t = {:.1f} / {:.1f} s, {} aircraft, late {}, round trip {}", static_cast<double>(n) * dt_s_,
                static_cast<double>(samples_planned_ - 1) * dt_s_, aircraft_.size(), a.commands.late,
                runtime::percentiles(a.commands.rtt_ns).to_string());
