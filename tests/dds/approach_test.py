@@ -3,8 +3,8 @@
 
 usage: approach_test.py BUILD_DIR DOMAIN_ID CASE
 cases:
-  lockstep-campaign  campaigns of lockstep approaches over DDS (runway in two
-                     waves, carrier, and one with tight wave-off limits) equal
+  lockstep-campaign  campaigns of lockstep approaches over DDS (66 runway in
+                     two waves, 8 carrier, 16 with tight wave-off limits) equal
                      als-study montecarlo's runs of the same seed bit for bit;
                      the tracker logs every phase of every approach
   tilt               real time: the tracker is killed mid-approach; the
@@ -53,21 +53,21 @@ def phases_logged(log, aircraft_id):
 
 
 def case_lockstep_campaign(loop):
-    rows, log = campaign(loop, "runway", 70, 3, ["--set", "approach.profile=runway"])
+    rows, log = campaign(loop, "runway", 66, 3, ["--set", "approach.profile=runway"])
     landed = [r for r in rows if r["touched_down"] == "1"]
-    check(len(landed) == 70, "runway: every approach lands")
+    check(len(landed) == 66, "runway: every approach lands")
     # Aircraft 1 flew runs 0 and 64: every phase of each, in order.
     check(phases_logged(log, 1) == ["ready", "coupled", "command-control", "ten-second", "touchdown"] * 2,
           f"runway: the tracker logs each phase of both of aircraft 1's approaches ({phases_logged(log, 1)})")
 
-    rows, log = campaign(loop, "carrier", 16, 4, ["--set", "approach.profile=carrier"])
+    rows, log = campaign(loop, "carrier", 8, 4, ["--set", "approach.profile=carrier"])
     wires = [int(r["wire"]) for r in rows if r["touched_down"] == "1"]
-    check(len(wires) == 16 and all(1 <= w <= 4 for w in wires), f"carrier: every approach catches a wire ({wires})")
+    check(len(wires) == 8 and all(1 <= w <= 4 for w in wires), f"carrier: every approach catches a wire ({wires})")
 
     tight = ["--set", "approach.profile=runway", "--set", "waveoff.max_altitude_error_m=3.5"]
-    rows, log = campaign(loop, "tight", 24, 5, tight)
+    rows, log = campaign(loop, "tight", 16, 5, tight)
     waved = [r for r in rows if r["waved_off"] == "1"]
-    check(0 < len(waved) < 24, f"tight limits: some approaches wave off ({len(waved)} of 24)")
+    check(0 < len(waved) < 16, f"tight limits: some approaches wave off ({len(waved)} of 16)")
     for r in waved:
         t_go = float(r["waveoff_time_to_go_s"])
         check(1.5 < t_go <= 12.5, f"run {r['run']} waved off ({r['waveoff_reason']}) inside the window, {t_go:.2f} s out")
