@@ -94,7 +94,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         in.seq = s;
         in.measured_at_ns = clock.now;
         in.altitude_m = altitude;
-        in.range_m = 1000.0;
+        in.range_m = (flags & 0x40) != 0 ? std::fmod(std::fabs(value), 5000.0) : 1000.0;  // an approach's range
         in.age_ns = std::isfinite(value) ? static_cast<std::int64_t>(std::fmod(value, 10.0) * 1e9) : 0;
         in.writer = writer;
         sink.fed.insert(id);
@@ -119,13 +119,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         plan.reference.start_m = altitude;
         plan.reference.step_height_m = value;
         plan.reference.ramp_rate_m_s = -1.0;
+        plan.approach = (flags & 0x40) != 0;
+        plan.deck_phase_rad = value;
         sink.fed.insert(id);
         core.on_plan(plan);
         break;
       }
-      case 3:  // a dispose, or time passing
+      case 3:  // a dispose, the aircraft's report, or time passing
         if (flags & 0x20) {
           core.on_retire(id, writer, clock.now);
+        } else if (flags & 0x40) {
+          core.on_report({id, static_cast<std::uint64_t>(delta), (flags & 0x01) != 0, (flags & 0x02) != 0,
+                          (flags & 0x04) != 0});
         } else {
           core.coast_due(clock.now);
         }

@@ -181,6 +181,50 @@ TEST(TrackerCore, InvalidPlanIsCountedAndLoggedWithItsReason) {
   EXPECT_NE(std::string(ev[0].text.data()).find("sine"), std::string::npos) << ev[0].text.data();
 }
 
+TEST(TrackerCore, AnApproachPlanRunsThePhasesOnTheAircraftsReports) {
+  Fixture f;
+  auto bad = hold_plan(6);
+  bad.approach = true;
+  bad.deck_phase_rad = std::nan("");
+  f.core.on_plan(bad);
+  EXPECT_EQ(f.core.totals().plans_rejected, 1U) << "a NaN deck phase is refused";
+  auto ev = f.events();
+  ASSERT_EQ(ev.size(), 1U);
+  EXPECT_NE(std::string(ev[0].text.data()).find("deck_phase_rad"), std::string::npos) << ev[0].text.data();
+
+  auto plan = hold_plan(6);
+  plan.approach = true;
+  plan.lockstep = true;
+  f.core.on_plan(plan);
+  ReportInput report{6, 0, false, false, false};
+  for (std::uint64_t n = 0; n < 10; ++n) {
+    f.core.on_report(report);
+    f.sample(6, n, 100.0 + 0.001 * static_cast<double>(n));
+    ASSERT_FALSE(f.sink.sent.empty());
+    const auto& c = f.sink.sent.back();
+    EXPECT_TRUE(c.approach);
+    // The aircraft couples once the ground is ready, and flies from the next command on.
+    if (c.phase != ApproachPhase::kAcquired) report.flying_commands = report.coupled, report.coupled = true;
+    f.advance(kPeriodNs);
+  }
+  // The fixture's range (1000 m) is past the runway's aim point: t_go < 0, so
+  // the 10-second phase follows at once, and the window (12.5 s .. 1.5 s) is closed.
+  EXPECT_EQ(f.sink.sent.back().phase, ApproachPhase::kTenSecond);
+  EXPECT_EQ(f.sink.sent[0].phase, ApproachPhase::kAcquired);
+  report.on_ground = true;
+  f.core.on_report(report);
+  const AircraftLedger* l = f.ledger(6);
+  ASSERT_NE(l, nullptr);
+  EXPECT_EQ(l->approach_phase.load(), static_cast<int>(ApproachPhase::kTouchdown)) << "a touchdown is taken at once";
+  EXPECT_EQ(l->approach_transitions.load(), 5U) << "ready, coupled, command control, 10-second, touchdown";
+  std::vector<ApproachPhase> logged;
+  for (const auto& e : f.events())
+    if (e.kind == Event::Kind::kApproachPhase) logged.push_back(static_cast<ApproachPhase>(e.detail));
+  EXPECT_EQ(logged, (std::vector<ApproachPhase>{ApproachPhase::kReady, ApproachPhase::kCoupled,
+                                                ApproachPhase::kCommandControl, ApproachPhase::kTenSecond,
+                                                ApproachPhase::kTouchdown}));
+}
+
 TEST(TrackerCore, DeadlineReleasesACoastingTick) {
   Fixture f;
   for (std::uint64_t n = 0; n < 10; ++n) {

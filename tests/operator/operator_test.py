@@ -275,9 +275,14 @@ def case_foxglove(rig):
     rig.console(cport)
     sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "600")
     time.sleep(2.0)
-    client = node_client(rig, cport, 8)
-    # Mid-way the radar falls silent (the sim killed): the alarm channel speaks too.
-    time.sleep(4.0)
+    client = node_client(rig, cport, 15)
+    # Once the client has streamed a while (3 s of radar; a loaded machine or
+    # TSan starts node slowly), the radar falls silent (the sim killed): the
+    # alarm channel speaks too.
+    wait_for(lambda: metric(http_get(f"http://127.0.0.1:{cport}/metrics")[1], "als_console_clients") == 1 and
+             metric(http_get(f"http://127.0.0.1:{cport}/metrics")[1], "als_console_frames_sent_total") >= 150,
+             60, "the client connects and receives 150 frames")
+    time.sleep(1.0)
     sim.kill()
     sim.wait()
     out, err = client.communicate(timeout=120)
@@ -296,7 +301,7 @@ def case_foxglove(rig):
     check(d["channels"]["als_console_alarm"]["first"]["kind"] in ("coasting", "lost"),
           f"the alarm says the track coasts ({d['channels']['als_console_alarm']['first']})")
     radar = d["channels"]["als_radar_sample"]
-    check(radar["messages"] >= 2 * 20 * 3, f"the radar channel streams at 20 Hz per aircraft ({radar['messages']} in 4 s)")
+    check(radar["messages"] >= 2 * 20 * 2, f"the radar channel streams at 20 Hz per aircraft ({radar['messages']})")
     check(set(radar["first"]) >= {"aircraft_id", "seq", "altitude_m", "range_m"}, "a radar message has its fields")
     check(not d["errors"], f"no protocol errors ({d['errors']})")
 

@@ -79,6 +79,10 @@ void TrackerCore::on_plan(const PlanInput& w) noexcept {
     reject_plan(w, ex.what());
     return;
   }
+  if (w.approach && !(std::abs(w.deck_phase_rad) <= 1e3)) {
+    reject_plan(w, "deck_phase_rad is not a finite phase within ±1000 rad");
+    return;
+  }
   const std::int64_t now = clock_.now_ns();
   if (const Plan* stored = plan_of(w.aircraft_id); stored != nullptr && w.revision < stored->input.revision) {
     char why[96];

@@ -98,6 +98,7 @@ struct GuidanceReference {
   double ground_speed_m_s{0.0};    //!< V̂ [m/s]
   double time_to_go_s{0.0};        //!< t_go [s]
   double deck_compensation_m{0.0}; //!< w z_deck [m]
+  bool operator==(const GuidanceReference&) const = default;
 };
 
 //! What monitor() is told after the sample's command.
