@@ -3,6 +3,7 @@
 #include <string>
 
 #include "als/approach/approach_guidance.hpp"
+#include "als/runtime/wire_plan.hpp"
 #include "als/loop/aircraft_track.hpp"
 
 namespace als::runtime {
@@ -31,8 +32,8 @@ const char* plan_kind_name(als_wire_PlanKind k) noexcept {
 }
 
 std::string phase_name(als_wire_ApproachPhase p) {
-  if (p == als_wire_PHASE_NONE || p > als_wire_PHASE_TOUCHDOWN) return "none";
-  return std::string(to_string(static_cast<ApproachPhase>(static_cast<int>(p) - 1)));
+  const auto phase = phase_from_wire(p);
+  return phase ? std::string(to_string(*phase)) : std::string("none");
 }
 
 std::string waveoff_name(als_wire_WaveOffReason r) {

@@ -131,10 +131,7 @@ void Simulator::report(const Aircraft& a, std::uint64_t n) {
 
 double Simulator::fly_command(Aircraft& a, const als_wire_PitchCommand& c, std::uint64_t n) {
   if (!a.approach) return c.pitch_cmd_rad;
-  // The wire's phases start with PHASE_NONE; libals' with kAcquired.
-  const auto phase = c.approach_phase == als_wire_PHASE_NONE
-                         ? ApproachPhase::kAcquired
-                         : static_cast<ApproachPhase>(static_cast<int>(c.approach_phase) - 1);
+  const auto phase = runtime::phase_from_wire(c.approach_phase).value_or(ApproachPhase::kAcquired);
   a.approach->observe(guidance_, phase, static_cast<WaveOffReason>(c.waveoff_reason), c.time_to_go_s, c.error_m, n);
   return a.approach->command(static_cast<double>(n) * dt_s_, c.pitch_cmd_rad, phase);
 }

@@ -43,8 +43,7 @@ als_wire_PitchCommand to_wire(const Command& c) noexcept {
   w.error_rate_m_s = c.error_rate_m_s;
   w.error_acc_m_s2 = c.error_acc_m_s2;
   if (c.approach) {
-    // The wire's phases start with PHASE_NONE; libals' with kAcquired.
-    w.approach_phase = static_cast<als_wire_ApproachPhase>(static_cast<int>(c.phase) + 1);
+    w.approach_phase = runtime::to_wire(c.phase);
     w.waveoff_reason = static_cast<als_wire_WaveOffReason>(c.waveoff_reason);
     w.time_to_go_s = c.time_to_go_s;
   }
@@ -196,7 +195,7 @@ als_wire_TrackerStatus Tracker::publish_status() {
       a.last_pitch_cmd_rad = l.last_cmd_rad.load(std::memory_order_relaxed);
       a.plan_revision = l.plan_revision.load(std::memory_order_relaxed);
       const int phase = l.approach_phase.load(std::memory_order_relaxed);
-      a.approach_phase = static_cast<als_wire_ApproachPhase>(phase + 1);
+      a.approach_phase = phase >= 0 ? runtime::to_wire(static_cast<ApproachPhase>(phase)) : als_wire_PHASE_NONE;
       a.waveoff_reason = static_cast<als_wire_WaveOffReason>(l.waveoff_reason.load(std::memory_order_relaxed));
       a.time_to_go_s = phase >= 0 ? l.time_to_go_s.load(std::memory_order_relaxed) : 0.0;
       a.approach_transitions = l.approach_transitions.load(std::memory_order_relaxed);

@@ -3,8 +3,10 @@
 // tracker, the simulator and the tools.
 
 #include <cstdint>
+#include <optional>
 
 #include "als.h"
+#include "als/approach/approach_guidance.hpp"
 #include "als/loop/reference.hpp"
 
 namespace als::runtime {
@@ -13,5 +15,15 @@ namespace als::runtime {
 als_wire_ApproachPlan to_wire(const Reference& r, std::uint32_t aircraft_id, std::uint64_t revision,
                               std::int64_t epoch_seq);
 Reference from_wire(const als_wire_ApproachPlan& plan);
+
+//! An approach's phase on the wire: PHASE_NONE first, then libals' order.
+inline als_wire_ApproachPhase to_wire(ApproachPhase p) noexcept {
+  return static_cast<als_wire_ApproachPhase>(static_cast<int>(p) + 1);
+}
+//! PHASE_NONE (or no enumerator): nullopt.
+inline std::optional<ApproachPhase> phase_from_wire(als_wire_ApproachPhase p) noexcept {
+  if (p == als_wire_PHASE_NONE || p > als_wire_PHASE_TOUCHDOWN) return std::nullopt;
+  return static_cast<ApproachPhase>(static_cast<int>(p) - 1);
+}
 
 }  // namespace als::runtime
