@@ -10,7 +10,7 @@
 //   - every command is finite and names an aircraft that was fed;
 //   - a command that answers a sample answers the owner's: a foreign
 //     writer's sample is never used;
-//   - the tables stay bounded (live tracks ≤ kMaxAircraft).
+//   - the tables stay bounded (live tracks ≤ tables.max_aircraft).
 
 #include <cmath>
 #include <cstdint>
@@ -55,6 +55,9 @@ const als::tracker::TrackerConfig& config() {
     als::tracker::TrackerConfig t;
     t.track.lost_after_s = 0.25;
     t.track.expire_after_s = 1.0;
+    // Small tables, so that inputs fill them (and reclaim and replace).
+    t.tables.max_aircraft = 16;
+    t.tables.max_ledgers = 48;
     t.finalize();
     return t;
   }();
@@ -139,9 +142,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto t = core.totals();
     require(t.samples.received == fed);
     require(t.samples.balanced());
-    require(core.active_tracks() <= kMaxAircraft);
-    for (const auto& l : core.ledgers())
+    require(core.active_tracks() <= core.max_aircraft());
+    std::size_t active = 0;
+    for (const auto& l : core.ledgers()) {
       if (l.in_use.load()) require(l.snapshot().balanced());
+      active += l.active.load() ? 1U : 0U;
+    }
+    require(active == core.active_tracks());  // the slot bookkeeping agrees with the ledgers
     core.drain_events([](const Event&) {});
     core.drain_timing();
   }

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <random>
 #include <optional>
 #include <vector>
 
@@ -34,9 +36,19 @@ class RecordingSink final : public CommandSink {
 };
 
 constexpr std::int64_t kPeriodNs = 50'000'000;  // model.md's Δt = 0.05 s
+// The fixture's tables: small, so the tests fill them.
+constexpr std::size_t kMaxAircraft = 64;
+constexpr std::size_t kMaxLedgers = 256;
+
+TrackerConfig small_tables() {
+  TrackerConfig c;
+  c.tables.max_aircraft = kMaxAircraft;
+  c.tables.max_ledgers = kMaxLedgers;
+  return c;
+}
 
 struct Fixture {
-  explicit Fixture(TrackerConfig c = {}) : config(finalized(c)), core(config, sink, clock) {}
+  explicit Fixture(TrackerConfig c = small_tables()) : config(finalized(c)), core(config, sink, clock) {}
   static TrackerConfig finalized(TrackerConfig c) {
     c.finalize();
     return c;
@@ -476,6 +488,100 @@ TEST(TrackerCoreFeed, ARetirementLapsesAfterSilence) {
   f.sample(3, 500);  // a new approach of the same aircraft
   EXPECT_EQ(f.core.active_tracks(), 1U);
   EXPECT_EQ(f.core.totals().samples.of(SampleFate::kUsed), 2U);
+}
+
+
+TEST(IdIndex, AgreesWithAMapUnderRandomInsertsAndErases) {
+  IdIndex index(500, 12345);
+  std::map<std::uint32_t, std::uint32_t> reference;
+  std::mt19937 rng(7);  // 32-bit draws
+  // Ids from a small range (many collisions and runs) and from anywhere.
+  for (int op = 0; op < 200000; ++op) {
+    const auto id = static_cast<std::uint32_t>(op % 3 == 0 ? rng() : rng() % 2000);
+    if (rng() % 3 == 0) {
+      index.erase(id);
+      reference.erase(id);
+    } else if (reference.size() < 500 || reference.count(id) != 0) {
+      const auto v = static_cast<std::uint32_t>(rng() % 100000);
+      ASSERT_TRUE(index.insert(id, v));
+      reference[id] = v;
+    } else {
+      ASSERT_FALSE(index.insert(id, 1)) << "full at its capacity";
+    }
+    ASSERT_EQ(index.size(), reference.size());
+    if (op % 1000 == 0)
+      for (std::uint32_t k = 0; k < 2000; ++k) {
+        const auto it = reference.find(k);
+        ASSERT_EQ(index.find(k), it == reference.end() ? IdIndex::kNone : it->second) << "id " << k;
+      }
+  }
+}
+
+TEST(DeadlineHeap, GivesTheEarliestUnderRandomUpdatesAndRemovals) {
+  DeadlineHeap heap(300);
+  std::map<std::uint32_t, std::int64_t> reference;
+  std::mt19937 rng(11);
+  for (int op = 0; op < 100000; ++op) {
+    const auto slot = static_cast<std::uint32_t>(rng() % 300);
+    if (rng() % 4 == 0) {
+      heap.remove(slot);
+      reference.erase(slot);
+    } else {
+      const std::int64_t t = static_cast<std::int64_t>(rng() % 1000);  // many ties
+      heap.set(slot, t);
+      reference[slot] = t;
+    }
+    ASSERT_EQ(heap.size(), reference.size());
+    if (reference.empty()) continue;
+    // The earliest, ties to the lower slot.
+    auto best = reference.begin();
+    for (auto it = reference.begin(); it != reference.end(); ++it)
+      if (it->second < best->second) best = it;
+    ASSERT_EQ(heap.top(), best->first);
+    ASSERT_EQ(heap.top_ns(), best->second);
+  }
+}
+
+TEST(TrackerCore, AThousandAircraftAreEachAnsweredAndCoastedOnTheirOwnDeadlines) {
+  Fixture f(TrackerConfig{});  // the default tables
+  ASSERT_GE(f.core.max_aircraft(), 1000U);
+  constexpr std::uint32_t kN = 1000;
+  // Aircraft k's samples arrive k·50 µs into each period, as a scanning radar's.
+  const std::int64_t spacing = kPeriodNs / kN;
+  const std::int64_t t0 = f.clock.now;
+  for (std::uint64_t n = 0; n < 3; ++n)
+    for (std::uint32_t k = 0; k < kN; ++k) {
+      f.clock.now = t0 + static_cast<std::int64_t>(n) * kPeriodNs + k * spacing;
+      f.core.coast_due(f.clock.now);
+      f.sample(100 + k, n);
+    }
+  EXPECT_EQ(f.core.active_tracks(), kN);
+  EXPECT_EQ(f.sink.sent.size(), 3U * kN) << "every sample answered";
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kUsed), 3U * kN);
+  EXPECT_EQ(f.core.totals().deadline_misses, 0U);
+  // The radar stops: the next wake-up is the first aircraft's deadline, and
+  // the tracks coast in the order their samples came.
+  const std::int64_t first_deadline =
+      t0 + 2 * kPeriodNs + to_ns(f.config.loop.loop.ground.dt_s + f.config.timing.coast_margin_s);
+  EXPECT_EQ(f.core.next_wake_ns(f.clock.now, to_ns(1.0)), first_deadline);
+  f.sink.sent.clear();
+  f.clock.now = first_deadline + 499 * spacing;
+  f.core.coast_due(f.clock.now);
+  ASSERT_EQ(f.sink.sent.size(), 500U) << "the first 500 deadlines have passed, not the rest";
+  for (std::uint32_t k = 0; k < 500; ++k) {
+    EXPECT_EQ(f.sink.sent[k].aircraft_id, 100 + k);
+    EXPECT_EQ(f.sink.sent[k].state, TrackState::kCoasting);
+  }
+  EXPECT_EQ(f.core.next_wake_ns(f.clock.now, to_ns(1.0)), first_deadline + 500 * spacing);
+  // Silence past expiry drops every track, and the tables are free again.
+  f.clock.now += to_ns(f.config.track.expire_after_s) + kPeriodNs;
+  f.core.coast_due(f.clock.now);
+  EXPECT_EQ(f.core.active_tracks(), 0U);
+  EXPECT_EQ(f.core.totals().dropped, kN);
+  for (std::uint32_t k = 0; k < kN; ++k) f.sample(5000 + k, 0);
+  EXPECT_EQ(f.core.active_tracks(), kN);
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kTableFull), 0U);
+  EXPECT_TRUE(f.core.totals().samples.balanced());
 }
 
 }  // namespace

@@ -18,6 +18,10 @@ ParameterTable<TrackerConfig> make_table() {
         [](C& c) { return &c.daemon.status_period_s; });
   t.add("daemon", "timing_json", "-", "at exit, write tick compute and sample age percentiles here",
         [](C& c) { return &c.daemon.timing_json; });
+  t.add("tables", "max_aircraft", "-", "live tracks and approach plans at once (the tables are allocated at start)",
+        [](C& c) { return &c.tables.max_aircraft; });
+  t.add("tables", "max_ledgers", "-", "aircraft ids accounted for separately, at least max_aircraft",
+        [](C& c) { return &c.tables.max_ledgers; });
   t.add("timing", "coast_enabled", "-", "a sample later than its deadline releases a coasting tick",
         [](C& c) { return &c.timing.coast_enabled; });
   t.add("timing", "coast_margin_s", "s", "deadline = previous tick + Δt + this margin",
@@ -44,6 +48,11 @@ void TrackerConfig::finalize() {
     require_one_of("daemon.log_level", daemon.log_level, {"trace", "debug", "info", "warn", "error"});
     require_closed("status_period_s", daemon.status_period_s, 0.01, 3600.0);
     require_closed("id", static_cast<double>(daemon.id), 0.0, 4294967295.0);
+  });
+  validate_section("tables", [&] {
+    require_closed("max_aircraft", static_cast<double>(tables.max_aircraft), 1.0, 65536.0);
+    require_closed("max_ledgers", static_cast<double>(tables.max_ledgers), static_cast<double>(tables.max_aircraft),
+                   1048576.0);
   });
   validate_section("timing", [&] { require_closed("coast_margin_s", timing.coast_margin_s, 0.0, 10.0); });
   TrackConfig::finalize(loop.loop.ground);

@@ -27,8 +27,26 @@ TrackerCore::TrackerCore(const TrackerConfig& config, CommandSink& sink, const C
       expire_ns_(to_ns(config.track.expire_after_s)),
       late_slots_(static_cast<std::uint64_t>(std::ceil(config.track.validation.max_age_s / config.loop.loop.ground.dt_s))),
       lost_slots_(static_cast<std::uint64_t>(std::ceil(config.track.lost_after_s / config.loop.loop.ground.dt_s))),
+      tracks_(config.tables.max_aircraft),
+      plans_(config.tables.max_aircraft),
+      max_ledgers_(config.tables.max_ledgers),
+      ledgers_(std::make_unique<AircraftLedger[]>(config.tables.max_ledgers)),
+      ledger_index_(config.tables.max_ledgers),
+      deadlines_(config.tables.max_aircraft),
       params_(config.track_params()),
-      approach_prototype_(config.approach.guidance) {}
+      approach_prototype_(config.approach.guidance),
+      events_(std::max<std::size_t>(4096, 8 * config.tables.max_aircraft)),
+      compute_ns_(std::max<std::size_t>(65536, 64 * config.tables.max_aircraft)),
+      age_ns_(std::max<std::size_t>(65536, 64 * config.tables.max_aircraft)) {
+  // Free stacks popped from the back: the lowest slot first.
+  const auto fill = [](std::vector<std::uint32_t>& v, std::size_t n) {
+    v.reserve(n);
+    for (std::size_t i = n; i-- > 0;) v.push_back(static_cast<std::uint32_t>(i));
+  };
+  fill(free_tracks_, tracks_.size());
+  fill(free_plans_, plans_.size());
+  fill(free_ledgers_, max_ledgers_);
+}
 
 void TrackerCore::set_pending_params(const AircraftTrack::Params& params) {
   while (pending_busy_.test_and_set(std::memory_order_acquire)) {
@@ -48,19 +66,27 @@ void TrackerCore::adopt_pending_params() noexcept {
 }
 
 std::int64_t TrackerCore::next_wake_ns(std::int64_t now_ns, std::int64_t idle_ns) const noexcept {
-  std::int64_t wake = now_ns + idle_ns;
-  for (const auto& t : tracks_) {
-    if (!t.active || t.lockstep) continue;
-    if (config_.timing.coast_enabled) wake = std::min(wake, t.next_deadline_ns);
-    wake = std::min(wake, t.last_sample_ns + expire_ns_);
-  }
-  return wake;
+  const std::int64_t idle = now_ns + idle_ns;
+  return deadlines_.empty() ? idle : std::min(idle, deadlines_.top_ns());
 }
 
-const TrackerCore::Plan* TrackerCore::plan_of(std::uint32_t id) const noexcept {
-  for (const auto& p : plans_)
-    if (p.valid && p.input.aircraft_id == id) return &p;
-  return nullptr;
+void TrackerCore::schedule(Track& t) noexcept {
+  const auto slot = static_cast<std::uint32_t>(&t - tracks_.data());
+  if (!t.active || t.lockstep) {
+    deadlines_.remove(slot);
+    return;
+  }
+  const std::int64_t expiry = t.last_sample_ns + expire_ns_;
+  deadlines_.set(slot, config_.timing.coast_enabled ? std::min(t.next_deadline_ns, expiry) : expiry);
+}
+
+void TrackerCore::release_plan(AircraftLedger& l) noexcept {
+  if (l.plan_slot == kNoSlot) return;
+  plans_[l.plan_slot].valid = false;
+  plans_[l.plan_slot].ledger = nullptr;
+  free_plans_.push_back(l.plan_slot);
+  l.plan_slot = kNoSlot;
+  l.plan_revision.store(0, std::memory_order_relaxed);
 }
 
 void TrackerCore::reject_plan(const PlanInput& p, const char* why) noexcept {
@@ -84,28 +110,36 @@ void TrackerCore::on_plan(const PlanInput& w) noexcept {
     return;
   }
   const std::int64_t now = clock_.now_ns();
-  if (const Plan* stored = plan_of(w.aircraft_id); stored != nullptr && w.revision < stored->input.revision) {
+  const AircraftLedger* known = find_ledger(w.aircraft_id);
+  if (const Plan* stored = known != nullptr ? plan_of(*known) : nullptr;
+      stored != nullptr && w.revision < stored->input.revision) {
     char why[96];
     std::snprintf(why, sizeof why, "its revision is below the stored revision %llu",
                   static_cast<unsigned long long>(stored->input.revision));
     reject_plan(w, why);
     return;
   }
-  Plan* slot = plan_slot_for(w.aircraft_id, now);
-  if (slot == nullptr) {
-    reject_plan(w, "the plan table is full, every plan of a tracked aircraft");
+  AircraftLedger* l = ledger_for(w.aircraft_id, now);
+  if (l == nullptr) {
+    reject_plan(w, "the aircraft table (tables.max_ledgers) is full, no entry silent long enough to reclaim");
     return;
   }
-  *slot = Plan{true, w, now};
+  Plan* slot = plan_slot_for(*l, now);
+  if (slot == nullptr) {
+    reject_plan(w, "the plan table (tables.max_aircraft) is full, every plan of a tracked aircraft");
+    return;
+  }
+  *slot = Plan{true, w, now, l};
+  l->plan_slot = static_cast<std::uint32_t>(slot - plans_.data());
   plans_accepted_.fetch_add(1, std::memory_order_relaxed);
   emit({Event::Kind::kPlan, 0, w.aircraft_id, w.revision, w.reference.start_m, {}});
-  if (AircraftLedger* l = ledger_for(w.aircraft_id, now)) {
-    l->has_plan = true;
-    l->plan_revision.store(w.revision, std::memory_order_relaxed);
-    l->retired = false;  // a new plan after retirement: the aircraft is back in the approach
-    l->last_active_ns = now;
+  l->plan_revision.store(w.revision, std::memory_order_relaxed);
+  l->retired = false;  // a new plan after retirement: the aircraft is back in the approach
+  l->last_active_ns = now;
+  if (Track* t = track_of(*l)) {
+    apply_plan(*t, w);
+    schedule(*t);
   }
-  if (Track* t = find(w.aircraft_id)) apply_plan(*t, w);
 }
 
 void TrackerCore::apply_plan(Track& t, const PlanInput& p) noexcept {
@@ -176,58 +210,67 @@ void TrackerCore::monitor_approach(Track& t, const AircraftTrack::Output& o, Com
   cmd.time_to_go_s = g.state().last.time_to_go_s;
 }
 
-TrackerCore::Plan* TrackerCore::plan_slot_for(std::uint32_t id, std::int64_t now_ns) noexcept {
-  if (const Plan* own = plan_of(id)) return const_cast<Plan*>(own);
-  for (auto& p : plans_)
-    if (!p.valid) return &p;
+TrackerCore::Plan* TrackerCore::plan_slot_for(AircraftLedger& l, std::int64_t now_ns) noexcept {
+  if (l.plan_slot != kNoSlot) return &plans_[l.plan_slot];
+  if (!free_plans_.empty()) {
+    Plan* p = &plans_[free_plans_.back()];
+    free_plans_.pop_back();
+    return p;
+  }
+  // The table is full: the oldest plan of an aircraft without a live track.
   Plan* oldest = nullptr;
   for (auto& p : plans_)
-    if (find(p.input.aircraft_id) == nullptr && (oldest == nullptr || p.stored_ns < oldest->stored_ns)) oldest = &p;
+    if (p.valid && p.ledger->track_slot == kNoSlot && (oldest == nullptr || p.stored_ns < oldest->stored_ns))
+      oldest = &p;
   if (oldest == nullptr) return nullptr;
   plans_replaced_.fetch_add(1, std::memory_order_relaxed);
-  emit({Event::Kind::kPlanReplaced, 0, id, oldest->input.aircraft_id, to_s(now_ns - oldest->stored_ns), {}});
-  if (AircraftLedger* l = find_ledger(oldest->input.aircraft_id)) {
-    l->has_plan = false;
-    l->plan_revision.store(0, std::memory_order_relaxed);
-  }
-  return oldest;
+  emit({Event::Kind::kPlanReplaced, 0, l.aircraft_id.load(std::memory_order_relaxed), oldest->input.aircraft_id,
+        to_s(now_ns - oldest->stored_ns), {}});
+  AircraftLedger& replaced = *oldest->ledger;
+  release_plan(replaced);
+  Plan* p = &plans_[free_plans_.back()];
+  free_plans_.pop_back();
+  return p;
 }
 
 AircraftLedger* TrackerCore::find_ledger(std::uint32_t id) noexcept {
-  for (auto& l : ledgers_)
-    if (l.in_use.load(std::memory_order_relaxed) && l.aircraft_id.load(std::memory_order_relaxed) == id) return &l;
-  return nullptr;
+  const std::uint32_t at = ledger_index_.find(id);
+  return at == IdIndex::kNone ? nullptr : &ledgers_[at];
 }
 
 AircraftLedger* TrackerCore::ledger_for(std::uint32_t id, std::int64_t now_ns) noexcept {
   if (AircraftLedger* l = find_ledger(id)) return l;
   AircraftLedger* take = nullptr;
-  for (auto& l : ledgers_)
-    if (!l.in_use.load(std::memory_order_relaxed)) {
-      take = &l;
-      break;
-    }
-  if (take == nullptr) {
-    // Reclaim the longest-silent ledger of an aircraft with no track and no
-    // plan, silent for expire_after_s; its counts stay in reclaimed_.
-    for (auto& l : ledgers_)
-      if (!l.active.load(std::memory_order_relaxed) && !l.has_plan && now_ns - l.last_active_ns >= expire_ns_ &&
+  if (!free_ledgers_.empty()) {
+    take = &ledgers_[free_ledgers_.back()];
+    free_ledgers_.pop_back();
+  } else {
+    // The table is full: reclaim the longest-silent ledger of an aircraft
+    // with no track and no plan, silent for expire_after_s; its counts stay
+    // in reclaimed_.
+    for (std::size_t i = 0; i < max_ledgers_; ++i) {
+      AircraftLedger& l = ledgers_[i];
+      if (!l.active.load(std::memory_order_relaxed) && !l.has_plan() && now_ns - l.last_active_ns >= expire_ns_ &&
           (take == nullptr || l.last_active_ns < take->last_active_ns))
         take = &l;
+    }
     if (take == nullptr) return nullptr;
     reclaim(*take);
     ledgers_reclaimed_.fetch_add(1, std::memory_order_relaxed);
-    emit({Event::Kind::kLedgerReclaimed, 0, id, take->aircraft_id.load(std::memory_order_relaxed),
-          to_s(now_ns - take->last_active_ns), {}});
+    const std::uint32_t old_id = take->aircraft_id.load(std::memory_order_relaxed);
+    ledger_index_.erase(old_id);
+    emit({Event::Kind::kLedgerReclaimed, 0, id, old_id, to_s(now_ns - take->last_active_ns), {}});
   }
   take->in_use.store(false, std::memory_order_release);
   take->aircraft_id.store(id, std::memory_order_relaxed);
   take->retired = false;
-  take->has_plan = false;
+  take->track_slot = kNoSlot;
+  take->plan_slot = kNoSlot;
   take->plan_revision.store(0, std::memory_order_relaxed);
   take->owner = 0;
   take->last_active_ns = now_ns;
   take->in_use.store(true, std::memory_order_release);
+  ledger_index_.insert(id, static_cast<std::uint32_t>(take - ledgers_.get()));
   return take;
 }
 
@@ -252,8 +295,8 @@ SampleFate TrackerCore::admit(const RadarInput& s, const RadarMeasurement& m, st
   // A ledger is taken for an id only when its sample would start a track:
   // garbage under random ids cannot fill the table (it is counted as
   // unattributed).
-  *track = find(s.aircraft_id);
-  *ledger = *track != nullptr ? (*track)->ledger : find_ledger(s.aircraft_id);
+  *ledger = find_ledger(s.aircraft_id);
+  *track = *ledger != nullptr ? track_of(**ledger) : nullptr;
   // Checks in order (aircraft_track.hpp); nothing reaches a filter before
   // every one has passed.
   const SampleFate checked = check_measurement(m, params_.validation);
@@ -264,7 +307,7 @@ SampleFate TrackerCore::admit(const RadarInput& s, const RadarMeasurement& m, st
       if (now_ns - (*ledger)->retired_ns < expire_ns_) return SampleFate::kRetired;
       (*ledger)->retired = false;  // silent since: a new approach
     }
-    if (!config_.accept_unknown && (*ledger == nullptr || !(*ledger)->has_plan)) return SampleFate::kUnknownAircraft;
+    if (!config_.accept_unknown && (*ledger == nullptr || !(*ledger)->has_plan())) return SampleFate::kUnknownAircraft;
     if (*ledger == nullptr || (*track = create(s, m, *ledger, now_ns)) == nullptr) return SampleFate::kTableFull;
   } else if (const SampleFate fed = check_feed(**track, s, now_ns); fed != SampleFate::kUsed) {
     return fed;
@@ -322,12 +365,13 @@ void TrackerCore::on_sample(const RadarInput& s, std::int64_t now_ns) noexcept {
   track->last_measured_at_ns = s.measured_at_ns;
   track->last_sample_ns = start;
   track->next_deadline_ns = start + deadline_ns_;
+  schedule(*track);
   publish(*track, out, start);
 }
 
 void TrackerCore::on_retire(std::uint32_t id, std::uint64_t writer, std::int64_t now_ns) noexcept {
-  Track* t = find(id);
-  AircraftLedger* l = t != nullptr ? t->ledger : find_ledger(id);
+  AircraftLedger* l = find_ledger(id);
+  Track* t = l != nullptr ? track_of(*l) : nullptr;
   // Only the owner retires a live track.
   if (t != nullptr && l->owner != 0 && writer != 0 && writer != l->owner &&
       t->track.status().state != TrackState::kLost) {
@@ -344,25 +388,23 @@ void TrackerCore::on_retire(std::uint32_t id, std::uint64_t writer, std::int64_t
     l->retired = true;  // until a new plan for it arrives, or expire_after_s of silence
     l->retired_ns = now_ns;
     l->last_active_ns = now_ns;
-    l->has_plan = false;
-    l->plan_revision.store(0, std::memory_order_relaxed);
+    release_plan(*l);  // the approach is over: its plan goes (a new approach brings its own)
   }
-  // The approach is over: its plan goes (a new approach brings its own).
-  for (auto& p : plans_)
-    if (p.valid && p.input.aircraft_id == id) p.valid = false;
 }
 
 TrackerCore::Track* TrackerCore::find(std::uint32_t id) noexcept {
-  for (auto& t : tracks_)
-    if (t.active && t.id == id) return &t;
-  return nullptr;
+  const AircraftLedger* l = find_ledger(id);
+  return l != nullptr ? track_of(*l) : nullptr;
 }
 
 TrackerCore::Track* TrackerCore::create(const RadarInput& s, const RadarMeasurement& first, AircraftLedger* ledger,
                                         std::int64_t now_ns) noexcept {
   const std::uint32_t id = s.aircraft_id;
-  for (auto& t : tracks_) {
-    if (t.active) continue;
+  if (free_tracks_.empty()) return nullptr;
+  const std::uint32_t slot = free_tracks_.back();
+  free_tracks_.pop_back();
+  {
+    Track& t = tracks_[slot];
     // params_ were validated at load or reload: no throw here.
     t.track = AircraftTrack(params_);
     t.track.start(first);
@@ -375,16 +417,18 @@ TrackerCore::Track* TrackerCore::create(const RadarInput& s, const RadarMeasurem
     t.last_sample_ns = now_ns;
     t.next_deadline_ns = now_ns + deadline_ns_;
     t.approach = false;
+    ledger->track_slot = slot;
     ledger->approach_phase.store(-1, std::memory_order_relaxed);
-    if (const Plan* p = plan_of(id)) apply_plan(t, p->input);
+    if (const Plan* p = plan_of(*ledger)) apply_plan(t, p->input);
+    schedule(t);
     ledger->owner = s.writer;  // the writer whose sample made the track owns it
     ledger->state.store(static_cast<int>(TrackState::kAcquiring), std::memory_order_relaxed);
     ledger->state_since_ns.store(now_ns, std::memory_order_relaxed);
     ledger->active.store(true, std::memory_order_release);
+    active_tracks_.fetch_add(1, std::memory_order_relaxed);
     emit({Event::Kind::kTrackCreated, 0, id, first.seq, first.altitude_m, {}});
     return &t;
   }
-  return nullptr;
 }
 
 void TrackerCore::drop(Track& t, bool silent) noexcept {
@@ -394,6 +438,10 @@ void TrackerCore::drop(Track& t, bool silent) noexcept {
   last.state = TrackState::kLost;
   if (!sink_.send_final(last)) write_failures_.fetch_add(1, std::memory_order_relaxed);
   t.active = false;
+  schedule(t);  // off the heap
+  free_tracks_.push_back(t.ledger->track_slot);
+  t.ledger->track_slot = kNoSlot;
+  active_tracks_.fetch_sub(1, std::memory_order_relaxed);
   t.ledger->state.store(static_cast<int>(TrackState::kLost), std::memory_order_relaxed);
   t.ledger->active.store(false, std::memory_order_release);
   if (silent) {
@@ -467,10 +515,12 @@ void TrackerCore::publish_coasting(Track& t, const AircraftTrack::Output& o, std
 }
 
 void TrackerCore::coast_due(std::int64_t now_ns) noexcept {
-  for (auto& t : tracks_) {
-    // A lockstep radar waits for us: its slots are released by its samples
-    // only, and a skipped one is coasted when the next sample shows it.
-    if (!t.active || t.lockstep) continue;
+  // Only the tracks whose deadline or expiry has come, earliest first. A
+  // lockstep radar waits for us: its tracks are not on the heap (their slots
+  // are released by their samples only, and a skipped one is coasted when
+  // the next sample shows it).
+  while (!deadlines_.empty() && deadlines_.top_ns() <= now_ns) {
+    Track& t = tracks_[deadlines_.top()];
     // Several deadlines may have passed (a stalled process): one tick each,
     // so the filters' time stays the radar's.
     while (config_.timing.coast_enabled && now_ns >= t.next_deadline_ns && !t.track.expired()) {
@@ -480,6 +530,7 @@ void TrackerCore::coast_due(std::int64_t now_ns) noexcept {
       publish_coasting(t, o, start, true);
     }
     if (t.track.expired() || now_ns - t.last_sample_ns >= expire_ns_) drop(t, true);
+    else schedule(t);
   }
 }
 
@@ -500,12 +551,6 @@ TrackerCore::PeriodTiming TrackerCore::drain_timing() {
     age_hist_.record(v);
   });
   return p;
-}
-
-std::size_t TrackerCore::active_tracks() const noexcept {
-  std::size_t n = 0;
-  for (const auto& l : ledgers_) n += l.active.load(std::memory_order_relaxed) ? 1U : 0U;
-  return n;
 }
 
 TrackerCore::Totals TrackerCore::totals() const {
@@ -529,7 +574,7 @@ TrackerCore::Totals TrackerCore::totals() const {
     t.samples.received += x.received;
     for (std::size_t k = 0; k < kSampleFates; ++k) t.samples.by_fate[k] += x.by_fate[k];
   };
-  for (const auto& l : ledgers_)
+  for (const auto& l : ledgers())
     if (l.in_use.load(std::memory_order_acquire)) add(l);
   add(unattributed_);
   add(reclaimed_);

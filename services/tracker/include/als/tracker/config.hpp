@@ -31,6 +31,10 @@ struct TrackerConfig : TrackConfig {
     double status_period_s{1.0};         //!< status topic and log summary period [s]
     std::string timing_json{};           //!< at exit, write the timing figures here ("": don't)
   } daemon{};
+  struct Tables {
+    std::uint64_t max_aircraft{1024};    //!< live tracks and approach plans at once
+    std::uint64_t max_ledgers{4096};     //!< aircraft ids accounted for separately (≥ max_aircraft)
+  } tables{};
   struct Timing {
     bool coast_enabled{true};            //!< a late sample releases a coasting tick
     double coast_margin_s{0.025};        //!< deadline = previous tick + Δt + margin [s]

@@ -25,6 +25,11 @@
 //     may jump by up to track.lost_after_s / Δt slots.
 //   - A retirement (the owner's dispose) holds for track.expire_after_s of
 //     silence or until a new plan: then the aircraft may start a new track.
+//   - The tables are sized by the config (tables.max_aircraft live tracks
+//     and plans, tables.max_ledgers aircraft ids) and allocated once. A
+//     sample finds its aircraft through a hash index and the next deadline
+//     comes off a heap: the cost per sample does not grow with the number
+//     of aircraft. Only a full table is scanned (for an entry to reclaim).
 //   - Bounded tables reclaim expired entries: a ledger of an aircraft with
 //     no track and no plan, silent for track.expire_after_s, is reused for
 //     a new aircraft (its counts move into the reclaimed ledger, so every
@@ -49,7 +54,10 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
+#include <span>
+#include <vector>
 
 #include <boost/lockfree/spsc_queue.hpp>
 
@@ -59,12 +67,13 @@
 #include "als/runtime/latency.hpp"
 #include "als/runtime/metrics.hpp"
 #include "als/tracker/config.hpp"
+#include "als/tracker/deadline_heap.hpp"
+#include "als/tracker/id_index.hpp"
 
 namespace als::tracker {
 
-inline constexpr std::size_t kMaxAircraft = 64;   //!< live tracks and plans
-inline constexpr std::size_t kMaxLedgers = 256;   //!< aircraft ids accounted for separately
 inline constexpr std::size_t kTrackStates = 4;    //!< TrackState's values
+inline constexpr std::uint32_t kNoSlot = 0xFFFFFFFFU;
 
 //! The time the core runs on [ns, monotonic].
 class Clock {
@@ -176,7 +185,9 @@ struct AircraftLedger {
   std::atomic<std::uint64_t> approach_transitions{0}, waveoffs{0}, uncouples{0};
   // Real-time thread only.
   bool retired{false};               //!< disposed by the radar; a new plan or expiry lifts it
-  bool has_plan{false};
+  std::uint32_t track_slot{kNoSlot}; //!< its live track in the track table
+  std::uint32_t plan_slot{kNoSlot};  //!< its plan in the plan table
+  bool has_plan() const noexcept { return plan_slot != kNoSlot; }
   std::int64_t retired_ns{0};        //!< when it was retired [ns]
   std::uint64_t owner{0};            //!< the writer that owns its radar instance (0: none yet)
   std::int64_t last_active_ns{0};    //!< its last sample or plan [ns]
@@ -235,12 +246,13 @@ class TrackerCore {
     SampleLedger samples;  //!< every aircraft and the unattributed
   };
   Totals totals() const;
-  //! Per aircraft id (in_use entries), the samples of ids beyond kMaxLedgers,
-  //! and the counts of ledgers reclaimed for other aircraft.
-  const std::array<AircraftLedger, kMaxLedgers>& ledgers() const noexcept { return ledgers_; }
+  //! Per aircraft id (in_use entries), the samples of ids beyond
+  //! tables.max_ledgers, and the counts of ledgers reclaimed for other aircraft.
+  std::span<const AircraftLedger> ledgers() const noexcept { return {ledgers_.get(), max_ledgers_}; }
   const AircraftLedger& unattributed() const noexcept { return unattributed_; }
   const AircraftLedger& reclaimed() const noexcept { return reclaimed_; }
-  std::size_t active_tracks() const noexcept;
+  std::size_t active_tracks() const noexcept { return active_tracks_.load(std::memory_order_relaxed); }
+  std::size_t max_aircraft() const noexcept { return tracks_.size(); }
 
  private:
   struct Track {
@@ -262,13 +274,20 @@ class TrackerCore {
     bool valid{false};
     PlanInput input{};
     std::int64_t stored_ns{0};
+    AircraftLedger* ledger{nullptr};
   };
 
   //! The one place a sample's fate is decided; *track is set when it is used.
   SampleFate admit(const RadarInput& s, const RadarMeasurement& m, std::int64_t now_ns, Track** track,
                    AircraftLedger** ledger, AircraftTrack::Output* out) noexcept;
   Track* find(std::uint32_t id) noexcept;
-  const Plan* plan_of(std::uint32_t id) const noexcept;
+  Track* track_of(const AircraftLedger& l) noexcept { return l.track_slot == kNoSlot ? nullptr : &tracks_[l.track_slot]; }
+  const Plan* plan_of(const AircraftLedger& l) const noexcept {
+    return l.plan_slot == kNoSlot ? nullptr : &plans_[l.plan_slot];
+  }
+  void release_plan(AircraftLedger& l) noexcept;
+  //! The track's next deadline or expiry on the heap (a lockstep track has none).
+  void schedule(Track& t) noexcept;
   Track* create(const RadarInput& s, const RadarMeasurement& first, AircraftLedger* ledger, std::int64_t now_ns) noexcept;
   //! The rules for a live track before its own checks: kUsed when they pass.
   SampleFate check_feed(Track& t, const RadarInput& s, std::int64_t now_ns) noexcept;
@@ -278,9 +297,9 @@ class TrackerCore {
   AircraftLedger* find_ledger(std::uint32_t id) noexcept;
   //! Finds or takes one (reclaiming an expired one); nullptr when the table is full.
   AircraftLedger* ledger_for(std::uint32_t id, std::int64_t now_ns) noexcept;
-  //! A slot for a plan of id: its own, a free one, or the oldest plan of an
-  //! aircraft without a live track (replaced); nullptr when none.
-  Plan* plan_slot_for(std::uint32_t id, std::int64_t now_ns) noexcept;
+  //! A slot for a plan of l's aircraft: its own, a free one, or the oldest
+  //! plan of an aircraft without a live track (replaced); nullptr when none.
+  Plan* plan_slot_for(AircraftLedger& l, std::int64_t now_ns) noexcept;
   //! silent: dropped after silence (counted), else retired by the radar.
   void drop(Track& t, bool silent) noexcept;
   void publish(Track& t, const AircraftTrack::Output& o, std::int64_t start_ns) noexcept;
@@ -307,10 +326,15 @@ class TrackerCore {
   std::uint64_t late_slots_;  //!< ⌈max_age_s / Δt⌉: how late a sample may be, in slots
   std::uint64_t lost_slots_;  //!< ⌈lost_after_s / Δt⌉
 
-  std::array<Track, kMaxAircraft> tracks_{};
-  std::array<Plan, kMaxAircraft> plans_{};
-  std::array<AircraftLedger, kMaxLedgers> ledgers_{};
-  AircraftLedger unattributed_{};  //!< samples of ids beyond kMaxLedgers
+  std::vector<Track> tracks_;
+  std::vector<Plan> plans_;
+  std::size_t max_ledgers_;
+  std::unique_ptr<AircraftLedger[]> ledgers_;
+  IdIndex ledger_index_;                      //!< aircraft id → ledger (in_use ones)
+  std::vector<std::uint32_t> free_tracks_, free_plans_, free_ledgers_;  //!< stacks of free slots
+  DeadlineHeap deadlines_;                    //!< live non-lockstep tracks by their next deadline or expiry
+  std::atomic<std::size_t> active_tracks_{0};
+  AircraftLedger unattributed_{};  //!< samples of ids beyond tables.max_ledgers
   AircraftLedger reclaimed_{};     //!< the counts of ledgers reused for other aircraft
 
   // Parameter hand-off: the status thread writes pending_ and sets the flag;
@@ -321,9 +345,10 @@ class TrackerCore {
   AircraftTrack::Params params_{};
   ApproachGuidance approach_prototype_;
 
-  boost::lockfree::spsc_queue<Event, boost::lockfree::capacity<4096>> events_;
-  boost::lockfree::spsc_queue<std::uint32_t, boost::lockfree::capacity<65536>> compute_ns_;
-  boost::lockfree::spsc_queue<std::uint32_t, boost::lockfree::capacity<65536>> age_ns_;
+  // Sized with the tables: a status period's events and timings of every aircraft.
+  boost::lockfree::spsc_queue<Event> events_;
+  boost::lockfree::spsc_queue<std::uint32_t> compute_ns_;
+  boost::lockfree::spsc_queue<std::uint32_t> age_ns_;
   runtime::LatencyHistogram compute_hist_, age_hist_;  // status thread only
   runtime::BucketHistogram compute_buckets_{runtime::compute_time_histogram()};
   runtime::BucketHistogram age_buckets_{runtime::latency_histogram()};
