@@ -160,7 +160,8 @@ void members(Io& io, S& s) {
     io(s.commands_received), io(s.commands_flown), io(s.tilts), io(s.touchdown_point_m), io(s.touchdown_sink_rate_m_s);
   } else if constexpr (std::is_same_v<T, als_wire_TrackerStatus>) {
     // Everything before the aircraft sequence.
-    io(s.tracker_id), io(s.stamp_ns), io(s.ticks), io(s.overruns), io(s.deadline_misses), io(s.samples_received);
+    io(s.tracker_id), io(s.page), io(s.pages), io(s.aircraft_total), io(s.stamp_ns);
+    io(s.ticks), io(s.overruns), io(s.deadline_misses), io(s.samples_received);
     io(s.samples_used), io(s.samples_superseded), io(s.samples_rejected), io(s.aircraft_dropped);
     io(s.tick_compute_p50_ns), io(s.tick_compute_p99_ns), io(s.tick_compute_max_ns);
     io(s.sample_age_p50_ns), io(s.sample_age_p99_ns), io(s.sample_age_max_ns);
@@ -233,7 +234,7 @@ std::uint32_t key_of(std::span<const std::uint8_t> cdr) {
 std::string_view dispose_json_schema() noexcept {
   return R"js({"type":"object","title":"als.InstanceDisposed","required":["topic","key"],)js"
          R"js("properties":{"topic":{"type":"string","description":"the DDS topic of the disposed instance"},)js"
-         R"js("key":{"type":"integer","description":"its key: aircraft_id (tracker_id for the status)"},)js"
+         R"js("key":{"type":"integer","description":"its first key: aircraft_id (tracker_id for a status page)"},)js"
          R"js("sequence":{"type":"integer","description":"the recorded data message that carried the dispose"}}})js";
 }
 

@@ -66,6 +66,9 @@ json to_json(const als_wire_ApproachPlan& p) {
 
 json to_json(const als_wire_TrackerStatus& s) {
   json j = {{"tracker_id", s.tracker_id},
+            {"page", s.page},
+            {"pages", s.pages},
+            {"aircraft_total", s.aircraft_total},
             {"stamp_ns", s.stamp_ns},
             {"ticks", s.ticks},
             {"overruns", s.overruns},
@@ -98,6 +101,25 @@ json to_json(const als_wire_TrackerStatus& s) {
                              {"uncouples", a.uncouples}});
   }
   return j;
+}
+
+std::optional<json> StatusAssembler::add(const als_wire_TrackerStatus& page) {
+  if (page.pages == 0 || page.page >= page.pages) return std::nullopt;  // not a page of any publication
+  Partial& p = trackers_[page.tracker_id];
+  if (p.pages.empty() || p.stamp_ns != page.stamp_ns || p.pages.size() != page.pages) {
+    p.stamp_ns = page.stamp_ns;
+    p.pages.assign(page.pages, json());
+    p.have = 0;
+  }
+  if (!p.pages[page.page].is_null()) return std::nullopt;  // a re-delivery
+  p.pages[page.page] = to_json(page);
+  if (++p.have < p.pages.size()) return std::nullopt;
+  json whole = std::move(p.pages[0]);
+  whole.erase("page");
+  for (std::size_t k = 1; k < p.pages.size(); ++k)
+    for (auto& a : p.pages[k]["aircraft"]) whole["aircraft"].push_back(std::move(a));
+  p.pages.clear();
+  return whole;
 }
 
 json to_json(const als_wire_AircraftTruth& t) {
@@ -180,7 +202,8 @@ json tracker_status_schema() {
        {"waveoffs", integer()}, {"uncouples", integer()}});
   aircraft.erase("$schema");
   return object_schema("als.wire.TrackerStatus",
-                       {{"tracker_id", integer()}, {"stamp_ns", integer()}, {"ticks", integer()},
+                       {{"tracker_id", integer()}, {"page", integer()}, {"pages", integer()},
+                        {"aircraft_total", integer()}, {"stamp_ns", integer()}, {"ticks", integer()},
                         {"overruns", integer()}, {"deadline_misses", integer()}, {"samples_received", integer()},
                         {"samples_used", integer()}, {"samples_superseded", integer()},
                         {"samples_rejected", integer()}, {"aircraft_dropped", integer()},

@@ -1,4 +1,5 @@
-// als-status: prints als-tracker's status topic, one JSON object per line.
+// als-status: prints als-tracker's status topic, one JSON object per line
+// (one per publication, its pages put together).
 //
 //   als-status --count 1 --timeout 5     # the next status, then exit
 //   als-status                           # follow until SIGINT
@@ -118,13 +119,16 @@ int main(int argc, char** argv) {
     als::dds::WaitSet ws(participant);
     ws.attach(ready, 1);
     std::uint64_t printed = 0;
+    als::runtime::StatusAssembler pages;
     std::int64_t last = als::runtime::monotonic_ns();
     std::array<dds_attach_t, 1> triggered{};
     while (!g_stop && (!count || printed < *count)) {
       ws.wait(als::to_ns(0.1), triggered);
       reader.take_loaned([&](const als_wire_TrackerStatus& s, const dds_sample_info_t& info) {
         if (!info.valid_data || (count && printed >= *count)) return;
-        auto j = als::runtime::to_json(s);
+        auto whole = pages.add(s);  // a publication is printed once all its pages are in
+        if (!whole) return;
+        auto& j = *whole;
         j["wall_time"] = wall_time();
         if (table) {
           print_table(j);

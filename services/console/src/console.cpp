@@ -63,7 +63,8 @@ struct Outgoing {
   std::uint32_t channel{0};
   std::uint64_t receive_ns{0};
   std::shared_ptr<const std::string> payload;
-  std::uint32_t key{0};  //!< plan: the aircraft; status: the tracker (the latest of each is kept for new subscribers)
+  //! plan: the aircraft; status: the tracker and page (the latest of each is kept for new subscribers)
+  std::uint64_t key{0};
 };
 
 struct WebFile {
@@ -117,7 +118,7 @@ struct Console::Impl {
   std::string session_id = std::to_string(dds_time());
   std::map<std::string, WebFile, std::less<>> files;
   std::set<std::shared_ptr<Client>> clients;  // io thread only
-  std::map<std::uint32_t, std::map<std::uint32_t, Outgoing>> latched;  // io thread: channel -> key -> latest
+  std::map<std::uint32_t, std::map<std::uint64_t, Outgoing>> latched;  // io thread: channel -> key -> latest
   Counters counters;
   std::array<std::atomic<std::uint64_t>, kChannels + 1> received_by_channel{};
   std::atomic<std::uint64_t> dds_beat{0};
@@ -318,9 +319,10 @@ void Console::Impl::dds_loop() {
     std::vector<Outgoing> batch;
     const auto now_wall = static_cast<std::uint64_t>(dds_time());
     const auto add = [&](std::uint32_t channel, const json& j) {
-      const std::uint32_t key = channel == kPlan     ? j["aircraft_id"].get<std::uint32_t>()
-                                : channel == kStatus ? j["tracker_id"].get<std::uint32_t>()
-                                                     : 0;
+      const std::uint64_t key = channel == kPlan ? j["aircraft_id"].get<std::uint64_t>()
+                                : channel == kStatus
+                                    ? j["tracker_id"].get<std::uint64_t>() << 32 | j["page"].get<std::uint64_t>()
+                                    : 0;
       batch.push_back({channel, now_wall, std::make_shared<const std::string>(j.dump()), key});
       received_by_channel[channel].fetch_add(1, std::memory_order_relaxed);
     };

@@ -168,14 +168,12 @@ als_wire_TrackerStatus Tracker::publish_status() {
   auto timing = core_.drain_timing();
   const auto p = runtime::percentiles(std::move(timing.compute_ns));
   const auto pa = runtime::percentiles(std::move(timing.age_ns));
-  // Live tracks first, then the aircraft accounted for without one, up to
-  // the sequence's bound.
-  std::vector<als_wire_AircraftStatus> aircraft;
+  // Every aircraft accounted for: live tracks first, then the ones without.
+  aircraft_status_.clear();
   const std::int64_t now = clock_.now_ns();
   for (bool live : {true, false})
     for (const auto& l : core_.ledgers()) {
       if (!l.in_use.load(std::memory_order_acquire) || l.active.load(std::memory_order_acquire) != live) continue;
-      if (aircraft.size() == kMaxAircraft) break;
       const auto ledger = l.snapshot();
       als_wire_AircraftStatus a{};
       a.aircraft_id = l.aircraft_id.load(std::memory_order_relaxed);
@@ -201,7 +199,7 @@ als_wire_TrackerStatus Tracker::publish_status() {
       a.approach_transitions = l.approach_transitions.load(std::memory_order_relaxed);
       a.waveoffs = l.waveoffs.load(std::memory_order_relaxed);
       a.uncouples = l.uncouples.load(std::memory_order_relaxed);
-      aircraft.push_back(a);
+      aircraft_status_.push_back(a);
     }
   const auto t = core_.totals();
   als_wire_TrackerStatus s{};
@@ -221,14 +219,30 @@ als_wire_TrackerStatus Tracker::publish_status() {
   s.sample_age_p50_ns = static_cast<std::uint32_t>(pa.p50_ns);
   s.sample_age_p99_ns = static_cast<std::uint32_t>(pa.p99_ns);
   s.sample_age_max_ns = static_cast<std::uint32_t>(pa.max_ns);
-  s.aircraft._buffer = aircraft.data();
-  s.aircraft._length = static_cast<std::uint32_t>(aircraft.size());
-  s.aircraft._maximum = s.aircraft._length;
+  // Pages of STATUS_PAGE_AIRCRAFT, every one with the totals; pages the
+  // last publication had beyond this one's are disposed.
+  constexpr std::size_t kPage = als_wire_STATUS_PAGE_AIRCRAFT;
+  const std::size_t pages = std::max<std::size_t>(1, (aircraft_status_.size() + kPage - 1) / kPage);
+  s.pages = static_cast<std::uint32_t>(pages);
+  s.aircraft_total = static_cast<std::uint32_t>(aircraft_status_.size());
   s.aircraft._release = false;
-  status_writer_.write(s);
-  s.aircraft._buffer = nullptr;  // the vector owned it; the returned copy carries no sequence
+  for (std::size_t k = 0; k < pages; ++k) {
+    const std::size_t first = k * kPage;
+    const std::size_t n = std::min(kPage, aircraft_status_.size() - std::min(first, aircraft_status_.size()));
+    s.page = static_cast<std::uint32_t>(k);
+    s.aircraft._buffer = n > 0 ? aircraft_status_.data() + first : nullptr;
+    s.aircraft._length = s.aircraft._maximum = static_cast<std::uint32_t>(n);
+    status_writer_.write(s);
+  }
+  s.aircraft._buffer = nullptr;
   s.aircraft._length = s.aircraft._maximum = 0;
-  return s;
+  for (std::size_t k = pages; k < status_pages_; ++k) {
+    s.page = static_cast<std::uint32_t>(k);
+    status_writer_.writedispose(s);
+  }
+  status_pages_ = pages;
+  s.page = 0;
+  return s;  // without its sequence: the vector owns the aircraft
 }
 
 std::uint32_t Tracker::radar_deadline_misses() const noexcept {

@@ -4,6 +4,11 @@
 // clients that want one (the Foxglove WebSocket protocol's channels).
 // Field names are the IDL's; enums are their lower-case names.
 
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "als.h"
@@ -18,6 +23,23 @@ nlohmann::json to_json(const als_wire_PitchCommand& c);
 nlohmann::json to_json(const als_wire_ApproachPlan& p);
 nlohmann::json to_json(const als_wire_TrackerStatus& s);
 nlohmann::json to_json(const als_wire_AircraftTruth& t);
+
+//! A tracker's status pages put back together: add() returns the whole
+//! publication (page 0's figures, "pages", and every page's aircraft in
+//! order) once every page with one stamp_ns has arrived, per tracker.
+//! A page of a newer publication abandons an incomplete older one.
+class StatusAssembler {
+ public:
+  std::optional<nlohmann::json> add(const als_wire_TrackerStatus& page);
+
+ private:
+  struct Partial {
+    std::int64_t stamp_ns{0};
+    std::vector<nlohmann::json> pages;
+    std::size_t have{0};
+  };
+  std::map<std::uint32_t, Partial> trackers_;
+};
 
 //! A JSON Schema (draft 2020-12) of what to_json makes of each type.
 nlohmann::json radar_sample_schema();

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "als.h"
 #include "als/tracker/core.hpp"
@@ -44,7 +45,8 @@ class Tracker {
   const TrackerCore& core() const noexcept { return core_; }
 
   //! From the status thread: publishes TrackerStatus (this period's timing
-  //! percentiles, every aircraft's ledger) and returns it without its sequence.
+  //! percentiles, every aircraft's ledger, in pages) and returns page 0
+  //! without its sequence.
   als_wire_TrackerStatus publish_status();
   //! Advances on every pass of the real-time loop (at least 10 Hz): the
   //! watchdog pings only while it moves.
@@ -83,7 +85,10 @@ class Tracker {
   std::array<dds_sample_info_t, dds::Reader<als_wire_RadarSample>::kMaxTake> infos_{};
   std::atomic<std::uint64_t> heartbeat_{0};
   std::atomic<bool> stopping_{false};
-  std::uint32_t radar_writers_alive_{0};  // status thread only
+  // Status thread only.
+  std::uint32_t radar_writers_alive_{0};
+  std::vector<als_wire_AircraftStatus> aircraft_status_;
+  std::size_t status_pages_{0};  //!< pages of the last publication
 };
 
 }  // namespace als::tracker
