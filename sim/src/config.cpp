@@ -21,6 +21,13 @@ ParameterTable<SimConfig> make_table() {
         [](C& c) { return &c.sim.first_run; });
   t.add("sim", "aircraft", "-", "number of simulated aircraft (ids first_aircraft_id and up)",
         [](C& c) { return &c.sim.aircraft; });
+  t.add("sim", "radar_slots", "-",
+        "realtime: evenly spaced send slots per period, aircraft k in slot k mod radar_slots (1: all at once)",
+        [](C& c) { return &c.sim.radar_slots; });
+  t.add("sim", "report_period_s", "s",
+        "approach: a report before a sample when coupled, flying, on-ground or tilts changed, or this long after "
+        "the last; 0: before every sample",
+        [](C& c) { return &c.sim.report_period_s; });
   t.add("sim", "first_aircraft_id", "-", "the radar track number of the first aircraft (1..4294967231)",
         [](C& c) { return &c.sim.first_aircraft_id; });
   t.add("sim", "answer_timeout_s", "s", "lockstep: longest wait for the command answering a sample",
@@ -87,8 +94,10 @@ void SimConfig::finalize() {
   require_one_of("sim.turbulence", sim.turbulence, {"scenario", "on", "off"});
   require_one_of("sim.radar_noise", sim.radar_noise, {"scenario", "on", "off"});
   validate_section("sim", [&] {
-    require_closed("aircraft", static_cast<double>(sim.aircraft), 1.0, 64.0);
-    require_closed("first_aircraft_id", static_cast<double>(sim.first_aircraft_id), 1.0, 4294967295.0 - 64.0);
+    require_closed("aircraft", static_cast<double>(sim.aircraft), 1.0, 4096.0);
+    require_closed("radar_slots", static_cast<double>(sim.radar_slots), 1.0, 1000.0);
+    require_closed("report_period_s", sim.report_period_s, 0.0, 60.0);
+    require_closed("first_aircraft_id", static_cast<double>(sim.first_aircraft_id), 1.0, 4294967295.0 - 4096.0);
     require_open_closed("answer_timeout_s", sim.answer_timeout_s, 0.0, 3600.0);
     require_open_closed("discovery_timeout_s", sim.discovery_timeout_s, 0.0, 3600.0);
     require_closed("radar_readers", static_cast<double>(sim.radar_readers), 1.0, 1000.0);

@@ -72,8 +72,9 @@ void Session::retire(std::span<const std::uint32_t> aircraft_ids, std::uint64_t 
     s.seq = seq;
     radar_writer_.writedispose(s);
   }
-  radar_writer_.try_wait_for_acks(to_ns(1.0));
 }
+
+void Session::flush() { radar_writer_.try_wait_for_acks(to_ns(1.0)); }
 
 void Session::wait(std::int64_t timeout_ns) {
   std::array<dds_attach_t, 2> triggered{};

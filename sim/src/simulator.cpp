@@ -27,6 +27,8 @@ Simulator::Simulator(const SimConfig& c, const ProcessFaults& faults, const std:
     : c_(c),
       dt_s_(c.loop.loop.ground.dt_s),
       lockstep_plans_(c.mode == Mode::kLockstep && c.sim.plan_lockstep && c.sim.plans),
+      slots_(c.mode == Mode::kRealtime ? std::min(c.sim.radar_slots, c.sim.aircraft) : 1),
+      may_hold_(c.faults.delay_probability > 0.0 || c.faults.reorder_probability > 0.0),
       process_faults_(faults),
       stop_(stop),
       session_(c) {
@@ -107,13 +109,24 @@ void Simulator::retire() {
   std::vector<std::uint32_t> ids;
   for (const auto& a : aircraft_)
     if (!a.finished) ids.push_back(a.id);  // a finished approach was retired when it ended
-  if (ids.empty()) return;
-  session_.retire(ids, samples_run_);
+  if (!ids.empty()) session_.retire(ids, samples_run_);
+  session_.flush();
 }
 
-void Simulator::report(const Aircraft& a, std::uint64_t n) {
+bool Simulator::report_due(const Aircraft& a, double t_s) const noexcept {
+  if (c_.sim.report_period_s <= 0.0 || !a.reported.any) return true;
+  const auto& c = a.approach->coupler().state();
+  const auto& r = a.reported;
+  return c.coupled != r.coupled || a.approach->coupler().flying_commands() != r.flying ||
+         a.approach->outcome().touched_down != r.on_ground || c.tilts != r.tilts ||
+         t_s - r.at_s >= c_.sim.report_period_s - 1e-9;
+}
+
+void Simulator::report(Aircraft& a, std::uint64_t n) {
   const auto& c = a.approach->coupler().state();
   const auto& o = a.approach->outcome();
+  a.reported = {true, c.coupled, a.approach->coupler().flying_commands(), o.touched_down, c.tilts,
+                static_cast<double>(n) * dt_s_};
   als_wire_AircraftReport r{};
   r.aircraft_id = a.id;
   r.seq = n;
@@ -140,16 +153,20 @@ bool Simulator::all_finished() const noexcept {
   return std::all_of(aircraft_.begin(), aircraft_.end(), [](const Aircraft& a) { return a.finished; });
 }
 
-void Simulator::publish_samples(std::uint64_t n) {
+bool Simulator::in_slot(const Aircraft& a, std::uint64_t slot) const noexcept {
+  return slots_ == 1 || (a.id - c_.sim.first_aircraft_id) % slots_ == slot;
+}
+
+void Simulator::publish_samples(std::uint64_t n, std::uint64_t slot) {
   for (auto& a : aircraft_) {
-    if (a.finished) continue;
+    if (a.finished || !in_slot(a, slot)) continue;
     if (a.approach) {
       const auto tilts = a.approach->coupler().state().tilts;
       a.approach->tick(static_cast<double>(n) * dt_s_);
       if (a.approach->coupler().state().tilts > tilts)
         spdlog::warn("aircraft {}: uncoupled (tilt): no command for {:.2f} s", a.id,
                      static_cast<double>(n) * dt_s_ - a.approach->coupler().state().last_command_s);
-      report(a, n);
+      if (report_due(a, static_cast<double>(n) * dt_s_)) report(a, n);
     }
     a.m = a.world.measure();
     a.z0_m = a.world.aircraft().altitude_m();
@@ -245,10 +262,10 @@ void Simulator::take_commands() {
   }
 }
 
-void Simulator::finish_samples() {
+void Simulator::finish_samples(std::uint64_t slot) {
   std::vector<std::uint32_t> ended;
   for (auto& a : aircraft_) {
-    if (a.finished) continue;
+    if (a.finished || !in_slot(a, slot)) continue;
     a.commands.end_interval();
     a.world.advance(a.cmd_rad, dt_s_ - a.flown_s);
     a.world.end_interval();
@@ -331,6 +348,9 @@ Summary Simulator::summary() const {
   s.tracker_deadline_misses = session_.tracker_deadline_misses();
   s.publish_lateness = runtime::percentiles(publish_lateness_ns_);
   s.sim_overruns = sim_overruns_;
+  std::vector<std::int64_t> every_rtt;
+  for (const auto& a : aircraft_) every_rtt.insert(every_rtt.end(), a.commands.rtt_ns.begin(), a.commands.rtt_ns.end());
+  s.round_trip = runtime::percentiles(std::move(every_rtt));
   for (const auto& a : aircraft_) {
     const auto& l = a.commands;
     AircraftSummary x;
@@ -342,6 +362,8 @@ Summary Simulator::summary() const {
     x.injected_nonfinite = a.faults.injected_nonfinite();
     x.missing = l.missing;
     x.lost = l.lost;
+    s.missing_commands += l.missing;
+    s.lost_commands += l.lost;
     x.radar_messages_sent = a.messages_sent;
     x.nonfinite_messages = a.nonfinite_messages;
     x.outlier_messages = a.outlier_messages;

@@ -28,6 +28,9 @@ nlohmann::json Summary::to_json() const {
     j["publish_lateness"] = publish_lateness.to_json();
     j["sim_overruns"] = sim_overruns;
   }
+  j["round_trip"] = round_trip.to_json();
+  j["missing_commands"] = missing_commands;
+  j["lost_commands"] = lost_commands;
   j["aircraft"] = nlohmann::json::array();
   for (const auto& a : aircraft) {
     nlohmann::json x;
@@ -83,6 +86,11 @@ void Summary::print() const {
   if (mode == Mode::kRealtime) {
     std::printf("  radar samples: %llu sim overruns\n", static_cast<unsigned long long>(sim_overruns));
     print_percentiles("publish lateness", publish_lateness);
+  }
+  if (aircraft.size() > 1) {
+    std::printf("  %zu aircraft: missing %llu, lost %llu\n", aircraft.size(),
+                static_cast<unsigned long long>(missing_commands), static_cast<unsigned long long>(lost_commands));
+    print_percentiles("round trip, every aircraft", round_trip);
   }
   for (const auto& a : aircraft) {
     std::printf("  aircraft %u: commands %llu (late %llu, coasting %llu), missing %llu, final altitude %.4f m "

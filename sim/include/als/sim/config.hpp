@@ -33,7 +33,15 @@ struct SimConfig {
     //! approach: aircraft k flies run first_run + k of the campaign drawn
     //! from scenario.seed (als-study montecarlo's run of that index)
     std::uint64_t first_run{0};
-    std::uint64_t aircraft{1};         //!< simulated aircraft, ids first_aircraft_id + 0..N-1
+    std::uint64_t aircraft{1};         //!< simulated aircraft, ids first_aircraft_id + 0..N-1 (at most 4096)
+    //! realtime: the radar's samples go out in this many evenly spaced slots
+    //! of each period, aircraft k in slot k mod radar_slots, as a scanning
+    //! radar's do (1: every aircraft at the period's start)
+    std::uint64_t radar_slots{1};
+    //! approach: the aircraft's report goes out before a radar sample when
+    //! what the tracker acts on changed (coupled, flying commands, on the
+    //! ground, a tilt) or this long after the last one; 0: before every sample [s]
+    double report_period_s{0.0};
     std::uint64_t first_aircraft_id{1};  //!< the id of the first aircraft
     double answer_timeout_s{5.0};      //!< lockstep: longest wait for a command [s]
     double discovery_timeout_s{15.0};  //!< longest wait for the tracker to appear [s]

@@ -30,7 +30,10 @@ class Session {
   //! The aircraft's report (approach scenario), before its radar sample; throws on failure.
   void send_report(const als_wire_AircraftReport& r);
   //! Retires every radar instance, as a radar does when its tracks end.
+  //! Never waits: an approach that ends mid-run must not stall the radar.
   void retire(std::span<const std::uint32_t> aircraft_ids, std::uint64_t seq);
+  //! Waits (up to 1 s) until the readers acknowledged every radar sample and dispose.
+  void flush();
   //! Takes up to commands.size() commands.
   std::size_t take(std::span<als_wire_PitchCommand> commands, std::span<dds_sample_info_t> infos) noexcept {
     return command_reader_.take(commands, infos);

@@ -10,8 +10,9 @@
 //   release ticks by samples only).
 //
 //   real time (realtime.cpp): the radar publishes at 1/Δt on absolute
-//   deadlines; a command takes effect when it arrives (the RK4 interval is
-//   split at the arrival instant); the sim never waits for the tracker.
+//   deadlines (in sim.radar_slots evenly spaced slots of the period); a
+//   command takes effect when it arrives (the RK4 interval is split at the
+//   arrival instant); the sim never waits for the tracker.
 
 #include <atomic>
 #include <cstdint>
@@ -77,14 +78,20 @@ class Simulator {
     std::optional<ApproachAircraft> approach{};
     ApproachRun run{};
     double z0_m{0.0}, climb0_m_s{0.0};   //!< the aircraft at the sample in flight
+    struct Reported {
+      bool any{false}, coupled{false}, flying{false}, on_ground{false};
+      std::uint64_t tilts{0};
+      double at_s{0.0};
+    } reported{};                        //!< the last report sent
     bool finished{false};                //!< touched down or waved off: retired, no more samples
   };
 
   void run_lockstep(std::uint64_t samples);
   void run_realtime(std::uint64_t samples);
-  //! Sample n of every aircraft: measure (step 1), inject the radar's faults,
-  //! publish, start the interval.
-  void publish_samples(std::uint64_t n);
+  //! Sample n of every aircraft in the send slot: measure (step 1), inject
+  //! the radar's faults, publish, start the interval.
+  void publish_samples(std::uint64_t n, std::uint64_t slot = 0);
+  bool in_slot(const Aircraft& a, std::uint64_t slot) const noexcept;
   void send(Aircraft& a, const als_wire_RadarSample& s, dds_time_t stamp);
   //! The true state at the sample in flight, for a console: off the round
   //! trip's path (real time: half a period after the sample; lockstep: after
@@ -95,13 +102,16 @@ class Simulator {
   //! Takes every pending command; in real time the newest acts at its
   //! arrival instant, in lockstep the answer is kept for the interval.
   void take_commands();
-  //! Closes sample n of every aircraft: the rest of the interval (step 6), the record.
-  void finish_samples();
+  //! Closes the sample in flight of every aircraft in the send slot: the
+  //! rest of the interval (step 6), the record.
+  void finish_samples(std::uint64_t slot = 0);
   void progress(std::uint64_t n) const;
   //! The approach scenario: the command c of sample n reaches the aircraft; returns what it flies [rad].
   double fly_command(Aircraft& a, const als_wire_PitchCommand& c, std::uint64_t n);
   //! The aircraft's report, before its radar sample n (and at once on touchdown).
-  void report(const Aircraft& a, std::uint64_t n);
+  void report(Aircraft& a, std::uint64_t n);
+  //! Before sample n at t_s: a report is due (sim.report_period_s).
+  bool report_due(const Aircraft& a, double t_s) const noexcept;
   bool all_finished() const noexcept;
   double range_m(const Aircraft& a, double t_s) const;
 
@@ -109,6 +119,8 @@ class Simulator {
   double dt_s_;
   ApproachGuidanceParams guidance_{};  //!< the approach scenario's (the wave-off window)
   bool lockstep_plans_;  //!< the plans tell the tracker to release ticks by samples only
+  std::uint64_t slots_;  //!< send slots per period (sim.radar_slots in real time, else 1)
+  bool may_hold_;        //!< the faults delay or reorder samples (held back, released by time)
   ProcessFaults process_faults_;
   const std::atomic<bool>& stop_;
   Session session_;

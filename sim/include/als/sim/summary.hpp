@@ -49,6 +49,8 @@ struct Summary {
   // Real time only.
   runtime::Percentiles publish_lateness{};
   std::uint64_t sim_overruns{0};
+  runtime::Percentiles round_trip{};  //!< every aircraft's round trips together
+  std::uint64_t missing_commands{0}, lost_commands{0};  //!< over every aircraft
   std::vector<AircraftSummary> aircraft;
 
   nlohmann::json to_json() const;

@@ -1,0 +1,205 @@
+#!/usr/bin/env python3
+"""One tracker, N aircraft at 20 Hz: CPU per aircraft, round trip, losses.
+
+For each N the tracker runs alone on one CPU (taskset, every thread of it)
+and als-sim flies N approaches (the Monte-Carlo runs 0..N-1) in real time
+on the other, its radar samples in evenly spaced send slots of the period as
+a scanning radar's. Both run secured with the build's PKI, as deployed.
+
+Measured over the window from the sim's first progress line to its end:
+  - the tracker's CPU (user + system, every thread, /proc/PID/stat), per
+    aircraft and in total as a share of its one core; the sim's too;
+  - the round trip over every aircraft's commands (the sim's clock);
+  - the tracker's tick compute (its lifetime histogram) and its ledger;
+  - losses: radar samples the tracker did not use, commands missing or lost.
+
+  bench/scale.py [--build build/release] [--aircraft 1,10,100,500,1000]
+                 [--duration 40] [--fifo 0] [--slots 50] [--out DIR]
+
+Prints a Markdown table, and writes scale.json, scale.md and (with gnuplot)
+scale.png and scale.svg into DIR.
+"""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+TICKS = os.sysconf("SC_CLK_TCK")
+
+
+def cpu_s(pid):
+    """User + system time of every thread of pid [s]."""
+    with open(f"/proc/{pid}/stat") as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / TICKS
+
+
+def wait_for_line(path, needle, proc, timeout_s):
+    end = time.monotonic() + timeout_s
+    while time.monotonic() < end:
+        if proc.poll() is not None:
+            return False
+        with open(path, errors="replace") as f:
+            if needle in f.read():
+                return True
+        time.sleep(0.05)
+    return False
+
+
+def run_one(a, n, domain, out):
+    build = a.build
+    pki = f"{build}/pki"
+    sec = ["--set", "security.enabled=false"] if a.open else ["--set", f"security.pki_dir={pki}"]
+    rt = ["--set", f"realtime.fifo_priority={a.fifo}"] if a.fifo > 0 else []
+    tdir = os.path.join(out, f"n{n}")
+    os.makedirs(tdir, exist_ok=True)
+    tracker_log = open(os.path.join(tdir, "tracker.log"), "w")
+    tracker = subprocess.Popen(
+        ["taskset", "-c", str(a.tracker_cpu), f"{build}/services/als-tracker/als-tracker",
+         "--set", f"dds.domain_id={domain}", *sec, *rt,
+         "--set", f"daemon.timing_json={tdir}/tracker-timing.json"],
+        stdout=tracker_log, stderr=subprocess.STDOUT)
+    sim_log_path = os.path.join(tdir, "sim.log")
+    sim_log = open(sim_log_path, "w")
+    slots = max(1, min(n, a.slots))
+    sim = subprocess.Popen(
+        ["taskset", "-c", str(a.sim_cpu), f"{build}/sim/als-sim", "--set", f"dds.domain_id={domain}", *sec, *rt,
+         "--mode", "realtime", "--scenario", "approach", "--aircraft", str(n),
+         "--set", f"approach.max_duration_s={a.duration}",
+         "--set", f"sim.radar_slots={slots}", "--set", "sim.publish_truth=false",
+         "--set", "sim.discovery_timeout_s=60",
+         "--summary-json", f"{tdir}/sim.json"],
+        stdout=subprocess.DEVNULL, stderr=sim_log)
+    try:
+        if not wait_for_line(sim_log_path, "t = ", sim, 120):
+            raise RuntimeError(f"N = {n}: the sim did not start flying (see {sim_log_path})")
+        t0, tc0, sc0 = time.monotonic(), cpu_s(tracker.pid), cpu_s(sim.pid)
+        # The window ends a second before the sim's last sample.
+        time.sleep(max(1.0, a.duration - 3.0))
+        t1, tc1, sc1 = time.monotonic(), cpu_s(tracker.pid), cpu_s(sim.pid)
+        if sim.wait(timeout=a.duration + 120) != 0:
+            raise RuntimeError(f"N = {n}: als-sim failed (see {sim_log_path})")
+    finally:
+        if sim.poll() is None:
+            sim.kill()
+        tracker.terminate()
+        tracker.wait(timeout=30)
+    s = json.load(open(f"{tdir}/sim.json"))
+    t = json.load(open(f"{tdir}/tracker-timing.json"))
+    window = t1 - t0
+    sent = sum(x["radar_messages_sent"] for x in s["aircraft"])
+    return {
+        "aircraft": n, "slots": slots, "window_s": window,
+        "tracker_cpu_share": (tc1 - tc0) / window,
+        "tracker_cpu_per_aircraft_us_per_s": (tc1 - tc0) / window / n * 1e6,
+        "sim_cpu_share": (sc1 - sc0) / window,
+        "round_trip_ns": s["round_trip"],
+        "tick_compute_ns": t["tick_compute"],
+        "radar_sent": sent,
+        "tracker_received": t["samples_received"],
+        "tracker_used": t["samples_used"],
+        "tracker_rejected": t["samples_rejected"],
+        "deadline_misses": t["deadline_misses"],
+        "overruns": t["overruns"],
+        "missing_commands": s["missing_commands"],
+        "lost_commands": s["lost_commands"],
+        "late_commands": sum(x["late_commands"] for x in s["aircraft"]),
+        "coasting_commands": sum(x["coasting_commands"] for x in s["aircraft"]),
+        "sim_overruns": s.get("sim_overruns", 0),
+        "publish_lateness_ns": s.get("publish_lateness", {}),
+    }
+
+
+def us(x):
+    return f"{x / 1e3:.0f}"
+
+
+def table(rows):
+    lines = ["| aircraft | tracker CPU [% of a core] | CPU per aircraft [µs/s] | sim CPU [%] | round trip p50 / p99 / max [µs] "
+             "| tick compute p50 / p99 [µs] | radar samples sent / used | lost | late | deadline misses |",
+             "|---:|---:|---:|---:|---|---|---|---:|---:|---:|"]
+    for r in rows:
+        rtt, tick = r["round_trip_ns"], r["tick_compute_ns"]
+        lost = r["missing_commands"] + r["lost_commands"] + (r["radar_sent"] - r["tracker_used"])
+        lines.append(
+            f"| {r['aircraft']} | {100 * r['tracker_cpu_share']:.1f} | {r['tracker_cpu_per_aircraft_us_per_s']:.0f} "
+            f"| {100 * r['sim_cpu_share']:.1f} | {us(rtt['p50_ns'])} / {us(rtt['p99_ns'])} / {us(rtt['max_ns'])} "
+            f"| {tick['p50_ns'] / 1e3:.1f} / {tick['p99_ns'] / 1e3:.1f} | {r['radar_sent']} / {r['tracker_used']} "
+            f"| {lost} | {r['late_commands']} | {r['deadline_misses']} |")
+    return "\n".join(lines)
+
+
+def plot(rows, out):
+    if shutil.which("gnuplot") is None:
+        return
+    dat = os.path.join(out, "scale.dat")
+    with open(dat, "w") as f:
+        for r in rows:
+            f.write(f"{r['aircraft']} {100 * r['tracker_cpu_share']} {r['round_trip_ns']['p50_ns'] / 1e3} "
+                    f"{r['round_trip_ns']['p99_ns'] / 1e3} {r['tracker_cpu_per_aircraft_us_per_s']}\n")
+    for term, ext in (("pngcairo size 900,560", "png"), ("svg size 900,560", "svg")):
+        script = f"""
+set terminal {term}
+set output '{out}/scale.{ext}'
+set logscale x
+set xlabel 'aircraft tracked at 20 Hz'
+set ylabel 'round trip [µs]'
+set y2label 'tracker CPU [% of one core]'
+set ytics nomirror
+set y2tics
+set y2range [0:100]
+set yrange [0:*]
+set key top left
+set grid
+set title 'One tracker, N aircraft: round trip and CPU'
+plot '{dat}' using 1:3 with linespoints title 'round trip p50', \\
+     '{dat}' using 1:4 with linespoints title 'round trip p99', \\
+     '{dat}' using 1:2 axes x1y2 with linespoints title 'tracker CPU'
+"""
+        subprocess.run(["gnuplot"], input=script, text=True, check=True)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--build", default="build/release")
+    p.add_argument("--aircraft", default="1,10,100,500,1000")
+    p.add_argument("--duration", type=float, default=40.0, help="each run's flight [s]")
+    p.add_argument("--fifo", type=int, default=0, help="SCHED_FIFO priority of both real-time threads (0: off)")
+    p.add_argument("--slots", type=int, default=50, help="the radar's send slots per period (sim.radar_slots)")
+    p.add_argument("--open", action="store_true", help="without DDS Security (deployed: secured)")
+    p.add_argument("--tracker-cpu", type=int, default=1)
+    p.add_argument("--sim-cpu", type=int, default=0)
+    p.add_argument("--out", default=None)
+    a = p.parse_args()
+    if "CYCLONEDDS_URI" not in os.environ:
+        root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+        os.environ["CYCLONEDDS_URI"] = f"file://{root}/deploy/dds/cyclonedds-loopback.xml"
+    out = a.out or tempfile.mkdtemp(prefix="als-scale-")
+    os.makedirs(out, exist_ok=True)
+    subprocess.run([f"{a.build}/bin/als-pki", "ensure", f"{a.build}/pki"], check=True, stdout=subprocess.DEVNULL)
+    ns = [int(x) for x in a.aircraft.split(",")]
+    print(f"scale: N = {ns}, {a.duration:.0f} s each, tracker on CPU {a.tracker_cpu}, sim on CPU {a.sim_cpu}, "
+          f"SCHED_FIFO {a.fifo} (0: off), results in {out}", flush=True)
+    rows = []
+    for i, n in enumerate(ns):
+        r = run_one(a, n, 40 + i, out)
+        rows.append(r)
+        print(f"  N = {n}: tracker {100 * r['tracker_cpu_share']:.1f} % of a core, round trip p50 "
+              f"{us(r['round_trip_ns']['p50_ns'])} us p99 {us(r['round_trip_ns']['p99_ns'])} us, "
+              f"used {r['tracker_used']} of {r['radar_sent']}", flush=True)
+    md = table(rows)
+    print(md)
+    json.dump(rows, open(os.path.join(out, "scale.json"), "w"), indent=2)
+    open(os.path.join(out, "scale.md"), "w").write(md + "\n")
+    plot(rows, out)
+    ok = all(r["missing_commands"] + r["lost_commands"] == 0 and r["radar_sent"] == r["tracker_used"] for r in rows)
+    print(f"scale: {'nothing lost' if ok else 'LOSSES'}; table, JSON and plot in {out}")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
