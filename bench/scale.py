@@ -11,7 +11,10 @@ Measured over the window from the sim's first progress line to its end:
     aircraft and in total as a share of its one core; the sim's too;
   - the round trip over every aircraft's commands (the sim's clock);
   - the tracker's tick compute (its lifetime histogram) and its ledger;
-  - losses: radar samples the tracker did not use, commands missing or lost.
+  - losses: radar samples the tracker did not use, commands missing or lost;
+    late (a command after the next sample left) and coasting commands.
+
+The deployed settings: secured, dds.write_batch on, as deploy/config/*.toml.
 
   bench/scale.py [--build build/release] [--aircraft 1,10,100,500,1000]
                  [--duration 40] [--fifo 0] [--slots 50] [--out DIR]
@@ -55,6 +58,7 @@ def run_one(a, n, domain, out):
     pki = f"{build}/pki"
     sec = ["--set", "security.enabled=false"] if a.open else ["--set", f"security.pki_dir={pki}"]
     rt = ["--set", f"realtime.fifo_priority={a.fifo}"] if a.fifo > 0 else []
+    rt += ["--set", f"dds.write_batch={'true' if a.write_batch else 'false'}"]
     tdir = os.path.join(out, f"n{n}")
     os.makedirs(tdir, exist_ok=True)
     tracker_log = open(os.path.join(tdir, "tracker.log"), "w")
@@ -71,7 +75,7 @@ def run_one(a, n, domain, out):
          "--mode", "realtime", "--scenario", "approach", "--aircraft", str(n),
          "--set", f"approach.max_duration_s={a.duration}",
          "--set", f"sim.radar_slots={slots}", "--set", "sim.publish_truth=false",
-         "--set", "sim.discovery_timeout_s=60",
+         "--set", "sim.discovery_timeout_s=60", "--set", f"sim.report_period_s={a.report_period}",
          "--summary-json", f"{tdir}/sim.json"],
         stdout=subprocess.DEVNULL, stderr=sim_log)
     try:
@@ -120,7 +124,7 @@ def us(x):
 
 def table(rows):
     lines = ["| aircraft | tracker CPU [% of a core] | CPU per aircraft [µs/s] | sim CPU [%] | round trip p50 / p99 / max [µs] "
-             "| tick compute p50 / p99 [µs] | radar samples sent / used | lost | late | deadline misses |",
+             "| tick compute p50 / p99 [µs] | radar samples sent / used | lost | late | coasting |",
              "|---:|---:|---:|---:|---|---|---|---:|---:|---:|"]
     for r in rows:
         rtt, tick = r["round_trip_ns"], r["tick_compute_ns"]
@@ -129,7 +133,7 @@ def table(rows):
             f"| {r['aircraft']} | {100 * r['tracker_cpu_share']:.1f} | {r['tracker_cpu_per_aircraft_us_per_s']:.0f} "
             f"| {100 * r['sim_cpu_share']:.1f} | {us(rtt['p50_ns'])} / {us(rtt['p99_ns'])} / {us(rtt['max_ns'])} "
             f"| {tick['p50_ns'] / 1e3:.1f} / {tick['p99_ns'] / 1e3:.1f} | {r['radar_sent']} / {r['tracker_used']} "
-            f"| {lost} | {r['late_commands']} | {r['deadline_misses']} |")
+            f"| {lost} | {r['late_commands']} | {r['coasting_commands']} |")
     return "\n".join(lines)
 
 
@@ -169,7 +173,11 @@ def main():
     p.add_argument("--aircraft", default="1,10,100,500,1000")
     p.add_argument("--duration", type=float, default=40.0, help="each run's flight [s]")
     p.add_argument("--fifo", type=int, default=0, help="SCHED_FIFO priority of both real-time threads (0: off)")
-    p.add_argument("--slots", type=int, default=50, help="the radar's send slots per period (sim.radar_slots)")
+    p.add_argument("--slots", type=int, default=250, help="the radar's send slots per period (sim.radar_slots)")
+    p.add_argument("--report-period", type=float, default=1.0,
+                   help="sim.report_period_s: reports on change and this often (0: before every sample)")
+    p.add_argument("--no-write-batch", dest="write_batch", action="store_false",
+                   help="dds.write_batch off (deployed: on, deploy/config/*.toml)")
     p.add_argument("--open", action="store_true", help="without DDS Security (deployed: secured)")
     p.add_argument("--tracker-cpu", type=int, default=1)
     p.add_argument("--sim-cpu", type=int, default=0)
@@ -183,7 +191,8 @@ def main():
     subprocess.run([f"{a.build}/bin/als-pki", "ensure", f"{a.build}/pki"], check=True, stdout=subprocess.DEVNULL)
     ns = [int(x) for x in a.aircraft.split(",")]
     print(f"scale: N = {ns}, {a.duration:.0f} s each, tracker on CPU {a.tracker_cpu}, sim on CPU {a.sim_cpu}, "
-          f"SCHED_FIFO {a.fifo} (0: off), results in {out}", flush=True)
+          f"SCHED_FIFO {a.fifo} (0: off), {'open' if a.open else 'secured'}, write batching "
+          f"{'on' if a.write_batch else 'off'}, {a.slots} send slots, results in {out}", flush=True)
     rows = []
     for i, n in enumerate(ns):
         r = run_one(a, n, 40 + i, out)

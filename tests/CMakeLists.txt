@@ -69,6 +69,11 @@ foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite coasts-when-
     FIXTURES_REQUIRED pki)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
+# Many aircraft at once, on a domain of its own.
+add_test(NAME dds_many-aircraft
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} 130 many-aircraft)
+set_tests_properties(dds_many-aircraft PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 300
+  FIXTURES_REQUIRED pki LABELS dds)
 set_tests_properties(dds_lockstep-equals-study dds_multi-aircraft dds_rejects-nonfinite dds_faults-accounted
   dds_unknown-and-retired dds_sigterm dds_lockstep-stalled dds_daemon-survives PROPERTIES LABELS dds)
 set_tests_properties(dds_multi-aircraft dds_faults-accounted dds_sigterm PROPERTIES LABELS "dds;threads")

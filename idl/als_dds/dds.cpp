@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 
@@ -115,7 +116,18 @@ void set_security_properties(dds_qos_t* qos, const SecurityFiles& files) {
 }
 
 dds_entity_t create_participant(dds_domainid_t domain_id, const IncompatibleQosHandler* handler,
-                                const SecurityFiles* security) {
+                                const SecurityFiles* security, bool write_batch, Entity& domain) {
+  if (write_batch) {
+    // The domain with CYCLONEDDS_URI's configuration and write batching on.
+    const char* uri = std::getenv("CYCLONEDDS_URI");
+    std::string config = uri != nullptr && *uri != '\0' ? std::string(uri) + "," : std::string();
+    config += "<Internal><WriteBatch>true</WriteBatch></Internal>";
+    const dds_entity_t d = dds_create_domain(domain_id, config.c_str());
+    if (d == DDS_RETCODE_PRECONDITION_NOT_MET)
+      throw Error("dds.write_batch: domain " + std::to_string(domain_id) +
+                  " already has a participant in this process (write batching is set when the domain is made)", d);
+    domain = Entity(check(d, "create domain with write batching (check CYCLONEDDS_URI)"));
+  }
   dds_listener_t* listener = nullptr;
   if (handler != nullptr && *handler) {
     listener = dds_create_listener(const_cast<IncompatibleQosHandler*>(handler));
@@ -146,9 +158,11 @@ dds_entity_t create_participant(dds_domainid_t domain_id, const IncompatibleQosH
 }  // namespace
 
 Participant::Participant(dds_domainid_t domain_id, IncompatibleQosHandler on_incompatible,
-                         const SecurityFiles* security)
-    : handler_(std::make_unique<IncompatibleQosHandler>(std::move(on_incompatible))), secured_(security != nullptr) {
-  Entity::operator=(Entity(create_participant(domain_id, handler_.get(), security)));
+                         const SecurityFiles* security, bool write_batch)
+    : handler_(std::make_unique<IncompatibleQosHandler>(std::move(on_incompatible))),
+      secured_(security != nullptr),
+      write_batch_(write_batch) {
+  Entity::operator=(Entity(create_participant(domain_id, handler_.get(), security, write_batch, domain_)));
 }
 
 dds_entity_t create_topic(const Participant& p, const dds_topic_descriptor_t* d, const char* name, const Qos& qos) {

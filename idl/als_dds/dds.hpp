@@ -143,13 +143,24 @@ class Participant : public Entity {
   //! (as QoS properties): a file that cannot be read, or an identity or a
   //! document the plugins refuse, throws SecurityError naming it, with Cyclone's
   //! reason; it never falls back to an open participant.
+  //! write_batch: the process's writers on this domain collect their writes
+  //! until flushed (Cyclone's Internal/WriteBatch): Writer flushes after
+  //! every write but write_deferred(), so only the callers that batch on
+  //! purpose hold samples back. It must be the process's first participant
+  //! on the domain (the setting is the domain's).
   explicit Participant(dds_domainid_t domain_id, IncompatibleQosHandler on_incompatible = {},
-                       const SecurityFiles* security = nullptr);
+                       const SecurityFiles* security = nullptr, bool write_batch = false);
   bool secured() const noexcept { return secured_; }
+  bool write_batch() const noexcept { return write_batch_; }
 
  private:
   std::unique_ptr<IncompatibleQosHandler> handler_;  // the listener's argument: a stable address
   bool secured_{false};
+  bool write_batch_{false};
+  // write_batch: the domain made for it. Deleted first (members go before
+  // the base), it takes the participant and Cyclone's threads with it, so
+  // none of them outlives the process's static destructors.
+  Entity domain_;
 };
 
 //! What a wire type's topic is: its name and its descriptor from idlc.
@@ -174,26 +185,37 @@ class Writer : public Entity {
  public:
   Writer(const Participant& participant, const Topic<T>& topic, const Qos& qos)
       : Entity(check(dds_create_writer(participant.get(), topic.get(), qos.get(), nullptr),
-                     (std::string("create writer on ") + Topic<T>::name()).c_str())) {}
+                     (std::string("create writer on ") + Topic<T>::name()).c_str())),
+        batch_(participant.write_batch()) {}
 
   //! Returns the DDS code (0 or negative); the real-time path counts failures
   //! instead of throwing.
-  dds_return_t write(const T& sample) noexcept { return dds_write(get(), &sample); }
+  dds_return_t write(const T& sample) noexcept { return flushed(dds_write(get(), &sample)); }
   //! With the source timestamp [ns, CLOCK_REALTIME] of when the data was made.
   dds_return_t write(const T& sample, dds_time_t source_timestamp) noexcept {
+    return flushed(dds_write_ts(get(), &sample, source_timestamp));
+  }
+  //! On a write_batch participant: queued until flush() (or until the
+  //! message is full); otherwise write().
+  dds_return_t write_deferred(const T& sample) noexcept { return dds_write(get(), &sample); }
+  dds_return_t write_deferred(const T& sample, dds_time_t source_timestamp) noexcept {
     return dds_write_ts(get(), &sample, source_timestamp);
+  }
+  //! Sends what write_deferred() queued, in as few messages as fit.
+  void flush() noexcept {
+    if (batch_) dds_write_flush(get());
   }
   //! Retires the instance of sample's key (write + dispose in one message:
   //! a reader of another vendor may see only the dispose).
-  dds_return_t writedispose(const T& sample) noexcept { return dds_writedispose(get(), &sample); }
+  dds_return_t writedispose(const T& sample) noexcept { return flushed(dds_writedispose(get(), &sample)); }
   //! Writes the sample, then retires its instance with the same sample:
   //! every reader sees the last state as data before the instance goes.
   //! (Fast DDS 2.9 drops the data of a writedispose, and the key-only
   //! message of a plain dispose: the two messages reach both.)
   dds_return_t write_then_dispose(const T& sample) noexcept {
     const dds_return_t rc = dds_write(get(), &sample);
-    if (rc < 0) return rc;
-    return dds_writedispose(get(), &sample);
+    if (rc < 0) return flushed(rc);
+    return flushed(dds_writedispose(get(), &sample));
   }
   //! Matched readers, for waiting on discovery.
   std::uint32_t matched_readers() const {
@@ -208,6 +230,13 @@ class Writer : public Entity {
   }
   //! The same, returning the DDS code instead of throwing.
   dds_return_t try_wait_for_acks(std::int64_t timeout_ns) const noexcept { return dds_wait_for_acks(get(), timeout_ns); }
+
+ private:
+  dds_return_t flushed(dds_return_t rc) noexcept {
+    flush();
+    return rc;
+  }
+  bool batch_{false};
 };
 
 //! The liveliness of a reader's matched writers, since the last call.

@@ -39,7 +39,8 @@ void SecuritySettings::validate() const {
     throw ConfigError("security.identity = \"\": expected an identity's name in pki_dir (for example tracker-primary)");
 }
 
-dds::Participant open_participant(std::uint64_t domain_id, const SecuritySettings& s, const char* program) {
+dds::Participant open_participant(std::uint64_t domain_id, const SecuritySettings& s, const char* program,
+                                  bool write_batch) {
   const auto files = s.files();
   if (!files)
     spdlog::warn("{} RUNS OPEN: security.enabled=false. Any process on the DDS domain can read every sample and "
@@ -47,7 +48,7 @@ dds::Participant open_participant(std::uint64_t domain_id, const SecuritySetting
                "Run secured (security.enabled=true, an identity from als-pki) beside a real radar.",
                program);
   dds::Participant p(static_cast<dds_domainid_t>(domain_id), [](const std::string& m) { spdlog::warn("DDS: {}", m); },
-                     files ? &*files : nullptr);
+                     files ? &*files : nullptr, write_batch);
   if (files) spdlog::info("DDS Security on: identity {}, permissions {}", files->identity_certificate, files->permissions);
   return p;
 }

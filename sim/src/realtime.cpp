@@ -38,8 +38,10 @@ void Simulator::run_realtime(std::uint64_t samples) {
         now = runtime::monotonic_ns();
       }
       std::int64_t next_due = truth_at;
-      if (may_hold_)
+      if (may_hold_) {
         for (auto& a : aircraft_) next_due = std::min(next_due, send_due(a, current, now));
+        session_.flush_radar();
+      }
       if (now >= deadline - guard || stop_) break;
       session_.wait(std::min(deadline - guard, next_due) - now);
     }

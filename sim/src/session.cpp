@@ -14,7 +14,7 @@ namespace als::sim {
 
 Session::Session(const SimConfig& c)
     : c_(c),
-      participant_(runtime::open_participant(c.dds.domain_id, c.security, "als-sim")),
+      participant_(runtime::open_participant(c.dds.domain_id, c.security, "als-sim", c.dds.write_batch)),
       topics_(participant_, c.dds.radar_reliable),
       radar_writer_(participant_, topics_.radar,
                     dds::with_offered_timing(dds::radar_qos(c.dds.radar_reliable), c.loop.loop.ground.dt_s,
@@ -62,8 +62,11 @@ void Session::publish_plans(std::span<const als_wire_ApproachPlan> plans) {
 }
 
 void Session::send(const als_wire_RadarSample& s, dds_time_t stamp) {
-  dds::check(radar_writer_.write(s, stamp), "write radar sample");
+  // Deferred: with dds.write_batch a send slot's samples leave together (flush_radar).
+  dds::check(radar_writer_.write_deferred(s, stamp), "write radar sample");
 }
+
+void Session::flush_radar() noexcept { radar_writer_.flush(); }
 
 void Session::retire(std::span<const std::uint32_t> aircraft_ids, std::uint64_t seq) {
   for (const auto id : aircraft_ids) {

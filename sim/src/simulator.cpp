@@ -198,6 +198,7 @@ void Simulator::publish_samples(std::uint64_t n, std::uint64_t slot) {
     if (c_.mode == Mode::kLockstep) send_due(a, n, 0);
     a.world.begin_interval();
   }
+  session_.flush_radar();
 }
 
 void Simulator::publish_truth() {

@@ -14,6 +14,9 @@ cases:
   lockstep-stalled        lockstep equals the study bit for bit with the sim stalled
                           between samples (longer than the lost time) and the CPU loaded,
                           the tracker's deadlines on as deployed
+  many-aircraft           300 aircraft in lockstep with write batching: every sample
+                          answered, the status in 5 pages that als-status puts together,
+                          and each aircraft's flight bit for bit the one without batching
   daemon-survives         the tracker outlives its stderr reader (SIGPIPE), refuses a
                           reload from a directory, names what a reload cannot apply, and
                           logs events within a period, not a status period
@@ -436,6 +439,51 @@ def case_daemon_survives(loop):
     check(rc == 0, "tracker exits 0")
 
 
+def case_many_aircraft(loop):
+    n_aircraft, duration = 300, 10
+    csv_batched = os.path.join(loop.tmp, "batched.csv")
+    loop.start_tracker("--set", "dds.write_batch=true")
+    try:
+        loop.wait_for_log("running on DDS domain")
+        summary = os.path.join(loop.tmp, "batched.json")
+        r = loop.sim("--scenario", "turbulence", "--aircraft", str(n_aircraft), "--duration", str(duration),
+                     "--set", "dds.write_batch=true", "--csv", csv_batched, "--summary-json", summary, timeout=240)
+        check(r.returncode == 0, f"als-sim with {n_aircraft} aircraft exits 0 ({r.stderr.strip()[-300:]})")
+        # The aircraft stay accounted for after the flight: the next status lists them all.
+        st = subprocess.run([loop.exe("als-status"), "--domain", str(loop.domain), "--pki-dir", f"{loop.build}/pki",
+                             "--count", "1", "--timeout", "30"], capture_output=True, text=True, timeout=60)
+        check(st.returncode == 0, f"als-status reads the status ({st.stderr.strip()[-200:]})")
+        status = [json.loads(line) for line in st.stdout.splitlines()]
+    finally:
+        rc, log = loop.stop_tracker()
+    check(rc == 0, f"the tracker exits 0 ({rc})")
+    s = json.load(open(summary))
+    n = s["samples"]
+    check(n == duration * 20 + 1, f"{n} samples of each aircraft flown")
+    check(s["missing_commands"] == 0 and s["lost_commands"] == 0 and
+          all(a["on_time"] == n for a in s["aircraft"]), f"every one of {n * n_aircraft} samples answered")
+    last = status[-1]
+    ids = [a["aircraft_id"] for a in last["aircraft"]]
+    check(last["pages"] == 5 and last["aircraft_total"] == n_aircraft and sorted(ids) == list(range(1, n_aircraft + 1)),
+          f"the status: {last['pages']} pages, {len(ids)} aircraft listed, each once")
+    t = json.load(open(os.path.join(loop.tmp, "tracker.json")))
+    check(t["samples_received"] == t["samples_used"] == n * n_aircraft,
+          f"the tracker used every sample it received ({t['samples_used']})")
+    # The first 20 aircraft again, without batching: the same flights.
+    csv_plain = os.path.join(loop.tmp, "plain.csv")
+    loop.fly("plain", ["--scenario", "turbulence", "--aircraft", "20", "--duration", str(duration), "--csv", csv_plain])
+    plain = read_csv(csv_plain)
+    batched = [row for row in read_csv(csv_batched) if int(row["aircraft_id"]) <= 20]
+    key = lambda r: (int(r["aircraft_id"]), float(r["t_s"]))
+    plain.sort(key=key)
+    batched.sort(key=key)
+    columns = STUDY_COLUMNS
+    same = len(plain) == len(batched) == 20 * n and all(
+        all(p[k] == b[k] for k in columns) for p, b in zip(plain, batched))
+    check(same, f"aircraft 1..20 fly bit for bit the same with and without batching ({len(plain)} rows)")
+
+
+
 def main():
     build, domain, case = sys.argv[1], sys.argv[2], sys.argv[3]
     uri = os.environ.get("CYCLONEDDS_URI", "")
@@ -446,7 +494,7 @@ def main():
              "rejects-nonfinite": case_rejects_nonfinite,
              "faults-accounted": case_faults_accounted, "unknown-and-retired": case_unknown_and_retired, "coasts-when-late": case_coasts_when_late,
              "realtime": case_realtime, "sigterm": case_sigterm, "lockstep-stalled": case_lockstep_stalled,
-             "daemon-survives": case_daemon_survives}
+             "daemon-survives": case_daemon_survives, "many-aircraft": case_many_aircraft}
     with tempfile.TemporaryDirectory() as tmp:
         loop = Loop(build, domain, tmp)
         try:

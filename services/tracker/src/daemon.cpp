@@ -135,7 +135,8 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
   for (const auto& w : runtime::apply_realtime(rt_process)) spdlog::warn("{}", w);
 
   try {
-    dds::Participant participant = runtime::open_participant(config.dds.domain_id, config.security, "als-tracker");
+    dds::Participant participant = runtime::open_participant(config.dds.domain_id, config.security, "als-tracker",
+                                                                 config.dds.write_batch);
     Tracker tracker(config, participant);
     TrackerCore& core = tracker.core();
 

@@ -50,7 +50,8 @@ als_wire_PitchCommand to_wire(const Command& c) noexcept {
   return w;
 }
 
-bool DdsCommandSink::send(const Command& c) noexcept { return writer_.write(to_wire(c)) >= 0; }
+// Deferred: with dds.write_batch the commands of one take leave together (Tracker::run flushes).
+bool DdsCommandSink::send(const Command& c) noexcept { return writer_.write_deferred(to_wire(c)) >= 0; }
 bool DdsCommandSink::send_final(const Command& c) noexcept { return writer_.write_then_dispose(to_wire(c)) >= 0; }
 
 Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participant)
@@ -97,6 +98,7 @@ void Tracker::run() {
     take_reports();  // the aircraft reports before its radar sample goes out
     take_samples(now);
     core_.coast_due(clock_.now_ns());
+    command_writer_.flush();
   }
 }
 
@@ -160,6 +162,7 @@ void Tracker::take_samples(std::int64_t now_ns) {
       core_.on_sample(
           {s.aircraft_id, s.seq, s.measured_at_ns, s.altitude_m, s.range_m, age, infos_[i].publication_handle}, now_ns);
     }
+    command_writer_.flush();  // this take's commands, in as few messages as fit
     if (n < samples_.size()) break;
   }
 }

@@ -20,6 +20,10 @@ struct DdsSettings {
   double peer_lease_s{0.0};
   double offered_lease_s{1.0};  //!< liveliness lease the periodic writers offer [s]
   std::int64_t ownership_strength{0};  //!< command writers: the higher wins (hot standby)
+  //! The hot writer (the tracker's commands, the sim's radar) sends a batch
+  //! of samples in one message: fewer packets, signatures and wake-ups, for
+  //! the time it takes to make the batch.
+  bool write_batch{false};
   void validate() const;
 };
 template <class Root>
@@ -36,6 +40,10 @@ void add_dds_entries(ParameterTable<Root>& t, std::function<DdsSettings&(Root&)>
   t.add("dds", "ownership_strength", "-",
         "strength of the command writer under exclusive ownership: the standby runs lower than the primary",
         [dds](Root& r) { return &dds(r).ownership_strength; });
+  t.add("dds", "write_batch", "-",
+        "the hot writer (commands, radar) sends the samples of one batch in one message (fewer packets and "
+        "signatures, the batch's time of latency)",
+        [dds](Root& r) { return &dds(r).write_batch; });
 }
 
 //! [security] section: the participant's DDS Security identity. Secured by
@@ -90,6 +98,7 @@ void add_security_entries(ParameterTable<Root>& t, std::function<SecuritySetting
 //! document refused: throws dds::SecurityError naming it; never falls back to
 //! open). Logs the identity it runs with, or a loud warning when it runs
 //! open; incompatible-QoS events go to the log as warnings.
-dds::Participant open_participant(std::uint64_t domain_id, const SecuritySettings& s, const char* program);
+dds::Participant open_participant(std::uint64_t domain_id, const SecuritySettings& s, const char* program,
+                                  bool write_batch = false);
 
 }  // namespace als::runtime

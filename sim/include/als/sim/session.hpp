@@ -23,7 +23,9 @@ class Session {
   //! Publishes the plans and waits until the tracker acknowledged them.
   void publish_plans(std::span<const als_wire_ApproachPlan> plans);
   //! Writes one radar sample with its source timestamp; throws on failure.
+  //! With dds.write_batch it leaves at the next flush_radar().
   void send(const als_wire_RadarSample& s, dds_time_t stamp);
+  void flush_radar() noexcept;
   //! The aircraft's true state, for a console (best effort; a failure is counted, never thrown).
   void send_truth(const als_wire_AircraftTruth& t) noexcept;
   std::uint64_t truth_write_failures() const noexcept { return truth_write_failures_; }
