@@ -5,7 +5,7 @@
 // Run als-sim --mode realtime against it, then against als-tracker, in the
 // same run (bench/latency_compare.sh).
 //
-//   dds_echo --domain 17 [--fifo-priority 80]
+//   dds_echo --domain 17 [--fifo-priority 80] [--write-batch]
 
 #include <array>
 #include <atomic>
@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
   als::runtime::RealtimeSettings rt;
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 230));
   app.add_option("--fifo-priority", rt.fifo_priority, "SCHED_FIFO priority (0: off)");
+  bool write_batch = false;
+  app.add_flag("--write-batch", write_batch, "one take's answers in one message, as dds.write_batch");
   als::cli::SecurityOptions sec;
   als::cli::add_security_options(app, sec, "tracker-primary");  // it plays the tracker
   if (const auto rc = als::cli::parse(app, argc, argv)) return *rc;
@@ -41,7 +43,7 @@ int main(int argc, char** argv) {
   for (const auto& w : als::runtime::apply_realtime(rt)) std::fprintf(stderr, "dds_echo: warning: %s\n", w.c_str());
   try {
     const auto security = als::runtime::SecuritySettings::of(sec.identity, sec.pki_dir, !sec.open, sec.private_key);
-    als::dds::Participant participant = als::runtime::open_participant(domain, security, "dds_echo");
+    als::dds::Participant participant = als::runtime::open_participant(domain, security, "dds_echo", write_batch);
     als::dds::Topics topics(participant, true);
     als::dds::Reader<als_wire_RadarSample> reader(participant, topics.radar, als::dds::radar_qos(true));
     als::dds::Writer<als_wire_PitchCommand> writer(participant, topics.command, als::dds::command_qos());
@@ -70,9 +72,10 @@ int main(int argc, char** argv) {
         c.answers_seq = samples[i].seq;
         c.answers_measured_at_ns = samples[i].measured_at_ns;
         c.state = als_wire_TRACK_TRACKING;
-        writer.write(c);
+        writer.write_deferred(c);
         ++answered;
       }
+      writer.flush();
     }
     std::fprintf(stderr, "dds_echo: answered %llu samples\n", static_cast<unsigned long long>(answered));
   } catch (const std::exception& e) {

@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
-"""One tracker, N aircraft at 20 Hz: CPU per aircraft, round trip, losses.
+"""One tracker, N aircraft at 20 Hz: CPU per aircraft, round trip, losses,
+beside the bare transport in the same run.
 
-For each N the tracker runs alone on one CPU (taskset, every thread of it)
-and als-sim flies N approaches (the Monte-Carlo runs 0..N-1) in real time
-on the other, its radar samples in evenly spaced send slots of the period as
-a scanning radar's. Both run secured with the build's PKI, as deployed.
+For each N, als-sim flies N aircraft (turbulence and radar noise, each its
+own seed) in real time on one CPU, its radar samples in evenly spaced send
+slots of the period as a scanning radar's; on the other CPU (taskset, every
+thread of it) first bench/dds_echo answers them (the same types, QoS and
+waitset loop, no control code: the bare reference), then als-tracker. Both
+run secured with the build's PKI, as deployed.
 
 Measured over the window from the sim's first progress line to its end:
   - the tracker's CPU (user + system, every thread, /proc/PID/stat), per
@@ -53,29 +56,31 @@ def wait_for_line(path, needle, proc, timeout_s):
     return False
 
 
-def run_one(a, n, domain, out):
+def run_one(a, n, domain, out, peer):
     build = a.build
     pki = f"{build}/pki"
     sec = ["--set", "security.enabled=false"] if a.open else ["--set", f"security.pki_dir={pki}"]
     rt = ["--set", f"realtime.fifo_priority={a.fifo}"] if a.fifo > 0 else []
     rt += ["--set", f"dds.write_batch={'true' if a.write_batch else 'false'}"]
-    tdir = os.path.join(out, f"n{n}")
+    tdir = os.path.join(out, f"n{n}-{peer}")
     os.makedirs(tdir, exist_ok=True)
-    tracker_log = open(os.path.join(tdir, "tracker.log"), "w")
-    tracker = subprocess.Popen(
-        ["taskset", "-c", str(a.tracker_cpu), f"{build}/services/als-tracker/als-tracker",
-         "--set", f"dds.domain_id={domain}", *sec, *rt,
-         "--set", f"daemon.timing_json={tdir}/tracker-timing.json"],
-        stdout=tracker_log, stderr=subprocess.STDOUT)
+    tracker_log = open(os.path.join(tdir, f"{peer}.log"), "w")
+    if peer == "echo":
+        cmd = [f"{build}/bench/dds_echo", "--domain", str(domain), "--fifo-priority", str(a.fifo)]
+        cmd += ["--open"] if a.open else ["--pki-dir", pki]
+        cmd += ["--write-batch"] if a.write_batch else []
+    else:
+        cmd = [f"{build}/services/als-tracker/als-tracker", "--set", f"dds.domain_id={domain}", *sec, *rt,
+               "--set", f"daemon.timing_json={tdir}/tracker-timing.json"]
+    tracker = subprocess.Popen(["taskset", "-c", str(a.tracker_cpu), *cmd], stdout=tracker_log, stderr=subprocess.STDOUT)
     sim_log_path = os.path.join(tdir, "sim.log")
     sim_log = open(sim_log_path, "w")
     slots = max(1, min(n, a.slots))
     sim = subprocess.Popen(
         ["taskset", "-c", str(a.sim_cpu), f"{build}/sim/als-sim", "--set", f"dds.domain_id={domain}", *sec, *rt,
-         "--mode", "realtime", "--scenario", "approach", "--aircraft", str(n),
-         "--set", f"approach.max_duration_s={a.duration}",
+         "--mode", "realtime", "--scenario", "turbulence", "--aircraft", str(n), "--duration", str(a.duration),
          "--set", f"sim.radar_slots={slots}", "--set", "sim.publish_truth=false",
-         "--set", "sim.discovery_timeout_s=60", "--set", f"sim.report_period_s={a.report_period}",
+         "--set", "sim.discovery_timeout_s=60",
          "--summary-json", f"{tdir}/sim.json"],
         stdout=subprocess.DEVNULL, stderr=sim_log)
     try:
@@ -93,11 +98,13 @@ def run_one(a, n, domain, out):
         tracker.terminate()
         tracker.wait(timeout=30)
     s = json.load(open(f"{tdir}/sim.json"))
-    t = json.load(open(f"{tdir}/tracker-timing.json"))
+    t = json.load(open(f"{tdir}/tracker-timing.json")) if peer == "tracker" else {
+        "tick_compute": {"p50_ns": 0, "p99_ns": 0}, "samples_received": 0, "samples_used": 0, "samples_rejected": 0,
+        "deadline_misses": 0, "overruns": 0}
     window = t1 - t0
     sent = sum(x["radar_messages_sent"] for x in s["aircraft"])
     return {
-        "aircraft": n, "slots": slots, "window_s": window,
+        "aircraft": n, "peer": peer, "slots": slots, "window_s": window,
         "tracker_cpu_share": (tc1 - tc0) / window,
         "tracker_cpu_per_aircraft_us_per_s": (tc1 - tc0) / window / n * 1e6,
         "sim_cpu_share": (sc1 - sc0) / window,
@@ -122,29 +129,33 @@ def us(x):
     return f"{x / 1e3:.0f}"
 
 
-def table(rows):
+def table(rows, echoes):
     lines = ["| aircraft | tracker CPU [% of a core] | CPU per aircraft [µs/s] | sim CPU [%] | round trip p50 / p99 / max [µs] "
+             "| bare echo: CPU [%], round trip p50 / p99 [µs] "
              "| tick compute p50 / p99 [µs] | radar samples sent / used | lost | late | coasting |",
-             "|---:|---:|---:|---:|---|---|---|---:|---:|---:|"]
-    for r in rows:
-        rtt, tick = r["round_trip_ns"], r["tick_compute_ns"]
+             "|---:|---:|---:|---:|---|---|---|---|---:|---:|---:|"]
+    for r, e in zip(rows, echoes):
+        rtt, tick, ertt = r["round_trip_ns"], r["tick_compute_ns"], e["round_trip_ns"]
         lost = r["missing_commands"] + r["lost_commands"] + (r["radar_sent"] - r["tracker_used"])
         lines.append(
             f"| {r['aircraft']} | {100 * r['tracker_cpu_share']:.1f} | {r['tracker_cpu_per_aircraft_us_per_s']:.0f} "
             f"| {100 * r['sim_cpu_share']:.1f} | {us(rtt['p50_ns'])} / {us(rtt['p99_ns'])} / {us(rtt['max_ns'])} "
+            f"| {100 * e['tracker_cpu_share']:.1f}, {us(ertt['p50_ns'])} / {us(ertt['p99_ns'])} "
             f"| {tick['p50_ns'] / 1e3:.1f} / {tick['p99_ns'] / 1e3:.1f} | {r['radar_sent']} / {r['tracker_used']} "
             f"| {lost} | {r['late_commands']} | {r['coasting_commands']} |")
     return "\n".join(lines)
 
 
-def plot(rows, out):
+def plot(rows, echoes, out):
     if shutil.which("gnuplot") is None:
         return
     dat = os.path.join(out, "scale.dat")
     with open(dat, "w") as f:
-        for r in rows:
+        for r, e in zip(rows, echoes):
             f.write(f"{r['aircraft']} {100 * r['tracker_cpu_share']} {r['round_trip_ns']['p50_ns'] / 1e3} "
-                    f"{r['round_trip_ns']['p99_ns'] / 1e3} {r['tracker_cpu_per_aircraft_us_per_s']}\n")
+                    f"{r['round_trip_ns']['p99_ns'] / 1e3} {r['tracker_cpu_per_aircraft_us_per_s']} "
+                    f"{e['round_trip_ns']['p50_ns'] / 1e3} {e['round_trip_ns']['p99_ns'] / 1e3} "
+                    f"{100 * e['tracker_cpu_share']}\n")
     for term, ext in (("pngcairo size 900,560", "png"), ("svg size 900,560", "svg")):
         script = f"""
 set terminal {term}
@@ -160,9 +171,12 @@ set yrange [0:*]
 set key top left
 set grid
 set title 'One tracker, N aircraft: round trip and CPU'
-plot '{dat}' using 1:3 with linespoints title 'round trip p50', \\
-     '{dat}' using 1:4 with linespoints title 'round trip p99', \\
-     '{dat}' using 1:2 axes x1y2 with linespoints title 'tracker CPU'
+plot '{dat}' using 1:3 with linespoints lw 2 title 'tracker: round trip p50', \\
+     '{dat}' using 1:4 with linespoints lw 2 title 'tracker: round trip p99', \\
+     '{dat}' using 1:6 with linespoints dt 2 title 'bare echo: round trip p50', \\
+     '{dat}' using 1:7 with linespoints dt 2 title 'bare echo: round trip p99', \\
+     '{dat}' using 1:2 axes x1y2 with linespoints lw 2 title 'tracker CPU', \\
+     '{dat}' using 1:8 axes x1y2 with linespoints dt 2 title 'bare echo CPU'
 """
         subprocess.run(["gnuplot"], input=script, text=True, check=True)
 
@@ -174,8 +188,6 @@ def main():
     p.add_argument("--duration", type=float, default=40.0, help="each run's flight [s]")
     p.add_argument("--fifo", type=int, default=0, help="SCHED_FIFO priority of both real-time threads (0: off)")
     p.add_argument("--slots", type=int, default=250, help="the radar's send slots per period (sim.radar_slots)")
-    p.add_argument("--report-period", type=float, default=1.0,
-                   help="sim.report_period_s: reports on change and this often (0: before every sample)")
     p.add_argument("--no-write-batch", dest="write_batch", action="store_false",
                    help="dds.write_batch off (deployed: on, deploy/config/*.toml)")
     p.add_argument("--open", action="store_true", help="without DDS Security (deployed: secured)")
@@ -193,18 +205,19 @@ def main():
     print(f"scale: N = {ns}, {a.duration:.0f} s each, tracker on CPU {a.tracker_cpu}, sim on CPU {a.sim_cpu}, "
           f"SCHED_FIFO {a.fifo} (0: off), {'open' if a.open else 'secured'}, write batching "
           f"{'on' if a.write_batch else 'off'}, {a.slots} send slots, results in {out}", flush=True)
-    rows = []
+    rows, echoes = [], []
     for i, n in enumerate(ns):
-        r = run_one(a, n, 40 + i, out)
-        rows.append(r)
-        print(f"  N = {n}: tracker {100 * r['tracker_cpu_share']:.1f} % of a core, round trip p50 "
-              f"{us(r['round_trip_ns']['p50_ns'])} us p99 {us(r['round_trip_ns']['p99_ns'])} us, "
-              f"used {r['tracker_used']} of {r['radar_sent']}", flush=True)
-    md = table(rows)
+        for peer, into in (("echo", echoes), ("tracker", rows)):
+            r = run_one(a, n, 40 + 2 * i + (peer == "tracker"), out, peer)
+            into.append(r)
+            print(f"  N = {n}, {peer}: {100 * r['tracker_cpu_share']:.1f} % of a core, sim {100 * r['sim_cpu_share']:.1f} %, "
+                  f"round trip p50 {us(r['round_trip_ns']['p50_ns'])} us p99 {us(r['round_trip_ns']['p99_ns'])} us, "
+                  f"missing {r['missing_commands']}, lost {r['lost_commands']}", flush=True)
+    md = table(rows, echoes)
     print(md)
-    json.dump(rows, open(os.path.join(out, "scale.json"), "w"), indent=2)
+    json.dump({"tracker": rows, "echo": echoes}, open(os.path.join(out, "scale.json"), "w"), indent=2)
     open(os.path.join(out, "scale.md"), "w").write(md + "\n")
-    plot(rows, out)
+    plot(rows, echoes, out)
     ok = all(r["missing_commands"] + r["lost_commands"] == 0 and r["radar_sent"] == r["tracker_used"] for r in rows)
     print(f"scale: {'nothing lost' if ok else 'LOSSES'}; table, JSON and plot in {out}")
     return 0 if ok else 1

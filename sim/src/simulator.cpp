@@ -14,12 +14,13 @@
 namespace als::sim {
 
 ScenarioParams for_aircraft(ScenarioParams s, std::uint64_t k) {
-  const double scale = static_cast<double>(k + 1);
+  // The targets repeat every 256 aircraft (a glide path starts at most 2.55 km higher).
+  const auto j = static_cast<double>(k % 256);
   s.seed += k;
-  s.step_height_m *= scale;
-  s.sine_amplitude_m *= scale;
-  s.ramp_rate_m_s *= scale;
-  s.glide_start_m += 10.0 * static_cast<double>(k);
+  s.step_height_m *= j + 1.0;
+  s.sine_amplitude_m *= j + 1.0;
+  s.ramp_rate_m_s *= j + 1.0;
+  s.glide_start_m += 10.0 * j;
   return s;
 }
 
@@ -150,16 +151,14 @@ double Simulator::fly_command(Aircraft& a, const als_wire_PitchCommand& c, std::
 }
 
 bool Simulator::all_finished() const noexcept {
-  return std::all_of(aircraft_.begin(), aircraft_.end(), [](const Aircraft& a) { return a.finished; });
-}
-
-bool Simulator::in_slot(const Aircraft& a, std::uint64_t slot) const noexcept {
-  return slots_ == 1 || (a.id - c_.sim.first_aircraft_id) % slots_ == slot;
+  return finished_ == aircraft_.size();
 }
 
 void Simulator::publish_samples(std::uint64_t n, std::uint64_t slot) {
-  for (auto& a : aircraft_) {
-    if (a.finished || !in_slot(a, slot)) continue;
+  // Aircraft k flies in slot k mod slots_: only this slot's are visited.
+  for (std::size_t k = slot; k < aircraft_.size(); k += slots_) {
+    auto& a = aircraft_[k];
+    if (a.finished) continue;
     if (a.approach) {
       const auto tilts = a.approach->coupler().state().tilts;
       a.approach->tick(static_cast<double>(n) * dt_s_);
@@ -189,7 +188,7 @@ void Simulator::publish_samples(std::uint64_t n, std::uint64_t slot) {
     if (d.send) {
       const int copies = d.duplicate ? 2 : 1;
       if (d.duplicate && std::isfinite(d.altitude_m)) ++a.finite_duplicates;
-      for (int k = 0; k < copies; ++k) {
+      for (int copy = 0; copy < copies; ++copy) {
         if (d.delay_s > 0.0 || d.reorder) a.faults.hold(s, stamp, d, n, a.published_ns, dt_s_);
         else send(a, s, stamp);
       }
@@ -265,8 +264,9 @@ void Simulator::take_commands() {
 
 void Simulator::finish_samples(std::uint64_t slot) {
   std::vector<std::uint32_t> ended;
-  for (auto& a : aircraft_) {
-    if (a.finished || !in_slot(a, slot)) continue;
+  for (std::size_t k = slot; k < aircraft_.size(); k += slots_) {
+    auto& a = aircraft_[k];
+    if (a.finished) continue;
     a.commands.end_interval();
     a.world.advance(a.cmd_rad, dt_s_ - a.flown_s);
     a.world.end_interval();
@@ -277,6 +277,7 @@ void Simulator::finish_samples(std::uint64_t slot) {
         report(a, a.m.n + 1);
       if (a.approach->done()) {
         a.finished = true;
+        ++finished_;
         ended.push_back(a.id);
         const auto& o = a.approach->outcome();
         if (o.touched_down)

@@ -31,7 +31,8 @@
 namespace als::sim {
 
 //! Aircraft k (0-based) flies its own variant of the scenario: its own seed
-//! (seed + k) and a reference scaled by k + 1, so each has its own target.
+//! (seed + k) and a reference scaled by (k mod 256) + 1, so each of 256 has
+//! its own target.
 ScenarioParams for_aircraft(ScenarioParams s, std::uint64_t k);
 
 class Simulator {
@@ -91,7 +92,6 @@ class Simulator {
   //! Sample n of every aircraft in the send slot: measure (step 1), inject
   //! the radar's faults, publish, start the interval.
   void publish_samples(std::uint64_t n, std::uint64_t slot = 0);
-  bool in_slot(const Aircraft& a, std::uint64_t slot) const noexcept;
   void send(Aircraft& a, const als_wire_RadarSample& s, dds_time_t stamp);
   //! The true state at the sample in flight, for a console: off the round
   //! trip's path (real time: half a period after the sample; lockstep: after
@@ -120,6 +120,7 @@ class Simulator {
   ApproachGuidanceParams guidance_{};  //!< the approach scenario's (the wave-off window)
   bool lockstep_plans_;  //!< the plans tell the tracker to release ticks by samples only
   std::uint64_t slots_;  //!< send slots per period (sim.radar_slots in real time, else 1)
+  std::size_t finished_{0};  //!< aircraft whose approach ended
   bool may_hold_;        //!< the faults delay or reorder samples (held back, released by time)
   ProcessFaults process_faults_;
   const std::atomic<bool>& stop_;
