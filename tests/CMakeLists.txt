@@ -119,3 +119,10 @@ add_test(NAME dds_two_hosts
           ${PROJECT_SOURCE_DIR} 112)
 set_tests_properties(dds_two_hosts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS realtime
   FIXTURES_REQUIRED pki)
+# A fleet: three hosts (namespaces on a bridge), two shards, each with its
+# primary and its standby; a primary killed.
+add_test(NAME dds_fleet
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/fleet_test.py ${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR} 131)
+set_tests_properties(dds_fleet PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS realtime
+  FIXTURES_REQUIRED pki)

@@ -1,13 +1,19 @@
 // The runtime shared by tracker and sim: exact percentiles, the
-// fixed-memory histogram against them, the approach plan on the wire.
+// fixed-memory histogram against them, the approach plan on the wire, the
+// shards of a fleet, the status pages put together.
 
 #include <algorithm>
+#include <array>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "als/blocks/random.hpp"
+#include "als/config/config.hpp"
+#include "als/runtime/dds_settings.hpp"
 #include "als/runtime/latency.hpp"
+#include "als/runtime/wire_json.hpp"
 #include "als/runtime/wire_plan.hpp"
 
 namespace als::runtime {
@@ -72,6 +78,74 @@ TEST(LatencyHistogram, SmallValuesAreExactAndMergeAdds) {
   EXPECT_EQ(a.percentiles().p50_ns, 40);
   a.record(-5);  // clamps to 0
   EXPECT_EQ(a.count(), 41U);
+}
+
+
+TEST(ShardSettings, RangesAndHashesSplitTheIds) {
+  ShardSettings s;
+  EXPECT_EQ(s.shard_of(12345), 0U) << "one shard: everything in it";
+  EXPECT_EQ(s.partition(0), "") << "one shard: the default partition";
+  s.count = 2;
+  s.range_size = 100;
+  EXPECT_EQ(s.shard_of(1), 0U);
+  EXPECT_EQ(s.shard_of(100), 0U);
+  EXPECT_EQ(s.shard_of(101), 1U);
+  EXPECT_EQ(s.shard_of(200), 1U);
+  EXPECT_EQ(s.shard_of(201), 0U) << "the ranges repeat";
+  EXPECT_EQ(s.partition(1), "als.shard.1");
+  s.by = "hash";
+  s.count = 4;
+  std::array<int, 4> per{};
+  for (std::uint32_t id = 1; id <= 4000; ++id) ++per[s.shard_of(id)];
+  for (int n : per) EXPECT_NEAR(n, 1000, 100) << "a hash spreads neighbouring ids";
+}
+
+TEST(ShardSettings, ValidateNamesTheField) {
+  ShardSettings s;
+  s.count = 2;
+  s.index = 2;
+  try {
+    s.validate();
+    FAIL() << "index 2 of 2 shards";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("index"), std::string::npos) << e.what();
+  }
+  s.index = 1;
+  s.by = "modulo";
+  EXPECT_THROW(s.validate(), std::exception);
+}
+
+TEST(StatusAssembler, PutsAPublicationTogetherFromItsPages) {
+  std::array<als_wire_AircraftStatus, 130> aircraft{};
+  for (std::uint32_t k = 0; k < aircraft.size(); ++k) aircraft[k].aircraft_id = k + 1;
+  const auto page = [&](std::uint32_t tracker, std::uint32_t p, std::int64_t stamp) {
+    als_wire_TrackerStatus s{};
+    s.tracker_id = tracker;
+    s.page = p;
+    s.pages = 3;
+    s.aircraft_total = 130;
+    s.stamp_ns = stamp;
+    const std::uint32_t first = p * 64, n = std::min<std::uint32_t>(64, 130 - first);
+    s.aircraft._buffer = aircraft.data() + first;
+    s.aircraft._length = s.aircraft._maximum = n;
+    return s;
+  };
+  StatusAssembler a;
+  EXPECT_FALSE(a.add(page(1, 0, 10)));
+  EXPECT_FALSE(a.add(page(1, 2, 10)));
+  EXPECT_FALSE(a.add(page(2, 0, 99))) << "another tracker's pages are its own";
+  EXPECT_FALSE(a.add(page(1, 2, 10))) << "a re-delivery completes nothing";
+  const auto whole = a.add(page(1, 1, 10));
+  ASSERT_TRUE(whole);
+  ASSERT_EQ((*whole)["aircraft"].size(), 130U);
+  for (std::uint32_t k = 0; k < 130; ++k) EXPECT_EQ((*whole)["aircraft"][k]["aircraft_id"], k + 1);
+  EXPECT_EQ((*whole)["pages"], 3);
+  EXPECT_FALSE(whole->contains("page"));
+  // A newer publication abandons an incomplete older one.
+  EXPECT_FALSE(a.add(page(1, 0, 20)));
+  EXPECT_FALSE(a.add(page(1, 1, 30)));
+  EXPECT_FALSE(a.add(page(1, 2, 30)));
+  EXPECT_TRUE(a.add(page(1, 0, 30)));
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <dds/dds.h>
 
@@ -94,6 +95,15 @@ class Qos {
   //! Neither matches the endpoints of its own participant (a tool that
   //! writes and reads one topic counts only its peers).
   Qos& ignore_own_participant() { dds_qset_ignorelocal(q_, DDS_IGNORELOCAL_PARTICIPANT); return *this; }
+
+  //! The endpoint's partitions (patterns for a reader: "als.shard.*"); "" is
+  //! the default partition. An empty list leaves the default partition.
+  Qos& partitions(const std::vector<std::string>& names) {
+    std::vector<const char*> p;
+    for (const auto& n : names) p.push_back(n.c_str());
+    if (!p.empty()) dds_qset_partition(q_, static_cast<std::uint32_t>(p.size()), p.data());
+    return *this;
+  }
 
   const dds_qos_t* get() const noexcept { return q_; }
 

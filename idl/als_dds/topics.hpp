@@ -68,6 +68,10 @@ struct TopicTraits<als_wire_AircraftReport> {
 
 inline constexpr std::int64_t kMaxBlockingNs = to_ns(0.1);
 
+//! The partitions a monitor reads (a recorder, a console): the default one
+//! and every shard's (ShardSettings: "als.shard.K").
+inline std::vector<std::string> every_partition() { return {"", "als.shard.*"}; }
+
 inline Qos radar_qos(bool reliable) {
   Qos q;
   if (reliable) q.reliable(kMaxBlockingNs);

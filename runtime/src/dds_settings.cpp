@@ -14,6 +14,33 @@ void DdsSettings::validate() const {
   require_closed("ownership_strength", static_cast<double>(ownership_strength), -2147483648.0, 2147483647.0);
 }
 
+std::uint32_t ShardSettings::shard_of(std::uint32_t aircraft_id) const noexcept {
+  if (count <= 1) return 0;
+  if (by == "hash") {
+    // murmur3's 32-bit finaliser: neighbouring ids spread over the shards.
+    std::uint32_t h = aircraft_id;
+    h ^= h >> 16;
+    h *= 0x85EBCA6BU;
+    h ^= h >> 13;
+    h *= 0xC2B2AE35U;
+    h ^= h >> 16;
+    return static_cast<std::uint32_t>(h % count);
+  }
+  const std::uint64_t id = aircraft_id == 0 ? 0 : aircraft_id - 1;
+  return static_cast<std::uint32_t>((id / range_size) % count);
+}
+
+std::string ShardSettings::partition(std::uint64_t k) const {
+  return count <= 1 ? std::string() : "als.shard." + std::to_string(k);
+}
+
+void ShardSettings::validate() const {
+  require_closed("count", static_cast<double>(count), 1.0, 1024.0);
+  require_closed("index", static_cast<double>(index), 0.0, static_cast<double>(count - 1));
+  require_one_of("shard.by", by, {"range", "hash"});
+  require_closed("range_size", static_cast<double>(range_size), 1.0, 4294967295.0);
+}
+
 std::optional<dds::SecurityFiles> SecuritySettings::files() const {
   if (!enabled) return std::nullopt;
   const auto in_dir = [this](const std::string& set, const std::string& name) {

@@ -17,7 +17,9 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -50,6 +52,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 3600.0));
   app.add_option("--revision", revision, "the plan's revision (default: one above the highest seen)");
   app.add_option("--lockstep", lockstep, "true: ticks by samples only (default: as the plan in force)");
+  als::runtime::ShardSettings shard;
+  app.add_option("--shards", shard.count, "the fleet's shard.count: the plan goes to the aircraft's shard")
+      ->check(CLI::Range(1, 1024));
+  app.add_option("--shard-by", shard.by, "the fleet's shard.by (range or hash)")->check(CLI::IsMember({"range", "hash"}));
+  app.add_option("--shard-range-size", shard.range_size, "the fleet's shard.range_size")->check(CLI::Range(1, 1 << 30));
   als::cli::SecurityOptions sec;
   als::cli::add_security_options(app, sec, "operator");
   auto* hold = app.add_subcommand("hold", "r = altitude");
@@ -74,11 +81,17 @@ int main(int argc, char** argv) {
     const auto security = als::runtime::SecuritySettings::of(sec.identity, sec.pki_dir, !sec.open, sec.private_key);
     als::dds::Participant p = als::runtime::open_participant(domain, security, "als-plan");
     als::dds::Topics topics(p, true);
-    als::dds::Reader<als_wire_RadarSample> radar(p, topics.radar, als::dds::Qos(als::dds::radar_qos(true)).best_effort());
-    als::dds::Reader<als_wire_PitchCommand> commands(p, topics.command, als::dds::Qos(als::dds::command_qos()).best_effort());
-    als::dds::Reader<als_wire_ApproachPlan> plans(p, topics.plan, als::dds::plan_qos());
+    // The aircraft's shard's partition (none without shards).
+    const std::vector<std::string> part =
+        shard.sharded() ? std::vector<std::string>{shard.partition(shard.shard_of(aircraft))} : std::vector<std::string>{};
+    als::dds::Reader<als_wire_RadarSample> radar(p, topics.radar,
+                                                 als::dds::Qos(als::dds::radar_qos(true)).best_effort().partitions(part));
+    als::dds::Reader<als_wire_PitchCommand> commands(
+        p, topics.command, als::dds::Qos(als::dds::command_qos()).best_effort().partitions(part));
+    als::dds::Reader<als_wire_ApproachPlan> plans(p, topics.plan, als::dds::plan_qos().partitions(part));
     als::dds::Reader<als_wire_TrackerStatus> status(p, topics.status, als::dds::status_qos());
-    als::dds::Writer<als_wire_ApproachPlan> writer(p, topics.plan, als::dds::Qos(als::dds::plan_qos()).no_autodispose());
+    als::dds::Writer<als_wire_ApproachPlan> writer(p, topics.plan,
+                                                   als::dds::Qos(als::dds::plan_qos()).no_autodispose().partitions(part));
 
     als::runtime::PlanContext seen;
     bool status_seen = false;

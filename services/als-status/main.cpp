@@ -3,7 +3,8 @@
 //
 //   als-status --count 1 --timeout 5     # the next status, then exit
 //   als-status                           # follow until SIGINT
-//   als-status --table                   # a live table on the terminal, most urgent first
+//   als-status --table                   # a live table on the terminal, most urgent first,
+//                                        # every tracker of the fleet
 
 #include <algorithm>
 #include <atomic>
@@ -11,6 +12,7 @@
 #include <csignal>
 #include <cstdio>
 #include <ctime>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,24 +52,31 @@ int urgency(const std::string& state) {
   return 3;
 }
 
-// The live table: the terminal cleared and redrawn on every status.
-void print_table(const nlohmann::json& j) {
-  std::vector<nlohmann::json> rows(j["aircraft"].begin(), j["aircraft"].end());
+// The live table: the terminal cleared and redrawn on every status, every
+// tracker of the fleet (each shard's primary and standby) with its aircraft.
+void print_table(const std::map<unsigned, nlohmann::json>& fleet) {
+  std::vector<nlohmann::json> rows;
+  for (const auto& [id, j] : fleet)
+    for (auto a : j["aircraft"]) {
+      a["tracker_id"] = id;
+      rows.push_back(std::move(a));
+    }
   std::stable_sort(rows.begin(), rows.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
     const int ua = urgency(a["state"].get<std::string>()), ub = urgency(b["state"].get<std::string>());
     if (ua != ub) return ua < ub;
     return a["samples_rejected"].get<std::uint64_t>() > b["samples_rejected"].get<std::uint64_t>();
   });
   std::printf("\033[H\033[2J");
-  std::printf("als tracker %u   %s   ticks %llu   overruns %llu   deadline misses %llu   tick p99 %.1f us   "
-              "age p99 %.1f us\n\n",
-              j["tracker_id"].get<unsigned>(), j["wall_time"].get<std::string>().c_str(),
-              j["ticks"].get<unsigned long long>(), j["overruns"].get<unsigned long long>(),
-              j["deadline_misses"].get<unsigned long long>(), j["tick_compute_ns"]["p99"].get<double>() / 1e3,
-              j["sample_age_ns"]["p99"].get<double>() / 1e3);
-  std::printf("%8s  %-9s %9s %10s %10s %10s %10s %9s %9s %12s %5s  %-15s %7s %s\n", "aircraft", "state", "in state",
-              "received", "used", "rejected", "commands", "coasted", "lost", "pitch [mrad]", "plan", "approach",
-              "to go", "wave-offs");
+  for (const auto& [id, j] : fleet)
+    std::printf("als tracker %u   %s   %u aircraft   ticks %llu   overruns %llu   deadline misses %llu   "
+                "tick p99 %.1f us   age p99 %.1f us\n",
+                id, j["wall_time"].get<std::string>().c_str(), j.value("aircraft_total", 0U),
+                j["ticks"].get<unsigned long long>(), j["overruns"].get<unsigned long long>(),
+                j["deadline_misses"].get<unsigned long long>(), j["tick_compute_ns"]["p99"].get<double>() / 1e3,
+                j["sample_age_ns"]["p99"].get<double>() / 1e3);
+  std::printf("\n%7s %8s  %-9s %9s %10s %10s %10s %10s %9s %9s %12s %5s  %-15s %7s %s\n", "tracker", "aircraft",
+              "state", "in state", "received", "used", "rejected", "commands", "coasted", "lost", "pitch [mrad]", "plan",
+              "approach", "to go", "wave-offs");
   for (const auto& a : rows) {
     const std::string phase = a.value("approach_phase", std::string("none"));
     const bool alarm = urgency(a["state"].get<std::string>()) < 2 || phase == "wave-off";
@@ -79,8 +88,8 @@ void print_table(const nlohmann::json& j) {
       to_go = b;
       waveoffs = std::to_string(a.value("waveoffs", 0ULL));
     }
-    std::printf("%s%8u  %-9s %8.1fs %10llu %10llu %10llu %10llu %9llu %9llu %12.2f %5llu  %-15s %7s %s%s\n",
-                alarm ? "\033[1;31m" : "",
+    std::printf("%s%7u %8u  %-9s %8.1fs %10llu %10llu %10llu %10llu %9llu %9llu %12.2f %5llu  %-15s %7s %s%s\n",
+                alarm ? "\033[1;31m" : "", a["tracker_id"].get<unsigned>(),
                 a["aircraft_id"].get<unsigned>(), a["state"].get<std::string>().c_str(),
                 a["time_in_state_s"].get<double>(), a["samples_received"].get<unsigned long long>(),
                 a["samples_used"].get<unsigned long long>(), a["samples_rejected"].get<unsigned long long>(),
@@ -120,6 +129,7 @@ int main(int argc, char** argv) {
     ws.attach(ready, 1);
     std::uint64_t printed = 0;
     als::runtime::StatusAssembler pages;
+    std::map<unsigned, nlohmann::json> fleet;  // --table: the latest of each tracker
     std::int64_t last = als::runtime::monotonic_ns();
     std::array<dds_attach_t, 1> triggered{};
     while (!g_stop && (!count || printed < *count)) {
@@ -131,7 +141,8 @@ int main(int argc, char** argv) {
         auto& j = *whole;
         j["wall_time"] = wall_time();
         if (table) {
-          print_table(j);
+          fleet[s.tracker_id] = j;
+          print_table(fleet);
         } else {
           std::printf("%s\n", j.dump().c_str());
           std::fflush(stdout);

@@ -85,6 +85,9 @@ void Simulator::run_realtime(std::uint64_t samples) {
       const std::int64_t end = due(samples, g);
       wait_until(end + guard);
       finish_samples(g);
+      // What the tracker sends after the radar's last sample (its coasting
+      // ticks) is not part of the flight.
+      for (std::size_t k = g; k < aircraft_.size(); k += slots_) aircraft_[k].closed = true;
     }
     publish_truth();
     samples_run_ = samples;

@@ -11,37 +11,63 @@
 #include "als/runtime/clock.hpp"
 
 namespace als::sim {
+namespace {
+// Commands from every shard's tracker (none: the default partition).
+std::vector<std::string> every_shard(const runtime::ShardSettings& s) {
+  if (!s.sharded()) return {};
+  return {"als.shard.*"};
+}
+}  // namespace
 
 Session::Session(const SimConfig& c)
     : c_(c),
       participant_(runtime::open_participant(c.dds.domain_id, c.security, "als-sim", c.dds.write_batch)),
       topics_(participant_, c.dds.radar_reliable),
-      radar_writer_(participant_, topics_.radar,
-                    dds::with_offered_timing(dds::radar_qos(c.dds.radar_reliable), c.loop.loop.ground.dt_s,
-                                             c.dds.offered_lease_s)
-                        .no_autodispose()),  // a dead radar is not a retired track: retire() disposes explicitly
-      plan_writer_(participant_, topics_.plan, dds::plan_qos()),
       truth_topic_(participant_, dds::truth_qos()),
       truth_writer_(participant_, truth_topic_, dds::truth_qos()),
       report_topic_(participant_, dds::report_qos()),
-      report_writer_(participant_, report_topic_, dds::report_qos()),
       command_reader_(participant_, topics_.command,
-                      dds::with_requested_lease(dds::command_qos(), c.dds.peer_lease_s, c.loop.loop.ground.dt_s)),
+                      dds::with_requested_lease(dds::command_qos(), c.dds.peer_lease_s, c.loop.loop.ground.dt_s)
+                          .partitions(every_shard(c.shard))),
       commands_ready_(command_reader_),
       waitset_(participant_) {
+  // One writer of each per shard, in the shard's partition: an aircraft's
+  // samples, reports and plans reach its shard's trackers only.
+  const std::size_t shards = c.shard.count;
+  radar_writers_.reserve(shards);
+  plan_writers_.reserve(shards);
+  report_writers_.reserve(shards);
+  for (std::size_t k = 0; k < shards; ++k) {
+    const std::vector<std::string> part = c.shard.sharded() ? std::vector<std::string>{c.shard.partition(k)}
+                                                            : std::vector<std::string>{};
+    radar_writers_.emplace_back(participant_, topics_.radar,
+                                dds::with_offered_timing(dds::radar_qos(c.dds.radar_reliable), c.loop.loop.ground.dt_s,
+                                                         c.dds.offered_lease_s)
+                                    .no_autodispose()  // a dead radar is not a retired track: retire() disposes
+                                    .partitions(part));
+    plan_writers_.emplace_back(participant_, topics_.plan, dds::plan_qos().partitions(part));
+    report_writers_.emplace_back(participant_, report_topic_, dds::report_qos().partitions(part));
+  }
   waitset_.attach(commands_ready_, 1);
 }
 
 void Session::wait_for_tracker(const std::atomic<bool>& stop) {
   const std::int64_t give_up = runtime::monotonic_ns() + to_ns(c_.sim.discovery_timeout_s);
   const bool approach = c_.scenario_is_approach;
-  while (radar_writer_.matched_readers() < c_.sim.radar_readers || plan_writer_.matched_readers() == 0 ||
-         command_reader_.matched_writers() == 0 || (approach && report_writer_.matched_readers() == 0)) {
+  // Every shard's tracker: each shard's writers matched.
+  const auto unmatched = [&] {
+    for (std::size_t k = 0; k < radar_writers_.size(); ++k)
+      if (radar_writers_[k].matched_readers() < c_.sim.radar_readers || plan_writers_[k].matched_readers() == 0 ||
+          (approach && report_writers_[k].matched_readers() == 0))
+        return true;
+    return command_reader_.matched_writers() < radar_writers_.size();
+  };
+  while (unmatched()) {
     if (stop) throw std::runtime_error("stopped while waiting for a tracker");
     if (runtime::monotonic_ns() > give_up)
       throw std::runtime_error("no tracker on DDS domain " + std::to_string(c_.dds.domain_id) + " after " +
-                               std::to_string(c_.sim.discovery_timeout_s) + " s (radar readers " +
-                               std::to_string(radar_writer_.matched_readers()) + " of " +
+                               std::to_string(c_.sim.discovery_timeout_s) + " s (radar readers of shard 0 " +
+                               std::to_string(radar_writers_[0].matched_readers()) + " of " +
                                std::to_string(c_.sim.radar_readers) +
                                "; is als-tracker running with the same domain and CYCLONEDDS_URI?)");
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -53,31 +79,36 @@ void Session::send_truth(const als_wire_AircraftTruth& t) noexcept {
 }
 
 void Session::send_report(const als_wire_AircraftReport& r) {
-  dds::check(report_writer_.write(r), "write aircraft report");
+  dds::check(report_writers_[c_.shard.shard_of(r.aircraft_id)].write(r), "write aircraft report");
 }
 
 void Session::publish_plans(std::span<const als_wire_ApproachPlan> plans) {
-  for (const auto& p : plans) dds::check(plan_writer_.write(p), "write approach plan");
-  plan_writer_.wait_for_acks(to_ns(c_.sim.answer_timeout_s), "wait for the tracker to acknowledge the approach plans");
+  for (const auto& p : plans) dds::check(plan_writers_[c_.shard.shard_of(p.aircraft_id)].write(p), "write approach plan");
+  for (auto& w : plan_writers_)
+    w.wait_for_acks(to_ns(c_.sim.answer_timeout_s), "wait for the tracker to acknowledge the approach plans");
 }
 
 void Session::send(const als_wire_RadarSample& s, dds_time_t stamp) {
   // Deferred: with dds.write_batch a send slot's samples leave together (flush_radar).
-  dds::check(radar_writer_.write_deferred(s, stamp), "write radar sample");
+  dds::check(radar_writers_[c_.shard.shard_of(s.aircraft_id)].write_deferred(s, stamp), "write radar sample");
 }
 
-void Session::flush_radar() noexcept { radar_writer_.flush(); }
+void Session::flush_radar() noexcept {
+  for (auto& w : radar_writers_) w.flush();
+}
 
 void Session::retire(std::span<const std::uint32_t> aircraft_ids, std::uint64_t seq) {
   for (const auto id : aircraft_ids) {
     als_wire_RadarSample s{};
     s.aircraft_id = id;
     s.seq = seq;
-    radar_writer_.writedispose(s);
+    radar_writers_[c_.shard.shard_of(id)].writedispose(s);
   }
 }
 
-void Session::flush() { radar_writer_.try_wait_for_acks(to_ns(1.0)); }
+void Session::flush() {
+  for (auto& w : radar_writers_) w.try_wait_for_acks(to_ns(1.0));
+}
 
 void Session::wait(std::int64_t timeout_ns) {
   std::array<dds_attach_t, 2> triggered{};

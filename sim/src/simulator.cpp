@@ -241,7 +241,7 @@ void Simulator::take_commands() {
       const std::uint64_t index = static_cast<std::uint64_t>(c.aircraft_id) - c_.sim.first_aircraft_id;
       if (c.aircraft_id < c_.sim.first_aircraft_id || index >= aircraft_.size()) continue;
       auto& a = aircraft_[index];
-      if (a.finished) continue;
+      if (a.finished || a.closed) continue;
       const auto timed = a.commands.rtt_ns.size();
       const auto late = a.commands.late;
       const auto v = a.commands.on_command(c, infos[i].publication_handle, c_.mode, now,

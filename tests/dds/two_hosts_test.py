@@ -14,19 +14,15 @@ import csv
 import io
 import json
 import os
-import shutil
 import signal
 import subprocess
 import sys
 import tempfile
 import time
 
-SKIP = 77
+from netns import SKIP, bring_up, sh
+
 TOL = 1e-9
-
-
-def sh(*args, check=True):
-    return subprocess.run(list(args), capture_output=True, text=True, check=check)
 
 
 class Hosts:
@@ -68,15 +64,8 @@ def check(cond, msg):
 
 def main():
     build, source, domain = sys.argv[1], sys.argv[2], sys.argv[3]
-    if os.geteuid() != 0 or not shutil.which("ip"):
-        print("SKIPPED: network namespaces need root and iproute2 (ip); this run has neither")
-        return SKIP
     hosts = Hosts()
-    try:
-        hosts.up()
-    except subprocess.CalledProcessError as e:
-        hosts.down()
-        print(f"SKIPPED: cannot create network namespaces here: {e.stderr.strip()}")
+    if bring_up(hosts) == SKIP:
         return SKIP
     uri = f"file://{source}/deploy/dds/cyclonedds-two-hosts.xml"
     tracker_exe = f"{build}/services/als-tracker/als-tracker"

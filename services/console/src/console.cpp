@@ -270,9 +270,10 @@ Console::Impl::Impl(const ConsoleSettings& settings)
       truth_topic(participant, dds::truth_qos()),
       // A monitor never pushes back on a writer: best effort wherever the
       // topic's writers allow a best-effort reader to match.
-      radar(participant, topics.radar, best_effort(dds::radar_qos(true))),
-      command(participant, topics.command, best_effort(dds::command_qos())),
-      plan(participant, topics.plan, dds::plan_qos()),
+      // Every partition: a sharded fleet's aircraft are in their shards'.
+      radar(participant, topics.radar, best_effort(dds::radar_qos(true)).partitions(dds::every_partition())),
+      command(participant, topics.command, best_effort(dds::command_qos()).partitions(dds::every_partition())),
+      plan(participant, topics.plan, dds::plan_qos().partitions(dds::every_partition())),
       status(participant, topics.status, best_effort(dds::status_qos())),
       truth(participant, truth_topic, dds::truth_qos()),
       stop_guard(participant),

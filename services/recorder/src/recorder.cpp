@@ -178,13 +178,17 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
   for (const auto& t : record::recorded_topics()) streams.push_back(Stream{t.topic, t.type_name, {}, {}, {}});
   // Each reader matches the writers of its topic; a deep history per
   // instance rides out a slow disk without losing a sample.
+  // Every partition: a sharded fleet's aircraft are in their shards'.
   const dds::Qos radar = dds::radar_qos(!o.radar_best_effort);
-  open_stream<als_wire_RadarSample>(participant, streams[0], radar, dds::Qos(radar).keep_last(1024));
-  open_stream<als_wire_PitchCommand>(participant, streams[1], dds::command_qos(), dds::command_qos().keep_last(1024));
-  open_stream<als_wire_ApproachPlan>(participant, streams[2], dds::plan_qos(), dds::plan_qos().keep_last(16));
+  const auto all = dds::every_partition();
+  open_stream<als_wire_RadarSample>(participant, streams[0], radar, dds::Qos(radar).keep_last(1024).partitions(all));
+  open_stream<als_wire_PitchCommand>(participant, streams[1], dds::command_qos(),
+                                     dds::command_qos().keep_last(1024).partitions(all));
+  open_stream<als_wire_ApproachPlan>(participant, streams[2], dds::plan_qos(), dds::plan_qos().keep_last(16).partitions(all));
   open_stream<als_wire_TrackerStatus>(participant, streams[3], dds::status_qos(), dds::status_qos().keep_last(16));
   open_stream<als_wire_AircraftTruth>(participant, streams[4], dds::truth_qos(), dds::truth_qos().keep_last(1024));
-  open_stream<als_wire_AircraftReport>(participant, streams[5], dds::report_qos(), dds::report_qos().keep_last(1024));
+  open_stream<als_wire_AircraftReport>(participant, streams[5], dds::report_qos(),
+                                       dds::report_qos().keep_last(1024).partitions(all));
 
   dds::WaitSet ws(participant);
   for (std::size_t k = 0; k < streams.size(); ++k) ws.attach(streams[k].ready, static_cast<dds_attach_t>(k + 1));

@@ -8,6 +8,7 @@ ParameterTable<TrackerConfig> make_table() {
   ParameterTable<C> t;
   t.add_all<LoopConfig>(loop_parameter_table(), [](C& c) -> LoopConfig& { return c.loop; });
   runtime::add_dds_entries<C>(t, [](C& c) -> runtime::DdsSettings& { return c.dds; });
+  runtime::add_shard_entries<C>(t, [](C& c) -> runtime::ShardSettings& { return c.shard; });
   runtime::add_security_entries<C>(t, [](C& c) -> runtime::SecuritySettings& { return c.security; });
   runtime::add_realtime_entries<C>(t, [](C& c) -> runtime::RealtimeSettings& { return c.realtime; });
   runtime::add_http_entries<C>(t, "http", [](C& c) -> runtime::HttpSettings& { return c.http; },
@@ -41,6 +42,7 @@ const ParameterTable<TrackerConfig>& tracker_parameter_table() {
 void TrackerConfig::finalize() {
   loop.finalize();
   validate_section("dds", [&] { dds.validate(); });
+  validate_section("shard", [&] { shard.validate(); });
   security.validate();
   validate_section("realtime", [&] { realtime.validate(); });
   validate_section("http", [&] { http.validate(); });

@@ -36,8 +36,8 @@ TrackerCore::TrackerCore(const TrackerConfig& config, CommandSink& sink, const C
       params_(config.track_params()),
       approach_prototype_(config.approach.guidance),
       events_(std::max<std::size_t>(4096, 8 * config.tables.max_aircraft)),
-      compute_ns_(std::max<std::size_t>(65536, 64 * config.tables.max_aircraft)),
-      age_ns_(std::max<std::size_t>(65536, 64 * config.tables.max_aircraft)) {
+      compute_ns_(std::max<std::size_t>(4096, 64 * config.tables.max_aircraft)),
+      age_ns_(std::max<std::size_t>(4096, 64 * config.tables.max_aircraft)) {
   // Free stacks popped from the back: the lowest slot first.
   const auto fill = [](std::vector<std::uint32_t>& v, std::size_t n) {
     v.reserve(n);

@@ -249,6 +249,9 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
     spdlog::info("running on DDS domain {}: Δt {} s, noise filter {}, coasting {}", config.dds.domain_id,
                  config.loop.loop.ground.dt_s, config.loop.loop.ground.noise_filter_enabled ? "on" : "off",
                  config.timing.coast_enabled ? "on" : "off");
+    if (config.shard.sharded())
+      spdlog::info("serving shard {} of {} (partition {}, aircraft by {})", config.shard.index, config.shard.count,
+                   config.shard.partition(config.shard.index), config.shard.by);
     tracker.run();
     io.stop();
     io_thread.join();

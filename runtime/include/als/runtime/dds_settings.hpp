@@ -46,6 +46,36 @@ void add_dds_entries(ParameterTable<Root>& t, std::function<DdsSettings&(Root&)>
         [dds](Root& r) { return &dds(r).write_batch; });
 }
 
+//! [shard] section: aircraft split between trackers. Each shard's radar
+//! samples, reports, plans and commands travel in a DDS partition of its
+//! own ("als.shard.K"), so a tracker that serves shard K never receives
+//! another shard's samples: DDS matches its readers to that partition's
+//! writers only. Each shard may have its hot standby (exclusive ownership,
+//! as without shards). count 1: one tracker for every aircraft, the default
+//! partition.
+struct ShardSettings {
+  std::uint64_t count{1};        //!< shards (1: no sharding)
+  std::uint64_t index{0};        //!< the shard this tracker serves (0 .. count − 1)
+  std::string by{"range"};       //!< range: shard = ((id − 1) / range_size) mod count; hash: a hash of the id
+  std::uint64_t range_size{100}; //!< range: aircraft ids per range
+  bool sharded() const noexcept { return count > 1; }
+  //! The shard of an aircraft id.
+  std::uint32_t shard_of(std::uint32_t aircraft_id) const noexcept;
+  //! The partition of shard k ("" when not sharded: the default partition).
+  std::string partition(std::uint64_t k) const;
+  void validate() const;
+};
+template <class Root>
+void add_shard_entries(ParameterTable<Root>& t, std::function<ShardSettings&(Root&)> sh) {
+  t.add("shard", "count", "-", "shards the aircraft are split into, one tracker (and its standby) each; 1: none",
+        [sh](Root& r) { return &sh(r).count; });
+  t.add("shard", "index", "-", "the shard served (0 .. count - 1): its DDS partition is als.shard.<index>",
+        [sh](Root& r) { return &sh(r).index; });
+  t.add("shard", "by", "-", "range: shard ((id - 1) / range_size) mod count; hash: a hash of the id, mod count",
+        [sh](Root& r) { return &sh(r).by; });
+  t.add("shard", "range_size", "-", "range: aircraft ids per range", [sh](Root& r) { return &sh(r).range_size; });
+}
+
 //! [security] section: the participant's DDS Security identity. Secured by
 //! default; the files default to the layout als-pki writes under pki_dir.
 struct SecuritySettings {

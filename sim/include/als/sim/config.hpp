@@ -24,6 +24,9 @@ struct SimConfig {
   LoopConfig loop{};
   ApproachConfig approach{};  //!< the approach scenario: geometry, dispersion (the tracker's [approach] too)
   runtime::DdsSettings dds{};
+  //! The trackers' shards: each aircraft's samples, reports and plans go to
+  //! its shard's partition (shard.index is unused here)
+  runtime::ShardSettings shard{};
   runtime::SecuritySettings security{runtime::SecuritySettings::of("simulator")};
   runtime::RealtimeSettings realtime{};
   runtime::HttpSettings http{};  //!< /metrics: round trip and lateness histograms

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "als.h"
 #include "als_dds/topics.hpp"
@@ -54,12 +55,13 @@ class Session {
   SimConfig c_;
   dds::Participant participant_;
   dds::Topics topics_;
-  dds::Writer<als_wire_RadarSample> radar_writer_;
-  dds::Writer<als_wire_ApproachPlan> plan_writer_;
   dds::Topic<als_wire_AircraftTruth> truth_topic_;
   dds::Writer<als_wire_AircraftTruth> truth_writer_;
   dds::Topic<als_wire_AircraftReport> report_topic_;
-  dds::Writer<als_wire_AircraftReport> report_writer_;
+  // Per shard (one without sharding), in the shard's partition.
+  std::vector<dds::Writer<als_wire_RadarSample>> radar_writers_;
+  std::vector<dds::Writer<als_wire_ApproachPlan>> plan_writers_;
+  std::vector<dds::Writer<als_wire_AircraftReport>> report_writers_;
   dds::Reader<als_wire_PitchCommand> command_reader_;
   dds::ReadCondition commands_ready_;
   dds::WaitSet waitset_;

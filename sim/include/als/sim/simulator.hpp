@@ -85,6 +85,7 @@ class Simulator {
       double at_s{0.0};
     } reported{};                        //!< the last report sent
     bool finished{false};                //!< touched down or waved off: retired, no more samples
+    bool closed{false};                  //!< its last interval is over: a later command is not the flight's
   };
 
   void run_lockstep(std::uint64_t samples);

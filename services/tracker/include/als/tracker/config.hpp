@@ -22,6 +22,7 @@ struct TrackerConfig : TrackConfig {
   LoopConfig loop{};
   ApproachConfig approach{};  //!< PLAN_APPROACH: the geometry, guidance and wave-off limits
   runtime::DdsSettings dds{};
+  runtime::ShardSettings shard{};  //!< the shard served: its partition's samples, plans, reports and commands only
   runtime::SecuritySettings security{runtime::SecuritySettings::of("tracker-primary")};
   runtime::RealtimeSettings realtime{};
   runtime::HttpSettings http{};  //!< /metrics, /healthz, /readyz (operator_endpoints.hpp)
