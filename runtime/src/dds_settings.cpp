@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "als/runtime/mix32.hpp"
+
 #include "als/blocks/parameter_error.hpp"
 #include "als/config/config.hpp"
 
@@ -17,14 +19,7 @@ void DdsSettings::validate() const {
 std::uint32_t ShardSettings::shard_of(std::uint32_t aircraft_id) const noexcept {
   if (count <= 1) return 0;
   if (by == "hash") {
-    // murmur3's 32-bit finaliser: neighbouring ids spread over the shards.
-    std::uint32_t h = aircraft_id;
-    h ^= h >> 16;
-    h *= 0x85EBCA6BU;
-    h ^= h >> 13;
-    h *= 0xC2B2AE35U;
-    h ^= h >> 16;
-    return static_cast<std::uint32_t>(h % count);
+    return static_cast<std::uint32_t>(mix32(aircraft_id) % count);
   }
   const std::uint64_t id = aircraft_id == 0 ? 0 : aircraft_id - 1;
   return static_cast<std::uint32_t>((id / range_size) % count);
@@ -32,6 +27,11 @@ std::uint32_t ShardSettings::shard_of(std::uint32_t aircraft_id) const noexcept 
 
 std::string ShardSettings::partition(std::uint64_t k) const {
   return count <= 1 ? std::string() : "als.shard." + std::to_string(k);
+}
+
+std::vector<std::string> ShardSettings::partitions_of(std::uint64_t k) const {
+  if (!sharded()) return {};
+  return {partition(k)};
 }
 
 void ShardSettings::validate() const {

@@ -82,8 +82,7 @@ int main(int argc, char** argv) {
     als::dds::Participant p = als::runtime::open_participant(domain, security, "als-plan");
     als::dds::Topics topics(p, true);
     // The aircraft's shard's partition (none without shards).
-    const std::vector<std::string> part =
-        shard.sharded() ? std::vector<std::string>{shard.partition(shard.shard_of(aircraft))} : std::vector<std::string>{};
+    const auto part = shard.partitions_of(shard.shard_of(aircraft));
     als::dds::Reader<als_wire_RadarSample> radar(p, topics.radar,
                                                  als::dds::Qos(als::dds::radar_qos(true)).best_effort().partitions(part));
     als::dds::Reader<als_wire_PitchCommand> commands(

@@ -38,8 +38,7 @@ Session::Session(const SimConfig& c)
   plan_writers_.reserve(shards);
   report_writers_.reserve(shards);
   for (std::size_t k = 0; k < shards; ++k) {
-    const std::vector<std::string> part = c.shard.sharded() ? std::vector<std::string>{c.shard.partition(k)}
-                                                            : std::vector<std::string>{};
+    const auto part = c.shard.partitions_of(k);
     radar_writers_.emplace_back(participant_, topics_.radar,
                                 dds::with_offered_timing(dds::radar_qos(c.dds.radar_reliable), c.loop.loop.ground.dt_s,
                                                          c.dds.offered_lease_s)

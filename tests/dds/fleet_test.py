@@ -33,17 +33,11 @@ import sys
 import tempfile
 import time
 
-from netns import SKIP, bring_up, sh
+from netns import SKIP, bring_up, check, sh
 
 DT = 0.05
 AIRCRAFT = 200
 RANGE = 100
-
-
-def check(cond, msg):
-    print(("ok: " if cond else "FAIL: ") + msg, flush=True)
-    if not cond:
-        raise AssertionError(msg)
 
 
 class Fleet:

@@ -7,6 +7,12 @@ import subprocess
 SKIP = 77  # ctest: skipped
 
 
+def check(cond, msg):
+    print(("ok: " if cond else "FAIL: ") + msg, flush=True)
+    if not cond:
+        raise AssertionError(msg)
+
+
 def sh(*args, check=True):
     return subprocess.run(list(args), capture_output=True, text=True, check=check)
 

@@ -20,7 +20,7 @@ import sys
 import tempfile
 import time
 
-from netns import SKIP, bring_up, sh
+from netns import SKIP, bring_up, check, sh
 
 TOL = 1e-9
 
@@ -54,12 +54,6 @@ class Hosts:
         ns = self.a if which == "a" else self.b
         e = [f"{k}={v}" for k, v in env.items()]
         return ["ip", "netns", "exec", ns, "env", *e, *args]
-
-
-def check(cond, msg):
-    if not cond:
-        raise AssertionError(msg)
-    print("ok:", msg)
 
 
 def main():

@@ -54,28 +54,20 @@ als_wire_PitchCommand to_wire(const Command& c) noexcept {
 bool DdsCommandSink::send(const Command& c) noexcept { return writer_.write_deferred(to_wire(c)) >= 0; }
 bool DdsCommandSink::send_final(const Command& c) noexcept { return writer_.write_then_dispose(to_wire(c)) >= 0; }
 
-namespace {
-// The shard's partition for what belongs to its aircraft (none: the default partition).
-std::vector<std::string> shard_partition(const runtime::ShardSettings& s) {
-  if (!s.sharded()) return {};
-  return {s.partition(s.index)};
-}
-}  // namespace
-
 Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participant)
     : config_(config),
       topics_(participant, config.dds.radar_reliable),
       radar_reader_(participant, topics_.radar,
                     dds::with_requested_lease(dds::radar_qos(config.dds.radar_reliable), config.dds.peer_lease_s,
                                               config.loop.loop.ground.dt_s)
-                        .partitions(shard_partition(config.shard))),
-      plan_reader_(participant, topics_.plan, dds::plan_qos().partitions(shard_partition(config.shard))),
+                        .partitions(config.shard.partitions_of(config.shard.index))),
+      plan_reader_(participant, topics_.plan, dds::plan_qos().partitions(config.shard.partitions_of(config.shard.index))),
       report_topic_(participant, dds::report_qos()),
-      report_reader_(participant, report_topic_, dds::report_qos().partitions(shard_partition(config.shard))),
+      report_reader_(participant, report_topic_, dds::report_qos().partitions(config.shard.partitions_of(config.shard.index))),
       command_writer_(participant, topics_.command,
                       dds::command_writer_qos(config.loop.loop.ground.dt_s, config.dds.offered_lease_s,
                                               static_cast<std::int32_t>(config.dds.ownership_strength))
-                          .partitions(shard_partition(config.shard))),
+                          .partitions(config.shard.partitions_of(config.shard.index))),
       status_writer_(participant, topics_.status, dds::status_qos()),
       stop_(participant),
       radar_ready_(radar_reader_),

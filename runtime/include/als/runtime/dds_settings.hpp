@@ -5,6 +5,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "als/config/parameter_table.hpp"
 #include "als_dds/dds.hpp"
@@ -63,6 +64,8 @@ struct ShardSettings {
   std::uint32_t shard_of(std::uint32_t aircraft_id) const noexcept;
   //! The partition of shard k ("" when not sharded: the default partition).
   std::string partition(std::uint64_t k) const;
+  //! Shard k's partition as an endpoint's list (empty when not sharded: the default partition).
+  std::vector<std::string> partitions_of(std::uint64_t k) const;
   void validate() const;
 };
 template <class Root>

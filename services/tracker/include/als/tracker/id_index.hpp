@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "als/runtime/mix32.hpp"
+
 namespace als::tracker {
 
 class IdIndex {
@@ -77,14 +79,7 @@ class IdIndex {
 
  private:
   std::size_t home(std::uint32_t id) const noexcept {
-    // murmur3's 32-bit finaliser over the seeded id.
-    std::uint32_t h = id ^ seed_;
-    h ^= h >> 16;
-    h *= 0x85EBCA6BU;
-    h ^= h >> 13;
-    h *= 0xC2B2AE35U;
-    h ^= h >> 16;
-    return h & mask_;
+    return runtime::mix32(id ^ seed_) & mask_;
   }
 
   std::uint32_t seed_;
