@@ -62,14 +62,18 @@ ok "find_package(als): $out"
 # 3. The Debian package, installed by dpkg into a scratch root.
 (cd "$work" && cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work/deb" >/dev/null) || fail "cpack -G DEB failed"
 deb=$(ls "$work"/deb/als_*.deb)
-dpkg-deb -I "$deb" | grep -q 'Package: als' || fail "not an als package"
-dpkg-deb -I "$deb" conffiles | grep -q '^/etc/als/tracker.toml$' || fail "/etc/als/tracker.toml is not a conffile"
+# Each output is read whole before grep -q sees it: grep -q stops at the first
+# match, and under pipefail the writer's SIGPIPE would fail a good package.
+info=$(dpkg-deb -I "$deb") conffiles=$(dpkg-deb -I "$deb" conffiles)
+grep -q '^ *Package: als$' <<<"$info" || fail "not an als package: $(head -c 400 <<<"$info")"
+grep -q '^/etc/als/tracker.toml$' <<<"$conffiles" || fail "/etc/als/tracker.toml is not a conffile: $conffiles"
 r=$work/dpkgroot
 mkdir -p "$r/var/lib/dpkg/info" "$r/var/lib/dpkg/updates"
 touch "$r/var/lib/dpkg/status"
 dpkg --root="$r" --force-depends --force-script-chrootless --log=/dev/null -i "$deb" >/dev/null \
   || fail "dpkg -i $(basename "$deb") into a scratch root failed"
-dpkg --root="$r" -s als | grep -q '^Status: install ok installed' || fail "dpkg does not list als as installed"
+status=$(dpkg --root="$r" -s als)
+grep -q '^Status: install ok installed' <<<"$status" || fail "dpkg does not list als as installed: $status"
 check_layout "$r"
 ok "$(basename "$deb") installs ($(dpkg-deb -f "$deb" Depends | cut -c1-80)...)"
 echo "1 passed, 0 failed: install layout, find_package(als), Debian package"
