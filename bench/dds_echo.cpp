@@ -5,7 +5,7 @@
 // Run als-sim --mode realtime against it, then against als-tracker, in the
 // same run (bench/latency_compare.sh).
 //
-//   dds_echo --domain 17 [--fifo-priority 80] [--write-batch]
+//   dds_echo --domain 17 [--fifo-priority 80] [--lock-memory] [--write-batch]
 
 #include <array>
 #include <atomic>
@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   als::runtime::RealtimeSettings rt;
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 230));
   app.add_option("--fifo-priority", rt.fifo_priority, "SCHED_FIFO priority (0: off)");
+  app.add_flag("--lock-memory", rt.lock_memory, "mlockall, as realtime.lock_memory");
   bool write_batch = false;
   app.add_flag("--write-batch", write_batch, "one take's answers in one message, as dds.write_batch");
   als::cli::SecurityOptions sec;

@@ -31,34 +31,14 @@ import os
 import shutil
 import subprocess
 import sys
-import tempfile
 import time
 
-TICKS = os.sysconf("SC_CLK_TCK")
-
-
-def cpu_s(pid):
-    """User + system time of every thread of pid [s]."""
-    with open(f"/proc/{pid}/stat") as f:
-        fields = f.read().rsplit(")", 1)[1].split()
-    return (int(fields[11]) + int(fields[12])) / TICKS
-
-
-def wait_for_line(path, needle, proc, timeout_s):
-    end = time.monotonic() + timeout_s
-    while time.monotonic() < end:
-        if proc.poll() is not None:
-            return False
-        with open(path, errors="replace") as f:
-            if needle in f.read():
-                return True
-        time.sleep(0.05)
-    return False
+from benchlib import cpu_s, start, stop_pair, wait_for_line
 
 
 def run_one(a, n, domain, out, peer):
     build = a.build
-    pki = f"{build}/pki"
+    pki = a.pki
     sec = ["--set", "security.enabled=false"] if a.open else ["--set", f"security.pki_dir={pki}"]
     rt = ["--set", f"realtime.fifo_priority={a.fifo}"] if a.fifo > 0 else []
     rt += ["--set", f"dds.write_batch={'true' if a.write_batch else 'false'}"]
@@ -93,10 +73,7 @@ def run_one(a, n, domain, out, peer):
         if sim.wait(timeout=a.duration + 120) != 0:
             raise RuntimeError(f"N = {n}: als-sim failed (see {sim_log_path})")
     finally:
-        if sim.poll() is None:
-            sim.kill()
-        tracker.terminate()
-        tracker.wait(timeout=30)
+        stop_pair(sim, tracker)
     s = json.load(open(f"{tdir}/sim.json"))
     t = json.load(open(f"{tdir}/tracker-timing.json")) if peer == "tracker" else {
         "tick_compute": {"p50_ns": 0, "p99_ns": 0}, "samples_received": 0, "samples_used": 0, "samples_rejected": 0,
@@ -195,12 +172,7 @@ def main():
     p.add_argument("--sim-cpu", type=int, default=0)
     p.add_argument("--out", default=None)
     a = p.parse_args()
-    if "CYCLONEDDS_URI" not in os.environ:
-        root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-        os.environ["CYCLONEDDS_URI"] = f"file://{root}/deploy/dds/cyclonedds-loopback.xml"
-    out = a.out or tempfile.mkdtemp(prefix="als-scale-")
-    os.makedirs(out, exist_ok=True)
-    subprocess.run([f"{a.build}/bin/als-pki", "ensure", f"{a.build}/pki"], check=True, stdout=subprocess.DEVNULL)
+    out = start(a, "als-scale-")
     ns = [int(x) for x in a.aircraft.split(",")]
     print(f"scale: N = {ns}, {a.duration:.0f} s each, tracker on CPU {a.tracker_cpu}, sim on CPU {a.sim_cpu}, "
           f"SCHED_FIFO {a.fifo} (0: off), {'open' if a.open else 'secured'}, write batching "

@@ -96,6 +96,9 @@ int main(int argc, char** argv) {
     std::vector<als::ApproachOutcome> outcomes;
     std::vector<als::ApproachRun> draws;
     nlohmann::json waves = nlohmann::json::array();
+    // Before the participant exists: Cyclone's receive threads inherit SCHED_FIFO.
+    if (c.mode == als::sim::Mode::kRealtime)
+      for (const auto& w : als::runtime::apply_realtime_process(c.realtime)) spdlog::warn("{}", w);
     for (std::uint64_t first = 0; first < total && !g_stop; first += c.sim.aircraft) {
       auto wc = c;
       if (runs) {
@@ -115,7 +118,7 @@ int main(int argc, char** argv) {
         csv.emplace(*csv_path, std::vector<std::string>{"aircraft_id", "round_trip_ns", "command_seq", "late"});
       sim.connect();
       if (wc.mode == als::sim::Mode::kRealtime)
-        for (const auto& w : als::runtime::apply_realtime(wc.realtime)) spdlog::warn("{}", w);
+        for (const auto& w : als::runtime::apply_realtime_pin(wc.realtime)) spdlog::warn("{}", w);
       const double duration_s = wc.scenario_is_approach ? wc.approach.max_duration_s : wc.loop.scenario.duration_s;
       const auto samples = static_cast<std::uint64_t>(std::llround(duration_s / wc.loop.loop.ground.dt_s)) + 1;
       sim.run(samples, csv ? &*csv : nullptr);

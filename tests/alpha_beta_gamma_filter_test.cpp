@@ -9,13 +9,15 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include "paper_period.hpp"
+
 #include "als/blocks/parameter_error.hpp"
 #include "als/blocks/random.hpp"
 
 namespace als {
 namespace {
 
-constexpr double kDt = 0.05;
+using test::kDt;
 
 TEST(AlphaBetaGammaFilter, FirstTwoSamplesFollowEqs2To6) {
   const AlphaBetaGammaFilter::Params p{0.6, 0.05, 0.01};

@@ -7,12 +7,14 @@
 
 #include <gtest/gtest.h>
 
+#include "paper_period.hpp"
+
 #include "als/blocks/parameter_error.hpp"
 
 namespace als {
 namespace {
 
-constexpr double kDt = 0.05;
+using test::kDt;
 
 TEST(Turbulence, IsFirstOrderLowPassedWhiteNoise) {
   // w(n) = b w(n−1) + (1 − b) g(n): var w = σ² (1 − b)/(1 + b), lag-1

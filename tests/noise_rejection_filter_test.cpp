@@ -9,12 +9,14 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include "paper_period.hpp"
+
 #include "als/blocks/parameter_error.hpp"
 
 namespace als {
 namespace {
 
-constexpr double kDt = 0.05;
+using test::kDt;
 
 // Amplitude of a sinusoid of frequency w in y[n0, n1) by least squares on
 // [sin, cos, 1].

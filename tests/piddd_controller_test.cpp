@@ -7,12 +7,14 @@
 
 #include <gtest/gtest.h>
 
+#include "paper_period.hpp"
+
 #include "als/blocks/parameter_error.hpp"
 
 namespace als {
 namespace {
 
-constexpr double kDt = 0.05;
+using test::kDt;
 
 TEST(LowPassFilter, StepResponseIsOneMinusAToTheN) {
   const LowPassFilter::Params p{2.903};

@@ -12,6 +12,9 @@
 
 #include <gtest/gtest.h>
 
+#include "als/tracker/config.hpp"
+#include "als/tracker/loop_stages.hpp"
+
 namespace als::tracker {
 namespace {
 
@@ -582,6 +585,47 @@ TEST(TrackerCore, AThousandAircraftAreEachAnsweredAndCoastedOnTheirOwnDeadlines)
   EXPECT_EQ(f.core.active_tracks(), kN);
   EXPECT_EQ(f.core.totals().samples.of(SampleFate::kTableFull), 0U);
   EXPECT_TRUE(f.core.totals().samples.balanced());
+}
+
+}  // namespace
+}  // namespace als::tracker
+
+namespace als::tracker {
+namespace {
+
+TEST(TrackerConfig, SpinMustFitInAPeriod) {
+  // realtime.spin_s polls spin_s either side of the due time: at most Δt/4.
+  for (const char* bad : {"realtime.spin_s=0.02", "realtime.spin_s=-0.001", "realtime.spin_s=nan"}) {
+    try {
+      load_tracker_config(std::nullopt, {bad});
+      FAIL() << bad;
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("spin_s"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_DOUBLE_EQ(load_tracker_config(std::nullopt, {"realtime.spin_s=0.001"}).realtime.spin_s, 0.001);
+  EXPECT_DOUBLE_EQ(load_tracker_config(std::nullopt, {}).realtime.spin_s, 0.0) << "off unless configured";
+}
+
+TEST(LoopStages, KeepsEachStageApartInBothHistograms) {
+  LoopStages stages;
+  for (int i = 1; i <= 100; ++i) {
+    stages.record(LoopStages::kDelivery, 1'000'000);  // 1 ms
+    stages.record(LoopStages::kTake, 1'000);
+    stages.record(LoopStages::kWrite, 50'000);
+    stages.record(LoopStages::kTick, i * 1'000);
+  }
+  EXPECT_NEAR(stages.lifetime(LoopStages::kDelivery).percentiles().p50_ns, 1e6, 2e4);
+  EXPECT_NEAR(stages.lifetime(LoopStages::kTake).percentiles().max_ns, 1e3, 20);
+  EXPECT_NEAR(stages.lifetime(LoopStages::kTick).percentiles().p99_ns, 99e3, 2e3);
+  EXPECT_EQ(stages.lifetime(LoopStages::kWrite).count(), 100u);
+  const auto write = stages.buckets(LoopStages::kWrite).snapshot();
+  EXPECT_EQ(write.count, 100u);
+  EXPECT_NEAR(write.sum_s, 100 * 50e-6, 1e-9);
+  // 50 µs falls in the le=5e-05 bucket, not in the one below it.
+  EXPECT_EQ(write.cumulative[1], 0u);
+  EXPECT_EQ(write.cumulative[2], 100u);
+  EXPECT_EQ(stages.buckets(LoopStages::kDelivery).snapshot().bounds_s.front(), 50e-6) << "a latency's buckets";
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "als/runtime/realtime.hpp"
 
+#include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
 
@@ -13,6 +14,7 @@ namespace als::runtime {
 void RealtimeSettings::validate() const {
   require_closed("fifo_priority", static_cast<double>(fifo_priority), 0.0, 98.0);
   require_closed("cpu", static_cast<double>(cpu), -1.0, 1023.0);
+  require_closed("spin_s", spin_s, 0.0, 0.01);
 }
 
 namespace {
@@ -48,6 +50,24 @@ std::vector<std::string> apply_realtime(const RealtimeSettings& s) {
                          "or LimitRTPRIO");
   }
   return warnings;
+}
+
+std::vector<std::string> apply_realtime_process(const RealtimeSettings& s) {
+  auto process = s;
+  process.cpu = -1;
+  return apply_realtime(process);
+}
+
+std::vector<std::string> apply_realtime_pin(const RealtimeSettings& s) {
+  if (s.cpu < 0) return {};
+  RealtimeSettings pin;
+  pin.cpu = s.cpu;
+  return apply_realtime(pin);
+}
+
+void leave_realtime() noexcept {
+  sched_param normal{};
+  pthread_setschedparam(pthread_self(), SCHED_OTHER, &normal);
 }
 
 }  // namespace als::runtime

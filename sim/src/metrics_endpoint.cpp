@@ -6,6 +6,7 @@
 #include <boost/asio/io_context.hpp>
 
 #include "als/runtime/http_server.hpp"
+#include "als/runtime/realtime.hpp"
 
 namespace als::sim {
 
@@ -35,7 +36,10 @@ struct MetricsEndpoint::Impl {
             return {200, runtime::Exposition::kContentType, render_metrics(m)};
           return {404, "text/plain; charset=utf-8", "not found; try /metrics\n"};
         }) {
-    thread = std::thread([this] { io.run(); });
+    thread = std::thread([this] {
+      runtime::leave_realtime();  // scrapes never compete with the real-time loop
+      io.run();
+    });
   }
   ~Impl() {
     io.stop();

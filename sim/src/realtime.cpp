@@ -28,6 +28,16 @@ void Simulator::run_realtime(std::uint64_t samples) {
   // period after sample n − 1 left, its truth goes out.
   std::int64_t truth_at = INT64_MAX;
   std::uint64_t current = 0;  // the sample about to go out
+  // realtime.spin_s: after a send, poll for its answers (until they are all
+  // in, or until spin_until) instead of sleeping.
+  const std::int64_t spin = to_ns(c_.realtime.spin_s);
+  std::int64_t spin_until = 0;
+  std::uint64_t spin_slot = 0;
+  const auto slot_answered = [&](std::uint64_t g) {
+    for (std::size_t k = g; k < aircraft_.size(); k += slots_)
+      if (!aircraft_[k].finished && !aircraft_[k].commands.answered()) return false;
+    return true;
+  };
   const auto wait_until = [&](std::int64_t deadline) {
     for (;;) {
       take_commands();
@@ -43,6 +53,10 @@ void Simulator::run_realtime(std::uint64_t samples) {
         session_.flush_radar();
       }
       if (now >= deadline - guard || stop_) break;
+      if (now < spin_until && !slot_answered(spin_slot)) {
+        std::this_thread::yield();
+        continue;
+      }
       session_.wait(std::min(deadline - guard, next_due) - now);
     }
   };
@@ -69,6 +83,10 @@ void Simulator::run_realtime(std::uint64_t samples) {
       if (lateness > period) ++sim_overruns_;
       if (g == 0) session_.poll_tracker_liveliness();
       publish_samples(n, g);
+      if (spin > 0) {
+        spin_until = runtime::monotonic_ns() + spin;
+        spin_slot = g;
+      }
     }
     if (done) break;
     if (process_faults_.pause_after && *process_faults_.pause_after == n)

@@ -247,7 +247,10 @@ void Simulator::take_commands() {
       const auto v = a.commands.on_command(c, infos[i].publication_handle, c_.mode, now,
                                            a.faults.must_not_use(c.answers_seq));
       metrics_.commands_taken.fetch_add(1, std::memory_order_relaxed);
-      if (a.commands.rtt_ns.size() > timed) metrics_.round_trip.observe_ns(a.commands.rtt_ns.back());
+      if (a.commands.rtt_ns.size() > timed) {
+        metrics_.round_trip.observe_ns(a.commands.rtt_ns.back());
+        if (c_.mode == Mode::kRealtime) command_delivery_ns_.push_back(dds_time() - infos[i].source_timestamp);
+      }
       if (a.commands.late > late) metrics_.late_commands.fetch_add(1, std::memory_order_relaxed);
       if (c_.mode == Mode::kRealtime && v.newer) {
         // Fly the old command up to the arrival instant, then the new one.
@@ -349,6 +352,7 @@ Summary Simulator::summary() const {
   s.tracker_writers_lost_liveliness = session_.trackers_lost();
   s.tracker_deadline_misses = session_.tracker_deadline_misses();
   s.publish_lateness = runtime::percentiles(publish_lateness_ns_);
+  s.command_delivery = runtime::percentiles(command_delivery_ns_);
   s.sim_overruns = sim_overruns_;
   std::vector<std::int64_t> every_rtt;
   for (const auto& a : aircraft_) every_rtt.insert(every_rtt.end(), a.commands.rtt_ns.begin(), a.commands.rtt_ns.end());

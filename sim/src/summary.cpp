@@ -27,6 +27,7 @@ nlohmann::json Summary::to_json() const {
   if (mode == Mode::kRealtime) {
     j["publish_lateness"] = publish_lateness.to_json();
     j["sim_overruns"] = sim_overruns;
+    j["command_delivery"] = command_delivery.to_json();
   }
   j["round_trip"] = round_trip.to_json();
   j["missing_commands"] = missing_commands;
@@ -86,6 +87,7 @@ void Summary::print() const {
   if (mode == Mode::kRealtime) {
     std::printf("  radar samples: %llu sim overruns\n", static_cast<unsigned long long>(sim_overruns));
     print_percentiles("publish lateness", publish_lateness);
+    print_percentiles("command delivery", command_delivery);
   }
   if (aircraft.size() > 1) {
     std::printf("  %zu aircraft: missing %llu, lost %llu\n", aircraft.size(),

@@ -314,6 +314,38 @@ def case_realtime(loop):
           f"rejected, {coasting} coasting ticks, at most {2 * slack})")
 
 
+def case_spin(loop):
+    # The predictive spin (realtime.spin_s) in real time: the loop answers
+    # every sample as without it, and it polls in windows around the due
+    # times (how many catch their sample, and how long it spins, is its
+    # CPU cost: printed, measured by bench/latency.py, not asserted).
+    loop.start_tracker("--set", "timing.coast_margin_s=0.045", "--set", "realtime.spin_s=0.001",
+                       "--set", "dds.write_batch=true", coast=True)
+    summary = os.path.join(loop.tmp, "spin.json")
+    r = subprocess.run([loop.exe("als-sim"), *loop.dds_args(), "--mode", "realtime", "--scenario", "turbulence",
+                        "--duration", "10", "--summary-json", summary], capture_output=True, text=True, timeout=120)
+    check(r.returncode == 0, f"als-sim flies 10 s against a spinning tracker ({r.stderr.strip()[-300:]})")
+    rc, log = loop.stop_tracker()
+    check(rc == 0, "als-tracker exits 0 on SIGTERM")
+    s = json.load(open(summary))
+    a = s["aircraft"][0]
+    n = s["samples"]
+    slack = max(2, n // 100)
+    check(a["on_time"] >= n - slack and a["lost_commands"] == 0,
+          f"{a['on_time']} of {n} commands on time, {a['late_commands']} late, {a['missing_commands']} missing")
+    t = json.load(open(os.path.join(loop.tmp, "tracker.json")))
+    spin = t["stages"]["spin"]
+    print(f"spin windows {spin['phases']}, with the sample {spin['hits']}, spun {spin['spun_ns'] / 1e6:.1f} ms; "
+          f"tick p50 {t['stages']['tick']['p50_ns'] / 1e3:.0f} us")
+    check(spin["phases"] > n // 4 and spin["hits"] > 0,
+          f"the loop spins before the due samples ({spin['phases']} windows for {n} samples, {spin['hits']} caught)")
+    check(0 < spin["spun_ns"] <= spin["phases"] * 2_000_000 + 1_000_000,
+          f"each window lasts at most 2 spin_s ({spin['spun_ns']} ns over {spin['phases']})")
+    for k in ("delivery", "take", "write", "tick"):
+        check(t["stages"][k]["count"] >= n - slack, f"stage {k} timed on every wake ({t['stages'][k]['count']})")
+    check("predictive spin:" in log, "the exit summary states the spin's windows and time")
+
+
 def case_sigterm(loop):
     loop.start_tracker("--set", "daemon.status_period_s=0.2")
     time.sleep(0.5)
@@ -494,7 +526,7 @@ def main():
              "rejects-nonfinite": case_rejects_nonfinite,
              "faults-accounted": case_faults_accounted, "unknown-and-retired": case_unknown_and_retired, "coasts-when-late": case_coasts_when_late,
              "realtime": case_realtime, "sigterm": case_sigterm, "lockstep-stalled": case_lockstep_stalled,
-             "daemon-survives": case_daemon_survives, "many-aircraft": case_many_aircraft}
+             "daemon-survives": case_daemon_survives, "many-aircraft": case_many_aircraft, "spin": case_spin}
     with tempfile.TemporaryDirectory() as tmp:
         loop = Loop(build, domain, tmp)
         try:

@@ -194,6 +194,7 @@ scrape_configs:
     rejected = query('sum(als_samples_rejected_total)')
     per_aircraft = query('sum(als_aircraft_samples_received_total)')
     buckets = query('als_tick_compute_seconds_count')
+    stages = query('als_loop_stage_seconds_count')
     rc, log = rig.stop(tracker)
     check(rc == 0, "the tracker exits 0")
     want = exit_counts(log)
@@ -202,6 +203,8 @@ scrape_configs:
     check(got == want, f"PromQL's received/used/superseded/rejected equal the exit line ({got} == {want})")
     check(int(list(per_aircraft.values())[0]) == want[0], "the per-aircraft counts sum to the total")
     check(int(list(buckets.values())[0]) > 0, "the tick compute histogram was scraped")
+    check(len(stages) == 4 and all(v > 0 for v in stages.values()),
+          f"the loop's four stage histograms were scraped, each with wakes in it ({stages})")
     rig.stop(server)
 
 

@@ -7,7 +7,7 @@
 namespace als {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
 // First time the normalised response u(n) = y(n)/r reaches level, interpolated.
 double first_crossing(std::span<const double> y, double dt_s, double r, double level) {
@@ -19,7 +19,7 @@ double first_crossing(std::span<const double> y, double dt_s, double r, double l
       return (static_cast<double>(n - 1) + (level - u0) / (u - u0)) * dt_s;
     }
   }
-  return kNaN;
+  return kNoValue;
 }
 
 }  // namespace
@@ -47,7 +47,7 @@ StepMetrics step_metrics(std::span<const double> y, double dt_s, double referenc
   for (std::size_t n = y.size(); n-- > 0;)
     if (outside(n)) { last_out = n; break; }
   if (last_out == y.size()) m.settling_s = 0.0;
-  else if (last_out + 1 == y.size()) m.settling_s = kNaN;  // not settled within the record
+  else if (last_out + 1 == y.size()) m.settling_s = kNoValue;  // not settled within the record
   else m.settling_s = static_cast<double>(last_out + 1) * dt_s;
   m.steady_state_error = reference - y.back();
   return m;

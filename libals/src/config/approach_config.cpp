@@ -8,7 +8,7 @@ namespace als {
 
 namespace {
 
-ParameterTable<ApproachConfig> make_table() {
+ParameterTable<ApproachConfig> make_approach_table() {
   using C = ApproachConfig;
   ParameterTable<C> t;
   const auto geo = [&](const char* key, const char* unit, const char* what, auto member) {
@@ -81,7 +81,7 @@ ParameterTable<ApproachConfig> make_table() {
 }  // namespace
 
 const ParameterTable<ApproachConfig>& approach_parameter_table() {
-  static const auto table = make_table();
+  static const auto table = make_approach_table();
   return table;
 }
 

@@ -6,7 +6,7 @@ namespace als {
 
 namespace {
 
-ParameterTable<TrackConfig> make_table() {
+ParameterTable<TrackConfig> make_track_table() {
   using C = TrackConfig;
   ParameterTable<C> t;
   t.add("track", "acquire_samples", "-", "used samples in acquiring before tracking",
@@ -54,7 +54,7 @@ ParameterTable<TrackConfig> make_table() {
 }  // namespace
 
 const ParameterTable<TrackConfig>& track_parameter_table() {
-  static const auto table = make_table();
+  static const auto table = make_track_table();
   return table;
 }
 

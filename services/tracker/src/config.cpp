@@ -44,7 +44,11 @@ void TrackerConfig::finalize() {
   validate_section("dds", [&] { dds.validate(); });
   validate_section("shard", [&] { shard.validate(); });
   security.validate();
-  validate_section("realtime", [&] { realtime.validate(); });
+  validate_section("realtime", [&] {
+    realtime.validate();
+    // The spin window (spin_s either side of the due time) fits in a period.
+    require_closed("spin_s", realtime.spin_s, 0.0, loop.loop.ground.dt_s / 4);
+  });
   validate_section("http", [&] { http.validate(); });
   validate_section("daemon", [&] {
     require_one_of("daemon.log_level", daemon.log_level, {"trace", "debug", "info", "warn", "error"});

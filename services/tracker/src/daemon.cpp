@@ -1,7 +1,5 @@
 #include "als/tracker/daemon.hpp"
 
-#include <pthread.h>
-#include <sched.h>
 #include <systemd/sd-daemon.h>
 
 #include <chrono>
@@ -64,7 +62,18 @@ nlohmann::json ledger_json(const SampleLedger& l) {
   return j;
 }
 
-void write_timing_json(const TrackerCore& core, const std::string& path) {
+nlohmann::json stages_json(const Tracker& tracker) {
+  nlohmann::json j;
+  for (std::size_t k = 0; k < LoopStages::kStages; ++k)
+    j[std::string(LoopStages::kNames[k])] = tracker.stages().lifetime(static_cast<LoopStages::Stage>(k)).percentiles().to_json();
+  j["compute"] = tracker.core().compute_histogram().percentiles().to_json();
+  const auto spin = tracker.spin_totals();
+  j["spin"] = {{"phases", spin.phases}, {"hits", spin.hits}, {"spun_ns", spin.spun_ns}};
+  return j;
+}
+
+void write_timing_json(const Tracker& tracker, const std::string& path) {
+  const TrackerCore& core = tracker.core();
   const auto t = core.totals();
   nlohmann::json j = {{"ticks", t.ticks},
                       {"overruns", t.overruns},
@@ -83,7 +92,8 @@ void write_timing_json(const TrackerCore& core, const std::string& path) {
                       {"samples_rejected", t.samples.rejected()},
                       {"samples", ledger_json(t.samples)},
                       {"tick_compute", core.compute_histogram().percentiles().to_json()},
-                      {"sample_age", core.age_histogram().percentiles().to_json()}};
+                      {"sample_age", core.age_histogram().percentiles().to_json()},
+                      {"stages", stages_json(tracker)}};
   j["aircraft"] = nlohmann::json::array();
   for (const auto& l : core.ledgers()) {
     if (!l.in_use.load()) continue;
@@ -101,7 +111,8 @@ void write_timing_json(const TrackerCore& core, const std::string& path) {
   io::write_text_file(path, j.dump(2) + "\n");
 }
 
-void log_summary(const TrackerCore& core) {
+void log_summary(const Tracker& tracker) {
+  const TrackerCore& core = tracker.core();
   const auto t = core.totals();
   std::string fates;
   for (std::size_t k = 2; k < kSampleFates; ++k)
@@ -117,6 +128,12 @@ void log_summary(const TrackerCore& core) {
       t.ledgers_reclaimed, t.write_failures, t.events_lost);
   spdlog::info("tick compute: {}", core.compute_histogram().percentiles().to_string());
   spdlog::info("sample age at tick start: {}", core.age_histogram().percentiles().to_string());
+  for (std::size_t k = 0; k < LoopStages::kStages; ++k)
+    spdlog::info("loop stage {}: {}", LoopStages::kNames[k],
+                 tracker.stages().lifetime(static_cast<LoopStages::Stage>(k)).percentiles().to_string());
+  if (const auto spin = tracker.spin_totals(); spin.phases > 0)
+    spdlog::info("predictive spin: {} windows, {} with the sample in them, {:.3f} s spun", spin.phases, spin.hits,
+                 static_cast<double>(spin.spun_ns) * 1e-9);
 }
 
 }  // namespace
@@ -130,9 +147,7 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
   // Memory locking and SCHED_FIFO before the participant exists, so Cyclone's
   // receive threads (on the data path) inherit the policy; the Asio thread is
   // put back to SCHED_OTHER below; the CPU pin is for the real-time thread only.
-  auto rt_process = config.realtime;
-  rt_process.cpu = -1;
-  for (const auto& w : runtime::apply_realtime(rt_process)) spdlog::warn("{}", w);
+  for (const auto& w : runtime::apply_realtime_process(config.realtime)) spdlog::warn("{}", w);
 
   try {
     dds::Participant participant = runtime::open_participant(config.dds.domain_id, config.security, "als-tracker",
@@ -234,16 +249,11 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
     status_timer.expires_after(status_period);
     status_timer.async_wait(on_status);
 
-    std::thread io_thread([&] { io.run(); });
-    if (config.realtime.fifo_priority > 0) {
-      sched_param normal{};
-      pthread_setschedparam(io_thread.native_handle(), SCHED_OTHER, &normal);
-    }
-    if (config.realtime.cpu >= 0) {
-      runtime::RealtimeSettings pin;
-      pin.cpu = config.realtime.cpu;
-      for (const auto& w : runtime::apply_realtime(pin)) spdlog::warn("{}", w);
-    }
+    std::thread io_thread([&] {
+      runtime::leave_realtime();
+      io.run();
+    });
+    for (const auto& w : runtime::apply_realtime_pin(config.realtime)) spdlog::warn("{}", w);
     sd_notifyf(0, "READY=1\nSTATUS=running on DDS domain %llu, dt %g s",
                static_cast<unsigned long long>(config.dds.domain_id), config.loop.loop.ground.dt_s);
     spdlog::info("running on DDS domain {}: Δt {} s, noise filter {}, coasting {}", config.dds.domain_id,
@@ -259,8 +269,8 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
     core.drain_events([&](const Event& e) { events.log(e); });
     events.end_period();
     tracker.publish_status();
-    log_summary(core);
-    if (!config.daemon.timing_json.empty()) write_timing_json(core, config.daemon.timing_json);
+    log_summary(tracker);
+    if (!config.daemon.timing_json.empty()) write_timing_json(tracker, config.daemon.timing_json);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

@@ -1,5 +1,9 @@
 #include "als/tracker/dds_tracker.hpp"
 
+#include <sched.h>
+
+#include <algorithm>
+#include <climits>
 #include <vector>
 
 #include "als/runtime/clock.hpp"
@@ -75,7 +79,9 @@ Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participan
       report_ready_(report_reader_),
       waitset_(participant),
       sink_(command_writer_),
-      core_(config, sink_, clock_) {
+      core_(config, sink_, clock_),
+      period_ns_(to_ns(config.loop.loop.ground.dt_s)),
+      spin_ns_(to_ns(config.realtime.spin_s)) {
   waitset_.attach(stop_, kStopToken);
   waitset_.attach(radar_ready_, kRadarToken);
   waitset_.attach(plan_ready_, kPlanToken);
@@ -93,15 +99,48 @@ void Tracker::run() {
     core_.adopt_pending_params();
     heartbeat_.fetch_add(1, std::memory_order_relaxed);
     std::int64_t now = clock_.now_ns();
-    waitset_.wait(core_.next_wake_ns(now, kIdleWakeNs) - now, triggered);
+    const std::int64_t until = core_.next_wake_ns(now, kIdleWakeNs);
+    // Predictive spin: asleep until spin_s before the next sample is due, then polling.
+    const std::int64_t spin_from = expected_ns_ > 0 ? expected_ns_ - spin_ns_ : INT64_MAX;
+    std::size_t n = 0;
+    if (now < std::min(until, spin_from)) n = waitset_.wait(std::min(until, spin_from) - now, triggered);
+    if (n == 0 && spin_from < until) spin(std::min(until, expected_ns_ + spin_ns_), triggered);
     if (stop_.triggered()) break;
     now = clock_.now_ns();
+    wake_ = Wake{now, dds_time(), 0, 0, 0, 0};
     take_plans();    // before samples: a plan acknowledged before sample 0 applies to it
     take_reports();  // the aircraft reports before its radar sample goes out
     take_samples(now);
     core_.coast_due(clock_.now_ns());
-    command_writer_.flush();
+    flush_commands();
+    if (wake_.samples > 0) {
+      stages_.record(LoopStages::kDelivery, wake_.awake_rt_ns - wake_.first_source_ns);
+      stages_.record(LoopStages::kTake, wake_.take_ns);
+      stages_.record(LoopStages::kWrite, wake_.write_ns);
+      stages_.record(LoopStages::kTick, clock_.now_ns() - wake_.awake_ns);
+      // The radar's next sample leaves a period after this one did (its
+      // source timestamp, on CLOCK_REALTIME; across hosts their clocks'
+      // offset shifts the window, and a miss only costs the window).
+      if (spin_ns_ > 0) expected_ns_ = wake_.first_source_ns + period_ns_ - (wake_.awake_rt_ns - wake_.awake_ns);
+    }
   }
+}
+
+void Tracker::spin(std::int64_t until_ns, std::span<dds_attach_t> triggered) {
+  const std::int64_t start = clock_.now_ns();
+  std::size_t n = 0;
+  // sched_yield: the receive thread may share this CPU at the same priority.
+  while ((n = waitset_.wait(0, triggered)) == 0 && clock_.now_ns() < until_ns) sched_yield();
+  spin_phases_.fetch_add(1, std::memory_order_relaxed);
+  if (n > 0) spin_hits_.fetch_add(1, std::memory_order_relaxed);
+  spun_ns_.fetch_add(static_cast<std::uint64_t>(clock_.now_ns() - start), std::memory_order_relaxed);
+  expected_ns_ = 0;  // until the next sample's wake predicts again
+}
+
+void Tracker::flush_commands() noexcept {
+  const std::int64_t start = clock_.now_ns();
+  command_writer_.flush();
+  wake_.write_ns += clock_.now_ns() - start;
 }
 
 void Tracker::take_plans() {
@@ -135,7 +174,11 @@ void Tracker::take_reports() {
 
 void Tracker::take_samples(std::int64_t now_ns) {
   for (;;) {
+    const std::int64_t take_start = clock_.now_ns();
     const std::size_t n = radar_reader_.take(samples_, infos_);
+    wake_.take_ns += clock_.now_ns() - take_start;
+    if (n > 0 && wake_.samples == 0) wake_.first_source_ns = infos_[0].source_timestamp;
+    wake_.samples += n;
     for (std::size_t i = 0; i < n; ++i) {
       // The radar retires an aircraft's track by disposing its instance:
       // with writedispose the sample carries data (the key, not a
@@ -164,7 +207,7 @@ void Tracker::take_samples(std::int64_t now_ns) {
       core_.on_sample(
           {s.aircraft_id, s.seq, s.measured_at_ns, s.altitude_m, s.range_m, age, infos_[i].publication_handle}, now_ns);
     }
-    command_writer_.flush();  // this take's commands, in as few messages as fit
+    flush_commands();  // this take's commands, in as few messages as fit
     if (n < samples_.size()) break;
   }
 }

@@ -159,6 +159,20 @@ std::string OperatorEndpoints::metrics() const {
   e.family("als_sample_age_seconds", "histogram",
            "Radar sample age at its tick: the writer's source timestamp to the tick start.");
   e.histogram("als_sample_age_seconds", {}, core.age_buckets().snapshot());
+  e.family("als_loop_stage_seconds", "histogram",
+           "The real-time loop's stages per wake with a radar sample: delivery (the radar's write to the loop awake), "
+           "take, write (the command sends), tick (awake to the last command sent).");
+  for (std::size_t k = 0; k < LoopStages::kStages; ++k) {
+    const auto stage = static_cast<LoopStages::Stage>(k);
+    e.histogram("als_loop_stage_seconds", {{"stage", std::string(LoopStages::kNames[k])}},
+                tracker_.stages().buckets(stage).snapshot());
+  }
+  const auto spin = tracker_.spin_totals();
+  e.counter("als_loop_spin_seconds_total", "Time the loop spent polling for a due sample (realtime.spin_s): its CPU cost.",
+            static_cast<double>(spin.spun_ns) * 1e-9);
+  e.counter("als_loop_spin_windows_total", "Spin windows the loop entered (realtime.spin_s).",
+            static_cast<double>(spin.phases));
+  e.counter("als_loop_spin_hits_total", "Spin windows a sample arrived in.", static_cast<double>(spin.hits));
   e.gauge("als_loop_heartbeat_age_seconds", "Time since the real-time loop's heartbeat last moved.", heartbeat_age_s());
 
   server_.write_metrics(e);

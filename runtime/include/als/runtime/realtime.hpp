@@ -20,6 +20,13 @@ struct RealtimeSettings {
   std::uint64_t fifo_priority{0};  //!< SCHED_FIFO priority 1..98 for the real-time thread; 0: leave the scheduler
   bool lock_memory{false};         //!< mlockall(MCL_CURRENT | MCL_FUTURE) and pre-fault the stack
   std::int64_t cpu{-1};            //!< pin the real-time thread to this CPU; −1: no pinning
+  //! Predictive spin [s]: where the next message is due, poll for it
+  //! (yielding the CPU to the receive thread) instead of sleeping, so the
+  //! CPU is awake and warm when it arrives: the tracker from spin_s before
+  //! the radar's next sample is due until spin_s after (up to 2·spin_s/Δt
+  //! of a CPU), the sim for up to spin_s after each send, for its answers.
+  //! 0: off.
+  double spin_s{0.0};
   void validate() const;
 };
 
@@ -31,11 +38,26 @@ void add_realtime_entries(ParameterTable<Root>& t, std::function<RealtimeSetting
         [rt](Root& r) { return &rt(r).lock_memory; });
   t.add("realtime", "cpu", "-", "pin the real-time thread to this CPU; -1: no pinning",
         [rt](Root& r) { return &rt(r).cpu; });
+  t.add("realtime", "spin_s", "s",
+        "predictive spin: the tracker polls for the next sample from this long before it is due until this long "
+        "after (CPU: up to 2 spin_s / dt), the sim for up to this long after each send for its answers; 0: sleep",
+        [rt](Root& r) { return &rt(r).spin_s; });
 }
 
 //! Applies the settings to the calling thread; returns one warning per step
 //! the system refused (empty: all applied).
 std::vector<std::string> apply_realtime(const RealtimeSettings& s);
+
+//! Applies the settings to the whole process before its DDS participant
+//! exists, so that Cyclone's receive threads (on the data path) inherit
+//! SCHED_FIFO and the memory lock; the CPU pin is left for the real-time
+//! thread (apply_realtime_pin). A thread that must not run real time (an
+//! Asio thread) calls leave_realtime() first.
+std::vector<std::string> apply_realtime_process(const RealtimeSettings& s);
+//! The CPU pin of s for the calling thread (none when s.cpu < 0).
+std::vector<std::string> apply_realtime_pin(const RealtimeSettings& s);
+//! The calling thread back to SCHED_OTHER.
+void leave_realtime() noexcept;
 
 
 }  // namespace als::runtime

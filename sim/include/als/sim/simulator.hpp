@@ -131,6 +131,7 @@ class Simulator {
   std::uint64_t samples_run_{0}, samples_planned_{0}, sim_overruns_{0};
   std::int64_t started_ns_{0};
   std::vector<std::int64_t> publish_lateness_ns_;
+  std::vector<std::int64_t> command_delivery_ns_;  //!< answers only, every aircraft
   Metrics metrics_;
 };
 

@@ -50,6 +50,9 @@ struct Summary {
   runtime::Percentiles publish_lateness{};
   std::uint64_t sim_overruns{0};
   runtime::Percentiles round_trip{};  //!< every aircraft's round trips together
+  //! Real time: an answer's DDS source timestamp (the tracker's write) to its
+  //! take here, the return leg of the round trip (CLOCK_REALTIME on both ends).
+  runtime::Percentiles command_delivery{};
   std::uint64_t missing_commands{0}, lost_commands{0};  //!< over every aircraft
   std::vector<AircraftSummary> aircraft;
 

@@ -9,11 +9,13 @@
 #include <atomic>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
 #include "als.h"
 #include "als/tracker/core.hpp"
+#include "als/tracker/loop_stages.hpp"
 #include "als_dds/topics.hpp"
 
 namespace als::tracker {
@@ -58,11 +60,35 @@ class Tracker {
   //! From the status thread: radar instances silent past the requested DDS
   //! deadline, in total; 0 when none is requested.
   std::uint32_t radar_deadline_misses() const noexcept;
+  //! The loop's stages (delivery, take, write, tick) per wake that took a sample.
+  const LoopStages& stages() const noexcept { return stages_; }
+  //! The predictive spin (realtime.spin_s): windows spun, windows a sample
+  //! arrived in, and the time spent spinning (its CPU cost) [ns].
+  struct SpinTotals {
+    std::uint64_t phases, hits, spun_ns;
+  };
+  SpinTotals spin_totals() const noexcept {
+    return {spin_phases_.load(std::memory_order_relaxed), spin_hits_.load(std::memory_order_relaxed),
+            spun_ns_.load(std::memory_order_relaxed)};
+  }
 
  private:
   void take_plans();
   void take_reports();
   void take_samples(std::int64_t now_ns);
+  void flush_commands() noexcept;
+  //! Polls the waitset until a condition triggers or until_ns passes.
+  void spin(std::int64_t until_ns, std::span<dds_attach_t> triggered);
+
+  //! One wake of the loop, as its stages are timed.
+  struct Wake {
+    std::int64_t awake_ns;         //!< [ns, CLOCK_MONOTONIC] the waitset returned
+    std::int64_t awake_rt_ns;      //!< [ns, CLOCK_REALTIME] the same instant, against source timestamps
+    std::int64_t first_source_ns;  //!< [ns, CLOCK_REALTIME] the first sample's source timestamp
+    std::int64_t take_ns;          //!< [ns] in the radar reader's takes
+    std::int64_t write_ns;         //!< [ns] in the command writer's flushes
+    std::size_t samples;           //!< radar samples taken
+  };
 
   TrackerConfig config_;
   dds::Topics topics_;
@@ -80,9 +106,15 @@ class Tracker {
   DdsCommandSink sink_;
   MonotonicClock clock_;
   TrackerCore core_;
+  const std::int64_t period_ns_;
+  const std::int64_t spin_ns_;   //!< realtime.spin_s
+  std::int64_t expected_ns_{0};  //!< [ns, CLOCK_MONOTONIC] the next sample's predicted write; 0: none
+  std::atomic<std::uint64_t> spin_phases_{0}, spin_hits_{0}, spun_ns_{0};
 
   std::array<als_wire_RadarSample, dds::Reader<als_wire_RadarSample>::kMaxTake> samples_{};
   std::array<dds_sample_info_t, dds::Reader<als_wire_RadarSample>::kMaxTake> infos_{};
+  Wake wake_{};
+  LoopStages stages_;
   std::atomic<std::uint64_t> heartbeat_{0};
   std::atomic<bool> stopping_{false};
   // Status thread only.

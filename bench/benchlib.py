@@ -1,0 +1,59 @@
+"""What the DDS benchmarks share: the loopback DDS configuration, the
+build's PKI, a process's CPU time, and waiting for a log line."""
+import os
+import subprocess
+import tempfile
+import time
+
+TICKS = os.sysconf("SC_CLK_TCK")
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def loopback_dds():
+    """Every DDS process of a benchmark stays on loopback (no multicast)."""
+    os.environ.setdefault("CYCLONEDDS_URI", f"file://{ROOT}/deploy/dds/cyclonedds-loopback.xml")
+
+
+def ensure_pki(build):
+    """The build's throw-away PKI (made on first use); returns its folder."""
+    pki = f"{build}/pki"
+    subprocess.run([f"{build}/bin/als-pki", "ensure", pki], check=True, stdout=subprocess.DEVNULL)
+    return pki
+
+
+def cpu_s(pid):
+    """User + system time of every thread of pid [s]."""
+    with open(f"/proc/{pid}/stat") as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / TICKS
+
+
+def wait_for_line(path, needle, proc, timeout_s):
+    """True once needle is in the file at path; False if proc ends or the time runs out."""
+    end = time.monotonic() + timeout_s
+    while time.monotonic() < end:
+        if proc.poll() is not None:
+            return False
+        with open(path, errors="replace") as f:
+            if needle in f.read():
+                return True
+        time.sleep(0.05)
+    return False
+
+
+def stop_pair(sim, peer):
+    """Ends a leg: the sim killed if it still runs, the answering process terminated."""
+    if sim.poll() is None:
+        sim.kill()
+    peer.terminate()
+    peer.wait(timeout=30)
+
+
+def start(args, prefix):
+    """After parsing: loopback DDS, the results folder (args.out or a fresh
+    one named prefix), the build's PKI as args.pki. Returns the folder."""
+    loopback_dds()
+    out = args.out or tempfile.mkdtemp(prefix=prefix)
+    os.makedirs(out, exist_ok=True)
+    args.pki = ensure_pki(args.build)
+    return out

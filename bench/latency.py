@@ -1,0 +1,265 @@
+#!/usr/bin/env python3
+"""The loop's round trip beside its bare transport, in one run, at 20 Hz and
+back to back, with the deployed real-time settings.
+
+Legs, one after the other, each on the same two CPUs (the answering side on
+--peer-cpu, every thread of it; the asking side on --sim-cpu):
+  1. cyclictest at the loop's rate on the answering CPU: the machine's own
+     timer wake-up latency from idle, the floor no process can go below;
+  2. for each rate (20 Hz, then back to back):
+     a. Cyclone's ddsperf ping/pong on a waitset (open; it prints half the
+        round trip: doubled here);
+     b. bench/dds_echo: the tracker's types, QoS and waitset loop, no
+        control code (secured as deployed);
+     c. als-tracker: the loop itself (secured as deployed).
+     Against b and c, als-sim flies one aircraft (turbulence): --mode
+     realtime at 20 Hz, --mode lockstep back to back (the next sample as
+     soon as the answer is in).
+
+The deployed settings: SCHED_FIFO (--fifo, 80), memory locked, the
+answering process pinned, dds.write_batch on, secured.
+
+For the loop it prints its stages per wake (delivery, take, compute, write,
+tick, from the tracker's timing JSON), the return leg (the sim's command
+delivery), and the context switches of the tracker's threads
+(/proc/PID/task/*/status), then the targets:
+  - loop median within 15 µs of the echo's, p99 within 1.3x;
+  - tick compute p99 under 100 µs; no deadline miss;
+  - the 20 Hz median against twice the back-to-back one.
+
+  bench/latency.py [--duration 60] [--fifo 80] [--b2b-samples 20000]
+                   [--set KEY=VALUE ...] [--sim-set KEY=VALUE ...] [--out DIR]
+
+--set passes a tracker setting (say realtime.spin_s=0.0003) to the loop
+legs, --sim-set an als-sim setting to every leg.
+Writes latency.json and latency.md into DIR.
+"""
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+from benchlib import cpu_s, start, stop_pair, wait_for_line
+
+RATES = ("20 Hz", "back to back")
+
+
+def chrt(fifo):
+    return ["chrt", "-f", str(fifo)] if fifo > 0 else []
+
+
+def cyclictest(a, out):
+    """Timer wake-ups at the loop's period on the answering CPU."""
+    if shutil.which("cyclictest") is None:
+        print("  cyclictest: not installed (Debian rt-tests); leg skipped", flush=True)
+        return None
+    d = int(min(a.duration, 60))
+    r = subprocess.run(["cyclictest", "-m", "-p", str(max(a.fifo, 1)), "-i", "50000", "-a", str(a.peer_cpu), "-t", "1",
+                        "-D", f"{d}", "-q", "-h", "20000"], capture_output=True, text=True, check=True)
+    open(os.path.join(out, "cyclictest.txt"), "w").write(r.stdout)
+    counts = []
+    for line in r.stdout.splitlines():
+        m = re.match(r"^(\d+)\s+(\d+)$", line)
+        if m and int(m.group(2)) > 0:
+            counts.append((int(m.group(1)), int(m.group(2))))
+    total = sum(c for _, c in counts)
+    mx = re.search(r"# Max Latencies: (\d+)", r.stdout)
+
+    def pct(q):
+        acc = 0
+        for v, c in counts:
+            acc += c
+            if acc >= q * total:
+                return v * 1e3
+        return 0.0
+    return {"name": "cyclictest (timer wake-up, 20 Hz)", "p50_ns": pct(0.5), "p90_ns": pct(0.9), "p99_ns": pct(0.99),
+            "p99_9_ns": pct(0.999), "max_ns": float(mx.group(1)) * 1e3 if mx else 0.0, "count": total}
+
+
+def ddsperf(a, rate, domain, out):
+    d = int(min(a.duration, 60))
+    tag = "20hz" if rate == RATES[0] else "b2b"
+    pong = subprocess.Popen(["taskset", "-c", str(a.peer_cpu), *chrt(a.fifo), "ddsperf", "-i", str(domain), "-D",
+                             str(d + 3), "pong", "waitset"], stdout=open(os.path.join(out, f"pong-{tag}.txt"), "w"),
+                            stderr=subprocess.STDOUT)
+    time.sleep(0.5)
+    ping = ["ping", "20Hz"] if rate == RATES[0] else ["ping"]
+    r = subprocess.run(["taskset", "-c", str(a.sim_cpu), *chrt(a.fifo), "ddsperf", "-i", str(domain), "-D", str(d),
+                        *ping, "size", "100", "waitset"], capture_output=True, text=True)
+    pong.terminate()
+    pong.wait(timeout=10)
+    open(os.path.join(out, f"ping-{tag}.txt"), "w").write(r.stdout)
+    w = re.findall(r"50% ([\d.]+)us 90% ([\d.]+)us 99% ([\d.]+)us max ([\d.]+)us cnt (\d+)", r.stdout)
+    if not w:
+        return None
+    # Per-second windows of half round trips: the median window, doubled;
+    # the max over every window.
+    mid = sorted(w, key=lambda x: float(x[0]))[len(w) // 2]
+    return {"name": "ddsperf ping/pong x2 (median window, open)", "p50_ns": 2e3 * float(mid[0]),
+            "p90_ns": 2e3 * float(mid[1]), "p99_ns": 2e3 * float(mid[2]), "p99_9_ns": None,
+            "max_ns": 2e3 * max(float(x[3]) for x in w), "count": sum(int(x[4]) for x in w)}
+
+
+def thread_switches(pid):
+    """Voluntary and involuntary context switches of each thread of pid."""
+    rows = {}
+    for tid in os.listdir(f"/proc/{pid}/task"):
+        try:
+            status = open(f"/proc/{pid}/task/{tid}/status").read()
+        except OSError:
+            continue
+        name = re.search(r"^Name:\s+(.*)$", status, re.M).group(1)
+        v = int(re.search(r"^voluntary_ctxt_switches:\s+(\d+)", status, re.M).group(1))
+        nv = int(re.search(r"^nonvoluntary_ctxt_switches:\s+(\d+)", status, re.M).group(1))
+        key = name if name not in rows else f"{name} ({tid})"
+        rows[key] = {"voluntary": v, "involuntary": nv}
+    return rows
+
+
+def loop_leg(a, rate, peer, domain, out):
+    """als-sim against dds_echo or als-tracker."""
+    tag = ("20hz" if rate == RATES[0] else "b2b") + "-" + peer
+    sec = ["--set", "security.enabled=false"] if a.open else ["--set", f"security.pki_dir={a.pki}"]
+    rt = ["--set", f"realtime.fifo_priority={a.fifo}"] if a.fifo > 0 else []
+    if peer == "echo":
+        cmd = [f"{a.build}/bench/dds_echo", "--domain", str(domain), "--fifo-priority", str(a.fifo), "--lock-memory",
+               "--write-batch", *(["--open"] if a.open else ["--pki-dir", a.pki])]
+    else:
+        cmd = [f"{a.build}/services/als-tracker/als-tracker", "--set", f"dds.domain_id={domain}", *sec, *rt,
+               "--set", "realtime.lock_memory=true", "--set", "dds.write_batch=true",
+               "--set", f"daemon.timing_json={out}/timing-{tag}.json"]
+        for kv in a.set:
+            cmd += ["--set", kv]
+    peer_log = open(os.path.join(out, f"{tag}.log"), "w")
+    p = subprocess.Popen(["taskset", "-c", str(a.peer_cpu), *cmd], stdout=peer_log, stderr=subprocess.STDOUT)
+    mode = ["--mode", "realtime", "--duration", str(a.duration)] if rate == RATES[0] else \
+        ["--mode", "lockstep", "--duration", str(a.b2b_samples * 0.05)]
+    sim_log_path = os.path.join(out, f"{tag}-sim.log")
+    sim_set = [x for kv in a.sim_set for x in ("--set", kv)]
+    sim = subprocess.Popen(["taskset", "-c", str(a.sim_cpu), f"{a.build}/sim/als-sim", "--set", f"dds.domain_id={domain}",
+                            *sec, *rt, *sim_set, *mode, "--scenario", "turbulence", "--set", "sim.publish_truth=false",
+                            "--summary-json", f"{out}/sim-{tag}.json"],
+                           stdout=subprocess.DEVNULL, stderr=open(sim_log_path, "w"))
+    try:
+        started = wait_for_line(sim_log_path, "t = ", sim, 120)
+        t0, c0 = time.monotonic(), cpu_s(p.pid)
+        if sim.wait(timeout=a.duration + 300) != 0:
+            raise RuntimeError(f"{tag}: als-sim failed (see {sim_log_path})")
+        t1, c1 = time.monotonic(), cpu_s(p.pid)
+        switches = thread_switches(p.pid) if peer == "tracker" else None
+    finally:
+        stop_pair(sim, p)
+    s = json.load(open(f"{out}/sim-{tag}.json"))
+    ac = s["aircraft"][0]
+    r = dict(s["round_trip"])
+    r.update({"name": "als-tracker (the loop)" if peer == "tracker" else "dds_echo (bare, same pattern)",
+              "cpu_share": (c1 - c0) / (t1 - t0) if started and t1 > t0 else None,
+              "late": ac["late_commands"], "missing": ac["missing_commands"], "coasting": ac["coasting_commands"],
+              "command_delivery": s.get("command_delivery")})
+    if peer == "tracker":
+        t = json.load(open(f"{out}/timing-{tag}.json"))
+        r.update({"stages": t["stages"], "deadline_misses": t["deadline_misses"], "overruns": t["overruns"],
+                  "sample_age": t["sample_age"], "switches": switches})
+    return r
+
+
+def us(x):
+    return "-" if x is None else f"{x / 1e3:.1f}"
+
+
+def report(a, floor, rows):
+    lines = [f"| rate | round trip [µs] | p50 | p90 | p99 | p99.9 | max | count | answering CPU [%] |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+    if floor:
+        lines.append(f"| 20 Hz | {floor['name']} | {us(floor['p50_ns'])} | {us(floor['p90_ns'])} | {us(floor['p99_ns'])} "
+                     f"| {us(floor['p99_9_ns'])} | {us(floor['max_ns'])} | {floor['count']} | |")
+    for rate in RATES:
+        for r in rows[rate]:
+            if r is None:
+                continue
+            cpu = "" if r.get("cpu_share") is None else f"{100 * r['cpu_share']:.1f}"
+            lines.append(f"| {rate} | {r['name']} | {us(r['p50_ns'])} | {us(r['p90_ns'])} | {us(r['p99_ns'])} "
+                         f"| {us(r.get('p99_9_ns'))} | {us(r['max_ns'])} | {r['count']} | {cpu} |")
+    lines += ["", "| rate | loop stage [µs] | p50 | p90 | p99 | p99.9 | max | count |", "|---|---|---:|---:|---:|---:|---:|---:|"]
+    for rate in RATES:
+        loop = rows[rate][-1]
+        named = [(k, loop["stages"][k]) for k in ("delivery", "take", "compute", "write", "tick")]
+        if loop.get("command_delivery"):
+            named.append(("return (sim's command delivery)", loop["command_delivery"]))
+        for k, v in named:
+            lines.append(f"| {rate} | {k} | {us(v['p50_ns'])} | {us(v['p90_ns'])} | {us(v['p99_ns'])} | "
+                         f"{us(v['p99_9_ns'])} | {us(v['max_ns'])} | {v['count']} |")
+    sw = rows[RATES[0]][-1]["switches"]
+    lines += ["", "tracker threads at 20 Hz, context switches (voluntary / involuntary): " +
+              ", ".join(f"{k} {v['voluntary']}/{v['involuntary']}" for k, v in sorted(sw.items()))]
+    return "\n".join(lines)
+
+
+def verdicts(rows):
+    out = []
+    e20, l20 = rows[RATES[0]][-2], rows[RATES[0]][-1]
+    lb2b = rows[RATES[1]][-1]
+    d = (l20["p50_ns"] - e20["p50_ns"]) / 1e3
+    out.append((abs(d) <= 15 or d < 0, f"20 Hz median: loop {us(l20['p50_ns'])} µs, echo {us(e20['p50_ns'])} µs "
+                                        f"({d:+.1f} µs; target within 15 µs)"))
+    out.append((l20["p99_ns"] <= 1.3 * e20["p99_ns"], f"20 Hz p99: loop {us(l20['p99_ns'])} µs, echo "
+                f"{us(e20['p99_ns'])} µs ({l20['p99_ns'] / e20['p99_ns']:.2f}x; target 1.3x)"))
+    tc = l20["stages"]["compute"]["p99_ns"]
+    out.append((tc < 100e3, f"tick compute p99 {us(tc)} µs (target under 100 µs)"))
+    out.append((l20["deadline_misses"] == 0, f"deadline misses {l20['deadline_misses']} (target 0)"))
+    ratio = l20["p50_ns"] / lb2b["p50_ns"]
+    out.append((ratio <= 2.0, f"20 Hz median / back-to-back median: {us(l20['p50_ns'])} / {us(lb2b['p50_ns'])} µs = "
+                f"{ratio:.2f} (goal at most 2)"))
+    return out
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--build", default="build/release")
+    p.add_argument("--duration", type=float, default=60.0, help="each 20 Hz leg [s]")
+    p.add_argument("--b2b-samples", type=int, default=20000, help="round trips of each back-to-back leg")
+    p.add_argument("--fifo", type=int, default=80, help="SCHED_FIFO priority of every real-time thread (0: off)")
+    p.add_argument("--open", action="store_true", help="the echo and the loop without DDS Security")
+    p.add_argument("--peer-cpu", type=int, default=1, help="the answering side's CPU (ddsperf pong, echo, tracker)")
+    p.add_argument("--sim-cpu", type=int, default=0)
+    p.add_argument("--set", action="append", default=[], help="a tracker setting for the loop legs, KEY=VALUE")
+    p.add_argument("--sim-set", action="append", default=[], help="an als-sim setting for every leg, KEY=VALUE")
+    p.add_argument("--out", default=None)
+    a = p.parse_args()
+    out = start(a, "als-latency-")
+    print(f"latency: {a.duration:.0f} s at 20 Hz and {a.b2b_samples} round trips back to back per leg; answering side "
+          f"on CPU {a.peer_cpu}, asking side on CPU {a.sim_cpu}; SCHED_FIFO {a.fifo}; "
+          f"{'open' if a.open else 'secured'}; tracker settings {a.set or 'as deployed'}, sim settings {a.sim_set or 'none'}; "
+          f"results in {out}", flush=True)
+    floor = cyclictest(a, out)
+    if floor:
+        print(f"  cyclictest: p50 {us(floor['p50_ns'])} µs p99 {us(floor['p99_ns'])} µs max {us(floor['max_ns'])} µs",
+              flush=True)
+    rows = {}
+    domain = 50
+    for rate in RATES:
+        rows[rate] = [ddsperf(a, rate, domain, out)]
+        for peer in ("echo", "tracker"):
+            domain += 1
+            r = loop_leg(a, rate, peer, domain, out)
+            rows[rate].append(r)
+            print(f"  {rate}, {peer}: round trip p50 {us(r['p50_ns'])} µs p99 {us(r['p99_ns'])} µs max "
+                  f"{us(r['max_ns'])} µs (n = {r['count']}), late {r['late']}, missing {r['missing']}", flush=True)
+        domain += 1
+    md = report(a, floor, rows)
+    checks = verdicts(rows)
+    md += "\n\n" + "\n".join(f"- {'met' if ok else 'NOT met'}: {text}" for ok, text in checks)
+    print(md)
+    json.dump({"cyclictest": floor, "rows": rows, "settings": vars(a)}, open(os.path.join(out, "latency.json"), "w"),
+              indent=2)
+    open(os.path.join(out, "latency.md"), "w").write(md + "\n")
+    print(f"latency: results in {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
