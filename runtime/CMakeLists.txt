@@ -15,7 +15,8 @@ target_include_directories(als_wire_plan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(als_wire_plan PUBLIC als::wire_types als::core PRIVATE als::warnings)
 
 add_library(als_runtime src/clock.cpp src/realtime.cpp src/dds_settings.cpp src/latency.cpp
-  src/logging.cpp src/metrics.cpp src/http_server.cpp src/wire_json.cpp src/plan_request.cpp)
+  src/logging.cpp src/metrics.cpp src/http_server.cpp src/wire_json.cpp src/plan_request.cpp
+  src/fleet_table.cpp)
 add_library(als::runtime ALIAS als_runtime)
 target_include_directories(als_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(als_runtime PUBLIC als::wire_plan als::core als::config als::dds spdlog::spdlog PkgConfig::SYSTEMD

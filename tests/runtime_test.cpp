@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "als/blocks/random.hpp"
 #include "als/config/config.hpp"
 #include "als/runtime/dds_settings.hpp"
+#include "als/runtime/fleet_table.hpp"
 #include "als/runtime/latency.hpp"
 #include "als/runtime/wire_json.hpp"
 #include "als/runtime/wire_plan.hpp"
@@ -146,6 +148,42 @@ TEST(StatusAssembler, PutsAPublicationTogetherFromItsPages) {
   EXPECT_FALSE(a.add(page(1, 1, 30)));
   EXPECT_FALSE(a.add(page(1, 2, 30)));
   EXPECT_TRUE(a.add(page(1, 0, 30)));
+}
+
+}  // namespace
+}  // namespace als::runtime
+
+namespace als::runtime {
+namespace {
+
+TEST(FleetTable, PutsTheMostUrgentAircraftFirstAcrossTrackers) {
+  const auto tracker = [](unsigned id, std::vector<std::pair<unsigned, std::string>> aircraft) {
+    als_wire_TrackerStatus s{};
+    s.tracker_id = id;
+    std::vector<als_wire_AircraftStatus> a(aircraft.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      a[k].aircraft_id = aircraft[k].first;
+      a[k].state = aircraft[k].second == "lost"       ? als_wire_TRACK_LOST
+                   : aircraft[k].second == "coasting" ? als_wire_TRACK_COASTING
+                                                       : als_wire_TRACK_TRACKING;
+    }
+    s.aircraft._buffer = a.data();
+    s.aircraft._length = s.aircraft._maximum = static_cast<std::uint32_t>(a.size());
+    auto j = to_json(s);
+    j["wall_time"] = "2026-12-17T00:00:00.000Z";
+    return j;
+  };
+  const std::map<unsigned, nlohmann::json> fleet{{1, tracker(1, {{11, "tracking"}, {12, "lost"}})},
+                                                 {2, tracker(2, {{21, "coasting"}, {22, "tracking"}})}};
+  const std::string t = fleet_table(fleet);
+  EXPECT_NE(t.find("als tracker 1"), std::string::npos) << t;
+  EXPECT_NE(t.find("als tracker 2"), std::string::npos) << t;
+  const auto row = [&](const char* id_state) { return t.find(id_state); };
+  // lost (12) before coasting (21) before the tracking ones, whatever their tracker.
+  EXPECT_LT(row("12  lost"), row("21  coasting")) << t;
+  EXPECT_LT(row("21  coasting"), row("11  tracking")) << t;
+  EXPECT_LT(row("21  coasting"), row("22  tracking")) << t;
+  EXPECT_NE(t.find("\033[1;31m"), std::string::npos) << "the lost and coasting rows in red";
 }
 
 }  // namespace

@@ -6,7 +6,6 @@
 //   als-status --table                   # a live table on the terminal, most urgent first,
 //                                        # every tracker of the fleet
 
-#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -15,13 +14,13 @@
 #include <map>
 #include <optional>
 #include <string>
-#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "als/cli/cli.hpp"
 #include "als/runtime/clock.hpp"
 #include "als/runtime/dds_settings.hpp"
+#include "als/runtime/fleet_table.hpp"
 #include "als/runtime/logging.hpp"
 #include "als/runtime/wire_json.hpp"
 #include "als_dds/topics.hpp"
@@ -44,62 +43,6 @@ std::string wall_time() {
   return out;
 }
 
-// Most urgent first: lost, coasting, acquiring, tracking; then the most rejections.
-int urgency(const std::string& state) {
-  if (state == "lost") return 0;
-  if (state == "coasting") return 1;
-  if (state == "acquiring") return 2;
-  return 3;
-}
-
-// The live table: the terminal cleared and redrawn on every status, every
-// tracker of the fleet (each shard's primary and standby) with its aircraft.
-void print_table(const std::map<unsigned, nlohmann::json>& fleet) {
-  std::vector<nlohmann::json> rows;
-  for (const auto& [id, j] : fleet)
-    for (auto a : j["aircraft"]) {
-      a["tracker_id"] = id;
-      rows.push_back(std::move(a));
-    }
-  std::stable_sort(rows.begin(), rows.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
-    const int ua = urgency(a["state"].get<std::string>()), ub = urgency(b["state"].get<std::string>());
-    if (ua != ub) return ua < ub;
-    return a["samples_rejected"].get<std::uint64_t>() > b["samples_rejected"].get<std::uint64_t>();
-  });
-  std::printf("\033[H\033[2J");
-  for (const auto& [id, j] : fleet)
-    std::printf("als tracker %u   %s   %u aircraft   ticks %llu   overruns %llu   deadline misses %llu   "
-                "tick p99 %.1f us   age p99 %.1f us\n",
-                id, j["wall_time"].get<std::string>().c_str(), j.value("aircraft_total", 0U),
-                j["ticks"].get<unsigned long long>(), j["overruns"].get<unsigned long long>(),
-                j["deadline_misses"].get<unsigned long long>(), j["tick_compute_ns"]["p99"].get<double>() / 1e3,
-                j["sample_age_ns"]["p99"].get<double>() / 1e3);
-  std::printf("\n%7s %8s  %-9s %9s %10s %10s %10s %10s %9s %9s %12s %5s  %-15s %7s %s\n", "tracker", "aircraft",
-              "state", "in state", "received", "used", "rejected", "commands", "coasted", "lost", "pitch [mrad]", "plan",
-              "approach", "to go", "wave-offs");
-  for (const auto& a : rows) {
-    const std::string phase = a.value("approach_phase", std::string("none"));
-    const bool alarm = urgency(a["state"].get<std::string>()) < 2 || phase == "wave-off";
-    std::string approach = "-", to_go = "", waveoffs = "";
-    if (phase != "none") {
-      approach = phase == "wave-off" ? "wave-off:" + a.value("waveoff_reason", std::string("?")) : phase;
-      char b[32];
-      std::snprintf(b, sizeof b, "%.1fs", a.value("time_to_go_s", 0.0));
-      to_go = b;
-      waveoffs = std::to_string(a.value("waveoffs", 0ULL));
-    }
-    std::printf("%s%7u %8u  %-9s %8.1fs %10llu %10llu %10llu %10llu %9llu %9llu %12.2f %5llu  %-15s %7s %s%s\n",
-                alarm ? "\033[1;31m" : "", a["tracker_id"].get<unsigned>(),
-                a["aircraft_id"].get<unsigned>(), a["state"].get<std::string>().c_str(),
-                a["time_in_state_s"].get<double>(), a["samples_received"].get<unsigned long long>(),
-                a["samples_used"].get<unsigned long long>(), a["samples_rejected"].get<unsigned long long>(),
-                a["commands_sent"].get<unsigned long long>(), a["coasted_ticks"].get<unsigned long long>(),
-                a["lost_ticks"].get<unsigned long long>(), a["last_pitch_cmd_rad"].get<double>() * 1e3,
-                a["plan_revision"].get<unsigned long long>(), approach.c_str(), to_go.c_str(), waveoffs.c_str(),
-                alarm ? "\033[0m" : "");
-  }
-  std::fflush(stdout);
-}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -140,9 +83,10 @@ int main(int argc, char** argv) {
         if (!whole) return;
         auto& j = *whole;
         j["wall_time"] = wall_time();
-        if (table) {
+        if (table) {  // the terminal cleared and redrawn on every status
           fleet[s.tracker_id] = j;
-          print_table(fleet);
+          std::printf("\033[H\033[2J%s", als::runtime::fleet_table(fleet).c_str());
+          std::fflush(stdout);
         } else {
           std::printf("%s\n", j.dump().c_str());
           std::fflush(stdout);
