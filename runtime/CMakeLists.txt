@@ -16,7 +16,7 @@ target_link_libraries(als_wire_plan PUBLIC als::wire_types als::core PRIVATE als
 
 add_library(als_runtime src/clock.cpp src/realtime.cpp src/dds_settings.cpp src/latency.cpp
   src/logging.cpp src/metrics.cpp src/http_server.cpp src/wire_json.cpp src/plan_request.cpp
-  src/fleet_table.cpp)
+  src/fleet_table.cpp src/plan_publisher.cpp)
 add_library(als::runtime ALIAS als_runtime)
 target_include_directories(als_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(als_runtime PUBLIC als::wire_plan als::core als::config als::dds spdlog::spdlog PkgConfig::SYSTEMD

@@ -12,25 +12,17 @@
 // above the highest the tracker or the plan topic has. A glide is a ramp
 // at −speed·tan(angle) down to --to.
 
-#include <array>
-#include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <string>
-#include <thread>
-#include <vector>
 
 #include <nlohmann/json.hpp>
-#include <spdlog/spdlog.h>
 
 #include "als/cli/cli.hpp"
-#include "als/runtime/clock.hpp"
 #include "als/runtime/dds_settings.hpp"
 #include "als/runtime/logging.hpp"
+#include "als/runtime/plan_publisher.hpp"
 #include "als/runtime/wire_json.hpp"
-#include "als/runtime/plan_request.hpp"
-#include "als_dds/topics.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"als-plan: publish or change an aircraft's approach plan and wait for the tracker to apply it",
@@ -38,21 +30,18 @@ int main(int argc, char** argv) {
   als::cli::add_version(app, "als-plan");
   app.require_subcommand(1);
   std::uint64_t domain = 0;
-  std::uint32_t aircraft = 0;
-  double timeout_s = 10.0;
-  std::optional<bool> lockstep;
-  std::optional<std::uint64_t> revision;
-  als::runtime::PlanRequest q;
+  als::runtime::PlanChange change;
+  auto& q = change.request;
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 230));
-  app.add_option("--aircraft", aircraft, "the aircraft id")->required();
-  app.add_option("--timeout", timeout_s, "give up after this long without the tracker applying it [s]")
+  app.add_option("--aircraft", change.aircraft_id, "the aircraft id")->required();
+  app.add_option("--timeout", change.timeout_s, "give up after this long without the tracker applying it [s]")
       ->check(CLI::Range(0.1, 3600.0));
   app.add_option("--from", q.from_m, "r(0) [m] (default: the aircraft's current reference)");
   app.add_option("--start", q.start_s, "plan time at which the manoeuvre starts [s] (default 0: now)")
       ->check(CLI::Range(0.0, 3600.0));
-  app.add_option("--revision", revision, "the plan's revision (default: one above the highest seen)");
-  app.add_option("--lockstep", lockstep, "true: ticks by samples only (default: as the plan in force)");
-  als::runtime::ShardSettings shard;
+  app.add_option("--revision", change.revision, "the plan's revision (default: one above the highest seen)");
+  app.add_option("--lockstep", change.lockstep, "true: ticks by samples only (default: as the plan in force)");
+  auto& shard = change.shard;
   app.add_option("--shards", shard.count, "the fleet's shard.count: the plan goes to the aircraft's shard")
       ->check(CLI::Range(1, 1024));
   app.add_option("--shard-by", shard.by, "the fleet's shard.by (range or hash)")->check(CLI::IsMember({"range", "hash"}));
@@ -80,70 +69,16 @@ int main(int argc, char** argv) {
   try {
     const auto security = als::runtime::SecuritySettings::of(sec.identity, sec.pki_dir, !sec.open, sec.private_key);
     als::dds::Participant p = als::runtime::open_participant(domain, security, "als-plan");
-    als::dds::Topics topics(p, true);
-    // The aircraft's shard's partition (none without shards).
-    const auto part = shard.partitions_of(shard.shard_of(aircraft));
-    als::dds::Reader<als_wire_RadarSample> radar(p, topics.radar,
-                                                 als::dds::Qos(als::dds::radar_qos(true)).best_effort().partitions(part));
-    als::dds::Reader<als_wire_PitchCommand> commands(
-        p, topics.command, als::dds::Qos(als::dds::command_qos()).best_effort().partitions(part));
-    als::dds::Reader<als_wire_ApproachPlan> plans(p, topics.plan, als::dds::plan_qos().partitions(part));
-    als::dds::Reader<als_wire_TrackerStatus> status(p, topics.status, als::dds::status_qos());
-    als::dds::Writer<als_wire_ApproachPlan> writer(p, topics.plan,
-                                                   als::dds::Qos(als::dds::plan_qos()).no_autodispose().partitions(part));
-
-    als::runtime::PlanContext seen;
-    bool status_seen = false;
-    const auto look = [&] {
-      radar.take_loaned([&](const als_wire_RadarSample& s, const dds_sample_info_t& i) {
-        if (i.valid_data && s.aircraft_id == aircraft) seen.radar_seq = std::max(seen.radar_seq.value_or(0), s.seq);
-      });
-      commands.take_loaned([&](const als_wire_PitchCommand& c, const dds_sample_info_t& i) {
-        if (i.valid_data && c.aircraft_id == aircraft) seen.reference_m = c.reference_m;
-      });
-      plans.take_loaned([&](const als_wire_ApproachPlan& pl, const dds_sample_info_t& i) {
-        if (i.valid_data && pl.aircraft_id == aircraft && (!seen.plan || pl.revision >= seen.plan->revision))
-          seen.plan = pl;
-      });
-      status.take_loaned([&](const als_wire_TrackerStatus& s, const dds_sample_info_t& i) {
-        if (!i.valid_data) return;
-        status_seen = true;
-        for (std::uint32_t k = 0; k < s.aircraft._length; ++k)
-          if (s.aircraft._buffer[k].aircraft_id == aircraft) seen.status_revision = s.aircraft._buffer[k].plan_revision;
-      });
-    };
-    // What the aircraft flies now: its radar slot and reference (a status
-    // comes once a period, so wait for one too).
-    const std::int64_t t0 = als::runtime::monotonic_ns();
-    const std::int64_t look_until = t0 + als::to_ns(std::min(timeout_s, 3.0));
-    while (als::runtime::monotonic_ns() < look_until && !(seen.radar_seq && seen.reference_m && status_seen)) {
-      look();
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    const auto r = als::runtime::publish_plan(p, change);
+    if (!r.applied) {
+      std::fprintf(stderr,
+                   "als-plan: the tracker did not apply revision %llu for aircraft %u within %.1f s (%s; see the "
+                   "tracker's log for a rejected plan)\n",
+                   static_cast<unsigned long long>(r.plan.revision), change.aircraft_id, change.timeout_s,
+                   r.status_seen ? "its status shows another revision" : "no tracker status seen");
+      return 1;
     }
-
-    const auto wire = als::runtime::make_plan(als::runtime::make_reference(q, seen), aircraft, seen, revision, lockstep);
-    const std::uint64_t rev = wire.revision;
-    if (!seen.radar_seq)
-      spdlog::warn("aircraft {}: no radar sample seen: the plan's time 0 is radar seq 0", aircraft);
-    als::dds::check(writer.write(wire), "write the approach plan");
-
-    // Applied: the tracker's status names this revision for the aircraft.
-    const std::int64_t give_up = t0 + als::to_ns(timeout_s);
-    while (seen.status_revision != rev) {
-      if (als::runtime::monotonic_ns() > give_up) {
-        std::fprintf(stderr,
-                     "als-plan: the tracker did not apply revision %llu for aircraft %u within %.1f s (%s; see the "
-                     "tracker's log for a rejected plan)\n",
-                     static_cast<unsigned long long>(rev), aircraft, timeout_s,
-                     status_seen ? "its status shows another revision" : "no tracker status seen");
-        return 1;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      look();
-    }
-    nlohmann::json out = {{"applied", true},
-                          {"after_s", als::to_s(als::runtime::monotonic_ns() - t0)},
-                          {"plan", als::runtime::to_json(wire)}};
+    nlohmann::json out = {{"applied", true}, {"after_s", r.after_s}, {"plan", als::runtime::to_json(r.plan)}};
     std::printf("%s\n", out.dump().c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "als-plan: error: %s\n", e.what());
