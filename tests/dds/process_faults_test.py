@@ -23,6 +23,8 @@ import sys
 import tempfile
 import time
 
+from failover import two_period_gap_bound_s
+
 DT = 0.05
 
 
@@ -162,10 +164,12 @@ def case_hot_standby(pr):
           f"writers seen {a['tracker_writers_seen']}")
     # Two periods: the command of the sample in flight at the kill may be
     # lost (the standby's answer to it can arrive before the primary's lease
-    # expires), never two; plus the arrivals' own jitter.
-    check(a["max_command_gap_s"] <= 2 * DT + 0.005, f"the standby's commands arrive within two periods, 5 ms of "
-                                                     f"arrival jitter aside (longest gap "
-                                                     f"{a['max_command_gap_s'] * 1e3:.1f} ms)")
+    # expires), never two; the gap's bound adds the run's own arrival delays.
+    check(a["missing_commands"] <= 1, f"at most the command in flight at the kill missed ({a['missing_commands']})")
+    bound = two_period_gap_bound_s(pr.summary("failover"), DT)
+    check(a["max_command_gap_s"] <= bound, f"the standby's commands arrive within two periods and the run's "
+                                           f"arrival delays (longest gap {a['max_command_gap_s'] * 1e3:.1f} ms, "
+                                           f"bound {bound * 1e3:.1f} ms)")
     check(a["tracker_writers_seen"] >= 2, "the sim flew the standby's commands after the primary's")
     check(pr.summary("failover")["tracker_writers_lost_liveliness"] >= 1, "DDS liveliness told the sim the primary died")
     x, y = altitudes(os.path.join(pr.tmp, "undisturbed.csv")), altitudes(os.path.join(pr.tmp, "failover.csv"))
