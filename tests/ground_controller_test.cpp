@@ -12,7 +12,12 @@
 
 #include "als/blocks/parameter_error.hpp"
 
-// Counts every global allocation of this test program while armed.
+// Counts every global allocation of this test program while armed. The
+// replacements pair malloc with free; GCC 12, inlining them, takes the free
+// for a mismatch with operator new.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<long> g_allocations{0};

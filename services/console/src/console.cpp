@@ -59,19 +59,6 @@ std::vector<foxglove::Channel> make_channels() {
 
 const char* kChannelNames[kChannels + 1] = {"", "radar", "command", "plan", "status", "truth", "alarm"};
 
-struct Outgoing {
-  std::uint32_t channel{0};
-  std::uint64_t receive_ns{0};
-  std::shared_ptr<const std::string> payload;
-  //! plan: the aircraft; status: the tracker and page (the latest of each is kept for new subscribers)
-  std::uint64_t key{0};
-};
-
-struct WebFile {
-  std::string content_type;
-  std::string body;
-};
-
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read the console page's file " + path);
@@ -86,6 +73,27 @@ dds::Qos best_effort(dds::Qos q) {
 }
 
 }  // namespace
+
+// Members of Console::Impl: named, not anonymous, since Impl itself has
+// external linkage.
+namespace detail {
+
+struct Outgoing {
+  std::uint32_t channel{0};
+  std::uint64_t receive_ns{0};
+  std::shared_ptr<const std::string> payload;
+  //! plan: the aircraft; status: the tracker and page (the latest of each is kept for new subscribers)
+  std::uint64_t key{0};
+};
+
+struct WebFile {
+  std::string content_type;
+  std::string body;
+};
+
+}  // namespace detail
+using detail::Outgoing;
+using detail::WebFile;
 
 class Client;
 
