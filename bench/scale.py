@@ -20,9 +20,11 @@ Measured over the window from the sim's first progress line to its end:
 The deployed settings: secured, dds.write_batch on, as deploy/config/*.toml.
 
   bench/scale.py [--build build/release] [--aircraft 1,10,100,500,1000]
-                 [--duration 40] [--fifo 0] [--slots 50] [--out DIR]
+                 [--duration 40] [--fifo 0] [--slots 250] [--pairs 1] [--out DIR]
 
-Prints a Markdown table, and writes scale.json, scale.md and (with gnuplot)
+Prints two Markdown tables (the runs; where each run's round trip goes: the
+sim's send lateness, the tracker's delivery and wake, the return leg), and
+writes scale.json, scale.md and (with gnuplot, the first pair of each N)
 scale.png and scale.svg into DIR.
 """
 import argparse
@@ -36,13 +38,13 @@ import time
 from benchlib import cpu_s, start, stop_pair, wait_for_line
 
 
-def run_one(a, n, domain, out, peer):
+def run_one(a, n, domain, out, peer, pair=1):
     build = a.build
     pki = a.pki
     sec = ["--set", "security.enabled=false"] if a.open else ["--set", f"security.pki_dir={pki}"]
     rt = ["--set", f"realtime.fifo_priority={a.fifo}"] if a.fifo > 0 else []
     rt += ["--set", f"dds.write_batch={'true' if a.write_batch else 'false'}"]
-    tdir = os.path.join(out, f"n{n}-{peer}")
+    tdir = os.path.join(out, f"n{n}-{peer}" + (f"-{pair}" if a.pairs > 1 else ""))
     os.makedirs(tdir, exist_ok=True)
     tracker_log = open(os.path.join(tdir, f"{peer}.log"), "w")
     if peer == "echo":
@@ -81,7 +83,7 @@ def run_one(a, n, domain, out, peer):
     window = t1 - t0
     sent = sum(x["radar_messages_sent"] for x in s["aircraft"])
     return {
-        "aircraft": n, "peer": peer, "slots": slots, "window_s": window,
+        "aircraft": n, "peer": peer, "pair": pair, "slots": slots, "window_s": window,
         "tracker_cpu_share": (tc1 - tc0) / window,
         "tracker_cpu_per_aircraft_us_per_s": (tc1 - tc0) / window / n * 1e6,
         "sim_cpu_share": (sc1 - sc0) / window,
@@ -99,6 +101,8 @@ def run_one(a, n, domain, out, peer):
         "coasting_commands": sum(x["coasting_commands"] for x in s["aircraft"]),
         "sim_overruns": s.get("sim_overruns", 0),
         "publish_lateness_ns": s.get("publish_lateness", {}),
+        "return_ns": s.get("command_delivery", {}),
+        "stages_ns": t.get("stages", {}),
     }
 
 
@@ -120,6 +124,27 @@ def table(rows, echoes):
             f"| {100 * e['tracker_cpu_share']:.1f}, {us(ertt['p50_ns'])} / {us(ertt['p99_ns'])} "
             f"| {tick['p50_ns'] / 1e3:.1f} / {tick['p99_ns'] / 1e3:.1f} | {r['radar_sent']} / {r['tracker_used']} "
             f"| {lost} | {r['late_commands']} | {r['coasting_commands']} |")
+    return "\n".join(lines)
+
+
+def legs_table(rows, echoes):
+    """Where a round trip's time goes, per run: the sim's lateness on its send
+    slots, the tracker's delivery and wake (its stages), and the return leg
+    (the answer's write to the sim's take)."""
+    lines = ["| aircraft | pair | answered by | round trip p50 / p99 [µs] | sim send lateness p99 / max [µs] "
+             "| delivery p50 / p99 [µs] | wake (tick) p50 / p99 [µs] | return p50 / p99 / p99.9 [µs] |",
+             "|---:|---:|---|---|---|---|---|---|"]
+    for r, e in zip(rows, echoes):
+        for x in (e, r):
+            rtt, late, ret, st = x["round_trip_ns"], x["publish_lateness_ns"], x["return_ns"], x["stages_ns"]
+            d, t = st.get("delivery"), st.get("tick")
+            lines.append(
+                f"| {x['aircraft']} | {x['pair']} | {'bare echo' if x['peer'] == 'echo' else 'als-tracker'} "
+                f"| {us(rtt['p50_ns'])} / {us(rtt['p99_ns'])} "
+                f"| {us(late.get('p99_ns', 0))} / {us(late.get('max_ns', 0))} "
+                f"| {(us(d['p50_ns']) + ' / ' + us(d['p99_ns'])) if d else '–'} "
+                f"| {(us(t['p50_ns']) + ' / ' + us(t['p99_ns'])) if t else '–'} "
+                f"| {us(ret.get('p50_ns', 0))} / {us(ret.get('p99_ns', 0))} / {us(ret.get('p99_9_ns', 0))} |")
     return "\n".join(lines)
 
 
@@ -170,26 +195,32 @@ def main():
     p.add_argument("--open", action="store_true", help="without DDS Security (deployed: secured)")
     p.add_argument("--tracker-cpu", type=int, default=1)
     p.add_argument("--sim-cpu", type=int, default=0)
+    p.add_argument("--pairs", type=int, default=1,
+                   help="echo/tracker pairs per N, interleaved (the host's noise moves the tail between runs)")
     p.add_argument("--out", default=None)
     a = p.parse_args()
+    if a.pairs < 1:
+        p.error(f"--pairs must be at least 1 (got {a.pairs})")
     out = start(a, "als-scale-")
     ns = [int(x) for x in a.aircraft.split(",")]
     print(f"scale: N = {ns}, {a.duration:.0f} s each, tracker on CPU {a.tracker_cpu}, sim on CPU {a.sim_cpu}, "
           f"SCHED_FIFO {a.fifo} (0: off), {'open' if a.open else 'secured'}, write batching "
           f"{'on' if a.write_batch else 'off'}, {a.slots} send slots, results in {out}", flush=True)
     rows, echoes = [], []
-    for i, n in enumerate(ns):
+    runs = [(n, k) for n in ns for k in range(1, a.pairs + 1)]
+    for i, (n, k) in enumerate(runs):
         for peer, into in (("echo", echoes), ("tracker", rows)):
-            r = run_one(a, n, 40 + 2 * i + (peer == "tracker"), out, peer)
+            r = run_one(a, n, 40 + 2 * (i % 40) + (peer == "tracker"), out, peer, k)
             into.append(r)
-            print(f"  N = {n}, {peer}: {100 * r['tracker_cpu_share']:.1f} % of a core, sim {100 * r['sim_cpu_share']:.1f} %, "
+            print(f"  N = {n}, pair {k}, {peer}: {100 * r['tracker_cpu_share']:.1f} % of a core, sim {100 * r['sim_cpu_share']:.1f} %, "
                   f"round trip p50 {us(r['round_trip_ns']['p50_ns'])} us p99 {us(r['round_trip_ns']['p99_ns'])} us, "
                   f"missing {r['missing_commands']}, lost {r['lost_commands']}", flush=True)
-    md = table(rows, echoes)
+    md = table(rows, echoes) + "\n\n" + legs_table(rows, echoes)
     print(md)
     json.dump({"tracker": rows, "echo": echoes}, open(os.path.join(out, "scale.json"), "w"), indent=2)
     open(os.path.join(out, "scale.md"), "w").write(md + "\n")
-    plot(rows, echoes, out)
+    firsts = [i for i, r in enumerate(rows) if r["pair"] == 1]
+    plot([rows[i] for i in firsts], [echoes[i] for i in firsts], out)
     ok = all(r["missing_commands"] + r["lost_commands"] == 0 and r["radar_sent"] == r["tracker_used"] for r in rows)
     print(f"scale: {'nothing lost' if ok else 'LOSSES'}; table, JSON and plot in {out}")
     return 0 if ok else 1
