@@ -12,6 +12,9 @@ Legs, one after the other, each on the same two CPUs (the answering side on
      b. bench/dds_echo: the tracker's types, QoS and waitset loop, no
         control code (secured as deployed);
      c. als-tracker: the loop itself (secured as deployed).
+     With --listener-echo, first a dds_echo that answers in Cyclone's
+     receive thread (a data-available listener): what delivery without the
+     second thread hop would give.
      Against b and c, als-sim flies one aircraft (turbulence): --mode
      realtime at 20 Hz, --mode lockstep back to back (the next sample as
      soon as the answer is in).
@@ -28,7 +31,7 @@ delivery), and the context switches of the tracker's threads
   - the 20 Hz median against twice the back-to-back one.
 
   bench/latency.py [--duration 60] [--fifo 80] [--b2b-samples 20000]
-                   [--set KEY=VALUE ...] [--sim-set KEY=VALUE ...] [--out DIR]
+                   [--set KEY=VALUE ...] [--sim-set KEY=VALUE ...] [--listener-echo] [--out DIR]
 
 --set passes a tracker setting (say realtime.spin_s=0.0003) to the loop
 legs, --sim-set an als-sim setting to every leg.
@@ -125,9 +128,10 @@ def loop_leg(a, rate, peer, domain, out):
     tag = ("20hz" if rate == RATES[0] else "b2b") + "-" + peer
     sec = ["--set", "security.enabled=false"] if a.open else ["--set", f"security.pki_dir={a.pki}"]
     rt = ["--set", f"realtime.fifo_priority={a.fifo}"] if a.fifo > 0 else []
-    if peer == "echo":
+    if peer in ("echo", "echo-listener"):
         cmd = [f"{a.build}/bench/dds_echo", "--domain", str(domain), "--fifo-priority", str(a.fifo), "--lock-memory",
-               "--write-batch", *(["--open"] if a.open else ["--pki-dir", a.pki])]
+               "--write-batch", *(["--open"] if a.open else ["--pki-dir", a.pki]),
+               *(["--listener"] if peer == "echo-listener" else [])]
     else:
         cmd = [f"{a.build}/services/als-tracker/als-tracker", "--set", f"dds.domain_id={domain}", *sec, *rt,
                "--set", "realtime.lock_memory=true", "--set", "dds.write_batch=true",
@@ -156,7 +160,9 @@ def loop_leg(a, rate, peer, domain, out):
     s = json.load(open(f"{out}/sim-{tag}.json"))
     ac = s["aircraft"][0]
     r = dict(s["round_trip"])
-    r.update({"name": "als-tracker (the loop)" if peer == "tracker" else "dds_echo (bare, same pattern)",
+    names = {"tracker": "als-tracker (the loop)", "echo": "dds_echo (bare, same pattern)",
+             "echo-listener": "dds_echo, answering in the receive thread (listener)"}
+    r.update({"name": names[peer],
               "cpu_share": (c1 - c0) / (t1 - t0) if started and t1 > t0 else None,
               "late": ac["late_commands"], "missing": ac["missing_commands"], "coasting": ac["coasting_commands"],
               "command_delivery": s.get("command_delivery")})
@@ -228,6 +234,8 @@ def main():
     p.add_argument("--sim-cpu", type=int, default=0)
     p.add_argument("--set", action="append", default=[], help="a tracker setting for the loop legs, KEY=VALUE")
     p.add_argument("--sim-set", action="append", default=[], help="an als-sim setting for every leg, KEY=VALUE")
+    p.add_argument("--listener-echo", action="store_true",
+                   help="also a dds_echo that answers in Cyclone's receive thread (a listener: one thread hop less)")
     p.add_argument("--out", default=None)
     a = p.parse_args()
     out = start(a, "als-latency-")
@@ -243,7 +251,7 @@ def main():
     domain = 50
     for rate in RATES:
         rows[rate] = [ddsperf(a, rate, domain, out)]
-        for peer in ("echo", "tracker"):
+        for peer in (("echo-listener",) if a.listener_echo else ()) + ("echo", "tracker"):
             domain += 1
             r = loop_leg(a, rate, peer, domain, out)
             rows[rate].append(r)

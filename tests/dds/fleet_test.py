@@ -36,6 +36,7 @@ import time
 
 from failover import two_period_gap_bound_s
 from netns import SKIP, bring_up, check, sh
+from programs import program
 
 DT = 0.05
 AIRCRAFT = 200
@@ -83,9 +84,7 @@ def main():
     if bring_up(fleet) == SKIP:
         return SKIP
     uri = f"file://{source}/deploy/dds/cyclonedds-two-hosts.xml"
-    tracker_exe = f"{build}/services/als-tracker/als-tracker"
-    sim_exe = f"{build}/sim/als-sim"
-    status_exe = f"{build}/services/als-status/als-status"
+    tracker_exe, sim_exe, status_exe = (program(build, p) for p in ("als-tracker", "als-sim", "als-status"))
     shard = ["--set", "shard.count=2", "--set", "shard.by=range", "--set", f"shard.range_size={RANGE}"]
     common = ["--set", f"dds.domain_id={domain}", "--set", f"security.pki_dir={build}/pki",
               "--set", "dds.write_batch=true", *shard]

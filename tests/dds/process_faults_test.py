@@ -24,6 +24,7 @@ import tempfile
 import time
 
 from failover import two_period_gap_bound_s
+from programs import program
 
 DT = 0.05
 
@@ -40,8 +41,7 @@ class Procs:
         self.running = []
 
     def exe(self, name):
-        return {"als-tracker": f"{self.build}/services/als-tracker/als-tracker",
-                "als-sim": f"{self.build}/sim/als-sim"}[name]
+        return program(self.build, name)
 
     def tracker(self, name, *extra):
         log = open(os.path.join(self.tmp, f"{name}.log"), "w")

@@ -21,6 +21,7 @@ import tempfile
 import time
 
 from netns import SKIP, bring_up, check, sh
+from programs import program
 
 TOL = 1e-9
 
@@ -62,9 +63,7 @@ def main():
     if bring_up(hosts) == SKIP:
         return SKIP
     uri = f"file://{source}/deploy/dds/cyclonedds-two-hosts.xml"
-    tracker_exe = f"{build}/services/als-tracker/als-tracker"
-    sim_exe = f"{build}/sim/als-sim"
-    study_exe = f"{build}/tools/als-study/als-study"
+    tracker_exe, sim_exe, study_exe = (program(build, p) for p in ("als-tracker", "als-sim", "als-study"))
     failed = False
     with tempfile.TemporaryDirectory() as tmp:
         try:
