@@ -194,12 +194,19 @@ def case_hostile_radar(site):
         sent = s["aircraft"][0]["radar_messages_sent"]
         check(a["aircraft_id"] == 1 and a["by_fate"]["used"] == sent,
               f"{what}: every one of the real radar's {sent} samples is used (by fate {a['by_fate']})")
-        check(a["by_fate"][fate] == r["written"]["radar"],
+        # The dispose is a writedispose: taken while the instance is still
+        # disposed, it is a dispose (refused: not the owner's); when the real
+        # radar has written the instance again before the take, DDS gives it
+        # as a data sample of the alive instance, refused like the others.
+        as_sample = 1 - t["disposes_refused"]
+        written = r["written"]["radar"]
+        check(t["disposes_refused"] in (0, 1) and written <= a["by_fate"][fate] <= written + as_sample
+              and a["rejected"] == written + as_sample,
               f"{what}: each of the {r['written']['radar']} hostile samples is refused as {fate} "
-              f"({a['by_fate'][fate]})")
-        check(t["disposes_refused"] == 1 and t["tracks_retired"] == 1,
+              f"({a['by_fate'][fate]}; its dispose {'as a sample' if as_sample else 'as a dispose'})")
+        check(t["tracks_retired"] == 1,
               f"{what}: its dispose is refused; the real radar's retires the track at the end "
-              f"(refused {t['disposes_refused']}, retired {t['tracks_retired']})")
+              f"(refused as a dispose {t['disposes_refused']}, retired {t['tracks_retired']})")
         sa = s["aircraft"][0]
         check(sa["commands"] == sent and sa["missing_commands"] == 0 and sa["coasting_commands"] == 0,
               f"{what}: the simulator got a command for each of its samples, none coasting ({sa['commands']})")
