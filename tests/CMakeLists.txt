@@ -23,7 +23,6 @@ add_executable(als_tests
   config_test.cpp
   approach_test.cpp)
 target_link_libraries(als_tests PRIVATE als::core als::config als::analysis GTest::gtest_main als::warnings)
-# Many small files over GoogleTest and Eigen: compiled in a few batches, in every build.
 gtest_discover_tests(als_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 add_executable(als_runtime_tests runtime_test.cpp tracker_core_test.cpp)
