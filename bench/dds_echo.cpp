@@ -95,6 +95,10 @@ int main(int argc, char** argv) {
     g_guard = &guard;
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
+    // Its endpoints offer and request no deadline, so with SharedMemory in
+    // CYCLONEDDS_URI and iox-roudi running they may go over shared memory.
+    std::fprintf(stderr, "dds_echo: shared memory: radar reader %s, command writer %s\n",
+                 reader.shared_memory() ? "yes" : "no", writer.shared_memory() ? "yes" : "no");
     Echo echo{reader, writer};
     if (listener) {
       // Cyclone's receive thread answers; this thread only waits for the signal.

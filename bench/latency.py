@@ -14,7 +14,11 @@ Legs, one after the other, each on the same two CPUs (the answering side on
      c. als-tracker: the loop itself (secured as deployed).
      With --listener-echo, first a dds_echo that answers in Cyclone's
      receive thread (a data-available listener): what delivery without the
-     second thread hop would give.
+     second thread hop would give. With --shared-memory, then b and c again
+     over Cyclone's shared-memory transport (iceoryx: iox-roudi is started
+     if it is not running; deploy/dds/cyclonedds-shm.xml and
+     dds.shared_memory = true on every side); each leg shows the loopback
+     packets per round trip, which says whether the samples really left UDP.
      Against b and c, als-sim flies one aircraft (turbulence): --mode
      realtime at 20 Hz, --mode lockstep back to back (the next sample as
      soon as the answer is in).
@@ -31,7 +35,8 @@ delivery), and the context switches of the tracker's threads
   - the 20 Hz median against twice the back-to-back one.
 
   bench/latency.py [--duration 60] [--fifo 80] [--b2b-samples 20000]
-                   [--set KEY=VALUE ...] [--sim-set KEY=VALUE ...] [--listener-echo] [--out DIR]
+                   [--set KEY=VALUE ...] [--sim-set KEY=VALUE ...] [--listener-echo]
+                   [--shared-memory] [--out DIR]
 
 --set passes a tracker setting (say realtime.spin_s=0.0003) to the loop
 legs, --sim-set an als-sim setting to every leg.
@@ -46,7 +51,7 @@ import subprocess
 import sys
 import time
 
-from benchlib import cpu_s, start, stop_pair, wait_for_line
+from benchlib import ROOT, cpu_s, start, stop_pair, wait_for_line
 
 RATES = ("20 Hz", "back to back")
 
@@ -123,10 +128,35 @@ def thread_switches(pid):
     return rows
 
 
+def lo_packets():
+    """Packets received on loopback so far (/proc/net/dev)."""
+    with open("/proc/net/dev") as f:
+        for line in f:
+            name, _, rest = line.partition(":")
+            if name.strip() == "lo":
+                return int(rest.split()[1])
+    return 0
+
+
+def shm_lines(*paths):
+    """What the programs said about shared memory."""
+    lines = []
+    for path in paths:
+        with open(path, errors="replace") as f:
+            lines += [l.strip() for l in f if "shared memory" in l]
+    return lines
+
+
 def loop_leg(a, rate, peer, domain, out):
-    """als-sim against dds_echo or als-tracker."""
+    """als-sim against dds_echo or als-tracker (peer ends in -shm: over shared memory)."""
     tag = ("20hz" if rate == RATES[0] else "b2b") + "-" + peer
+    shm = peer.endswith("-shm")
+    peer = peer.removesuffix("-shm")
+    env = dict(os.environ)
     sec = ["--set", "security.enabled=false"] if a.open else ["--set", f"security.pki_dir={a.pki}"]
+    if shm:
+        env["CYCLONEDDS_URI"] = f"file://{ROOT}/deploy/dds/cyclonedds-shm.xml"
+        sec += ["--set", "dds.shared_memory=true"]
     rt = ["--set", f"realtime.fifo_priority={a.fifo}"] if a.fifo > 0 else []
     if peer in ("echo", "echo-listener"):
         cmd = [f"{a.build}/bench/dds_echo", "--domain", str(domain), "--fifo-priority", str(a.fifo), "--lock-memory",
@@ -139,7 +169,7 @@ def loop_leg(a, rate, peer, domain, out):
         for kv in a.set:
             cmd += ["--set", kv]
     peer_log = open(os.path.join(out, f"{tag}.log"), "w")
-    p = subprocess.Popen(["taskset", "-c", str(a.peer_cpu), *cmd], stdout=peer_log, stderr=subprocess.STDOUT)
+    p = subprocess.Popen(["taskset", "-c", str(a.peer_cpu), *cmd], stdout=peer_log, stderr=subprocess.STDOUT, env=env)
     mode = ["--mode", "realtime", "--duration", str(a.duration)] if rate == RATES[0] else \
         ["--mode", "lockstep", "--duration", str(a.b2b_samples * 0.05)]
     sim_log_path = os.path.join(out, f"{tag}-sim.log")
@@ -147,13 +177,13 @@ def loop_leg(a, rate, peer, domain, out):
     sim = subprocess.Popen(["taskset", "-c", str(a.sim_cpu), f"{a.build}/sim/als-sim", "--set", f"dds.domain_id={domain}",
                             *sec, *rt, *sim_set, *mode, "--scenario", "turbulence", "--set", "sim.publish_truth=false",
                             "--summary-json", f"{out}/sim-{tag}.json"],
-                           stdout=subprocess.DEVNULL, stderr=open(sim_log_path, "w"))
+                           stdout=subprocess.DEVNULL, stderr=open(sim_log_path, "w"), env=env)
     try:
         started = wait_for_line(sim_log_path, "t = ", sim, 120)
-        t0, c0 = time.monotonic(), cpu_s(p.pid)
+        t0, c0, k0 = time.monotonic(), cpu_s(p.pid), lo_packets()
         if sim.wait(timeout=a.duration + 300) != 0:
             raise RuntimeError(f"{tag}: als-sim failed (see {sim_log_path})")
-        t1, c1 = time.monotonic(), cpu_s(p.pid)
+        t1, c1, k1 = time.monotonic(), cpu_s(p.pid), lo_packets()
         switches = thread_switches(p.pid) if peer == "tracker" else None
     finally:
         stop_pair(sim, p)
@@ -162,7 +192,9 @@ def loop_leg(a, rate, peer, domain, out):
     r = dict(s["round_trip"])
     names = {"tracker": "als-tracker (the loop)", "echo": "dds_echo (bare, same pattern)",
              "echo-listener": "dds_echo, answering in the receive thread (listener)"}
-    r.update({"name": names[peer],
+    r.update({"name": names[peer] + (", shared memory" if shm else ""), "peer": peer + ("-shm" if shm else ""),
+              "lo_packets_per_round_trip": (k1 - k0) / r["count"] if r["count"] else None,
+              "shared_memory_log": shm_lines(peer_log.name, sim_log_path),
               "cpu_share": (c1 - c0) / (t1 - t0) if started and t1 > t0 else None,
               "late": ac["late_commands"], "missing": ac["missing_commands"], "coasting": ac["coasting_commands"],
               "command_delivery": s.get("command_delivery")})
@@ -173,13 +205,26 @@ def loop_leg(a, rate, peer, domain, out):
     return r
 
 
+def start_roudi(out):
+    """The iceoryx daemon, unless one runs; returns it if started here."""
+    if shutil.which("iox-roudi") is None:
+        sys.exit("latency: --shared-memory needs iox-roudi (Debian: apt-get install iceoryx)")
+    if subprocess.run(["pgrep", "-x", "iox-roudi"], stdout=subprocess.DEVNULL).returncode == 0:
+        return None
+    roudi = subprocess.Popen(["iox-roudi"], stdout=open(os.path.join(out, "roudi.log"), "w"), stderr=subprocess.STDOUT)
+    time.sleep(1.0)
+    if roudi.poll() is not None:
+        sys.exit(f"latency: iox-roudi exited at once (see {out}/roudi.log)")
+    return roudi
+
+
 def us(x):
     return "-" if x is None else f"{x / 1e3:.1f}"
 
 
 def report(a, floor, rows):
-    lines = [f"| rate | round trip [µs] | p50 | p90 | p99 | p99.9 | max | count | answering CPU [%] |",
-             "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+    lines = [f"| rate | round trip [µs] | p50 | p90 | p99 | p99.9 | max | count | answering CPU [%] | lo packets / round trip |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     if floor:
         lines.append(f"| 20 Hz | {floor['name']} | {us(floor['p50_ns'])} | {us(floor['p90_ns'])} | {us(floor['p99_ns'])} "
                      f"| {us(floor['p99_9_ns'])} | {us(floor['max_ns'])} | {floor['count']} | |")
@@ -188,27 +233,32 @@ def report(a, floor, rows):
             if r is None:
                 continue
             cpu = "" if r.get("cpu_share") is None else f"{100 * r['cpu_share']:.1f}"
+            pk = "" if r.get("lo_packets_per_round_trip") is None else f"{r['lo_packets_per_round_trip']:.1f}"
             lines.append(f"| {rate} | {r['name']} | {us(r['p50_ns'])} | {us(r['p90_ns'])} | {us(r['p99_ns'])} "
-                         f"| {us(r.get('p99_9_ns'))} | {us(r['max_ns'])} | {r['count']} | {cpu} |")
+                         f"| {us(r.get('p99_9_ns'))} | {us(r['max_ns'])} | {r['count']} | {cpu} | {pk} |")
     lines += ["", "| rate | loop stage [µs] | p50 | p90 | p99 | p99.9 | max | count |", "|---|---|---:|---:|---:|---:|---:|---:|"]
     for rate in RATES:
-        loop = rows[rate][-1]
+        loop = leg(rows[rate], "tracker")
         named = [(k, loop["stages"][k]) for k in ("delivery", "take", "compute", "write", "tick")]
         if loop.get("command_delivery"):
             named.append(("return (sim's command delivery)", loop["command_delivery"]))
         for k, v in named:
             lines.append(f"| {rate} | {k} | {us(v['p50_ns'])} | {us(v['p90_ns'])} | {us(v['p99_ns'])} | "
                          f"{us(v['p99_9_ns'])} | {us(v['max_ns'])} | {v['count']} |")
-    sw = rows[RATES[0]][-1]["switches"]
+    sw = leg(rows[RATES[0]], "tracker")["switches"]
     lines += ["", "tracker threads at 20 Hz, context switches (voluntary / involuntary): " +
               ", ".join(f"{k} {v['voluntary']}/{v['involuntary']}" for k, v in sorted(sw.items()))]
     return "\n".join(lines)
 
 
+def leg(rate_rows, peer):
+    return next(r for r in rate_rows if r is not None and r.get("peer") == peer)
+
+
 def verdicts(rows):
     out = []
-    e20, l20 = rows[RATES[0]][-2], rows[RATES[0]][-1]
-    lb2b = rows[RATES[1]][-1]
+    e20, l20 = leg(rows[RATES[0]], "echo"), leg(rows[RATES[0]], "tracker")
+    lb2b = leg(rows[RATES[1]], "tracker")
     d = (l20["p50_ns"] - e20["p50_ns"]) / 1e3
     out.append((abs(d) <= 15 or d < 0, f"20 Hz median: loop {us(l20['p50_ns'])} µs, echo {us(e20['p50_ns'])} µs "
                                         f"({d:+.1f} µs; target within 15 µs)"))
@@ -220,6 +270,11 @@ def verdicts(rows):
     ratio = l20["p50_ns"] / lb2b["p50_ns"]
     out.append((ratio <= 2.0, f"20 Hz median / back-to-back median: {us(l20['p50_ns'])} / {us(lb2b['p50_ns'])} µs = "
                 f"{ratio:.2f} (goal at most 2)"))
+    if any(r is not None and r.get("peer") == "tracker-shm" for r in rows[RATES[0]]):
+        s20, sb2b = leg(rows[RATES[0]], "tracker-shm"), leg(rows[RATES[1]], "tracker-shm")
+        ratio = s20["p50_ns"] / sb2b["p50_ns"]
+        out.append((ratio <= 2.0, f"over shared memory, 20 Hz median / back-to-back median: {us(s20['p50_ns'])} / "
+                    f"{us(sb2b['p50_ns'])} µs = {ratio:.2f} (goal at most 2)"))
     return out
 
 
@@ -236,6 +291,8 @@ def main():
     p.add_argument("--sim-set", action="append", default=[], help="an als-sim setting for every leg, KEY=VALUE")
     p.add_argument("--listener-echo", action="store_true",
                    help="also a dds_echo that answers in Cyclone's receive thread (a listener: one thread hop less)")
+    p.add_argument("--shared-memory", action="store_true",
+                   help="then the echo and the loop over Cyclone's shared-memory transport (iceoryx)")
     p.add_argument("--out", default=None)
     a = p.parse_args()
     out = start(a, "als-latency-")
@@ -247,17 +304,26 @@ def main():
     if floor:
         print(f"  cyclictest: p50 {us(floor['p50_ns'])} µs p99 {us(floor['p99_ns'])} µs max {us(floor['max_ns'])} µs",
               flush=True)
+    roudi = start_roudi(out) if a.shared_memory else None
     rows = {}
     domain = 50
     for rate in RATES:
         rows[rate] = [ddsperf(a, rate, domain, out)]
-        for peer in (("echo-listener",) if a.listener_echo else ()) + ("echo", "tracker"):
+        peers = (("echo-listener",) if a.listener_echo else ()) + ("echo", "tracker")
+        peers += ("echo-shm", "tracker-shm") if a.shared_memory else ()
+        for peer in peers:
             domain += 1
             r = loop_leg(a, rate, peer, domain, out)
             rows[rate].append(r)
             print(f"  {rate}, {peer}: round trip p50 {us(r['p50_ns'])} µs p99 {us(r['p99_ns'])} µs max "
-                  f"{us(r['max_ns'])} µs (n = {r['count']}), late {r['late']}, missing {r['missing']}", flush=True)
+                  f"{us(r['max_ns'])} µs (n = {r['count']}), late {r['late']}, missing {r['missing']}, "
+                  f"{r['lo_packets_per_round_trip'] or 0:.1f} loopback packets per round trip", flush=True)
+            for line in r["shared_memory_log"]:
+                print(f"    {line}", flush=True)
         domain += 1
+    if roudi:
+        roudi.terminate()
+        roudi.wait(timeout=30)
     md = report(a, floor, rows)
     checks = verdicts(rows)
     md += "\n\n" + "\n".join(f"- {'met' if ok else 'NOT met'}: {text}" for ok, text in checks)

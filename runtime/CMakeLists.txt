@@ -7,9 +7,9 @@ find_package(PkgConfig REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
-# The plan on the wire and back, apart from any DDS library (the offline
-# study re-runs recorded plans with it).
-add_library(als_wire_plan src/wire_plan.cpp)
+# The plan and the pitch command on the wire and back, apart from any DDS
+# library (the offline study re-runs recorded feeds with them).
+add_library(als_wire_plan src/wire_plan.cpp src/wire_command.cpp)
 add_library(als::wire_plan ALIAS als_wire_plan)
 target_include_directories(als_wire_plan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(als_wire_plan PUBLIC als::wire_types als::core PRIVATE als::warnings)

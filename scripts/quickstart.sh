@@ -35,6 +35,7 @@ case "$1" in
       gnuplot-nox                  # the reproduction's figures
       clang libclang-rt-14-dev     # libFuzzer and the sanitizer runtimes
       tcpdump                      # the security tests capture the secured loop
+      iceoryx                      # iox-roudi: the loop over Cyclone's shared-memory transport
       prometheus                   # the operator tests: a real Prometheus scrapes the tracker
       chromium chromium-driver python3-selenium  # ... and a real browser opens the console
     ) ;;

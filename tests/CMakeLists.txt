@@ -60,7 +60,7 @@ set_tests_properties(study_cli_reproduces_model PROPERTIES LABELS unit)
 # Labels: dds (lockstep: the same result however slow the machine), realtime
 # (timing tests), threads (the cases the TSan run takes).
 set(ALS_LOOPBACK_URI "file://${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
-set(_domain 101)  # 101..110 (daemon-survives names 111 in a reload); two_hosts 112, spin 114, interop 120, process faults 140..142
+set(_domain 101)  # 101..110 (daemon-survives names 111 in a reload); two_hosts 112, spin 114, shared-memory 115, interop 120, process faults 140..142
 foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite coasts-when-late faults-accounted unknown-and-retired
              realtime sigterm lockstep-stalled daemon-survives)
   add_test(NAME dds_${case}
@@ -88,6 +88,13 @@ add_test(NAME dds_spin
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} 114 spin)
 set_tests_properties(dds_spin PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 120
   FIXTURES_REQUIRED pki LABELS realtime RUN_SERIAL TRUE)
+
+# The lockstep loop over Cyclone's shared-memory transport (iceoryx): one
+# iox-roudi per machine, so one such test at a time.
+add_test(NAME dds_shared-memory
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} 115 shared-memory)
+set_tests_properties(dds_shared-memory PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 300
+  FIXTURES_REQUIRED pki LABELS dds RESOURCE_LOCK iceoryx SKIP_RETURN_CODE 77)
 
 # Process faults in real time (kill -9 of tracker, sim, primary tracker):
 # alone, like the other real-time tests.

@@ -607,6 +607,20 @@ TEST(TrackerConfig, SpinMustFitInAPeriod) {
   EXPECT_DOUBLE_EQ(load_tracker_config(std::nullopt, {}).realtime.spin_s, 0.0) << "off unless configured";
 }
 
+TEST(TrackerConfig, SharedMemoryOnlyWithoutShards) {
+  // Cyclone's shared memory hands a sample to every reader of its topic on
+  // the host, whatever the partition: a shard would receive the others'.
+  try {
+    load_tracker_config(std::nullopt, {"dds.shared_memory=true", "shard.count=2"});
+    FAIL() << "shared memory with two shards accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("dds.shared_memory"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("partition"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(load_tracker_config(std::nullopt, {"dds.shared_memory=true"}).dds.shared_memory);
+  EXPECT_FALSE(load_tracker_config(std::nullopt, {}).dds.shared_memory) << "off unless configured";
+}
+
 TEST(LoopStages, KeepsEachStageApartInBothHistograms) {
   LoopStages stages;
   for (int i = 1; i <= 100; ++i) {

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include <dds/ddsc/dds_loan_api.h>
+
 namespace als::dds {
 
 Error::Error(const std::string& what, dds_return_t rc)
@@ -20,6 +22,8 @@ void Entity::reset() noexcept {
   if (h_ > 0) dds_delete(h_);
   h_ = 0;
 }
+
+bool Entity::shared_memory() const noexcept { return h_ > 0 && dds_is_shared_memory_available(h_); }
 
 const char* policy_name(dds_qos_policy_id_t id) noexcept {
   switch (id) {

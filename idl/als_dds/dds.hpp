@@ -60,6 +60,10 @@ class Entity {
 
   dds_entity_t get() const noexcept { return h_; }
   void reset() noexcept;
+  //! A reader or writer that Cyclone serves over its shared-memory transport
+  //! (iceoryx): SharedMemory enabled in the XML config, iox-roudi running,
+  //! a fixed-size type and the QoS it supports (no deadline among them).
+  bool shared_memory() const noexcept;
 
  private:
   dds_entity_t h_{0};

@@ -91,26 +91,31 @@ inline Qos status_qos() { return Qos().reliable(kMaxBlockingNs).keep_last(1).vol
 inline Qos truth_qos() { return Qos().best_effort().keep_last(1).volatile_durability(); }
 inline Qos report_qos() { return Qos().reliable(kMaxBlockingNs).keep_last(4).volatile_durability(); }
 
-//! What a writer of periodic data offers on top of its topic's QoS.
-inline Qos with_offered_timing(Qos q, double period_s, double lease_s) {
-  return q.deadline(to_ns(2.0 * period_s)).liveliness_automatic(to_ns(lease_s));
+//! What a writer of periodic data offers on top of its topic's QoS. Without
+//! the deadline (offer_deadline false) Cyclone may carry it over shared
+//! memory: its iceoryx transport takes no endpoint with a finite deadline.
+inline Qos with_offered_timing(Qos q, double period_s, double lease_s, bool offer_deadline = true) {
+  if (offer_deadline) q.deadline(to_ns(2.0 * period_s));
+  return q.liveliness_automatic(to_ns(lease_s));
 }
 
 //! A tracker's command writer: exclusive with its strength, and the periodic
 //! writer's offered deadline and liveliness, so the sim can detect a dead
 //! tracker and ownership passes to the standby when the primary dies.
-inline Qos command_writer_qos(double period_s, double lease_s, std::int32_t strength) {
-  return with_offered_timing(command_qos(), period_s, lease_s).ownership_exclusive(strength);
+inline Qos command_writer_qos(double period_s, double lease_s, std::int32_t strength, bool offer_deadline = true) {
+  return with_offered_timing(command_qos(), period_s, lease_s, offer_deadline).ownership_exclusive(strength);
 }
 
 //! What a reader of periodic data that wants to detect a dead peer requests:
 //! an automatic liveliness lease of lease_s, and a deadline of 3 periods
 //! (one more than the writers offer), which passes first: once the lease
 //! expires the instance has no live writer, and no deadline is kept for it.
-//! lease_s = 0 requests neither, and matches any writer.
-inline Qos with_requested_lease(Qos q, double lease_s, double period_s) {
+//! lease_s = 0 requests neither, and matches any writer; request_deadline
+//! false requests the lease only (shared memory, as above).
+inline Qos with_requested_lease(Qos q, double lease_s, double period_s, bool request_deadline = true) {
   if (lease_s <= 0.0) return q;
-  return q.deadline(to_ns(3.0 * period_s)).liveliness_automatic(to_ns(lease_s));
+  if (request_deadline) q.deadline(to_ns(3.0 * period_s));
+  return q.liveliness_automatic(to_ns(lease_s));
 }
 
 //! The four topics on one participant.

@@ -16,6 +16,29 @@ void DdsSettings::validate() const {
   require_closed("ownership_strength", static_cast<double>(ownership_strength), -2147483648.0, 2147483647.0);
 }
 
+void require_shared_memory_unsharded(const DdsSettings& d, const ShardSettings& s) {
+  if (d.shared_memory && s.sharded())
+    throw ParameterError("shared_memory", 1.0,
+                         "false when [shard] count > 1 (Cyclone's shared memory hands a sample to every reader of "
+                         "the topic on the host, whatever its partition: a tracker would receive every shard's)");
+}
+
+void report_shared_memory(const DdsSettings& s,
+                          std::initializer_list<std::pair<const char*, const dds::Entity*>> endpoints) {
+  if (!s.shared_memory) return;
+  std::string on, off;
+  for (const auto& [name, e] : endpoints) {
+    std::string& list = e->shared_memory() ? on : off;
+    list += (list.empty() ? "" : ", ") + std::string(name);
+  }
+  if (!on.empty()) spdlog::info("shared memory (iceoryx) carries: {}", on);
+  if (!off.empty())
+    spdlog::warn("dds.shared_memory is on, but Cyclone gives no shared memory to: {} (it needs SharedMemory enabled "
+                 "in CYCLONEDDS_URI, iox-roudi running, and no DDS deadline on either side); these go over the "
+                 "network",
+                 off);
+}
+
 std::uint32_t ShardSettings::shard_of(std::uint32_t aircraft_id) const noexcept {
   if (count <= 1) return 0;
   if (by == "hash") {

@@ -85,7 +85,10 @@ const ParameterTable<SimConfig>& sim_parameter_table() {
 
 void SimConfig::finalize() {
   loop.finalize();
-  validate_section("dds", [&] { dds.validate(); });
+  validate_section("dds", [&] {
+    dds.validate();
+    runtime::require_shared_memory_unsharded(dds, shard);
+  });
   validate_section("shard", [&] { shard.validate(); });
   security.validate();
   validate_section("faults", [&] { faults.validate(); });

@@ -27,7 +27,8 @@ Session::Session(const SimConfig& c)
       truth_writer_(participant_, truth_topic_, dds::truth_qos()),
       report_topic_(participant_, dds::report_qos()),
       command_reader_(participant_, topics_.command,
-                      dds::with_requested_lease(dds::command_qos(), c.dds.peer_lease_s, c.loop.loop.ground.dt_s)
+                      dds::with_requested_lease(dds::command_qos(), c.dds.peer_lease_s, c.loop.loop.ground.dt_s,
+                                                !c.dds.shared_memory)
                           .partitions(every_shard(c.shard))),
       commands_ready_(command_reader_),
       waitset_(participant_) {
@@ -41,13 +42,14 @@ Session::Session(const SimConfig& c)
     const auto part = c.shard.partitions_of(k);
     radar_writers_.emplace_back(participant_, topics_.radar,
                                 dds::with_offered_timing(dds::radar_qos(c.dds.radar_reliable), c.loop.loop.ground.dt_s,
-                                                         c.dds.offered_lease_s)
+                                                         c.dds.offered_lease_s, !c.dds.shared_memory)
                                     .no_autodispose()  // a dead radar is not a retired track: retire() disposes
                                     .partitions(part));
     plan_writers_.emplace_back(participant_, topics_.plan, dds::plan_qos().partitions(part));
     report_writers_.emplace_back(participant_, report_topic_, dds::report_qos().partitions(part));
   }
   waitset_.attach(commands_ready_, 1);
+  runtime::report_shared_memory(c.dds, {{"radar writer", &radar_writers_[0]}, {"command reader", &command_reader_}});
 }
 
 void Session::wait_for_tracker(const std::atomic<bool>& stop) {

@@ -17,6 +17,10 @@ cases:
   many-aircraft           300 aircraft in lockstep with write batching: every sample
                           answered, the status in 5 pages that als-status puts together,
                           and each aircraft's flight bit for bit the one without batching
+  shared-memory           the lockstep loop over Cyclone's shared-memory transport
+                          (iceoryx; iox-roudi started unless one runs): both sides
+                          say their radar and command endpoints are on it, the
+                          samples leave loopback UDP, and the flight equals the study
   daemon-survives         the tracker outlives its stderr reader (SIGPIPE), refuses a
                           reload from a directory, names what a reload cannot apply, and
                           logs events within a period, not a status period
@@ -29,6 +33,7 @@ import io
 import json
 import re
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -346,6 +351,73 @@ def case_spin(loop):
     check("predictive spin:" in log, "the exit summary states the spin's windows and time")
 
 
+def lo_packets():
+    """Packets received on loopback so far (/proc/net/dev)."""
+    for line in open("/proc/net/dev"):
+        name, _, rest = line.partition(":")
+        if name.strip() == "lo":
+            return int(rest.split()[1])
+    return 0
+
+
+def case_shared_memory(loop):
+    if shutil.which("iox-roudi") is None:
+        print("skip: iox-roudi is not installed (Debian: iceoryx)")
+        return 77
+    roudi = None
+    if subprocess.run(["pgrep", "-x", "iox-roudi"], stdout=subprocess.DEVNULL).returncode != 0:
+        roudi = subprocess.Popen(["iox-roudi"], stdout=open(os.path.join(loop.tmp, "roudi.log"), "w"),
+                                 stderr=subprocess.STDOUT)
+        time.sleep(1.0)
+        check(roudi.poll() is None, "iox-roudi runs")
+    uri = os.environ["CYCLONEDDS_URI"]
+    shm = ["--set", "dds.shared_memory=true"]
+    try:
+        legs = {}
+        for name, flags in (("udp", []), ("shm", shm)):
+            # The same flight over UDP first: what loopback carries without shared memory.
+            if name == "udp":
+                os.environ["CYCLONEDDS_URI"] = uri
+            else:
+                os.environ["CYCLONEDDS_URI"] = uri.replace("cyclonedds-loopback.xml", "cyclonedds-shm.xml")
+            loop.start_tracker(*flags)
+            out = os.path.join(loop.tmp, f"sim-{name}.csv")
+            try:
+                loop.wait_for_log("running on DDS domain")
+                k0 = lo_packets()
+                r = loop.sim("--scenario", "turbulence", "--duration", "30", "--seed", "5", "--csv", out, *flags)
+                k1 = lo_packets()
+                check(r.returncode == 0, f"{name}: als-sim exits 0 ({r.stderr.strip()[-300:]})")
+            finally:
+                rc, log = loop.stop_tracker()
+            check(rc == 0, f"{name}: the tracker exits 0 on SIGTERM")
+            legs[name] = (k1 - k0, log, r.stderr, out)
+        packets_udp, _, _, out_udp = legs["udp"]
+        packets, log, sim_log, out = legs["shm"]
+        check("shared memory (iceoryx) carries: radar reader, command writer" in log,
+              "the tracker's radar reader and command writer are on shared memory")
+        check("shared memory (iceoryx) carries: radar writer, command reader" in sim_log,
+              "the sim's radar writer and command reader are on shared memory")
+        check("gives no shared memory" not in log + sim_log, "no endpoint was left on the network")
+        print(f"loopback packets for 601 round trips: {packets_udp} over UDP, {packets} with shared memory")
+        check(packets < packets_udp / 4, f"the samples left loopback UDP ({packets} packets against {packets_udp})")
+        study = subprocess.run([loop.exe("als-study"), "simulate", "--scenario", "turbulence", "--duration", "30",
+                                "--seed", "5", "--csv", "-"], capture_output=True, text=True, check=True)
+        want = read_csv(study.stdout, True)
+        got = [row for row in read_csv(out) if row["aircraft_id"] == "1"]
+        check(len(got) == len(want) == 601, "601 rows from both")
+        worst = max(abs(float(g[k]) - float(w[k])) for g, w in zip(got, want) for k in STUDY_COLUMNS)
+        check(worst <= TOL, f"over shared memory the sim equals the study, worst |difference| {worst:.3g}")
+        flight = lambda path: [[row[k] for k in ("aircraft_id", *STUDY_COLUMNS)] for row in read_csv(path)]
+        check(flight(out) == flight(out_udp), "the flight over shared memory is the one over UDP, bit for bit")
+    finally:
+        os.environ["CYCLONEDDS_URI"] = uri
+        if roudi:
+            roudi.terminate()
+            roudi.wait(timeout=30)
+    return 0
+
+
 def case_sigterm(loop):
     loop.start_tracker("--set", "daemon.status_period_s=0.2")
     time.sleep(0.5)
@@ -526,11 +598,13 @@ def main():
              "rejects-nonfinite": case_rejects_nonfinite,
              "faults-accounted": case_faults_accounted, "unknown-and-retired": case_unknown_and_retired, "coasts-when-late": case_coasts_when_late,
              "realtime": case_realtime, "sigterm": case_sigterm, "lockstep-stalled": case_lockstep_stalled,
-             "daemon-survives": case_daemon_survives, "many-aircraft": case_many_aircraft, "spin": case_spin}
+             "daemon-survives": case_daemon_survives, "many-aircraft": case_many_aircraft, "spin": case_spin,
+             "shared-memory": case_shared_memory}
     with tempfile.TemporaryDirectory() as tmp:
         loop = Loop(build, domain, tmp)
         try:
-            cases[case](loop)
+            if cases[case](loop) == 77:
+                return 77
         except Exception as e:  # a failed check or a broken expectation: never leave a tracker behind
             print("FAIL:", e if isinstance(e, AssertionError) else repr(e))
             if os.path.exists(loop.tracker_log):

@@ -16,6 +16,7 @@
 #include "als/io/text_file.hpp"
 #include "als/loop/lockstep_track.hpp"
 #include "als/record/approach.hpp"
+#include "als/runtime/wire_command.hpp"
 #include "als/runtime/wire_plan.hpp"
 #include "study.hpp"
 
@@ -37,24 +38,6 @@ const ParameterTable<RerunConfig>& rerun_table() {
     return t;
   }();
   return table;
-}
-
-als_wire_PitchCommand to_wire(const AircraftTrack::Output& o, std::uint32_t id, std::uint64_t seq,
-                              std::int64_t measured_at_ns) {
-  als_wire_PitchCommand c{};
-  c.aircraft_id = id;
-  c.seq = seq;
-  c.answers_seq = o.answers_seq;
-  c.answers_measured_at_ns = measured_at_ns;
-  c.pitch_cmd_rad = o.command.pitch_cmd_rad;
-  c.state = static_cast<als_wire_TrackState>(o.state);
-  c.reference_m = o.reference_m;
-  c.position_m = o.command.position_m;
-  c.error_m = o.command.error_m;
-  c.ze_m = o.command.ze_m;
-  c.error_rate_m_s = o.command.ze_rate_m_s;
-  c.error_acc_m_s2 = o.command.ze_acc_m_s2;
-  return c;
 }
 
 // One aircraft's commands from the recorded feed, as the tracker makes them
@@ -99,7 +82,7 @@ Rerun rerun(const record::Recording& r, const AircraftTrack::Params& params) {
     const SampleFate fate = a.track->on_sample(e.sample.seq, e.sample.altitude_m, e.sample.range_m, &cmd);
     result.fates[id].count(fate);
     if (fate == SampleFate::kUsed) a.measured_at_ns = e.sample.measured_at_ns;
-    if (cmd) out[id].push_back(to_wire(*cmd, id, ++a.seq, a.measured_at_ns));
+    if (cmd) out[id].push_back(runtime::to_wire(runtime::command_of(*cmd, id, ++a.seq, a.measured_at_ns)));
   }
   return result;
 }

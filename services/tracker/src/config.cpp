@@ -41,7 +41,10 @@ const ParameterTable<TrackerConfig>& tracker_parameter_table() {
 
 void TrackerConfig::finalize() {
   loop.finalize();
-  validate_section("dds", [&] { dds.validate(); });
+  validate_section("dds", [&] {
+    dds.validate();
+    runtime::require_shared_memory_unsharded(dds, shard);
+  });
   validate_section("shard", [&] { shard.validate(); });
   security.validate();
   validate_section("realtime", [&] {

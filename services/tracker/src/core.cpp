@@ -452,19 +452,7 @@ void TrackerCore::drop(Track& t, bool silent) noexcept {
 
 void TrackerCore::publish(Track& t, const AircraftTrack::Output& o, std::int64_t start_ns) noexcept {
   AircraftLedger& l = *t.ledger;
-  Command cmd;
-  cmd.aircraft_id = t.id;
-  cmd.seq = ++t.command_seq;
-  cmd.answers_seq = o.answers_seq;
-  cmd.answers_measured_at_ns = t.last_measured_at_ns;
-  cmd.pitch_cmd_rad = o.command.pitch_cmd_rad;
-  cmd.state = o.state;
-  cmd.reference_m = o.reference_m;
-  cmd.position_m = o.command.position_m;
-  cmd.error_m = o.command.error_m;
-  cmd.ze_m = o.command.ze_m;
-  cmd.error_rate_m_s = o.command.ze_rate_m_s;
-  cmd.error_acc_m_s2 = o.command.ze_acc_m_s2;
+  Command cmd = runtime::command_of(o, t.id, ++t.command_seq, t.last_measured_at_ns);
   if (t.approach) monitor_approach(t, o, cmd);
   if (!sink_.send(cmd)) {
     write_failures_.fetch_add(1, std::memory_order_relaxed);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "als/runtime/clock.hpp"
+#include "als/runtime/wire_command.hpp"
 #include "als/runtime/wire_plan.hpp"
 
 namespace als::tracker {
@@ -22,55 +23,24 @@ constexpr std::int64_t kIdleWakeNs = to_ns(0.1);
 
 }  // namespace
 
-als_wire_TrackState to_wire(TrackState s) noexcept {
-  switch (s) {
-    case TrackState::kAcquiring: return als_wire_TRACK_ACQUIRING;
-    case TrackState::kTracking: return als_wire_TRACK_TRACKING;
-    case TrackState::kCoasting: return als_wire_TRACK_COASTING;
-    case TrackState::kLost: return als_wire_TRACK_LOST;
-  }
-  return als_wire_TRACK_LOST;
-}
-
-als_wire_PitchCommand to_wire(const Command& c) noexcept {
-  als_wire_PitchCommand w{};
-  w.aircraft_id = c.aircraft_id;
-  w.seq = c.seq;
-  w.answers_seq = c.answers_seq;
-  w.answers_measured_at_ns = c.answers_measured_at_ns;
-  w.pitch_cmd_rad = c.pitch_cmd_rad;
-  w.state = to_wire(c.state);
-  w.reference_m = c.reference_m;
-  w.position_m = c.position_m;
-  w.error_m = c.error_m;
-  w.ze_m = c.ze_m;
-  w.error_rate_m_s = c.error_rate_m_s;
-  w.error_acc_m_s2 = c.error_acc_m_s2;
-  if (c.approach) {
-    w.approach_phase = runtime::to_wire(c.phase);
-    w.waveoff_reason = static_cast<als_wire_WaveOffReason>(c.waveoff_reason);
-    w.time_to_go_s = c.time_to_go_s;
-  }
-  return w;
-}
-
 // Deferred: with dds.write_batch the commands of one take leave together (Tracker::run flushes).
-bool DdsCommandSink::send(const Command& c) noexcept { return writer_.write_deferred(to_wire(c)) >= 0; }
-bool DdsCommandSink::send_final(const Command& c) noexcept { return writer_.write_then_dispose(to_wire(c)) >= 0; }
+bool DdsCommandSink::send(const Command& c) noexcept { return writer_.write_deferred(runtime::to_wire(c)) >= 0; }
+bool DdsCommandSink::send_final(const Command& c) noexcept { return writer_.write_then_dispose(runtime::to_wire(c)) >= 0; }
 
 Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participant)
     : config_(config),
       topics_(participant, config.dds.radar_reliable),
       radar_reader_(participant, topics_.radar,
                     dds::with_requested_lease(dds::radar_qos(config.dds.radar_reliable), config.dds.peer_lease_s,
-                                              config.loop.loop.ground.dt_s)
+                                              config.loop.loop.ground.dt_s, !config.dds.shared_memory)
                         .partitions(config.shard.partitions_of(config.shard.index))),
       plan_reader_(participant, topics_.plan, dds::plan_qos().partitions(config.shard.partitions_of(config.shard.index))),
       report_topic_(participant, dds::report_qos()),
       report_reader_(participant, report_topic_, dds::report_qos().partitions(config.shard.partitions_of(config.shard.index))),
       command_writer_(participant, topics_.command,
                       dds::command_writer_qos(config.loop.loop.ground.dt_s, config.dds.offered_lease_s,
-                                              static_cast<std::int32_t>(config.dds.ownership_strength))
+                                              static_cast<std::int32_t>(config.dds.ownership_strength),
+                                              !config.dds.shared_memory)
                           .partitions(config.shard.partitions_of(config.shard.index))),
       status_writer_(participant, topics_.status, dds::status_qos()),
       stop_(participant),
@@ -86,6 +56,7 @@ Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participan
   waitset_.attach(radar_ready_, kRadarToken);
   waitset_.attach(plan_ready_, kPlanToken);
   waitset_.attach(report_ready_, kReportToken);
+  runtime::report_shared_memory(config.dds, {{"radar reader", &radar_reader_}, {"command writer", &command_writer_}});
 }
 
 void Tracker::request_stop() noexcept {
@@ -225,7 +196,7 @@ als_wire_TrackerStatus Tracker::publish_status() {
       const auto ledger = l.snapshot();
       als_wire_AircraftStatus a{};
       a.aircraft_id = l.aircraft_id.load(std::memory_order_relaxed);
-      a.state = to_wire(static_cast<TrackState>(l.state.load(std::memory_order_relaxed)));
+      a.state = runtime::to_wire(static_cast<TrackState>(l.state.load(std::memory_order_relaxed)));
       a.time_in_state_s = to_s(now - l.state_since_ns.load(std::memory_order_relaxed));
       a.transitions = l.transitions.load(std::memory_order_relaxed);
       a.reacquisitions = l.reacquisitions.load(std::memory_order_relaxed);

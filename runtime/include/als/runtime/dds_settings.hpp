@@ -3,14 +3,18 @@
 
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "als/config/parameter_table.hpp"
 #include "als_dds/dds.hpp"
 
 namespace als::runtime {
+
+struct ShardSettings;
 
 //! [dds] section, shared by every DDS program.
 struct DdsSettings {
@@ -25,8 +29,24 @@ struct DdsSettings {
   //! of samples in one message: fewer packets, signatures and wake-ups, for
   //! the time it takes to make the batch.
   bool write_batch{false};
+  //! The loop's periodic endpoints (radar samples, commands) leave out the
+  //! DDS deadline, the one QoS of theirs that Cyclone's shared-memory
+  //! transport (iceoryx) refuses, so that on one host the samples go through
+  //! shared memory when CYCLONEDDS_URI enables it and iox-roudi runs. The
+  //! programs log which endpoints got it.
+  bool shared_memory{false};
   void validate() const;
 };
+//! dds.shared_memory with more than one shard: refused (Cyclone's shared
+//! memory does not keep the shards' DDS partitions apart).
+void require_shared_memory_unsharded(const DdsSettings& d, const ShardSettings& s);
+
+//! With shared_memory on: logs which of the named endpoints Cyclone serves
+//! over shared memory, and warns of each one it does not (what it needs).
+//! Off: nothing.
+void report_shared_memory(const DdsSettings& s,
+                          std::initializer_list<std::pair<const char*, const dds::Entity*>> endpoints);
+
 template <class Root>
 void add_dds_entries(ParameterTable<Root>& t, std::function<DdsSettings&(Root&)> dds) {
   t.add("dds", "domain_id", "-", "DDS domain id (0..230); the XML config comes from CYCLONEDDS_URI",
@@ -45,6 +65,10 @@ void add_dds_entries(ParameterTable<Root>& t, std::function<DdsSettings&(Root&)>
         "the hot writer (commands, radar) sends the samples of one batch in one message (fewer packets and "
         "signatures, the batch's time of latency)",
         [dds](Root& r) { return &dds(r).write_batch; });
+  t.add("dds", "shared_memory", "-",
+        "radar and command endpoints without a DDS deadline, so that Cyclone's shared-memory transport can carry "
+        "them on one host (CYCLONEDDS_URI with SharedMemory enabled, iox-roudi running)",
+        [dds](Root& r) { return &dds(r).shared_memory; });
 }
 
 //! [shard] section: aircraft split between trackers. Each shard's radar

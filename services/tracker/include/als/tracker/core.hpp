@@ -66,6 +66,7 @@
 #include "als/loop/reference.hpp"
 #include "als/runtime/latency.hpp"
 #include "als/runtime/metrics.hpp"
+#include "als/runtime/wire_command.hpp"
 #include "als/tracker/config.hpp"
 #include "als/tracker/deadline_heap.hpp"
 #include "als/tracker/id_index.hpp"
@@ -119,22 +120,7 @@ struct ReportInput {
   bool on_ground{false};
 };
 
-//! One pitch command, for the wire.
-struct Command {
-  std::uint32_t aircraft_id{0};
-  std::uint64_t seq{0};                   //!< [-] per aircraft, from 1
-  std::uint64_t answers_seq{0};           //!< [-] the radar sample it answers
-  std::int64_t answers_measured_at_ns{0}; //!< [ns] that sample's measured_at, echoed
-  double pitch_cmd_rad{0.0};              //!< [rad]
-  TrackState state{TrackState::kAcquiring};
-  double reference_m{0.0}, position_m{0.0}, error_m{0.0}, ze_m{0.0};  //!< [m]
-  double error_rate_m_s{0.0};             //!< [m/s]
-  double error_acc_m_s2{0.0};             //!< [m/s²]
-  bool approach{false};                   //!< the plan is an approach: the fields below apply
-  ApproachPhase phase{ApproachPhase::kAcquired};
-  WaveOffReason waveoff_reason{WaveOffReason::kNone};
-  double time_to_go_s{0.0};               //!< [s]
-};
+using runtime::Command;
 
 //! Where commands go. Both return false when the write failed (counted).
 class CommandSink {

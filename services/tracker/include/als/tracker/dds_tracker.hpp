@@ -20,9 +20,6 @@
 
 namespace als::tracker {
 
-als_wire_TrackState to_wire(TrackState s) noexcept;
-als_wire_PitchCommand to_wire(const Command& c) noexcept;
-
 //! The command writer as the core's sink.
 class DdsCommandSink final : public CommandSink {
  public:

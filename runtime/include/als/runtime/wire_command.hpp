@@ -1,0 +1,39 @@
+#pragma once
+// The pitch command from what a track answers, and on the wire: one mapping
+// for the tracker and for the offline re-run of a recorded feed.
+
+#include <cstdint>
+
+#include "als.h"
+#include "als/approach/approach_guidance.hpp"
+#include "als/loop/aircraft_track.hpp"
+
+namespace als::runtime {
+
+//! One pitch command, for the wire.
+struct Command {
+  std::uint32_t aircraft_id{0};
+  std::uint64_t seq{0};                   //!< [-] per aircraft, from 1
+  std::uint64_t answers_seq{0};           //!< [-] the radar sample it answers
+  std::int64_t answers_measured_at_ns{0}; //!< [ns] that sample's measured_at, echoed
+  double pitch_cmd_rad{0.0};              //!< [rad]
+  TrackState state{TrackState::kAcquiring};
+  double reference_m{0.0}, position_m{0.0}, error_m{0.0}, ze_m{0.0};  //!< [m]
+  double error_rate_m_s{0.0};             //!< [m/s]
+  double error_acc_m_s2{0.0};             //!< [m/s²]
+  bool approach{false};                   //!< the plan is an approach: the fields below apply
+  ApproachPhase phase{ApproachPhase::kAcquired};
+  WaveOffReason waveoff_reason{WaveOffReason::kNone};
+  double time_to_go_s{0.0};               //!< [s]
+};
+
+//! A track's answer as command number seq of an aircraft (no approach
+//! fields: the tracker's approach monitor adds them).
+Command command_of(const AircraftTrack::Output& o, std::uint32_t aircraft_id, std::uint64_t seq,
+                   std::int64_t answers_measured_at_ns) noexcept;
+
+//! The wire's TrackState has libals' order.
+als_wire_TrackState to_wire(TrackState s) noexcept;
+als_wire_PitchCommand to_wire(const Command& c) noexcept;
+
+}  // namespace als::runtime
