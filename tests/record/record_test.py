@@ -396,14 +396,17 @@ def case_keep_up(rig):
     64 it sees, the sims fly on without the others' commands): the recorder
     takes every radar sample, truth and command of the domain."""
     out = os.path.join(rig.tmp, "fleet.mcap")
-    tracker = rig.tracker()
+    # Write batching on, as deployed (deploy/config): without it the sims and
+    # the tracker alone fill both cores of a 2-core machine at 256 aircraft.
+    batch = ["--set", "dds.write_batch=true"]
+    tracker = rig.tracker(*batch)
     rec = rig.recorder(out)
     cpu0 = proc_cpu_s(rec.pid)
     sims = []
     for k in range(4):
         summary = os.path.join(rig.tmp, f"sim{k}.json")
         sims.append((summary, subprocess.Popen(
-            [rig.exe("als-sim"), *rig.dds(), *rig.readers, "--mode", "realtime", "--scenario", "glide", "--aircraft", "64",
+            [rig.exe("als-sim"), *rig.dds(), *rig.readers, *batch, "--mode", "realtime", "--scenario", "glide", "--aircraft", "64",
              "--set", f"sim.first_aircraft_id={1 + 64 * k}", "--duration", "20", "--summary-json", summary],
             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)))
     for summary, p in sims:
