@@ -1,7 +1,10 @@
 """What the DDS benchmarks share: the loopback DDS configuration, the
-build's PKI, a process's CPU time, and waiting for a log line."""
+build's PKI, a process's CPU time, waiting for a log line, the loopback
+packet counter and the iceoryx daemon."""
 import os
+import shutil
 import subprocess
+import sys
 import tempfile
 import time
 
@@ -57,3 +60,31 @@ def start(args, prefix):
     os.makedirs(out, exist_ok=True)
     args.pki = ensure_pki(args.build)
     return out
+
+
+def lo_packets():
+    """Packets received on loopback so far (/proc/net/dev)."""
+    with open("/proc/net/dev") as f:
+        for line in f:
+            name, _, rest = line.partition(":")
+            if name.strip() == "lo":
+                return int(rest.split()[1])
+    return 0
+
+
+def start_roudi(out, tool):
+    """The iceoryx daemon, unless one runs; returns it if started here."""
+    if shutil.which("iox-roudi") is None:
+        sys.exit(f"{tool}: --shared-memory needs iox-roudi (Debian: apt-get install iceoryx)")
+    if subprocess.run(["pgrep", "-x", "iox-roudi"], stdout=subprocess.DEVNULL).returncode == 0:
+        return None
+    roudi = subprocess.Popen(["iox-roudi"], stdout=open(os.path.join(out, "roudi.log"), "w"), stderr=subprocess.STDOUT)
+    time.sleep(1.0)
+    if roudi.poll() is not None:
+        sys.exit(f"{tool}: iox-roudi exited at once (see {out}/roudi.log)")
+    return roudi
+
+
+def shared_memory_uri():
+    """The loopback config with Cyclone's shared memory on."""
+    return f"file://{ROOT}/deploy/dds/cyclonedds-shm.xml"

@@ -51,7 +51,7 @@ import subprocess
 import sys
 import time
 
-from benchlib import ROOT, cpu_s, start, stop_pair, wait_for_line
+from benchlib import cpu_s, lo_packets, shared_memory_uri, start, start_roudi, stop_pair, wait_for_line
 
 RATES = ("20 Hz", "back to back")
 
@@ -128,16 +128,6 @@ def thread_switches(pid):
     return rows
 
 
-def lo_packets():
-    """Packets received on loopback so far (/proc/net/dev)."""
-    with open("/proc/net/dev") as f:
-        for line in f:
-            name, _, rest = line.partition(":")
-            if name.strip() == "lo":
-                return int(rest.split()[1])
-    return 0
-
-
 def shm_lines(*paths):
     """What the programs said about shared memory."""
     lines = []
@@ -155,7 +145,7 @@ def loop_leg(a, rate, peer, domain, out):
     env = dict(os.environ)
     sec = ["--set", "security.enabled=false"] if a.open else ["--set", f"security.pki_dir={a.pki}"]
     if shm:
-        env["CYCLONEDDS_URI"] = f"file://{ROOT}/deploy/dds/cyclonedds-shm.xml"
+        env["CYCLONEDDS_URI"] = shared_memory_uri()
         sec += ["--set", "dds.shared_memory=true"]
     rt = ["--set", f"realtime.fifo_priority={a.fifo}"] if a.fifo > 0 else []
     if peer in ("echo", "echo-listener"):
@@ -203,19 +193,6 @@ def loop_leg(a, rate, peer, domain, out):
         r.update({"stages": t["stages"], "deadline_misses": t["deadline_misses"], "overruns": t["overruns"],
                   "sample_age": t["sample_age"], "switches": switches})
     return r
-
-
-def start_roudi(out):
-    """The iceoryx daemon, unless one runs; returns it if started here."""
-    if shutil.which("iox-roudi") is None:
-        sys.exit("latency: --shared-memory needs iox-roudi (Debian: apt-get install iceoryx)")
-    if subprocess.run(["pgrep", "-x", "iox-roudi"], stdout=subprocess.DEVNULL).returncode == 0:
-        return None
-    roudi = subprocess.Popen(["iox-roudi"], stdout=open(os.path.join(out, "roudi.log"), "w"), stderr=subprocess.STDOUT)
-    time.sleep(1.0)
-    if roudi.poll() is not None:
-        sys.exit(f"latency: iox-roudi exited at once (see {out}/roudi.log)")
-    return roudi
 
 
 def us(x):
@@ -304,7 +281,7 @@ def main():
     if floor:
         print(f"  cyclictest: p50 {us(floor['p50_ns'])} µs p99 {us(floor['p99_ns'])} µs max {us(floor['max_ns'])} µs",
               flush=True)
-    roudi = start_roudi(out) if a.shared_memory else None
+    roudi = start_roudi(out, "latency") if a.shared_memory else None
     rows = {}
     domain = 50
     for rate in RATES:

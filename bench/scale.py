@@ -18,9 +18,13 @@ Measured over the window from the sim's first progress line to its end:
     late (a command after the next sample left) and coasting commands.
 
 The deployed settings: secured, dds.write_batch on, as deploy/config/*.toml.
+With --shared-memory, every run over Cyclone's shared-memory transport
+instead (iox-roudi started unless one runs, deploy/dds/cyclonedds-shm.xml,
+dds.shared_memory = true on both sides; the loopback packets per radar
+sample say whether it took).
 
   bench/scale.py [--build build/release] [--aircraft 1,10,100,500,1000]
-                 [--duration 40] [--fifo 0] [--slots 250] [--pairs 1] [--out DIR]
+                 [--duration 40] [--fifo 0] [--slots 250] [--pairs 1] [--shared-memory] [--out DIR]
 
 Prints two Markdown tables (the runs; where each run's round trip goes: the
 sim's send lateness, the tracker's delivery and wake, the return leg), and
@@ -35,7 +39,7 @@ import subprocess
 import sys
 import time
 
-from benchlib import cpu_s, start, stop_pair, wait_for_line
+from benchlib import cpu_s, lo_packets, shared_memory_uri, start, start_roudi, stop_pair, wait_for_line
 
 
 def run_one(a, n, domain, out, peer, pair=1):
@@ -44,6 +48,10 @@ def run_one(a, n, domain, out, peer, pair=1):
     sec = ["--set", "security.enabled=false"] if a.open else ["--set", f"security.pki_dir={pki}"]
     rt = ["--set", f"realtime.fifo_priority={a.fifo}"] if a.fifo > 0 else []
     rt += ["--set", f"dds.write_batch={'true' if a.write_batch else 'false'}"]
+    env = dict(os.environ)
+    if a.shared_memory:
+        env["CYCLONEDDS_URI"] = shared_memory_uri()
+        sec += ["--set", "dds.shared_memory=true"]
     tdir = os.path.join(out, f"n{n}-{peer}" + (f"-{pair}" if a.pairs > 1 else ""))
     os.makedirs(tdir, exist_ok=True)
     tracker_log = open(os.path.join(tdir, f"{peer}.log"), "w")
@@ -54,7 +62,8 @@ def run_one(a, n, domain, out, peer, pair=1):
     else:
         cmd = [f"{build}/services/als-tracker/als-tracker", "--set", f"dds.domain_id={domain}", *sec, *rt,
                "--set", f"daemon.timing_json={tdir}/tracker-timing.json"]
-    tracker = subprocess.Popen(["taskset", "-c", str(a.tracker_cpu), *cmd], stdout=tracker_log, stderr=subprocess.STDOUT)
+    tracker = subprocess.Popen(["taskset", "-c", str(a.tracker_cpu), *cmd], stdout=tracker_log, stderr=subprocess.STDOUT,
+                               env=env)
     sim_log_path = os.path.join(tdir, "sim.log")
     sim_log = open(sim_log_path, "w")
     slots = max(1, min(n, a.slots))
@@ -64,14 +73,14 @@ def run_one(a, n, domain, out, peer, pair=1):
          "--set", f"sim.radar_slots={slots}", "--set", "sim.publish_truth=false",
          "--set", "sim.discovery_timeout_s=60",
          "--summary-json", f"{tdir}/sim.json"],
-        stdout=subprocess.DEVNULL, stderr=sim_log)
+        stdout=subprocess.DEVNULL, stderr=sim_log, env=env)
     try:
         if not wait_for_line(sim_log_path, "t = ", sim, 120):
             raise RuntimeError(f"N = {n}: the sim did not start flying (see {sim_log_path})")
-        t0, tc0, sc0 = time.monotonic(), cpu_s(tracker.pid), cpu_s(sim.pid)
+        t0, tc0, sc0, k0 = time.monotonic(), cpu_s(tracker.pid), cpu_s(sim.pid), lo_packets()
         # The window ends a second before the sim's last sample.
         time.sleep(max(1.0, a.duration - 3.0))
-        t1, tc1, sc1 = time.monotonic(), cpu_s(tracker.pid), cpu_s(sim.pid)
+        t1, tc1, sc1, k1 = time.monotonic(), cpu_s(tracker.pid), cpu_s(sim.pid), lo_packets()
         if sim.wait(timeout=a.duration + 120) != 0:
             raise RuntimeError(f"N = {n}: als-sim failed (see {sim_log_path})")
     finally:
@@ -87,6 +96,7 @@ def run_one(a, n, domain, out, peer, pair=1):
         "tracker_cpu_share": (tc1 - tc0) / window,
         "tracker_cpu_per_aircraft_us_per_s": (tc1 - tc0) / window / n * 1e6,
         "sim_cpu_share": (sc1 - sc0) / window,
+        "lo_packets_per_sample": (k1 - k0) / (window * n / s["dt_s"]),
         "round_trip_ns": s["round_trip"],
         "tick_compute_ns": t["tick_compute"],
         "radar_sent": sent,
@@ -197,15 +207,19 @@ def main():
     p.add_argument("--sim-cpu", type=int, default=0)
     p.add_argument("--pairs", type=int, default=1,
                    help="echo/tracker pairs per N, interleaved (the host's noise moves the tail between runs)")
+    p.add_argument("--shared-memory", action="store_true",
+                   help="every run over Cyclone's shared-memory transport (iceoryx) instead of loopback UDP")
     p.add_argument("--out", default=None)
     a = p.parse_args()
     if a.pairs < 1:
         p.error(f"--pairs must be at least 1 (got {a.pairs})")
     out = start(a, "als-scale-")
+    roudi = start_roudi(out, "scale") if a.shared_memory else None
     ns = [int(x) for x in a.aircraft.split(",")]
     print(f"scale: N = {ns}, {a.duration:.0f} s each, tracker on CPU {a.tracker_cpu}, sim on CPU {a.sim_cpu}, "
           f"SCHED_FIFO {a.fifo} (0: off), {'open' if a.open else 'secured'}, write batching "
-          f"{'on' if a.write_batch else 'off'}, {a.slots} send slots, results in {out}", flush=True)
+          f"{'on' if a.write_batch else 'off'}, {a.slots} send slots, "
+          f"{'shared memory' if a.shared_memory else 'UDP'}, results in {out}", flush=True)
     rows, echoes = [], []
     runs = [(n, k) for n in ns for k in range(1, a.pairs + 1)]
     for i, (n, k) in enumerate(runs):
@@ -214,7 +228,11 @@ def main():
             into.append(r)
             print(f"  N = {n}, pair {k}, {peer}: {100 * r['tracker_cpu_share']:.1f} % of a core, sim {100 * r['sim_cpu_share']:.1f} %, "
                   f"round trip p50 {us(r['round_trip_ns']['p50_ns'])} us p99 {us(r['round_trip_ns']['p99_ns'])} us, "
-                  f"missing {r['missing_commands']}, lost {r['lost_commands']}", flush=True)
+                  f"missing {r['missing_commands']}, lost {r['lost_commands']}, "
+                  f"{r['lo_packets_per_sample']:.2f} loopback packets per sample", flush=True)
+    if roudi:
+        roudi.terminate()
+        roudi.wait(timeout=30)
     md = table(rows, echoes) + "\n\n" + legs_table(rows, echoes)
     print(md)
     json.dump({"tracker": rows, "echo": echoes}, open(os.path.join(out, "scale.json"), "w"), indent=2)

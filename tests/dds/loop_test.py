@@ -351,19 +351,36 @@ def case_spin(loop):
     check("predictive spin:" in log, "the exit summary states the spin's windows and time")
 
 
-def lo_packets():
-    """Packets received on loopback so far (/proc/net/dev)."""
-    for line in open("/proc/net/dev"):
-        name, _, rest = line.partition(":")
-        if name.strip() == "lo":
-            return int(rest.split()[1])
-    return 0
+class DomainCapture:
+    """tcpdump on lo of one DDS domain's ports (Cyclone's: 7400 + 250 d and
+    the 250 after), so the tests beside it do not count; packets() after stop()."""
+
+    def __init__(self, domain, path):
+        base = 7400 + 250 * int(domain)
+        self.path = path
+        self.dump = subprocess.Popen(["tcpdump", "-i", "lo", "-U", "-n", "-w", path, f"udp portrange {base}-{base + 249}"],
+                                     stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        line = self.dump.stderr.readline()  # "listening on lo ..." once the capture runs
+        check("listening on lo" in line, f"tcpdump captures domain {domain}'s ports on lo ({line.strip()})")
+
+    def stop(self):
+        self.dump.send_signal(signal.SIGINT)
+        self.dump.wait(timeout=10)
+
+    def packets(self):
+        """Records in the pcap file (24-byte file header; per record, 16 bytes and the data)."""
+        data, n, at = open(self.path, "rb").read(), 0, 24
+        while at + 16 <= len(data):
+            at += 16 + int.from_bytes(data[at + 8:at + 12], "little")
+            n += 1
+        return n
 
 
 def case_shared_memory(loop):
-    if shutil.which("iox-roudi") is None:
-        print("skip: iox-roudi is not installed (Debian: iceoryx)")
-        return 77
+    for tool, package in (("iox-roudi", "iceoryx"), ("tcpdump", "tcpdump")):
+        if shutil.which(tool) is None:
+            print(f"skip: {tool} is not installed (Debian: {package})")
+            return 77
     roudi = None
     if subprocess.run(["pgrep", "-x", "iox-roudi"], stdout=subprocess.DEVNULL).returncode != 0:
         roudi = subprocess.Popen(["iox-roudi"], stdout=open(os.path.join(loop.tmp, "roudi.log"), "w"),
@@ -384,14 +401,16 @@ def case_shared_memory(loop):
             out = os.path.join(loop.tmp, f"sim-{name}.csv")
             try:
                 loop.wait_for_log("running on DDS domain")
-                k0 = lo_packets()
-                r = loop.sim("--scenario", "turbulence", "--duration", "30", "--seed", "5", "--csv", out, *flags)
-                k1 = lo_packets()
+                cap = DomainCapture(loop.domain, os.path.join(loop.tmp, f"{name}.pcap"))
+                try:
+                    r = loop.sim("--scenario", "turbulence", "--duration", "30", "--seed", "5", "--csv", out, *flags)
+                finally:
+                    cap.stop()
                 check(r.returncode == 0, f"{name}: als-sim exits 0 ({r.stderr.strip()[-300:]})")
             finally:
                 rc, log = loop.stop_tracker()
             check(rc == 0, f"{name}: the tracker exits 0 on SIGTERM")
-            legs[name] = (k1 - k0, log, r.stderr, out)
+            legs[name] = (cap.packets(), log, r.stderr, out)
         packets_udp, _, _, out_udp = legs["udp"]
         packets, log, sim_log, out = legs["shm"]
         check("shared memory (iceoryx) carries: radar reader, command writer" in log,
@@ -399,7 +418,7 @@ def case_shared_memory(loop):
         check("shared memory (iceoryx) carries: radar writer, command reader" in sim_log,
               "the sim's radar writer and command reader are on shared memory")
         check("gives no shared memory" not in log + sim_log, "no endpoint was left on the network")
-        print(f"loopback packets for 601 round trips: {packets_udp} over UDP, {packets} with shared memory")
+        print(f"the domain's packets on lo for 601 round trips: {packets_udp} over UDP, {packets} with shared memory")
         check(packets < packets_udp / 4, f"the samples left loopback UDP ({packets} packets against {packets_udp})")
         study = subprocess.run([loop.exe("als-study"), "simulate", "--scenario", "turbulence", "--duration", "30",
                                 "--seed", "5", "--csv", "-"], capture_output=True, text=True, check=True)
