@@ -31,7 +31,12 @@ void report_shared_memory(const DdsSettings& s,
     std::string& list = e->shared_memory() ? on : off;
     list += (list.empty() ? "" : ", ") + std::string(name);
   }
-  if (!on.empty()) spdlog::info("shared memory (iceoryx) carries: {}", on);
+  if (!on.empty()) {
+    spdlog::info("shared memory (iceoryx) carries: {}", on);
+    spdlog::warn("dds.shared_memory: on Cyclone 0.10 a burst beyond iceoryx's subscriber queue is dropped without a "
+                 "DDS loss report, and a hot standby does not take over; for a few aircraft on one host, not a "
+                 "deployment (docs/dds.md, Shared memory)");
+  }
   if (!off.empty())
     spdlog::warn("dds.shared_memory is on, but Cyclone gives no shared memory to: {} (it needs SharedMemory enabled "
                  "in CYCLONEDDS_URI, iox-roudi running, and no DDS deadline on either side); these go over the "

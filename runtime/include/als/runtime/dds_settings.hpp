@@ -33,7 +33,8 @@ struct DdsSettings {
   //! DDS deadline, the one QoS of theirs that Cyclone's shared-memory
   //! transport (iceoryx) refuses, so that on one host the samples go through
   //! shared memory when CYCLONEDDS_URI enables it and iox-roudi runs. The
-  //! programs log which endpoints got it.
+  //! programs log which endpoints got it. A bench option: the transport
+  //! drops what overflows its queue and a hot standby does not take over.
   bool shared_memory{false};
   void validate() const;
 };
@@ -67,7 +68,8 @@ void add_dds_entries(ParameterTable<Root>& t, std::function<DdsSettings&(Root&)>
         [dds](Root& r) { return &dds(r).write_batch; });
   t.add("dds", "shared_memory", "-",
         "radar and command endpoints without a DDS deadline, so that Cyclone's shared-memory transport can carry "
-        "them on one host (CYCLONEDDS_URI with SharedMemory enabled, iox-roudi running)",
+        "them on one host (CYCLONEDDS_URI with SharedMemory enabled, iox-roudi running); a bench option: it drops "
+        "samples under load and gives no hot standby",
         [dds](Root& r) { return &dds(r).shared_memory; });
 }
 
