@@ -22,7 +22,8 @@
 // expiry). With dds.peer_lease_s > 0 the readers request that lease and
 // deadline, and a dead peer shows in their liveliness status. The periodic
 // writers (radar, commands) offer a deadline of 2 periods and an automatic
-// liveliness lease of dds.offered_lease_s.
+// liveliness lease of dds.offered_lease_s. With dds.shared_memory neither
+// side has a deadline: Cyclone's shared-memory transport refuses one.
 
 #include <cstdint>
 
