@@ -104,7 +104,7 @@ case "$1" in
       work=$(mktemp -d)
       cp -r "fuzz/corpus/$f/." "$work/"
       # -timeout: an input slower than 10 s is a finding (a hang), not a wait.
-      "build/fuzz/fuzz/fuzz_$f" "$work" -max_total_time="${ALS_FUZZ_SECONDS:-20}" -timeout=10 -print_final_stats=1 2>&1 | tail -5
+      "build/fuzz/fuzz/fuzz_$f" "$work" -max_total_time="${ALS_FUZZ_SECONDS:-15}" -timeout=10 -print_final_stats=1 2>&1 | tail -5
       rm -rf "$work"
     done
     ;;

@@ -423,13 +423,14 @@ def case_abuse(rig):
     tracker = rig.tracker(tport, "--set", "http.request_timeout_s=2", "--set", "http.max_connections=64")
     rig.console(cport, "--request-timeout", "2", "--max-connections", "64")
     summary = os.path.join(rig.tmp, "abuse.json")
-    sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "40",
+    sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "30",
                   "--summary-json", summary)
     time.sleep(2.0)
     abuse(tport, "tracker", 2.0)
     abuse(cport, "console", 2.0)
     check(http_get(f"http://127.0.0.1:{tport}/healthz")[0] == 200, "the tracker is healthy after it all")
-    check(sim.wait(timeout=90) == 0, "the sim flies its 40 s")
+    check(sim.poll() is None, "the sim still flies when both attacks are over")
+    check(sim.wait(timeout=90) == 0, "the sim flies its 30 s")
     s = json.load(open(summary))
     for a in s["aircraft"]:
         check(a["late_commands"] == 0 and a["missing_commands"] == 0 and a["coasting_commands"] == 0,
