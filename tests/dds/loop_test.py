@@ -388,15 +388,12 @@ def case_shared_memory(loop):
         time.sleep(1.0)
         check(roudi.poll() is None, "iox-roudi runs")
     uri = os.environ["CYCLONEDDS_URI"]
-    shm = ["--set", "dds.shared_memory=true"]
+    shm_uri = uri.replace("cyclonedds-loopback.xml", "cyclonedds-shm.xml")
     try:
         legs = {}
-        for name, flags in (("udp", []), ("shm", shm)):
-            # The same flight over UDP first: what loopback carries without shared memory.
-            if name == "udp":
-                os.environ["CYCLONEDDS_URI"] = uri
-            else:
-                os.environ["CYCLONEDDS_URI"] = uri.replace("cyclonedds-loopback.xml", "cyclonedds-shm.xml")
+        # The same flight over UDP first: what loopback carries without shared memory.
+        for name, leg_uri, flags in (("udp", uri, []), ("shm", shm_uri, ["--set", "dds.shared_memory=true"])):
+            os.environ["CYCLONEDDS_URI"] = leg_uri
             loop.start_tracker(*flags)
             out = os.path.join(loop.tmp, f"sim-{name}.csv")
             try:
