@@ -43,15 +43,22 @@ target_link_libraries(als_config
   PUBLIC als::core nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus als::warnings)
 
-# Analysis above the blocks: step metrics, costs, frequency response,
-# optimisation, surfaces and calibration.
-add_library(als_analysis src/analysis/step_metrics.cpp src/analysis/costs.cpp src/analysis/linear_loop.cpp
+# What a response is judged by: the step metrics and the paper's cost
+# integral (eq 12, 13). The analysis, the sim's summary and the recordings'
+# figures all measure with these, so they stand apart from the optimiser.
+add_library(als_measures src/analysis/step_metrics.cpp src/analysis/costs.cpp)
+add_library(als::measures ALIAS als_measures)
+target_link_libraries(als_measures PUBLIC als::core PRIVATE als::warnings)
+
+# Analysis above the blocks: frequency response, optimisation, surfaces,
+# calibration and Monte-Carlo campaigns.
+add_library(als_analysis src/analysis/linear_loop.cpp
   src/analysis/frequency_response.cpp src/analysis/cost_functions.cpp src/analysis/steepest_descent.cpp
   src/analysis/constrained_optimum.cpp src/analysis/surface.cpp src/analysis/calibration.cpp src/analysis/montecarlo.cpp)
 add_library(als::analysis ALIAS als_analysis)
 find_package(NLopt REQUIRED)
 find_package(Threads REQUIRED)
-target_link_libraries(als_analysis PUBLIC als::core PRIVATE NLopt::nlopt Threads::Threads als::warnings)
+target_link_libraries(als_analysis PUBLIC als::core als::measures PRIVATE NLopt::nlopt Threads::Threads als::warnings)
 
 # The project version, for --version and the recordings' metadata.
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/als/version.hpp @ONLY)
@@ -61,9 +68,9 @@ target_include_directories(als_version INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRE
   $<INSTALL_INTERFACE:include>)
 
 # The library for other projects: find_package(als) from an installed prefix
-# gives als::core, als::config and als::analysis.
+# gives als::core, als::config, als::measures and als::analysis.
 include(CMakePackageConfigHelpers)
-install(TARGETS als_core als_config als_analysis als_version als_warnings EXPORT alsTargets
+install(TARGETS als_core als_config als_measures als_analysis als_version als_warnings EXPORT alsTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/als DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/als/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/als)
@@ -73,6 +80,6 @@ configure_package_config_file(alsConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/als
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/alsConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/alsConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/alsConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/als)
-foreach(t core config analysis version warnings)
+foreach(t core config measures analysis version warnings)
   set_target_properties(als_${t} PROPERTIES EXPORT_NAME ${t})
 endforeach()

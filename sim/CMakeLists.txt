@@ -5,7 +5,7 @@ add_library(als_sim src/config.cpp src/fault_schedule.cpp src/command_ledger.cpp
   src/simulator.cpp src/lockstep.cpp src/realtime.cpp src/metrics_endpoint.cpp)
 add_library(als::sim ALIAS als_sim)
 target_include_directories(als_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(als_sim PUBLIC als::runtime als::analysis PRIVATE als::version als::warnings)
+target_link_libraries(als_sim PUBLIC als::runtime als::http als::measures PRIVATE als::version als::warnings)
 
 add_executable(als-sim main.cpp)
 target_link_libraries(als-sim PRIVATE als::sim als::cli als::warnings)

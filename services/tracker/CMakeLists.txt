@@ -11,4 +11,4 @@ target_link_libraries(als_tracker_core PUBLIC als::runtime Boost::headers PRIVAT
 
 add_library(als_tracker src/dds_tracker.cpp src/event_log.cpp src/daemon.cpp src/operator_endpoints.cpp)
 add_library(als::tracker ALIAS als_tracker)
-target_link_libraries(als_tracker PUBLIC als::tracker_core als::dds Threads::Threads PRIVATE als::version als::warnings)
+target_link_libraries(als_tracker PUBLIC als::tracker_core als::http als::dds Threads::Threads PRIVATE als::version als::warnings)

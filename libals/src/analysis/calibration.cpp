@@ -11,7 +11,9 @@
 namespace als {
 namespace {
 
-constexpr double kPenalty = 1e6;
+// A figure that does not exist (an unstable loop) as a finite misfit the
+// least-squares search can step away from.
+constexpr double kMissingFigurePenalty = 1e6;
 
 // Every figure of one loop, NaN where it does not exist.
 std::vector<double> figures_of(const ClosedLoop::Params& p, const std::vector<std::size_t>& wanted) {
@@ -77,7 +79,7 @@ CalibrationResult calibrate(const ClosedLoop::Params& start, const std::vector<G
     const std::function<void(int, double)>* progress;
     int evaluations;
     double best;
-  } ctx{&params_at, &wanted, &targets, &progress, 0, kPenalty};
+  } ctx{&params_at, &wanted, &targets, &progress, 0, kMissingFigurePenalty};
   auto objective = [](const std::vector<double>& v, std::vector<double>&, void* d) {
     auto* c = static_cast<Ctx*>(d);
     ++c->evaluations;
@@ -85,7 +87,7 @@ CalibrationResult calibrate(const ClosedLoop::Params& start, const std::vector<G
     double sum = 0.0;
     for (std::size_t k = 0; k < got.size(); ++k) {
       if (!std::isfinite(got[k])) {  // unstable, or the figure does not exist here
-        sum = kPenalty;
+        sum = kMissingFigurePenalty;
         break;
       }
       const double t = (*c->targets)[k].value;
