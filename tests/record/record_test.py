@@ -200,8 +200,8 @@ def case_kill9(rig):
     tracker = rig.tracker()
     rec = rig.recorder(out, "--chunk-kb", "8")
     sim = subprocess.Popen([rig.exe("als-sim"), *rig.dds(), *rig.readers, "--mode", "realtime", "--scenario", "glide",
-                            "--aircraft", "2", "--duration", "30"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    time.sleep(8.0)
+                            "--aircraft", "2", "--duration", "12"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    time.sleep(8.0)  # the recorder dies mid-flight, with chunks behind it and samples still coming
     rec.send_signal(signal.SIGKILL)
     rec.wait()
     sim.wait(timeout=60)
@@ -335,7 +335,7 @@ def case_replay_timed(rig):
     out = os.path.join(rig.tmp, "realtime.mcap")
     tracker = rig.tracker("--set", "timing.coast_enabled=true")
     rec = rig.recorder(out)
-    rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "15")
+    rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "9")
     time.sleep(1.5)
     rig.stop(rec)
     rig.stop(tracker)
@@ -345,7 +345,7 @@ def case_replay_timed(rig):
     elapsed = time.monotonic() - t0
     rig.stop(tracker)
     check(r.returncode == 0, f"als-replay --speed 1 ({r.stderr.strip()[-300:]})")
-    check(elapsed >= 14.0, f"it took the recorded time ({elapsed:.1f} s for 15 s of flight)")
+    check(elapsed >= 8.5, f"it took the recorded time ({elapsed:.1f} s for 9 s of flight)")
     # In real time a sample the replay's tracker finds late is coasted where
     # the recorded one was not (or the other way), and every command after
     # it differs a little: the claim is that each recorded command has its
