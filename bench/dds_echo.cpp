@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 230));
   app.add_option("--fifo-priority", rt.fifo_priority, "SCHED_FIFO priority (0: off)");
   app.add_flag("--lock-memory", rt.lock_memory, "mlockall, as realtime.lock_memory");
+  app.add_option("--cpu-latency-us", rt.cpu_latency_us, "PM QoS CPU wake-up latency, as realtime.cpu_latency_us (-1: off)");
   bool write_batch = false;
   app.add_flag("--write-batch", write_batch, "one take's answers in one message, as dds.write_batch");
   bool listener = false;
@@ -79,6 +80,8 @@ int main(int argc, char** argv) {
   if (const auto rc = als::cli::parse(app, argc, argv)) return *rc;
   als::runtime::setup_logging("dds_echo");
   for (const auto& w : als::runtime::apply_realtime(rt)) std::fprintf(stderr, "dds_echo: warning: %s\n", w.c_str());
+  const als::runtime::CpuLatencyRequest cpu_latency(rt.cpu_latency_us);
+  als::runtime::log_cpu_latency(cpu_latency, rt.cpu_latency_us);
   try {
     const auto security = als::runtime::SecuritySettings::of(sec.identity, sec.pki_dir, !sec.open, sec.private_key);
     als::dds::Participant participant = als::runtime::open_participant(domain, security, "dds_echo", write_batch);

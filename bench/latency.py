@@ -24,7 +24,10 @@ Legs, one after the other, each on the same two CPUs (the answering side on
      soon as the answer is in).
 
 The deployed settings: SCHED_FIFO (--fifo, 80), memory locked, the
-answering process pinned, dds.write_batch on, secured.
+answering process pinned, dds.write_batch on, secured. With
+--cpu-latency-us N the run holds a PM QoS CPU wake-up latency of N µs
+(/dev/cpu_dma_latency; 0: idle CPUs poll instead of halting) for every leg,
+and every program is given realtime.cpu_latency_us = N as well.
 
 For the loop it prints its stages per wake (delivery, take, compute, write,
 tick, from the tracker's timing JSON), the return leg (the sim's command
@@ -36,7 +39,7 @@ delivery), and the context switches of the tracker's threads
 
   bench/latency.py [--duration 60] [--fifo 80] [--b2b-samples 20000]
                    [--set KEY=VALUE ...] [--sim-set KEY=VALUE ...] [--listener-echo]
-                   [--shared-memory] [--out DIR]
+                   [--shared-memory] [--cpu-latency-us N] [--out DIR]
 
 --set passes a tracker setting (say realtime.spin_s=0.0003) to the loop
 legs, --sim-set an als-sim setting to every leg.
@@ -47,6 +50,7 @@ import json
 import os
 import re
 import shutil
+import struct
 import subprocess
 import sys
 import time
@@ -54,6 +58,21 @@ import time
 from benchlib import cpu_s, lo_packets, shared_memory_uri, start, start_roudi, stop_pair, wait_for_line
 
 RATES = ("20 Hz", "back to back")
+
+
+def hold_cpu_latency(us):
+    """A PM QoS request on /dev/cpu_dma_latency, held while the file is open."""
+    fd = os.open("/dev/cpu_dma_latency", os.O_WRONLY)
+    os.write(fd, struct.pack("i", us))
+    return fd
+
+
+def read_cpu_latency():
+    try:
+        with open("/dev/cpu_dma_latency", "rb") as f:
+            return struct.unpack("i", f.read(4))[0]
+    except OSError:
+        return None
 
 
 def chrt(fifo):
@@ -66,8 +85,12 @@ def cyclictest(a, out):
         print("  cyclictest: not installed (Debian rt-tests); leg skipped", flush=True)
         return None
     d = int(min(a.duration, 60))
-    r = subprocess.run(["cyclictest", "-m", "-p", str(max(a.fifo, 1)), "-i", "50000", "-a", str(a.peer_cpu), "-t", "1",
-                        "-D", f"{d}", "-q", "-h", "20000"], capture_output=True, text=True, check=True)
+    # cyclictest asks for a CPU latency of 0 unless told otherwise, which
+    # would measure polling CPUs: --laptop leaves the machine's idle states,
+    # --latency holds the run's own.
+    qos = ["--laptop"] if a.cpu_latency_us is None else [f"--latency={a.cpu_latency_us}"]
+    r = subprocess.run(["cyclictest", "-m", *qos, "-p", str(max(a.fifo, 1)), "-i", "50000", "-a", str(a.peer_cpu),
+                        "-t", "1", "-D", f"{d}", "-q", "-h", "20000"], capture_output=True, text=True, check=True)
     open(os.path.join(out, "cyclictest.txt"), "w").write(r.stdout)
     counts = []
     for line in r.stdout.splitlines():
@@ -148,9 +171,12 @@ def loop_leg(a, rate, peer, domain, out):
         env["CYCLONEDDS_URI"] = shared_memory_uri()
         sec += ["--set", "dds.shared_memory=true"]
     rt = ["--set", f"realtime.fifo_priority={a.fifo}"] if a.fifo > 0 else []
+    if a.cpu_latency_us is not None:
+        rt += ["--set", f"realtime.cpu_latency_us={a.cpu_latency_us}"]
     if peer in ("echo", "echo-listener"):
         cmd = [f"{a.build}/bench/dds_echo", "--domain", str(domain), "--fifo-priority", str(a.fifo), "--lock-memory",
                "--write-batch", *(["--open"] if a.open else ["--pki-dir", a.pki]),
+               *(["--cpu-latency-us", str(a.cpu_latency_us)] if a.cpu_latency_us is not None else []),
                *(["--listener"] if peer == "echo-listener" else [])]
     else:
         cmd = [f"{a.build}/services/als-tracker/als-tracker", "--set", f"dds.domain_id={domain}", *sec, *rt,
@@ -270,6 +296,9 @@ def main():
                    help="also a dds_echo that answers in Cyclone's receive thread (a listener: one thread hop less)")
     p.add_argument("--shared-memory", action="store_true",
                    help="then the echo and the loop over Cyclone's shared-memory transport (iceoryx)")
+    p.add_argument("--cpu-latency-us", type=int, default=None,
+                   help="hold this PM QoS CPU wake-up latency for the whole run (0: idle CPUs poll), and give it to "
+                        "every program as realtime.cpu_latency_us")
     p.add_argument("--out", default=None)
     a = p.parse_args()
     out = start(a, "als-latency-")
@@ -277,6 +306,11 @@ def main():
           f"on CPU {a.peer_cpu}, asking side on CPU {a.sim_cpu}; SCHED_FIFO {a.fifo}; "
           f"{'open' if a.open else 'secured'}; tracker settings {a.set or 'as deployed'}, sim settings {a.sim_set or 'none'}; "
           f"results in {out}", flush=True)
+    # PM QoS is the machine's: held here, every leg (ddsperf and cyclictest
+    # too) runs under it; without it, the machine's idle states.
+    qos = hold_cpu_latency(a.cpu_latency_us) if a.cpu_latency_us is not None else None
+    print(f"  CPU wake-up latency limit: {read_cpu_latency()} us"
+          f"{' (held by this run)' if qos is not None else ' (the machine’s)'}", flush=True)
     floor = cyclictest(a, out)
     if floor:
         print(f"  cyclictest: p50 {us(floor['p50_ns'])} µs p99 {us(floor['p99_ns'])} µs max {us(floor['max_ns'])} µs",
@@ -301,6 +335,8 @@ def main():
     if roudi:
         roudi.terminate()
         roudi.wait(timeout=30)
+    if qos is not None:
+        os.close(qos)
     md = report(a, floor, rows)
     checks = verdicts(rows)
     md += "\n\n" + "\n".join(f"- {'met' if ok else 'NOT met'}: {text}" for ok, text in checks)

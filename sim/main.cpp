@@ -99,6 +99,9 @@ int main(int argc, char** argv) {
     // Before the participant exists: Cyclone's receive threads inherit SCHED_FIFO.
     if (c.mode == als::sim::Mode::kRealtime)
       for (const auto& w : als::runtime::apply_realtime_process(c.realtime)) spdlog::warn("{}", w);
+    const als::runtime::CpuLatencyRequest cpu_latency(c.mode == als::sim::Mode::kRealtime ? c.realtime.cpu_latency_us
+                                                                                         : -1);
+    als::runtime::log_cpu_latency(cpu_latency, c.realtime.cpu_latency_us);
     for (std::uint64_t first = 0; first < total && !g_stop; first += c.sim.aircraft) {
       auto wc = c;
       if (runs) {

@@ -8,13 +8,17 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
+#include "als/blocks/parameter_error.hpp"
 #include "als/blocks/random.hpp"
 #include "als/config/config.hpp"
 #include "als/runtime/dds_settings.hpp"
 #include "als/runtime/fleet_table.hpp"
 #include "als/runtime/latency.hpp"
+#include "als/runtime/realtime.hpp"
 #include "als/runtime/wire_json.hpp"
 #include "als/runtime/wire_plan.hpp"
 
@@ -184,6 +188,30 @@ TEST(FleetTable, PutsTheMostUrgentAircraftFirstAcrossTrackers) {
   EXPECT_LT(row("21  coasting"), row("11  tracking")) << t;
   EXPECT_LT(row("21  coasting"), row("22  tracking")) << t;
   EXPECT_NE(t.find("\033[1;31m"), std::string::npos) << "the lost and coasting rows in red";
+}
+
+TEST(CpuLatencyRequest, HoldsTheLimitWhileItLivesAndNamesTheFieldWhenRefused) {
+  RealtimeSettings s;
+  s.cpu_latency_us = -2;
+  EXPECT_THROW(s.validate(), ParameterError);
+  const auto before = CpuLatencyRequest::current_us();
+  if (before < 0 || ::access("/dev/cpu_dma_latency", W_OK) != 0) {
+    const CpuLatencyRequest refused(0);
+    EXPECT_FALSE(refused.held());
+    EXPECT_NE(refused.warning().find("realtime.cpu_latency_us"), std::string::npos) << refused.warning();
+    GTEST_SKIP() << "no write access to /dev/cpu_dma_latency";
+  }
+  {
+    const CpuLatencyRequest none(-1);
+    EXPECT_FALSE(none.held());
+    EXPECT_TRUE(none.warning().empty());
+    const CpuLatencyRequest request(0);
+    ASSERT_TRUE(request.held()) << request.warning();
+    EXPECT_EQ(CpuLatencyRequest::current_us(), 0);
+  }
+  // Released with the request (unless another process holds 0 of its own).
+  const auto after = CpuLatencyRequest::current_us();
+  EXPECT_TRUE(after == before || before == 0) << "before " << before << " us, after " << after << " us";
 }
 
 }  // namespace

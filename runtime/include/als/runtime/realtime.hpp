@@ -27,7 +27,34 @@ struct RealtimeSettings {
   //! of a CPU), the sim for up to spin_s after each send, for its answers.
   //! 0: off.
   double spin_s{0.0};
+  //! The CPU wake-up latency the process asks of the kernel (PM QoS,
+  //! /dev/cpu_dma_latency) for as long as it runs [µs]. 0: the idle
+  //! governor never halts a CPU but polls, so a wake-up costs no exit from
+  //! a halted CPU (on a VM: no exit to the hypervisor and back); every idle
+  //! CPU of the machine then spins, a full core each. −1: leave the machine's.
+  std::int64_t cpu_latency_us{-1};
   void validate() const;
+};
+
+//! The PM QoS request of RealtimeSettings::cpu_latency_us: held while this
+//! lives (the kernel drops it with the file, also when the process dies).
+class CpuLatencyRequest {
+ public:
+  //! latency_us < 0: no request.
+  explicit CpuLatencyRequest(std::int64_t latency_us);
+  ~CpuLatencyRequest();
+  CpuLatencyRequest(const CpuLatencyRequest&) = delete;
+  CpuLatencyRequest& operator=(const CpuLatencyRequest&) = delete;
+  bool held() const noexcept { return fd_ >= 0; }
+  //! Why a request was refused (empty: held, or none asked).
+  const std::string& warning() const noexcept { return warning_; }
+  //! The machine's CPU latency limit now, all requests together [µs]; −1
+  //! when it cannot be read.
+  static std::int64_t current_us() noexcept;
+
+ private:
+  int fd_{-1};
+  std::string warning_;
 };
 
 template <class Root>
@@ -42,7 +69,14 @@ void add_realtime_entries(ParameterTable<Root>& t, std::function<RealtimeSetting
         "predictive spin: the tracker polls for the next sample from this long before it is due until this long "
         "after (CPU: up to 2 spin_s / dt), the sim for up to this long after each send for its answers; 0: sleep",
         [rt](Root& r) { return &rt(r).spin_s; });
+  t.add("realtime", "cpu_latency_us", "us",
+        "the CPU wake-up latency asked of the kernel while running (PM QoS); 0: idle CPUs poll instead of halting "
+        "(each idle CPU of the machine spins); -1: leave the machine's",
+        [rt](Root& r) { return &rt(r).cpu_latency_us; });
 }
+
+//! Logs what became of a request: held (and what it costs), or the warning.
+void log_cpu_latency(const CpuLatencyRequest& request, std::int64_t asked_us);
 
 //! Applies the settings to the calling thread; returns one warning per step
 //! the system refused (empty: all applied).
