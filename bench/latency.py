@@ -25,6 +25,10 @@ Legs, one after the other, each on the same two CPUs (the answering side on
 
 The deployed settings: SCHED_FIFO (--fifo, 80), memory locked, the
 answering process pinned, dds.write_batch on, secured. With
+--rounds K the echo and loop legs take turns K times (each 1/K of the
+duration), their round trips pooled, so that the host's drift falls on both
+alike; the verdict on the medians is the median of the rounds' paired
+differences (each shown), the one on tick compute the worst round's p99. With
 --cpu-latency-us N the run holds a PM QoS CPU wake-up latency of N µs
 (/dev/cpu_dma_latency; 0: idle CPUs poll instead of halting) for every leg,
 and every program is given realtime.cpu_latency_us = N as well.
@@ -39,17 +43,20 @@ delivery), and the context switches of the tracker's threads
 
   bench/latency.py [--duration 60] [--fifo 80] [--b2b-samples 20000]
                    [--set KEY=VALUE ...] [--sim-set KEY=VALUE ...] [--listener-echo]
-                   [--shared-memory] [--cpu-latency-us N] [--out DIR]
+                   [--shared-memory] [--rounds K] [--cpu-latency-us N] [--out DIR]
 
 --set passes a tracker setting (say realtime.spin_s=0.0003) to the loop
 legs, --sim-set an als-sim setting to every leg.
 Writes latency.json and latency.md into DIR.
 """
 import argparse
+import csv
 import json
+import math
 import os
 import re
 import shutil
+import statistics
 import struct
 import subprocess
 import sys
@@ -160,9 +167,9 @@ def shm_lines(*paths):
     return lines
 
 
-def loop_leg(a, rate, peer, domain, out):
-    """als-sim against dds_echo or als-tracker (peer ends in -shm: over shared memory)."""
-    tag = ("20hz" if rate == RATES[0] else "b2b") + "-" + peer
+def loop_leg(a, rate, peer, domain, out, k=0):
+    """als-sim against dds_echo or als-tracker (peer ends in -shm: over shared memory); k: the round."""
+    tag = ("20hz" if rate == RATES[0] else "b2b") + "-" + peer + (f"-{k + 1}" if a.rounds > 1 else "")
     shm = peer.endswith("-shm")
     peer = peer.removesuffix("-shm")
     env = dict(os.environ)
@@ -186,13 +193,13 @@ def loop_leg(a, rate, peer, domain, out):
             cmd += ["--set", kv]
     peer_log = open(os.path.join(out, f"{tag}.log"), "w")
     p = subprocess.Popen(["taskset", "-c", str(a.peer_cpu), *cmd], stdout=peer_log, stderr=subprocess.STDOUT, env=env)
-    mode = ["--mode", "realtime", "--duration", str(a.duration)] if rate == RATES[0] else \
-        ["--mode", "lockstep", "--duration", str(a.b2b_samples * 0.05)]
+    mode = ["--mode", "realtime", "--duration", str(a.duration / a.rounds)] if rate == RATES[0] else \
+        ["--mode", "lockstep", "--duration", str(a.b2b_samples / a.rounds * 0.05)]
     sim_log_path = os.path.join(out, f"{tag}-sim.log")
     sim_set = [x for kv in a.sim_set for x in ("--set", kv)]
     sim = subprocess.Popen(["taskset", "-c", str(a.sim_cpu), f"{a.build}/sim/als-sim", "--set", f"dds.domain_id={domain}",
                             *sec, *rt, *sim_set, *mode, "--scenario", "turbulence", "--set", "sim.publish_truth=false",
-                            "--summary-json", f"{out}/sim-{tag}.json"],
+                            "--summary-json", f"{out}/sim-{tag}.json", "--csv", f"{out}/sim-{tag}.csv"],
                            stdout=subprocess.DEVNULL, stderr=open(sim_log_path, "w"), env=env)
     try:
         started = wait_for_line(sim_log_path, "t = ", sim, 120)
@@ -213,12 +220,55 @@ def loop_leg(a, rate, peer, domain, out):
               "shared_memory_log": shm_lines(peer_log.name, sim_log_path),
               "cpu_share": (c1 - c0) / (t1 - t0) if started and t1 > t0 else None,
               "late": ac["late_commands"], "missing": ac["missing_commands"], "coasting": ac["coasting_commands"],
-              "command_delivery": s.get("command_delivery")})
+              "command_delivery": s.get("command_delivery"), "csv": f"{out}/sim-{tag}.csv"})
     if peer == "tracker":
         t = json.load(open(f"{out}/timing-{tag}.json"))
         r.update({"stages": t["stages"], "deadline_misses": t["deadline_misses"], "overruns": t["overruns"],
                   "sample_age": t["sample_age"], "switches": switches})
     return r
+
+
+def nearest_rank(sorted_ns, q):
+    return sorted_ns[min(len(sorted_ns) - 1, max(0, int(math.ceil(q * len(sorted_ns))) - 1))]
+
+
+def pooled(rounds):
+    """One leg's rounds as one row: round trips pooled from the sims' CSVs,
+    counts summed, the tracker's stage figures the median over the rounds,
+    its tick compute p99 the worst round's."""
+    if len(rounds) == 1:
+        return rounds[0]
+    rtt = []
+    for r in rounds:
+        with open(r["csv"]) as f:
+            for row in csv.DictReader(f):
+                v = float(row["round_trip_ns"]) if row["round_trip_ns"] not in ("", "nan") else math.nan
+                if math.isfinite(v):
+                    rtt.append(v)
+    rtt.sort()
+    row = dict(rounds[0])
+    row.update({f"p{n}_ns": nearest_rank(rtt, q) for n, q in (("50", 0.5), ("90", 0.9), ("99", 0.99),
+                                                                 ("99_9", 0.999))})
+    row.update({"max_ns": rtt[-1], "count": len(rtt), "rounds": [r["p50_ns"] for r in rounds]})
+    for key in ("late", "missing", "coasting"):
+        row[key] = sum(r[key] for r in rounds)
+    for key in ("lo_packets_per_round_trip", "cpu_share"):
+        vals = [r[key] for r in rounds if r.get(key) is not None]
+        row[key] = statistics.fmean(vals) if vals else None
+    if "stages" in row:
+        # Percentiles: the median over the rounds; counts and the spin's
+        # totals: summed.
+        row["stages"] = {name: {q: (sum if q == "count" or name == "spin" else statistics.median)(
+                                    [r["stages"][name][q] for r in rounds])
+                                for q in rounds[0]["stages"][name]} for name in rounds[0]["stages"]}
+        row["stages"]["compute"]["p99_ns"] = max(r["stages"]["compute"]["p99_ns"] for r in rounds)
+        row["deadline_misses"] = sum(r["deadline_misses"] for r in rounds)
+        row["overruns"] = sum(r["overruns"] for r in rounds)
+    if row.get("command_delivery"):
+        row["command_delivery"] = {q: (sum if q == "count" else statistics.median)([r["command_delivery"][q]
+                                                                                   for r in rounds])
+                                   for q in rounds[0]["command_delivery"]}
+    return row
 
 
 def us(x):
@@ -263,12 +313,21 @@ def verdicts(rows):
     e20, l20 = leg(rows[RATES[0]], "echo"), leg(rows[RATES[0]], "tracker")
     lb2b = leg(rows[RATES[1]], "tracker")
     d = (l20["p50_ns"] - e20["p50_ns"]) / 1e3
+    detail = f"{d:+.1f} µs"
+    if "rounds" in l20:
+        # Paired round by round, so that the host's drift between rounds
+        # cancels: the verdict is the median of the differences.
+        diffs = [(lr - er) / 1e3 for lr, er in zip(l20["rounds"], e20["rounds"])]
+        d = statistics.median(diffs)
+        detail = (f"pooled {detail}; round by round {', '.join(f'{x:+.0f}' for x in diffs)} µs, "
+                  f"their median {d:+.1f} µs")
     out.append((abs(d) <= 15 or d < 0, f"20 Hz median: loop {us(l20['p50_ns'])} µs, echo {us(e20['p50_ns'])} µs "
-                                        f"({d:+.1f} µs; target within 15 µs)"))
+                                        f"({detail}; target within 15 µs)"))
     out.append((l20["p99_ns"] <= 1.3 * e20["p99_ns"], f"20 Hz p99: loop {us(l20['p99_ns'])} µs, echo "
                 f"{us(e20['p99_ns'])} µs ({l20['p99_ns'] / e20['p99_ns']:.2f}x; target 1.3x)"))
     tc = l20["stages"]["compute"]["p99_ns"]
-    out.append((tc < 100e3, f"tick compute p99 {us(tc)} µs (target under 100 µs)"))
+    worst = f", the worst of {len(l20['rounds'])} rounds" if "rounds" in l20 else ""
+    out.append((tc < 100e3, f"tick compute p99 {us(tc)} µs{worst} (target under 100 µs)"))
     out.append((l20["deadline_misses"] == 0, f"deadline misses {l20['deadline_misses']} (target 0)"))
     ratio = l20["p50_ns"] / lb2b["p50_ns"]
     out.append((ratio <= 2.0, f"20 Hz median / back-to-back median: {us(l20['p50_ns'])} / {us(lb2b['p50_ns'])} µs = "
@@ -296,11 +355,16 @@ def main():
                    help="also a dds_echo that answers in Cyclone's receive thread (a listener: one thread hop less)")
     p.add_argument("--shared-memory", action="store_true",
                    help="then the echo and the loop over Cyclone's shared-memory transport (iceoryx)")
+    p.add_argument("--rounds", type=int, default=1,
+                   help="the echo and loop legs take turns this many times, each a share of the duration; "
+                        "the rows pool their round trips")
     p.add_argument("--cpu-latency-us", type=int, default=None,
                    help="hold this PM QoS CPU wake-up latency for the whole run (0: idle CPUs poll), and give it to "
                         "every program as realtime.cpu_latency_us")
     p.add_argument("--out", default=None)
     a = p.parse_args()
+    if a.rounds < 1:
+        p.error(f"--rounds: expected 1 or more, not {a.rounds}")
     out = start(a, "als-latency-")
     print(f"latency: {a.duration:.0f} s at 20 Hz and {a.b2b_samples} round trips back to back per leg; answering side "
           f"on CPU {a.peer_cpu}, asking side on CPU {a.sim_cpu}; SCHED_FIFO {a.fifo}; "
@@ -322,15 +386,21 @@ def main():
         rows[rate] = [ddsperf(a, rate, domain, out)]
         peers = (("echo-listener",) if a.listener_echo else ()) + ("echo", "tracker")
         peers += ("echo-shm", "tracker-shm") if a.shared_memory else ()
-        for peer in peers:
-            domain += 1
-            r = loop_leg(a, rate, peer, domain, out)
-            rows[rate].append(r)
-            print(f"  {rate}, {peer}: round trip p50 {us(r['p50_ns'])} µs p99 {us(r['p99_ns'])} µs max "
-                  f"{us(r['max_ns'])} µs (n = {r['count']}), late {r['late']}, missing {r['missing']}, "
-                  f"{r['lo_packets_per_round_trip'] or 0:.1f} loopback packets per round trip", flush=True)
-            for line in r["shared_memory_log"]:
-                print(f"    {line}", flush=True)
+        # With --rounds K the legs take turns K times, so that a drift of
+        # the host's load falls on every leg alike.
+        legs = {peer: [] for peer in peers}
+        for k in range(a.rounds):
+            for peer in peers:
+                domain += 1
+                r = loop_leg(a, rate, peer, domain, out, k)
+                legs[peer].append(r)
+                print(f"  {rate}, {peer}{f' (round {k + 1} of {a.rounds})' if a.rounds > 1 else ''}: round trip "
+                      f"p50 {us(r['p50_ns'])} µs p99 {us(r['p99_ns'])} µs max {us(r['max_ns'])} µs "
+                      f"(n = {r['count']}), late {r['late']}, missing {r['missing']}, "
+                      f"{r['lo_packets_per_round_trip'] or 0:.1f} loopback packets per round trip", flush=True)
+                for line in r["shared_memory_log"]:
+                    print(f"    {line}", flush=True)
+        rows[rate] += [pooled(legs[peer]) for peer in peers]
         domain += 1
     if roudi:
         roudi.terminate()
