@@ -2,6 +2,7 @@
 build's PKI, a process's CPU time, waiting for a log line, the loopback
 packet counter and the iceoryx daemon."""
 import os
+import struct
 import shutil
 import subprocess
 import sys
@@ -88,3 +89,20 @@ def start_roudi(out, tool):
 def shared_memory_uri():
     """The loopback config with Cyclone's shared memory on."""
     return f"file://{ROOT}/deploy/dds/cyclonedds-shm.xml"
+
+
+def hold_cpu_latency(us):
+    """A PM QoS CPU wake-up latency request of us µs (/dev/cpu_dma_latency),
+    held while the returned file descriptor is open; 0: idle CPUs poll."""
+    fd = os.open("/dev/cpu_dma_latency", os.O_WRONLY)
+    os.write(fd, struct.pack("i", us))
+    return fd
+
+
+def read_cpu_latency():
+    """The machine's CPU wake-up latency limit now [µs], all requests together."""
+    try:
+        with open("/dev/cpu_dma_latency", "rb") as f:
+            return struct.unpack("i", f.read(4))[0]
+    except OSError:
+        return None

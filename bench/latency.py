@@ -57,29 +57,14 @@ import os
 import re
 import shutil
 import statistics
-import struct
 import subprocess
 import sys
 import time
 
-from benchlib import cpu_s, lo_packets, shared_memory_uri, start, start_roudi, stop_pair, wait_for_line
+from benchlib import (cpu_s, hold_cpu_latency, lo_packets, read_cpu_latency, shared_memory_uri, start, start_roudi,
+                      stop_pair, wait_for_line)
 
 RATES = ("20 Hz", "back to back")
-
-
-def hold_cpu_latency(us):
-    """A PM QoS request on /dev/cpu_dma_latency, held while the file is open."""
-    fd = os.open("/dev/cpu_dma_latency", os.O_WRONLY)
-    os.write(fd, struct.pack("i", us))
-    return fd
-
-
-def read_cpu_latency():
-    try:
-        with open("/dev/cpu_dma_latency", "rb") as f:
-            return struct.unpack("i", f.read(4))[0]
-    except OSError:
-        return None
 
 
 def chrt(fifo):

@@ -21,10 +21,13 @@ The deployed settings: secured, dds.write_batch on, as deploy/config/*.toml.
 With --shared-memory, every run over Cyclone's shared-memory transport
 instead (iox-roudi started unless one runs, deploy/dds/cyclonedds-shm.xml,
 dds.shared_memory = true on both sides; the loopback packets per radar
-sample say whether it took).
+sample say whether it took). With --cpu-latency-us N the run holds a PM QoS
+CPU wake-up latency of N µs (0: idle CPUs poll instead of halting) and gives
+every program realtime.cpu_latency_us = N.
 
   bench/scale.py [--build build/release] [--aircraft 1,10,100,500,1000]
-                 [--duration 40] [--fifo 0] [--slots 250] [--pairs 1] [--shared-memory] [--out DIR]
+                 [--duration 40] [--fifo 0] [--slots 250] [--pairs 1] [--shared-memory]
+                 [--cpu-latency-us N] [--out DIR]
 
 Prints two Markdown tables (the runs; where each run's round trip goes: the
 sim's send lateness, the tracker's delivery and wake, the return leg), and
@@ -39,7 +42,8 @@ import subprocess
 import sys
 import time
 
-from benchlib import cpu_s, lo_packets, shared_memory_uri, start, start_roudi, stop_pair, wait_for_line
+from benchlib import (cpu_s, hold_cpu_latency, lo_packets, read_cpu_latency, shared_memory_uri, start, start_roudi,
+                      stop_pair, wait_for_line)
 
 
 def run_one(a, n, domain, out, peer, pair=1):
@@ -48,6 +52,8 @@ def run_one(a, n, domain, out, peer, pair=1):
     sec = ["--set", "security.enabled=false"] if a.open else ["--set", f"security.pki_dir={pki}"]
     rt = ["--set", f"realtime.fifo_priority={a.fifo}"] if a.fifo > 0 else []
     rt += ["--set", f"dds.write_batch={'true' if a.write_batch else 'false'}"]
+    if a.cpu_latency_us is not None:
+        rt += ["--set", f"realtime.cpu_latency_us={a.cpu_latency_us}"]
     env = dict(os.environ)
     if a.shared_memory:
         env["CYCLONEDDS_URI"] = shared_memory_uri()
@@ -59,6 +65,7 @@ def run_one(a, n, domain, out, peer, pair=1):
         cmd = [f"{build}/bench/dds_echo", "--domain", str(domain), "--fifo-priority", str(a.fifo)]
         cmd += ["--open"] if a.open else ["--pki-dir", pki]
         cmd += ["--write-batch"] if a.write_batch else []
+        cmd += ["--cpu-latency-us", str(a.cpu_latency_us)] if a.cpu_latency_us is not None else []
     else:
         cmd = [f"{build}/services/als-tracker/als-tracker", "--set", f"dds.domain_id={domain}", *sec, *rt,
                "--set", f"daemon.timing_json={tdir}/tracker-timing.json"]
@@ -209,17 +216,22 @@ def main():
                    help="echo/tracker pairs per N, interleaved (the host's noise moves the tail between runs)")
     p.add_argument("--shared-memory", action="store_true",
                    help="every run over Cyclone's shared-memory transport (iceoryx) instead of loopback UDP")
+    p.add_argument("--cpu-latency-us", type=int, default=None,
+                   help="hold this PM QoS CPU wake-up latency for the whole run (0: idle CPUs poll), and give it to "
+                        "every program as realtime.cpu_latency_us")
     p.add_argument("--out", default=None)
     a = p.parse_args()
     if a.pairs < 1:
         p.error(f"--pairs must be at least 1 (got {a.pairs})")
     out = start(a, "als-scale-")
     roudi = start_roudi(out, "scale") if a.shared_memory else None
+    qos = hold_cpu_latency(a.cpu_latency_us) if a.cpu_latency_us is not None else None
     ns = [int(x) for x in a.aircraft.split(",")]
     print(f"scale: N = {ns}, {a.duration:.0f} s each, tracker on CPU {a.tracker_cpu}, sim on CPU {a.sim_cpu}, "
           f"SCHED_FIFO {a.fifo} (0: off), {'open' if a.open else 'secured'}, write batching "
           f"{'on' if a.write_batch else 'off'}, {a.slots} send slots, "
-          f"{'shared memory' if a.shared_memory else 'UDP'}, results in {out}", flush=True)
+          f"{'shared memory' if a.shared_memory else 'UDP'}, CPU wake-up latency limit {read_cpu_latency()} us, "
+          f"results in {out}", flush=True)
     rows, echoes = [], []
     runs = [(n, k) for n in ns for k in range(1, a.pairs + 1)]
     for i, (n, k) in enumerate(runs):
@@ -230,6 +242,8 @@ def main():
                   f"round trip p50 {us(r['round_trip_ns']['p50_ns'])} us p99 {us(r['round_trip_ns']['p99_ns'])} us, "
                   f"missing {r['missing_commands']}, lost {r['lost_commands']}, "
                   f"{r['lo_packets_per_sample']:.2f} loopback packets per sample", flush=True)
+    if qos is not None:
+        os.close(qos)
     if roudi:
         roudi.terminate()
         roudi.wait(timeout=30)
