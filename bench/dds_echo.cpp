@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
   als::runtime::setup_logging("dds_echo");
   for (const auto& w : als::runtime::apply_realtime(rt)) std::fprintf(stderr, "dds_echo: warning: %s\n", w.c_str());
   const als::runtime::CpuLatencyRequest cpu_latency(rt.cpu_latency_us);
-  als::runtime::log_cpu_latency(cpu_latency, rt.cpu_latency_us);
+  als::runtime::log_cpu_latency(cpu_latency);
   try {
     const auto security = als::runtime::SecuritySettings::of(sec.identity, sec.pki_dir, !sec.open, sec.private_key);
     als::dds::Participant participant = als::runtime::open_participant(domain, security, "dds_echo", write_batch);

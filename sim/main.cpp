@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
       for (const auto& w : als::runtime::apply_realtime_process(c.realtime)) spdlog::warn("{}", w);
     const als::runtime::CpuLatencyRequest cpu_latency(c.mode == als::sim::Mode::kRealtime ? c.realtime.cpu_latency_us
                                                                                          : -1);
-    als::runtime::log_cpu_latency(cpu_latency, c.realtime.cpu_latency_us);
+    als::runtime::log_cpu_latency(cpu_latency);
     for (std::uint64_t first = 0; first < total && !g_stop; first += c.sim.aircraft) {
       auto wc = c;
       if (runs) {

@@ -204,9 +204,11 @@ TEST(CpuLatencyRequest, HoldsTheLimitWhileItLivesAndNamesTheFieldWhenRefused) {
   {
     const CpuLatencyRequest none(-1);
     EXPECT_FALSE(none.held());
+    EXPECT_EQ(none.asked_us(), -1);
     EXPECT_TRUE(none.warning().empty());
     const CpuLatencyRequest request(0);
     ASSERT_TRUE(request.held()) << request.warning();
+    EXPECT_EQ(request.asked_us(), 0);
     EXPECT_EQ(CpuLatencyRequest::current_us(), 0);
   }
   // Released with the request (unless another process holds 0 of its own).

@@ -28,7 +28,7 @@ namespace {
 constexpr const char* kCpuLatencyDevice = "/dev/cpu_dma_latency";
 }  // namespace
 
-CpuLatencyRequest::CpuLatencyRequest(std::int64_t latency_us) {
+CpuLatencyRequest::CpuLatencyRequest(std::int64_t latency_us) : asked_us_(latency_us < 0 ? -1 : latency_us) {
   if (latency_us < 0) return;
   const int fd = ::open(kCpuLatencyDevice, O_WRONLY | O_CLOEXEC);
   if (fd < 0) {
@@ -51,13 +51,13 @@ CpuLatencyRequest::~CpuLatencyRequest() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void log_cpu_latency(const CpuLatencyRequest& request, std::int64_t asked_us) {
+void log_cpu_latency(const CpuLatencyRequest& request) {
   if (!request.warning().empty())
     spdlog::warn("{}", request.warning());
   else if (request.held())
-    spdlog::info("CPU wake-up latency {} us asked of the kernel (PM QoS; the limit now {} us){}", asked_us,
+    spdlog::info("CPU wake-up latency {} us asked of the kernel (PM QoS; the limit now {} us){}", request.asked_us(),
                  CpuLatencyRequest::current_us(),
-                 asked_us == 0 ? ": idle CPUs poll instead of halting, every idle CPU of the machine spins" : "");
+                 request.asked_us() == 0 ? ": idle CPUs poll instead of halting, every idle CPU of the machine spins" : "");
 }
 
 std::int64_t CpuLatencyRequest::current_us() noexcept {

@@ -149,7 +149,7 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
   // put back to SCHED_OTHER below; the CPU pin is for the real-time thread only.
   for (const auto& w : runtime::apply_realtime_process(config.realtime)) spdlog::warn("{}", w);
   const runtime::CpuLatencyRequest cpu_latency(config.realtime.cpu_latency_us);
-  runtime::log_cpu_latency(cpu_latency, config.realtime.cpu_latency_us);
+  runtime::log_cpu_latency(cpu_latency);
 
   try {
     dds::Participant participant = runtime::open_participant(config.dds.domain_id, config.security, "als-tracker",

@@ -46,6 +46,8 @@ class CpuLatencyRequest {
   CpuLatencyRequest(const CpuLatencyRequest&) = delete;
   CpuLatencyRequest& operator=(const CpuLatencyRequest&) = delete;
   bool held() const noexcept { return fd_ >= 0; }
+  //! The latency asked for [µs]; −1: none.
+  std::int64_t asked_us() const noexcept { return asked_us_; }
   //! Why a request was refused (empty: held, or none asked).
   const std::string& warning() const noexcept { return warning_; }
   //! The machine's CPU latency limit now, all requests together [µs]; −1
@@ -53,6 +55,7 @@ class CpuLatencyRequest {
   static std::int64_t current_us() noexcept;
 
  private:
+  std::int64_t asked_us_{-1};
   int fd_{-1};
   std::string warning_;
 };
@@ -76,7 +79,7 @@ void add_realtime_entries(ParameterTable<Root>& t, std::function<RealtimeSetting
 }
 
 //! Logs what became of a request: held (and what it costs), or the warning.
-void log_cpu_latency(const CpuLatencyRequest& request, std::int64_t asked_us);
+void log_cpu_latency(const CpuLatencyRequest& request);
 
 //! Applies the settings to the calling thread; returns one warning per step
 //! the system refused (empty: all applied).
