@@ -60,11 +60,21 @@ set_tests_properties(study_cli_reproduces_model PROPERTIES LABELS unit)
 # Labels: dds (lockstep: the same result however slow the machine), realtime
 # (timing tests), threads (the cases the TSan run takes).
 set(ALS_LOOPBACK_URI "file://${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
+# The timing tests run under hostwatch.py: a run that fails while the
+# hypervisor held a CPU (steal time) is void and flown again, at most three
+# times; a failure on a host that left the CPUs alone fails at once.
+set(ALS_JUDGED ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostwatch.py --)
+add_test(NAME hostwatch COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostwatch_test.py)
+set_tests_properties(hostwatch PROPERTIES LABELS unit)
 set(_domain 101)  # 101..110 (daemon-survives names 111 in a reload); two_hosts 112, spin 114, shared-memory 115, interop 120, process faults 140..142
 foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite coasts-when-late faults-accounted unknown-and-retired
              realtime sigterm lockstep-stalled daemon-survives)
+  set(_judge "")
+  if(case MATCHES "^(realtime|coasts-when-late)$")
+    set(_judge ${ALS_JUDGED})
+  endif()
   add_test(NAME dds_${case}
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
+    COMMAND ${_judge} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
   set_tests_properties(dds_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 300
     FIXTURES_REQUIRED pki)
   math(EXPR _domain "${_domain} + 1")
@@ -85,7 +95,7 @@ set_tests_properties(dds_realtime dds_coasts-when-late dds_faults-accounted dds_
 
 # The predictive spin (realtime.spin_s) in real time, on a domain of its own.
 add_test(NAME dds_spin
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} 114 spin)
+  COMMAND ${ALS_JUDGED} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} 114 spin)
 set_tests_properties(dds_spin PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 120
   FIXTURES_REQUIRED pki LABELS realtime RUN_SERIAL TRUE)
 
@@ -101,7 +111,7 @@ set_tests_properties(dds_shared-memory PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${
 set(_domain 140)
 foreach(case kill-tracker kill-sim hot-standby)
   add_test(NAME dds_${case}
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/process_faults_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
+    COMMAND ${ALS_JUDGED} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/process_faults_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
   set_tests_properties(dds_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 120 RUN_SERIAL TRUE
     LABELS realtime FIXTURES_REQUIRED pki)
   math(EXPR _domain "${_domain} + 1")
@@ -111,8 +121,12 @@ endforeach()
 # tilt of an aircraft whose tracker dies (real time: alone).
 set(_domain 150)
 foreach(case lockstep-campaign tilt)
+  set(_judge "")
+  if(case STREQUAL "tilt")
+    set(_judge ${ALS_JUDGED})
+  endif()
   add_test(NAME dds_approach-${case}
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/approach_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
+    COMMAND ${_judge} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/approach_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
   set_tests_properties(dds_approach-${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 600
     FIXTURES_REQUIRED pki)
   math(EXPR _domain "${_domain} + 1")
@@ -128,14 +142,14 @@ add_subdirectory(record)
 # Two hosts: two network namespaces joined by a veth pair (root; skipped
 # with the reason where namespaces cannot be made).
 add_test(NAME dds_two_hosts
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/two_hosts_test.py ${PROJECT_BINARY_DIR}
+  COMMAND ${ALS_JUDGED} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/two_hosts_test.py ${PROJECT_BINARY_DIR}
           ${PROJECT_SOURCE_DIR} 112)
 set_tests_properties(dds_two_hosts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS realtime
   FIXTURES_REQUIRED pki)
 # A fleet: three hosts (namespaces on a bridge), two shards, each with its
 # primary and its standby; a primary killed.
 add_test(NAME dds_fleet
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/fleet_test.py ${PROJECT_BINARY_DIR}
+  COMMAND ${ALS_JUDGED} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/fleet_test.py ${PROJECT_BINARY_DIR}
           ${PROJECT_SOURCE_DIR} 131)
 set_tests_properties(dds_fleet PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS realtime
   FIXTURES_REQUIRED pki)

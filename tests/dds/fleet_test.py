@@ -152,6 +152,9 @@ def main():
             a = {x["aircraft_id"]: x for x in s["aircraft"]}
             shard0 = [a[i] for i in range(1, RANGE + 1)]
             shard1 = [a[i] for i in range(RANGE + 1, AIRCRAFT + 1)]
+            print(f"sim: publish lateness max {s.get('publish_lateness', {}).get('max_ns', 0) / 1e6:.1f} ms, "
+                  f"round trip max {s['round_trip']['max_ns'] / 1e6:.1f} ms, overruns {s.get('sim_overruns')}, "
+                  f"command delivery max {s.get('command_delivery', {}).get('max_ns', 0) / 1e6:.1f} ms")
             for k, xs in ((0, shard0), (1, shard1)):
                 print(f"shard {k}: missing {sorted({x['missing_commands'] for x in xs})}, lost "
                       f"{sum(x['lost_commands'] for x in xs)}, left tracking {sum(x['left_tracking'] for x in xs)}, "

@@ -4,8 +4,12 @@
 # aircraft: alone on the machine.
 set(_domain 190)  # 190..196
 foreach(case independent kill9 disk-full keep-up replay replay-timed rotate)
+  set(_judge "")
+  if(case MATCHES "^(keep-up|replay-timed)$")  # the real-time ones
+    set(_judge ${ALS_JUDGED})
+  endif()
   add_test(NAME record_${case}
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/record_test.py ${PROJECT_BINARY_DIR}
+    COMMAND ${_judge} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/record_test.py ${PROJECT_BINARY_DIR}
             ${PROJECT_SOURCE_DIR} ${_domain} ${case})
   set_tests_properties(record_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 300
     LABELS record FIXTURES_REQUIRED pki)
