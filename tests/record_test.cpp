@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "als/record/mcap.hpp"
+#include "als/record/sequence_gaps.hpp"
 #include "als/record/wire_cdr.hpp"
 
 namespace fs = std::filesystem;
@@ -416,6 +417,45 @@ TEST(WireCdr, ReadsXcdr2AndBigEndian) {
   decode(be, r2);
   EXPECT_EQ(r2.seq, 99u);
   EXPECT_EQ(r2.range_m, 900.0);
+}
+
+TEST(WireCdr, SeqOfReadsTheMemberAfterTheKey) {
+  als_wire_RadarSample r{7, 123456789012ull, -5, 61.25, 1234.5};
+  EXPECT_EQ(seq_of(encode(r)), 123456789012ull);
+  als_wire_PitchCommand c{};
+  c.aircraft_id = 3;
+  c.seq = 9;
+  c.answers_seq = 8;
+  EXPECT_EQ(seq_of(encode(c)), 9u);
+  als_wire_AircraftTruth t{};
+  t.seq = 41;
+  EXPECT_EQ(seq_of(encode(t)), 41u);
+  als_wire_AircraftReport a{};
+  a.seq = 5;
+  EXPECT_EQ(seq_of(encode(a)), 5u);
+  EXPECT_THROW(seq_of(std::vector<std::uint8_t>{0x00, 0x01, 0x00, 0x00, 7, 0, 0, 0}), CdrError);
+}
+
+TEST(SequenceGaps, CountsJumpsPerWriterAndKeyAndLateOnesFillThem) {
+  SequenceGaps g;
+  for (const std::uint64_t s : {10u, 11u, 12u}) g.on_sample(1, 7, s);
+  EXPECT_EQ(g.missing(), 0u) << "a writer's first sample starts its count";
+  g.on_sample(1, 7, 15);
+  EXPECT_EQ(g.missing(), 2u) << "13 and 14";
+  g.on_sample(1, 7, 15);
+  EXPECT_EQ(g.missing(), 2u) << "a duplicate is no gap";
+  g.on_sample(1, 7, 13);
+  EXPECT_EQ(g.missing(), 1u) << "a late one fills a gap";
+  g.on_sample(1, 8, 100);
+  g.on_sample(2, 7, 0);
+  EXPECT_EQ(g.missing(), 1u) << "another key, another writer: their own counts";
+  g.on_sample(2, 7, 3);
+  g.on_sample(1, 8, 101);
+  EXPECT_EQ(g.missing(), 3u);
+  SequenceGaps h;
+  h.on_sample(1, 1, 5);
+  h.on_sample(1, 1, 4);
+  EXPECT_EQ(h.missing(), 0u) << "never below zero";
 }
 
 TEST(WireCdr, ShortOrForeignPayloadsAreErrors) {

@@ -231,6 +231,15 @@ std::uint32_t key_of(std::span<const std::uint8_t> cdr) {
   return key;
 }
 
+std::uint64_t seq_of(std::span<const std::uint8_t> cdr) {
+  CdrIn in(cdr);
+  std::uint32_t key = 0;
+  std::uint64_t seq = 0;
+  in(key);
+  in(seq);
+  return seq;
+}
+
 std::string_view dispose_json_schema() noexcept {
   return R"js({"type":"object","title":"als.InstanceDisposed","required":["topic","key"],)js"
          R"js("properties":{"topic":{"type":"string","description":"the DDS topic of the disposed instance"},)js"

@@ -4,15 +4,17 @@
   independent  a lockstep approach recorded; Foxglove's MCAP reader and OMG IDL
                decoder (npm, not this project's) find every channel, schema and
                message, through the index and record by record, and decode the
-               same values as `als-record export --csv`
+               same values as `als-record export --csv`; the samples a
+               radar dropped are counted missing by their numbering
   kill9        the recorder killed with SIGKILL mid-run: the file reads up to its
                last complete chunk (ours and the independent reader agree), and
                `als-record recover` makes it whole
   disk-full    the recording's file system fills up: the recorder ends with an
                error naming it, and the file reads (never a corrupt file)
   keep-up      256 aircraft at 20 Hz in real time: every radar sample the
-               simulator sent is in the recording, DDS lost none, and the
-               recorder's CPU per message is printed
+               simulator sent is in the recording, DDS lost none, none of
+               the radar samples or commands is missing by the writers'
+               numbering, and the recorder's CPU per message is printed
   replay       a lockstep approach replayed in lockstep into a fresh tracker:
                every command equal, bit for bit (twice, into the same tracker);
                into a tracker with other gains: the report shows the
@@ -156,15 +158,26 @@ def case_independent(rig):
     # A short approach too, so the aircraft's reports are recorded and decoded.
     s2 = rig.sim("--scenario", "approach", "--set", "approach.start_to_aim_m=2500", "--set", "sim.first_aircraft_id=10")
     check(s2["aircraft"][0]["approach"]["touched_down"], "the approach lands")
+    # A radar that drops samples: the recorder counts them by the numbering.
+    s3 = rig.sim("--scenario", "glide", "--duration", "10", "--set", "sim.first_aircraft_id=20",
+                 "--set", "faults.from_s=1.0", "--set", "faults.drop_probability=0.05",
+                 "--set", "faults.burst_probability=0.01", "--set", "faults.burst_max_samples=5")
     time.sleep(1.5)  # the last commands and a status reach the recorder
     check(rig.stop(rec) == 0, "the recorder exits 0 on SIGTERM")
     rig.stop(tracker)
+    stats = json.load(open(os.path.join(rig.tmp, "record-stats.json")))["topics"]
+    f = s3["aircraft"][0]["faults"]
+    dropped = f["dropped"] + f["burst_dropped"]
+    check(dropped > 0 and stats["als_radar_sample"]["sequence_gaps"] == dropped,
+          f"the radar samples the sim dropped are missing by the numbering ({dropped} dropped, "
+          f"{stats['als_radar_sample']['sequence_gaps']} missing)")
+    check(stats["als_pitch_command"]["sequence_gaps"] == 0, "no command missing by the numbering")
     ours, _ = rig.info(out)
     check(ours["complete"], "our reader: the recording is complete")
     counts = {c["topic"]: c["messages"] for c in ours["channels"]}
     # Each aircraft's last sample is written twice: as data, then with its
     # dispose (write_then_dispose), and the recorder keeps both writes.
-    flown = s["aircraft"] + s2["aircraft"]
+    flown = s["aircraft"] + s2["aircraft"] + s3["aircraft"]
     sent = sum(a["radar_messages_sent"] for a in flown) + len(flown)
     check(counts["als_radar_sample"] == sent,
           f"every radar sample the sim sent is recorded ({sent} sent, {counts['als_radar_sample']} recorded)")
@@ -424,6 +437,9 @@ def case_keep_up(rig):
     check(radar["recorded"] == sent, f"every one of {sent} radar samples recorded ({radar['recorded']})")
     for topic, t in stats["topics"].items():
         check(t["dds_sample_lost"] == 0 and t["dds_sample_rejected"] == 0, f"{topic}: DDS lost and rejected none")
+    for topic in ("als_radar_sample", "als_pitch_command"):
+        gaps = stats["topics"][topic]["sequence_gaps"]
+        check(gaps == 0, f"{topic}: none missing by the writers' numbering ({gaps})")
     total = sum(t["recorded"] + t["disposes"] for t in stats["topics"].values())
     ours, _ = rig.info(out)
     check(ours["complete"] and ours["messages"] == total, f"the file holds all {total} messages")

@@ -20,6 +20,7 @@
 #include <spdlog/spdlog.h>
 
 #include "als/record/mcap.hpp"
+#include "als/record/sequence_gaps.hpp"
 #include "als/record/wire_cdr.hpp"
 #include "als/runtime/clock.hpp"
 #include "als/runtime/dds_settings.hpp"
@@ -72,7 +73,18 @@ struct Stream {
   std::uint64_t instance_changes{0};  // unregisters without data (not recorded)
   std::uint32_t sequence{0};
   std::uint16_t channel{0};
+  bool numbered{false};           // its samples carry the writer's seq (after the key)
+  record::SequenceGaps gaps{};    // numbered samples DDS never delivered
 };
+
+// A payload too short to hold its key and seq is recorded all the same; it
+// has no place in the numbering.
+void count_gaps(record::SequenceGaps& gaps, dds_instance_handle_t writer, std::span<const std::uint8_t> cdr) {
+  try {
+    gaps.on_sample(writer, record::key_of(cdr), record::seq_of(cdr));
+  } catch (const record::CdrError&) {
+  }
+}
 
 template <class T>
 void open_stream(const dds::Participant& p, Stream& s, const dds::Qos& topic_qos, dds::Qos reader_qos) {
@@ -176,6 +188,7 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
 
   std::vector<Stream> streams;
   for (const auto& t : record::recorded_topics()) streams.push_back(Stream{t.topic, t.type_name, {}, {}, {}});
+  for (const std::size_t k : {0u, 1u, 4u, 5u}) streams[k].numbered = true;  // radar, command, truth, report
   // Each reader matches the writers of its topic; a deep history per
   // instance rides out a slow disk without losing a sample.
   // Every partition: a sharded fleet's aircraft are in their shards'.
@@ -222,6 +235,7 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
             ddsi_serdata_unref(data[i]);
             std::optional<std::uint32_t> sequence;
             if (info.valid_data) {
+              if (s.numbered) count_gaps(s.gaps, info.publication_handle, buf);
               sequence = s.sequence++;
               files.current().write(s.channel, *sequence, received_at,
                                     static_cast<std::uint64_t>(info.source_timestamp), buf);
@@ -287,8 +301,17 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
                                 {"instance_changes", s.instance_changes},
                                 {"dds_sample_lost", lost.total_count},
                                 {"dds_sample_rejected", rejected.total_count}};
-    spdlog::info("{}: {} recorded, {} lost and {} rejected by DDS", s.topic, s.received, lost.total_count,
-                 rejected.total_count);
+    if (!s.numbered) {
+      spdlog::info("{}: {} recorded, {} lost and {} rejected by DDS", s.topic, s.received, lost.total_count,
+                   rejected.total_count);
+      continue;
+    }
+    // A reader behind a keep-last writer loses what the writer's history
+    // dropped, and DDS counts none of it: the writers' numbering does.
+    stats["topics"][s.topic]["sequence_gaps"] = s.gaps.missing();
+    spdlog::log(s.gaps.missing() == 0 ? spdlog::level::info : spdlog::level::warn,
+                "{}: {} recorded, {} lost and {} rejected by DDS, {} missing by the writers' numbering", s.topic,
+                s.received, lost.total_count, rejected.total_count, s.gaps.missing());
   }
   if (!o.stats_json.empty()) std::ofstream(o.stats_json) << stats.dump(2) << "\n";
   return rc;

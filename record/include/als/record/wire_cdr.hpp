@@ -60,6 +60,9 @@ std::string_view wire_idl() noexcept;
 //! The key of any als type: its first member (aircraft_id, or the status's
 //! tracker_id), also all a key-only (dispose) payload holds.
 std::uint32_t key_of(std::span<const std::uint8_t> cdr);
+//! The seq of a numbered als type (radar sample, command, truth, report):
+//! its second member, after the key.
+std::uint64_t seq_of(std::span<const std::uint8_t> cdr);
 
 //! Disposes are recorded on a channel of their own, one JSON message each:
 //!   {"topic": "als_radar_sample", "key": 7, "sequence": 401}
