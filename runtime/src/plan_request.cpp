@@ -11,14 +11,18 @@ namespace als::runtime {
 
 Reference make_reference(const PlanRequest& q, const PlanContext& now) {
   Reference r;
-  const std::optional<double> current = q.from_m          ? q.from_m
-                                        : now.reference_m ? now.reference_m
-                                        : now.plan        ? std::optional<double>(now.plan->start_m)
-                                                          : std::nullopt;
-  const bool absolute = q.kind == PlanRequest::Kind::kHold && q.altitude_m;
-  if (!current && !absolute)
+  // Where the manoeuvre starts: an absolute hold's altitude, else --from,
+  // else the reference the aircraft flies now (its commands, or its plan).
+  if (q.kind == PlanRequest::Kind::kHold && q.altitude_m)
+    r.start_m = *q.altitude_m;
+  else if (q.from_m)
+    r.start_m = *q.from_m;
+  else if (now.reference_m)
+    r.start_m = *now.reference_m;
+  else if (now.plan)
+    r.start_m = now.plan->start_m;
+  else
     throw std::runtime_error("no current reference seen on DDS (no commands or plan for it): give --from");
-  r.start_m = absolute ? *q.altitude_m : *current;
   r.start_time_s = q.start_s;
   switch (q.kind) {
     case PlanRequest::Kind::kHold: r.kind = Reference::Kind::kHold; break;
