@@ -227,37 +227,6 @@ TEST(AircraftTrack, TheGateIsTheDerivedOne) {
   EXPECT_NEAR(t.gate_m(19), s + 0.5 * 5.0 * 1.0, 1e-12);
 }
 
-TEST(AircraftTrack, ARehearsalLeavesTheTrackAsItWas) {
-  // Two tracks on the same feed (tracking, a gap, lost, reacquired), one
-  // rehearsed before every sample: every command equal, bit for bit.
-  Fixture plain, rehearsed;
-  plain.track.start(at(0, 100.0));
-  rehearsed.track.start(at(0, 100.0));
-  std::uint64_t rehearsals = 0;
-  for (std::uint64_t n = 0; n < 120; ++n) {
-    if (n >= 40 && n < 70) {  // 1.5 s of silence: coasting, then lost
-      const auto a = plain.track.coast();
-      (void)rehearsed.track.rehearse();
-      const auto b = rehearsed.track.coast();
-      EXPECT_EQ(a.command.pitch_cmd_rad, b.command.pitch_cmd_rad) << n;
-      EXPECT_EQ(a.state, b.state) << n;
-      continue;
-    }
-    const auto r = rehearsed.track.rehearse();
-    EXPECT_EQ(r.slot, rehearsed.track.status().slot + 1) << "the next slot, rehearsed " << n;
-    ++rehearsals;
-    AircraftTrack::Output a, b;
-    const auto m = at(n, Fixture::wobble(n) + (n >= 70 ? 3.0 : 0.0));
-    ASSERT_EQ(plain.feed(m, &a), rehearsed.feed(m, &b)) << n;
-    EXPECT_EQ(a.command.pitch_cmd_rad, b.command.pitch_cmd_rad) << n;
-    EXPECT_EQ(a.state, b.state) << n;
-    EXPECT_EQ(a.reference_m, b.reference_m) << n;
-  }
-  EXPECT_EQ(plain.track.status().reacquisitions, rehearsed.track.status().reacquisitions);
-  EXPECT_EQ(plain.track.status().reacquisitions, 1U) << "the feed went lost and reacquired";
-  EXPECT_GT(rehearsals, 80U);
-}
-
 TEST(AircraftTrack, ParamsNameTheBadField) {
   AircraftTrack::Params p;
   p.frozen_after = 1;

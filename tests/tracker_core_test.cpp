@@ -108,38 +108,6 @@ TEST(TrackerCore, UsedSampleMakesOneCommandAnsweringIt) {
   EXPECT_EQ(f.core.active_tracks(), 1U);
 }
 
-TEST(TrackerCore, RehearsalsSendNothingAndChangeNoCommand) {
-  // Three aircraft, one sample each per period, a gap and a deadline coast;
-  // one core rehearses before every period, one does not.
-  Fixture plain, rehearsed;
-  EXPECT_FALSE(rehearsed.core.rehearse()) << "no track yet";
-  std::size_t rehearsals = 0;
-  for (std::uint64_t n = 0; n < 200; ++n) {
-    for (std::size_t r = 0; r < 3; ++r) rehearsals += rehearsed.core.rehearse() ? 1U : 0U;
-    EXPECT_EQ(plain.sink.sent.size(), rehearsed.sink.sent.size()) << "a rehearsal sends nothing, " << n;
-    for (Fixture* f : {&plain, &rehearsed}) {
-      for (std::uint32_t id : {1U, 2U, 3U})
-        if (!(id == 2 && n >= 100 && n < 110)) f->sample(id, n);  // aircraft 2 silent for 0.5 s
-      f->advance(kPeriodNs);
-      f->core.coast_due(f->clock.now);
-    }
-  }
-  EXPECT_EQ(rehearsals, 199U * 3U) << "every period after the first, which had no track yet";
-  ASSERT_EQ(plain.sink.sent.size(), rehearsed.sink.sent.size());
-  std::size_t coasting = 0;
-  for (std::size_t k = 0; k < plain.sink.sent.size(); ++k) {
-    const auto& a = plain.sink.sent[k];
-    const auto& b = rehearsed.sink.sent[k];
-    ASSERT_EQ(a.aircraft_id, b.aircraft_id) << k;
-    EXPECT_EQ(a.seq, b.seq) << k;
-    EXPECT_EQ(a.answers_seq, b.answers_seq) << k;
-    EXPECT_EQ(a.state, b.state) << k;
-    EXPECT_EQ(std::memcmp(&a.pitch_cmd_rad, &b.pitch_cmd_rad, sizeof(double)), 0) << "bit for bit, " << k;
-    coasting += a.state == TrackState::kCoasting ? 1U : 0U;
-  }
-  EXPECT_GT(coasting, 0U) << "the gap was coasted";
-}
-
 TEST(TrackerCore, LedgerBalancesOverEveryFate) {
   Fixture f;
   for (std::uint64_t n = 0; n < 10; ++n) {
@@ -637,18 +605,6 @@ TEST(TrackerConfig, SpinMustFitInAPeriod) {
   }
   EXPECT_DOUBLE_EQ(load_tracker_config(std::nullopt, {"realtime.spin_s=0.001"}).realtime.spin_s, 0.001);
   EXPECT_DOUBLE_EQ(load_tracker_config(std::nullopt, {}).realtime.spin_s, 0.0) << "off unless configured";
-}
-
-TEST(TrackerConfig, RehearseNeedsASpinWindow) {
-  try {
-    load_tracker_config(std::nullopt, {"realtime.rehearse=true"});
-    FAIL() << "rehearse without spin_s";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("realtime.rehearse"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("spin_s > 0"), std::string::npos) << e.what();
-  }
-  EXPECT_TRUE(load_tracker_config(std::nullopt, {"realtime.spin_s=0.001", "realtime.rehearse=true"}).rehearse);
-  EXPECT_FALSE(load_tracker_config(std::nullopt, {}).rehearse) << "off unless configured";
 }
 
 TEST(TrackerConfig, SharedMemoryOnlyWithoutShards) {

@@ -320,13 +320,12 @@ def case_realtime(loop):
 
 
 def case_spin(loop):
-    # The predictive spin (realtime.spin_s) in real time, with a rehearsal of
-    # the tick at each window's start (realtime.rehearse): the loop answers
-    # every sample as without them, and it polls in windows around the due
+    # The predictive spin (realtime.spin_s) in real time: the loop answers
+    # every sample as without it, and it polls in windows around the due
     # times (how many catch their sample, and how long it spins, is its
     # CPU cost: printed, measured by bench/latency.py, not asserted).
     loop.start_tracker("--set", "timing.coast_margin_s=0.045", "--set", "realtime.spin_s=0.001",
-                       "--set", "realtime.rehearse=true", "--set", "dds.write_batch=true", coast=True)
+                       "--set", "dds.write_batch=true", coast=True)
     summary = os.path.join(loop.tmp, "spin.json")
     r = subprocess.run([loop.exe("als-sim"), *loop.dds_args(), "--mode", "realtime", "--scenario", "turbulence",
                         "--duration", "10", "--summary-json", summary], capture_output=True, text=True, timeout=120)
@@ -341,18 +340,15 @@ def case_spin(loop):
           f"{a['on_time']} of {n} commands on time, {a['late_commands']} late, {a['missing_commands']} missing")
     t = json.load(open(os.path.join(loop.tmp, "tracker.json")))
     spin = t["stages"]["spin"]
-    print(f"spin windows {spin['phases']}, with the sample {spin['hits']}, spun {spin['spun_ns'] / 1e6:.1f} ms, "
-          f"{spin['rehearsals']} ticks rehearsed; tick p50 {t['stages']['tick']['p50_ns'] / 1e3:.0f} us")
+    print(f"spin windows {spin['phases']}, with the sample {spin['hits']}, spun {spin['spun_ns'] / 1e6:.1f} ms; "
+          f"tick p50 {t['stages']['tick']['p50_ns'] / 1e3:.0f} us")
     check(spin["phases"] > n // 4 and spin["hits"] > 0,
           f"the loop spins before the due samples ({spin['phases']} windows for {n} samples, {spin['hits']} caught)")
     check(0 < spin["spun_ns"] <= spin["phases"] * 2_000_000 + 1_000_000,
           f"each window lasts at most 2 spin_s ({spin['spun_ns']} ns over {spin['phases']})")
-    check(spin["phases"] - 2 <= spin["rehearsals"] <= spin["phases"],
-          f"each window with a track starts with a rehearsal ({spin['rehearsals']} of {spin['phases']})")
     for k in ("delivery", "take", "write", "tick"):
         check(t["stages"][k]["count"] >= n - slack, f"stage {k} timed on every wake ({t['stages'][k]['count']})")
-    check("predictive spin:" in log and "ticks rehearsed" in log,
-          "the exit summary states the spin's windows, time and rehearsals")
+    check("predictive spin:" in log, "the exit summary states the spin's windows and time")
 
 
 class DomainCapture:

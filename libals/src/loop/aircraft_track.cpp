@@ -143,17 +143,6 @@ double AircraftTrack::predicted_position_m(std::uint64_t slot) const noexcept {
   return (continuous ? reference_at(slot) : reference_at(status_.slot)) - zp;
 }
 
-AircraftTrack::Output AircraftTrack::rehearse() const noexcept {
-  AircraftTrack scratch = *this;
-  scratch.source_ = nullptr;
-  const std::uint64_t next = status_.slot + 1;
-  Output o;
-  if (scratch.on_sample({next, have_slot_ ? scratch.predicted_position_m(next) : last_altitude_m_, 0.0, 0.0}, &o) !=
-      SampleFate::kUsed)
-    o = scratch.coast();
-  return o;
-}
-
 SampleFate AircraftTrack::on_sample(const RadarMeasurement& m, Output* out) noexcept {
   const bool lost = status_.state == TrackState::kLost;
   // In lost, any sequence re-acquires: the radar may have restarted.

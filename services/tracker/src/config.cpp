@@ -11,10 +11,6 @@ ParameterTable<TrackerConfig> make_table() {
   runtime::add_shard_entries<C>(t, [](C& c) -> runtime::ShardSettings& { return c.shard; });
   runtime::add_security_entries<C>(t, [](C& c) -> runtime::SecuritySettings& { return c.security; });
   runtime::add_realtime_entries<C>(t, [](C& c) -> runtime::RealtimeSettings& { return c.realtime; });
-  t.add("realtime", "rehearse", "-",
-        "at the start of each spin window, rehearse a track's next tick on its predicted sample (warm caches); "
-        "needs spin_s > 0",
-        [](C& c) { return &c.rehearse; });
   runtime::add_http_entries<C>(t, "http", [](C& c) -> runtime::HttpSettings& { return c.http; },
                                "/metrics (Prometheus), /healthz and /readyz");
   t.add("daemon", "id", "-", "tracker id in the status topic", [](C& c) { return &c.daemon.id; });
@@ -55,8 +51,6 @@ void TrackerConfig::finalize() {
     realtime.validate();
     // The spin window (spin_s either side of the due time) fits in a period.
     require_closed("spin_s", realtime.spin_s, 0.0, loop.loop.ground.dt_s / 4);
-    if (rehearse && realtime.spin_s <= 0.0)
-      throw ConfigError("realtime.rehearse = true needs realtime.spin_s > 0 (it runs in the spin window)");
   });
   validate_section("http", [&] { http.validate(); });
   validate_section("daemon", [&] {

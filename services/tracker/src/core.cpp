@@ -502,18 +502,6 @@ void TrackerCore::publish_coasting(Track& t, const AircraftTrack::Output& o, std
   publish(t, o, start_ns);
 }
 
-bool TrackerCore::rehearse() noexcept {
-  for (std::size_t k = 0; k < tracks_.size(); ++k) {
-    Track& t = tracks_[(rehearse_next_ + k) % tracks_.size()];
-    if (!t.active) continue;
-    rehearse_next_ = (rehearse_next_ + k + 1) % tracks_.size();
-    const AircraftTrack::Output o = t.track.rehearse();
-    rehearsed_rad_ = runtime::command_of(o, t.id, t.command_seq + 1, t.last_measured_at_ns).pitch_cmd_rad;
-    return true;
-  }
-  return false;
-}
-
 void TrackerCore::coast_due(std::int64_t now_ns) noexcept {
   // Only the tracks whose deadline or expiry has come, earliest first. A
   // lockstep radar waits for us: its tracks are not on the heap (their slots

@@ -45,7 +45,6 @@ std::vector<std::string> needs_restart(const TrackerConfig& running, const Track
   diff(running.realtime.cpu != fresh.realtime.cpu, "realtime.cpu");
   diff(running.realtime.spin_s != fresh.realtime.spin_s, "realtime.spin_s");
   diff(running.realtime.cpu_latency_us != fresh.realtime.cpu_latency_us, "realtime.cpu_latency_us");
-  diff(running.rehearse != fresh.rehearse, "realtime.rehearse");
   diff(running.http.enabled != fresh.http.enabled || running.http.address != fresh.http.address ||
            running.http.port != fresh.http.port,
        "http");
@@ -71,7 +70,7 @@ nlohmann::json stages_json(const Tracker& tracker) {
     j[std::string(LoopStages::kNames[k])] = tracker.stages().lifetime(static_cast<LoopStages::Stage>(k)).percentiles().to_json();
   j["compute"] = tracker.core().compute_histogram().percentiles().to_json();
   const auto spin = tracker.spin_totals();
-  j["spin"] = {{"phases", spin.phases}, {"hits", spin.hits}, {"spun_ns", spin.spun_ns}, {"rehearsals", spin.rehearsals}};
+  j["spin"] = {{"phases", spin.phases}, {"hits", spin.hits}, {"spun_ns", spin.spun_ns}};
   return j;
 }
 
@@ -135,8 +134,8 @@ void log_summary(const Tracker& tracker) {
     spdlog::info("loop stage {}: {}", LoopStages::kNames[k],
                  tracker.stages().lifetime(static_cast<LoopStages::Stage>(k)).percentiles().to_string());
   if (const auto spin = tracker.spin_totals(); spin.phases > 0)
-    spdlog::info("predictive spin: {} windows, {} with the sample in them, {:.3f} s spun, {} ticks rehearsed",
-                 spin.phases, spin.hits, static_cast<double>(spin.spun_ns) * 1e-9, spin.rehearsals);
+    spdlog::info("predictive spin: {} windows, {} with the sample in them, {:.3f} s spun", spin.phases, spin.hits,
+                 static_cast<double>(spin.spun_ns) * 1e-9);
 }
 
 }  // namespace

@@ -51,8 +51,7 @@ Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participan
       sink_(command_writer_),
       core_(config, sink_, clock_),
       period_ns_(to_ns(config.loop.loop.ground.dt_s)),
-      spin_ns_(to_ns(config.realtime.spin_s)),
-      rehearse_(config.rehearse) {
+      spin_ns_(to_ns(config.realtime.spin_s)) {
   waitset_.attach(stop_, kStopToken);
   waitset_.attach(radar_ready_, kRadarToken);
   waitset_.attach(plan_ready_, kPlanToken);
@@ -100,7 +99,6 @@ void Tracker::run() {
 
 void Tracker::spin(std::int64_t until_ns, std::span<dds_attach_t> triggered) {
   const std::int64_t start = clock_.now_ns();
-  if (rehearse_ && core_.rehearse()) rehearsals_.fetch_add(1, std::memory_order_relaxed);
   std::size_t n = 0;
   // sched_yield: the receive thread may share this CPU at the same priority.
   while ((n = waitset_.wait(0, triggered)) == 0 && clock_.now_ns() < until_ns) sched_yield();

@@ -173,8 +173,6 @@ std::string OperatorEndpoints::metrics() const {
   e.counter("als_loop_spin_windows_total", "Spin windows the loop entered (realtime.spin_s).",
             static_cast<double>(spin.phases));
   e.counter("als_loop_spin_hits_total", "Spin windows a sample arrived in.", static_cast<double>(spin.hits));
-  e.counter("als_loop_rehearsals_total", "Ticks rehearsed at the start of a spin window (realtime.rehearse).",
-            static_cast<double>(spin.rehearsals));
   e.gauge("als_loop_heartbeat_age_seconds", "Time since the real-time loop's heartbeat last moved.", heartbeat_age_s());
 
   server_.write_metrics(e);

@@ -202,13 +202,6 @@ class AircraftTrack {
   SampleFate on_sample(const RadarMeasurement& m, Output* out) noexcept;
   //! One period without a sample: the coasting or lost command.
   Output coast() noexcept;
-  //! The next tick, rehearsed: a scratch copy of the track uses the sample
-  //! it predicts for the next slot, with the plan's reference (a reference
-  //! source has state of its own, so it is left alone). The track itself is
-  //! unchanged; what it does next does not depend on a rehearsal. Run just
-  //! before a sample is due, it brings the tick's code and data into the
-  //! caches, so the real tick does not pay for them cold.
-  Output rehearse() const noexcept;
 
   bool expired() const noexcept { return static_cast<double>(silent_slots_) * dt_s_ >= params_.expire_after_s; }
   const Status& status() const noexcept { return status_; }

@@ -25,10 +25,6 @@ struct TrackerConfig : TrackConfig {
   runtime::ShardSettings shard{};  //!< the shard served: its partition's samples, plans, reports and commands only
   runtime::SecuritySettings security{runtime::SecuritySettings::of("tracker-primary")};
   runtime::RealtimeSettings realtime{};
-  //! realtime.rehearse: at the start of each spin window (realtime.spin_s >
-  //! 0), rehearse a live track's next tick on the sample it predicts
-  //! (AircraftTrack::rehearse), so the tick that follows runs warm.
-  bool rehearse{false};
   runtime::HttpSettings http{};  //!< /metrics, /healthz, /readyz (operator_endpoints.hpp)
   struct Daemon {
     std::uint64_t id{1};                 //!< tracker_id in the status topic

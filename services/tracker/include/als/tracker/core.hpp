@@ -204,10 +204,6 @@ class TrackerCore {
   void coast_due(std::int64_t now_ns) noexcept;
   //! The earliest deadline or expiry of a live track, or now + idle_ns.
   std::int64_t next_wake_ns(std::int64_t now_ns, std::int64_t idle_ns) const noexcept;
-  //! Rehearses the next tick of one live track, each in turn, and the
-  //! command it would make (AircraftTrack::rehearse): nothing a tick reads
-  //! changes, and nothing is sent. Returns whether there was a track.
-  bool rehearse() noexcept;
 
   //! Parameters for tracks created from now on (from any thread; non-blocking
   //! for the real-time thread, which picks them up in adopt_pending_params).
@@ -324,8 +320,6 @@ class TrackerCore {
   std::vector<std::uint32_t> free_tracks_, free_plans_, free_ledgers_;  //!< stacks of free slots
   DeadlineHeap deadlines_;                    //!< live non-lockstep tracks by their next deadline or expiry
   std::atomic<std::size_t> active_tracks_{0};
-  std::size_t rehearse_next_{0};    //!< the track rehearse() looks at first
-  double rehearsed_rad_{0.0};       //!< the rehearsed command, kept so the rehearsal is not optimised away
   AircraftLedger unattributed_{};  //!< samples of ids beyond tables.max_ledgers
   AircraftLedger reclaimed_{};     //!< the counts of ledgers reused for other aircraft
 

@@ -60,14 +60,13 @@ class Tracker {
   //! The loop's stages (delivery, take, write, tick) per wake that took a sample.
   const LoopStages& stages() const noexcept { return stages_; }
   //! The predictive spin (realtime.spin_s): windows spun, windows a sample
-  //! arrived in, the time spent spinning (its CPU cost, rehearsals included)
-  //! [ns], and the ticks rehearsed in them (realtime.rehearse).
+  //! arrived in, and the time spent spinning (its CPU cost) [ns].
   struct SpinTotals {
-    std::uint64_t phases, hits, spun_ns, rehearsals;
+    std::uint64_t phases, hits, spun_ns;
   };
   SpinTotals spin_totals() const noexcept {
     return {spin_phases_.load(std::memory_order_relaxed), spin_hits_.load(std::memory_order_relaxed),
-            spun_ns_.load(std::memory_order_relaxed), rehearsals_.load(std::memory_order_relaxed)};
+            spun_ns_.load(std::memory_order_relaxed)};
   }
 
  private:
@@ -106,9 +105,8 @@ class Tracker {
   TrackerCore core_;
   const std::int64_t period_ns_;
   const std::int64_t spin_ns_;   //!< realtime.spin_s
-  const bool rehearse_;          //!< realtime.rehearse
   std::int64_t expected_ns_{0};  //!< [ns, CLOCK_MONOTONIC] the next sample's predicted write; 0: none
-  std::atomic<std::uint64_t> spin_phases_{0}, spin_hits_{0}, spun_ns_{0}, rehearsals_{0};
+  std::atomic<std::uint64_t> spin_phases_{0}, spin_hits_{0}, spun_ns_{0};
 
   std::array<als_wire_RadarSample, dds::Reader<als_wire_RadarSample>::kMaxTake> samples_{};
   std::array<dds_sample_info_t, dds::Reader<als_wire_RadarSample>::kMaxTake> infos_{};
