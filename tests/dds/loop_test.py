@@ -348,6 +348,10 @@ def case_spin(loop):
           f"each window lasts at most 2 spin_s ({spin['spun_ns']} ns over {spin['phases']})")
     for k in ("delivery", "take", "write", "tick"):
         check(t["stages"][k]["count"] >= n - slack, f"stage {k} timed on every wake ({t['stages'][k]['count']})")
+    c, w = t["stages"]["compute"], t["stages"]["compute_send"]
+    check(w["count"] == c["count"] and 0 < w["p50_ns"] <= c["p50_ns"],
+          f"each tick's command send is timed, within its compute (p50 {w['p50_ns'] / 1e3:.1f} of "
+          f"{c['p50_ns'] / 1e3:.1f} us, {w['count']} ticks)")
     check("predictive spin:" in log, "the exit summary states the spin's windows and time")
 
 

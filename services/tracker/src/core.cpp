@@ -37,7 +37,8 @@ TrackerCore::TrackerCore(const TrackerConfig& config, CommandSink& sink, const C
       approach_prototype_(config.approach.guidance),
       events_(std::max<std::size_t>(4096, 8 * config.tables.max_aircraft)),
       compute_ns_(std::max<std::size_t>(4096, 64 * config.tables.max_aircraft)),
-      age_ns_(std::max<std::size_t>(4096, 64 * config.tables.max_aircraft)) {
+      age_ns_(std::max<std::size_t>(4096, 64 * config.tables.max_aircraft)),
+      send_ns_(std::max<std::size_t>(4096, 64 * config.tables.max_aircraft)) {
   // Free stacks popped from the back: the lowest slot first.
   const auto fill = [](std::vector<std::uint32_t>& v, std::size_t n) {
     v.reserve(n);
@@ -454,7 +455,10 @@ void TrackerCore::publish(Track& t, const AircraftTrack::Output& o, std::int64_t
   AircraftLedger& l = *t.ledger;
   Command cmd = runtime::command_of(o, t.id, ++t.command_seq, t.last_measured_at_ns);
   if (t.approach) monitor_approach(t, o, cmd);
-  if (!sink_.send(cmd)) {
+  const std::int64_t send_start = clock_.now_ns();
+  const bool sent = sink_.send(cmd);
+  send_ns_.push(static_cast<std::uint32_t>(std::clamp<std::int64_t>(clock_.now_ns() - send_start, 0, 0xFFFFFFFF)));
+  if (!sent) {
     write_failures_.fetch_add(1, std::memory_order_relaxed);
     emit({Event::Kind::kWriteFailed, 0, t.id, cmd.seq, 0.0, {}});
   } else {
@@ -538,6 +542,7 @@ TrackerCore::PeriodTiming TrackerCore::drain_timing() {
     p.age_ns.push_back(v);
     age_hist_.record(v);
   });
+  send_ns_.consume_all([&](std::uint32_t v) { send_hist_.record(v); });
   return p;
 }
 

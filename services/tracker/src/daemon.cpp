@@ -69,6 +69,7 @@ nlohmann::json stages_json(const Tracker& tracker) {
   for (std::size_t k = 0; k < LoopStages::kStages; ++k)
     j[std::string(LoopStages::kNames[k])] = tracker.stages().lifetime(static_cast<LoopStages::Stage>(k)).percentiles().to_json();
   j["compute"] = tracker.core().compute_histogram().percentiles().to_json();
+  j["compute_send"] = tracker.core().send_histogram().percentiles().to_json();
   const auto spin = tracker.spin_totals();
   j["spin"] = {{"phases", spin.phases}, {"hits", spin.hits}, {"spun_ns", spin.spun_ns}};
   return j;
@@ -129,6 +130,7 @@ void log_summary(const Tracker& tracker) {
       t.dropped, t.retired, t.plans_accepted, t.plans_rejected, t.plans_replaced, t.disposes_refused,
       t.ledgers_reclaimed, t.write_failures, t.events_lost);
   spdlog::info("tick compute: {}", core.compute_histogram().percentiles().to_string());
+  spdlog::info("  of it the command's send (DDS write): {}", core.send_histogram().percentiles().to_string());
   spdlog::info("sample age at tick start: {}", core.age_histogram().percentiles().to_string());
   for (std::size_t k = 0; k < LoopStages::kStages; ++k)
     spdlog::info("loop stage {}: {}", LoopStages::kNames[k],

@@ -219,6 +219,9 @@ class TrackerCore {
   };
   PeriodTiming drain_timing();
   const runtime::LatencyHistogram& compute_histogram() const noexcept { return compute_hist_; }
+  //! The part of each tick's compute spent in the command sink's send (on
+  //! DDS: the writer's serialisation, security encoding and history).
+  const runtime::LatencyHistogram& send_histogram() const noexcept { return send_hist_; }
   const runtime::LatencyHistogram& age_histogram() const noexcept { return age_hist_; }
   //! The same timings as Prometheus histograms, fed by the real-time thread
   //! (wait-free), read from any thread.
@@ -335,7 +338,8 @@ class TrackerCore {
   boost::lockfree::spsc_queue<Event> events_;
   boost::lockfree::spsc_queue<std::uint32_t> compute_ns_;
   boost::lockfree::spsc_queue<std::uint32_t> age_ns_;
-  runtime::LatencyHistogram compute_hist_, age_hist_;  // status thread only
+  boost::lockfree::spsc_queue<std::uint32_t> send_ns_;
+  runtime::LatencyHistogram compute_hist_, age_hist_, send_hist_;  // status thread only
   runtime::BucketHistogram compute_buckets_{runtime::compute_time_histogram()};
   runtime::BucketHistogram age_buckets_{runtime::latency_histogram()};
   std::atomic<std::uint64_t> ticks_{0}, overruns_{0}, deadline_misses_{0}, coasted_{0}, lost_ticks_{0}, dropped_{0},
