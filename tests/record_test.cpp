@@ -419,21 +419,23 @@ TEST(WireCdr, ReadsXcdr2AndBigEndian) {
   EXPECT_EQ(r2.range_m, 900.0);
 }
 
-TEST(WireCdr, SeqOfReadsTheMemberAfterTheKey) {
+TEST(WireCdr, NumberedOfReadsTheKeyAndTheSeqAfterIt) {
   als_wire_RadarSample r{7, 123456789012ull, -5, 61.25, 1234.5};
-  EXPECT_EQ(seq_of(encode(r)), 123456789012ull);
+  EXPECT_EQ(numbered_of(encode(r)).key, 7u);
+  EXPECT_EQ(numbered_of(encode(r)).seq, 123456789012ull);
   als_wire_PitchCommand c{};
   c.aircraft_id = 3;
   c.seq = 9;
   c.answers_seq = 8;
-  EXPECT_EQ(seq_of(encode(c)), 9u);
+  EXPECT_EQ(numbered_of(encode(c)).key, 3u);
+  EXPECT_EQ(numbered_of(encode(c)).seq, 9u);
   als_wire_AircraftTruth t{};
   t.seq = 41;
-  EXPECT_EQ(seq_of(encode(t)), 41u);
+  EXPECT_EQ(numbered_of(encode(t)).seq, 41u);
   als_wire_AircraftReport a{};
   a.seq = 5;
-  EXPECT_EQ(seq_of(encode(a)), 5u);
-  EXPECT_THROW(seq_of(std::vector<std::uint8_t>{0x00, 0x01, 0x00, 0x00, 7, 0, 0, 0}), CdrError);
+  EXPECT_EQ(numbered_of(encode(a)).seq, 5u);
+  EXPECT_THROW(numbered_of(std::vector<std::uint8_t>{0x00, 0x01, 0x00, 0x00, 7, 0, 0, 0}), CdrError);
 }
 
 TEST(SequenceGaps, CountsJumpsPerWriterAndKeyAndLateOnesFillThem) {

@@ -185,9 +185,9 @@ std::vector<std::uint8_t> encode_plain(const S& s) {
 }
 
 constexpr RecordedTopic kTopics[] = {
-    {dds::kRadarTopic, "als::wire::RadarSample"},     {dds::kCommandTopic, "als::wire::PitchCommand"},
-    {dds::kPlanTopic, "als::wire::ApproachPlan"},     {dds::kStatusTopic, "als::wire::TrackerStatus"},
-    {dds::kTruthTopic, "als::wire::AircraftTruth"},   {dds::kReportTopic, "als::wire::AircraftReport"},
+    {dds::kRadarTopic, "als::wire::RadarSample", true},   {dds::kCommandTopic, "als::wire::PitchCommand", true},
+    {dds::kPlanTopic, "als::wire::ApproachPlan", false},  {dds::kStatusTopic, "als::wire::TrackerStatus", false},
+    {dds::kTruthTopic, "als::wire::AircraftTruth", true}, {dds::kReportTopic, "als::wire::AircraftReport", true},
 };
 
 }  // namespace
@@ -231,13 +231,12 @@ std::uint32_t key_of(std::span<const std::uint8_t> cdr) {
   return key;
 }
 
-std::uint64_t seq_of(std::span<const std::uint8_t> cdr) {
+Numbered numbered_of(std::span<const std::uint8_t> cdr) {
   CdrIn in(cdr);
-  std::uint32_t key = 0;
-  std::uint64_t seq = 0;
-  in(key);
-  in(seq);
-  return seq;
+  Numbered n{0, 0};
+  in(n.key);
+  in(n.seq);
+  return n;
 }
 
 std::string_view dispose_json_schema() noexcept {

@@ -81,7 +81,8 @@ struct Stream {
 // has no place in the numbering.
 void count_gaps(record::SequenceGaps& gaps, dds_instance_handle_t writer, std::span<const std::uint8_t> cdr) {
   try {
-    gaps.on_sample(writer, record::key_of(cdr), record::seq_of(cdr));
+    const record::Numbered n = record::numbered_of(cdr);
+    gaps.on_sample(writer, n.key, n.seq);
   } catch (const record::CdrError&) {
   }
 }
@@ -187,8 +188,10 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
   dds::Participant participant = runtime::open_participant(o.domain, security, "als-record");
 
   std::vector<Stream> streams;
-  for (const auto& t : record::recorded_topics()) streams.push_back(Stream{t.topic, t.type_name, {}, {}, {}});
-  for (const std::size_t k : {0u, 1u, 4u, 5u}) streams[k].numbered = true;  // radar, command, truth, report
+  for (const auto& t : record::recorded_topics()) {
+    streams.push_back(Stream{t.topic, t.type_name, {}, {}, {}});
+    streams.back().numbered = t.numbered;
+  }
   // Each reader matches the writers of its topic; a deep history per
   // instance rides out a slow disk without losing a sample.
   // Every partition: a sharded fleet's aircraft are in their shards'.

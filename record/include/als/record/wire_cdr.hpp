@@ -60,9 +60,13 @@ std::string_view wire_idl() noexcept;
 //! The key of any als type: its first member (aircraft_id, or the status's
 //! tracker_id), also all a key-only (dispose) payload holds.
 std::uint32_t key_of(std::span<const std::uint8_t> cdr);
-//! The seq of a numbered als type (radar sample, command, truth, report):
-//! its second member, after the key.
-std::uint64_t seq_of(std::span<const std::uint8_t> cdr);
+//! The key and seq of a numbered als type (RecordedTopic::numbered: radar
+//! sample, command, truth, report): its first two members, read in one pass.
+struct Numbered {
+  std::uint32_t key;
+  std::uint64_t seq;
+};
+Numbered numbered_of(std::span<const std::uint8_t> cdr);
 
 //! Disposes are recorded on a channel of their own, one JSON message each:
 //!   {"topic": "als_radar_sample", "key": 7, "sequence": 401}
@@ -85,6 +89,7 @@ Dispose parse_dispose(std::span<const std::uint8_t> json);
 struct RecordedTopic {
   const char* topic;
   const char* type_name;
+  bool numbered;  //!< its writer numbers the samples of each key (a seq after the key)
 };
 //! Every als topic, in als.idl's order of the types.
 std::span<const RecordedTopic> recorded_topics() noexcept;
