@@ -278,8 +278,9 @@ def report(a, floor, rows):
     for rate in RATES:
         loop = leg(rows[rate], "tracker")
         named = [(k, loop["stages"][k]) for k in ("delivery", "take", "compute", "write", "tick")]
-        if "compute_send" in loop["stages"]:  # the DDS write of each command, inside compute
-            named.insert(3, ("compute: of it the command's send", loop["stages"]["compute_send"]))
+        if "send" in loop["stages"]:  # each command's DDS write, inside the stage that sent it
+            within = loop["stages"]["send_within"]
+            named.insert(3 if within == "compute" else 4, (f"{within}: of it the commands' sends", loop["stages"]["send"]))
         if loop.get("command_delivery"):
             named.append(("return (sim's command delivery)", loop["command_delivery"]))
         for k, v in named:

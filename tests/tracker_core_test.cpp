@@ -3,6 +3,7 @@
 
 #include "als/tracker/core.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -28,13 +29,16 @@ class RecordingSink final : public CommandSink {
  public:
   bool send(const Command& c) noexcept override {
     sent.push_back(c);
+    order.push_back({c.aircraft_id, c.seq});
     return !fail;
   }
   bool send_final(const Command& c) noexcept override {
     finals.push_back(c);
+    order.push_back({c.aircraft_id, c.seq});
     return !fail;
   }
   std::vector<Command> sent, finals;
+  std::vector<std::pair<std::uint32_t, std::uint64_t>> order;  //!< {aircraft, seq} of both, as sent
   bool fail{false};
 };
 
@@ -51,7 +55,8 @@ TrackerConfig small_tables() {
 }
 
 struct Fixture {
-  explicit Fixture(TrackerConfig c = small_tables()) : config(finalized(c)), core(config, sink, clock) {}
+  explicit Fixture(TrackerConfig c = small_tables(), SendTiming sends = SendTiming::kInTick)
+      : config(finalized(c)), core(config, sink, clock, sends) {}
   static TrackerConfig finalized(TrackerConfig c) {
     c.finalize();
     return c;
@@ -326,6 +331,53 @@ TEST(TrackerCore, WriteFailuresAreCounted) {
   EXPECT_EQ(f.ledger(1)->commands.load(), 0U);
 }
 
+// Deferred sends: the commands of a take are the shell's to send, after the
+// computes, and they are the same commands in the same order.
+TEST(TrackerCore, DeferredSendsAreTheSameCommandsInTheSameOrderOnceSent) {
+  Fixture now, later(small_tables(), SendTiming::kDeferred);
+  for (Fixture* f : {&now, &later}) f->core.on_plan(hold_plan(3));
+  for (std::uint64_t n = 0; n < 12; ++n) {
+    const std::size_t before = later.sink.order.size();
+    for (Fixture* f : {&now, &later}) {
+      for (std::uint32_t id = 1; id <= 3; ++id) f->sample(id, n, 100.0 + 0.05 * static_cast<double>(n * id));
+      if (n == 11) f->core.on_retire(3, 1, f->clock.now);  // its last command queued behind its data
+    }
+    EXPECT_EQ(later.sink.order.size(), before) << "nothing leaves before send_queued()";
+    later.core.send_queued();
+    EXPECT_EQ(later.sink.order.size(), now.sink.order.size());
+    for (Fixture* f : {&now, &later}) f->advance(kPeriodNs);
+  }
+  ASSERT_EQ(later.sink.order, now.sink.order);
+  ASSERT_EQ(later.sink.sent.size(), now.sink.sent.size());
+  for (std::size_t k = 0; k < now.sink.sent.size(); ++k) {
+    EXPECT_EQ(std::memcmp(&later.sink.sent[k].pitch_cmd_rad, &now.sink.sent[k].pitch_cmd_rad, sizeof(double)), 0) << k;
+    EXPECT_EQ(later.sink.sent[k].state, now.sink.sent[k].state) << k;
+  }
+  ASSERT_EQ(later.sink.finals.size(), 1U);
+  EXPECT_EQ(later.sink.order.back(), (std::pair<std::uint32_t, std::uint64_t>{3, 13})) << "the final after its data";
+  for (std::uint32_t id = 1; id <= 3; ++id) {
+    EXPECT_EQ(later.ledger(id)->commands.load(), now.ledger(id)->commands.load()) << id;
+    for (std::size_t s = 0; s < kTrackStates; ++s)
+      EXPECT_EQ(later.ledger(id)->commands_by_state[s].load(), now.ledger(id)->commands_by_state[s].load()) << id;
+  }
+  EXPECT_EQ(later.core.send_histogram().count(), 0U) << "timed, and drained by the status thread";
+  later.core.drain_timing();
+  EXPECT_EQ(later.core.send_histogram().count(), later.sink.order.size()) << "every send timed, the final too";
+  EXPECT_EQ(later.core.compute_histogram().count(), later.sink.sent.size());
+}
+
+TEST(TrackerCore, DeferredWriteFailuresAreCountedWhenSent) {
+  Fixture f(small_tables(), SendTiming::kDeferred);
+  f.sink.fail = true;
+  f.sample(1, 0);
+  EXPECT_EQ(f.core.totals().write_failures, 0U);
+  f.core.send_queued();
+  EXPECT_EQ(f.core.totals().write_failures, 1U);
+  EXPECT_EQ(f.ledger(1)->commands.load(), 0U);
+  const auto ev = f.events();
+  EXPECT_TRUE(std::any_of(ev.begin(), ev.end(), [](const Event& e) { return e.kind == Event::Kind::kWriteFailed; }));
+}
+
 TEST(TrackerCore, PendingParamsApplyToNewTracksOnly) {
   Fixture f;
   f.sample(1, 0);
@@ -442,6 +494,28 @@ TEST(TrackerCoreFeed, ExpiredLedgersAreReclaimedAndTheirCountsKept) {
   const auto t = f.core.totals();
   EXPECT_EQ(t.samples.received, kMaxLedgers + 1) << "no count lost with the reclaimed ledger";
   EXPECT_TRUE(t.samples.balanced());
+}
+
+TEST(TrackerCoreFeed, AQueuedCommandCountsInItsLedgerBeforeTheLedgerIsReclaimed) {
+  // One ledger, the sends deferred and never released by hand: aircraft 1's
+  // last coasting commands are still queued when aircraft 2 reclaims its ledger.
+  TrackerConfig c;
+  c.tables.max_aircraft = 1;
+  c.tables.max_ledgers = 1;
+  Fixture f(c, SendTiming::kDeferred);
+  f.sample(1, 0);
+  f.advance(to_ns(f.config.track.expire_after_s) + kPeriodNs);
+  f.core.coast_due(f.clock.now);
+  f.sample(2, 0);
+  f.core.send_queued();
+  ASSERT_EQ(f.core.totals().ledgers_reclaimed, 1U);
+  const auto sent_to = [&](std::uint32_t id) {
+    return static_cast<std::uint64_t>(
+        std::count_if(f.sink.sent.begin(), f.sink.sent.end(), [&](const Command& k) { return k.aircraft_id == id; }));
+  };
+  EXPECT_GT(sent_to(1), 1U);
+  EXPECT_EQ(f.core.reclaimed().commands.load(), sent_to(1)) << "aircraft 1's commands, in the reclaimed ledger";
+  EXPECT_EQ(f.ledger(2)->commands.load(), sent_to(2)) << "aircraft 2's ledger counts its own commands only";
 }
 
 TEST(TrackerCoreFeed, APlanWithAnOlderRevisionIsRefused) {

@@ -348,10 +348,13 @@ def case_spin(loop):
           f"each window lasts at most 2 spin_s ({spin['spun_ns']} ns over {spin['phases']})")
     for k in ("delivery", "take", "write", "tick"):
         check(t["stages"][k]["count"] >= n - slack, f"stage {k} timed on every wake ({t['stages'][k]['count']})")
-    c, w = t["stages"]["compute"], t["stages"]["compute_send"]
-    check(w["count"] == c["count"] and 0 < w["p50_ns"] <= c["p50_ns"],
-          f"each tick's command send is timed, within its compute (p50 {w['p50_ns'] / 1e3:.1f} of "
-          f"{c['p50_ns'] / 1e3:.1f} us, {w['count']} ticks)")
+    # Batched writes: the commands are queued by their ticks and sent in the
+    # write stage, so the compute is the control code's alone.
+    c, w, s = t["stages"]["compute"], t["stages"]["write"], t["stages"]["send"]
+    check(t["stages"]["send_within"] == "write", f"with write batching the sends are the write stage's ({t['stages']['send_within']})")
+    check(c["count"] <= s["count"] <= c["count"] + 1 and 0 < s["p50_ns"] <= w["p50_ns"],
+          f"every command's send is timed, within its wake's write (send p50 {s['p50_ns'] / 1e3:.1f} of write "
+          f"{w['p50_ns'] / 1e3:.1f} us; {s['count']} sends for {c['count']} ticks and one final)")
     check("predictive spin:" in log, "the exit summary states the spin's windows and time")
 
 

@@ -18,10 +18,11 @@ SampleLedger AircraftLedger::snapshot() const noexcept {
   return l;
 }
 
-TrackerCore::TrackerCore(const TrackerConfig& config, CommandSink& sink, const Clock& clock)
+TrackerCore::TrackerCore(const TrackerConfig& config, CommandSink& sink, const Clock& clock, SendTiming sends)
     : config_(config),
       sink_(sink),
       clock_(clock),
+      send_timing_(sends),
       period_ns_(to_ns(config.loop.loop.ground.dt_s)),
       deadline_ns_(to_ns(config.loop.loop.ground.dt_s + config.timing.coast_margin_s)),
       expire_ns_(to_ns(config.track.expire_after_s)),
@@ -47,6 +48,8 @@ TrackerCore::TrackerCore(const TrackerConfig& config, CommandSink& sink, const C
   fill(free_tracks_, tracks_.size());
   fill(free_plans_, plans_.size());
   fill(free_ledgers_, max_ledgers_);
+  // Room for a take's commands: each live track's, and a coast and a final each.
+  if (send_timing_ == SendTiming::kDeferred) outbox_.reserve(std::max<std::size_t>(64, 2 * tracks_.size()));
 }
 
 void TrackerCore::set_pending_params(const AircraftTrack::Params& params) {
@@ -276,6 +279,7 @@ AircraftLedger* TrackerCore::ledger_for(std::uint32_t id, std::int64_t now_ns) n
 }
 
 void TrackerCore::reclaim(AircraftLedger& l) noexcept {
+  send_queued();  // a queued command of l's aircraft counts in l before its counts move
   const auto move = [](std::atomic<std::uint64_t>& from, std::atomic<std::uint64_t>& to) {
     to.fetch_add(from.exchange(0, std::memory_order_relaxed), std::memory_order_relaxed);
   };
@@ -437,7 +441,7 @@ void TrackerCore::drop(Track& t, bool silent) noexcept {
   last.aircraft_id = t.id;
   last.seq = ++t.command_seq;
   last.state = TrackState::kLost;
-  if (!sink_.send_final(last)) write_failures_.fetch_add(1, std::memory_order_relaxed);
+  hand_over({last, t.ledger, true});
   t.active = false;
   schedule(t);  // off the heap
   free_tracks_.push_back(t.ledger->track_slot);
@@ -455,16 +459,7 @@ void TrackerCore::publish(Track& t, const AircraftTrack::Output& o, std::int64_t
   AircraftLedger& l = *t.ledger;
   Command cmd = runtime::command_of(o, t.id, ++t.command_seq, t.last_measured_at_ns);
   if (t.approach) monitor_approach(t, o, cmd);
-  const std::int64_t send_start = clock_.now_ns();
-  const bool sent = sink_.send(cmd);
-  send_ns_.push(static_cast<std::uint32_t>(std::clamp<std::int64_t>(clock_.now_ns() - send_start, 0, 0xFFFFFFFF)));
-  if (!sent) {
-    write_failures_.fetch_add(1, std::memory_order_relaxed);
-    emit({Event::Kind::kWriteFailed, 0, t.id, cmd.seq, 0.0, {}});
-  } else {
-    l.commands.fetch_add(1, std::memory_order_relaxed);
-    l.commands_by_state[static_cast<std::size_t>(o.state)].fetch_add(1, std::memory_order_relaxed);
-  }
+  hand_over({cmd, &l, false});
   const auto& st = t.track.status();
   if (o.state != t.last_state) {
     const std::int64_t since = l.state_since_ns.load(std::memory_order_relaxed);
@@ -485,6 +480,30 @@ void TrackerCore::publish(Track& t, const AircraftTrack::Output& o, std::int64_t
   }
   compute_ns_.push(static_cast<std::uint32_t>(std::clamp<std::int64_t>(compute, 0, 0xFFFFFFFF)));
   compute_buckets_.observe_ns(compute);
+}
+
+void TrackerCore::hand_over(const Outgoing& out) noexcept {
+  if (send_timing_ == SendTiming::kInTick) return send(out);
+  if (outbox_.size() == outbox_.capacity()) send_queued();
+  outbox_.push_back(out);
+}
+
+void TrackerCore::send_queued() noexcept {
+  for (const Outgoing& out : outbox_) send(out);
+  outbox_.clear();
+}
+
+void TrackerCore::send(const Outgoing& out) noexcept {
+  const std::int64_t start = clock_.now_ns();
+  const bool sent = out.final ? sink_.send_final(out.cmd) : sink_.send(out.cmd);
+  send_ns_.push(static_cast<std::uint32_t>(std::clamp<std::int64_t>(clock_.now_ns() - start, 0, 0xFFFFFFFF)));
+  if (!sent) {
+    write_failures_.fetch_add(1, std::memory_order_relaxed);
+    if (!out.final) emit({Event::Kind::kWriteFailed, 0, out.cmd.aircraft_id, out.cmd.seq, 0.0, {}});
+  } else if (!out.final) {
+    out.ledger->commands.fetch_add(1, std::memory_order_relaxed);
+    out.ledger->commands_by_state[static_cast<std::size_t>(out.cmd.state)].fetch_add(1, std::memory_order_relaxed);
+  }
 }
 
 void TrackerCore::coast_to(Track& t, std::uint64_t slot, std::int64_t start_ns) noexcept {

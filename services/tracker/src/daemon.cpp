@@ -69,7 +69,9 @@ nlohmann::json stages_json(const Tracker& tracker) {
   for (std::size_t k = 0; k < LoopStages::kStages; ++k)
     j[std::string(LoopStages::kNames[k])] = tracker.stages().lifetime(static_cast<LoopStages::Stage>(k)).percentiles().to_json();
   j["compute"] = tracker.core().compute_histogram().percentiles().to_json();
-  j["compute_send"] = tracker.core().send_histogram().percentiles().to_json();
+  // Each command's DDS write, and the stage it is part of.
+  j["send"] = tracker.core().send_histogram().percentiles().to_json();
+  j["send_within"] = tracker.core().send_timing() == SendTiming::kDeferred ? "write" : "compute";
   const auto spin = tracker.spin_totals();
   j["spin"] = {{"phases", spin.phases}, {"hits", spin.hits}, {"spun_ns", spin.spun_ns}};
   return j;
@@ -130,7 +132,9 @@ void log_summary(const Tracker& tracker) {
       t.dropped, t.retired, t.plans_accepted, t.plans_rejected, t.plans_replaced, t.disposes_refused,
       t.ledgers_reclaimed, t.write_failures, t.events_lost);
   spdlog::info("tick compute: {}", core.compute_histogram().percentiles().to_string());
-  spdlog::info("  of it the command's send (DDS write): {}", core.send_histogram().percentiles().to_string());
+  spdlog::info("the commands' sends (DDS write), {}: {}",
+               core.send_timing() == SendTiming::kDeferred ? "in the loop's write stage" : "in the tick compute",
+               core.send_histogram().percentiles().to_string());
   spdlog::info("sample age at tick start: {}", core.age_histogram().percentiles().to_string());
   for (std::size_t k = 0; k < LoopStages::kStages; ++k)
     spdlog::info("loop stage {}: {}", LoopStages::kNames[k],

@@ -23,7 +23,10 @@ constexpr std::int64_t kIdleWakeNs = to_ns(0.1);
 
 }  // namespace
 
-// Deferred: with dds.write_batch the commands of one take leave together (Tracker::run flushes).
+// With dds.write_batch the core queues its commands and flush_commands()
+// sends them and flushes the writer: a take's commands leave together, and
+// the write (serialisation, encryption, sendmsg) is the write stage, not the
+// ticks' compute.
 bool DdsCommandSink::send(const Command& c) noexcept { return writer_.write_deferred(runtime::to_wire(c)) >= 0; }
 bool DdsCommandSink::send_final(const Command& c) noexcept { return writer_.write_then_dispose(runtime::to_wire(c)) >= 0; }
 
@@ -49,7 +52,7 @@ Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participan
       report_ready_(report_reader_),
       waitset_(participant),
       sink_(command_writer_),
-      core_(config, sink_, clock_),
+      core_(config, sink_, clock_, config.dds.write_batch ? SendTiming::kDeferred : SendTiming::kInTick),
       period_ns_(to_ns(config.loop.loop.ground.dt_s)),
       spin_ns_(to_ns(config.realtime.spin_s)) {
   waitset_.attach(stop_, kStopToken);
@@ -110,6 +113,7 @@ void Tracker::spin(std::int64_t until_ns, std::span<dds_attach_t> triggered) {
 
 void Tracker::flush_commands() noexcept {
   const std::int64_t start = clock_.now_ns();
+  core_.send_queued();
   command_writer_.flush();
   wake_.write_ns += clock_.now_ns() - start;
 }

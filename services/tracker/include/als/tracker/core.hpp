@@ -185,9 +185,16 @@ struct AircraftLedger {
   SampleLedger snapshot() const noexcept;
 };
 
+//! When the core hands its commands to the sink.
+enum class SendTiming : std::uint8_t {
+  kInTick,    //!< at the end of the tick that made it: the send is part of the tick's compute
+  kDeferred,  //!< queued in order; send_queued() sends them (the shell, before its writer's flush)
+};
+
 class TrackerCore {
  public:
-  TrackerCore(const TrackerConfig& config, CommandSink& sink, const Clock& clock);
+  TrackerCore(const TrackerConfig& config, CommandSink& sink, const Clock& clock,
+              SendTiming sends = SendTiming::kInTick);
 
   //! A plan: stored (and applied to the aircraft's live track), or counted
   //! as rejected with the reason as an event (invalid, or the plan table full).
@@ -202,6 +209,9 @@ class TrackerCore {
   void on_report(const ReportInput& report) noexcept;
   //! Coasting ticks for tracks whose deadline passed; drops silent tracks.
   void coast_due(std::int64_t now_ns) noexcept;
+  //! SendTiming::kDeferred: sends the queued commands, oldest first, and
+  //! counts them (sent, or a write failure); nothing to do otherwise.
+  void send_queued() noexcept;
   //! The earliest deadline or expiry of a live track, or now + idle_ns.
   std::int64_t next_wake_ns(std::int64_t now_ns, std::int64_t idle_ns) const noexcept;
 
@@ -219,9 +229,11 @@ class TrackerCore {
   };
   PeriodTiming drain_timing();
   const runtime::LatencyHistogram& compute_histogram() const noexcept { return compute_hist_; }
-  //! The part of each tick's compute spent in the command sink's send (on
-  //! DDS: the writer's serialisation, security encoding and history).
+  //! Each command's send through the sink (on DDS: the writer's
+  //! serialisation, security encoding and history): inside the tick's
+  //! compute with SendTiming::kInTick, in send_queued() when deferred.
   const runtime::LatencyHistogram& send_histogram() const noexcept { return send_hist_; }
+  SendTiming send_timing() const noexcept { return send_timing_; }
   const runtime::LatencyHistogram& age_histogram() const noexcept { return age_hist_; }
   //! The same timings as Prometheus histograms, fed by the real-time thread
   //! (wait-free), read from any thread.
@@ -259,6 +271,12 @@ class TrackerCore {
     ApproachReference approach_reference{};
     ApproachObservation report{};     //!< the aircraft's last report
   };
+  //! A command on its way to the sink.
+  struct Outgoing {
+    Command cmd;
+    AircraftLedger* ledger{nullptr};  //!< counts it once sent
+    bool final{false};                //!< the track's last: written, then the instance retired
+  };
   struct Plan {
     bool valid{false};
     PlanInput input{};
@@ -292,6 +310,10 @@ class TrackerCore {
   //! silent: dropped after silence (counted), else retired by the radar.
   void drop(Track& t, bool silent) noexcept;
   void publish(Track& t, const AircraftTrack::Output& o, std::int64_t start_ns) noexcept;
+  //! Sent now (kInTick) or queued (kDeferred; a full queue is sent first).
+  void hand_over(const Outgoing& out) noexcept;
+  //! Through the sink: timed and counted.
+  void send(const Outgoing& out) noexcept;
   //! Counts a coasting or lost tick (on_deadline: a deadline miss too) and publishes it.
   void publish_coasting(Track& t, const AircraftTrack::Output& o, std::int64_t start_ns, bool on_deadline) noexcept;
   //! Lockstep: coasts the track up to slot and publishes that tick.
@@ -309,6 +331,8 @@ class TrackerCore {
   TrackerConfig config_;
   CommandSink& sink_;
   const Clock& clock_;
+  SendTiming send_timing_;
+  std::vector<Outgoing> outbox_;  //!< kDeferred: reserved once, never grown
   std::int64_t period_ns_;
   std::int64_t deadline_ns_;
   std::int64_t expire_ns_;

@@ -7,9 +7,10 @@
 //             the waitset's wake-up (CLOCK_REALTIME on both ends; across
 //             hosts it includes their clock offset)
 //   take      the radar reader's takes
-//   write     the command writer's flushes: with dds.write_batch the sends
-//             themselves (without it each command is sent inside its tick
-//             compute and this stage is near zero)
+//   write     the commands' sends and the writer's flushes: with
+//             dds.write_batch every DDS write of the wake (without it each
+//             command is sent inside its tick compute and this stage is
+//             near zero)
 //   tick      awake → the last command sent: everything the process does
 //             for the wake (plans, reports, takes, computes, flushes)
 //
