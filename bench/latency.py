@@ -208,7 +208,8 @@ def loop_leg(a, rate, peer, domain, out, k=0):
               "command_delivery": s.get("command_delivery"), "csv": f"{out}/sim-{tag}.csv"})
     if peer == "tracker":
         t = json.load(open(f"{out}/timing-{tag}.json"))
-        r.update({"stages": t["stages"], "deadline_misses": t["deadline_misses"], "overruns": t["overruns"],
+        r.update({"stages": t["stages"], "send_within": t["send_within"], "deadline_misses": t["deadline_misses"],
+                  "overruns": t["overruns"],
                   "sample_age": t["sample_age"], "switches": switches})
     return r
 
@@ -279,7 +280,7 @@ def report(a, floor, rows):
         loop = leg(rows[rate], "tracker")
         named = [(k, loop["stages"][k]) for k in ("delivery", "take", "compute", "write", "tick")]
         if "send" in loop["stages"]:  # each command's DDS write, inside the stage that sent it
-            within = loop["stages"]["send_within"]
+            within = loop["send_within"]
             named.insert(3 if within == "compute" else 4, (f"{within}: of it the commands' sends", loop["stages"]["send"]))
         if loop.get("command_delivery"):
             named.append(("return (sim's command delivery)", loop["command_delivery"]))

@@ -351,7 +351,7 @@ def case_spin(loop):
     # Batched writes: the commands are queued by their ticks and sent in the
     # write stage, so the compute is the control code's alone.
     c, w, s = t["stages"]["compute"], t["stages"]["write"], t["stages"]["send"]
-    check(t["stages"]["send_within"] == "write", f"with write batching the sends are the write stage's ({t['stages']['send_within']})")
+    check(t["send_within"] == "write", f"with write batching the sends are the write stage's ({t['send_within']})")
     check(c["count"] <= s["count"] <= c["count"] + 1 and 0 < s["p50_ns"] <= w["p50_ns"],
           f"every command's send is timed, within its wake's write (send p50 {s['p50_ns'] / 1e3:.1f} of write "
           f"{w['p50_ns'] / 1e3:.1f} us; {s['count']} sends for {c['count']} ticks and one final)")

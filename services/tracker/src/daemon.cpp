@@ -69,9 +69,7 @@ nlohmann::json stages_json(const Tracker& tracker) {
   for (std::size_t k = 0; k < LoopStages::kStages; ++k)
     j[std::string(LoopStages::kNames[k])] = tracker.stages().lifetime(static_cast<LoopStages::Stage>(k)).percentiles().to_json();
   j["compute"] = tracker.core().compute_histogram().percentiles().to_json();
-  // Each command's DDS write, and the stage it is part of.
-  j["send"] = tracker.core().send_histogram().percentiles().to_json();
-  j["send_within"] = tracker.core().send_timing() == SendTiming::kDeferred ? "write" : "compute";
+  j["send"] = tracker.core().send_histogram().percentiles().to_json();  // each command's DDS write
   const auto spin = tracker.spin_totals();
   j["spin"] = {{"phases", spin.phases}, {"hits", spin.hits}, {"spun_ns", spin.spun_ns}};
   return j;
@@ -98,7 +96,9 @@ void write_timing_json(const Tracker& tracker, const std::string& path) {
                       {"samples", ledger_json(t.samples)},
                       {"tick_compute", core.compute_histogram().percentiles().to_json()},
                       {"sample_age", core.age_histogram().percentiles().to_json()},
-                      {"stages", stages_json(tracker)}};
+                      {"stages", stages_json(tracker)},
+                      // the loop stage the commands' sends (stages.send) are part of
+                      {"send_within", core.send_timing() == SendTiming::kDeferred ? "write" : "compute"}};
   j["aircraft"] = nlohmann::json::array();
   for (const auto& l : core.ledgers()) {
     if (!l.in_use.load()) continue;
