@@ -21,9 +21,16 @@
 // tracker then detects silence from the samples themselves (coasting, lost,
 // expiry). With dds.peer_lease_s > 0 the readers request that lease and
 // deadline, and a dead peer shows in their liveliness status. The periodic
-// writers (radar, commands) offer a deadline of 2 periods and an automatic
+// writers (radar, commands) offer a deadline of 2.5 periods and an automatic
 // liveliness lease of dds.offered_lease_s. With dds.shared_memory neither
 // side has a deadline: Cyclone's shared-memory transport refuses one.
+//
+// Why 2.5 and not 2: Cyclone checks an instance's deadline on its event
+// thread at a time it set one deadline after a write (a reader: a receipt).
+// At a whole number of periods that is the moment of a later write, so at
+// 20 Hz the check woke on the writer's CPU exactly when a later command was
+// being made and sent. Half a period off, it wakes between samples
+// (docs/performance.md). The readers' 3.5 periods likewise.
 
 #include <cstdint>
 
@@ -96,7 +103,7 @@ inline Qos report_qos() { return Qos().reliable(kMaxBlockingNs).keep_last(4).vol
 //! the deadline (offer_deadline false) Cyclone may carry it over shared
 //! memory: its iceoryx transport takes no endpoint with a finite deadline.
 inline Qos with_offered_timing(Qos q, double period_s, double lease_s, bool offer_deadline = true) {
-  if (offer_deadline) q.deadline(to_ns(2.0 * period_s));
+  if (offer_deadline) q.deadline(to_ns(2.5 * period_s));
   return q.liveliness_automatic(to_ns(lease_s));
 }
 
@@ -108,14 +115,14 @@ inline Qos command_writer_qos(double period_s, double lease_s, std::int32_t stre
 }
 
 //! What a reader of periodic data that wants to detect a dead peer requests:
-//! an automatic liveliness lease of lease_s, and a deadline of 3 periods
+//! an automatic liveliness lease of lease_s, and a deadline of 3.5 periods
 //! (one more than the writers offer), which passes first: once the lease
 //! expires the instance has no live writer, and no deadline is kept for it.
 //! lease_s = 0 requests neither, and matches any writer; request_deadline
 //! false requests the lease only (shared memory, as above).
 inline Qos with_requested_lease(Qos q, double lease_s, double period_s, bool request_deadline = true) {
   if (lease_s <= 0.0) return q;
-  if (request_deadline) q.deadline(to_ns(3.0 * period_s));
+  if (request_deadline) q.deadline(to_ns(3.5 * period_s));  // off the sample times, as the writers'
   return q.liveliness_automatic(to_ns(lease_s));
 }
 
