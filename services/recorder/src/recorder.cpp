@@ -63,8 +63,7 @@ std::string hostname() {
 // One recorded topic: its DDS reader (serialized samples are taken, never
 // decoded) and its counts.
 struct Stream {
-  const char* topic;
-  const char* type_name;
+  const record::RecordedTopic& meta;  // its topic, type and whether its writers number it
   dds::Entity topic_entity;
   dds::Entity reader;
   dds::Entity ready;
@@ -73,7 +72,6 @@ struct Stream {
   std::uint64_t instance_changes{0};  // unregisters without data (not recorded)
   std::uint32_t sequence{0};
   std::uint16_t channel{0};
-  bool numbered{false};           // its samples carry the writer's seq (after the key)
   record::SequenceGaps gaps{};    // numbered samples DDS never delivered
 };
 
@@ -89,9 +87,9 @@ void count_gaps(record::SequenceGaps& gaps, dds_instance_handle_t writer, std::s
 
 template <class T>
 void open_stream(const dds::Participant& p, Stream& s, const dds::Qos& topic_qos, dds::Qos reader_qos) {
-  s.topic_entity = dds::Entity(dds::create_topic(p, dds::TopicTraits<T>::descriptor(), s.topic, topic_qos));
+  s.topic_entity = dds::Entity(dds::create_topic(p, dds::TopicTraits<T>::descriptor(), s.meta.topic, topic_qos));
   s.reader = dds::Entity(dds::check(dds_create_reader(p.get(), s.topic_entity.get(), reader_qos.get(), nullptr),
-                                    (std::string("create reader on ") + s.topic).c_str()));
+                                    (std::string("create reader on ") + s.meta.topic).c_str()));
   s.ready = dds::Entity(dds::check(dds_create_readcondition(s.reader.get(), DDS_ANY_STATE), "create read condition"));
 }
 
@@ -160,8 +158,8 @@ class Files {
     const auto idl = record::wire_idl();
     const std::vector<std::uint8_t> schema(idl.begin(), idl.end());
     for (auto& s : streams_) {
-      const auto id = writer_->add_schema(s.type_name, "omgidl", schema);
-      s.channel = writer_->add_channel(id, s.topic, "cdr", {{"dds_topic", s.topic}});
+      const auto id = writer_->add_schema(s.meta.type_name, "omgidl", schema);
+      s.channel = writer_->add_channel(id, s.meta.topic, "cdr", {{"dds_topic", s.meta.topic}});
     }
     const auto js = record::dispose_json_schema();
     const auto dispose_schema =
@@ -188,10 +186,7 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
   dds::Participant participant = runtime::open_participant(o.domain, security, "als-record");
 
   std::vector<Stream> streams;
-  for (const auto& t : record::recorded_topics()) {
-    streams.push_back(Stream{t.topic, t.type_name, {}, {}, {}});
-    streams.back().numbered = t.numbered;
-  }
+  for (const auto& t : record::recorded_topics()) streams.push_back(Stream{t, {}, {}, {}});
   // Each reader matches the writers of its topic; a deep history per
   // instance rides out a slow disk without losing a sample.
   // Every partition: a sharded fleet's aircraft are in their shards'.
@@ -238,7 +233,7 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
             ddsi_serdata_unref(data[i]);
             std::optional<std::uint32_t> sequence;
             if (info.valid_data) {
-              if (s.numbered) count_gaps(s.gaps, info.publication_handle, buf);
+              if (s.meta.numbered) count_gaps(s.gaps, info.publication_handle, buf);
               sequence = s.sequence++;
               files.current().write(s.channel, *sequence, received_at,
                                     static_cast<std::uint64_t>(info.source_timestamp), buf);
@@ -250,7 +245,7 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
             for (std::size_t j = i + 1; j < static_cast<std::size_t>(n) && !later; ++j)
               later = infos[j].instance_handle == info.instance_handle;
             if (info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED && !later) {
-              const std::string d = record::dispose_json(s.topic, record::key_of(buf), sequence);
+              const std::string d = record::dispose_json(s.meta.topic, record::key_of(buf), sequence);
               files.current().write(files.dispose_channel(), disposes++, received_at,
                                     static_cast<std::uint64_t>(info.source_timestamp),
                                     std::span(reinterpret_cast<const std::uint8_t*>(d.data()), d.size()));
@@ -299,21 +294,21 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
     dds_sample_rejected_status_t rejected{};
     dds_get_sample_lost_status(s.reader.get(), &lost);
     dds_get_sample_rejected_status(s.reader.get(), &rejected);
-    stats["topics"][s.topic] = {{"recorded", s.received},
+    stats["topics"][s.meta.topic] = {{"recorded", s.received},
                                 {"disposes", s.disposes},
                                 {"instance_changes", s.instance_changes},
                                 {"dds_sample_lost", lost.total_count},
                                 {"dds_sample_rejected", rejected.total_count}};
-    if (!s.numbered) {
-      spdlog::info("{}: {} recorded, {} lost and {} rejected by DDS", s.topic, s.received, lost.total_count,
+    if (!s.meta.numbered) {
+      spdlog::info("{}: {} recorded, {} lost and {} rejected by DDS", s.meta.topic, s.received, lost.total_count,
                    rejected.total_count);
       continue;
     }
     // A reader behind a keep-last writer loses what the writer's history
     // dropped, and DDS counts none of it: the writers' numbering does.
-    stats["topics"][s.topic]["sequence_gaps"] = s.gaps.missing();
+    stats["topics"][s.meta.topic]["sequence_gaps"] = s.gaps.missing();
     spdlog::log(s.gaps.missing() == 0 ? spdlog::level::info : spdlog::level::warn,
-                "{}: {} recorded, {} lost and {} rejected by DDS, {} missing by the writers' numbering", s.topic,
+                "{}: {} recorded, {} lost and {} rejected by DDS, {} missing by the writers' numbering", s.meta.topic,
                 s.received, lost.total_count, rejected.total_count, s.gaps.missing());
   }
   if (!o.stats_json.empty()) std::ofstream(o.stats_json) << stats.dump(2) << "\n";

@@ -64,6 +64,11 @@ nlohmann::json ledger_json(const SampleLedger& l) {
   return j;
 }
 
+//! The loop stage the commands' sends (stages.send) are part of.
+const char* send_stage(const TrackerCore& core) {
+  return core.send_timing() == SendTiming::kDeferred ? "write" : "compute";
+}
+
 nlohmann::json stages_json(const Tracker& tracker) {
   nlohmann::json j;
   for (std::size_t k = 0; k < LoopStages::kStages; ++k)
@@ -97,8 +102,7 @@ void write_timing_json(const Tracker& tracker, const std::string& path) {
                       {"tick_compute", core.compute_histogram().percentiles().to_json()},
                       {"sample_age", core.age_histogram().percentiles().to_json()},
                       {"stages", stages_json(tracker)},
-                      // the loop stage the commands' sends (stages.send) are part of
-                      {"send_within", core.send_timing() == SendTiming::kDeferred ? "write" : "compute"}};
+                      {"send_within", send_stage(core)}};
   j["aircraft"] = nlohmann::json::array();
   for (const auto& l : core.ledgers()) {
     if (!l.in_use.load()) continue;
@@ -132,8 +136,7 @@ void log_summary(const Tracker& tracker) {
       t.dropped, t.retired, t.plans_accepted, t.plans_rejected, t.plans_replaced, t.disposes_refused,
       t.ledgers_reclaimed, t.write_failures, t.events_lost);
   spdlog::info("tick compute: {}", core.compute_histogram().percentiles().to_string());
-  spdlog::info("the commands' sends (DDS write), {}: {}",
-               core.send_timing() == SendTiming::kDeferred ? "in the loop's write stage" : "in the tick compute",
+  spdlog::info("the commands' sends (DDS write), within the {} stage: {}", send_stage(core),
                core.send_histogram().percentiles().to_string());
   spdlog::info("sample age at tick start: {}", core.age_histogram().percentiles().to_string());
   for (std::size_t k = 0; k < LoopStages::kStages; ++k)
