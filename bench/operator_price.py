@@ -16,6 +16,7 @@ on-off difference is judged against.
 usage: bench/operator_price.py [BUILD] [DURATION_S] [ROUNDS]   (defaults: build/release 30 3)
        ALS_PRICE_MODES=off,scrape,console,on to measure the parts apart (default off,on)
 """
+import argparse
 import json
 import os
 import signal
@@ -168,9 +169,14 @@ def segment(build, domain, duration, mode, tmp):
 
 
 def main():
-    build = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build/release"))
-    duration = float(sys.argv[2]) if len(sys.argv) > 2 else 30.0
-    rounds = int(sys.argv[3]) if len(sys.argv) > 3 else 3
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], epilog=__doc__.split("\n\n", 1)[1],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("build", nargs="?", default=os.path.join(ROOT, "build/release"), help="build tree (build/release)")
+    ap.add_argument("duration_s", nargs="?", type=float, default=30.0, help="real-time run per leg [s] (30)")
+    ap.add_argument("rounds", nargs="?", type=int, default=3, help="rounds of off and on (3)")
+    args = ap.parse_args()
+    build = os.path.abspath(args.build)
+    duration, rounds = args.duration_s, args.rounds
     os.environ.setdefault("CYCLONEDDS_URI", f"file://{ROOT}/deploy/dds/cyclonedds-loopback.xml")
     subprocess.run([f"{build}/bin/als-pki", "ensure", f"{build}/pki"], check=True, stdout=subprocess.DEVNULL)
     modes = os.environ.get("ALS_PRICE_MODES", "off,on").split(",")

@@ -18,6 +18,7 @@ table shows it doubled, as a round trip.
 usage: bench/security_price.py [BUILD] [DURATION_S] [LOCKSTEP_SAMPLES] [REPEATS]
        (defaults: build/release 30 20000 5)
 """
+import argparse
 import json
 import os
 import re
@@ -140,10 +141,15 @@ def ddsperf(tmp, pki, secured, rate, seconds, domain):
 
 
 def main():
-    build = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build/release"))
-    duration = float(sys.argv[2]) if len(sys.argv) > 2 else 30.0
-    lockstep_samples = int(sys.argv[3]) if len(sys.argv) > 3 else 20000
-    repeats = int(sys.argv[4]) if len(sys.argv) > 4 else 5
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], epilog=__doc__.split("\n\n", 1)[1],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("build", nargs="?", default=os.path.join(ROOT, "build/release"), help="build tree (build/release)")
+    ap.add_argument("duration_s", nargs="?", type=float, default=30.0, help="real-time run per leg [s] (30)")
+    ap.add_argument("lockstep_samples", nargs="?", type=int, default=20000, help="lockstep samples per leg (20000)")
+    ap.add_argument("repeats", nargs="?", type=int, default=5, help="discovery runs per leg (5)")
+    args = ap.parse_args()
+    build = os.path.abspath(args.build)
+    duration, lockstep_samples, repeats = args.duration_s, args.lockstep_samples, args.repeats
     os.environ.setdefault("CYCLONEDDS_URI", f"file://{ROOT}/deploy/dds/cyclonedds-loopback.xml")
     subprocess.run([f"{build}/bin/als-pki", "ensure", f"{build}/pki"], check=True, capture_output=True)
     results = {}

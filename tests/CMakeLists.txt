@@ -79,6 +79,16 @@ foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite coasts-when-
     FIXTURES_REQUIRED pki)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
+# Lockstep under faults a run did not choose: 50 fault seeds, outages of
+# every length, a simulator that dies. Domains 116..118.
+set(_domain 116)
+foreach(case fault-seeds outages writer-gone)
+  add_test(NAME dds_${case}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
+  set_tests_properties(dds_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 300
+    FIXTURES_REQUIRED pki LABELS dds)
+  math(EXPR _domain "${_domain} + 1")
+endforeach()
 # Many aircraft at once, on a domain of its own.
 add_test(NAME dds_many-aircraft
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} 130 many-aircraft)

@@ -174,6 +174,7 @@ TEST(TrackerCore, RetireSendsTheLastCommandAndRefusesUntilANewPlan) {
   EXPECT_EQ(f.sink.finals[0].aircraft_id, 3U);
   EXPECT_EQ(f.sink.finals[0].state, TrackState::kLost);
   EXPECT_EQ(f.sink.finals[0].seq, 2U);  // after the one command it answered
+  EXPECT_EQ(f.sink.finals[0].answers_seq, runtime::kAnswersNoSample);
   EXPECT_EQ(f.core.active_tracks(), 0U);
   EXPECT_EQ(f.core.totals().retired, 1U);
   f.sample(3, 1);
@@ -434,36 +435,143 @@ TEST(TrackerCoreFeed, ASequenceJumpIsRefusedAndTheRadarGoesOn) {
   EXPECT_EQ(f.core.totals().samples.of(SampleFate::kSequenceJump), 1U);
 }
 
-TEST(TrackerCoreFeed, ALockstepJumpIsRefusedWithoutCoastingToIt) {
+// A lockstep radar: every slot it sends is answered by one command, whatever
+// the gap before it (its seq is its time).
+struct LockstepFeed {
   Fixture f;
-  auto plan = hold_plan(1);
-  plan.lockstep = true;
-  f.core.on_plan(plan);
-  for (std::uint64_t n = 0; n < 5; ++n) f.sample(1, n);  // lockstep: no time passes
-  const std::size_t commands = f.sink.sent.size();
-  f.sample(1, 1'000'000);
-  EXPECT_EQ(f.last_fate_of(1), SampleFate::kSequenceJump);
-  EXPECT_EQ(f.sink.sent.size(), commands) << "no coasting tick for a slot that is not the radar's";
-  f.sample(1, 8);  // a real skip of 3 slots: within lost_after_s
-  EXPECT_EQ(f.sink.sent.back().answers_seq, 8U);
+  std::uint64_t answered{0};  //!< commands so far
+  LockstepFeed() {
+    auto plan = hold_plan(1);
+    plan.lockstep = true;
+    f.core.on_plan(plan);
+  }
+  //! Sends the sample; returns the commands it released.
+  std::vector<Command> send(std::uint64_t seq, std::optional<double> z = std::nullopt, std::uint64_t writer = 1) {
+    const std::size_t before = f.sink.sent.size();
+    f.sample(1, seq, z, writer);
+    return {f.sink.sent.begin() + static_cast<std::ptrdiff_t>(before), f.sink.sent.end()};
+  }
+};
+
+TEST(TrackerCoreFeed, ALockstepOutageOfAnyLengthIsAnsweredAndReacquired) {
+  // lost_after_s = 1 s = 20 slots. Outages of 0.5, 1.5, 3 and 12 s.
+  for (const std::uint64_t gap : {10U, 30U, 60U, 240U}) {
+    SCOPED_TRACE(gap);
+    LockstepFeed feed;
+    for (std::uint64_t n = 0; n < 40; ++n) ASSERT_EQ(feed.send(n).size(), 1U);
+    const std::uint64_t resume = 40 + gap;
+    const auto first = feed.send(resume);
+    ASSERT_EQ(first.size(), 1U) << "the first sample after the outage is answered";
+    const bool long_outage = static_cast<double>(gap) * 0.05 >= feed.f.config.track.lost_after_s;
+    if (long_outage) {
+      EXPECT_EQ(feed.f.last_fate_of(1), SampleFate::kSequenceJump);
+      EXPECT_EQ(first[0].state, TrackState::kLost) << "longer than lost_after_s: the track is lost";
+      const auto next = feed.send(resume + 1);
+      ASSERT_EQ(next.size(), 1U);
+      EXPECT_EQ(next[0].state, TrackState::kAcquiring) << "the radar's next sample re-acquires";
+      EXPECT_EQ(next[0].answers_seq, resume + 1);
+      EXPECT_EQ(feed.f.ledger(1)->reacquisitions.load(), 1U);
+    } else {
+      EXPECT_EQ(first[0].answers_seq, resume) << "a short outage: the filters coast through it";
+    }
+    for (std::uint64_t n = resume + 2; n < resume + 20; ++n) ASSERT_EQ(feed.send(n).size(), 1U);
+    EXPECT_EQ(feed.f.sink.sent.back().state, TrackState::kTracking);
+    EXPECT_TRUE(feed.f.core.totals().samples.balanced());
+  }
 }
 
-TEST(TrackerCoreFeed, ALockstepRefusedSampleFarAheadCoastsNoFurtherThanTheJumpRule) {
+TEST(TrackerCoreFeed, ALockstepForgedJumpCostsOneReacquisitionNeverTheRadarsNextSamples) {
+  LockstepFeed feed;
+  for (std::uint64_t n = 0; n < 20; ++n) feed.send(n);
+  // The owner's seq forged 2^63 on: refused, answered (lost), in bounded work.
+  const auto forged = feed.send(19 + (std::uint64_t{1} << 63));
+  EXPECT_EQ(feed.f.last_fate_of(1), SampleFate::kSequenceJump);
+  ASSERT_EQ(forged.size(), 1U);
+  EXPECT_EQ(forged[0].state, TrackState::kLost);
+  // The radar goes on from 20: re-acquired at once, and tracking again.
+  for (std::uint64_t n = 20; n < 40; ++n) {
+    const auto c = feed.send(n);
+    ASSERT_EQ(c.size(), 1U) << n;
+    EXPECT_EQ(c[0].answers_seq, n);
+  }
+  EXPECT_EQ(feed.f.sink.sent.back().state, TrackState::kTracking);
+  // Another writer's forged jump is not even answered.
+  EXPECT_TRUE(feed.send(40 + (std::uint64_t{1} << 63), std::nullopt, /*writer=*/9).empty());
+  EXPECT_EQ(feed.f.last_fate_of(1), SampleFate::kForeignWriter);
+  EXPECT_EQ(feed.send(40).size(), 1U);
+  EXPECT_EQ(feed.f.sink.sent.back().state, TrackState::kTracking);
+  EXPECT_TRUE(feed.f.core.totals().samples.balanced());
+}
+
+TEST(TrackerCoreFeed, ALockstepRefusedSampleFarAheadIsAnsweredInBoundedWork) {
+  LockstepFeed feed;
+  for (std::uint64_t n = 0; n < 5; ++n) feed.send(n);
+  // Refused (non-finite) a few slots on: one coasting tick for that slot.
+  const auto near = feed.send(7, std::nan(""));
+  ASSERT_EQ(near.size(), 1U);
+  EXPECT_EQ(near[0].answers_seq, 4U);
+  EXPECT_EQ(near[0].state, TrackState::kCoasting);
+  // A billion slots on: one lost tick, at once (not a billion).
+  const auto far = feed.send(1'000'000'000, std::nan(""));
+  ASSERT_EQ(far.size(), 1U);
+  EXPECT_EQ(far[0].state, TrackState::kLost);
+  EXPECT_EQ(feed.f.core.totals().samples.of(SampleFate::kNonFinite), 2U);
+  // The next good sample re-acquires.
+  ASSERT_EQ(feed.send(1'000'000'001).size(), 1U);
+  EXPECT_EQ(feed.f.sink.sent.back().state, TrackState::kAcquiring);
+}
+
+TEST(TrackerCoreFeed, AGoneLockstepWriterHoldsNothing) {
+  LockstepFeed feed;
+  for (std::uint64_t n = 0; n < 430; ++n) feed.send(n);
+  feed.f.core.on_writers_gone(1, feed.f.clock.now);
+  ASSERT_EQ(feed.f.sink.finals.size(), 1U) << "the lockstep track ends with its final command";
+  EXPECT_EQ(feed.f.sink.finals[0].answers_seq, runtime::kAnswersNoSample) << "which answers no sample";
+  EXPECT_EQ(feed.f.core.active_tracks(), 0U);
+  EXPECT_EQ(feed.f.core.totals().writers_gone, 1U);
+  // The next simulator, another writer, from sample 0.
+  const auto c = feed.send(0, std::nullopt, /*writer=*/2);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_EQ(c[0].answers_seq, 0U);
+  EXPECT_EQ(feed.f.core.totals().samples.of(SampleFate::kForeignWriter), 0U);
+  // And it owns the track: the old writer's handle is foreign now.
+  EXPECT_TRUE(feed.send(1, std::nullopt, /*writer=*/1).empty());
+  EXPECT_EQ(feed.f.last_fate_of(1), SampleFate::kForeignWriter);
+}
+
+TEST(TrackerCoreFeed, AGoneRealTimeWriterLeavesItsTrackToTheNextWriter) {
   Fixture f;
-  auto plan = hold_plan(1);
-  plan.lockstep = true;
-  f.core.on_plan(plan);
-  for (std::uint64_t n = 0; n < 5; ++n) f.sample(1, n);
-  const std::size_t commands = f.sink.sent.size();
-  // Refused before the jump rule (non-finite), a billion slots on: no coasting at all.
-  f.sample(1, 1'000'000'000, std::nan(""));
-  EXPECT_EQ(f.sink.sent.size(), commands);
-  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kNonFinite), 1U);
-  // The same a few slots on: one coasting tick for that slot, as before.
-  f.sample(1, 7, std::nan(""));
-  ASSERT_EQ(f.sink.sent.size(), commands + 1);
-  EXPECT_EQ(f.sink.sent.back().answers_seq, 4U);
-  EXPECT_EQ(f.sink.sent.back().state, TrackState::kCoasting);
+  for (std::uint64_t n = 0; n < 10; ++n, f.advance(kPeriodNs)) f.sample(1, n);
+  f.core.on_writers_gone(1, f.clock.now);
+  EXPECT_EQ(f.core.active_tracks(), 1U) << "a real-time track coasts on its deadlines";
+  f.sample(1, 10, std::nullopt, /*writer=*/2);
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kUsed), 11U) << "the next writer's sample takes it";
+  f.advance(kPeriodNs);
+  f.sample(1, 11, std::nullopt, /*writer=*/3);
+  EXPECT_EQ(f.last_fate_of(1), SampleFate::kForeignWriter) << "and owns it";
+}
+
+TEST(TrackerCore, ADisposeOfAnAircraftWithoutATrackRetiresNoTrack) {
+  Fixture f;
+  f.core.on_retire(5, 1, f.clock.now);
+  EXPECT_EQ(f.core.totals().retired, 0U);
+  f.sample(5, 0);
+  f.core.on_retire(5, 1, f.clock.now);
+  EXPECT_EQ(f.core.totals().retired, 1U);
+}
+
+TEST(TrackerCore, ARetirementHoldsWhileSamplesKeepComing) {
+  Fixture f;
+  f.sample(3, 0);
+  f.core.on_retire(3, 1, f.clock.now);
+  // Samples every period for twice expire_after_s: each refused as retired.
+  const auto periods = static_cast<std::uint64_t>(2.0 * f.config.track.expire_after_s / 0.05);
+  for (std::uint64_t n = 1; n <= periods; ++n) {
+    f.advance(kPeriodNs);
+    f.sample(3, n);
+  }
+  EXPECT_EQ(f.core.active_tracks(), 0U);
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kRetired), periods);
 }
 
 TEST(TrackerCoreFeed, AFutureStampIsRefused) {

@@ -173,7 +173,7 @@ void Simulator::publish_samples(std::uint64_t n, std::uint64_t slot) {
     als_wire_RadarSample s{};
     s.aircraft_id = a.id;
     s.seq = n;
-    s.range_m = a.approach ? a.approach->range_m() : range_m(a, a.m.t_s);
+    s.range_m = range_m(a);
     const auto d = a.faults.decide(n, a.m.t_s, a.m.measured_m);
     s.altitude_m = d.altitude_m;
     // Faulted: no answer is waited for. A corrupted sample that goes out in
@@ -208,7 +208,7 @@ void Simulator::publish_truth() {
     t.seq = a.m.n;
     t.time_s = a.m.t_s;
     t.altitude_m = a.m.altitude_m;
-    t.range_m = range_m(a, a.m.t_s);
+    t.range_m = range_m(a);
     t.pitch_cmd_rad = a.cmd_rad;
     t.round_trip_ns = a.commands.rtt_ns.empty() ? -1 : a.commands.rtt_ns.back();
     session_.send_truth(t);
@@ -334,7 +334,9 @@ void Simulator::progress(std::uint64_t n) const {
                runtime::percentiles(a.commands.rtt_ns).to_string());
 }
 
-double Simulator::range_m(const Aircraft& a, double t_s) const {
+double Simulator::range_m(const Aircraft& a) const {
+  if (a.approach) return a.approach->range_m();
+  const double t_s = a.m.t_s;
   const auto& r = a.world.params().reference;
   const bool glide = r.kind == Reference::Kind::kRamp && r.ramp_clamped && r.ramp_rate_m_s < 0.0;
   if (!glide) return c_.sim.range_m;

@@ -21,6 +21,12 @@ cases:
                           (iceoryx; iox-roudi started unless one runs): both sides
                           say their radar and command endpoints are on it, the
                           samples leave loopback UDP, and the flight equals the study
+  fault-seeds             every radar fault on, 3 aircraft, 60 s in lockstep, over 50 fault
+                          seeds from a random base: none stalls, every message accounted for
+  outages                 radar outages of 0.5, 1.5, 3 and 12 s in lockstep: every slot sent
+                          answered, lost and re-acquired beyond lost_after_s
+  writer-gone             a lockstep sim killed mid-flight: once its writer is gone the
+                          next sim flies its aircraft
   daemon-survives         the tracker outlives its stderr reader (SIGPIPE), refuses a
                           reload from a directory, names what a reload cannot apply, and
                           logs events within a period, not a status period
@@ -33,6 +39,7 @@ import io
 import json
 import re
 import os
+import random
 import shutil
 import signal
 import subprocess
@@ -41,6 +48,7 @@ import tempfile
 import time
 
 TOL = 1e-9
+DT = 0.05
 STUDY_COLUMNS = ["t_s", "reference_m", "altitude_m", "measured_m", "position_m", "error_m", "ze_m",
                  "error_rate_m_s", "error_acc_m_s2", "pitch_cmd_rad", "turbulence", "noise_m"]
 
@@ -611,6 +619,108 @@ def case_many_aircraft(loop):
 
 
 
+def sim_faults(summary):
+    return sum(a["bad_samples_used"] for a in summary["aircraft"])
+
+
+def case_fault_seeds(loop):
+    # Every radar fault on, 3 aircraft, 60 s in lockstep, over 50 fault seeds
+    # against one tracker: no seed stalls the loop, every message is
+    # accounted for, no bad sample is used. The seeds start at a random base
+    # (printed; ALS_FAULT_SEED_BASE fixes it) so the suite tries new ones.
+    base = int(os.environ.get("ALS_FAULT_SEED_BASE", str(random.randrange(1, 10**9))))
+    seeds = range(base, base + int(os.environ.get("ALS_FAULT_SEEDS", "50")))
+    print(f"fault seeds {seeds.start}..{seeds.stop - 1} (ALS_FAULT_SEED_BASE={base} repeats them)", flush=True)
+    sent = {}
+    loop.start_tracker(coast=True)
+    try:
+        loop.wait_for_log("running on DDS domain")
+        for k, seed in enumerate(seeds):
+            summary = os.path.join(loop.tmp, "seed.json")
+            r = loop.sim("--scenario", "turbulence", "--duration", "60", "--aircraft", "3", *FAULTS,
+                         "--set", f"faults.seed={seed}", "--summary-json", summary, timeout=60)
+            check(r.returncode == 0, f"seed {seed}: the lockstep loop runs to its end ({r.stderr.strip()[-300:]})")
+            s = json.load(open(summary))
+            check(s["samples"] == 1201 and sim_faults(s) == 0,
+                  f"seed {seed}: 1201 slots flown, no command answered a bad sample")
+            for a in s["aircraft"]:
+                sent[a["aircraft_id"]] = sent.get(a["aircraft_id"], 0) + a["radar_messages_sent"]
+            if k % 10 == 9:
+                print(f"{k + 1} of {len(seeds)} seeds flown", flush=True)
+    finally:
+        rc, log = loop.stop_tracker()
+    check(rc == 0, "the tracker exits 0")
+    t = tracker_json(loop)
+    for a in t["aircraft"]:
+        check(a["received"] == sent[a["aircraft_id"]] and a["balanced"],
+              f"aircraft {a['aircraft_id']}: received {a['received']} = every message sent = used + superseded + "
+              f"rejected ({a['by_fate']})")
+    check(t["samples"]["balanced"], "the totals balance")
+
+
+def case_outages(loop):
+    # A radar outage of 0.5, 1.5, 3 and 12 s in lockstep (lost_after_s = 1 s):
+    # every slot the radar sends is answered; a longer outage than
+    # lost_after_s leaves the track lost on its first sample (refused as a
+    # sequence jump, answered by the lost tick) and the next re-acquires.
+    loop.start_tracker(coast=True)
+    try:
+        loop.wait_for_log("running on DDS domain")
+        for stop_s in (0.5, 1.5, 3.0, 12.0):
+            summary = os.path.join(loop.tmp, f"outage-{stop_s}.json")
+            r = loop.sim("--scenario", "turbulence", "--duration", "40", "--set", "faults.stop_at_s=20",
+                         "--set", f"faults.stop_for_s={stop_s}", "--summary-json", summary, timeout=60)
+            check(r.returncode == 0, f"{stop_s} s outage: the loop runs to its end ({r.stderr.strip()[-300:]})")
+            a = json.load(open(summary))["aircraft"][0]
+            stopped = a["faults"]["stopped"]
+            lost = 1 if stop_s >= 1.0 else 0
+            acquiring = a["commands_by_state"]["acquiring"]
+            check(stopped == round(stop_s / DT) and a["on_time"] == 801 - stopped - lost
+                  and a["lost_commands"] == lost and a["missing_commands"] == stopped
+                  and acquiring == 5 * (1 + lost),
+                  f"{stop_s} s outage: {stopped} slots silent, {a['on_time']} answered on time, "
+                  f"{a['lost_commands']} lost command, {acquiring} commands acquiring (5 per acquisition)")
+    finally:
+        rc, log = loop.stop_tracker()
+    a = tracker_json(loop)["aircraft"][0]
+    check(rc == 0 and a["lost_ticks"] == 3 and a["balanced"],
+          f"the three outages longer than lost_after_s went lost once each ({a['lost_ticks']} lost ticks)")
+
+
+def case_writer_gone(loop):
+    # A lockstep simulator stalled and killed mid-flight holds its aircraft
+    # only until its writer's liveliness lease ends: the next simulator flies
+    # them (a lockstep track never goes lost by the clock, so before, the dead
+    # writer kept them for good).
+    loop.start_tracker()
+    try:
+        loop.wait_for_log("running on DDS domain")
+        first = subprocess.Popen([loop.exe("als-sim"), *loop.dds_args(), "--scenario", "turbulence", "--duration", "3600",
+                                  "--aircraft", "2", "--set", "dds.offered_lease_s=0.5"],
+                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        time.sleep(2.0)  # an hour of flight takes ~15 s: killed mid-flight
+        check(first.poll() is None, "the first simulator is still flying")
+        first.send_signal(signal.SIGSTOP)  # stalled, then dead
+        first.kill()
+        first.wait()
+        end = time.monotonic() + 15
+        while "its radar writer is gone" not in open(loop.tracker_log).read() and time.monotonic() < end:
+            time.sleep(0.05)
+        check("its radar writer is gone" in open(loop.tracker_log).read(),
+              "the tracker hears the dead simulator's radar writer is gone")
+        r = loop.sim("--scenario", "turbulence", "--duration", "10", "--aircraft", "2", timeout=60)
+        check(r.returncode == 0, f"the next simulator flies the dead one's aircraft ({r.stderr.strip()[-300:]})")
+        # One that ends its flight (and retires its aircraft): the next, started right after, flies.
+        r = loop.sim("--scenario", "step", "--duration", "10", "--aircraft", "2", timeout=60)
+        check(r.returncode == 0, f"and so does one started right after ({r.stderr.strip()[-300:]})")
+    finally:
+        rc, log = loop.stop_tracker()
+    t = tracker_json(loop)
+    check(rc == 0 and t["samples"]["by_fate"]["foreign-writer"] == 0 and t["radar_writers_gone"] == 2,
+          f"the tracker exits 0, refused no sample as foreign-writer, and heard both dead writers gone "
+          f"({t['radar_writers_gone']})")
+
+
 def main():
     build, domain, case = sys.argv[1], sys.argv[2], sys.argv[3]
     uri = os.environ.get("CYCLONEDDS_URI", "")
@@ -622,7 +732,8 @@ def main():
              "faults-accounted": case_faults_accounted, "unknown-and-retired": case_unknown_and_retired, "coasts-when-late": case_coasts_when_late,
              "realtime": case_realtime, "sigterm": case_sigterm, "lockstep-stalled": case_lockstep_stalled,
              "daemon-survives": case_daemon_survives, "many-aircraft": case_many_aircraft, "spin": case_spin,
-             "shared-memory": case_shared_memory}
+             "shared-memory": case_shared_memory, "fault-seeds": case_fault_seeds, "outages": case_outages,
+             "writer-gone": case_writer_gone}
     with tempfile.TemporaryDirectory() as tmp:
         loop = Loop(build, domain, tmp)
         try:

@@ -1,5 +1,6 @@
 #include "als/loop/aircraft_track.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "als/blocks/parameter_error.hpp"
@@ -221,6 +222,16 @@ AircraftTrack::Output AircraftTrack::use(const RadarMeasurement& m) noexcept {
   o.state = status_.state;
   last_cmd_rad_ = o.command.pitch_cmd_rad;
   return o;
+}
+
+void AircraftTrack::pass_lost(std::uint64_t slot) noexcept {
+  if (status_.state != TrackState::kLost || slot <= status_.slot) return;
+  // Counts held below 2^62: a forged seq near 2^64 cannot wrap them.
+  constexpr std::uint64_t kCap = std::uint64_t{1} << 62;
+  const std::uint64_t n = std::min(slot - status_.slot, kCap);
+  status_.slot = slot;
+  silent_slots_ = std::min(silent_slots_ + n, kCap);
+  lost_ticks_ = std::min(lost_ticks_ + n, kCap);
 }
 
 AircraftTrack::Output AircraftTrack::coast() noexcept {

@@ -15,7 +15,7 @@ let tracker = null;             // the latest TrackerStatus
 function makeAircraft(id) {
   const a = {
     id, state: "acquiring", since: Date.now(), history: [], rows: [], rowBySeq: new Map(),
-    glide: { range: [], alt: [], ref: [] }, radarBySeq: new Map(), truthBySeq: new Map(), status: null,
+    glide: { range: [], alt: [], ref: [] }, radarBySeq: new Map(), rangeBySeq: new Map(), truthBySeq: new Map(), status: null,
     truth: null, lastCommand: null, roundTripMs: null, plan: null, card: null, plots: null, dirty: true,
   };
   aircraft.set(id, a);
@@ -69,6 +69,7 @@ function setState(a, state) {
 function onRadar(s, t) {
   const a = get(s.aircraft_id);
   remember(a.radarBySeq, s.seq, s.altitude_m);
+  remember(a.rangeBySeq, s.seq, s.range_m);
   a.lastRange = s.range_m;
   // The command may have come first: its row takes the sample now.
   const row = a.rowBySeq.get(s.seq);
@@ -98,7 +99,9 @@ function onCommand(c, t) {
   a.rows.push(row);
   remember(a.rowBySeq, c.answers_seq, row);
   if (a.rows.length > WINDOW_ROWS) a.rows.splice(0, a.rows.length - WINDOW_ROWS);
-  const range = a.truth ? a.truth.range_m : a.lastRange;
+  // The glide path is drawn against the radar's range: the one of the
+  // sample the command answers (a coasting command: the latest).
+  const range = a.rangeBySeq.has(c.answers_seq) ? a.rangeBySeq.get(c.answers_seq) : a.lastRange;
   if (range !== undefined) {
     // uPlot wants x ascending: the range falls, so new points go first.
     const g = a.glide;
@@ -118,9 +121,32 @@ function onStatus(s) {
 
 function onPlan(p) { get(p.aircraft_id).plan = p; }
 
+// Alarms of one kind for one aircraft are one banner: its count, its first
+// and last time, and a level that escalates with the rate (a warning that
+// comes ESCALATE_COUNT times within ESCALATE_WINDOW_MS is shown as an error).
+const ESCALATE_COUNT = 5;
+const ESCALATE_WINDOW_MS = 10000;
+const LEVELS = { info: 0, warning: 1, error: 2 };
+
 function onAlarm(al) {
-  al.at = new Date();
-  alarms.unshift(al);
+  const now = new Date();
+  const key = `${al.aircraft_id}/${al.kind}`;
+  let entry = alarms.find((x) => x.key === key);
+  if (!entry) {
+    entry = { key, kind: al.kind, aircraft_id: al.aircraft_id, count: 0, first: now, times: [] };
+    alarms.unshift(entry);
+  } else {
+    alarms.splice(alarms.indexOf(entry), 1);  // the latest goes first
+    alarms.unshift(entry);
+  }
+  entry.count += 1;
+  entry.last = now;
+  entry.message = al.message;
+  entry.times.push(now.getTime());
+  while (entry.times.length && entry.times[0] < now.getTime() - ESCALATE_WINDOW_MS) entry.times.shift();
+  const escalated = al.level === "warning" && entry.times.length >= ESCALATE_COUNT;
+  entry.level = escalated ? "error" : (LEVELS[al.level] ?? 0) >= (LEVELS[entry.level] ?? -1) ? al.level : entry.level;
+  entry.rate = entry.times.length;
   if (alarms.length > 200) alarms.length = 200;
   renderAlarms();
 }
@@ -133,7 +159,11 @@ function renderAlarms() {
     d.dataset.level = al.level;
     d.dataset.kind = al.kind;
     d.dataset.aircraftId = al.aircraft_id;
-    d.textContent = `${al.at.toLocaleTimeString()}  ${al.message}`;
+    d.dataset.count = al.count;
+    const times = al.count > 1
+      ? `×${al.count} (${al.rate} in ${ESCALATE_WINDOW_MS / 1000} s), first ${al.first.toLocaleTimeString()}, last `
+      : "";
+    d.textContent = `${times}${al.last.toLocaleTimeString()}  ${al.message}`;
     return d;
   }));
 }
@@ -153,7 +183,7 @@ function render() {
     const alt = a.truth ? a.truth.altitude_m : c ? c.position_m : null;
     const cells = [a.id, `<span class="state" data-state="${a.state}">${a.state}</span>`,
       fmt((Date.now() - a.since) / 1000) + " s", fmt(alt), fmt(c?.reference_m), fmt(c?.error_m, 2),
-      fmt(c ? c.pitch_cmd_rad * 1e3 : null, 2), fmt(a.truth?.range_m ?? a.lastRange, 0), st?.samples_received ?? "–",
+      fmt(c ? c.pitch_cmd_rad * 1e3 : null, 2), fmt(a.lastRange, 0), st?.samples_received ?? "–",
       st?.samples_used ?? "–", st?.samples_rejected ?? "–", st?.coasted_ticks ?? "–", fmt(a.roundTripMs, 2),
       a.plan ? `${a.plan.kind} r${a.plan.revision}` : "–"];
     tr.innerHTML = cells.map((v) => `<td>${v}</td>`).join("");

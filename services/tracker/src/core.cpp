@@ -309,7 +309,7 @@ SampleFate TrackerCore::admit(const RadarInput& s, const RadarMeasurement& m, st
   if (*track == nullptr) {
     if (*ledger == nullptr && config_.accept_unknown) *ledger = ledger_for(s.aircraft_id, now_ns);
     if (*ledger != nullptr && (*ledger)->retired) {
-      if (now_ns - (*ledger)->retired_ns < expire_ns_) return SampleFate::kRetired;
+      if (now_ns - (*ledger)->last_active_ns < expire_ns_) return SampleFate::kRetired;
       (*ledger)->retired = false;  // silent since: a new approach
     }
     if (!config_.accept_unknown && (*ledger == nullptr || !(*ledger)->has_plan())) return SampleFate::kUnknownAircraft;
@@ -358,15 +358,16 @@ void TrackerCore::on_sample(const RadarInput& s, std::int64_t now_ns) noexcept {
     // A lockstep radar waits for an answer to every slot it sends, and a
     // refused sample still marks its slot: coast to it at once, as the
     // deadline would in real time, but released by the sample.
-    // Not for a foreign writer's sample, nor for a slot further ahead than
-    // the jump rule allows (whatever else was wrong with the sample: a NaN
-    // with a seq a billion slots on must not coast a billion ticks).
-    if (track != nullptr && track->lockstep && is_rejection(fate) && fate != SampleFate::kForeignWriter) {
-      const std::uint64_t slot = track->track.status().slot;
-      if (s.seq > slot && s.seq - slot <= allowed_jump(*track, now_ns)) coast_to(*track, s.seq, start);
-    }
+    // Not for a foreign writer's sample. The coast is bounded whatever the
+    // seq (a NaN a billion slots on passes the lost stretch at once), and a
+    // jump beyond lost_after_s leaves the track lost: the radar's next
+    // sample re-acquires it.
+    if (track != nullptr && track->lockstep && is_rejection(fate) && fate != SampleFate::kForeignWriter &&
+        s.seq > track->track.status().slot)
+      coast_to(*track, s.seq, start);
     return;
   }
+  if (ledger->owner == 0) ledger->owner = s.writer;  // its last owner was gone: the next writer takes the track
   track->last_measured_at_ns = s.measured_at_ns;
   track->last_sample_ns = start;
   track->next_deadline_ns = start + deadline_ns_;
@@ -384,8 +385,8 @@ void TrackerCore::on_retire(std::uint32_t id, std::uint64_t writer, std::int64_t
     emit({Event::Kind::kDisposeRefused, 0, id, t->track.status().last_used_seq, 0.0, {}});
     return;
   }
-  retired_.fetch_add(1, std::memory_order_relaxed);
   if (t != nullptr) {
+    retired_.fetch_add(1, std::memory_order_relaxed);
     emit({Event::Kind::kTrackRetired, 0, id, t->track.status().last_used_seq, 0.0, {}});
     drop(*t, false);
   }
@@ -395,6 +396,18 @@ void TrackerCore::on_retire(std::uint32_t id, std::uint64_t writer, std::int64_t
     l->last_active_ns = now_ns;
     release_plan(*l);  // the approach is over: its plan goes (a new approach brings its own)
   }
+}
+
+void TrackerCore::on_writers_gone(std::uint32_t id, std::int64_t now_ns) noexcept {
+  AircraftLedger* l = find_ledger(id);
+  if (l == nullptr || l->owner == 0) return;
+  Track* t = track_of(*l);
+  writers_gone_.fetch_add(1, std::memory_order_relaxed);
+  emit({Event::Kind::kWriterGone, static_cast<std::uint8_t>(t != nullptr && t->lockstep), id,
+        t != nullptr ? t->track.status().last_used_seq : 0, 0.0, {}});
+  l->owner = 0;
+  l->last_active_ns = now_ns;
+  if (t != nullptr && t->lockstep) drop(*t, false);
 }
 
 TrackerCore::Track* TrackerCore::find(std::uint32_t id) noexcept {
@@ -441,6 +454,7 @@ void TrackerCore::drop(Track& t, bool silent) noexcept {
   last.aircraft_id = t.id;
   last.seq = ++t.command_seq;
   last.state = TrackState::kLost;
+  last.answers_seq = runtime::kAnswersNoSample;  // it answers no sample
   hand_over({last, t.ledger, true});
   t.active = false;
   schedule(t);  // off the heap
@@ -508,7 +522,11 @@ void TrackerCore::send(const Outgoing& out) noexcept {
 
 void TrackerCore::coast_to(Track& t, std::uint64_t slot, std::int64_t start_ns) noexcept {
   AircraftTrack::Output o;
-  while (t.track.status().slot < slot) o = t.track.coast();
+  while (t.track.status().slot < slot && t.track.status().state != TrackState::kLost) o = t.track.coast();
+  if (t.track.status().slot < slot) {
+    t.track.pass_lost(slot - 1);
+    o = t.track.coast();
+  }
   publish_coasting(t, o, start_ns, false);
 }
 
@@ -581,6 +599,7 @@ TrackerCore::Totals TrackerCore::totals() const {
   t.plans_replaced = plans_replaced_.load();
   t.disposes_refused = disposes_refused_.load();
   t.ledgers_reclaimed = ledgers_reclaimed_.load();
+  t.writers_gone = writers_gone_.load();
   auto add = [&](const AircraftLedger& l) {
     const auto x = l.snapshot();
     t.samples.received += x.received;

@@ -164,16 +164,24 @@ void Tracker::take_samples(std::int64_t now_ns) {
       // written before the dispose and taken in the same batch say DISPOSED
       // too. The dispose is the instance's last sample in the batch; the ones
       // before it are data, and are accounted for like any other.
+      //
+      // An instance with no live writer left (its writer deleted, or its
+      // liveliness lost) is NOT_ALIVE_NO_WRITERS: after its last sample in
+      // the batch, the core hears that its owner is gone.
       const auto& s = samples_[i];
-      if (infos_[i].instance_state == DDS_IST_NOT_ALIVE_DISPOSED) {
-        bool later = false;
-        for (std::size_t j = i + 1; j < n && !later; ++j) later = samples_[j].aircraft_id == s.aircraft_id;
-        if (!later) {
-          core_.on_retire(s.aircraft_id, infos_[i].publication_handle, now_ns);
-          continue;
-        }
+      const auto state = infos_[i].instance_state;
+      bool last = true;
+      if (state != DDS_IST_ALIVE)
+        for (std::size_t j = i + 1; j < n && last; ++j) last = samples_[j].aircraft_id != s.aircraft_id;
+      if (state == DDS_IST_NOT_ALIVE_DISPOSED && last) {
+        core_.on_retire(s.aircraft_id, infos_[i].publication_handle, now_ns);
+        continue;
       }
-      if (!infos_[i].valid_data) continue;
+      const bool writers_gone = state == DDS_IST_NOT_ALIVE_NO_WRITERS && last;
+      if (!infos_[i].valid_data) {
+        if (writers_gone) core_.on_writers_gone(s.aircraft_id, now_ns);
+        continue;
+      }
       // Age at arrival: from the writer's DDS source timestamp to now, both
       // CLOCK_REALTIME. On one host a true age (transport and queueing);
       // across hosts it includes their clock offset. (The round trip needs no
@@ -181,6 +189,7 @@ void Tracker::take_samples(std::int64_t now_ns) {
       const std::int64_t age = dds_time() - infos_[i].source_timestamp;
       core_.on_sample(
           {s.aircraft_id, s.seq, s.measured_at_ns, s.altitude_m, s.range_m, age, infos_[i].publication_handle}, now_ns);
+      if (writers_gone) core_.on_writers_gone(s.aircraft_id, now_ns);
     }
     flush_commands();  // this take's commands, in as few messages as fit
     if (n < samples_.size()) break;

@@ -56,6 +56,14 @@ void EventLog::log(const Event& e) {
       spdlog::info("aircraft {}: takes the ledger of aircraft {} (no track, no plan, silent {:.1f} s); its counts "
                    "stay in the totals", e.aircraft_id, e.seq, e.value);
       break;
+    case Event::Kind::kWriterGone:
+      if (e.detail != 0)
+        spdlog::warn("aircraft {}: its radar writer is gone (no live writer): the lockstep track ends (last seq {})",
+                     e.aircraft_id, e.seq);
+      else
+        spdlog::warn("aircraft {}: its radar writer is gone (no live writer): the track has no owner, the next "
+                     "writer's sample takes it", e.aircraft_id);
+      break;
     case Event::Kind::kApproachPhase: {
       const auto phase = static_cast<ApproachPhase>(e.detail);
       if (phase == ApproachPhase::kWaveOff)
@@ -74,7 +82,7 @@ void EventLog::end_period() {
                                                         "state changed", "write failed",  "overrun",
                                                         "plan",          "track retired", "plan rejected",
                                                         "plan replaced", "dispose refused", "owner changed",
-                                                        "ledger reclaimed", "approach phase"};
+                                                        "ledger reclaimed", "approach phase", "writer gone"};
   for (std::size_t k = 0; k < counts_.size(); ++k)
     if (counts_[k] > kBurst && k != static_cast<std::size_t>(Event::Kind::kApproachPhase))
       spdlog::warn("{} more '{}' log messages suppressed", counts_[k] - kBurst, kNames[k]);

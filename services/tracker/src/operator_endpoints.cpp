@@ -90,6 +90,9 @@ std::string OperatorEndpoints::metrics() const {
   e.counter("als_tracks_retired_total", "Tracks retired by their radar's dispose.", static_cast<double>(t.retired));
   e.counter("als_disposes_refused_total", "Disposes by a writer that does not own the track.",
             static_cast<double>(t.disposes_refused));
+  e.counter("als_radar_writers_gone_total",
+            "Radar instances of a tracked aircraft left without a live writer (its owner gone).",
+            static_cast<double>(t.writers_gone));
   e.counter("als_ledgers_reclaimed_total", "Aircraft ledgers reused for another aircraft after expiry.",
             static_cast<double>(t.ledgers_reclaimed));
   e.family("als_plans_total", "counter", "Approach plans by what became of them.");

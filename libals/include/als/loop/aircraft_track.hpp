@@ -202,6 +202,9 @@ class AircraftTrack {
   SampleFate on_sample(const RadarMeasurement& m, Output* out) noexcept;
   //! One period without a sample: the coasting or lost command.
   Output coast() noexcept;
+  //! Lost only: the slots up to slot pass without a command, at once (the
+  //! filters stand still while lost; the decay of the lost command runs on).
+  void pass_lost(std::uint64_t slot) noexcept;
 
   bool expired() const noexcept { return static_cast<double>(silent_slots_) * dt_s_ >= params_.expire_after_s; }
   const Status& status() const noexcept { return status_; }

@@ -10,11 +10,14 @@
 
 namespace als::runtime {
 
+//! answers_seq of a command that answers no radar sample (a track's final).
+inline constexpr std::uint64_t kAnswersNoSample = ~std::uint64_t{0};
+
 //! One pitch command, for the wire.
 struct Command {
   std::uint32_t aircraft_id{0};
   std::uint64_t seq{0};                   //!< [-] per aircraft, from 1
-  std::uint64_t answers_seq{0};           //!< [-] the radar sample it answers
+  std::uint64_t answers_seq{0};           //!< [-] the radar sample it answers (kAnswersNoSample: none)
   std::int64_t answers_measured_at_ns{0}; //!< [ns] that sample's measured_at, echoed
   double pitch_cmd_rad{0.0};              //!< [rad]
   TrackState state{TrackState::kAcquiring};

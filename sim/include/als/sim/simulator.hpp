@@ -114,7 +114,9 @@ class Simulator {
   //! Before sample n at t_s: a report is due (sim.report_period_s).
   bool report_due(const Aircraft& a, double t_s) const noexcept;
   bool all_finished() const noexcept;
-  double range_m(const Aircraft& a, double t_s) const;
+  //! The range the radar reports for a (RadarSample.range_m): the approach's, the glide
+  //! scenario's to touchdown, or sim.range_m.
+  double range_m(const Aircraft& a) const;
 
   SimConfig c_;
   double dt_s_;

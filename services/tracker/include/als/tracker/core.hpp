@@ -18,13 +18,22 @@
 //     made the track. Another writer's samples are foreign-writer, and its
 //     dispose does not retire the track, while the track lives; once the
 //     track is lost (its owner silent for track.lost_after_s) the next
-//     writer takes it over (a restarted radar is a new writer).
+//     writer takes it over (a restarted radar is a new writer). A writer
+//     that is gone (the instance has no live writer: DDS liveliness lost,
+//     or the writer deleted) holds nothing: a lockstep track ends at once
+//     (its radar's time has stopped), a real-time one has no owner and
+//     coasts on its deadlines until the next writer's sample takes it.
 //   - A sequence jump beyond what the elapsed time allows is refused:
 //     seq − last used seq ≤ ⌈elapsed / Δt⌉ + ⌈max_age_s / Δt⌉ + 1 (a sample
 //     may be up to max_age_s late). A lockstep radar's time is its own: it
-//     may jump by up to track.lost_after_s / Δt slots.
+//     may jump by up to track.lost_after_s / Δt slots; a longer jump is an
+//     outage in the radar's time, so the track goes lost on it (the sample
+//     refused, its slot answered by the lost tick) and the next sample
+//     re-acquires. A forged seq (+2^63) therefore costs the track one
+//     re-acquisition, never the radar's next samples.
 //   - A retirement (the owner's dispose) holds for track.expire_after_s of
-//     silence or until a new plan: then the aircraft may start a new track.
+//     silence (no sample of the aircraft, refused ones included) or until a
+//     new plan: then the aircraft may start a new track.
 //   - The tables are sized by the config (tables.max_aircraft live tracks
 //     and plans, tables.max_ledgers aircraft ids) and allocated once. A
 //     sample finds its aircraft through a hash index and the next deadline
@@ -41,9 +50,11 @@
 //
 // Ticks: a used sample releases one; a passed deadline releases a coasting
 // one. An aircraft whose plan says lockstep (the radar waits for every
-// answer) has no deadlines: a refused sample of a new slot releases the
-// coasting tick for that slot instead, so every slot that reached the
-// tracker is answered, whatever the wall clock did.
+// answer) has no deadlines: a refused sample of a new slot from the track's
+// radar releases the coasting tick for that slot instead, so every slot that
+// reached the tracker is answered, whatever the wall clock did. The coast
+// to it is bounded: at most lost_after_s of coasting ticks, then the lost
+// track's filters stand still and the rest of the stretch is passed at once.
 //
 // Threads: the real-time thread calls on_plan, on_sample, on_retire,
 // coast_due and adopt_pending_params; the status thread reads the ledgers
@@ -135,9 +146,9 @@ class CommandSink {
 struct Event {
   enum class Kind : std::uint8_t {
     kTrackCreated, kTrackDropped, kRejected, kStateChanged, kWriteFailed, kOverrun, kPlan, kTrackRetired,
-    kPlanRejected, kPlanReplaced, kDisposeRefused, kOwnerChanged, kLedgerReclaimed, kApproachPhase
+    kPlanRejected, kPlanReplaced, kDisposeRefused, kOwnerChanged, kLedgerReclaimed, kApproachPhase, kWriterGone
   };
-  static constexpr std::size_t kKinds = 14;
+  static constexpr std::size_t kKinds = 15;
   Kind kind{};
   //! SampleFate for kRejected; the new TrackState for kStateChanged; the new
   //! ApproachPhase for kApproachPhase (its WaveOffReason in text[0])
@@ -204,6 +215,10 @@ class TrackerCore {
   //! A writer disposed the aircraft's instance: its track ends, if that
   //! writer owns it (writer 0: not known, taken as the owner).
   void on_retire(std::uint32_t aircraft_id, std::uint64_t writer, std::int64_t now_ns) noexcept;
+  //! The aircraft's radar instance has no live writer (DDS: not alive, no
+  //! writers): its owner is gone. A lockstep track ends; a real-time track
+  //! loses its owner (the next writer's sample takes it).
+  void on_writers_gone(std::uint32_t aircraft_id, std::int64_t now_ns) noexcept;
   //! The aircraft's report: what the approach monitor reads after the next
   //! command; a touchdown ends the approach at once.
   void on_report(const ReportInput& report) noexcept;
@@ -243,7 +258,8 @@ class TrackerCore {
   //! Totals over the life of the tracker.
   struct Totals {
     std::uint64_t ticks, overruns, deadline_misses, coasted_ticks, lost_ticks, dropped, retired, write_failures,
-        events_lost, plans_accepted, plans_rejected, plans_replaced, disposes_refused, ledgers_reclaimed;
+        events_lost, plans_accepted, plans_rejected, plans_replaced, disposes_refused, ledgers_reclaimed,
+        writers_gone;
     SampleLedger samples;  //!< every aircraft and the unattributed
   };
   Totals totals() const;
@@ -299,7 +315,7 @@ class TrackerCore {
   //! The rules for a live track before its own checks: kUsed when they pass.
   SampleFate check_feed(Track& t, const RadarInput& s, std::int64_t now_ns) noexcept;
   //! How many slots a sample may be ahead of the track's last used one (the
-  //! sequence-jump rule); also the most a refused lockstep sample may coast.
+  //! sequence-jump rule).
   std::uint64_t allowed_jump(const Track& t, std::int64_t now_ns) const noexcept;
   AircraftLedger* find_ledger(std::uint32_t id) noexcept;
   //! Finds or takes one (reclaiming an expired one); nullptr when the table is full.
@@ -316,7 +332,8 @@ class TrackerCore {
   void send(const Outgoing& out) noexcept;
   //! Counts a coasting or lost tick (on_deadline: a deadline miss too) and publishes it.
   void publish_coasting(Track& t, const AircraftTrack::Output& o, std::int64_t start_ns, bool on_deadline) noexcept;
-  //! Lockstep: coasts the track up to slot and publishes that tick.
+  //! Lockstep: coasts the track up to slot and publishes that tick; bounded
+  //! (lost_after_s of coasting, then a lost track passes the rest at once).
   void coast_to(Track& t, std::uint64_t slot, std::int64_t start_ns) noexcept;
   void reject_plan(const PlanInput& p, const char* why) noexcept;
   //! The plan p applied to track t (its reference: the plan's or the approach's).
@@ -369,7 +386,7 @@ class TrackerCore {
   std::atomic<std::uint64_t> ticks_{0}, overruns_{0}, deadline_misses_{0}, coasted_{0}, lost_ticks_{0}, dropped_{0},
       retired_{0},
       write_failures_{0}, events_lost_{0}, plans_accepted_{0}, plans_rejected_{0}, plans_replaced_{0},
-      disposes_refused_{0}, ledgers_reclaimed_{0};
+      disposes_refused_{0}, ledgers_reclaimed_{0}, writers_gone_{0};
 };
 
 }  // namespace als::tracker
