@@ -130,7 +130,7 @@ endforeach()
 # Approaches over DDS: a lockstep campaign equal to the offline one, and the
 # tilt of an aircraft whose tracker dies (real time: alone).
 set(_domain 150)
-foreach(case lockstep-campaign tilt)
+foreach(case lockstep-campaign tilt profile-mismatch)
   set(_judge "")
   if(case STREQUAL "tilt")
     set(_judge ${ALS_JUDGED})
@@ -141,7 +141,7 @@ foreach(case lockstep-campaign tilt)
     FIXTURES_REQUIRED pki)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
-set_tests_properties(dds_approach-lockstep-campaign PROPERTIES LABELS dds)
+set_tests_properties(dds_approach-lockstep-campaign dds_approach-profile-mismatch PROPERTIES LABELS dds)
 set_tests_properties(dds_approach-tilt PROPERTIES LABELS realtime RUN_SERIAL TRUE)
 
 add_subdirectory(interop)

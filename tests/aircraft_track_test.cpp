@@ -219,6 +219,42 @@ TEST(AircraftTrack, TheGateFollowsARampAndAStepWithoutRejecting) {
   }
 }
 
+TEST(AircraftTrack, ANewPlanOrAStepsJumpNeverMakesAGenuineSampleAnOutlier) {
+  // A steady aircraft at 100 m, tracked; then plans that move the reference
+  // by 20 m and 240 m at once, and a glide. The aircraft has not moved: every
+  // sample is used (the control filter's transient is not the aircraft's).
+  Fixture f;
+  Reference hold;
+  hold.kind = Reference::Kind::kHold;
+  hold.start_m = 100.0;
+  f.track.start(at(0, 100.0));
+  f.track.set_plan(hold, 0);
+  std::uint64_t n = 0;
+  const auto fly = [&](int samples) {
+    for (int k = 0; k < samples; ++k, ++n)
+      ASSERT_EQ(f.feed(at(n, 100.0 + 0.001 * std::sin(static_cast<double>(n)))), SampleFate::kUsed) << n;
+  };
+  fly(40);
+  Reference step = hold;
+  step.kind = Reference::Kind::kStep;
+  step.start_time_s = 0.0;
+  step.step_height_m = 20.0;
+  f.track.set_plan(step, static_cast<std::int64_t>(n));
+  fly(40);
+  hold.start_m = 340.0;
+  f.track.set_plan(hold, static_cast<std::int64_t>(n));
+  fly(40);
+  Reference glide;
+  glide.kind = Reference::Kind::kRamp;
+  glide.start_m = 100.0;
+  glide.ramp_rate_m_s = -3.0;
+  glide.ramp_clamped = true;
+  glide.ramp_end_m = 15.0;
+  f.track.set_plan(glide, static_cast<std::int64_t>(n));
+  fly(40);
+  EXPECT_EQ(f.track.status().state, TrackState::kTracking);
+}
+
 TEST(AircraftTrack, TheGateIsTheDerivedOne) {
   AircraftTrack::Params p;
   AircraftTrack t(p);

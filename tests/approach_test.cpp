@@ -87,7 +87,22 @@ TEST(Geometry, RangeAimPointAndWires) {
   EXPECT_EQ(carrier.wire_caught(61.0), 3U);
   EXPECT_EQ(carrier.wire_caught(84.0), 4U);
   EXPECT_EQ(carrier.wire_caught(84.1), 0U) << "a bolter";
+  EXPECT_EQ(carrier.wire_caught(-0.5), 0U) << "before the ramp: a ramp strike, no wire";
   EXPECT_NEAR(carrier.deck_m(2.25, 0.0), 1.0 * std::sin(2.0 * std::numbers::pi * 2.25 / 9.0), 1e-15);
+}
+
+TEST(Geometry, ATouchdownBeforeTheRampOrThresholdIsNamedSo) {
+  ApproachOutcome o;
+  EXPECT_EQ(landing_of(o, ApproachProfile::kCarrier), "");
+  o.touched_down = true;
+  o.wire = 3;
+  EXPECT_EQ(landing_of(o, ApproachProfile::kCarrier), "wire 3");
+  o.wire = 0;
+  EXPECT_EQ(landing_of(o, ApproachProfile::kCarrier), "bolter");
+  EXPECT_EQ(landing_of(o, ApproachProfile::kRunway), "on the runway");
+  o.undershoot = true;
+  EXPECT_EQ(landing_of(o, ApproachProfile::kCarrier), "ramp strike");
+  EXPECT_EQ(landing_of(o, ApproachProfile::kRunway), "short landing (before the threshold)");
 }
 
 // The guidance flown to a time to go with benign observations, then one

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <map>
 #include <random>
+#include <string>
 #include <optional>
 #include <vector>
 
@@ -183,6 +184,35 @@ TEST(TrackerCore, RetireSendsTheLastCommandAndRefusesUntilANewPlan) {
   f.sample(3, 2);
   EXPECT_EQ(f.core.active_tracks(), 1U);
   EXPECT_EQ(f.core.totals().samples.of(SampleFate::kUsed), 2U);
+}
+
+TEST(TrackerCore, AnApproachPlanMadeForAnotherGeometryIsRefusedNamingBoth) {
+  Fixture f;  // the tracker flies the runway's geometry
+  auto plan = hold_plan(6);
+  plan.approach = true;
+  plan.geometry = ApproachGeometryParams::carrier();
+  plan.geometry_digest = geometry_digest(plan.geometry);
+  f.core.on_plan(plan);
+  EXPECT_EQ(f.core.totals().plans_rejected, 1U);
+  std::string why;
+  for (const auto& e : f.events())
+    if (e.kind == Event::Kind::kPlanRejected) why = e.text.data();
+  EXPECT_NE(why.find("made for carrier 3.5° aim"), std::string::npos) << why;
+  EXPECT_NE(why.find("this tracker flies runway 3° aim 305 m"), std::string::npos) << why;
+  // The same four named values but another setting: refused all the same.
+  plan.geometry = f.config.approach.guidance.geometry;
+  auto other = plan.geometry;
+  other.flare_height_m += 1.0;
+  plan.geometry_digest = geometry_digest(other);
+  f.core.on_plan(plan);
+  EXPECT_EQ(f.core.totals().plans_rejected, 2U);
+  // Made for this tracker's geometry, or not stated: taken.
+  plan.geometry_digest = geometry_digest(f.config.approach.guidance.geometry);
+  f.core.on_plan(plan);
+  plan.aircraft_id = 7;
+  plan.geometry_digest = 0;
+  f.core.on_plan(plan);
+  EXPECT_EQ(f.core.totals().plans_accepted, 2U);
 }
 
 TEST(TrackerCore, InvalidPlanIsCountedAndLoggedWithItsReason) {

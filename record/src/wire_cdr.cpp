@@ -145,7 +145,8 @@ void members(Io& io, S& s) {
   } else if constexpr (std::is_same_v<T, als_wire_ApproachPlan>) {
     io(s.aircraft_id), io(s.revision), io(s.epoch_seq), io(s.kind), io(s.start_m), io(s.start_time_s);
     io(s.step_height_m), io(s.sine_amplitude_m), io(s.sine_frequency_rad_s), io(s.ramp_rate_m_s);
-    io(s.ramp_clamped), io(s.ramp_end_m), io(s.lockstep), io(s.deck_phase_rad);
+    io(s.ramp_clamped), io(s.ramp_end_m), io(s.lockstep), io(s.deck_phase_rad),
+        io(s.approach_profile), io(s.glide_slope_deg), io(s.aim_point_m), io(s.radar_datum_m), io(s.geometry_digest);
   } else if constexpr (std::is_same_v<T, als_wire_AircraftTruth>) {
     io(s.aircraft_id), io(s.seq), io(s.time_s), io(s.altitude_m), io(s.range_m), io(s.pitch_cmd_rad);
     io(s.round_trip_ns);

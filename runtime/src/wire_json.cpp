@@ -61,7 +61,9 @@ json to_json(const als_wire_ApproachPlan& p) {
           {"step_height_m", p.step_height_m}, {"sine_amplitude_m", p.sine_amplitude_m},
           {"sine_frequency_rad_s", p.sine_frequency_rad_s}, {"ramp_rate_m_s", p.ramp_rate_m_s},
           {"ramp_clamped", p.ramp_clamped}, {"ramp_end_m", p.ramp_end_m}, {"lockstep", p.lockstep},
-          {"deck_phase_rad", p.deck_phase_rad}};
+          {"deck_phase_rad", p.deck_phase_rad}, {"approach_profile", p.approach_profile},
+          {"glide_slope_deg", p.glide_slope_deg}, {"aim_point_m", p.aim_point_m}, {"radar_datum_m", p.radar_datum_m},
+          {"geometry_digest", p.geometry_digest}};
 }
 
 json to_json(const als_wire_TrackerStatus& s) {
@@ -184,7 +186,9 @@ json approach_plan_schema() {
                         {"sine_amplitude_m", number("m")}, {"sine_frequency_rad_s", number("rad/s")},
                         {"ramp_rate_m_s", number("m/s")}, {"ramp_clamped", {{"type", "boolean"}}},
                         {"ramp_end_m", number("m")}, {"lockstep", {{"type", "boolean"}}},
-                        {"deck_phase_rad", number("rad")}});
+                        {"deck_phase_rad", number("rad")}, {"approach_profile", integer()},
+                        {"glide_slope_deg", number("deg")}, {"aim_point_m", number("m")},
+                        {"radar_datum_m", number("m")}, {"geometry_digest", integer()}});
 }
 
 json tracker_status_schema() {

@@ -89,6 +89,12 @@ void Simulator::connect() {
     if (a.approach) {
       plan.kind = als_wire_PLAN_APPROACH;
       plan.deck_phase_rad = a.run.deck_phase_rad;
+      const auto& g = guidance_.geometry;  // what this approach is made for: the tracker refuses another
+      plan.approach_profile = g.profile == ApproachProfile::kCarrier ? 1 : 0;
+      plan.glide_slope_deg = g.glide_slope_deg;
+      plan.aim_point_m = g.aim_point_m;
+      plan.radar_datum_m = g.radar_datum_m;
+      plan.geometry_digest = geometry_digest(g);
     }
     plans.push_back(plan);
   }
@@ -145,6 +151,13 @@ void Simulator::report(Aircraft& a, std::uint64_t n) {
 
 double Simulator::fly_command(Aircraft& a, const als_wire_PitchCommand& c, std::uint64_t n) {
   if (!a.approach) return c.pitch_cmd_rad;
+  // A tracker that took the approach plan says the phase in every command;
+  // without one it flies no approach (it refused the plan: its log says why).
+  if (c.approach_phase == als_wire_PHASE_NONE && c.state != als_wire_TRACK_LOST)
+    throw std::runtime_error("aircraft " + std::to_string(a.id) +
+                             ": the tracker flies no approach for it (its commands carry no approach phase): it "
+                             "refused the approach plan; its log names why (an [approach] other than the "
+                             "simulator's?)");
   const auto phase = runtime::phase_from_wire(c.approach_phase).value_or(ApproachPhase::kAcquired);
   a.approach->observe(guidance_, phase, static_cast<WaveOffReason>(c.waveoff_reason), c.time_to_go_s, c.error_m, n);
   return a.approach->command(static_cast<double>(n) * dt_s_, c.pitch_cmd_rad, phase);
@@ -310,8 +323,10 @@ void Simulator::finish_samples(std::uint64_t slot) {
       row.error_rate_m_s = ans.error_rate_m_s;
       row.error_acc_m_s2 = ans.error_acc_m_s2;
     }
-    // An approach's reference is the tracker's, from the range: the one its answer used.
-    if (a.approach && answered) row.reference_m = a.commands.answer().reference_m;
+    // The reference in force is the tracker's: the one its answer used (an
+    // approach's, from the range; a plan changed by als-plan mid-flight).
+    if (answered) row.reference_m = a.commands.answer().reference_m;
+    a.reference_m = row.reference_m;
     a.altitude.push_back(row.altitude_m);
     a.tracking_error.push_back(row.altitude_m - row.reference_m);
     if (csv_) {
@@ -348,6 +363,7 @@ Summary Simulator::summary() const {
   Summary s;
   s.mode = c_.mode;
   s.scenario = c_.sim.scenario;
+  s.profile = guidance_.geometry.profile;
   s.dt_s = dt_s_;
   s.samples = samples_run_;
   s.stopped_early = samples_run_ < samples_planned_ && !all_finished();
@@ -384,8 +400,7 @@ Summary Simulator::summary() const {
     x.commands_by_state = l.by_state;
     x.round_trip = runtime::percentiles(l.rtt_ns);
     x.final_altitude_m = a.altitude.empty() ? 0.0 : a.altitude.back();
-    x.final_reference_m = a.approach ? a.commands.answer().reference_m
-                                     : a.world.params().reference.at(static_cast<double>(samples_run_ - 1) * dt_s_);
+    x.final_reference_m = a.reference_m;
     if (c_.scenario == Scenario::kStep && !a.altitude.empty()) {
       const auto m = step_metrics(a.altitude, dt_s_, a.settings.step_height_m);
       x.step = AircraftSummary::Step{m.overshoot_pct, m.rise_10_90_s, m.settling_s};

@@ -73,6 +73,7 @@ nlohmann::json Summary::to_json() const {
                        {"waveoff_reason", to_string(o.waveoff_reason)}, {"waveoff_time_to_go_s", o.waveoff_time_to_go_s},
                        {"touchdown_time_s", o.touchdown_time_s}, {"touchdown_point_m", o.touchdown_point_m},
                        {"sink_rate_m_s", o.sink_rate_m_s}, {"wire", o.wire},
+                       {"undershoot", o.undershoot}, {"landing", landing_of(o, profile)},
                        {"max_abs_error_window_m", o.max_abs_error_window_m}, {"samples", o.samples},
                        {"phase", to_string(o.phase)}, {"tilts", a.tilts}};
     }
@@ -108,9 +109,9 @@ void Summary::print() const {
     if (a.approach) {
       const auto& o = *a.approach;
       if (o.touched_down)
-        std::printf("    approach run %llu: touchdown at %.2f m, sink rate %.3f m/s, t = %.2f s%s\n",
+        std::printf("    approach run %llu: touchdown at %.2f m, sink rate %.3f m/s, t = %.2f s: %s\n",
                     static_cast<unsigned long long>(o.index), o.touchdown_point_m, o.sink_rate_m_s, o.touchdown_time_s,
-                    o.wire > 0 ? (", wire " + std::to_string(o.wire)).c_str() : "");
+                    landing_of(o, profile).c_str());
       else if (o.waved_off)
         std::printf("    approach run %llu: waved off (%s), %.2f s to go\n", static_cast<unsigned long long>(o.index),
                     std::string(to_string(o.waveoff_reason)).c_str(), o.waveoff_time_to_go_s);

@@ -7,6 +7,9 @@ cases:
                      two waves, 8 carrier, 16 with tight wave-off limits) equal
                      als-study montecarlo's runs of the same seed bit for bit;
                      the tracker logs every phase of every approach
+  profile-mismatch   a carrier approach against a runway tracker: the plan is
+                     refused naming both geometries, the sim stops with the reason;
+                     against a carrier tracker every aircraft traps
   tilt               real time: the tracker is killed mid-approach; the
                      aircraft uncouples ("tilt") once 2 s pass without a command
 """
@@ -103,12 +106,47 @@ def case_tilt(loop):
     check(1.9 <= after_s <= 2.6, f"the tilt came {after_s:.2f} s after the tracker's kill")
 
 
+def case_profile_mismatch(loop):
+    # A carrier approach flown against a tracker left at the runway's
+    # geometry: the tracker refuses the plan, naming both geometries, and the
+    # sim stops with the reason instead of landing short of the ramp.
+    loop.start_tracker("--set", "approach.profile=runway")
+    try:
+        loop.wait_for_log("running on DDS domain")
+        summary = os.path.join(loop.tmp, "mismatch.json")
+        r = loop.sim("--scenario", "approach", "--profile", "carrier", "--aircraft", "2", "--summary-json", summary,
+                     timeout=120)
+    finally:
+        rc, log = loop.stop_tracker()
+    check(r.returncode == 1 and "refused the approach plan" in r.stderr,
+          f"the sim stops (exit {r.returncode}) and says the tracker refused its plan ({r.stderr.strip()[-300:]})")
+    check("approach plan revision 1 rejected: made for carrier 3.5° aim 66 m datum" in log
+          and "this tracker flies runway 3° aim 305 m datum 1500 m" in log,
+          "the tracker's log names the plan's geometry and its own")
+    if os.path.exists(summary):
+        touched = [a for a in json.load(open(summary))["aircraft"] if a.get("approach", {}).get("touched_down")]
+        check(not touched, "no aircraft touched down")
+    # Matching geometries fly: the carrier against a carrier tracker.
+    loop.start_tracker("--set", "approach.profile=carrier")
+    try:
+        loop.wait_for_log("running on DDS domain")
+        r = loop.sim("--scenario", "approach", "--profile", "carrier", "--aircraft", "2", "--summary-json", summary,
+                     timeout=120)
+    finally:
+        rc, log = loop.stop_tracker()
+    check(r.returncode == 0, f"with the tracker on the carrier's geometry the approach flies ({r.stderr.strip()[-200:]})")
+    for a in json.load(open(summary))["aircraft"]:
+        o = a["approach"]
+        check(o["touched_down"] and o["landing"].startswith("wire") and not o["undershoot"],
+              f"aircraft {a['aircraft_id']}: {o['landing']} at {o['touchdown_point_m']:.1f} m past the ramp")
+
+
 def main():
     build, domain, case = sys.argv[1], sys.argv[2], sys.argv[3]
     if "loopback" not in os.environ.get("CYCLONEDDS_URI", ""):
         print("CYCLONEDDS_URI must name the loopback-only config (deploy/dds/cyclonedds-loopback.xml)")
         return 1
-    cases = {"lockstep-campaign": case_lockstep_campaign, "tilt": case_tilt}
+    cases = {"lockstep-campaign": case_lockstep_campaign, "tilt": case_tilt, "profile-mismatch": case_profile_mismatch}
     with tempfile.TemporaryDirectory() as tmp:
         loop = Loop(build, domain, tmp)
         try:

@@ -3,8 +3,8 @@
 # python3-selenium), the Foxglove reference client (npm, installed into the
 # build tree on first use), als-plan, and hostile HTTP clients. Real time:
 # each alone on the machine.
-set(_domain 180)  # 180..185
-foreach(case prometheus browser foxglove plan abuse console-load)
+set(_domain 180)  # 180..187
+foreach(case prometheus browser browser-approach foxglove plan plan-sequence abuse console-load)
   add_test(NAME operator_${case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/operator_test.py ${PROJECT_BINARY_DIR}
             ${PROJECT_SOURCE_DIR} ${_domain} ${case})

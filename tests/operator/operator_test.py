@@ -8,10 +8,15 @@ cases:
                 over its HTTP API returns the sample counts of the tracker's exit line
   browser       headless Chromium (selenium) shows each aircraft, its state and a
                 rising point count; silencing the radar raises the lost alarm
+  browser-approach  a carrier approach with radar outliers: the table and the glide-path
+                chart show the radar's range falling; one alarm banner per aircraft
+                and kind, with its count
   foxglove      @foxglove/ws-protocol's client (npm) gets every channel, each with
                 a JSON schema, and messages on each (the radar silenced mid-way: an alarm)
   plan          als-plan changes aircraft 1's reference mid-flight; the tracker
                 applies it and the sim's aircraft follows
+  plan-sequence docs/operator.md's step, hold, ramp and glide on a gliding aircraft:
+                no outlier, no coasting tick; the sim judges the plan in force
   abuse         malformed HTTP, oversized headers, a one-byte-a-second client and a
                 connection flood against the tracker and the console: refused,
                 counted, nothing stalls, and the loop's commands stay on time
@@ -264,6 +269,55 @@ def case_browser(rig):
         driver.quit()
 
 
+def case_browser_approach(rig):
+    # A carrier approach in real time with 2 % radar outliers: the table's
+    # range and the glide-path chart show the radar's range falling, and the
+    # rejections of one aircraft are one banner with a count, not one each.
+    from selenium import webdriver
+    from selenium.webdriver.chrome.options import Options
+    from selenium.webdriver.chrome.service import Service
+    from selenium.webdriver.common.by import By
+    tport, cport = free_port(), free_port()
+    profile = ["--set", "approach.profile=carrier"]
+    rig.tracker(tport, *profile)
+    rig.console(cport)
+    rig.sim("--mode", "realtime", "--scenario", "approach", "--aircraft", "2", *profile,
+            "--set", "faults.outlier_probability=0.02", "--set", "faults.from_s=1.0")
+    opts = Options()
+    for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--window-size=1400,1800",
+              f"--user-data-dir={rig.tmp}/chromium"):
+        opts.add_argument(a)
+    opts.binary_location = "/usr/bin/chromium"
+    driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=opts)
+    range_cell = lambda: driver.find_element(By.CSS_SELECTOR, '#overview tbody tr[data-aircraft-id="1"] td:nth-child(8)').text
+    try:
+        driver.get(f"http://127.0.0.1:{cport}/")
+        wait_for(lambda: driver.find_elements(By.CSS_SELECTOR, '#overview tbody tr[data-aircraft-id="1"]'), 30,
+                 "the table lists aircraft 1")
+        wait_for(lambda: range_cell() not in ("", "–"), 20, "aircraft 1's range is shown")
+        first = float(range_cell())
+        time.sleep(12.0)
+        later = float(range_cell())
+        check(500 < later < first < 10000 and first - later > 12 * 40,
+              f"the table's range falls across the approach ({first:.0f} m -> {later:.0f} m in 12 s)")
+        xs = driver.execute_script("return aircraft.get(1).plots.glide.data[0];")
+        alt = driver.execute_script("return aircraft.get(1).plots.glide.data[1];")
+        check(len(xs) > 100 and xs == sorted(xs) and xs[-1] - xs[0] > 12 * 40 and abs(xs[0] - later) < 200,
+              f"the glide-path chart's x is the radar's range: {len(xs)} points over {xs[0]:.0f}..{xs[-1]:.0f} m")
+        check(all(a is None or 0 < a < 400 for a in alt), "against the aircraft's altitude")
+        banners = driver.execute_script(
+            "return [...document.querySelectorAll('#alarms .alarm')].map(d => [d.dataset.aircraftId, d.dataset.kind,"
+            " +d.dataset.count, d.dataset.level, d.textContent]);")
+        keys = [(b[0], b[1]) for b in banners]
+        check(len(keys) == len(set(keys)), f"one banner per aircraft and kind ({keys})")
+        rejected = [b for b in banners if b[1] == "rejected"]
+        check(rejected and max(b[2] for b in rejected) >= 2,
+              f"the rejections are counted in their banner ({[(b[0], b[2], b[3]) for b in rejected]})")
+        print("banners:", [b[4] for b in banners])
+    finally:
+        driver.quit()
+
+
 def node_client(rig, port, seconds):
     """The Foxglove reference client, installed from npm into the build tree."""
     npm_dir = npm_client.npm_dir(rig.build, "operator-test", HERE, "foxglove_client.mjs",
@@ -325,17 +379,48 @@ def case_plan(rig):
     check(applied["applied"] and applied["plan"]["revision"] >= 2, "the tracker reports the new revision in force")
     check(sim.wait(timeout=60) == 0, "the sim flies on to its end")
     s = json.load(open(summary))["aircraft"][0]
-    # The sim's summary names its own scenario's reference; the aircraft
-    # flies the tracker's, which als-plan changed.
+    # The sim judges the aircraft against the plan in force: the tracker's,
+    # which als-plan changed, not its scenario's.
     alt = s["final_altitude_m"]
-    print(f"final altitude {alt:.2f} m; the scenario's reference {s['final_reference_m']:.2f} m, the plan's {start + 20:.2f} m")
-    check(abs(alt - (start + 20.0)) < 2.5 and abs(alt - s["final_reference_m"]) > 15.0,
-          "the sim's aircraft follows the new reference, not the scenario's")
+    print(f"final altitude {alt:.2f} m; the reference in force {s['final_reference_m']:.2f} m, the plan's {start + 20:.2f} m")
+    check(abs(alt - (start + 20.0)) < 2.5 and abs(s["final_reference_m"] - (start + 20.0)) < 1e-6,
+          "the sim's aircraft follows the new reference, and its summary names it")
     rig.stop(tracker)
     bad = subprocess.run([rig.exe("als-plan"), *rig.cli_dds(), "--aircraft", "1", "--timeout", "2", "--from", "100",
                           "ramp", "--rate", "-3"], capture_output=True, text=True, timeout=60)
     check(bad.returncode == 1 and "did not apply revision" in bad.stderr,
           f"with no tracker to apply it, als-plan exits 1 and says so ({bad.stderr.strip()[-200:]})")
+
+
+def case_plan_sequence(rig):
+    # docs/operator.md's sequence on a gliding aircraft, in real time: a
+    # step, a hold, a ramp and a glide, each applied mid-flight. A plan moves
+    # the reference, not the aircraft: no genuine sample is refused as an
+    # outlier and the track never coasts (the paper's unbounded command: the
+    # hardest case, the aircraft climbing tens of m/s to the hold).
+    tport = free_port()
+    tracker = rig.tracker(tport, "--set", f"daemon.timing_json={rig.tmp}/tracker.json")
+    summary = os.path.join(rig.tmp, "sequence.json")
+    sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "1", "--duration", "45",
+                  "--summary-json", summary)
+    time.sleep(5.0)
+    sequence = [["step", "--height", "20"], ["hold", "--altitude", "300"], ["ramp", "--rate", "-3", "--to", "100"],
+                ["glide", "--angle", "3", "--speed", "57", "--to", "15"]]
+    for plan in sequence:
+        r = subprocess.run([rig.exe("als-plan"), *rig.cli_dds(), "--aircraft", "1", *plan],
+                           capture_output=True, text=True, timeout=60)
+        check(r.returncode == 0, f"als-plan {' '.join(plan)} is applied ({r.stderr.strip()[-200:]})")
+        time.sleep(6.0)
+    check(sim.wait(timeout=90) == 0, "the sim flies on to its end")
+    rc, _ = rig.stop(tracker)
+    check(rc == 0, "the tracker exits 0")
+    a = json.load(open(os.path.join(rig.tmp, "tracker.json")))["aircraft"][0]
+    check(a["by_fate"]["outlier"] == 0 and a["coasted_ticks"] == 0 and a["lost_ticks"] == 0 and a["balanced"],
+          f"no outlier, no coasting tick, never lost ({a['by_fate']['outlier']} outliers, {a['coasted_ticks']} coasted)")
+    s = json.load(open(summary))["aircraft"][0]
+    check(s["commands_by_state"]["coasting"] == 0 and s["left_tracking"] is False,
+          "the aircraft's commands say tracking throughout")
+    print(f"final altitude {s['final_altitude_m']:.1f} m, the reference in force {s['final_reference_m']:.1f} m")
 
 
 def raw(port, data, read=True, timeout=5.0):
@@ -501,7 +586,7 @@ def case_console_load(rig):
 
 def main():
     build, source, domain, case = sys.argv[1:5]
-    if case == "browser":
+    if case.startswith("browser"):
         try:
             import selenium  # noqa: F401
         except ImportError:
@@ -511,7 +596,8 @@ def main():
             check(sys.executable != debian and os.path.exists(debian),
                   "python3-selenium is installed (quickstart.sh test installs it)")
             os.execv(debian, [debian, *sys.argv])
-    cases = {"prometheus": case_prometheus, "browser": case_browser, "foxglove": case_foxglove, "plan": case_plan,
+    cases = {"prometheus": case_prometheus, "browser": case_browser, "browser-approach": case_browser_approach,
+             "foxglove": case_foxglove, "plan": case_plan, "plan-sequence": case_plan_sequence,
              "abuse": case_abuse, "console-load": case_console_load}
     with tempfile.TemporaryDirectory(prefix=f"als-operator-{case}-") as tmp:
         rig = Rig(build, source, domain, tmp)

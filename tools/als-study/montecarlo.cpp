@@ -194,8 +194,8 @@ Subcommand add_montecarlo(CLI::App& parent) {
               std::fprintf(out, "wires caught:");
               for (std::size_t w = 1; w < s.wires.size(); ++w)
                 std::fprintf(out, " %zu: %llu", w, static_cast<unsigned long long>(s.wires[w]));
-              std::fprintf(out, ", bolters: %llu; the target wire (%llu) %.1f %%, any wire %.1f %%\n",
-                           static_cast<unsigned long long>(s.wires[0]),
+              std::fprintf(out, ", bolters: %llu, ramp strikes: %llu; the target wire (%llu) %.1f %%, any wire %.1f %%\n",
+                           static_cast<unsigned long long>(s.wires[0]), static_cast<unsigned long long>(s.undershoots),
                            static_cast<unsigned long long>(geometry.target_wire), 100.0 * s.target_wire_rate,
                            100.0 * s.any_wire_rate);
             }
@@ -234,6 +234,7 @@ Subcommand add_montecarlo(CLI::App& parent) {
                   {"long_landing", exceedance_json(s.long_landing)},
                   {"hard_landing", exceedance_json(s.hard_landing)},
                   {"config", campaign_table().to_json(c)}};
+              j["undershoots"] = s.undershoots;
               if (carrier)
                 j["wires"] = {{"caught", s.wires}, {"target_wire", geometry.target_wire},
                               {"target_wire_rate", s.target_wire_rate}, {"any_wire_rate", s.any_wire_rate}};

@@ -73,6 +73,7 @@ Rerun rerun(const record::Recording& r, const AircraftTrack::Params& params) {
         last.aircraft_id = id;
         last.seq = ++a.seq;
         last.state = als_wire_TRACK_LOST;
+        last.answers_seq = runtime::kAnswersNoSample;
         out[id].push_back(last);
       }
       live.erase(id);  // the approach is over, and its plan with it

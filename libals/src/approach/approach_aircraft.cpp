@@ -5,6 +5,14 @@
 
 namespace als {
 
+std::string landing_of(const ApproachOutcome& o, ApproachProfile profile) {
+  if (!o.touched_down) return "";
+  const bool carrier = profile == ApproachProfile::kCarrier;
+  if (o.undershoot) return carrier ? "ramp strike" : "short landing (before the threshold)";
+  if (!carrier) return "on the runway";
+  return o.wire > 0 ? "wire " + std::to_string(o.wire) : "bolter";
+}
+
 ApproachAircraft::ApproachAircraft(const ApproachGeometry& geometry, const AircraftCoupler::Params& coupler,
                                    double start_to_aim_m, double ground_speed_m_s, double deck_phase_rad,
                                    std::uint64_t index)
@@ -59,6 +67,7 @@ bool ApproachAircraft::close_interval(std::uint64_t n, double dt_s, double z0_m,
   outcome_.touchdown_time_s = t + f * dt_s;
   outcome_.touchdown_point_m = geometry_.touchdown_point_m(d0 - f * ground_speed_m_s_ * dt_s);
   outcome_.sink_rate_m_s = -(c0 + f * (c1 - c0));
+  outcome_.undershoot = outcome_.touchdown_point_m < 0.0;
   if (geometry_.params().profile == ApproachProfile::kCarrier)
     outcome_.wire = geometry_.wire_caught(outcome_.touchdown_point_m);
   outcome_.samples = n + 1;

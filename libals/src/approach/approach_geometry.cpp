@@ -1,6 +1,8 @@
 #include "als/approach/approach_geometry.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -33,6 +35,33 @@ ApproachGeometryParams ApproachGeometryParams::carrier() {
   p.aim_point_m = p.first_wire_m + static_cast<double>(p.target_wire - 1) * p.wire_spacing_m - 0.5 * p.wire_spacing_m;
   p.radar_datum_m = 200.0;
   return p;
+}
+
+std::uint32_t geometry_digest(const ApproachGeometryParams& g) noexcept {
+  std::uint32_t h = 2166136261U;
+  const auto mix = [&h](std::uint64_t v) {
+    for (int k = 0; k < 8; ++k, v >>= 8) h = (h ^ static_cast<std::uint32_t>(v & 0xFFU)) * 16777619U;
+  };
+  const auto bits = [](double x) {
+    std::uint64_t v;
+    static_assert(sizeof v == sizeof x);
+    std::memcpy(&v, &x, sizeof v);
+    return v;
+  };
+  mix(static_cast<std::uint64_t>(g.profile));
+  for (const double x : {g.glide_slope_deg, g.aim_point_m, g.radar_datum_m, g.flare_height_m, g.flare_time_s,
+                         g.touchdown_sink_rate_m_s, g.deck_heave_amplitude_m, g.deck_heave_period_s,
+                         g.deck_heave_phase_rad, g.first_wire_m, g.wire_spacing_m})
+    mix(bits(x));
+  mix(g.wire_count);
+  mix(g.target_wire);
+  return h == 0 ? 1U : h;
+}
+
+char* describe(const ApproachGeometryParams& g, char* text, std::size_t size) noexcept {
+  std::snprintf(text, size, "%s %.4g° aim %.4g m datum %.6g m", g.profile == ApproachProfile::kCarrier ? "carrier" : "runway",
+                g.glide_slope_deg, g.aim_point_m, g.radar_datum_m);
+  return text;
 }
 
 void ApproachGeometryParams::validate() const {
@@ -92,6 +121,7 @@ double ApproachGeometry::deck_rate_m_s(const Angle& wt, const Angle& phi) const 
 }
 
 std::uint32_t ApproachGeometry::wire_caught(double touchdown_point_m) const noexcept {
+  if (!(touchdown_point_m >= 0.0)) return 0;  // before the ramp: a ramp strike, no wire
   for (std::uint32_t w = 1; w <= params_.wire_count; ++w)
     if (touchdown_point_m <= params_.first_wire_m + static_cast<double>(w - 1) * params_.wire_spacing_m) return w;
   return 0;

@@ -81,7 +81,8 @@ CampaignSummary summarize(std::span<const ApproachOutcome> outcomes, const Campa
       if (o.touchdown_point_m < c.short_limit_m) ++s.short_landing.count;
       if (o.touchdown_point_m > c.long_limit_m) ++s.long_landing.count;
       if (o.sink_rate_m_s > c.max_sink_rate_m_s) ++s.hard_landing.count;
-      if (carrier) ++s.wires[std::min<std::size_t>(o.wire, geometry.wire_count)];
+      if (o.undershoot) ++s.undershoots;
+      else if (carrier) ++s.wires[std::min<std::size_t>(o.wire, geometry.wire_count)];
     } else {
       ++s.unfinished;
     }
@@ -101,7 +102,8 @@ CampaignSummary summarize(std::span<const ApproachOutcome> outcomes, const Campa
   judge(s.hard_landing, normal_upper_tail(c.max_sink_rate_m_s, s.sink_rate_m_s.mean, s.sink_rate_m_s.sigma));
   if (carrier && s.landed > 0) {
     s.target_wire_rate = static_cast<double>(s.wires[geometry.target_wire]) / static_cast<double>(s.landed);
-    s.any_wire_rate = 1.0 - static_cast<double>(s.wires[0]) / static_cast<double>(s.landed);
+    s.any_wire_rate =
+        1.0 - static_cast<double>(s.wires[0] + s.undershoots) / static_cast<double>(s.landed);
   }
   return s;
 }

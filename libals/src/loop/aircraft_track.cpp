@@ -88,7 +88,10 @@ void AircraftTrack::Params::validate() const {
 }
 
 AircraftTrack::AircraftTrack(const Params& params)
-    : params_((params.validate(), params)), dt_s_(params.control.dt_s), controller_(params.control) {}
+    : params_((params.validate(), params)),
+      dt_s_(params.control.dt_s),
+      controller_(params.control),
+      motion_(params.control.tracker, params.control.dt_s) {}
 
 void AircraftTrack::start(const RadarMeasurement& first) noexcept {
   status_ = Status{};
@@ -107,6 +110,9 @@ void AircraftTrack::set_plan(const Reference& plan, std::int64_t epoch_seq) noex
 
 void AircraftTrack::restart(const RadarMeasurement& m) noexcept {
   controller_.reset(m.altitude_m);
+  AlphaBetaGammaFilter::State at{};
+  at.ze_m = m.altitude_m;  // at rest where it was seen
+  motion_.reset(at);
   used_in_acquisition_ = 0;
   have_slot_ = false;
   status_.coasted_slots = 0;
@@ -136,12 +142,9 @@ double AircraftTrack::gate_m(std::uint64_t slots_ahead) const noexcept {
 }
 
 double AircraftTrack::predicted_position_m(std::uint64_t slot) const noexcept {
-  const auto& f = controller_.tracker().state();
+  const auto& f = motion_.state();
   const double ahead_s = static_cast<double>(slot - status_.slot) * dt_s_;
-  const double zp = f.ze_m + ahead_s * f.ze_rate_m_s;  // eq 2 over (slot − s) periods
-  const bool continuous = source_ != nullptr ||
-                          (has_plan_ && (plan_.kind == Reference::Kind::kRamp || plan_.kind == Reference::Kind::kSine));
-  return (continuous ? reference_at(slot) : reference_at(status_.slot)) - zp;
+  return f.ze_m + ahead_s * f.ze_rate_m_s;  // eq 2 over (slot − m) periods, on the altitude itself
 }
 
 SampleFate AircraftTrack::on_sample(const RadarMeasurement& m, Output* out) noexcept {
@@ -199,13 +202,17 @@ AircraftTrack::Output AircraftTrack::use(const RadarMeasurement& m) noexcept {
       restart(m);
       ++status_.reacquisitions;
     } else {
-      for (std::uint64_t s = status_.slot + 1; s < m.seq; ++s) controller_.coast(step_reference(s, nullptr));
+      for (std::uint64_t s = status_.slot + 1; s < m.seq; ++s) {
+        controller_.coast(step_reference(s, nullptr));
+        motion_.step(motion_.predicted_error_m());
+      }
     }
   }
   Output o;
   o.slot = m.seq;
   o.reference_m = step_reference(m.seq, &m);
   o.command = controller_.step(m.altitude_m, o.reference_m);
+  motion_.step(m.altitude_m);
   o.answers_seq = m.seq;
   last_used_altitude_m_ = m.altitude_m;
   status_.slot = m.seq;
@@ -246,6 +253,7 @@ AircraftTrack::Output AircraftTrack::coast() noexcept {
     if (static_cast<double>(status_.coasted_slots) * dt_s_ < params_.lost_after_s) {
       enter(TrackState::kCoasting);
       o.command = controller_.coast(o.reference_m);
+      motion_.step(motion_.predicted_error_m());
       o.state = status_.state;
       last_cmd_rad_ = o.command.pitch_cmd_rad;
       return o;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 
 #include "als/runtime/clock.hpp"
@@ -36,6 +37,7 @@ TrackerCore::TrackerCore(const TrackerConfig& config, CommandSink& sink, const C
       deadlines_(config.tables.max_aircraft),
       params_(config.track_params()),
       approach_prototype_(config.approach.guidance),
+      geometry_digest_(geometry_digest(config.approach.guidance.geometry)),
       events_(std::max<std::size_t>(4096, 8 * config.tables.max_aircraft)),
       compute_ns_(std::max<std::size_t>(4096, 64 * config.tables.max_aircraft)),
       age_ns_(std::max<std::size_t>(4096, 64 * config.tables.max_aircraft)),
@@ -111,6 +113,18 @@ void TrackerCore::on_plan(const PlanInput& w) noexcept {
   }
   if (w.approach && !(std::abs(w.deck_phase_rad) <= 1e3)) {
     reject_plan(w, "deck_phase_rad is not a finite phase within ±1000 rad");
+    return;
+  }
+  // An approach flown on another geometry than the one it was planned for
+  // puts the aircraft short of the runway or the ramp: refused, both named.
+  if (const auto& own = config_.approach.guidance.geometry;
+      w.approach && w.geometry_digest != 0 && w.geometry_digest != geometry_digest_) {
+    char plan[48], mine[48], why[sizeof(Event::text)];
+    describe(w.geometry, plan, sizeof plan);
+    describe(own, mine, sizeof mine);
+    std::snprintf(why, sizeof why, "made for %s; this tracker flies %s%s", plan, mine,
+                  std::strcmp(plan, mine) == 0 ? " (other [approach] settings differ)" : "");
+    reject_plan(w, why);
     return;
   }
   const std::int64_t now = clock_.now_ns();

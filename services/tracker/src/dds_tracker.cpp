@@ -126,8 +126,14 @@ void Tracker::take_plans() {
     for (std::size_t i = 0; i < n; ++i) {
       if (!infos[i].valid_data) continue;
       const auto& w = plans[i];
-      core_.on_plan({w.aircraft_id, w.revision, w.epoch_seq, runtime::from_wire(w), w.lockstep,
-                     w.kind == als_wire_PLAN_APPROACH, w.deck_phase_rad});
+      PlanInput p{w.aircraft_id, w.revision, w.epoch_seq, runtime::from_wire(w), w.lockstep,
+                  w.kind == als_wire_PLAN_APPROACH, w.deck_phase_rad};
+      p.geometry.profile = w.approach_profile == 1 ? ApproachProfile::kCarrier : ApproachProfile::kRunway;
+      p.geometry.glide_slope_deg = w.glide_slope_deg;
+      p.geometry.aim_point_m = w.aim_point_m;
+      p.geometry.radar_datum_m = w.radar_datum_m;
+      p.geometry_digest = w.geometry_digest;
+      core_.on_plan(p);
     }
     if (n < plans.size()) break;
   }

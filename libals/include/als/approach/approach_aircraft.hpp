@@ -13,6 +13,7 @@
 // so an approach over DDS in lockstep ends where the offline one does.
 
 #include <cstdint>
+#include <string>
 
 #include "als/approach/aircraft_coupler.hpp"
 #include "als/approach/approach_guidance.hpp"
@@ -29,12 +30,20 @@ struct ApproachOutcome {
   double touchdown_time_s{0.0};       //!< from lock-on [s]
   double touchdown_point_m{0.0};      //!< past the threshold (runway) or the ramp (carrier) [m]
   double sink_rate_m_s{0.0};          //!< at touchdown, relative to the runway or deck [m/s]
-  std::uint32_t wire{0};              //!< carrier: the wire caught (0: a bolter, or a runway)
+  std::uint32_t wire{0};              //!< carrier: the wire caught (0: a bolter, a ramp strike, or a runway)
+  //! touched down before the threshold (runway: a short landing) or the ramp
+  //! (carrier: a ramp strike, no wire)
+  bool undershoot{false};
   double max_abs_error_window_m{0.0}; //!< largest |e| in the wave-off window [m]
   std::uint64_t samples{0};           //!< radar samples flown [-]
   ApproachPhase phase{ApproachPhase::kAcquired};
   bool operator==(const ApproachOutcome&) const = default;
 };
+
+//! How a touchdown ended, in words: "ramp strike" or "short landing (before
+//! the threshold)" for an undershoot, else "wire N" or "bolter" (carrier),
+//! "on the runway"; "" when it did not touch down.
+std::string landing_of(const ApproachOutcome& o, ApproachProfile profile);
 
 //! The heave under the aircraft at one instant.
 struct DeckState {

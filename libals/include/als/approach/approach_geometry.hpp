@@ -31,6 +31,7 @@
 // sin ωt and cos ωt among its lanes (each with its own φ) and still computes
 // exactly what the tracker computes for one aircraft.
 
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
 
@@ -67,6 +68,14 @@ struct ApproachGeometryParams {
   void validate() const;
   bool operator==(const ApproachGeometryParams&) const = default;
 };
+
+//! A digest of every field of g (FNV-1a over their values, in declaration
+//! order): what an approach plan carries, so that a tracker can tell whether
+//! the plan was made for the geometry it flies. Never 0.
+std::uint32_t geometry_digest(const ApproachGeometryParams& g) noexcept;
+//! "carrier 3.5° aim 54 m datum 1500 m" into text (at most size bytes, with
+//! its NUL); no allocation. Returns text.
+char* describe(const ApproachGeometryParams& g, char* text, std::size_t size) noexcept;
 
 class ApproachGeometry {
  public:
@@ -111,7 +120,8 @@ class ApproachGeometry {
   double deck_rate_m_s(double t_s, double phase_rad) const noexcept {
     return deck_rate_m_s(deck_angle(t_s), phase_angle(phase_rad));
   }
-  //! The wire caught by a hook touching down at x [m] past the ramp: 1..wire_count, 0: a bolter.
+  //! The wire caught by a hook touching down at x [m] past the ramp: 1..wire_count, 0: a bolter
+  //! (or x < 0: a ramp strike).
   std::uint32_t wire_caught(double touchdown_point_m) const noexcept;
 
  private:

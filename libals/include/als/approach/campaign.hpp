@@ -78,8 +78,10 @@ struct CampaignSummary {
   Exceedance short_landing{};
   Exceedance long_landing{};
   Exceedance hard_landing{};
-  //! carrier: by wire caught, [0] bolters; the target wire's share.
+  //! carrier: by wire caught, [0] bolters (ramp strikes apart); the target wire's share.
   std::vector<std::uint64_t> wires{};
+  //! touchdowns before the threshold (short landings) or the ramp (ramp strikes)
+  std::uint64_t undershoots{0};
   double target_wire_rate{0.0};
   double any_wire_rate{0.0};
 };

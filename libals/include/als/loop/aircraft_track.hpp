@@ -50,10 +50,15 @@
 //
 //   |ν| ≤ gate_sigmas · σr / √(1 − α) + ½ a_max ((k + 1) Δt)²
 //
-// with the predicted position x̂(n) = r(m) − [ze(m) + (n − m) Δt że(m)] from
-// the last used slot m. For a continuous reference (ramp, sine) r(n) is used
-// instead of r(m): the aircraft follows its motion. A step's jump is not
-// motion of the aircraft, so a hold or step uses r(m).
+// with the predicted position x̂(n) = x̃(m) + (n − m) Δt ṽ(m) from the last
+// used slot m, where x̃ and ṽ come from the same α-β-γ equations (eqs 2–6,
+// the same gains) run on the used radar altitudes themselves, beside the
+// control filter. The control filter runs on the error e = r − x, which a new
+// plan or a step's jump in r moves at once while the aircraft has not moved:
+// its estimates go through a transient that is not the aircraft's motion. The
+// gate's filter never sees r, so no plan can make a genuine sample an
+// outlier. It coasts with the track (its prediction stands in) and restarts
+// with it.
 //
 // While acquiring, the filters have no prediction yet: a sample is gated
 // against the last used one instead, with the aircraft's largest vertical
@@ -224,6 +229,7 @@ class AircraftTrack {
   Params params_;
   double dt_s_;
   GroundController controller_;
+  AlphaBetaGammaFilter motion_;       //!< the gate's: the used altitudes themselves (x̃, ṽ)
   //! r for slot as the filters step it: the source's, or the plan's.
   double step_reference(std::uint64_t slot, const RadarMeasurement* m) noexcept {
     return source_ != nullptr ? source_->reference(slot, m) : reference_at(slot);

@@ -71,6 +71,7 @@ class Simulator {
     SimulatedAircraft::Measurement m{};  //!< the sample in flight
     std::int64_t published_ns{0};        //!< when sample m.n left, sim clock
     double cmd_rad{0.0};                 //!< the command being flown
+    double reference_m{0.0};             //!< r of the last row: the reference in force (the tracker's when answered)
     double flown_s{0.0};                 //!< time of the current interval already integrated [s]
     std::vector<double> altitude{}, tracking_error{};
     std::uint64_t messages_sent{0};      //!< radar samples written, duplicates included

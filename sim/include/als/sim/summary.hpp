@@ -42,6 +42,7 @@ struct AircraftSummary {
 struct Summary {
   Mode mode{Mode::kLockstep};
   std::string scenario;
+  ApproachProfile profile{ApproachProfile::kRunway};  //!< the approach scenario's
   double dt_s{0.0};
   std::uint64_t samples{0};
   bool stopped_early{false};

@@ -120,6 +120,11 @@ struct PlanInput {
   bool lockstep{false};              //!< ticks by samples only (ApproachPlan.lockstep)
   bool approach{false};              //!< PLAN_APPROACH: r from the range (the config's [approach])
   double deck_phase_rad{0.0};        //!< [rad] added to approach.deck_heave_phase_rad
+  //! The approach geometry the plan was made for (its profile, glide slope,
+  //! aim point and datum; the other fields unused) and the digest of all of it
+  //! (0: not stated). A PLAN_APPROACH for another geometry is refused.
+  ApproachGeometryParams geometry{};
+  std::uint32_t geometry_digest{0};
 };
 
 //! The aircraft's last report (AircraftReport), off the wire.
@@ -156,7 +161,7 @@ struct Event {
   std::uint32_t aircraft_id{0};
   std::uint64_t seq{0};      //!< the sample's seq, the plan's revision; kPlanReplaced, kLedgerReclaimed: the id replaced
   double value{0.0};         //!< the offending altitude, the time in the old state [s], the overrun [ns], ...
-  std::array<char, 120> text{};  //!< kPlanRejected: why
+  std::array<char, 192> text{};  //!< kPlanRejected: why
 };
 
 //! One aircraft's accounting and state, kept for the tracker's life (a
@@ -374,6 +379,7 @@ class TrackerCore {
   AircraftTrack::Params pending_{};
   AircraftTrack::Params params_{};
   ApproachGuidance approach_prototype_;
+  std::uint32_t geometry_digest_;  //!< of config_.approach's geometry: what an approach plan must be made for
 
   // Sized with the tables: a status period's events and timings of every aircraft.
   boost::lockfree::spsc_queue<Event> events_;
