@@ -220,21 +220,26 @@ def _up(api):
         return False
 
 
-def case_browser(rig):
-    from selenium import webdriver  # Debian's python3-selenium
+def chromium(rig):
+    """Debian's headless Chromium under selenium (python3-selenium)."""
+    from selenium import webdriver
     from selenium.webdriver.chrome.options import Options
     from selenium.webdriver.chrome.service import Service
-    from selenium.webdriver.common.by import By
-    tport, cport = free_port(), free_port()
-    rig.tracker(tport, "--set", "track.lost_after_s=1.0")
-    rig.console(cport)
-    sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "600")
     opts = Options()
     for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--window-size=1400,1800",
               f"--user-data-dir={rig.tmp}/chromium"):
         opts.add_argument(a)
     opts.binary_location = "/usr/bin/chromium"
-    driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=opts)
+    return webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=opts)
+
+
+def case_browser(rig):
+    from selenium.webdriver.common.by import By
+    tport, cport = free_port(), free_port()
+    rig.tracker(tport, "--set", "track.lost_after_s=1.0")
+    rig.console(cport)
+    sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "600")
+    driver = chromium(rig)
     try:
         driver.get(f"http://127.0.0.1:{cport}/")
         for k in (1, 2):
@@ -273,9 +278,6 @@ def case_browser_approach(rig):
     # A carrier approach in real time with 2 % radar outliers: the table's
     # range and the glide-path chart show the radar's range falling, and the
     # rejections of one aircraft are one banner with a count, not one each.
-    from selenium import webdriver
-    from selenium.webdriver.chrome.options import Options
-    from selenium.webdriver.chrome.service import Service
     from selenium.webdriver.common.by import By
     tport, cport = free_port(), free_port()
     profile = ["--set", "approach.profile=carrier"]
@@ -283,12 +285,7 @@ def case_browser_approach(rig):
     rig.console(cport)
     rig.sim("--mode", "realtime", "--scenario", "approach", "--aircraft", "2", *profile,
             "--set", "faults.outlier_probability=0.02", "--set", "faults.from_s=1.0")
-    opts = Options()
-    for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--window-size=1400,1800",
-              f"--user-data-dir={rig.tmp}/chromium"):
-        opts.add_argument(a)
-    opts.binary_location = "/usr/bin/chromium"
-    driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=opts)
+    driver = chromium(rig)
     range_cell = lambda: driver.find_element(By.CSS_SELECTOR, '#overview tbody tr[data-aircraft-id="1"] td:nth-child(8)').text
     try:
         driver.get(f"http://127.0.0.1:{cport}/")
