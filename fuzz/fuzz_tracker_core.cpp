@@ -50,15 +50,15 @@ class CheckingSink final : public als::tracker::CommandSink {
   std::uint64_t sent{0};
 };
 
-const als::tracker::TrackerConfig& config() {
-  static const als::tracker::TrackerConfig c = [] {
-    als::tracker::TrackerConfig t;
+const als::tracker::CoreSettings& config() {
+  static const als::tracker::CoreSettings c = [] {
+    als::tracker::CoreSettings t;
     t.track.lost_after_s = 0.25;
     t.track.expire_after_s = 1.0;
+    t.track.validate();
     // Small tables, so that inputs fill them (and reclaim and replace).
-    t.tables.max_aircraft = 16;
-    t.tables.max_ledgers = 48;
-    t.finalize();
+    t.max_aircraft = 16;
+    t.max_ledgers = 48;
     return t;
   }();
   return c;

@@ -12,7 +12,6 @@ add_library(als_core
   src/loop/reference.cpp
   src/loop/ground_controller.cpp
   src/loop/aircraft_track.cpp
-  src/loop/lockstep_track.cpp
   src/loop/radar_faults.cpp
   src/loop/simulated_aircraft.cpp
   src/loop/closed_loop.cpp

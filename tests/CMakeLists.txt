@@ -25,9 +25,19 @@ add_executable(als_tests
 target_link_libraries(als_tests PRIVATE als::core als::config als::analysis GTest::gtest_main als::warnings)
 gtest_discover_tests(als_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-add_executable(als_runtime_tests runtime_test.cpp tracker_core_test.cpp)
-target_link_libraries(als_runtime_tests PRIVATE als::runtime als::tracker_core GTest::gtest_main als::warnings)
+add_executable(als_runtime_tests runtime_test.cpp)
+target_link_libraries(als_runtime_tests PRIVATE als::runtime als::tracker GTest::gtest_main als::warnings)
 gtest_discover_tests(als_runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# The tracker's core alone: no DDS library or header, no wire types, on its
+# compile or link line (core_alone_check.py reads them from the build).
+add_executable(als_core_tests tracker_core_test.cpp)
+set_target_properties(als_core_tests PROPERTIES UNITY_BUILD OFF)
+target_link_libraries(als_core_tests PRIVATE als::tracker_core GTest::gtest_main als::warnings)
+gtest_discover_tests(als_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+add_test(NAME core_builds_alone
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/core_alone_check.py ${PROJECT_BINARY_DIR})
+set_tests_properties(core_builds_alone PROPERTIES LABELS unit)
 
 add_executable(als_record_tests record_test.cpp)
 target_link_libraries(als_record_tests PRIVATE als::record GTest::gtest_main als::warnings)
@@ -89,6 +99,10 @@ foreach(case fault-seeds outages writer-gone)
     FIXTURES_REQUIRED pki LABELS dds)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
+# Under a sanitizer (several times slower) 10 of the seeds.
+if(ALS_SANITIZE)
+  set_property(TEST dds_fault-seeds APPEND PROPERTY ENVIRONMENT "ALS_FAULT_SEEDS=10")
+endif()
 # Many aircraft at once, on a domain of its own.
 add_test(NAME dds_many-aircraft
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} 130 many-aircraft)

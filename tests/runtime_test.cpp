@@ -16,6 +16,7 @@
 #include "als/blocks/random.hpp"
 #include "als/config/config.hpp"
 #include "als/runtime/dds_settings.hpp"
+#include "als/tracker/config.hpp"
 #include "als/runtime/fleet_table.hpp"
 #include "als/runtime/latency.hpp"
 #include "als/runtime/realtime.hpp"
@@ -218,3 +219,37 @@ TEST(CpuLatencyRequest, HoldsTheLimitWhileItLivesAndNamesTheFieldWhenRefused) {
 
 }  // namespace
 }  // namespace als::runtime
+
+namespace als::tracker {
+namespace {
+
+TEST(TrackerConfig, SpinMustFitInAPeriod) {
+  // realtime.spin_s polls spin_s either side of the due time: at most Δt/4.
+  for (const char* bad : {"realtime.spin_s=0.02", "realtime.spin_s=-0.001", "realtime.spin_s=nan"}) {
+    try {
+      load_tracker_config(std::nullopt, {bad});
+      FAIL() << bad;
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("spin_s"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_DOUBLE_EQ(load_tracker_config(std::nullopt, {"realtime.spin_s=0.001"}).realtime.spin_s, 0.001);
+  EXPECT_DOUBLE_EQ(load_tracker_config(std::nullopt, {}).realtime.spin_s, 0.0) << "off unless configured";
+}
+
+TEST(TrackerConfig, SharedMemoryOnlyWithoutShards) {
+  // Cyclone's shared memory hands a sample to every reader of its topic on
+  // the host, whatever the partition: a shard would receive the others'.
+  try {
+    load_tracker_config(std::nullopt, {"dds.shared_memory=true", "shard.count=2"});
+    FAIL() << "shared memory with two shards accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("dds.shared_memory"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("partition"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(load_tracker_config(std::nullopt, {"dds.shared_memory=true"}).dds.shared_memory);
+  EXPECT_FALSE(load_tracker_config(std::nullopt, {}).dds.shared_memory) << "off unless configured";
+}
+
+}  // namespace
+}  // namespace als::tracker

@@ -1,5 +1,7 @@
 // The tracker's core without DDS: its table, ledgers, plans, retirement,
-// coasting by deadline and expiry, on a manual clock.
+// coasting by deadline and expiry, on a manual clock. This suite links the
+// core alone (no DDS library, no wire types): tests/core_alone_check.py
+// checks its build lines.
 
 #include "als/tracker/core.hpp"
 
@@ -14,7 +16,8 @@
 
 #include <gtest/gtest.h>
 
-#include "als/tracker/config.hpp"
+#include "als/tracker/core_config.hpp"
+#include "als/units.hpp"
 #include "als/tracker/loop_stages.hpp"
 
 namespace als::tracker {
@@ -48,17 +51,17 @@ constexpr std::int64_t kPeriodNs = 50'000'000;  // model.md's Δt = 0.05 s
 constexpr std::size_t kMaxAircraft = 64;
 constexpr std::size_t kMaxLedgers = 256;
 
-TrackerConfig small_tables() {
-  TrackerConfig c;
+CoreConfig small_tables() {
+  CoreConfig c;
   c.tables.max_aircraft = kMaxAircraft;
   c.tables.max_ledgers = kMaxLedgers;
   return c;
 }
 
 struct Fixture {
-  explicit Fixture(TrackerConfig c = small_tables(), SendTiming sends = SendTiming::kInTick)
-      : config(finalized(c)), core(config, sink, clock, sends) {}
-  static TrackerConfig finalized(TrackerConfig c) {
+  explicit Fixture(CoreConfig c = small_tables(), SendTiming sends = SendTiming::kInTick)
+      : config(finalized(c)), core(config.core_settings(), sink, clock, sends) {}
+  static CoreConfig finalized(CoreConfig c) {
     c.finalize();
     return c;
   }
@@ -86,7 +89,7 @@ struct Fixture {
       if (l.in_use.load() && l.aircraft_id.load() == id) return &l;
     return nullptr;
   }
-  TrackerConfig config;
+  CoreConfig config;
   ManualClock clock;
   RecordingSink sink;
   TrackerCore core;
@@ -140,7 +143,7 @@ TEST(TrackerCore, LedgerBalancesOverEveryFate) {
 }
 
 TEST(TrackerCore, UnknownAircraftRefusedWithoutPlan) {
-  TrackerConfig c;
+  CoreConfig c;
   c.accept_unknown = false;
   Fixture f(c);
   f.sample(5, 0);
@@ -175,7 +178,7 @@ TEST(TrackerCore, RetireSendsTheLastCommandAndRefusesUntilANewPlan) {
   EXPECT_EQ(f.sink.finals[0].aircraft_id, 3U);
   EXPECT_EQ(f.sink.finals[0].state, TrackState::kLost);
   EXPECT_EQ(f.sink.finals[0].seq, 2U);  // after the one command it answered
-  EXPECT_EQ(f.sink.finals[0].answers_seq, runtime::kAnswersNoSample);
+  EXPECT_EQ(f.sink.finals[0].answers_seq, kAnswersNoSample);
   EXPECT_EQ(f.core.active_tracks(), 0U);
   EXPECT_EQ(f.core.totals().retired, 1U);
   f.sample(3, 1);
@@ -556,7 +559,7 @@ TEST(TrackerCoreFeed, AGoneLockstepWriterHoldsNothing) {
   for (std::uint64_t n = 0; n < 430; ++n) feed.send(n);
   feed.f.core.on_writers_gone(1, feed.f.clock.now);
   ASSERT_EQ(feed.f.sink.finals.size(), 1U) << "the lockstep track ends with its final command";
-  EXPECT_EQ(feed.f.sink.finals[0].answers_seq, runtime::kAnswersNoSample) << "which answers no sample";
+  EXPECT_EQ(feed.f.sink.finals[0].answers_seq, kAnswersNoSample) << "which answers no sample";
   EXPECT_EQ(feed.f.core.active_tracks(), 0U);
   EXPECT_EQ(feed.f.core.totals().writers_gone, 1U);
   // The next simulator, another writer, from sample 0.
@@ -637,7 +640,7 @@ TEST(TrackerCoreFeed, ExpiredLedgersAreReclaimedAndTheirCountsKept) {
 TEST(TrackerCoreFeed, AQueuedCommandCountsInItsLedgerBeforeTheLedgerIsReclaimed) {
   // One ledger, the sends deferred and never released by hand: aircraft 1's
   // last coasting commands are still queued when aircraft 2 reclaims its ledger.
-  TrackerConfig c;
+  CoreConfig c;
   c.tables.max_aircraft = 1;
   c.tables.max_ledgers = 1;
   Fixture f(c, SendTiming::kDeferred);
@@ -758,7 +761,7 @@ TEST(DeadlineHeap, GivesTheEarliestUnderRandomUpdatesAndRemovals) {
 }
 
 TEST(TrackerCore, AThousandAircraftAreEachAnsweredAndCoastedOnTheirOwnDeadlines) {
-  Fixture f(TrackerConfig{});  // the default tables
+  Fixture f(CoreConfig{});  // the default tables
   ASSERT_GE(f.core.max_aircraft(), 1000U);
   constexpr std::uint32_t kN = 1000;
   // Aircraft k's samples arrive k·50 µs into each period, as a scanning radar's.
@@ -804,34 +807,6 @@ TEST(TrackerCore, AThousandAircraftAreEachAnsweredAndCoastedOnTheirOwnDeadlines)
 
 namespace als::tracker {
 namespace {
-
-TEST(TrackerConfig, SpinMustFitInAPeriod) {
-  // realtime.spin_s polls spin_s either side of the due time: at most Δt/4.
-  for (const char* bad : {"realtime.spin_s=0.02", "realtime.spin_s=-0.001", "realtime.spin_s=nan"}) {
-    try {
-      load_tracker_config(std::nullopt, {bad});
-      FAIL() << bad;
-    } catch (const std::exception& e) {
-      EXPECT_NE(std::string(e.what()).find("spin_s"), std::string::npos) << e.what();
-    }
-  }
-  EXPECT_DOUBLE_EQ(load_tracker_config(std::nullopt, {"realtime.spin_s=0.001"}).realtime.spin_s, 0.001);
-  EXPECT_DOUBLE_EQ(load_tracker_config(std::nullopt, {}).realtime.spin_s, 0.0) << "off unless configured";
-}
-
-TEST(TrackerConfig, SharedMemoryOnlyWithoutShards) {
-  // Cyclone's shared memory hands a sample to every reader of its topic on
-  // the host, whatever the partition: a shard would receive the others'.
-  try {
-    load_tracker_config(std::nullopt, {"dds.shared_memory=true", "shard.count=2"});
-    FAIL() << "shared memory with two shards accepted";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("dds.shared_memory"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("partition"), std::string::npos) << e.what();
-  }
-  EXPECT_TRUE(load_tracker_config(std::nullopt, {"dds.shared_memory=true"}).dds.shared_memory);
-  EXPECT_FALSE(load_tracker_config(std::nullopt, {}).dds.shared_memory) << "off unless configured";
-}
 
 TEST(LoopStages, KeepsEachStageApartInBothHistograms) {
   LoopStages stages;

@@ -57,7 +57,7 @@ nlohmann::json Summary::to_json() const {
                    {"nonfinite", f.nonfinite}, {"outliers", f.outliers},     {"duplicates", f.duplicates},
                    {"delayed", f.delayed},     {"reordered", f.reordered}};
     x["left_tracking"] = a.left_tracking;
-    // The wire's TrackState has libals' order (runtime/wire_command.hpp's to_wire).
+    // The wire's TrackState has libals' order (runtime/wire_plan.hpp's to_wire).
     for (std::size_t s = 0; s < 4; ++s)
       x["commands_by_state"][std::string(to_string(static_cast<TrackState>(s)))] = a.commands_by_state[s];
     x["round_trip"] = a.round_trip.to_json();

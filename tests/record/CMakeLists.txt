@@ -2,8 +2,8 @@
 # als-sim, read back by Foxglove's MCAP reader and OMG IDL decoder (npm,
 # installed into the build tree on first use). keep-up is real time at 256
 # aircraft: alone on the machine.
-set(_domain 190)  # 190..196
-foreach(case independent kill9 disk-full keep-up replay replay-timed rotate)
+set(_domain 190)  # 190..197
+foreach(case independent kill9 disk-full keep-up replay replay-timed rotate replay-faults)
   set(_judge "")
   if(case MATCHES "^(keep-up|replay-timed)$")  # the real-time ones
     set(_judge ${ALS_JUDGED})
@@ -15,5 +15,5 @@ foreach(case independent kill9 disk-full keep-up replay replay-timed rotate)
     LABELS record FIXTURES_REQUIRED pki)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
-set_tests_properties(record_keep-up record_kill9 record_replay record_replay-timed record_rotate PROPERTIES
+set_tests_properties(record_keep-up record_kill9 record_replay record_replay-faults record_replay-timed record_rotate PROPERTIES
   RUN_SERIAL TRUE)

@@ -20,6 +20,9 @@
                into a tracker with other gains: the report shows the
                difference, and its commands and figures equal those of
                `als-study recording` with the same gains on the same feed
+  replay-faults a lockstep flight with every radar fault and an outage, replayed with
+               other gains: the replay's commands equal als-study recording's, bit
+               for bit (the same core, on DDS and offline)
   replay-timed a real-time approach replayed at the recorded timing
   rotate       a new file every 4 s, and every 40 kB: each one whole, with its
                schemas, channels and metadata, and together every radar sample
@@ -447,10 +450,54 @@ def case_keep_up(rig):
           flush=True)
 
 
+FAULTS = ["--set", "faults.from_s=1.0", "--set", "faults.drop_probability=0.02", "--set", "faults.burst_probability=0.005",
+          "--set", "faults.burst_max_samples=8", "--set", "faults.freeze_probability=0.003",
+          "--set", "faults.freeze_samples=8", "--set", "faults.nonfinite_probability=0.01",
+          "--set", "faults.outlier_probability=0.01", "--set", "faults.duplicate_probability=0.02",
+          "--set", "faults.reorder_probability=0.02", "--set", "faults.delay_probability=0.01",
+          "--set", "faults.stop_at_s=15", "--set", "faults.stop_for_s=1.5"]
+
+
+def case_replay_faults(rig):
+    # A lockstep flight of two aircraft with every radar fault on and an
+    # outage longer than lost_after_s, replayed with other gains into a
+    # tracker of the replay's own and re-run offline by als-study recording:
+    # the two runs of the one core give the same commands, bit for bit, and
+    # the same sample fates.
+    out = os.path.join(rig.tmp, "faults.mcap")
+    seed = os.environ.get("ALS_FAULT_SEED_BASE", str(int(time.time()) % 100000))
+    print(f"fault seed {seed} (ALS_FAULT_SEED_BASE repeats it)")
+    record_lockstep(rig, out, "--scenario", "turbulence", "--aircraft", "2", "--duration", "25", *FAULTS,
+                    "--set", f"faults.seed={seed}")
+    gains = ["controller.kp=0.3", "controller.kd_s=0.9"]
+    # A refused sample may have no answer: the replay waits 0.1 s for one
+    # (pacing only: lockstep commands do not depend on the wall clock).
+    r, rep, replay_csv = replay(rig, out, "faults", "--answer-timeout", "0.1", *[x for g in gains for x in ("--set", g)])
+    check(r.returncode == 0 and not rep["identical"], f"the faulted feed replays with other gains ({r.stderr.strip()[-300:]})")
+    study_json = os.path.join(rig.tmp, "faults-study.json")
+    study_csv = os.path.join(rig.tmp, "faults-study.csv")
+    st = subprocess.run([rig.exe("als-study"), "recording", out, *[x for g in gains for x in ("--set", g)],
+                         "--json", study_json, "--commands-csv", study_csv], capture_output=True, text=True,
+                        timeout=120)
+    check(st.returncode == 0, f"als-study recording re-runs it ({st.stderr.strip()[-300:]})")
+    got, want = open(study_csv).read().splitlines(), open(replay_csv).read().splitlines()
+    first = next((k for k, (a, b) in enumerate(zip(got, want)) if a != b), None)
+    check(got == want, f"the replay's {len(want) - 1} commands equal the re-run's, bit for bit "
+                       f"(first difference at line {first}: {got[first] if first is not None else ''} / "
+                       f"{want[first] if first is not None else ''})")
+    study = json.load(open(study_json))
+    for a in study["aircraft"]:
+        fates = a["rerun_sample_fates"]
+        rejected = sum(v for k, v in fates.items() if k not in ("used", "superseded"))
+        check(rejected > 0 and sum(fates.values()) == a["samples"] - 1,
+              f"aircraft {a['aircraft_id']}: every sample but the dispose accounted for ({fates})")
+
+
 def main():
     build, source, domain, case = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
     cases = {"independent": case_independent, "kill9": case_kill9, "disk-full": case_disk_full,
-             "keep-up": case_keep_up, "replay": case_replay, "replay-timed": case_replay_timed,
+             "keep-up": case_keep_up, "replay": case_replay, "replay-faults": case_replay_faults,
+             "replay-timed": case_replay_timed,
              "rotate": case_rotate}
     tmp = tempfile.mkdtemp(prefix=f"als-record-{case}-")
     rig = Rig(build, domain, tmp)

@@ -2,7 +2,8 @@
 add_executable(als-study main.cpp study.cpp simulate.cpp config.cpp summary.cpp bode.cpp optimize.cpp pareto.cpp
   surface.cpp calibrate.cpp step.cpp cost.cpp reproduce.cpp recording.cpp
   montecarlo.cpp)
-target_link_libraries(als-study PRIVATE als::core als::config als::analysis als::record als::wire_plan als::cli als::warnings)
+target_link_libraries(als-study PRIVATE als::core als::config als::analysis als::record als::wire_plan als::tracker_core
+  als::tracker_wire als::cli als::warnings)
 # `als-study reproduce` runs the reproduction driver: from the source tree in
 # a build, from share/als beside bin/ once installed.
 target_compile_definitions(als-study PRIVATE ALS_REPRODUCE_SOURCE="${PROJECT_SOURCE_DIR}/tools/reproduce/reproduce.py")

@@ -2,89 +2,91 @@
 //
 // Per aircraft: the recorded commands' figures (costs, error and command
 // statistics, commands by track state), the sample fates the tracker
-// reported, and a re-run: the tracker's per-aircraft logic (LockstepTrack)
-// over the recorded radar series with this configuration's gains and track
-// settings, compared command by command with the recording. The re-run is
-// what als-replay gets in lockstep from a tracker started with the same
-// --set: the same report, without DDS.
+// reported, and a re-run: the tracker's own core (TrackerCore) fed the
+// recorded plans, radar samples and disposes in their order of reception,
+// on a manual clock at each message's recorded time, with this
+// configuration's sections of the tracker (the same keys as als-tracker's),
+// compared command by command with the recording. The re-run is what
+// als-replay gets from a tracker started with the same --set: the same
+// report, without DDS. A real-time recording is re-run with its deadlines
+// (the recorded times release the coasting ticks), a lockstep one by its
+// samples alone.
+//
+// Ages are zero: a recording's samples are judged on their content, so the
+// stale and future checks, which need a receiver's clock, never fire. Every
+// sample comes from one writer, as a replay's do.
 
 #include <fstream>
 #include <map>
 #include <memory>
 
-#include "als/config/track_config.hpp"
 #include "als/io/text_file.hpp"
-#include "als/loop/lockstep_track.hpp"
 #include "als/record/approach.hpp"
-#include "als/runtime/wire_command.hpp"
 #include "als/runtime/wire_plan.hpp"
+#include "als/tracker/core.hpp"
+#include "als/tracker/core_config.hpp"
+#include "als/tracker/wire_command.hpp"
 #include "study.hpp"
 
 namespace als::study {
 
 namespace {
 
-// The loop's and the track's settings, read from one file and --set.
-struct RerunConfig {
-  LoopConfig loop;
-  TrackConfig track;
+class RecordedClock final : public tracker::Clock {
+ public:
+  std::int64_t now_ns() const noexcept override { return now; }
+  std::int64_t now{0};
 };
 
-const ParameterTable<RerunConfig>& rerun_table() {
-  static const auto table = [] {
-    ParameterTable<RerunConfig> t;
-    t.add_all<LoopConfig>(loop_parameter_table(), [](RerunConfig& c) -> LoopConfig& { return c.loop; });
-    t.add_all<TrackConfig>(track_parameter_table(), [](RerunConfig& c) -> TrackConfig& { return c.track; });
-    return t;
-  }();
-  return table;
-}
+// The core's commands, per aircraft, on the wire as the tracker sends them.
+class CollectingSink final : public tracker::CommandSink {
+ public:
+  bool send(const tracker::Command& c) noexcept override {
+    commands[c.aircraft_id].push_back(tracker::to_wire(c));
+    return true;
+  }
+  bool send_final(const tracker::Command& c) noexcept override { return send(c); }
+  std::map<std::uint32_t, std::vector<als_wire_PitchCommand>> commands;
+};
 
-// One aircraft's commands from the recorded feed, as the tracker makes them
-// for a lockstep radar (a new track per approach; a retirement answered by
-// the final lost command, as the tracker sends it).
 struct Rerun {
   std::map<std::uint32_t, std::vector<als_wire_PitchCommand>> commands;
   std::map<std::uint32_t, SampleLedger> fates;
 };
 
-Rerun rerun(const record::Recording& r, const AircraftTrack::Params& params) {
-  struct Aircraft {
-    std::unique_ptr<LockstepTrack> track;
-    std::uint64_t seq{0};
-    std::int64_t measured_at_ns{0};
-    std::optional<als_wire_ApproachPlan> plan;
-  };
-  std::map<std::uint32_t, Aircraft> live;
-  Rerun result;
-  auto& out = result.commands;
+Rerun rerun(const record::Recording& r, const tracker::CoreSettings& settings) {
+  RecordedClock clock;
+  CollectingSink sink;
+  tracker::TrackerCore core(settings, sink, clock);
   for (const auto& e : r.events) {
+    clock.now = static_cast<std::int64_t>(e.log_time_ns);
+    core.coast_due(clock.now);  // what the deadlines released before this message
     const std::uint32_t id = e.aircraft_id();
-    Aircraft& a = live[id];
-    if (!a.track) a.track = std::make_unique<LockstepTrack>(params);
     if (e.kind == record::PlayEvent::Kind::kPlan) {
-      a.plan = e.plan;
-      a.track->set_plan(runtime::from_wire(e.plan), e.plan.epoch_seq, true);
+      const auto& w = e.plan;
+      tracker::PlanInput p{w.aircraft_id, w.revision, w.epoch_seq, runtime::from_wire(w), w.lockstep,
+                           w.kind == als_wire_PLAN_APPROACH, w.deck_phase_rad};
+      p.geometry.profile = w.approach_profile == 1 ? ApproachProfile::kCarrier : ApproachProfile::kRunway;
+      p.geometry.glide_slope_deg = w.glide_slope_deg;
+      p.geometry.aim_point_m = w.aim_point_m;
+      p.geometry.radar_datum_m = w.radar_datum_m;
+      p.geometry_digest = w.geometry_digest;
+      core.on_plan(p);
       continue;
     }
+    // A dispose (written with the key, or as a key only) retires the
+    // aircraft; its data is the key, not a measurement (dds_tracker.cpp).
     if (e.kind == record::PlayEvent::Kind::kDispose || e.retires) {
-      if (a.track->started()) {
-        als_wire_PitchCommand last{};
-        last.aircraft_id = id;
-        last.seq = ++a.seq;
-        last.state = als_wire_TRACK_LOST;
-        last.answers_seq = runtime::kAnswersNoSample;
-        out[id].push_back(last);
-      }
-      live.erase(id);  // the approach is over, and its plan with it
+      core.on_retire(id, 0, clock.now);
       continue;
     }
-    std::optional<AircraftTrack::Output> cmd;
-    const SampleFate fate = a.track->on_sample(e.sample.seq, e.sample.altitude_m, e.sample.range_m, &cmd);
-    result.fates[id].count(fate);
-    if (fate == SampleFate::kUsed) a.measured_at_ns = e.sample.measured_at_ns;
-    if (cmd) out[id].push_back(runtime::to_wire(runtime::command_of(*cmd, id, ++a.seq, a.measured_at_ns)));
+    const auto& s = e.sample;
+    core.on_sample({id, s.seq, s.measured_at_ns, s.altitude_m, s.range_m, 0, 0}, clock.now);
   }
+  Rerun result;
+  result.commands = std::move(sink.commands);
+  for (const auto& l : core.ledgers())
+    if (l.in_use.load()) result.fates[l.aircraft_id.load()] = l.snapshot();
   return result;
 }
 
@@ -103,21 +105,18 @@ Subcommand add_recording(CLI::App& parent) {
   app->add_option("recording", o->recording, "the .mcap recording, or the directory of its CSV export")
       ->required()
       ->check(CLI::ExistingPath);
-  app->add_option("--config", o->config_path, "TOML with the loop's and the track's sections")
+  app->add_option("--config", o->config_path, "TOML with the tracker's sections (als-tracker's file: the core's are read)")
       ->check(CLI::ExistingFile);
   app->add_option("--set", o->overrides, "override one parameter: section.key=value (repeatable)")
       ->allow_extra_args(false);
   app->add_option("--commands-csv", o->commands_csv, "write the re-run's commands here (full precision)");
   add_json_option(*app, o->json, "the report (the default output is JSON on standard output)");
   return {app, [o] {
-            RerunConfig c;
-            c.loop.explicitly_set = load_settings(rerun_table(), c, o->config_path, o->overrides);
-            c.loop.finalize();
-            c.track.finalize(c.loop.loop.ground);
+            const tracker::CoreConfig c = tracker::load_core_config(o->config_path, o->overrides);
             const record::Recording rec = record::load_recording(o->recording);
             if (rec.summary.truncated_at) std::fprintf(stderr, "als-study: %s: %s\n", o->recording.c_str(),
                                                        rec.summary.note.c_str());
-            const Rerun run = rerun(rec, c.track.params(c.loop.loop.ground));
+            const Rerun run = rerun(rec, c.core_settings());
             const auto& commands = run.commands;
             const double dt = c.loop.loop.ground.dt_s;
             auto report = record::report(rec, commands, dt, "rerun");

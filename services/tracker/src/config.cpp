@@ -6,7 +6,6 @@ namespace {
 ParameterTable<TrackerConfig> make_table() {
   using C = TrackerConfig;
   ParameterTable<C> t;
-  t.add_all<LoopConfig>(loop_parameter_table(), [](C& c) -> LoopConfig& { return c.loop; });
   runtime::add_dds_entries<C>(t, [](C& c) -> runtime::DdsSettings& { return c.dds; });
   runtime::add_shard_entries<C>(t, [](C& c) -> runtime::ShardSettings& { return c.shard; });
   runtime::add_security_entries<C>(t, [](C& c) -> runtime::SecuritySettings& { return c.security; });
@@ -19,16 +18,7 @@ ParameterTable<TrackerConfig> make_table() {
         [](C& c) { return &c.daemon.status_period_s; });
   t.add("daemon", "timing_json", "-", "at exit, write tick compute and sample age percentiles here",
         [](C& c) { return &c.daemon.timing_json; });
-  t.add("tables", "max_aircraft", "-", "live tracks and approach plans at once (the tables are allocated at start)",
-        [](C& c) { return &c.tables.max_aircraft; });
-  t.add("tables", "max_ledgers", "-", "aircraft ids accounted for separately, at least max_aircraft",
-        [](C& c) { return &c.tables.max_ledgers; });
-  t.add("timing", "coast_enabled", "-", "a sample later than its deadline releases a coasting tick",
-        [](C& c) { return &c.timing.coast_enabled; });
-  t.add("timing", "coast_margin_s", "s", "deadline = previous tick + Δt + this margin",
-        [](C& c) { return &c.timing.coast_margin_s; });
-  t.add_all<TrackConfig>(track_parameter_table(), [](C& c) -> TrackConfig& { return c; });
-  t.add_all<ApproachConfig>(approach_parameter_table(), [](C& c) -> ApproachConfig& { return c.approach; });
+  t.add_all<CoreConfig>(core_parameter_table(), [](C& c) -> CoreConfig& { return c; });
   return t;
 }
 
@@ -40,7 +30,7 @@ const ParameterTable<TrackerConfig>& tracker_parameter_table() {
 }
 
 void TrackerConfig::finalize() {
-  loop.finalize();
+  CoreConfig::finalize();
   validate_section("dds", [&] {
     dds.validate();
     runtime::require_shared_memory_unsharded(dds, shard);
@@ -58,18 +48,7 @@ void TrackerConfig::finalize() {
     require_closed("status_period_s", daemon.status_period_s, 0.01, 3600.0);
     require_closed("id", static_cast<double>(daemon.id), 0.0, 4294967295.0);
   });
-  validate_section("tables", [&] {
-    require_closed("max_aircraft", static_cast<double>(tables.max_aircraft), 1.0, 65536.0);
-    require_closed("max_ledgers", static_cast<double>(tables.max_ledgers), static_cast<double>(tables.max_aircraft),
-                   1048576.0);
-  });
-  validate_section("timing", [&] { require_closed("coast_margin_s", timing.coast_margin_s, 0.0, 10.0); });
-  TrackConfig::finalize(loop.loop.ground);
-  approach.explicitly_set = loop.explicitly_set;
-  approach.finalize(loop);
 }
-
-AircraftTrack::Params TrackerConfig::track_params() const { return params(loop.loop.ground); }
 
 TrackerConfig load_tracker_config(const std::optional<std::string>& path, const std::vector<std::string>& overrides) {
   TrackerConfig c;

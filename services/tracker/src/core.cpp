@@ -19,29 +19,29 @@ SampleLedger AircraftLedger::snapshot() const noexcept {
   return l;
 }
 
-TrackerCore::TrackerCore(const TrackerConfig& config, CommandSink& sink, const Clock& clock, SendTiming sends)
+TrackerCore::TrackerCore(const CoreSettings& config, CommandSink& sink, const Clock& clock, SendTiming sends)
     : config_(config),
       sink_(sink),
       clock_(clock),
       send_timing_(sends),
-      period_ns_(to_ns(config.loop.loop.ground.dt_s)),
-      deadline_ns_(to_ns(config.loop.loop.ground.dt_s + config.timing.coast_margin_s)),
+      period_ns_(to_ns(config.dt_s())),
+      deadline_ns_(to_ns(config.dt_s() + config.coast_margin_s)),
       expire_ns_(to_ns(config.track.expire_after_s)),
-      late_slots_(static_cast<std::uint64_t>(std::ceil(config.track.validation.max_age_s / config.loop.loop.ground.dt_s))),
-      lost_slots_(static_cast<std::uint64_t>(std::ceil(config.track.lost_after_s / config.loop.loop.ground.dt_s))),
-      tracks_(config.tables.max_aircraft),
-      plans_(config.tables.max_aircraft),
-      max_ledgers_(config.tables.max_ledgers),
-      ledgers_(std::make_unique<AircraftLedger[]>(config.tables.max_ledgers)),
-      ledger_index_(config.tables.max_ledgers),
-      deadlines_(config.tables.max_aircraft),
-      params_(config.track_params()),
-      approach_prototype_(config.approach.guidance),
-      geometry_digest_(geometry_digest(config.approach.guidance.geometry)),
-      events_(std::max<std::size_t>(4096, 8 * config.tables.max_aircraft)),
-      compute_ns_(std::max<std::size_t>(4096, 64 * config.tables.max_aircraft)),
-      age_ns_(std::max<std::size_t>(4096, 64 * config.tables.max_aircraft)),
-      send_ns_(std::max<std::size_t>(4096, 64 * config.tables.max_aircraft)) {
+      late_slots_(static_cast<std::uint64_t>(std::ceil(config.track.validation.max_age_s / config.dt_s()))),
+      lost_slots_(static_cast<std::uint64_t>(std::ceil(config.track.lost_after_s / config.dt_s()))),
+      tracks_(config.max_aircraft),
+      plans_(config.max_aircraft),
+      max_ledgers_(config.max_ledgers),
+      ledgers_(std::make_unique<AircraftLedger[]>(config.max_ledgers)),
+      ledger_index_(config.max_ledgers),
+      deadlines_(config.max_aircraft),
+      params_(config.track),
+      approach_prototype_(config.approach),
+      geometry_digest_(geometry_digest(config.approach.geometry)),
+      events_(std::max<std::size_t>(4096, 8 * config.max_aircraft)),
+      compute_ns_(std::max<std::size_t>(4096, 64 * config.max_aircraft)),
+      age_ns_(std::max<std::size_t>(4096, 64 * config.max_aircraft)),
+      send_ns_(std::max<std::size_t>(4096, 64 * config.max_aircraft)) {
   // Free stacks popped from the back: the lowest slot first.
   const auto fill = [](std::vector<std::uint32_t>& v, std::size_t n) {
     v.reserve(n);
@@ -83,7 +83,7 @@ void TrackerCore::schedule(Track& t) noexcept {
     return;
   }
   const std::int64_t expiry = t.last_sample_ns + expire_ns_;
-  deadlines_.set(slot, config_.timing.coast_enabled ? std::min(t.next_deadline_ns, expiry) : expiry);
+  deadlines_.set(slot, config_.coast_enabled ? std::min(t.next_deadline_ns, expiry) : expiry);
 }
 
 void TrackerCore::release_plan(AircraftLedger& l) noexcept {
@@ -117,7 +117,7 @@ void TrackerCore::on_plan(const PlanInput& w) noexcept {
   }
   // An approach flown on another geometry than the one it was planned for
   // puts the aircraft short of the runway or the ramp: refused, both named.
-  if (const auto& own = config_.approach.guidance.geometry;
+  if (const auto& own = config_.approach.geometry;
       w.approach && w.geometry_digest != 0 && w.geometry_digest != geometry_digest_) {
     char plan[48], mine[48], why[sizeof(Event::text)];
     describe(w.geometry, plan, sizeof plan);
@@ -165,7 +165,7 @@ void TrackerCore::apply_plan(Track& t, const PlanInput& p) noexcept {
   t.lockstep = p.lockstep;
   t.approach = p.approach;
   if (p.approach) {
-    t.approach_reference.start(approach_prototype_, config_.approach.guidance.geometry.deck_heave_phase_rad + p.deck_phase_rad,
+    t.approach_reference.start(approach_prototype_, config_.approach.geometry.deck_heave_phase_rad + p.deck_phase_rad,
                                p.epoch_seq);
     t.track.set_reference_source(&t.approach_reference);
     t.report = ApproachObservation{};
@@ -468,7 +468,7 @@ void TrackerCore::drop(Track& t, bool silent) noexcept {
   last.aircraft_id = t.id;
   last.seq = ++t.command_seq;
   last.state = TrackState::kLost;
-  last.answers_seq = runtime::kAnswersNoSample;  // it answers no sample
+  last.answers_seq = kAnswersNoSample;  // it answers no sample
   hand_over({last, t.ledger, true});
   t.active = false;
   schedule(t);  // off the heap
@@ -485,7 +485,7 @@ void TrackerCore::drop(Track& t, bool silent) noexcept {
 
 void TrackerCore::publish(Track& t, const AircraftTrack::Output& o, std::int64_t start_ns) noexcept {
   AircraftLedger& l = *t.ledger;
-  Command cmd = runtime::command_of(o, t.id, ++t.command_seq, t.last_measured_at_ns);
+  Command cmd = command_of(o, t.id, ++t.command_seq, t.last_measured_at_ns);
   if (t.approach) monitor_approach(t, o, cmd);
   hand_over({cmd, &l, false});
   const auto& st = t.track.status();
@@ -566,7 +566,7 @@ void TrackerCore::coast_due(std::int64_t now_ns) noexcept {
     Track& t = tracks_[deadlines_.top()];
     // Several deadlines may have passed (a stalled process): one tick each,
     // so the filters' time stays the radar's.
-    while (config_.timing.coast_enabled && now_ns >= t.next_deadline_ns && !t.track.expired()) {
+    while (config_.coast_enabled && now_ns >= t.next_deadline_ns && !t.track.expired()) {
       const std::int64_t start = clock_.now_ns();
       const auto o = t.track.coast();
       t.next_deadline_ns += period_ns_;

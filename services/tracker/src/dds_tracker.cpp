@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "als/runtime/clock.hpp"
-#include "als/runtime/wire_command.hpp"
 #include "als/runtime/wire_plan.hpp"
+#include "als/tracker/wire_command.hpp"
 
 namespace als::tracker {
 namespace {
@@ -27,8 +27,8 @@ constexpr std::int64_t kIdleWakeNs = to_ns(0.1);
 // sends them and flushes the writer: a take's commands leave together, and
 // the write (serialisation, encryption, sendmsg) is the write stage, not the
 // ticks' compute.
-bool DdsCommandSink::send(const Command& c) noexcept { return writer_.write_deferred(runtime::to_wire(c)) >= 0; }
-bool DdsCommandSink::send_final(const Command& c) noexcept { return writer_.write_then_dispose(runtime::to_wire(c)) >= 0; }
+bool DdsCommandSink::send(const Command& c) noexcept { return writer_.write_deferred(to_wire(c)) >= 0; }
+bool DdsCommandSink::send_final(const Command& c) noexcept { return writer_.write_then_dispose(to_wire(c)) >= 0; }
 
 Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participant)
     : config_(config),
@@ -52,7 +52,7 @@ Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participan
       report_ready_(report_reader_),
       waitset_(participant),
       sink_(command_writer_),
-      core_(config, sink_, clock_, config.dds.write_batch ? SendTiming::kDeferred : SendTiming::kInTick),
+      core_(config.core_settings(), sink_, clock_, config.dds.write_batch ? SendTiming::kDeferred : SendTiming::kInTick),
       period_ns_(to_ns(config.loop.loop.ground.dt_s)),
       spin_ns_(to_ns(config.realtime.spin_s)) {
   waitset_.attach(stop_, kStopToken);

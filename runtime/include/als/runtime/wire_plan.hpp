@@ -1,12 +1,13 @@
 #pragma once
-// The approach plan r(t) on the wire and back: one conversion for the
-// tracker, the simulator and the tools.
+// The approach plan r(t) on the wire and back, and the wire's enums of
+// libals' states: one conversion for the tracker, the simulator and the tools.
 
 #include <cstdint>
 #include <optional>
 
 #include "als.h"
 #include "als/approach/approach_guidance.hpp"
+#include "als/loop/aircraft_track.hpp"
 #include "als/loop/reference.hpp"
 
 namespace als::runtime {
@@ -15,6 +16,17 @@ namespace als::runtime {
 als_wire_ApproachPlan to_wire(const Reference& r, std::uint32_t aircraft_id, std::uint64_t revision,
                               std::int64_t epoch_seq);
 Reference from_wire(const als_wire_ApproachPlan& plan);
+
+//! The wire's TrackState has libals' order.
+inline als_wire_TrackState to_wire(TrackState s) noexcept {
+  switch (s) {
+    case TrackState::kAcquiring: return als_wire_TRACK_ACQUIRING;
+    case TrackState::kTracking: return als_wire_TRACK_TRACKING;
+    case TrackState::kCoasting: return als_wire_TRACK_COASTING;
+    case TrackState::kLost: return als_wire_TRACK_LOST;
+  }
+  return als_wire_TRACK_LOST;
+}
 
 //! An approach's phase on the wire: PHASE_NONE first, then libals' order.
 inline als_wire_ApproachPhase to_wire(ApproachPhase p) noexcept {

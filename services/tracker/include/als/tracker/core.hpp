@@ -77,8 +77,8 @@
 #include "als/loop/reference.hpp"
 #include "als/runtime/latency.hpp"
 #include "als/runtime/metrics.hpp"
-#include "als/runtime/wire_command.hpp"
-#include "als/tracker/config.hpp"
+#include "als/tracker/command.hpp"
+#include "als/tracker/core_settings.hpp"
 #include "als/tracker/deadline_heap.hpp"
 #include "als/tracker/id_index.hpp"
 
@@ -136,7 +136,6 @@ struct ReportInput {
   bool on_ground{false};
 };
 
-using runtime::Command;
 
 //! Where commands go. Both return false when the write failed (counted).
 class CommandSink {
@@ -209,7 +208,8 @@ enum class SendTiming : std::uint8_t {
 
 class TrackerCore {
  public:
-  TrackerCore(const TrackerConfig& config, CommandSink& sink, const Clock& clock,
+  //! settings are taken as they are: validated when loaded (TrackerConfig::finalize).
+  TrackerCore(const CoreSettings& settings, CommandSink& sink, const Clock& clock,
               SendTiming sends = SendTiming::kInTick);
 
   //! A plan: stored (and applied to the aircraft's live track), or counted
@@ -350,7 +350,7 @@ class TrackerCore {
   void reclaim(AircraftLedger& l) noexcept;  //!< moves its counts into reclaimed_ and zeroes them
   void emit(const Event& e) noexcept;
 
-  TrackerConfig config_;
+  CoreSettings config_;
   CommandSink& sink_;
   const Clock& clock_;
   SendTiming send_timing_;

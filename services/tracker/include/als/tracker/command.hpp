@@ -1,19 +1,19 @@
 #pragma once
-// The pitch command from what a track answers, and on the wire: one mapping
-// for the tracker and for the offline re-run of a recorded feed.
+// The pitch command as the tracker's core makes it: what a track answers, and
+// the approach monitor's fields. No DDS: the shell maps it to the wire
+// (wire_command.hpp).
 
 #include <cstdint>
 
-#include "als.h"
 #include "als/approach/approach_guidance.hpp"
 #include "als/loop/aircraft_track.hpp"
 
-namespace als::runtime {
+namespace als::tracker {
 
 //! answers_seq of a command that answers no radar sample (a track's final).
 inline constexpr std::uint64_t kAnswersNoSample = ~std::uint64_t{0};
 
-//! One pitch command, for the wire.
+//! One pitch command.
 struct Command {
   std::uint32_t aircraft_id{0};
   std::uint64_t seq{0};                   //!< [-] per aircraft, from 1
@@ -31,12 +31,8 @@ struct Command {
 };
 
 //! A track's answer as command number seq of an aircraft (no approach
-//! fields: the tracker's approach monitor adds them).
+//! fields: the core's approach monitor adds them).
 Command command_of(const AircraftTrack::Output& o, std::uint32_t aircraft_id, std::uint64_t seq,
                    std::int64_t answers_measured_at_ns) noexcept;
 
-//! The wire's TrackState has libals' order.
-als_wire_TrackState to_wire(TrackState s) noexcept;
-als_wire_PitchCommand to_wire(const Command& c) noexcept;
-
-}  // namespace als::runtime
+}  // namespace als::tracker

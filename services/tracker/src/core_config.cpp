@@ -1,0 +1,66 @@
+#include "als/tracker/core_config.hpp"
+
+#include "als/blocks/parameter_error.hpp"
+
+namespace als::tracker {
+namespace {
+
+ParameterTable<CoreConfig> make_table() {
+  using C = CoreConfig;
+  ParameterTable<C> t;
+  t.add_all<LoopConfig>(loop_parameter_table(), [](C& c) -> LoopConfig& { return c.loop; });
+  t.add("tables", "max_aircraft", "-", "live tracks and approach plans at once (the tables are allocated at start)",
+        [](C& c) { return &c.tables.max_aircraft; });
+  t.add("tables", "max_ledgers", "-", "aircraft ids accounted for separately, at least max_aircraft",
+        [](C& c) { return &c.tables.max_ledgers; });
+  t.add("timing", "coast_enabled", "-", "a sample later than its deadline releases a coasting tick",
+        [](C& c) { return &c.timing.coast_enabled; });
+  t.add("timing", "coast_margin_s", "s", "deadline = previous tick + Δt + this margin",
+        [](C& c) { return &c.timing.coast_margin_s; });
+  t.add_all<TrackConfig>(track_parameter_table(), [](C& c) -> TrackConfig& { return c; });
+  t.add_all<ApproachConfig>(approach_parameter_table(), [](C& c) -> ApproachConfig& { return c.approach; });
+  return t;
+}
+
+}  // namespace
+
+const ParameterTable<CoreConfig>& core_parameter_table() {
+  static const auto table = make_table();
+  return table;
+}
+
+AircraftTrack::Params CoreConfig::track_params() const { return params(loop.loop.ground); }
+
+CoreSettings CoreConfig::core_settings() const {
+  CoreSettings s;
+  s.track = track_params();
+  s.approach = approach.guidance;
+  s.accept_unknown = accept_unknown;
+  s.coast_enabled = timing.coast_enabled;
+  s.coast_margin_s = timing.coast_margin_s;
+  s.max_aircraft = static_cast<std::size_t>(tables.max_aircraft);
+  s.max_ledgers = static_cast<std::size_t>(tables.max_ledgers);
+  return s;
+}
+
+void CoreConfig::finalize() {
+  loop.finalize();
+  validate_section("tables", [&] {
+    require_closed("max_aircraft", static_cast<double>(tables.max_aircraft), 1.0, 65536.0);
+    require_closed("max_ledgers", static_cast<double>(tables.max_ledgers), static_cast<double>(tables.max_aircraft),
+                   1048576.0);
+  });
+  validate_section("timing", [&] { require_closed("coast_margin_s", timing.coast_margin_s, 0.0, 10.0); });
+  TrackConfig::finalize(loop.loop.ground);
+  approach.explicitly_set = loop.explicitly_set;
+  approach.finalize(loop);
+}
+
+CoreConfig load_core_config(const std::optional<std::string>& path, const std::vector<std::string>& overrides) {
+  CoreConfig c;
+  c.loop.explicitly_set = load_settings(core_parameter_table(), c, path, overrides);
+  c.finalize();
+  return c;
+}
+
+}  // namespace als::tracker
