@@ -24,8 +24,17 @@ endforeach()
 file(INSTALL "${ALS_DEPLOY_BINARY}/install/als-tracker.service" "${ALS_DEPLOY_BINARY}/install/als-sim.service"
      "${ALS_DEPLOY_BINARY}/install/als-console.service" "${ALS_DEPLOY_BINARY}/install/als-record.service"
      DESTINATION "${_unitdir}")
-file(INSTALL "${ALS_DEPLOY_SOURCE}/config/tracker.toml" "${ALS_DEPLOY_SOURCE}/config/tracker-standby.toml"
-     "${ALS_DEPLOY_SOURCE}/config/sim.toml" "${ALS_DEPLOY_SOURCE}/dds/cyclonedds-two-hosts.xml"
-     "${ALS_DEPLOY_SOURCE}/dds/cyclonedds-loopback.xml" DESTINATION "${ALS_CONFIG_DIR}")
+# The configuration names its own folder (the PKI, the DDS XML): /etc/als
+# for /usr, the prefix's etc/als otherwise, as the units do.
+foreach(cfg config/tracker.toml config/tracker-standby.toml config/sim.toml config/tracker.env
+            dds/cyclonedds-two-hosts.xml)
+  get_filename_component(_name "${cfg}" NAME)
+  file(READ "${ALS_DEPLOY_SOURCE}/${cfg}" _text)
+  string(REPLACE "/etc/als/" "${ALS_CONFIG_DIR}/" _text "${_text}")
+  string(REPLACE "/etc/als " "${ALS_CONFIG_DIR} " _text "${_text}")
+  file(WRITE "${ALS_DEPLOY_BINARY}/install/${_name}" "${_text}")
+  file(INSTALL "${ALS_DEPLOY_BINARY}/install/${_name}" DESTINATION "${ALS_CONFIG_DIR}")
+endforeach()
+file(INSTALL "${ALS_DEPLOY_SOURCE}/dds/cyclonedds-loopback.xml" DESTINATION "${ALS_CONFIG_DIR}")
 file(INSTALL "${ALS_DEPLOY_SOURCE}/dds/cyclonedds-loopback.xml" DESTINATION "${ALS_CONFIG_DIR}"
      RENAME cyclonedds.xml)

@@ -23,6 +23,8 @@ check_layout() {  # root
     || fail "the tracker unit does not run /usr/bin/als-tracker on /etc/als/tracker.toml: $(grep ExecStart "$unit")"
   grep -q 'CYCLONEDDS_URI=file:///etc/als/cyclonedds.xml' "$unit" || fail "the unit's DDS XML is not /etc/als/cyclonedds.xml"
   [ -f "$root/etc/als/cyclonedds.xml" ] || fail "/etc/als/cyclonedds.xml missing"
+  [ -f "$root/etc/als/tracker.env" ] || fail "/etc/als/tracker.env missing"
+  grep -q '^pki_dir = "/etc/als/pki"' "$root/etc/als/tracker.toml" || fail "tracker.toml does not name /etc/als/pki"
   local sim=$root/lib/systemd/system/als-sim.service
   [ -f "$sim" ] || fail "$sim missing"
   ! grep -q '^\[Install\]' "$sim" || fail "als-sim.service can be enabled at boot"
@@ -50,6 +52,18 @@ check_layout() {  # root
 # 1. cmake --install --prefix /usr into a scratch DESTDIR.
 DESTDIR=$work/root cmake --install "$build" --prefix /usr >/dev/null
 check_layout "$work/root"
+
+# 1b. Into another prefix: the configuration and the units agree on where
+# the PKI is (the prefix's etc/als), and the unit's environment file is there.
+p=$work/opt/als
+cmake --install "$build" --prefix "$p" >/dev/null
+grep -q "^pki_dir = \"$p/etc/als/pki\"" "$p/etc/als/tracker.toml" \
+  || fail "the prefix's tracker.toml does not name $p/etc/als/pki: $(grep pki_dir "$p/etc/als/tracker.toml")"
+grep -q "^LoadCredential=als-private-key:$p/etc/als/pki/tracker-primary.key$" "$p/lib/systemd/system/als-tracker.service" \
+  || fail "the prefix's unit reads another key"
+grep -q "^EnvironmentFile=-$p/etc/als/tracker.env$" "$p/lib/systemd/system/als-tracker.service" && \
+  [ -f "$p/etc/als/tracker.env" ] || fail "the unit's tracker.env is not installed beside it"
+ok "prefix $p: tracker.toml, the unit and tracker.env agree on $p/etc/als"
 
 # 2. find_package(als) from the installed prefix.
 cmake -S "$src/deploy/tests/consumer" -B "$work/consumer" -G Ninja -DCMAKE_PREFIX_PATH="$work/root/usr" >/dev/null \
