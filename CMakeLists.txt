@@ -76,16 +76,27 @@ add_subdirectory(deploy)
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME als)
 set(CPACK_PACKAGE_VENDOR "als")
-set(CPACK_PACKAGE_CONTACT "als maintainers <als@localhost>")
+# The maintainer the package names: set yours (-DALS_PACKAGE_CONTACT=...).
+set(ALS_PACKAGE_CONTACT "als developers <als@example.org>" CACHE STRING "The Debian package's Maintainer")
+set(CPACK_PACKAGE_CONTACT "${ALS_PACKAGE_CONTACT}")
+set(CPACK_STRIP_FILES ON)  # the package's binaries stripped (lintian); the build tree keeps its symbols
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
-set(CPACK_PACKAGE_DESCRIPTION "als-tracker, the fixed-rate tracker/controller daemon over Cyclone DDS; als-sim, \
-the plant simulator for hardware-in-the-loop runs; als-status; als-study, the offline study of the loop.")
+# One program a line (lintian: at most 80 columns).
+set(CPACK_PACKAGE_DESCRIPTION "The ground-station automatic landing system of Roemer (1990):
+als-tracker, the fixed-rate tracker/controller daemon over Cyclone DDS;
+als-sim, the plant simulator for hardware-in-the-loop runs;
+als-status, the tracker's status as JSON lines or a live table;
+als-plan, an aircraft's approach plan set and applied;
+als-console, the live view in a browser (and Foxglove);
+als-record and als-replay, recordings of the domain in MCAP, and replays;
+als-study, the offline study of the loop (the paper's figures);
+als-pki, the DDS Security identities and documents (openssl).")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION misc)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "cyclonedds-tools")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "cyclonedds-tools, openssl")  # openssl: als-pki
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "gnuplot-nox, python3")
 configure_file(${PROJECT_SOURCE_DIR}/deploy/debian/conffiles ${PROJECT_BINARY_DIR}/debian/conffiles COPYONLY)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${PROJECT_BINARY_DIR}/debian/conffiles)

@@ -17,7 +17,19 @@ install(CODE "
   set(ALS_DOC_SUBDIR \"${CMAKE_INSTALL_DOCDIR}\")
   include(\"${CMAKE_CURRENT_SOURCE_DIR}/install_layout.cmake\")")
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/CHANGELOG.md ${PROJECT_SOURCE_DIR}/LICENSE
-        DESTINATION ${CMAKE_INSTALL_DOCDIR})
+        ${CMAKE_CURRENT_SOURCE_DIR}/debian/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# Debian's changelog of this native package (the history is CHANGELOG.md).
+string(TIMESTAMP _changelog_date "%a, %d %b %Y %H:%M:%S +0000" UTC)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/debian/changelog
+  "als (${PROJECT_VERSION}) unstable; urgency=medium\n\n"
+  "  * Release ${PROJECT_VERSION}: see /usr/share/doc/als/CHANGELOG.md.\n\n"
+  " -- ${ALS_PACKAGE_CONTACT}  ${_changelog_date}\n")
+find_program(GZIP gzip REQUIRED)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/debian/changelog.gz
+  COMMAND ${GZIP} -9nf -k ${CMAKE_CURRENT_BINARY_DIR}/debian/changelog
+  DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/debian/changelog COMMENT "gzip the Debian changelog")
+add_custom_target(als_debian_changelog ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/debian/changelog.gz)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/debian/changelog.gz DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs
         PATTERN "reproduction" EXCLUDE)
 
@@ -37,6 +49,16 @@ endif()
 find_program(HELP2MAN help2man)
 if(HELP2MAN)
   set(_pages)
+  # What each program is, for the page's NAME line (whatis, apropos).
+  set(_what_als-tracker "the fixed-rate tracker and controller daemon over DDS")
+  set(_what_als-sim "the plant simulator for hardware-in-the-loop runs")
+  set(_what_als-status "the tracker's status as JSON lines or a live table")
+  set(_what_als-study "the offline study of the landing loop")
+  set(_what_als-pki "make the DDS Security identities and documents")
+  set(_what_als-console "the live view of the approaches in a browser")
+  set(_what_als-plan "set an aircraft's approach plan and wait until it applies")
+  set(_what_als-record "record the DDS domain into MCAP; inspect, export, recover")
+  set(_what_als-replay "replay a recording into a tracker and compare its commands")
   foreach(prog als-tracker als-sim als-status als-study als-pki als-console als-plan als-record als-replay)
     set(_page ${CMAKE_CURRENT_BINARY_DIR}/man/${prog}.1)
     if(prog STREQUAL "als-pki")
@@ -46,16 +68,18 @@ if(HELP2MAN)
       set(_exe $<TARGET_FILE:${prog}>)
       set(_dep ${prog})
     endif()
-    add_custom_command(OUTPUT ${_page}
+    add_custom_command(OUTPUT ${_page} ${_page}.gz
       COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/man
       COMMAND ${HELP2MAN} --no-info --no-discard-stderr --section 1 --source "als ${PROJECT_VERSION}"
-              --output ${_page} ${_exe}
+              --name "${_what_${prog}}" --output ${_page} ${_exe}
+      COMMAND ${GZIP} -9nf -k ${_page}
       DEPENDS ${_dep}
-      COMMENT "help2man ${prog}")
+      COMMENT "help2man ${prog}" VERBATIM)
     list(APPEND _pages ${_page})
+    list(APPEND _gz_pages ${_page}.gz)
   endforeach()
   add_custom_target(als_man_pages ALL DEPENDS ${_pages})
-  install(FILES ${_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  install(FILES ${_gz_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 else()
   message(WARNING "help2man not found: the man pages are not built (apt-get install help2man)")
 endif()

@@ -14,7 +14,8 @@ target_link_libraries(als_wire PUBLIC CycloneDDS::ddsc)
 add_library(als_dds als_dds/dds.cpp)
 add_library(als::dds ALIAS als_dds)
 target_include_directories(als_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(als_dds PUBLIC als_wire als::core CycloneDDS::ddsc PRIVATE als::warnings)
+find_package(OpenSSL REQUIRED)
+target_link_libraries(als_dds PUBLIC als_wire als::core CycloneDDS::ddsc PRIVATE OpenSSL::Crypto als::warnings)
 
 # The wire types' declarations alone (the generated header, Cyclone's
 # headers, no DDS library): for code that reads recorded CDR without a

@@ -24,13 +24,13 @@ packages=(
   libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev
   libspdlog-dev libboost-dev libsystemd-dev cyclonedds-dev cyclonedds-tools
   libzstd-dev zlib1g-dev  # recordings: zstd chunks, CRC32
-  openssl  # als-pki: the DDS Security identities
+  openssl libssl-dev  # als-pki: the DDS Security identities; a key checked against its certificate
 )
 case "$1" in
   test|soak|reproduce)
     packages+=(
       python3 libgtest-dev libgmock-dev libbenchmark-dev
-      systemd help2man dpkg-dev  # units verified, man pages, the .deb
+      systemd help2man dpkg-dev lintian  # units verified, man pages, the .deb and Debian's checker
       libfastrtps-dev fastddsgen   # the cross-vendor test's Fast DDS peer
       gnuplot-nox                  # the reproduction's figures
       clang libclang-rt-14-dev     # libFuzzer and the sanitizer runtimes

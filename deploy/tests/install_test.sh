@@ -81,6 +81,13 @@ deb=$(ls "$work"/deb/als_*.deb)
 info=$(dpkg-deb -I "$deb") conffiles=$(dpkg-deb -I "$deb" conffiles)
 grep -q '^ *Package: als$' <<<"$info" || fail "not an als package: $(head -c 400 <<<"$info")"
 grep -q '^/etc/als/tracker.toml$' <<<"$conffiles" || fail "/etc/als/tracker.toml is not a conffile: $conffiles"
+# Debian's own checker: no error and no warning (its informational tags are
+# listed, not failed on).
+command -v lintian >/dev/null || fail "lintian is not installed (quickstart.sh test installs it)"
+report=$(lintian --tag-display-limit 0 "$deb" 2>&1 | grep -v 'running with root privileges' || true)
+errors=$(grep -c '^E:' <<<"$report" || true) warnings=$(grep -c '^W:' <<<"$report" || true)
+[ "$errors" -eq 0 ] && [ "$warnings" -eq 0 ] || fail "lintian: $errors errors, $warnings warnings: $report"
+ok "lintian $(basename "$deb"): 0 errors, 0 warnings"
 r=$work/dpkgroot
 mkdir -p "$r/var/lib/dpkg/info" "$r/var/lib/dpkg/updates"
 touch "$r/var/lib/dpkg/status"

@@ -1,5 +1,6 @@
 #include "als_dds/dds.hpp"
 
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
@@ -7,6 +8,10 @@
 #include <cstring>
 
 #include <dds/ddsc/dds_loan_api.h>
+#include <openssl/err.h>
+#include <openssl/evp.h>
+#include <openssl/pem.h>
+#include <openssl/x509.h>
 
 namespace als::dds {
 
@@ -87,6 +92,27 @@ void collect_log(void* arg, const dds_log_data_t* data) {
   if (!line.empty()) text += (text.empty() ? "" : "; ") + line;
 }
 
+// The private key must be the certificate's: the plugins take any pair, and
+// the handshake then fails with every peer, in silence.
+void require_key_of_certificate(const std::string& certificate, const std::string& key) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> cf(std::fopen(certificate.c_str(), "rb"), std::fclose);
+  std::unique_ptr<X509, void (*)(X509*)> cert(cf ? PEM_read_X509(cf.get(), nullptr, nullptr, nullptr) : nullptr,
+                                              X509_free);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> kf(std::fopen(key.c_str(), "rb"), std::fclose);
+  // No passphrase callback: an encrypted key fails here as it would in the plugins.
+  std::unique_ptr<EVP_PKEY, void (*)(EVP_PKEY*)> pkey(
+      kf ? PEM_read_PrivateKey(kf.get(), nullptr, [](char*, int, int, void*) { return 0; }, nullptr) : nullptr,
+      EVP_PKEY_free);
+  const bool matches = cert && pkey && X509_check_private_key(cert.get(), pkey.get()) == 1;
+  ERR_clear_error();
+  if (!cert) throw SecurityError("security: identity_certificate " + certificate + " is not a PEM certificate");
+  if (!pkey)
+    throw SecurityError("security: private_key " + key + " is not an unencrypted PEM private key");
+  if (!matches)
+    throw SecurityError("security: private_key " + key + " is not the key of identity_certificate " + certificate +
+                        " (their public keys differ): give the identity's own key");
+}
+
 void set_security_properties(dds_qos_t* qos, const SecurityFiles& files) {
   for (const auto& [name, path] : files.named()) {
     if (path->empty()) throw SecurityError(std::string("security: ") + name + " is not set (expected a file path)");
@@ -96,6 +122,7 @@ void set_security_properties(dds_qos_t* qos, const SecurityFiles& files) {
                           std::strerror(errno) + ")");
     std::fclose(f);
   }
+  require_key_of_certificate(files.identity_certificate, files.private_key);
   // The builtin plugins, by the short names Cyclone loads them by.
   struct Plugin {
     const char *prefix, *library, *init, *finalize;

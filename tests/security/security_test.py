@@ -305,15 +305,19 @@ def case_refused_documents(site):
     check(r["participant"] == "refused" and "signature" in r.get("error", "").lower(),
           f"a permissions document edited after signing is refused ({r.get('error', '')[:200]})")
     # A tracker given either never runs open: it exits naming the file.
+    # ... and so does one whose private key is another identity's (the
+    # plugins would take the pair and fail every handshake, in silence).
     for name, key_name, path in (("expired certificate", "identity_certificate", pem),
                                  ("tampered permissions", "permissions", tampered),
-                                 ("missing key", "private_key", os.path.join(site.tmp, "nope.key"))):
+                                 ("missing key", "private_key", os.path.join(site.tmp, "nope.key")),
+                                 ("key of another identity", "private_key", os.path.join(site.pki, "radar.key"))):
         t = subprocess.run([site.exe("als-tracker"), "--set", f"dds.domain_id={site.domain}",
                             "--set", f"security.pki_dir={site.pki}", "--set", f"security.{key_name}={path}"]
                            + (["--set", f"security.private_key={key}"] if key_name == "identity_certificate" else []),
                            capture_output=True, text=True, timeout=30)
         out = t.stdout + t.stderr
-        check(t.returncode != 0 and (path in out or os.path.basename(path) in out) and "RUNS OPEN" not in out,
+        check(t.returncode == 1 and (path in out or os.path.basename(path) in out) and "RUNS OPEN" not in out
+              and (key_name != "private_key" or "nope" in path or "is not the key of" in out),
               f"the tracker with a {name} exits {t.returncode}, naming {os.path.basename(path)} "
               f"({out.strip().splitlines()[-1][:240] if out.strip() else ''})")
 
