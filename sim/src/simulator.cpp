@@ -297,9 +297,8 @@ void Simulator::finish_samples(std::uint64_t slot) {
         ended.push_back(a.id);
         const auto& o = a.approach->outcome();
         if (o.touched_down)
-          spdlog::info("aircraft {}: touchdown at {:.1f} m, sinking {:.2f} m/s, t = {:.2f} s{}", a.id,
-                       o.touchdown_point_m, o.sink_rate_m_s, o.touchdown_time_s,
-                       o.wire > 0 ? ", wire " + std::to_string(o.wire) : std::string());
+          spdlog::info("aircraft {}: touchdown at {:.1f} m, sinking {:.2f} m/s, t = {:.2f} s: {}", a.id,
+                       o.touchdown_point_m, o.sink_rate_m_s, o.touchdown_time_s, landing_of(o, guidance_.geometry.profile));
         else
           spdlog::warn("aircraft {}: waved off ({}), {:.2f} s to go", a.id, to_string(o.waveoff_reason),
                        o.waveoff_time_to_go_s);
