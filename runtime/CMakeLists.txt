@@ -26,8 +26,7 @@ target_link_libraries(als_runtime_base PUBLIC als::core als::config spdlog::spdl
   Threads::Threads als::version
   PRIVATE als::warnings)
 
-add_library(als_runtime src/dds_settings.cpp src/wire_json.cpp src/plan_request.cpp src/fleet_table.cpp
-  src/plan_publisher.cpp)
+add_library(als_runtime src/dds_settings.cpp src/wire_json.cpp)
 add_library(als::runtime ALIAS als_runtime)
 target_link_libraries(als_runtime PUBLIC als::runtime_base als::wire_plan als::dds PRIVATE als::warnings)
 

@@ -1,12 +1,12 @@
-// als-sim: the plant simulator. It plays one or more aircraft, publishes
-// their approach plans and radar samples, and flies the pitch commands that
-// als-tracker sends back (simulator.hpp: lockstep and real time).
+// als-sim: the plant simulator's command line. It plays one or more
+// aircraft, publishes their approach plans and radar samples, and flies the
+// pitch commands that als-tracker sends back (flight.hpp, simulator.hpp:
+// lockstep and real time).
 //
 //   export CYCLONEDDS_URI=file://$PWD/deploy/dds/cyclonedds-loopback.xml
 //   als-sim --mode realtime --scenario glide --duration 60 --summary-json sim.json
 
 #include <atomic>
-#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <optional>
@@ -14,11 +14,9 @@
 #include <spdlog/spdlog.h>
 
 #include "als/cli/cli.hpp"
-#include "als/io/approach_csv.hpp"
-#include "als/io/text_file.hpp"
 #include "als/runtime/logging.hpp"
-#include "als/sim/metrics_endpoint.hpp"
-#include "als/sim/simulator.hpp"
+#include "als/sim/config.hpp"
+#include "als/sim/flight.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -90,55 +88,7 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
-    // An approach campaign flies in waves of up to 64 aircraft (the ids
-    // repeat: each wave's plans start new approaches); anything else is one run.
-    const std::uint64_t total = runs ? *runs : c.sim.aircraft;
-    std::vector<als::ApproachOutcome> outcomes;
-    std::vector<als::ApproachRun> draws;
-    nlohmann::json waves = nlohmann::json::array();
-    // Before the participant exists: Cyclone's receive threads inherit SCHED_FIFO.
-    if (c.mode == als::sim::Mode::kRealtime)
-      for (const auto& w : als::runtime::apply_realtime_process(c.realtime)) spdlog::warn("{}", w);
-    const als::runtime::CpuLatencyRequest cpu_latency(c.mode == als::sim::Mode::kRealtime ? c.realtime.cpu_latency_us
-                                                                                         : -1);
-    als::runtime::log_cpu_latency(cpu_latency);
-    for (std::uint64_t first = 0; first < total && !g_stop; first += c.sim.aircraft) {
-      auto wc = c;
-      if (runs) {
-        wc.sim.first_run = first;
-        wc.sim.aircraft = std::min<std::uint64_t>(c.sim.aircraft, total - first);
-        if (total > c.sim.aircraft)
-          spdlog::info("approaches {}..{} of {}", first, first + wc.sim.aircraft - 1, total);
-      }
-      als::sim::Simulator sim(wc, faults, g_stop);
-      std::optional<als::sim::MetricsEndpoint> metrics;
-      if (wc.http.enabled) {
-        metrics.emplace(wc.http, sim.metrics());
-        spdlog::info("serving /metrics on http://{}:{}", wc.http.address, metrics->port());
-      }
-      std::optional<als::io::CsvWriter> csv;
-      if (csv_path)
-        csv.emplace(*csv_path, std::vector<std::string>{"aircraft_id", "round_trip_ns", "command_seq", "late"});
-      sim.connect();
-      if (wc.mode == als::sim::Mode::kRealtime)
-        for (const auto& w : als::runtime::apply_realtime_pin(wc.realtime)) spdlog::warn("{}", w);
-      const double duration_s = wc.scenario_is_approach ? wc.approach.max_duration_s : wc.loop.scenario.duration_s;
-      const auto samples = static_cast<std::uint64_t>(std::llround(duration_s / wc.loop.loop.ground.dt_s)) + 1;
-      sim.run(samples, csv ? &*csv : nullptr);
-      sim.retire();
-      if (csv) csv->close();
-      const auto s = sim.summary();
-      for (const auto& a : s.aircraft)
-        if (a.approach) {
-          outcomes.push_back(*a.approach);
-          draws.push_back(a.run);
-        }
-      waves.push_back(s.to_json());
-      if (summary_path != "-") s.print();
-    }
-    if (runs_csv) als::io::write_text_file(*runs_csv, als::io::approach_runs_csv(outcomes, draws));
-    if (summary_path)
-      als::io::write_text_file(*summary_path, (waves.size() == 1 ? waves[0] : nlohmann::json{{"waves", waves}}).dump(2) + "\n");
+    als::sim::fly(c, {runs, csv_path, summary_path, runs_csv}, faults, g_stop);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return als::cli::kFailure;

@@ -26,7 +26,7 @@ target_link_libraries(als_tests PRIVATE als::core als::config als::analysis GTes
 gtest_discover_tests(als_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 add_executable(als_runtime_tests runtime_test.cpp)
-target_link_libraries(als_runtime_tests PRIVATE als::runtime als::tracker GTest::gtest_main als::warnings)
+target_link_libraries(als_runtime_tests PRIVATE als::runtime als::tracker als::status GTest::gtest_main als::warnings)
 gtest_discover_tests(als_runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The tracker's core alone: no DDS library or header, no wire types, on its

@@ -17,7 +17,7 @@
 #include "als/config/config.hpp"
 #include "als/runtime/dds_settings.hpp"
 #include "als/tracker/config.hpp"
-#include "als/runtime/fleet_table.hpp"
+#include "als/status/fleet_table.hpp"
 #include "als/runtime/latency.hpp"
 #include "als/runtime/realtime.hpp"
 #include "als/runtime/wire_json.hpp"
@@ -180,7 +180,7 @@ TEST(FleetTable, PutsTheMostUrgentAircraftFirstAcrossTrackers) {
   };
   const std::map<unsigned, nlohmann::json> fleet{{1, tracker(1, {{11, "tracking"}, {12, "lost"}})},
                                                  {2, tracker(2, {{21, "coasting"}, {22, "tracking"}})}};
-  const std::string t = fleet_table(fleet);
+  const std::string t = status::fleet_table(fleet);
   EXPECT_NE(t.find("als tracker 1"), std::string::npos) << t;
   EXPECT_NE(t.find("als tracker 2"), std::string::npos) << t;
   const auto row = [&](const char* id_state) { return t.find(id_state); };

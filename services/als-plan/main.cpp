@@ -21,7 +21,7 @@
 #include "als/cli/cli.hpp"
 #include "als/runtime/dds_settings.hpp"
 #include "als/runtime/logging.hpp"
-#include "als/runtime/plan_publisher.hpp"
+#include "als/plan/plan_publisher.hpp"
 #include "als/runtime/wire_json.hpp"
 
 int main(int argc, char** argv) {
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   als::cli::add_version(app, "als-plan");
   app.require_subcommand(1);
   std::uint64_t domain = 0;
-  als::runtime::PlanChange change;
+  als::plan::PlanChange change;
   auto& q = change.request;
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 230));
   app.add_option("--aircraft", change.aircraft_id, "the aircraft id")->required();
@@ -60,16 +60,16 @@ int main(int argc, char** argv) {
   glide->add_option("--speed", q.speed_m_s, "ground speed [m/s] (default 57)")->check(CLI::Range(1.0, 500.0));
   glide->add_option("--to", q.to_m, "[m] where the descent stops (default 15)");
   if (const auto rc = als::cli::parse(app, argc, argv)) return *rc;
-  q.kind = hold->parsed()   ? als::runtime::PlanRequest::Kind::kHold
-           : step->parsed() ? als::runtime::PlanRequest::Kind::kStep
-           : ramp->parsed() ? als::runtime::PlanRequest::Kind::kRamp
-                            : als::runtime::PlanRequest::Kind::kGlide;
+  q.kind = hold->parsed()   ? als::plan::PlanRequest::Kind::kHold
+           : step->parsed() ? als::plan::PlanRequest::Kind::kStep
+           : ramp->parsed() ? als::plan::PlanRequest::Kind::kRamp
+                            : als::plan::PlanRequest::Kind::kGlide;
   als::runtime::setup_logging("als-plan");  // stderr; stdout carries the result as JSON
 
   try {
     const auto security = als::runtime::SecuritySettings::of(sec.identity, sec.pki_dir, !sec.open, sec.private_key);
     als::dds::Participant p = als::runtime::open_participant(domain, security, "als-plan");
-    const auto r = als::runtime::publish_plan(p, change);
+    const auto r = als::plan::publish_plan(p, change);
     if (!r.applied) {
       std::fprintf(stderr,
                    "als-plan: the tracker did not apply revision %llu for aircraft %u within %.1f s (%s; see the "

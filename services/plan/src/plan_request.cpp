@@ -1,4 +1,4 @@
-#include "als/runtime/plan_request.hpp"
+#include "als/plan/plan_request.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "als/runtime/wire_plan.hpp"
 
-namespace als::runtime {
+namespace als::plan {
 
 Reference make_reference(const PlanRequest& q, const PlanContext& now) {
   Reference r;
@@ -50,9 +50,9 @@ als_wire_ApproachPlan make_plan(const Reference& r, std::uint32_t aircraft_id, c
   const std::uint64_t rev =
       revision ? *revision : std::max(now.plan ? now.plan->revision : 0, now.status_revision) + 1;
   const std::int64_t epoch = now.radar_seq ? static_cast<std::int64_t>(*now.radar_seq) + 1 : 0;
-  auto wire = to_wire(r, aircraft_id, rev, epoch);
+  auto wire = runtime::to_wire(r, aircraft_id, rev, epoch);
   wire.lockstep = lockstep ? *lockstep : now.plan ? now.plan->lockstep : false;
   return wire;
 }
 
-}  // namespace als::runtime
+}  // namespace als::plan

@@ -1,4 +1,4 @@
-#include "als/runtime/plan_publisher.hpp"
+#include "als/plan/plan_publisher.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -9,7 +9,7 @@
 #include "als/runtime/clock.hpp"
 #include "als_dds/topics.hpp"
 
-namespace als::runtime {
+namespace als::plan {
 
 PlanOutcome publish_plan(const dds::Participant& p, const PlanChange& change) {
   const std::uint32_t aircraft = change.aircraft_id;
@@ -49,9 +49,9 @@ PlanOutcome publish_plan(const dds::Participant& p, const PlanChange& change) {
   };
   // What the aircraft flies now: its radar slot and reference (a status
   // comes once a period, so wait for one too).
-  const std::int64_t t0 = monotonic_ns();
+  const std::int64_t t0 = runtime::monotonic_ns();
   const std::int64_t look_until = t0 + to_ns(std::min(timeout_s, 3.0));
-  while (monotonic_ns() < look_until && !(seen.radar_seq && seen.reference_m && status_seen)) {
+  while (runtime::monotonic_ns() < look_until && !(seen.radar_seq && seen.reference_m && status_seen)) {
     look();
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
@@ -65,11 +65,11 @@ PlanOutcome publish_plan(const dds::Participant& p, const PlanChange& change) {
   // Applied: the tracker's status names this revision for the aircraft.
   const std::int64_t give_up = t0 + to_ns(timeout_s);
   while (seen.status_revision != rev) {
-    if (monotonic_ns() > give_up) return {false, to_s(monotonic_ns() - t0), wire, status_seen};
+    if (runtime::monotonic_ns() > give_up) return {false, to_s(runtime::monotonic_ns() - t0), wire, status_seen};
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
     look();
   }
-  return {true, to_s(monotonic_ns() - t0), wire, status_seen};
+  return {true, to_s(runtime::monotonic_ns() - t0), wire, status_seen};
 }
 
-}  // namespace als::runtime
+}  // namespace als::plan

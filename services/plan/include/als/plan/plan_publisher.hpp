@@ -9,10 +9,10 @@
 
 #include "als.h"
 #include "als/runtime/dds_settings.hpp"
-#include "als/runtime/plan_request.hpp"
+#include "als/plan/plan_request.hpp"
 #include "als_dds/dds.hpp"
 
-namespace als::runtime {
+namespace als::plan {
 
 struct PlanChange {
   std::uint32_t aircraft_id{0};
@@ -20,7 +20,7 @@ struct PlanChange {
   std::optional<std::uint64_t> revision;  //!< default: one above the highest seen
   std::optional<bool> lockstep;           //!< default: as the plan in force
   double timeout_s{10.0};                 //!< give up after this long [s]
-  ShardSettings shard;                    //!< the fleet's: the plan goes to the aircraft's shard
+  runtime::ShardSettings shard;                    //!< the fleet's: the plan goes to the aircraft's shard
 };
 
 struct PlanOutcome {
@@ -34,4 +34,4 @@ struct PlanOutcome {
 //! force. Throws on a DDS error or an invalid plan (make_reference, make_plan).
 PlanOutcome publish_plan(const dds::Participant& participant, const PlanChange& change);
 
-}  // namespace als::runtime
+}  // namespace als::plan

@@ -9,7 +9,7 @@
 #include "als.h"
 #include "als/loop/reference.hpp"
 
-namespace als::runtime {
+namespace als::plan {
 
 struct PlanRequest {
   enum class Kind { kHold, kStep, kRamp, kGlide };
@@ -43,4 +43,4 @@ Reference make_reference(const PlanRequest& request, const PlanContext& now);
 als_wire_ApproachPlan make_plan(const Reference& r, std::uint32_t aircraft_id, const PlanContext& now,
                                 std::optional<std::uint64_t> revision, std::optional<bool> lockstep);
 
-}  // namespace als::runtime
+}  // namespace als::plan

@@ -1,10 +1,10 @@
-#include "als/runtime/fleet_table.hpp"
+#include "als/status/fleet_table.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <vector>
 
-namespace als::runtime {
+namespace als::status {
 
 namespace {
 // Most urgent first: lost, coasting, acquiring, tracking.
@@ -68,4 +68,4 @@ std::string fleet_table(const std::map<unsigned, nlohmann::json>& fleet) {
   return out;
 }
 
-}  // namespace als::runtime
+}  // namespace als::status

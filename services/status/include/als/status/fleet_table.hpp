@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-namespace als::runtime {
+namespace als::status {
 
 //! fleet: tracker id → its latest whole publication (wire_json, with "wall_time").
 std::string fleet_table(const std::map<unsigned, nlohmann::json>& fleet);
 
-}  // namespace als::runtime
+}  // namespace als::status

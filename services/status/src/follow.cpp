@@ -1,0 +1,75 @@
+#include "als/status/follow.hpp"
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "als/runtime/clock.hpp"
+#include "als/runtime/wire_json.hpp"
+#include "als/status/fleet_table.hpp"
+#include "als_dds/topics.hpp"
+
+namespace als::status {
+namespace {
+
+// Wall-clock time, ISO 8601 UTC with milliseconds: when the record arrived.
+std::string wall_time() {
+  const auto now = std::chrono::system_clock::now();
+  const auto t = std::chrono::system_clock::to_time_t(now);
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[40];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
+  char out[48];
+  std::snprintf(out, sizeof out, "%s.%03lldZ", buf, static_cast<long long>(ms));
+  return out;
+}
+
+}  // namespace
+
+bool follow(const FollowOptions& o, const std::atomic<bool>& stop) {
+  dds::Participant participant = runtime::open_participant(o.domain, o.security, "als-status");
+  dds::Topic<als_wire_TrackerStatus> topic(participant, dds::status_qos());
+  dds::Reader<als_wire_TrackerStatus> reader(participant, topic, dds::status_qos());
+  dds::ReadCondition ready(reader);
+  dds::WaitSet ws(participant);
+  ws.attach(ready, 1);
+  std::uint64_t printed = 0;
+  runtime::StatusAssembler pages;
+  std::map<unsigned, nlohmann::json> fleet;  // the table: the latest of each tracker
+  std::int64_t last = runtime::monotonic_ns();
+  std::array<dds_attach_t, 1> triggered{};
+  while (!stop && (!o.count || printed < *o.count)) {
+    ws.wait(to_ns(0.1), triggered);
+    reader.take_loaned([&](const als_wire_TrackerStatus& s, const dds_sample_info_t& info) {
+      if (!info.valid_data || (o.count && printed >= *o.count)) return;
+      auto whole = pages.add(s);  // a publication is printed once all its pages are in
+      if (!whole) return;
+      auto& j = *whole;
+      j["wall_time"] = wall_time();
+      if (o.table) {  // the terminal cleared and redrawn on every status
+        fleet[s.tracker_id] = j;
+        std::printf("\033[H\033[2J%s", fleet_table(fleet).c_str());
+      } else {
+        std::printf("%s\n", j.dump().c_str());
+      }
+      std::fflush(stdout);
+      ++printed;
+      last = runtime::monotonic_ns();
+    });
+    if (o.timeout_s > 0 && runtime::monotonic_ns() - last > to_ns(o.timeout_s)) {
+      std::fprintf(stderr, "als-status: no status on domain %llu for %.1f s\n",
+                   static_cast<unsigned long long>(o.domain), o.timeout_s);
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace als::status
