@@ -7,6 +7,8 @@ option(ALS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(ALS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(ALS_BUILD_FUZZERS "Build the libFuzzer targets (clang) and nothing that needs DDS" OFF)
 set(ALS_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined or thread")
+# The maintainer the Debian package names (and its changelog): set yours.
+set(ALS_PACKAGE_CONTACT "als developers <als@example.org>" CACHE STRING "The Debian package's Maintainer")
 if(ALS_SANITIZE)
   add_compile_options(-fsanitize=${ALS_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${ALS_SANITIZE})
@@ -78,8 +80,6 @@ add_subdirectory(deploy)
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME als)
 set(CPACK_PACKAGE_VENDOR "als")
-# The maintainer the package names: set yours (-DALS_PACKAGE_CONTACT=...).
-set(ALS_PACKAGE_CONTACT "als developers <als@example.org>" CACHE STRING "The Debian package's Maintainer")
 set(CPACK_PACKAGE_CONTACT "${ALS_PACKAGE_CONTACT}")
 set(CPACK_STRIP_FILES ON)  # the package's binaries stripped (lintian); the build tree keeps its symbols
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")

@@ -557,7 +557,7 @@ TEST(TrackerCoreFeed, ALockstepRefusedSampleFarAheadIsAnsweredInBoundedWork) {
 TEST(TrackerCoreFeed, AGoneLockstepWriterHoldsNothing) {
   LockstepFeed feed;
   for (std::uint64_t n = 0; n < 430; ++n) feed.send(n);
-  feed.f.core.on_writers_gone(1, feed.f.clock.now);
+  feed.f.core.on_writers_gone(1, 1, feed.f.clock.now);
   ASSERT_EQ(feed.f.sink.finals.size(), 1U) << "the lockstep track ends with its final command";
   EXPECT_EQ(feed.f.sink.finals[0].answers_seq, kAnswersNoSample) << "which answers no sample";
   EXPECT_EQ(feed.f.core.active_tracks(), 0U);
@@ -572,10 +572,21 @@ TEST(TrackerCoreFeed, AGoneLockstepWriterHoldsNothing) {
   EXPECT_EQ(feed.f.last_fate_of(1), SampleFate::kForeignWriter);
 }
 
+TEST(TrackerCoreFeed, AWriterThatDoesNotOwnTheTrackLeavesItAlone) {
+  // The old simulator's writer leaves after the next one took the aircraft.
+  LockstepFeed feed;
+  for (std::uint64_t n = 0; n < 10; ++n) feed.send(n, std::nullopt, /*writer=*/2);
+  feed.f.core.on_writers_gone(1, /*writer=*/1, feed.f.clock.now);
+  EXPECT_EQ(feed.f.core.active_tracks(), 1U);
+  EXPECT_TRUE(feed.f.sink.finals.empty());
+  EXPECT_EQ(feed.f.core.totals().writers_gone, 0U);
+  EXPECT_EQ(feed.send(10, std::nullopt, /*writer=*/2).size(), 1U);
+}
+
 TEST(TrackerCoreFeed, AGoneRealTimeWriterLeavesItsTrackToTheNextWriter) {
   Fixture f;
   for (std::uint64_t n = 0; n < 10; ++n, f.advance(kPeriodNs)) f.sample(1, n);
-  f.core.on_writers_gone(1, f.clock.now);
+  f.core.on_writers_gone(1, 1, f.clock.now);
   EXPECT_EQ(f.core.active_tracks(), 1U) << "a real-time track coasts on its deadlines";
   f.sample(1, 10, std::nullopt, /*writer=*/2);
   EXPECT_EQ(f.core.totals().samples.of(SampleFate::kUsed), 11U) << "the next writer's sample takes it";

@@ -412,9 +412,9 @@ void TrackerCore::on_retire(std::uint32_t id, std::uint64_t writer, std::int64_t
   }
 }
 
-void TrackerCore::on_writers_gone(std::uint32_t id, std::int64_t now_ns) noexcept {
+void TrackerCore::on_writers_gone(std::uint32_t id, std::uint64_t writer, std::int64_t now_ns) noexcept {
   AircraftLedger* l = find_ledger(id);
-  if (l == nullptr || l->owner == 0) return;
+  if (l == nullptr || l->owner == 0 || (writer != 0 && writer != l->owner)) return;
   Track* t = track_of(*l);
   writers_gone_.fetch_add(1, std::memory_order_relaxed);
   emit({Event::Kind::kWriterGone, static_cast<std::uint8_t>(t != nullptr && t->lockstep), id,

@@ -185,7 +185,7 @@ void Tracker::take_samples(std::int64_t now_ns) {
       }
       const bool writers_gone = state == DDS_IST_NOT_ALIVE_NO_WRITERS && last;
       if (!infos_[i].valid_data) {
-        if (writers_gone) core_.on_writers_gone(s.aircraft_id, now_ns);
+        if (writers_gone) core_.on_writers_gone(s.aircraft_id, infos_[i].publication_handle, now_ns);
         continue;
       }
       // Age at arrival: from the writer's DDS source timestamp to now, both
@@ -195,7 +195,7 @@ void Tracker::take_samples(std::int64_t now_ns) {
       const std::int64_t age = dds_time() - infos_[i].source_timestamp;
       core_.on_sample(
           {s.aircraft_id, s.seq, s.measured_at_ns, s.altitude_m, s.range_m, age, infos_[i].publication_handle}, now_ns);
-      if (writers_gone) core_.on_writers_gone(s.aircraft_id, now_ns);
+      if (writers_gone) core_.on_writers_gone(s.aircraft_id, infos_[i].publication_handle, now_ns);
     }
     flush_commands();  // this take's commands, in as few messages as fit
     if (n < samples_.size()) break;

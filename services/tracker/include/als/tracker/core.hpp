@@ -221,9 +221,12 @@ class TrackerCore {
   //! writer owns it (writer 0: not known, taken as the owner).
   void on_retire(std::uint32_t aircraft_id, std::uint64_t writer, std::int64_t now_ns) noexcept;
   //! The aircraft's radar instance has no live writer (DDS: not alive, no
-  //! writers): its owner is gone. A lockstep track ends; a real-time track
-  //! loses its owner (the next writer's sample takes it).
-  void on_writers_gone(std::uint32_t aircraft_id, std::int64_t now_ns) noexcept;
+  //! writers), writer the last one that left (0: not known). When that is
+  //! the owner, the owner is gone: a lockstep track ends; a real-time track
+  //! loses its owner (the next writer's sample takes it). Another writer's
+  //! leaving changes nothing (the notice may come after a new writer took
+  //! the aircraft).
+  void on_writers_gone(std::uint32_t aircraft_id, std::uint64_t writer, std::int64_t now_ns) noexcept;
   //! The aircraft's report: what the approach monitor reads after the next
   //! command; a touchdown ends the approach at once.
   void on_report(const ReportInput& report) noexcept;
