@@ -51,4 +51,21 @@ Reference from_wire(const als_wire_ApproachPlan& p) {
   return r;
 }
 
+void set_geometry(als_wire_ApproachPlan& plan, const ApproachGeometryParams& g) noexcept {
+  plan.approach_profile = g.profile == ApproachProfile::kCarrier ? 1 : 0;
+  plan.glide_slope_deg = g.glide_slope_deg;
+  plan.aim_point_m = g.aim_point_m;
+  plan.radar_datum_m = g.radar_datum_m;
+  plan.geometry_digest = geometry_digest(g);
+}
+
+ApproachGeometryParams geometry_of(const als_wire_ApproachPlan& plan) noexcept {
+  ApproachGeometryParams g;
+  g.profile = plan.approach_profile == 1 ? ApproachProfile::kCarrier : ApproachProfile::kRunway;
+  g.glide_slope_deg = plan.glide_slope_deg;
+  g.aim_point_m = plan.aim_point_m;
+  g.radar_datum_m = plan.radar_datum_m;
+  return g;
+}
+
 }  // namespace als::runtime

@@ -10,8 +10,8 @@ add_library(als::tracker_core ALIAS als_tracker_core)
 target_include_directories(als_tracker_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(als_tracker_core PUBLIC als::core als::runtime_base Boost::headers PRIVATE als::warnings)
 
-# The core's command on the wire: for the shell, and the offline re-run.
-add_library(als_tracker_wire src/wire_command.cpp)
+# The core's inputs and outputs on the wire: for the shell, and the offline re-run.
+add_library(als_tracker_wire src/wire.cpp)
 add_library(als::tracker_wire ALIAS als_tracker_wire)
 target_link_libraries(als_tracker_wire PUBLIC als::tracker_core als::wire_plan PRIVATE als::warnings)
 

@@ -89,12 +89,7 @@ void Simulator::connect() {
     if (a.approach) {
       plan.kind = als_wire_PLAN_APPROACH;
       plan.deck_phase_rad = a.run.deck_phase_rad;
-      const auto& g = guidance_.geometry;  // what this approach is made for: the tracker refuses another
-      plan.approach_profile = g.profile == ApproachProfile::kCarrier ? 1 : 0;
-      plan.glide_slope_deg = g.glide_slope_deg;
-      plan.aim_point_m = g.aim_point_m;
-      plan.radar_datum_m = g.radar_datum_m;
-      plan.geometry_digest = geometry_digest(g);
+      runtime::set_geometry(plan, guidance_.geometry);  // what it is made for: a tracker refuses another
     }
     plans.push_back(plan);
   }

@@ -279,6 +279,16 @@ def replay(rig, recording, name, *extra):
     return r, (json.load(open(report)) if os.path.exists(report) else None), csv_path
 
 
+def study_recording(rig, recording, name, gains, what):
+    """als-study recording with --set gains; returns its report's and its commands' paths."""
+    study_json, study_csv = os.path.join(rig.tmp, f"{name}.json"), os.path.join(rig.tmp, f"{name}.csv")
+    st = subprocess.run([rig.exe("als-study"), "recording", recording, *[x for g in gains for x in ("--set", g)],
+                         "--json", study_json, "--commands-csv", study_csv], capture_output=True, text=True,
+                        timeout=120)
+    check(st.returncode == 0, f"als-study recording {what} ({st.stderr.strip()[-300:]})")
+    return study_json, study_csv
+
+
 def record_lockstep(rig, out, *sim_args):
     tracker = rig.tracker()
     rec = rig.recorder(out)
@@ -312,12 +322,7 @@ def case_replay(rig):
     bad, _, _ = replay(rig, out, "bad-key", "--set", "controller.no_such_gain=1", "--discovery-timeout", "20")
     check(bad.returncode == 1 and "exited with status 2" in bad.stderr,
           f"a setting the tracker refuses ends the replay at once ({bad.stderr.strip()[-200:]})")
-    study_json = os.path.join(rig.tmp, "study.json")
-    study_csv = os.path.join(rig.tmp, "study.csv")
-    st = subprocess.run([rig.exe("als-study"), "recording", out, *[x for g in gains for x in ("--set", g)],
-                         "--json", study_json, "--commands-csv", study_csv], capture_output=True, text=True,
-                        timeout=120)
-    check(st.returncode == 0, f"als-study recording with the same gains ({st.stderr.strip()[-300:]})")
+    study_json, study_csv = study_recording(rig, out, "study", gains, "with the same gains")
     study = json.load(open(study_json))
     check(open(replay_csv).read() == open(study_csv).read(),
           "the replayed commands equal the offline re-run's, bit for bit (%.17g CSV)")
@@ -474,12 +479,7 @@ def case_replay_faults(rig):
     # (pacing only: lockstep commands do not depend on the wall clock).
     r, rep, replay_csv = replay(rig, out, "faults", "--answer-timeout", "0.1", *[x for g in gains for x in ("--set", g)])
     check(r.returncode == 0 and not rep["identical"], f"the faulted feed replays with other gains ({r.stderr.strip()[-300:]})")
-    study_json = os.path.join(rig.tmp, "faults-study.json")
-    study_csv = os.path.join(rig.tmp, "faults-study.csv")
-    st = subprocess.run([rig.exe("als-study"), "recording", out, *[x for g in gains for x in ("--set", g)],
-                         "--json", study_json, "--commands-csv", study_csv], capture_output=True, text=True,
-                        timeout=120)
-    check(st.returncode == 0, f"als-study recording re-runs it ({st.stderr.strip()[-300:]})")
+    study_json, study_csv = study_recording(rig, out, "faults-study", gains, "re-runs it")
     got, want = open(study_csv).read().splitlines(), open(replay_csv).read().splitlines()
     first = next((k for k, (a, b) in enumerate(zip(got, want)) if a != b), None)
     check(got == want, f"the replay's {len(want) - 1} commands equal the re-run's, bit for bit "

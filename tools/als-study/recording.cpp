@@ -25,7 +25,7 @@
 #include "als/runtime/wire_plan.hpp"
 #include "als/tracker/core.hpp"
 #include "als/tracker/core_config.hpp"
-#include "als/tracker/wire_command.hpp"
+#include "als/tracker/wire.hpp"
 #include "study.hpp"
 
 namespace als::study {
@@ -63,15 +63,7 @@ Rerun rerun(const record::Recording& r, const tracker::CoreSettings& settings) {
     core.coast_due(clock.now);  // what the deadlines released before this message
     const std::uint32_t id = e.aircraft_id();
     if (e.kind == record::PlayEvent::Kind::kPlan) {
-      const auto& w = e.plan;
-      tracker::PlanInput p{w.aircraft_id, w.revision, w.epoch_seq, runtime::from_wire(w), w.lockstep,
-                           w.kind == als_wire_PLAN_APPROACH, w.deck_phase_rad};
-      p.geometry.profile = w.approach_profile == 1 ? ApproachProfile::kCarrier : ApproachProfile::kRunway;
-      p.geometry.glide_slope_deg = w.glide_slope_deg;
-      p.geometry.aim_point_m = w.aim_point_m;
-      p.geometry.radar_datum_m = w.radar_datum_m;
-      p.geometry_digest = w.geometry_digest;
-      core.on_plan(p);
+      core.on_plan(tracker::plan_input_of(e.plan));
       continue;
     }
     // A dispose (written with the key, or as a key only) retires the

@@ -8,7 +8,7 @@
 
 #include "als/runtime/clock.hpp"
 #include "als/runtime/wire_plan.hpp"
-#include "als/tracker/wire_command.hpp"
+#include "als/tracker/wire.hpp"
 
 namespace als::tracker {
 namespace {
@@ -126,14 +126,7 @@ void Tracker::take_plans() {
     for (std::size_t i = 0; i < n; ++i) {
       if (!infos[i].valid_data) continue;
       const auto& w = plans[i];
-      PlanInput p{w.aircraft_id, w.revision, w.epoch_seq, runtime::from_wire(w), w.lockstep,
-                  w.kind == als_wire_PLAN_APPROACH, w.deck_phase_rad};
-      p.geometry.profile = w.approach_profile == 1 ? ApproachProfile::kCarrier : ApproachProfile::kRunway;
-      p.geometry.glide_slope_deg = w.glide_slope_deg;
-      p.geometry.aim_point_m = w.aim_point_m;
-      p.geometry.radar_datum_m = w.radar_datum_m;
-      p.geometry_digest = w.geometry_digest;
-      core_.on_plan(p);
+      core_.on_plan(plan_input_of(w));
     }
     if (n < plans.size()) break;
   }

@@ -16,6 +16,11 @@ namespace als::runtime {
 als_wire_ApproachPlan to_wire(const Reference& r, std::uint32_t aircraft_id, std::uint64_t revision,
                               std::int64_t epoch_seq);
 Reference from_wire(const als_wire_ApproachPlan& plan);
+//! PLAN_APPROACH: the geometry the plan was made for, on the wire (profile,
+//! glide slope, aim point, datum, and the digest of all of it) and back (the
+//! four named fields; the rest as defaulted).
+void set_geometry(als_wire_ApproachPlan& plan, const ApproachGeometryParams& g) noexcept;
+ApproachGeometryParams geometry_of(const als_wire_ApproachPlan& plan) noexcept;
 
 //! The wire's TrackState has libals' order.
 inline als_wire_TrackState to_wire(TrackState s) noexcept {

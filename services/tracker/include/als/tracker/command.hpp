@@ -1,7 +1,7 @@
 #pragma once
 // The pitch command as the tracker's core makes it: what a track answers, and
 // the approach monitor's fields. No DDS: the shell maps it to the wire
-// (wire_command.hpp).
+// (wire.hpp).
 
 #include <cstdint>
 

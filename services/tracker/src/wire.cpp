@@ -1,4 +1,4 @@
-#include "als/tracker/wire_command.hpp"
+#include "als/tracker/wire.hpp"
 
 #include "als/runtime/wire_plan.hpp"
 
@@ -24,6 +24,14 @@ als_wire_PitchCommand to_wire(const Command& c) noexcept {
     w.time_to_go_s = c.time_to_go_s;
   }
   return w;
+}
+
+PlanInput plan_input_of(const als_wire_ApproachPlan& w) {
+  PlanInput p{w.aircraft_id, w.revision, w.epoch_seq, runtime::from_wire(w), w.lockstep,
+              w.kind == als_wire_PLAN_APPROACH, w.deck_phase_rad};
+  p.geometry = runtime::geometry_of(w);
+  p.geometry_digest = w.geometry_digest;
+  return p;
 }
 
 }  // namespace als::tracker
