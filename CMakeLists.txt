@@ -5,7 +5,7 @@ project(als VERSION 0.1.0 LANGUAGES C CXX
 option(ALS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ALS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(ALS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
-option(ALS_BUILD_FUZZERS "Build the libFuzzer targets (clang) and nothing that needs DDS" OFF)
+option(ALS_BUILD_FUZZERS "Build the libFuzzer targets (clang); with ALS_BUILD_TESTS off, nothing else that needs DDS" OFF)
 set(ALS_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined or thread")
 # The maintainer the Debian package names (and its changelog): set yours.
 set(ALS_PACKAGE_CONTACT "als developers <als@example.org>" CACHE STRING "The Debian package's Maintainer")
@@ -38,7 +38,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 include(GNUInstallDirs)
 
 add_subdirectory(libals)
-if(ALS_BUILD_FUZZERS)
+if(ALS_BUILD_FUZZERS AND NOT ALS_BUILD_TESTS)
   # libals and the tracker's core (with what it links), instrumented.
   add_subdirectory(idl)
   add_subdirectory(record)
@@ -72,6 +72,9 @@ if(ALS_BUILD_TESTS)
 endif()
 if(ALS_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(ALS_BUILD_FUZZERS)
+  add_subdirectory(fuzz)  # in the sanitizer tree: one build serves its tests and the fuzzers
 endif()
 add_subdirectory(deploy)
 

@@ -16,7 +16,7 @@ root=$PWD
 
 usage() { echo "usage: $0 run|test|reproduce|soak" >&2; exit 2; }
 [ $# -eq 1 ] || usage
-case "$1" in run|test|reproduce|soak) ;; *) usage ;; esac
+case "$1" in run|test|reproduce|soak|sanitizers) ;; *) usage ;; esac
 
 # What building and running the programs needs.
 packages=(
@@ -35,6 +35,7 @@ case "$1" in
       gnuplot-nox                  # the reproduction's figures
       clang libclang-rt-14-dev     # libFuzzer and the sanitizer runtimes
       tcpdump                      # the security tests capture the secured loop
+      iproute2                     # ip: the network namespaces of the two-host and sanitizer runs
       iceoryx                      # iox-roudi: the loop over Cyclone's shared-memory transport
       prometheus                   # the operator tests: a real Prometheus scrapes the tracker
       chromium chromium-driver python3-selenium  # ... and a real browser opens the console
@@ -45,26 +46,52 @@ case "$1" in
   test|soak) command -v npm >/dev/null || packages+=(nodejs npm) ;;
 esac
 
-missing=()
-for p in "${packages[@]}"; do
-  [[ "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null)" == *"install ok installed"* ]] || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "quickstart: installing ${missing[*]}"
-  sudo_cmd=()
-  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
-  "${sudo_cmd[@]}" apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
-
-# run: the programs only; everything else: with tests and benchmarks.
-preset=release
-[ "$1" = run ] && preset=app
-cmake --preset $preset >/dev/null
-cmake --build --preset $preset
-
 # Every DDS process of this project stays on loopback (no multicast).
 export CYCLONEDDS_URI="file://$root/deploy/dds/cyclonedds-loopback.xml"
+
+# test: beside the release tree, two sanitizer trees: ASan + UBSan with
+# clang (the unit suites, the lockstep DDS cases and the libFuzzer targets,
+# one build for both) and TSan (the tracker's threads). They build and run
+# in the background, at idle priority (SCHED_IDLE: the release build and its
+# timing tests always run first; those tests leave the CPU idle most of
+# their wall time) and in a network namespace of their own (no DDS
+# discovery, port or packet capture shared with the timing tests). Without
+# the rights for a namespace (or with ALS_TEST_OVERLAP=0): one after the other.
+sanitizer_log=$root/build/sanitizers.log
+background=
+start_sanitizers() {
+  if [ "${ALS_TEST_OVERLAP:-1}" = 1 ] && unshare -n true 2>/dev/null && command -v chrt >/dev/null \
+     && command -v ip >/dev/null; then
+    mkdir -p "$root/build"
+    echo "quickstart: the sanitizer trees build and test in the background (log: $sanitizer_log)"
+    # A session of its own: stopped with its builds and tests if this script stops first.
+    setsid chrt --idle 0 unshare -n "$0" sanitizers >"$sanitizer_log" 2>&1 &
+    background=$!
+    trap '[ -n "$background" ] && kill -TERM -- -"$background" 2>/dev/null || true' EXIT
+  fi
+}
+
+# (sanitizers: a part of test, run while the release tree is in use: neither installs nor reconfigures it.)
+if [ "$1" != sanitizers ]; then
+  missing=()
+  for p in "${packages[@]}"; do
+    [[ "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null)" == *"install ok installed"* ]] || missing+=("$p")
+  done
+  if [ ${#missing[@]} -gt 0 ]; then
+    echo "quickstart: installing ${missing[*]}"
+    sudo_cmd=()
+    [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+    "${sudo_cmd[@]}" apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  fi
+
+  [ "$1" = test ] && start_sanitizers
+  # run: the programs only; everything else: with tests and benchmarks.
+  preset=release
+  [ "$1" = run ] && preset=app
+  cmake --preset $preset >/dev/null
+  cmake --build --preset $preset
+fi
 
 run_loop() {
   local bin=$root/build/app domain=17
@@ -86,27 +113,53 @@ run_loop() {
 case "$1" in
   run)  run_loop ;;
   test)
-    ctest --preset release
-    # The unit suites and the lockstep DDS cases (labels unit, dds) under
-    # ASan + UBSan; the real-time ones are timing tests, run above.
+    if [ -n "$background" ]; then
+      release_rc=0
+      ctest --preset release || release_rc=$?
+      echo "quickstart: waiting for the sanitizer trees"
+      sanitizers_rc=0
+      wait "$background" || sanitizers_rc=$?
+      background=
+      grep -E "tests passed|tests failed|\(Failed\)|^fuzz_|ERROR: " "$sanitizer_log" || true
+      if [ $sanitizers_rc -ne 0 ]; then
+        echo "quickstart: the sanitizer run failed (exit $sanitizers_rc); its last lines:" >&2
+        tail -80 "$sanitizer_log" >&2
+      fi
+      [ $release_rc -eq 0 ] && [ $sanitizers_rc -eq 0 ]
+    else
+      ctest --preset release
+      "$0" sanitizers
+    fi
+    # Last, alone: the cases that cannot share the machine with a twin
+    # (one iox-roudi per machine) and the threads under TSan.
+    ctest --preset asan-alone
+    TSAN_OPTIONS="halt_on_error=1 suppressions=$root/tests/tsan.supp" ctest --preset tsan
+    ;;
+  sanitizers)
+    # (Called by test.) In a network namespace of its own, loopback is down until raised.
+    ip link set lo up 2>/dev/null || true
     cmake --preset asan >/dev/null
     cmake --build --preset asan
     ctest --preset asan
-    # The tracker's threads (real-time loop, Asio thread, SIGHUP hand-off)
-    # under TSan, on the DDS cases that exercise them (label threads).
-    cmake --preset tsan >/dev/null
-    cmake --build --preset tsan
-    TSAN_OPTIONS="halt_on_error=1 suppressions=$root/tests/tsan.supp" ctest --preset tsan
-    # Fuzzers: a bounded run of each on a copy of the committed corpus.
-    cmake --preset fuzz >/dev/null
-    cmake --build --preset fuzz
-    for f in track tracker_core config mcap; do
+    # Fuzzers: a bounded run of each on a copy of the committed corpus, two at a time.
+    fuzz_one() {
+      local f=$1 work
       work=$(mktemp -d)
       cp -r "fuzz/corpus/$f/." "$work/"
-      # -timeout: an input slower than 10 s is a finding (a hang), not a wait.
-      "build/fuzz/fuzz/fuzz_$f" "$work" -max_total_time="${ALS_FUZZ_SECONDS:-15}" -timeout=10 -print_final_stats=1 2>&1 | tail -5
-      rm -rf "$work"
-    done
+      # -timeout: an input slower than 30 s is a finding (a hang), not a wait (at idle priority).
+      "build/asan/fuzz/fuzz_$f" "$work" -max_total_time="${ALS_FUZZ_SECONDS:-15}" -timeout=10 \
+        -print_final_stats=1 >"$work.log" 2>&1 || { cat "$work.log"; rm -rf "$work" "$work.log"; return 1; }
+      echo "fuzz_$f: $(grep -E '^Done|stat::number_of_executed_units' "$work.log" | tr '\n' ' ')"
+      rm -rf "$work" "$work.log"
+    }
+    fuzz_rc=0
+    fuzz_one track & a=$!; fuzz_one tracker_core & b=$!
+    wait $a || fuzz_rc=1; wait $b || fuzz_rc=1
+    fuzz_one config & a=$!; fuzz_one mcap & b=$!
+    wait $a || fuzz_rc=1; wait $b || fuzz_rc=1
+    [ $fuzz_rc -eq 0 ]
+    cmake --preset tsan >/dev/null
+    cmake --build --preset tsan
     ;;
   soak) python3 tests/dds/soak.py "$root/build/release" "${ALS_SOAK_LOCKSTEP_S:-3600}" "${ALS_SOAK_REALTIME_S:-600}" ;;
   reproduce)
