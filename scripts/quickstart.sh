@@ -136,7 +136,11 @@ case "$1" in
     TSAN_OPTIONS="halt_on_error=1 suppressions=$root/tests/tsan.supp" ctest --preset tsan
     ;;
   sanitizers)
-    # (Called by test.) In a network namespace of its own, loopback is down until raised.
+    # (Called by test, in a session of its own.) A new session is a new
+    # scheduler autogroup, which the kernel shares the CPU with as an equal
+    # of the release tree's: the group is niced to 19 as well.
+    if [ -w /proc/self/autogroup ]; then echo 19 >/proc/self/autogroup 2>/dev/null || true; fi
+    # In a network namespace of its own, loopback is down until raised.
     ip link set lo up 2>/dev/null || true
     cmake --preset asan >/dev/null
     cmake --build --preset asan
