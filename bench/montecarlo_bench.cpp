@@ -23,7 +23,7 @@ void BM_Campaign4096(benchmark::State& state) {
   als::CampaignRun run;
   run.flight = a.flight(loop);
   run.campaign = a.campaign;
-  run.aircraft = loop.loop.aircraft;
+  run.aircraft = loop.params.aircraft;
   run.runs = 4096;
   run.seed = 1;
   run.threads = static_cast<unsigned>(state.range(0));

@@ -76,7 +76,7 @@ set(ALS_LOOPBACK_URI "file://${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopbac
 set(ALS_JUDGED ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostwatch.py --)
 add_test(NAME hostwatch COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostwatch_test.py)
 set_tests_properties(hostwatch PROPERTIES LABELS unit)
-set(_domain 101)  # 101..110 (daemon-survives names 111 in a reload); two_hosts 112, spin 114, shared-memory 115, 116..118 below, interop 120, docs 132, process faults 140..142
+set(_domain 101)  # 101..110 (daemon-survives names 111 in a reload); two_hosts 112, spin 114, shared-memory 115, 116..119 below, interop 120, docs 132, process faults 140..142
 foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite coasts-when-late faults-accounted unknown-and-retired
              realtime sigterm lockstep-stalled daemon-survives)
   set(_judge "")
@@ -90,9 +90,9 @@ foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite coasts-when-
   math(EXPR _domain "${_domain} + 1")
 endforeach()
 # Lockstep under faults a run did not choose: 50 fault seeds, outages of
-# every length, a simulator that dies. Domains 116..118.
+# every length, a simulator that dies; the glide scenario's runway. Domains 116..119.
 set(_domain 116)
-foreach(case fault-seeds outages writer-gone)
+foreach(case fault-seeds outages writer-gone glide-ground)
   add_test(NAME dds_${case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
   set_tests_properties(dds_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 300

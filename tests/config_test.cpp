@@ -31,41 +31,41 @@ LoopConfig from_toml(const std::string& text) {
 
 TEST(Config, DefaultsAreModelMd) {
   const auto c = load_loop_config(std::nullopt, {});
-  EXPECT_EQ(c.loop.ground.dt_s, 0.05);
-  EXPECT_EQ(c.loop.ground.controller.k0_rad_per_m, 0.0787);
-  EXPECT_EQ(c.loop.ground.controller.kp, 1.0705);
-  EXPECT_EQ(c.loop.ground.controller.kd_s, 1.0);
-  EXPECT_EQ(c.loop.ground.controller.ki_s, 15.0);
-  EXPECT_EQ(c.loop.ground.controller.kdd_s2, 0.001);
-  EXPECT_EQ(c.loop.ground.tracker.alpha, 0.6834);
-  EXPECT_EQ(c.loop.ground.tracker.beta, 0.0360);
-  EXPECT_EQ(c.loop.ground.tracker.gamma, 0.005);
-  EXPECT_EQ(c.loop.ground.controller.low_pass.corner_rad_s, 2.903);
-  EXPECT_EQ(c.loop.aircraft.gain_m_per_rad_s, 5.0);
-  EXPECT_EQ(c.loop.ground.noise_filter.phi_s, 1.4);
+  EXPECT_EQ(c.params.ground.dt_s, 0.05);
+  EXPECT_EQ(c.params.ground.controller.k0_rad_per_m, 0.0787);
+  EXPECT_EQ(c.params.ground.controller.kp, 1.0705);
+  EXPECT_EQ(c.params.ground.controller.kd_s, 1.0);
+  EXPECT_EQ(c.params.ground.controller.ki_s, 15.0);
+  EXPECT_EQ(c.params.ground.controller.kdd_s2, 0.001);
+  EXPECT_EQ(c.params.ground.tracker.alpha, 0.6834);
+  EXPECT_EQ(c.params.ground.tracker.beta, 0.0360);
+  EXPECT_EQ(c.params.ground.tracker.gamma, 0.005);
+  EXPECT_EQ(c.params.ground.controller.low_pass.corner_rad_s, 2.903);
+  EXPECT_EQ(c.params.aircraft.gain_m_per_rad_s, 5.0);
+  EXPECT_EQ(c.params.ground.noise_filter.phi_s, 1.4);
 }
 
 TEST(Config, FileAndOverridesApplyInOrder) {
   const auto c = from_toml("[controller]\nkd_s = 4\nki_s = 21.0\n[noise_filter]\nenabled = true\n");
-  EXPECT_EQ(c.loop.ground.controller.kd_s, 4.0);  // an integer is taken as a number
-  EXPECT_EQ(c.loop.ground.controller.ki_s, 21.0);
-  EXPECT_TRUE(c.loop.ground.noise_filter_enabled);
+  EXPECT_EQ(c.params.ground.controller.kd_s, 4.0);  // an integer is taken as a number
+  EXPECT_EQ(c.params.ground.controller.ki_s, 21.0);
+  EXPECT_TRUE(c.params.ground.noise_filter_enabled);
   LoopConfig d;
   loop_parameter_table().apply_assignment(d, "controller.kd_s=2.5");
   loop_parameter_table().apply_assignment(d, "scenario.seed=17");
   loop_parameter_table().apply_assignment(d, "controller.limit_enabled=on");
   d.finalize();
-  EXPECT_EQ(d.loop.ground.controller.kd_s, 2.5);
-  EXPECT_EQ(d.loop.seed, 17U);
-  EXPECT_TRUE(d.loop.ground.controller.limit_enabled);
+  EXPECT_EQ(d.params.ground.controller.kd_s, 2.5);
+  EXPECT_EQ(d.params.seed, 17U);
+  EXPECT_TRUE(d.params.ground.controller.limit_enabled);
 }
 
 TEST(Config, OnboardModelFollowsTheAircraftUnlessSet) {
   auto c = from_toml("[aircraft]\ntau1_s = 2.0\n");
-  EXPECT_EQ(c.loop.ground.onboard_model.tau1_s, 2.0);
+  EXPECT_EQ(c.params.ground.onboard_model.tau1_s, 2.0);
   c = from_toml("[aircraft]\ntau1_s = 2.0\n[onboard_model]\ntau1_s = 1.5\n");
-  EXPECT_EQ(c.loop.ground.onboard_model.tau1_s, 1.5);
-  EXPECT_EQ(c.loop.aircraft.tau1_s, 2.0);
+  EXPECT_EQ(c.params.ground.onboard_model.tau1_s, 1.5);
+  EXPECT_EQ(c.params.aircraft.tau1_s, 2.0);
 }
 
 TEST(Config, UnknownTableIsNamed) {

@@ -11,12 +11,19 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
+#include <type_traits>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "als/record/csv.hpp"
 #include "als/record/mcap.hpp"
 #include "als/record/sequence_gaps.hpp"
 #include "als/record/wire_cdr.hpp"
+#include "als_dds/topic_names.hpp"
+#include "als_dds/wire_fields.hpp"
 
 namespace fs = std::filesystem;
 using namespace als::record;
@@ -387,6 +394,103 @@ TEST(WireCdr, EveryTypeRoundTrips) {
   ASSERT_EQ(s2.aircraft.size(), 3u);
   EXPECT_EQ(s2.aircraft[2].samples_by_fate[14], 6u);
   EXPECT_EQ(s2.aircraft[2].plan_revision, 11u);
+}
+
+// Every member of each wire type, distinct values: filled through the field
+// list, written as CDR, exported to CSV by the recorder's writer and read
+// back by the importer, member by member.
+template <class S>
+S filled(int salt) {
+  S s{};
+  int k = salt;
+  als::wire::for_each_field(s, [&](const char*, const char*, auto& v) {
+    using T = std::remove_reference_t<decltype(v)>;
+    ++k;
+    if constexpr (std::is_enum_v<T>) v = static_cast<T>(k % (als::wire::max_enumerator<T>() + 1));
+    else if constexpr (std::is_same_v<T, bool>) v = k % 2 == 1;
+    else if constexpr (std::is_floating_point_v<T>) v = k * 0.1 - 1.0 / 3.0;
+    else if constexpr (std::is_array_v<T>) {
+      for (auto& e : v) e = static_cast<std::remove_reference_t<decltype(e)>>(++k);
+    } else v = static_cast<T>(k * 1000003);
+  });
+  return s;
+}
+
+template <class S>
+void expect_same_members(const S& a, const S& b, const char* type) {
+  std::vector<std::string> names;
+  als::wire::for_each_field(a, [&](const char* name, const char*, const auto&) { names.emplace_back(name); });
+  // Member by member, as bytes (a double bit for bit).
+  std::vector<std::vector<unsigned char>> bytes_a, bytes_b;
+  als::wire::for_each_field(a, [&](const char*, const char*, const auto& v) {
+    const auto* p = reinterpret_cast<const unsigned char*>(&v);
+    bytes_a.emplace_back(p, p + sizeof v);
+  });
+  als::wire::for_each_field(b, [&](const char*, const char*, const auto& v) {
+    const auto* p = reinterpret_cast<const unsigned char*>(&v);
+    bytes_b.emplace_back(p, p + sizeof v);
+  });
+  ASSERT_EQ(bytes_a.size(), bytes_b.size());
+  for (std::size_t k = 0; k < bytes_a.size(); ++k) EXPECT_EQ(bytes_a[k], bytes_b[k]) << type << "." << names[k];
+}
+
+TEST(WireFields, EveryMemberRoundTripsThroughTheCsvExport) {
+  const auto dir = std::filesystem::temp_directory_path() / ("als_csv_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const auto radar = filled<als_wire_RadarSample>(1);
+  const auto command = filled<als_wire_PitchCommand>(2);
+  const auto plan = filled<als_wire_ApproachPlan>(3);
+  const auto truth = filled<als_wire_AircraftTruth>(4);
+  const auto report = filled<als_wire_AircraftReport>(5);
+  {
+    CsvWriter w(dir);
+    EXPECT_TRUE(w.write(als::dds::kRadarTopic, {10, 11, 1}, encode(radar)));
+    EXPECT_TRUE(w.write(als::dds::kCommandTopic, {20, 21, 2}, encode(command)));
+    EXPECT_TRUE(w.write(als::dds::kPlanTopic, {30, 31, 3}, encode(plan)));
+    EXPECT_TRUE(w.write(als::dds::kTruthTopic, {40, 41, 4}, encode(truth)));
+    EXPECT_TRUE(w.write(als::dds::kReportTopic, {50, 51, 5}, encode(report)));
+    EXPECT_FALSE(w.write("no_such_topic", {60, 61, 6}, encode(radar)));
+    EXPECT_EQ(w.rows(), 5u);
+  }
+  const auto back = [&](const char* file, auto want, std::uint64_t log_time_ns) {
+    CsvReader r(dir, file);
+    ASSERT_TRUE(r.next()) << file;
+    EXPECT_EQ(r.message().log_time_ns, log_time_ns) << file;
+    expect_same_members(want, r.template get<decltype(want)>(), file);
+    EXPECT_FALSE(r.next()) << file;
+  };
+  back("radar.csv", radar, 10);
+  back("commands.csv", command, 20);
+  back("plans.csv", plan, 30);
+  back("truth.csv", truth, 40);
+  back("reports.csv", report, 50);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(WireFields, AnUnknownEnumeratorInTheCsvNamesTheColumnAndTheNames) {
+  const auto dir = std::filesystem::temp_directory_path() / ("als_csv_bad_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  { CsvWriter w(dir); w.write(als::dds::kCommandTopic, {1, 2, 3}, encode(filled<als_wire_PitchCommand>(0))); }
+  std::string text;
+  {
+    std::ifstream in(dir / "commands.csv");
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  for (const auto n : als::wire::kTrackStateNames)
+    if (const auto at = text.find("," + std::string(n) + ","); at != std::string::npos) text.replace(at + 1, n.size(), "flying");
+  std::ofstream(dir / "commands.csv") << text;
+  CsvReader r(dir, "commands.csv");
+  ASSERT_TRUE(r.next());
+  try {
+    (void)r.get<als_wire_PitchCommand>();
+    ADD_FAILURE() << "an unknown state read as a state";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("commands.csv:2: state = 'flying': expected one of acquiring, tracking, "
+                                         "coasting, lost"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(WireCdr, ReadsXcdr2AndBigEndian) {

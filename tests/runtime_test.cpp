@@ -4,7 +4,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
+#include <set>
+#include <type_traits>
+#include <variant>
 #include <string>
 #include <vector>
 
@@ -22,6 +26,10 @@
 #include "als/runtime/realtime.hpp"
 #include "als/runtime/wire_json.hpp"
 #include "als/runtime/wire_plan.hpp"
+#include "als_dds/wire_fields.hpp"
+#include "als/approach/aircraft_coupler.hpp"
+#include "als/approach/approach_guidance.hpp"
+#include "als/loop/aircraft_track.hpp"
 
 namespace als::runtime {
 namespace {
@@ -74,6 +82,53 @@ TEST(ApproachPlan, RoundTripsThroughTheWire) {
   EXPECT_EQ(back.kind, r.kind);
   for (double t : {0.0, 4.0, 6.0, 30.0}) EXPECT_EQ(back.at(t), r.at(t)) << t;
   EXPECT_EQ(back.sine_amplitude_m, 2.0);
+}
+
+// The wire's enumerator names are libals' own, one for one.
+TEST(WireFields, EnumeratorNamesAreTheLibrarys) {
+  for (std::size_t k = 0; k < wire::kTrackStateNames.size(); ++k)
+    EXPECT_EQ(wire::kTrackStateNames[k], to_string(static_cast<TrackState>(k)));
+  for (std::size_t k = 1; k < wire::kApproachPhaseNames.size(); ++k)
+    EXPECT_EQ(wire::kApproachPhaseNames[k], to_string(*phase_from_wire(static_cast<als_wire_ApproachPhase>(k))));
+  for (std::size_t k = 0; k < wire::kWaveOffReasonNames.size(); ++k)
+    EXPECT_EQ(wire::kWaveOffReasonNames[k], to_string(static_cast<WaveOffReason>(k)));
+  for (std::size_t k = 0; k < wire::kUncoupleReasonNames.size(); ++k)
+    EXPECT_EQ(wire::kUncoupleReasonNames[k], to_string(static_cast<UncoupleReason>(k)));
+  EXPECT_EQ(wire::name_of(static_cast<als_wire_WaveOffReason>(99)), "unknown");
+}
+
+// JSON and its schema name every member of the field list, and nothing else.
+template <class S>
+void expect_json_is_the_field_list(const nlohmann::json& j, const nlohmann::json& schema) {
+  const S s{};
+  std::set<std::string> names;
+  wire::for_each_field(s, [&](const char* name, const char*, const auto&) { names.insert(name); });
+  std::set<std::string> keys, props, required;
+  for (const auto& [k, v] : j.items()) keys.insert(k);
+  for (const auto& [k, v] : schema["properties"].items()) props.insert(k);
+  for (const auto& k : schema["required"]) required.insert(k.get<std::string>());
+  EXPECT_EQ(keys, names);
+  EXPECT_EQ(props, names);
+  EXPECT_EQ(required, names);
+}
+
+TEST(WireJson, EveryMemberByItsIdlName) {
+  als_wire_PitchCommand c{};
+  c.state = als_wire_TRACK_COASTING;
+  c.approach_phase = als_wire_PHASE_TEN_SECOND;
+  c.waveoff_reason = als_wire_WAVEOFF_SINK_RATE;
+  const auto j = to_json(c);
+  EXPECT_EQ(j["state"], "coasting");
+  EXPECT_EQ(j["approach_phase"], "ten-second");
+  EXPECT_EQ(j["waveoff_reason"], "sink-rate");
+  expect_json_is_the_field_list<als_wire_PitchCommand>(j, pitch_command_schema());
+  expect_json_is_the_field_list<als_wire_RadarSample>(to_json(als_wire_RadarSample{}), radar_sample_schema());
+  expect_json_is_the_field_list<als_wire_ApproachPlan>(to_json(als_wire_ApproachPlan{}), approach_plan_schema());
+  expect_json_is_the_field_list<als_wire_AircraftTruth>(to_json(als_wire_AircraftTruth{}), aircraft_truth_schema());
+  expect_json_is_the_field_list<als_wire_AircraftReport>(to_json(als_wire_AircraftReport{}), aircraft_report_schema());
+  EXPECT_EQ(pitch_command_schema()["properties"]["error_rate_m_s"]["description"], "[m/s]");
+  const auto state_enum = pitch_command_schema()["properties"]["state"]["enum"];
+  EXPECT_EQ(state_enum, nlohmann::json({"acquiring", "tracking", "coasting", "lost"}));
 }
 
 TEST(LatencyHistogram, SmallValuesAreExactAndMergeAdds) {
@@ -222,6 +277,52 @@ TEST(CpuLatencyRequest, HoldsTheLimitWhileItLivesAndNamesTheFieldWhenRefused) {
 
 namespace als::tracker {
 namespace {
+
+// A reload hands track_params() to the running core (new tracks take it) and
+// sets the log level; the table's applied_on_reload marks must say exactly
+// that, key by key: change each key alone and see what it moves.
+TEST(TrackerConfig, WhatAReloadAppliesIsWhatTheTableMarks) {
+  const TrackerConfig base = load_tracker_config(std::nullopt, {});
+  const auto base_params = base.track_params();
+  // In track_params() too, but read once at start: the core's period and its expiry rule.
+  const std::set<std::string> fixed_at_start = {"loop.dt_s", "track.expire_after_s"};
+  std::size_t applied = 0;
+  for (const auto& e : tracker_parameter_table().entries()) {
+    TrackerConfig changed = base;
+    std::visit(
+        [&](auto* field) {
+          using Field = std::remove_pointer_t<decltype(field)>;
+          if constexpr (std::is_same_v<Field, bool>) *field = !*field;
+          else if constexpr (std::is_same_v<Field, double>) *field = std::isfinite(*field) ? *field * 1.5 + 0.25 : 1.0;
+          else if constexpr (std::is_same_v<Field, std::string>)
+            *field = e.name() == "track.lost_policy" ? (*field == "wave-off" ? "hold-decaying" : "wave-off") : *field + "-x";
+          else *field += 1;
+        },
+        e.ref(&changed));
+    // As a reload loads it: finalized (derived values follow, e.g. the
+    // onboard model the aircraft's); a value finalize() refuses is judged raw.
+    bool moves_tracks = false;
+    try {
+      TrackerConfig loaded = changed;
+      loaded.loop.explicitly_set.insert(e.name());
+      loaded.finalize();
+      moves_tracks = !(loaded.track_params() == base_params);
+    } catch (const std::exception&) {
+      try {
+        moves_tracks = !(changed.track_params() == base_params);
+      } catch (const std::exception&) {
+        moves_tracks = true;  // track_params() reads it (and refuses the changed value)
+      }
+    }
+    const bool expected = (moves_tracks && !fixed_at_start.contains(e.name())) || e.name() == "daemon.log_level";
+    EXPECT_EQ(e.applied_on_reload, expected) << e.name() << (moves_tracks ? " moves the tracks' parameters" : " does not move the tracks' parameters");
+    EXPECT_EQ(tracker_parameter_table().restart_keys(base, changed),
+              expected ? std::vector<std::string>{} : std::vector<std::string>{e.name()})
+        << e.name();
+    applied += e.applied_on_reload;
+  }
+  EXPECT_GT(applied, 20u) << "the gains, the track's rules and the checks are reloadable";
+}
 
 TEST(TrackerConfig, SpinMustFitInAPeriod) {
   // realtime.spin_s polls spin_s either side of the due time: at most Δt/4.

@@ -791,7 +791,7 @@ TEST(TrackerCore, AThousandAircraftAreEachAnsweredAndCoastedOnTheirOwnDeadlines)
   // The radar stops: the next wake-up is the first aircraft's deadline, and
   // the tracks coast in the order their samples came.
   const std::int64_t first_deadline =
-      t0 + 2 * kPeriodNs + to_ns(f.config.loop.loop.ground.dt_s + f.config.timing.coast_margin_s);
+      t0 + 2 * kPeriodNs + to_ns(f.config.loop.params.ground.dt_s + f.config.timing.coast_margin_s);
   EXPECT_EQ(f.core.next_wake_ns(f.clock.now, to_ns(1.0)), first_deadline);
   f.sink.sent.clear();
   f.clock.now = first_deadline + 499 * spacing;

@@ -12,8 +12,10 @@
 
 #include "als/analysis/costs.hpp"
 #include "als/loop/aircraft_track.hpp"
+#include "als/record/csv.hpp"
 #include "als/record/wire_cdr.hpp"
 #include "als_dds/topic_names.hpp"
+#include "als_dds/wire_fields.hpp"
 
 namespace als::record {
 
@@ -21,11 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string state_of(als_wire_TrackState s) {
-  const auto v = static_cast<unsigned>(s);
-  return v <= static_cast<unsigned>(als_wire_TRACK_LOST) ? std::string(to_string(static_cast<TrackState>(v)))
-                                                          : "unknown";
-}
+std::string state_of(als_wire_TrackState s) { return std::string(wire::name_of(s)); }
 
 }  // namespace
 
@@ -93,128 +91,32 @@ class Builder {
   std::map<std::uint32_t, std::size_t> radar_event_;  // recorded sequence -> index in events
 };
 
-// The CSV export (als-record export --csv): one file per topic, a header
-// naming the columns, numbers at full precision.
-class Csv {
- public:
-  Csv(const fs::path& dir, const char* name) : path_((dir / name).string()), in_(path_) {
-    if (!in_) throw std::runtime_error(path_ + ": cannot be read");
-    std::string header;
-    std::getline(in_, header);
-    std::size_t k = 0;
-    for (const auto& c : split(header)) columns_[c] = k++;
-  }
-  bool next() {
-    std::string line;
-    do {
-      if (!std::getline(in_, line)) return false;
-      ++line_;
-    } while (line.empty());
-    cells_ = split(line);
-    return true;
-  }
-  const std::string& cell(const char* column) const {
-    const auto it = columns_.find(column);
-    if (it == columns_.end()) throw std::runtime_error(path_ + ": no column " + column);
-    if (it->second >= cells_.size())
-      throw std::runtime_error(path_ + ":" + std::to_string(line_ + 1) + ": no value for " + column);
-    return cells_[it->second];
-  }
-  template <class T>
-  T get(const char* column) const {
-    const std::string& v = cell(column);
-    T out{};
-    if constexpr (std::is_floating_point_v<T>) {
-      char* end = nullptr;
-      out = static_cast<T>(std::strtod(v.c_str(), &end));
-      if (end == v.c_str() || *end != '\0') bad(column, v);
-    } else {
-      const auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
-      if (ec != std::errc() || p != v.data() + v.size()) bad(column, v);
-    }
-    return out;
-  }
-
- private:
-  [[noreturn]] void bad(const char* column, const std::string& v) const {
-    throw std::runtime_error(path_ + ":" + std::to_string(line_ + 1) + ": " + column + " = '" + v +
-                             "' is not a number");
-  }
-  static std::vector<std::string> split(const std::string& line) {
-    std::vector<std::string> out(1);
-    for (const char c : line)
-      if (c == ',') out.emplace_back();
-      else if (c != '\r') out.back() += c;
-    return out;
-  }
-  std::string path_;
-  std::ifstream in_;
-  std::map<std::string, std::size_t> columns_;
-  std::vector<std::string> cells_;
-  std::size_t line_{0};
-};
-
-als_wire_TrackState state_named(const std::string& name, const std::string& where) {
-  for (unsigned s = 0; s <= static_cast<unsigned>(als_wire_TRACK_LOST); ++s)
-    if (name == to_string(static_cast<TrackState>(s))) return static_cast<als_wire_TrackState>(s);
-  throw std::runtime_error(where + ": state '" + name + "' is not acquiring, tracking, coasting or lost");
-}
-
+// The CSV export (als-record export --csv, record/csv.hpp): every member of
+// each row's wire type by name, as the recording has it.
 Recording load_csv(const std::string& dir) {
   Builder b(dir);
   const fs::path d(dir);
-  for (Csv c(d, "radar.csv"); c.next();) {
-    als_wire_RadarSample s{c.get<std::uint32_t>("aircraft_id"), c.get<std::uint64_t>("seq"),
-                           c.get<std::int64_t>("measured_at_ns"), c.get<double>("altitude_m"), c.get<double>("range_m")};
-    b.radar(c.get<std::uint64_t>("log_time_ns"), c.get<std::uint32_t>("sequence"), s);
+  for (CsvReader c(d, "radar.csv"); c.next();) {
+    const auto m = c.message();
+    b.radar(m.log_time_ns, m.sequence, c.get<als_wire_RadarSample>());
   }
-  for (Csv c(d, "plans.csv"); c.next();) {
-    als_wire_ApproachPlan p{};
-    p.aircraft_id = c.get<std::uint32_t>("aircraft_id");
-    p.revision = c.get<std::uint64_t>("revision");
-    p.epoch_seq = c.get<std::int64_t>("epoch_seq");
-    const auto kind = c.get<unsigned>("kind");
-    if (kind > static_cast<unsigned>(als_wire_PLAN_APPROACH)) throw std::runtime_error(dir + "/plans.csv: kind out of range");
-    p.kind = static_cast<als_wire_PlanKind>(kind);
-    p.start_m = c.get<double>("start_m");
-    p.start_time_s = c.get<double>("start_time_s");
-    p.step_height_m = c.get<double>("step_height_m");
-    p.sine_amplitude_m = c.get<double>("sine_amplitude_m");
-    p.sine_frequency_rad_s = c.get<double>("sine_frequency_rad_s");
-    p.ramp_rate_m_s = c.get<double>("ramp_rate_m_s");
-    p.ramp_clamped = c.get<int>("ramp_clamped") != 0;
-    p.ramp_end_m = c.get<double>("ramp_end_m");
-    p.lockstep = c.get<int>("lockstep") != 0;
-    p.deck_phase_rad = c.get<double>("deck_phase_rad");
-    b.plan(c.get<std::uint64_t>("log_time_ns"), p);
-  }
-  for (Csv c(d, "commands.csv"); c.next();) {
-    als_wire_PitchCommand x{};
-    x.aircraft_id = c.get<std::uint32_t>("aircraft_id");
-    x.seq = c.get<std::uint64_t>("seq");
-    x.answers_seq = c.get<std::uint64_t>("answers_seq");
-    x.answers_measured_at_ns = c.get<std::int64_t>("answers_measured_at_ns");
-    x.pitch_cmd_rad = c.get<double>("pitch_cmd_rad");
-    x.state = state_named(c.cell("state"), dir + "/commands.csv");
-    x.reference_m = c.get<double>("reference_m");
-    x.position_m = c.get<double>("position_m");
-    x.error_m = c.get<double>("error_m");
-    x.ze_m = c.get<double>("ze_m");
-    x.error_rate_m_s = c.get<double>("error_rate_m_s");
-    x.error_acc_m_s2 = c.get<double>("error_acc_m_s2");
-    const auto phase = c.get<unsigned>("approach_phase"), reason = c.get<unsigned>("waveoff_reason");
-    if (phase > static_cast<unsigned>(als_wire_PHASE_TOUCHDOWN) || reason > static_cast<unsigned>(als_wire_WAVEOFF_TRACK_LOST))
-      throw std::runtime_error(dir + "/commands.csv: approach_phase or waveoff_reason out of range");
-    x.approach_phase = static_cast<als_wire_ApproachPhase>(phase);
-    x.waveoff_reason = static_cast<als_wire_WaveOffReason>(reason);
-    x.time_to_go_s = c.get<double>("time_to_go_s");
-    b.command(x);
-  }
+  for (CsvReader c(d, "plans.csv"); c.next();) b.plan(c.message().log_time_ns, c.get<als_wire_ApproachPlan>());
+  for (CsvReader c(d, "commands.csv"); c.next();) b.command(c.get<als_wire_PitchCommand>());
   if (fs::exists(d / "disposes.csv"))
-    for (Csv c(d, "disposes.csv"); c.next();) {
-      Dispose x{c.cell("topic"), c.get<std::uint32_t>("key"), std::nullopt};
-      if (!c.cell("data_sequence").empty()) x.sequence = c.get<std::uint32_t>("data_sequence");
-      b.dispose(c.get<std::uint64_t>("log_time_ns"), x);
+    for (CsvReader c(d, "disposes.csv"); c.next();) {
+      const auto m = c.message();
+      Dispose x{c.cell("topic"), 0, std::nullopt};
+      const auto number = [&](const char* column) {
+        const std::string& v = c.cell(column);
+        std::uint32_t out = 0;
+        const auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
+        if (ec != std::errc() || p != v.data() + v.size())
+          throw std::runtime_error(dir + "/disposes.csv: " + column + " = '" + v + "': expected an integer");
+        return out;
+      };
+      x.key = number("key");
+      if (!c.cell("data_sequence").empty()) x.sequence = number("data_sequence");
+      b.dispose(m.log_time_ns, x);
     }
   b.recording().summary.complete = true;
   return b.finish();

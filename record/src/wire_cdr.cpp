@@ -9,22 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include "als_dds/topic_names.hpp"
+#include "als_dds/wire_fields.hpp"
 
 namespace als::record {
 
 namespace {
-
-// The enumerations of als.idl: the largest enumerator and the name.
-constexpr std::uint32_t max_enumerator(als_wire_TrackState) { return als_wire_TRACK_LOST; }
-constexpr std::uint32_t max_enumerator(als_wire_PlanKind) { return als_wire_PLAN_APPROACH; }
-constexpr std::uint32_t max_enumerator(als_wire_ApproachPhase) { return als_wire_PHASE_TOUCHDOWN; }
-constexpr std::uint32_t max_enumerator(als_wire_WaveOffReason) { return als_wire_WAVEOFF_TRACK_LOST; }
-constexpr std::uint32_t max_enumerator(als_wire_UncoupleReason) { return als_wire_UNCOUPLE_TOUCHDOWN; }
-constexpr const char* enum_name(als_wire_TrackState) { return "TrackState"; }
-constexpr const char* enum_name(als_wire_PlanKind) { return "PlanKind"; }
-constexpr const char* enum_name(als_wire_ApproachPhase) { return "ApproachPhase"; }
-constexpr const char* enum_name(als_wire_WaveOffReason) { return "WaveOffReason"; }
-constexpr const char* enum_name(als_wire_UncoupleReason) { return "UncoupleReason"; }
 
 // Reads members in order, aligned as the encapsulation's representation asks.
 class CdrIn {
@@ -52,8 +41,8 @@ class CdrIn {
       // Checked before the cast: an enum holding no enumerator is undefined.
       std::uint32_t raw = 0;
       prim(raw);
-      if (raw > max_enumerator(T{}))
-        throw CdrError(std::string(enum_name(T{})) + " " + std::to_string(raw) + " is no enumerator of als.idl");
+      if (raw > wire::max_enumerator<T>())
+        throw CdrError(std::string(wire::enum_type_name(T{})) + " " + std::to_string(raw) + " is no enumerator of als.idl");
       v = static_cast<T>(raw);
     } else if constexpr (std::is_same_v<T, bool>) {
       std::uint8_t raw = 0;
@@ -132,43 +121,12 @@ class CdrOut {
   std::vector<std::uint8_t> b_;
 };
 
-// als.idl's members, in its order: one list for reading and writing.
+// als.idl's members, in its order (als_dds/wire_fields.hpp): one list for
+// reading and writing.
 template <class Io, class S>
 void members(Io& io, S& s) {
-  using T = std::remove_const_t<S>;
-  if constexpr (std::is_same_v<T, als_wire_RadarSample>) {
-    io(s.aircraft_id), io(s.seq), io(s.measured_at_ns), io(s.altitude_m), io(s.range_m);
-  } else if constexpr (std::is_same_v<T, als_wire_PitchCommand>) {
-    io(s.aircraft_id), io(s.seq), io(s.answers_seq), io(s.answers_measured_at_ns), io(s.pitch_cmd_rad), io(s.state);
-    io(s.reference_m), io(s.position_m), io(s.error_m), io(s.ze_m), io(s.error_rate_m_s), io(s.error_acc_m_s2);
-    io(s.approach_phase), io(s.waveoff_reason), io(s.time_to_go_s);
-  } else if constexpr (std::is_same_v<T, als_wire_ApproachPlan>) {
-    io(s.aircraft_id), io(s.revision), io(s.epoch_seq), io(s.kind), io(s.start_m), io(s.start_time_s);
-    io(s.step_height_m), io(s.sine_amplitude_m), io(s.sine_frequency_rad_s), io(s.ramp_rate_m_s);
-    io(s.ramp_clamped), io(s.ramp_end_m), io(s.lockstep), io(s.deck_phase_rad),
-        io(s.approach_profile), io(s.glide_slope_deg), io(s.aim_point_m), io(s.radar_datum_m), io(s.geometry_digest);
-  } else if constexpr (std::is_same_v<T, als_wire_AircraftTruth>) {
-    io(s.aircraft_id), io(s.seq), io(s.time_s), io(s.altitude_m), io(s.range_m), io(s.pitch_cmd_rad);
-    io(s.round_trip_ns);
-  } else if constexpr (std::is_same_v<T, als_wire_AircraftStatus>) {
-    io(s.aircraft_id), io(s.state), io(s.time_in_state_s), io(s.transitions), io(s.reacquisitions);
-    io(s.samples_received), io(s.samples_used), io(s.samples_superseded), io(s.samples_rejected);
-    io(s.samples_by_fate), io(s.commands_sent), io(s.coasted_ticks), io(s.lost_ticks), io(s.last_seq);
-    io(s.last_pitch_cmd_rad), io(s.plan_revision), io(s.approach_phase), io(s.waveoff_reason), io(s.time_to_go_s);
-    io(s.approach_transitions), io(s.waveoffs), io(s.uncouples);
-  } else if constexpr (std::is_same_v<T, als_wire_AircraftReport>) {
-    io(s.aircraft_id), io(s.seq), io(s.coupled), io(s.flying_commands), io(s.uncouple_reason), io(s.on_ground);
-    io(s.commands_received), io(s.commands_flown), io(s.tilts), io(s.touchdown_point_m), io(s.touchdown_sink_rate_m_s);
-  } else if constexpr (std::is_same_v<T, als_wire_TrackerStatus>) {
-    // Everything before the aircraft sequence.
-    io(s.tracker_id), io(s.page), io(s.pages), io(s.aircraft_total), io(s.stamp_ns);
-    io(s.ticks), io(s.overruns), io(s.deadline_misses), io(s.samples_received);
-    io(s.samples_used), io(s.samples_superseded), io(s.samples_rejected), io(s.aircraft_dropped);
-    io(s.tick_compute_p50_ns), io(s.tick_compute_p99_ns), io(s.tick_compute_max_ns);
-    io(s.sample_age_p50_ns), io(s.sample_age_p99_ns), io(s.sample_age_max_ns);
-  }
+  wire::for_each_field(s, [&](const char*, const char*, auto& member) { io(member); });
 }
-
 
 template <class S>
 void decode_plain(std::span<const std::uint8_t> cdr, S& out) {

@@ -43,7 +43,7 @@ void fly(const SimConfig& c, const FlightRequest& request, const ProcessFaults& 
     if (wc.mode == Mode::kRealtime)
       for (const auto& w : runtime::apply_realtime_pin(wc.realtime)) spdlog::warn("{}", w);
     const double duration_s = wc.scenario_is_approach ? wc.approach.max_duration_s : wc.loop.scenario.duration_s;
-    const auto samples = static_cast<std::uint64_t>(std::llround(duration_s / wc.loop.loop.ground.dt_s)) + 1;
+    const auto samples = static_cast<std::uint64_t>(std::llround(duration_s / wc.loop.params.ground.dt_s)) + 1;
     sim.run(samples, csv ? &*csv : nullptr);
     sim.retire();
     if (csv) csv->close();

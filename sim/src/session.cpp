@@ -27,7 +27,7 @@ Session::Session(const SimConfig& c)
       truth_writer_(participant_, truth_topic_, dds::truth_qos()),
       report_topic_(participant_, dds::report_qos()),
       command_reader_(participant_, topics_.command,
-                      dds::with_requested_lease(dds::command_qos(), c.dds.peer_lease_s, c.loop.loop.ground.dt_s,
+                      dds::with_requested_lease(dds::command_qos(), c.dds.peer_lease_s, c.loop.params.ground.dt_s,
                                                 !c.dds.shared_memory)
                           .partitions(every_shard(c.shard))),
       commands_ready_(command_reader_),
@@ -41,7 +41,7 @@ Session::Session(const SimConfig& c)
   for (std::size_t k = 0; k < shards; ++k) {
     const auto part = c.shard.partitions_of(k);
     radar_writers_.emplace_back(participant_, topics_.radar,
-                                dds::with_offered_timing(dds::radar_qos(c.dds.radar_reliable), c.loop.loop.ground.dt_s,
+                                dds::with_offered_timing(dds::radar_qos(c.dds.radar_reliable), c.loop.params.ground.dt_s,
                                                          c.dds.offered_lease_s, !c.dds.shared_memory)
                                     .no_autodispose()  // a dead radar is not a retired track: retire() disposes
                                     .partitions(part));

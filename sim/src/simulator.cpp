@@ -26,7 +26,7 @@ ScenarioParams for_aircraft(ScenarioParams s, std::uint64_t k) {
 
 Simulator::Simulator(const SimConfig& c, const ProcessFaults& faults, const std::atomic<bool>& stop)
     : c_(c),
-      dt_s_(c.loop.loop.ground.dt_s),
+      dt_s_(c.loop.params.ground.dt_s),
       lockstep_plans_(c.mode == Mode::kLockstep && c.sim.plan_lockstep && c.sim.plans),
       slots_(c.mode == Mode::kRealtime ? std::min(c.sim.radar_slots, c.sim.aircraft) : 1),
       may_hold_(c.faults.delay_probability > 0.0 || c.faults.reorder_probability > 0.0),
@@ -42,7 +42,7 @@ Simulator::Simulator(const SimConfig& c, const ProcessFaults& faults, const std:
     const ApproachGeometry geometry(flight.guidance.geometry);
     const ApproachGuidance ground(flight.guidance);
     for (std::uint64_t k = 0; k < c.sim.aircraft; ++k) {
-      const auto run = draw_run(c.approach.campaign, c.loop.loop.aircraft, c.loop.scenario.seed, c.sim.first_run + k);
+      const auto run = draw_run(c.approach.campaign, c.loop.params.aircraft, c.loop.scenario.seed, c.sim.first_run + k);
       SimulatedAircraftParams w;
       w.dt_s = dt_s_;
       w.aircraft = run.aircraft;
@@ -68,11 +68,14 @@ Simulator::Simulator(const SimConfig& c, const ProcessFaults& faults, const std:
   }
   for (std::uint64_t k = 0; k < c.sim.aircraft; ++k) {
     const auto settings = for_aircraft(c.loop.scenario, k);
-    const auto loop = make_scenario(c.scenario, c.loop.loop, settings, c.disturbances);
+    const auto loop = make_scenario(c.scenario, c.loop.params, settings, c.disturbances);
     auto fp = c.faults;
     fp.seed += k;
-    aircraft_.emplace_back(static_cast<std::uint32_t>(c.sim.first_aircraft_id + k), SimulatedAircraft(loop.world()), settings,
-                           FaultSchedule(fp, faults, k == 0));
+    auto& a = aircraft_.emplace_back(static_cast<std::uint32_t>(c.sim.first_aircraft_id + k),
+                                     SimulatedAircraft(loop.world()), settings, FaultSchedule(fp, faults, k == 0));
+    // A glide's altitude is the height above the runway, where its ramp ends
+    // (in the other scenarios it is the deviation from a path: no ground).
+    if (c.scenario == Scenario::kGlide) a.runway_m = loop.world().reference.ramp_end_m;
   }
 }
 
@@ -156,6 +159,24 @@ double Simulator::fly_command(Aircraft& a, const als_wire_PitchCommand& c, std::
   const auto phase = runtime::phase_from_wire(c.approach_phase).value_or(ApproachPhase::kAcquired);
   a.approach->observe(guidance_, phase, static_cast<WaveOffReason>(c.waveoff_reason), c.time_to_go_s, c.error_m, n);
   return a.approach->command(static_cast<double>(n) * dt_s_, c.pitch_cmd_rad, phase);
+}
+
+void Simulator::touch_ground(Aircraft& a) {
+  const double runway = *a.runway_m;
+  if (a.touchdown) {
+    a.world.rest_at(runway);  // on the ground: the command moves it no more
+    return;
+  }
+  const auto& x = a.world.aircraft();
+  const double z1 = x.altitude_m();
+  if (!(z1 <= runway)) return;
+  // The crossing, between the interval's start (the sample in flight) and its end.
+  const double z0 = a.m.altitude_m;
+  const double frac = z0 > z1 ? std::clamp((z0 - runway) / (z0 - z1), 0.0, 1.0) : 1.0;
+  a.touchdown = GroundContact{a.m.t_s + frac * dt_s_, std::max(0.0, -x.climb_rate_m_s())};
+  spdlog::info("aircraft {}: touchdown on the runway at t = {:.2f} s, sinking {:.2f} m/s; on the ground from here",
+               a.id, a.touchdown->time_s, a.touchdown->sink_rate_m_s);
+  a.world.rest_at(runway);
 }
 
 bool Simulator::all_finished() const noexcept {
@@ -281,6 +302,7 @@ void Simulator::finish_samples(std::uint64_t slot) {
     a.commands.end_interval();
     a.world.advance(a.cmd_rad, dt_s_ - a.flown_s);
     a.world.end_interval();
+    if (a.runway_m) touch_ground(a);
     if (a.approach) {
       const auto& x = a.world.aircraft();
       // A touchdown is reported at once; a touched-down or waved-off aircraft's track is retired.
@@ -394,6 +416,8 @@ Summary Simulator::summary() const {
     x.commands_by_state = l.by_state;
     x.round_trip = runtime::percentiles(l.rtt_ns);
     x.final_altitude_m = a.altitude.empty() ? 0.0 : a.altitude.back();
+    x.runway_m = a.runway_m;
+    x.touchdown = a.touchdown;
     x.final_reference_m = a.reference_m;
     if (c_.scenario == Scenario::kStep && !a.altitude.empty()) {
       const auto m = step_metrics(a.altitude, dt_s_, a.settings.step_height_m);

@@ -67,6 +67,12 @@ nlohmann::json Summary::to_json() const {
       x["step"] = {{"overshoot_pct", a.step->overshoot_pct}, {"rise_10_90_s", a.step->rise_10_90_s},
                    {"settling_5pct_s", a.step->settling_5pct_s}};
     x["tracking_cost_m2s"] = a.tracking_cost_m2s;
+    if (a.runway_m) {
+      x["runway_m"] = *a.runway_m;
+      x["touchdown"] = a.touchdown ? nlohmann::json{{"time_s", a.touchdown->time_s},
+                                                    {"sink_rate_m_s", a.touchdown->sink_rate_m_s}}
+                                   : nlohmann::json(nullptr);
+    }
     if (a.approach) {
       const auto& o = *a.approach;
       x["approach"] = {{"run", o.index}, {"touched_down", o.touched_down}, {"waved_off", o.waved_off},
@@ -103,6 +109,13 @@ void Summary::print() const {
                 static_cast<unsigned long long>(a.missing), a.final_altitude_m, a.final_reference_m,
                 a.tracking_cost_m2s);
     print_percentiles("round trip", a.round_trip);
+    if (a.runway_m) {
+      if (a.touchdown)
+        std::printf("    touchdown on the runway (%.1f m) at t = %.2f s, sinking %.2f m/s; on the ground after\n",
+                    *a.runway_m, a.touchdown->time_s, a.touchdown->sink_rate_m_s);
+      else
+        std::printf("    airborne at the end, %.2f m above the runway\n", a.final_altitude_m - *a.runway_m);
+    }
     if (a.step)
       std::printf("    step: overshoot %.1f %%, rise 10-90 %% %.2f s, settling %.2f s\n", a.step->overshoot_pct,
                   a.step->rise_10_90_s, a.step->settling_5pct_s);

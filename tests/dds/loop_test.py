@@ -27,6 +27,7 @@ cases:
                           answered, lost and re-acquired beyond lost_after_s
   writer-gone             a lockstep sim killed mid-flight: once its writer is gone the
                           next sim flies its aircraft
+  glide-ground            the glide scenario's aircraft touch down on the runway and stay there
   daemon-survives         the tracker outlives its stderr reader (SIGPIPE), refuses a
                           reload from a directory, names what a reload cannot apply, and
                           logs events within a period, not a status period
@@ -64,10 +65,10 @@ class Loop:
         return ["--set", f"dds.domain_id={self.domain}", "--set", f"security.pki_dir={self.build}/pki"]
 
     def exe(self, name):
-        return {"als-tracker": f"{self.build}/services/als-tracker/als-tracker",
-                "als-sim": f"{self.build}/sim/als-sim",
-                "als-study": f"{self.build}/tools/als-study/als-study",
-                "als-status": f"{self.build}/services/als-status/als-status"}[name]
+        return peer_or_own(self.build, name, {"als-tracker": "services/als-tracker/als-tracker",
+                                              "als-sim": "sim/als-sim",
+                                              "als-study": "tools/als-study/als-study",
+                                              "als-status": "services/als-status/als-status"}[name])
 
     def start_tracker(self, *extra, coast=False):
         # Lockstep has no real-time deadline: a sample that is slow to come
@@ -110,6 +111,17 @@ class Loop:
         return subprocess.run(args, capture_output=True, text=True, timeout=timeout)
 
 
+def peer_or_own(build, name, path):
+    """A program of the build under test, or, when ALS_TEST_PEER_PROGRAMS
+    names it, of ALS_TEST_PEER_BUILD: the TSan tree instruments the
+    tracker and the console, and flies them against the release tree's
+    simulator."""
+    peers = [p for p in os.environ.get("ALS_TEST_PEER_PROGRAMS", "").split(",") if p]
+    if name in peers:
+        return os.path.join(os.environ["ALS_TEST_PEER_BUILD"], path)
+    return os.path.join(build, path)
+
+
 def read_csv(path_or_text, is_text=False):
     f = io.StringIO(path_or_text) if is_text else open(path_or_text)
     return list(csv.DictReader(f))
@@ -145,6 +157,31 @@ def case_lockstep_equals_study(loop):
         finally:
             rc, _ = loop.stop_tracker()
         check(rc == 0, f"tracker (nrf={nrf}) exits 0 on SIGTERM")
+
+
+def case_glide_ground(loop):
+    """The glide scenario ends on the runway: a touchdown reported once, the
+    aircraft at rest on the ground after it, never below."""
+    csv_path = os.path.join(loop.tmp, "glide.csv")
+    s, rc, log = loop.fly("glide", ["--scenario", "glide", "--duration", "40", "--aircraft", "2", "--csv", csv_path])
+    check(rc == 0, "the tracker exits 0")
+    rows = read_csv(csv_path)
+    for a in s["aircraft"]:
+        k = a["aircraft_id"]
+        check(a["runway_m"] == 0.0, f"aircraft {k}: the summary names the runway's height (0 m)")
+        t = a["touchdown"]
+        # Aircraft k starts 10 (k - 1) m above 60 m, holds 5 s, descends at 3 m/s.
+        planned = 5.0 + (60.0 + 10.0 * (k - 1)) / 3.0
+        check(t is not None and abs(t["time_s"] - planned) < 3.0,
+              f"aircraft {k}: touchdown at t = {t and t['time_s']:.2f} s (the glide path meets the runway at {planned:.2f} s)")
+        check(0.0 < t["sink_rate_m_s"] < 6.0, f"aircraft {k}: sinking {t['sink_rate_m_s']:.2f} m/s at touchdown")
+        mine = [r for r in rows if int(float(r["aircraft_id"])) == k]
+        lowest = min(float(r["altitude_m"]) for r in mine)
+        check(lowest >= 0.0, f"aircraft {k}: never below the runway (lowest {lowest:.4f} m)")
+        after = [float(r["altitude_m"]) for r in mine if float(r["t_s"]) > t["time_s"] + DT]
+        check(after and all(z == 0.0 for z in after), f"aircraft {k}: on the runway for the {len(after)} samples after")
+        check(a["final_altitude_m"] == 0.0 and a["missing_commands"] == 0,
+              f"aircraft {k}: final altitude 0 m, every sample answered")
 
 
 def case_multi_aircraft(loop):
@@ -733,7 +770,7 @@ def main():
              "realtime": case_realtime, "sigterm": case_sigterm, "lockstep-stalled": case_lockstep_stalled,
              "daemon-survives": case_daemon_survives, "many-aircraft": case_many_aircraft, "spin": case_spin,
              "shared-memory": case_shared_memory, "fault-seeds": case_fault_seeds, "outages": case_outages,
-             "writer-gone": case_writer_gone}
+             "writer-gone": case_writer_gone, "glide-ground": case_glide_ground}
     with tempfile.TemporaryDirectory() as tmp:
         loop = Loop(build, domain, tmp)
         try:

@@ -94,10 +94,11 @@ class Rig:
         self.procs = []
 
     def exe(self, name):
-        return {"als-tracker": f"{self.build}/services/als-tracker/als-tracker",
-                "als-sim": f"{self.build}/sim/als-sim",
-                "als-console": f"{self.build}/services/als-console/als-console",
-                "als-plan": f"{self.build}/services/als-plan/als-plan"}[name]
+        # ALS_TEST_PEER_PROGRAMS: these from ALS_TEST_PEER_BUILD (the TSan run's simulator and als-plan).
+        path = {"als-tracker": "services/als-tracker/als-tracker", "als-sim": "sim/als-sim",
+                "als-console": "services/als-console/als-console", "als-plan": "services/als-plan/als-plan"}[name]
+        peers = [p for p in os.environ.get("ALS_TEST_PEER_PROGRAMS", "").split(",") if p]
+        return os.path.join(os.environ["ALS_TEST_PEER_BUILD"] if name in peers else self.build, path)
 
     def dds(self):
         return ["--set", f"dds.domain_id={self.domain}", "--set", f"security.pki_dir={self.build}/pki"]

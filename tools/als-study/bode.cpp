@@ -17,7 +17,7 @@ namespace {
 // the simulation (the paper's), on the same grid; figures from each.
 nlohmann::json bode(const LoopConfig& c, std::size_t sweep_points, const std::string& csv_path,
                     const std::string& method) {
-  const auto& p = c.loop;
+  const auto& p = c.params;
   const auto exact = loop_figures(p);
   nlohmann::json out;
   out["noise_filter"] = p.ground.noise_filter_enabled;

@@ -42,7 +42,7 @@ Subcommand add_calibrate(CLI::App& parent) {
             }
             std::vector<Gain> vars;
             for (const auto& v : o->vars) vars.push_back(parse_gain(v));
-            const auto r = calibrate(c.loop, vars, targets, o->evaluations, [&](int evals, double best) {
+            const auto r = calibrate(c.params, vars, targets, o->evaluations, [&](int evals, double best) {
               if (progress_wanted() && evals % 50 == 0)
                 std::fprintf(stderr, "als-study calibrate: %d / %d evaluations, best objective %.3g\n", evals,
                              o->evaluations, best);
@@ -52,7 +52,7 @@ Subcommand add_calibrate(CLI::App& parent) {
                         r.objective);
             for (std::size_t i = 0; i < vars.size(); ++i) {
               out["fitted"][o->vars[i]] = r.values[i];
-              std::printf("  %-10s %.6g (start %.6g)\n", o->vars[i].c_str(), r.values[i], gain_value(c.loop, vars[i]));
+              std::printf("  %-10s %.6g (start %.6g)\n", o->vars[i].c_str(), r.values[i], gain_value(c.params, vars[i]));
             }
             for (std::size_t k = 0; k < targets.size(); ++k) {
               out["targets"].push_back({{"figure", targets[k].figure},

@@ -36,16 +36,16 @@ Subcommand add_cost(CLI::App& parent) {
             cs.seed = c.scenario.seed;
             cs.weight = o->weight;
             cs.validate();
-            const double jt = turbulence_cost(c.loop, cs), js = step_cost(c.loop, cs);
+            const double jt = turbulence_cost(c.params, cs), js = step_cost(c.params, cs);
             nlohmann::json out = {{"cost", o->cost},           {"horizon_s", o->horizon_s},
-                                  {"seed", cs.seed},           {"stable", is_stable(c.loop)},
+                                  {"seed", cs.seed},           {"stable", is_stable(c.params)},
                                   {"turbulence_cost_m2s", jt}, {"step_cost_m2s", js}};
             if (o->cost == "combined") {
-              cs = normalised_at_original(cs, c.loop.ground.noise_filter_enabled);
+              cs = normalised_at_original(cs, c.params.ground.noise_filter_enabled);
               out["weight"] = o->weight;
               out["turbulence_norm_m2s"] = cs.turbulence_norm;
               out["step_norm_m2s"] = cs.step_norm;
-              out["combined_cost"] = combined_cost(c.loop, cs);
+              out["combined_cost"] = combined_cost(c.params, cs);
             }
             out["value"] = o->cost == "turbulence" ? jt : o->cost == "step" ? js : out["combined_cost"].get<double>();
             io::write_text_file(json_target(o->json).value_or("-"), out.dump(2) + "\n");

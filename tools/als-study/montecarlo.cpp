@@ -129,7 +129,7 @@ Subcommand add_montecarlo(CLI::App& parent) {
             CampaignRun run;
             run.flight = c.approach.flight(c.loop);
             run.campaign = c.approach.campaign;
-            run.aircraft = c.loop.loop.aircraft;
+            run.aircraft = c.loop.params.aircraft;
             run.runs = o->runs;
             run.seed = o->seed;
             run.threads = o->threads;

@@ -17,7 +17,7 @@ namespace {
 nlohmann::json optimize(const LoopConfig& c, const std::string& cost_name, const std::vector<std::string>& vars,
                         double weight, double horizon_s, int max_iterations, const std::string& method,
                         const ConstraintSettings& constraints) {
-  const auto& start = c.loop;
+  const auto& start = c.params;
   CostSettings cs;
   cs.horizon_s = horizon_s;
   cs.seed = c.scenario.seed;
@@ -116,8 +116,8 @@ Subcommand add_optimize(CLI::App& parent) {
               if (o->start.size() != o->vars.size())
                 throw std::invalid_argument("--start has " + std::to_string(o->start.size()) + " values for " +
                                             std::to_string(o->vars.size()) + " --vars");
-              for (std::size_t i = 0; i < o->vars.size(); ++i) gain_ref(c.loop, parse_gain(o->vars[i])) = o->start[i];
-              c.loop.validate();
+              for (std::size_t i = 0; i < o->vars.size(); ++i) gain_ref(c.params, parse_gain(o->vars[i])) = o->start[i];
+              c.params.validate();
             }
             const auto r = optimize(c, o->cost, o->vars, o->weight, o->horizon_s, o->iterations, o->method,
                                     o->constraints);

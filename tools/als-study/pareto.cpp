@@ -41,7 +41,7 @@ Subcommand add_pareto(CLI::App& parent) {
             auto cons = o->constraints;
             cons.variables.clear();
             for (const auto& v : o->vars) cons.variables.push_back(parse_gain(v));
-            const auto front = pareto_front(c.loop, cs, cons, o->points, [](int done, int total) {
+            const auto front = pareto_front(c.params, cs, cons, o->points, [](int done, int total) {
               if (progress_wanted()) std::fprintf(stderr, "als-study pareto: %d / %d weights\n", done, total);
             });
             std::string text = "weight,turbulence_cost_m2s,step_cost_m2s,feasible,overshoot_pct";

@@ -110,7 +110,7 @@ Subcommand add_recording(CLI::App& parent) {
                                                        rec.summary.note.c_str());
             const Rerun run = rerun(rec, c.core_settings());
             const auto& commands = run.commands;
-            const double dt = c.loop.loop.ground.dt_s;
+            const double dt = c.loop.params.ground.dt_s;
             auto report = record::report(rec, commands, dt, "rerun");
             for (auto& a : report["aircraft"])
               if (const auto it = run.fates.find(a["aircraft_id"].get<std::uint32_t>()); it != run.fates.end())

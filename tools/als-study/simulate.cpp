@@ -27,7 +27,7 @@ Subcommand add_simulate(CLI::App& parent) {
             const auto scenario = parse_scenario(o->scenario);
             const auto c = o->common.load();
             const DisturbanceOverride dist{parse_disturbance_mode(o->turbulence), parse_disturbance_mode(o->radar_noise)};
-            ClosedLoop loop(make_scenario(scenario, c.loop, c.scenario, dist));
+            ClosedLoop loop(make_scenario(scenario, c.params, c.scenario, dist));
             io::CsvWriter csv(o->csv_path);
             loop.run(sample_count(c), [&](const ClosedLoop::Sample& s) { csv.write(s); });
             csv.close();

@@ -16,12 +16,12 @@ namespace {
 nlohmann::json step_json(const LoopConfig& c, double duration_s) {
   auto sp = c.scenario;
   sp.duration_s = duration_s;
-  ClosedLoop loop(make_scenario(Scenario::kStep, c.loop, sp));
+  ClosedLoop loop(make_scenario(Scenario::kStep, c.params, sp));
   std::vector<double> z;
-  loop.run(static_cast<std::uint64_t>(std::llround(duration_s / c.loop.ground.dt_s)) + 1,
+  loop.run(static_cast<std::uint64_t>(std::llround(duration_s / c.params.ground.dt_s)) + 1,
            [&](const ClosedLoop::Sample& x) { z.push_back(x.altitude_m); });
-  const auto m = step_metrics(z, c.loop.ground.dt_s, sp.step_height_m);
-  return {{"noise_filter", c.loop.ground.noise_filter_enabled},
+  const auto m = step_metrics(z, c.params.ground.dt_s, sp.step_height_m);
+  return {{"noise_filter", c.params.ground.noise_filter_enabled},
           {"step_height_m", sp.step_height_m},
           {"duration_s", duration_s},
           {"overshoot_pct", m.overshoot_pct},
@@ -31,7 +31,7 @@ nlohmann::json step_json(const LoopConfig& c, double duration_s) {
           {"rise_time_0_100_s", m.rise_0_100_s},
           {"settling_time_s", m.settling_s},
           {"steady_state_error_m", m.steady_state_error},
-          {"cost_eq13_m2s", integral_square_error(z, c.loop.ground.dt_s, sp.step_height_m)}};
+          {"cost_eq13_m2s", integral_square_error(z, c.params.ground.dt_s, sp.step_height_m)}};
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ LoopConfig CommonOptions::load() const {
 }
 
 std::uint64_t sample_count(const LoopConfig& c) {
-  return static_cast<std::uint64_t>(std::llround(c.scenario.duration_s / c.loop.ground.dt_s)) + 1;
+  return static_cast<std::uint64_t>(std::llround(c.scenario.duration_s / c.params.ground.dt_s)) + 1;
 }
 
 void print_row(const char* label, int label_width, const nlohmann::json& left, const nlohmann::json& right,

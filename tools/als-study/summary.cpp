@@ -15,7 +15,7 @@ namespace {
 
 // Runs a scenario and keeps the altitude trace.
 std::vector<double> altitude_trace(const LoopConfig& c, Scenario scenario, bool noise_filter) {
-  auto base = c.loop;
+  auto base = c.params;
   base.ground.noise_filter_enabled = noise_filter;
   ClosedLoop loop(make_scenario(scenario, base, c.scenario));
   std::vector<double> z;
@@ -31,7 +31,7 @@ nlohmann::json summarize(const LoopConfig& c) {
   for (bool nrf : {false, true}) {
     const auto step = altitude_trace(c, Scenario::kStep, nrf);
     const auto turb = altitude_trace(c, Scenario::kTurbulence, nrf);
-    const double dt = c.loop.ground.dt_s;
+    const double dt = c.params.ground.dt_s;
     const auto m = step_metrics(step, dt, c.scenario.step_height_m);
     nlohmann::json j;
     j["step"] = {{"overshoot_pct", m.overshoot_pct},   {"rise_10_90_s", m.rise_10_90_s},

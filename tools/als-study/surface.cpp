@@ -89,7 +89,7 @@ Subcommand add_surface(CLI::App& parent) {
               std::fprintf(stderr, "als-study surface: %zu x %zu points on %u threads\n", x.points, y.points,
                            o->threads);
             std::size_t last_pct = 0;
-            const auto pts = cost_surface(c.loop, kind, cs, x, y, o->threads, [&](std::size_t done, std::size_t total) {
+            const auto pts = cost_surface(c.params, kind, cs, x, y, o->threads, [&](std::size_t done, std::size_t total) {
               const std::size_t pct = done * 100 / total;
               if (progress_wanted() && pct >= last_pct + 10) {
                 std::fprintf(stderr, "als-study surface: %zu %% (%zu of %zu points)\n", pct, done, total);

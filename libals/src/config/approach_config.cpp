@@ -122,7 +122,7 @@ void ApproachConfig::finalize(const LoopConfig& loop) {
   }
   if (!is_set("approach.nominal_ground_speed_m_s"))
     guidance.nominal_ground_speed_m_s = airspeed_m_s - campaign.headwind_mean_m_s;
-  guidance.dt_s = loop.loop.ground.dt_s;
+  guidance.dt_s = loop.params.ground.dt_s;
   validate_section("approach", [&] { g.validate(); });
   validate_section("approach", [&] { coupler.validate(); });
   validate_section("approach", [&] {
@@ -137,12 +137,12 @@ void ApproachConfig::finalize(const LoopConfig& loop) {
 
 ApproachFlightParams ApproachConfig::flight(const LoopConfig& loop) const {
   ApproachFlightParams f;
-  f.ground = loop.loop.ground;
+  f.ground = loop.params.ground;
   f.guidance = guidance;
-  f.guidance.dt_s = loop.loop.ground.dt_s;
+  f.guidance.dt_s = loop.params.ground.dt_s;
   f.coupler = coupler;
-  f.turbulence = loop.loop.turbulence;
-  f.radar_noise = loop.loop.radar_noise;
+  f.turbulence = loop.params.turbulence;
+  f.radar_noise = loop.params.radar_noise;
   f.turbulence_enabled = true;
   f.radar_noise_enabled = true;
   f.acquire_samples = AircraftTrack::Params{}.acquire_samples;

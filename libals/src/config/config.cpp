@@ -7,63 +7,63 @@ ParameterTable<LoopConfig> make_loop_table() {
   using C = LoopConfig;
   ParameterTable<C> t;
   t.add("loop", "dt_s", "s", "sample period Δt; the radar's period (model.md: 0.05)",
-        [](C& c) { return &c.loop.ground.dt_s; });
+        [](C& c) { return &c.params.ground.dt_s; });
 
   t.add("aircraft", "gain_m_per_rad_s", "m/(s·rad)", "G of eq 1: climb rate per unit pitch command",
-        [](C& c) { return &c.loop.aircraft.gain_m_per_rad_s; });
-  t.add("aircraft", "tau1_s", "s", "τ1 of eq 1", [](C& c) { return &c.loop.aircraft.tau1_s; });
-  t.add("aircraft", "tau2_s", "s", "τ2 of eq 1", [](C& c) { return &c.loop.aircraft.tau2_s; });
+        [](C& c) { return &c.params.aircraft.gain_m_per_rad_s; });
+  t.add("aircraft", "tau1_s", "s", "τ1 of eq 1", [](C& c) { return &c.params.aircraft.tau1_s; });
+  t.add("aircraft", "tau2_s", "s", "τ2 of eq 1", [](C& c) { return &c.params.aircraft.tau2_s; });
 
-  t.add("tracker", "alpha", "-", "α of eq 3, position weight", [](C& c) { return &c.loop.ground.tracker.alpha; });
-  t.add("tracker", "beta", "-", "β of eq 4, rate weight", [](C& c) { return &c.loop.ground.tracker.beta; });
+  t.add("tracker", "alpha", "-", "α of eq 3, position weight", [](C& c) { return &c.params.ground.tracker.alpha; });
+  t.add("tracker", "beta", "-", "β of eq 4, rate weight", [](C& c) { return &c.params.ground.tracker.beta; });
   t.add("tracker", "gamma", "-", "γ of eqs 5–6, acceleration weight",
-        [](C& c) { return &c.loop.ground.tracker.gamma; });
+        [](C& c) { return &c.params.ground.tracker.gamma; });
 
   t.add("controller", "k0_rad_per_m", "rad/m", "K0 of eqs 7–8, encompassing gain",
-        [](C& c) { return &c.loop.ground.controller.k0_rad_per_m; });
-  t.add("controller", "kp", "-", "KP of eq 8, proportional gain", [](C& c) { return &c.loop.ground.controller.kp; });
+        [](C& c) { return &c.params.ground.controller.k0_rad_per_m; });
+  t.add("controller", "kp", "-", "KP of eq 8, proportional gain", [](C& c) { return &c.params.ground.controller.kp; });
   t.add("controller", "ki_s", "s", "KI of eq 7, integral time (K0/KI)",
-        [](C& c) { return &c.loop.ground.controller.ki_s; });
-  t.add("controller", "kd_s", "s", "KD of eq 8, derivative gain", [](C& c) { return &c.loop.ground.controller.kd_s; });
+        [](C& c) { return &c.params.ground.controller.ki_s; });
+  t.add("controller", "kd_s", "s", "KD of eq 8, derivative gain", [](C& c) { return &c.params.ground.controller.kd_s; });
   t.add("controller", "kdd_s2", "s²", "KDD of eq 8, double-derivative gain",
-        [](C& c) { return &c.loop.ground.controller.kdd_s2; });
+        [](C& c) { return &c.params.ground.controller.kdd_s2; });
   t.add("controller", "omega_c_rad_s", "rad/s", "ωc of eq 9, low-pass break frequency",
-        [](C& c) { return &c.loop.ground.controller.low_pass.corner_rad_s; });
+        [](C& c) { return &c.params.ground.controller.low_pass.corner_rad_s; });
   t.add("controller", "limit_enabled", "-", "clamp |δc| to limit_rad (not in the paper)",
-        [](C& c) { return &c.loop.ground.controller.limit_enabled; });
-  t.add("controller", "limit_rad", "rad", "pitch command limit", [](C& c) { return &c.loop.ground.controller.limit_rad; });
+        [](C& c) { return &c.params.ground.controller.limit_enabled; });
+  t.add("controller", "limit_rad", "rad", "pitch command limit", [](C& c) { return &c.params.ground.controller.limit_rad; });
   t.add("controller", "anti_windup", "-", "freeze the integrator while the limit holds (not in the paper)",
-        [](C& c) { return &c.loop.ground.controller.anti_windup; });
+        [](C& c) { return &c.params.ground.controller.anti_windup; });
 
   t.add("noise_filter", "enabled", "-", "use the noise-rejection filter of eqs 10–11",
-        [](C& c) { return &c.loop.ground.noise_filter_enabled; });
-  t.add("noise_filter", "omega_rad_s", "rad/s", "ω of eq 10", [](C& c) { return &c.loop.ground.noise_filter.omega_rad_s; });
-  t.add("noise_filter", "zeta", "-", "ζ of eq 10", [](C& c) { return &c.loop.ground.noise_filter.zeta; });
+        [](C& c) { return &c.params.ground.noise_filter_enabled; });
+  t.add("noise_filter", "omega_rad_s", "rad/s", "ω of eq 10", [](C& c) { return &c.params.ground.noise_filter.omega_rad_s; });
+  t.add("noise_filter", "zeta", "-", "ζ of eq 10", [](C& c) { return &c.params.ground.noise_filter.zeta; });
   t.add("noise_filter", "phi_s", "s", "Φ of eq 10, rate-path gain (2ζ/ω for unit gain)",
-        [](C& c) { return &c.loop.ground.noise_filter.phi_s; });
+        [](C& c) { return &c.params.ground.noise_filter.phi_s; });
   t.add("noise_filter", "psi_s2", "s²", "Ψ of eq 10, acceleration-path gain (1/ω² for unit gain)",
-        [](C& c) { return &c.loop.ground.noise_filter.psi_s2; });
+        [](C& c) { return &c.params.ground.noise_filter.psi_s2; });
 
   t.add("onboard_model", "gain_m_per_rad_s", "m/(s·rad)", "G of the filter's model copy (default: the aircraft's)",
-        [](C& c) { return &c.loop.ground.onboard_model.gain_m_per_rad_s; });
+        [](C& c) { return &c.params.ground.onboard_model.gain_m_per_rad_s; });
   t.add("onboard_model", "tau1_s", "s", "τ1 of the model copy (default: the aircraft's)",
-        [](C& c) { return &c.loop.ground.onboard_model.tau1_s; });
+        [](C& c) { return &c.params.ground.onboard_model.tau1_s; });
   t.add("onboard_model", "tau2_s", "s", "τ2 of the model copy (default: the aircraft's)",
-        [](C& c) { return &c.loop.ground.onboard_model.tau2_s; });
+        [](C& c) { return &c.params.ground.onboard_model.tau2_s; });
 
   t.add("turbulence", "sigma_rad", "rad", "σ of the white gaussian input g(n)",
-        [](C& c) { return &c.loop.turbulence.sigma_rad; });
+        [](C& c) { return &c.params.turbulence.sigma_rad; });
   t.add("turbulence", "corner_rad_s", "rad/s", "low-pass corner of the turbulence filter (paper: 0.30)",
-        [](C& c) { return &c.loop.turbulence.corner_rad_s; });
+        [](C& c) { return &c.params.turbulence.corner_rad_s; });
 
   t.add("radar_noise", "sine_amplitude_m", "m", "amplitude of the sine noise",
-        [](C& c) { return &c.loop.radar_noise.sine_amplitude_m; });
+        [](C& c) { return &c.params.radar_noise.sine_amplitude_m; });
   t.add("radar_noise", "sine_frequency_rad_s", "rad/s", "frequency of the sine noise (loop band 0.1–5)",
-        [](C& c) { return &c.loop.radar_noise.sine_frequency_rad_s; });
+        [](C& c) { return &c.params.radar_noise.sine_frequency_rad_s; });
   t.add("radar_noise", "sine_phase_rad", "rad", "phase of the sine noise at t = 0",
-        [](C& c) { return &c.loop.radar_noise.sine_phase_rad; });
+        [](C& c) { return &c.params.radar_noise.sine_phase_rad; });
   t.add("radar_noise", "white_sigma_m", "m", "σ of the added white gaussian noise",
-        [](C& c) { return &c.loop.radar_noise.white_sigma_m; });
+        [](C& c) { return &c.params.radar_noise.white_sigma_m; });
 
   t.add("scenario", "step_height_m", "m", "step size (open-loop-step: the input in rad)",
         [](C& c) { return &c.scenario.step_height_m; });
@@ -103,20 +103,20 @@ void require_one_of(std::string_view key, const std::string& value, std::initial
 void LoopConfig::finalize() {
   bool onboard_set = false;
   for (const auto& k : explicitly_set) onboard_set = onboard_set || k.rfind("onboard_model.", 0) == 0;
-  if (!onboard_set) loop.ground.onboard_model = loop.aircraft;
-  loop.seed = scenario.seed;
+  if (!onboard_set) params.ground.onboard_model = params.aircraft;
+  params.seed = scenario.seed;
 
   validate_section("loop", [&] {
-    if (!(loop.ground.dt_s > 0.0 && loop.ground.dt_s <= 10.0))
-      throw ParameterError("dt_s", loop.ground.dt_s, "a value in (0, 10]");
+    if (!(params.ground.dt_s > 0.0 && params.ground.dt_s <= 10.0))
+      throw ParameterError("dt_s", params.ground.dt_s, "a value in (0, 10]");
   });
-  validate_section("aircraft", [&] { loop.aircraft.validate(); });
-  validate_section("tracker", [&] { loop.ground.tracker.validate(); });
-  validate_section("controller", [&] { loop.ground.controller.validate(); });
-  validate_section("noise_filter", [&] { loop.ground.noise_filter.validate(); });
-  validate_section("onboard_model", [&] { loop.ground.onboard_model.validate(); });
-  validate_section("turbulence", [&] { loop.turbulence.validate(); });
-  validate_section("radar_noise", [&] { loop.radar_noise.validate(); });
+  validate_section("aircraft", [&] { params.aircraft.validate(); });
+  validate_section("tracker", [&] { params.ground.tracker.validate(); });
+  validate_section("controller", [&] { params.ground.controller.validate(); });
+  validate_section("noise_filter", [&] { params.ground.noise_filter.validate(); });
+  validate_section("onboard_model", [&] { params.ground.onboard_model.validate(); });
+  validate_section("turbulence", [&] { params.turbulence.validate(); });
+  validate_section("radar_noise", [&] { params.radar_noise.validate(); });
   validate_section("scenario", [&] { scenario.validate(); });
 }
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
@@ -119,6 +120,37 @@ const ParameterEntry* ParameterTableBase::find(std::string_view section, std::st
   for (const auto& e : entries_)
     if (e.section == section && e.key == key) return &e;
   return nullptr;
+}
+
+std::vector<const ParameterEntry*> ParameterTableBase::differences(void* a, void* b) const {
+  std::vector<const ParameterEntry*> out;
+  for (const auto& e : entries_) {
+    const ValueRef ra = e.ref(a), rb = e.ref(b);
+    const bool same = std::visit(
+        [&](auto* x) {
+          using Field = std::remove_pointer_t<decltype(x)>;
+          const Field& y = *std::get<Field*>(rb);
+          if constexpr (std::is_floating_point_v<Field>)
+            return *x == y || (std::isnan(*x) && std::isnan(y));
+          else
+            return *x == y;
+        },
+        ra);
+    if (!same) out.push_back(&e);
+  }
+  return out;
+}
+
+void ParameterTableBase::mark_reload(std::initializer_list<std::string_view> names, bool applied) {
+  for (const auto name : names) {
+    bool matched = false;
+    for (auto& e : entries_)
+      if (e.section == name || e.name() == name) {
+        e.applied_on_reload = applied;
+        matched = true;
+      }
+    if (!matched) throw std::logic_error("parameter table: no section or key '" + std::string(name) + "' to mark");
+  }
 }
 
 std::set<std::string> ParameterTableBase::apply_toml(void* root, std::string_view text,

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include "als/record/csv.hpp"
 #include "als/record/mcap.hpp"
 #include "als/record/sequence_gaps.hpp"
 #include "als/record/wire_cdr.hpp"
@@ -363,99 +364,21 @@ int run_info(const std::string& path) {
   return 0;
 }
 
-namespace {
-
-// Every field at full precision: a CSV row reads back as the same double.
-template <class... Ts>
-void row(std::ofstream& f, const Ts&... v) {
-  bool first = true;
-  ((f << (first ? "" : ",") << v, first = false), ...);
-  f << "\n";
-}
-
-}  // namespace
-
 int run_export(const std::string& path, const std::string& dir) {
   const Opened o = open_recording(path);
-  fs::create_directories(dir);
-  std::map<std::string, std::uint16_t> channel_of;
-  for (const auto& [id, ch] : o.contents.channels) channel_of[ch.topic] = id;
-  const auto open = [&](const char* name, const char* header) {
-    auto f = std::make_unique<std::ofstream>(fs::path(dir) / name);
-    if (!*f) throw std::runtime_error("cannot write " + (fs::path(dir) / name).string());
-    *f << std::setprecision(17) << header << "\n";
-    return f;
-  };
-  auto radar = open("radar.csv", "log_time_ns,publish_time_ns,sequence,aircraft_id,seq,measured_at_ns,altitude_m,range_m");
-  auto cmd = open("commands.csv",
-                  "log_time_ns,publish_time_ns,sequence,aircraft_id,seq,answers_seq,answers_measured_at_ns,pitch_cmd_rad,state,"
-                  "reference_m,position_m,error_m,ze_m,error_rate_m_s,error_acc_m_s2,approach_phase,waveoff_reason,time_to_go_s");
-  auto plan = open("plans.csv",
-                   "log_time_ns,publish_time_ns,sequence,aircraft_id,revision,epoch_seq,kind,start_m,start_time_s,step_height_m,"
-                   "sine_amplitude_m,sine_frequency_rad_s,ramp_rate_m_s,ramp_clamped,ramp_end_m,lockstep,deck_phase_rad");
-  auto truth = open("truth.csv",
-                    "log_time_ns,publish_time_ns,sequence,aircraft_id,seq,time_s,altitude_m,range_m,pitch_cmd_rad,round_trip_ns");
-  auto status = open("status.csv",
-                     "log_time_ns,publish_time_ns,sequence,tracker_id,stamp_ns,ticks,overruns,deadline_misses,samples_received,"
-                     "samples_used,samples_superseded,samples_rejected,aircraft_dropped,aircraft");
-  auto reports = open("reports.csv",
-                      "log_time_ns,publish_time_ns,sequence,aircraft_id,seq,coupled,flying_commands,uncouple_reason,on_ground,"
-                      "commands_received,commands_flown,tilts,touchdown_point_m,touchdown_sink_rate_m_s");
-  auto disposes = open("disposes.csv", "log_time_ns,publish_time_ns,sequence,topic,key,data_sequence");
+  record::CsvWriter csv(dir);
   std::map<std::uint16_t, std::string> topic_of;
   for (const auto& [id, ch] : o.contents.channels) topic_of[id] = ch.topic;
-  std::uint64_t rows = 0;
   for (const auto& m : o.contents.messages) {
     const std::string& t = topic_of[m.channel_id];
     try {
-      if (t == dds::kRadarTopic) {
-        als_wire_RadarSample s{};
-        record::decode(m.data, s);
-        row(*radar, m.log_time_ns, m.publish_time_ns, m.sequence, s.aircraft_id, s.seq, s.measured_at_ns, s.altitude_m, s.range_m);
-      } else if (t == dds::kCommandTopic) {
-        als_wire_PitchCommand c{};
-        record::decode(m.data, c);
-        row(*cmd, m.log_time_ns, m.publish_time_ns, m.sequence, c.aircraft_id, c.seq, c.answers_seq, c.answers_measured_at_ns,
-            c.pitch_cmd_rad, runtime::state_name(c.state), c.reference_m, c.position_m, c.error_m, c.ze_m,
-            c.error_rate_m_s, c.error_acc_m_s2, static_cast<int>(c.approach_phase), static_cast<int>(c.waveoff_reason),
-            c.time_to_go_s);
-      } else if (t == dds::kPlanTopic) {
-        als_wire_ApproachPlan p{};
-        record::decode(m.data, p);
-        row(*plan, m.log_time_ns, m.publish_time_ns, m.sequence, p.aircraft_id, p.revision, p.epoch_seq, static_cast<int>(p.kind),
-            p.start_m, p.start_time_s, p.step_height_m, p.sine_amplitude_m, p.sine_frequency_rad_s, p.ramp_rate_m_s,
-            p.ramp_clamped ? 1 : 0, p.ramp_end_m, p.lockstep ? 1 : 0, p.deck_phase_rad);
-      } else if (t == dds::kTruthTopic) {
-        als_wire_AircraftTruth a{};
-        record::decode(m.data, a);
-        row(*truth, m.log_time_ns, m.publish_time_ns, m.sequence, a.aircraft_id, a.seq, a.time_s, a.altitude_m, a.range_m,
-            a.pitch_cmd_rad, a.round_trip_ns);
-      } else if (t == dds::kReportTopic) {
-        als_wire_AircraftReport r{};
-        record::decode(m.data, r);
-        row(*reports, m.log_time_ns, m.publish_time_ns, m.sequence, r.aircraft_id, r.seq, r.coupled ? 1 : 0,
-            r.flying_commands ? 1 : 0, static_cast<int>(r.uncouple_reason), r.on_ground ? 1 : 0, r.commands_received,
-            r.commands_flown, r.tilts, r.touchdown_point_m, r.touchdown_sink_rate_m_s);
-      } else if (t == record::kDisposeTopic) {
-        const record::Dispose d = record::parse_dispose(m.data);
-        if (d.sequence) row(*disposes, m.log_time_ns, m.publish_time_ns, m.sequence, d.topic, d.key, *d.sequence);
-        else row(*disposes, m.log_time_ns, m.publish_time_ns, m.sequence, d.topic, d.key, "");
-      } else if (t == dds::kStatusTopic) {
-        record::DecodedStatus d;
-        record::decode(m.data, d);
-        const auto& s = d.status;
-        row(*status, m.log_time_ns, m.publish_time_ns, m.sequence, s.tracker_id, s.stamp_ns, s.ticks, s.overruns,
-            s.deadline_misses, s.samples_received, s.samples_used, s.samples_superseded, s.samples_rejected,
-            s.aircraft_dropped, d.aircraft.size());
-      } else {
-        continue;
-      }
-      ++rows;
+      csv.write(t, {m.log_time_ns, m.publish_time_ns, m.sequence}, m.data);
     } catch (const record::CdrError& e) {
       throw std::runtime_error(path + ": a " + t + " message (sequence " + std::to_string(m.sequence) +
                                ") does not decode: " + e.what());
     }
   }
+  const auto rows = csv.rows();
   spdlog::info("{}: {} rows into {} (radar, commands, plans, truth, reports, status, disposes .csv)", path, rows, dir);
   return 0;
 }

@@ -19,6 +19,7 @@ ParameterTable<TrackerConfig> make_table() {
   t.add("daemon", "timing_json", "-", "at exit, write tick compute and sample age percentiles here",
         [](C& c) { return &c.daemon.timing_json; });
   t.add_all<CoreConfig>(core_parameter_table(), [](C& c) -> CoreConfig& { return c; });
+  t.applied_on_reload({"daemon.log_level"});
   return t;
 }
 
@@ -40,7 +41,7 @@ void TrackerConfig::finalize() {
   validate_section("realtime", [&] {
     realtime.validate();
     // The spin window (spin_s either side of the due time) fits in a period.
-    require_closed("spin_s", realtime.spin_s, 0.0, loop.loop.ground.dt_s / 4);
+    require_closed("spin_s", realtime.spin_s, 0.0, loop.params.ground.dt_s / 4);
   });
   validate_section("http", [&] { http.validate(); });
   validate_section("daemon", [&] {

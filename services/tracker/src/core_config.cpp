@@ -19,6 +19,13 @@ ParameterTable<CoreConfig> make_table() {
         [](C& c) { return &c.timing.coast_margin_s; });
   t.add_all<TrackConfig>(track_parameter_table(), [](C& c) -> TrackConfig& { return c; });
   t.add_all<ApproachConfig>(approach_parameter_table(), [](C& c) -> ApproachConfig& { return c.approach; });
+  // A reload hands track_params() to TrackerCore::set_pending_params (new
+  // tracks take them); everything else takes a restart. [aircraft] is the
+  // onboard model's unless [onboard_model] is set. A unit test
+  // (TrackerConfig.WhatAReloadAppliesIsWhatTheTableMarks) checks each mark
+  // against what track_params() takes, key by key.
+  t.applied_on_reload({"aircraft", "tracker", "controller", "noise_filter", "onboard_model", "track", "validation"})
+      .takes_restart({"track.expire_after_s", "validation.accept_unknown"});
   return t;
 }
 
@@ -29,7 +36,7 @@ const ParameterTable<CoreConfig>& core_parameter_table() {
   return table;
 }
 
-AircraftTrack::Params CoreConfig::track_params() const { return params(loop.loop.ground); }
+AircraftTrack::Params CoreConfig::track_params() const { return params(loop.params.ground); }
 
 CoreSettings CoreConfig::core_settings() const {
   CoreSettings s;
@@ -51,7 +58,7 @@ void CoreConfig::finalize() {
                    1048576.0);
   });
   validate_section("timing", [&] { require_closed("coast_margin_s", timing.coast_margin_s, 0.0, 10.0); });
-  TrackConfig::finalize(loop.loop.ground);
+  TrackConfig::finalize(loop.params.ground);
   approach.explicitly_set = loop.explicitly_set;
   approach.finalize(loop);
 }

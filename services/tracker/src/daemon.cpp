@@ -28,36 +28,6 @@ std::chrono::steady_clock::duration seconds(double s) {
   return std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s));
 }
 
-// What a reload cannot apply to a running tracker, named key by key.
-std::vector<std::string> needs_restart(const TrackerConfig& running, const TrackerConfig& fresh) {
-  std::vector<std::string> keys;
-  auto diff = [&](bool changed, const char* key) {
-    if (changed) keys.emplace_back(key);
-  };
-  diff(running.dds.domain_id != fresh.dds.domain_id, "dds.domain_id");
-  diff(running.dds.radar_reliable != fresh.dds.radar_reliable, "dds.radar_reliable");
-  diff(running.dds.peer_lease_s != fresh.dds.peer_lease_s, "dds.peer_lease_s");
-  diff(running.dds.offered_lease_s != fresh.dds.offered_lease_s, "dds.offered_lease_s");
-  diff(running.dds.ownership_strength != fresh.dds.ownership_strength, "dds.ownership_strength");
-  diff(running.security.files() != fresh.security.files(), "security");
-  diff(running.realtime.fifo_priority != fresh.realtime.fifo_priority, "realtime.fifo_priority");
-  diff(running.realtime.lock_memory != fresh.realtime.lock_memory, "realtime.lock_memory");
-  diff(running.realtime.cpu != fresh.realtime.cpu, "realtime.cpu");
-  diff(running.realtime.spin_s != fresh.realtime.spin_s, "realtime.spin_s");
-  diff(running.realtime.cpu_latency_us != fresh.realtime.cpu_latency_us, "realtime.cpu_latency_us");
-  diff(running.http.enabled != fresh.http.enabled || running.http.address != fresh.http.address ||
-           running.http.port != fresh.http.port,
-       "http");
-  diff(running.daemon.id != fresh.daemon.id, "daemon.id");
-  diff(running.daemon.status_period_s != fresh.daemon.status_period_s, "daemon.status_period_s");
-  diff(running.loop.loop.ground.dt_s != fresh.loop.loop.ground.dt_s, "loop.dt_s");
-  diff(running.timing.coast_enabled != fresh.timing.coast_enabled, "timing.coast_enabled");
-  diff(running.timing.coast_margin_s != fresh.timing.coast_margin_s, "timing.coast_margin_s");
-  diff(running.track.expire_after_s != fresh.track.expire_after_s, "track.expire_after_s");
-  diff(running.accept_unknown != fresh.accept_unknown, "validation.accept_unknown");
-  return keys;
-}
-
 nlohmann::json ledger_json(const SampleLedger& l) {
   nlohmann::json j = {{"received", l.received}, {"rejected", l.rejected()}, {"balanced", l.balanced()}};
   for (std::size_t k = 0; k < kSampleFates; ++k) j["by_fate"][std::string(to_string(static_cast<SampleFate>(k)))] = l.by_fate[k];
@@ -181,7 +151,7 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
     EventLog events;
     std::uint32_t deadline_misses_seen = 0;
     const auto status_period = seconds(config.daemon.status_period_s);
-    const auto event_period = seconds(config.loop.loop.ground.dt_s);
+    const auto event_period = seconds(config.loop.params.ground.dt_s);
 
     // systemd watchdog: ping at half the interval, and only while the
     // real-time loop's heartbeat moves (a stuck loop gets the daemon restarted).
@@ -206,7 +176,8 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
       if (sig == SIGHUP) {
         try {
           auto fresh = load_tracker_config(options.config_path, options.overrides);
-          for (const auto& key : needs_restart(config, fresh))
+          // What a reload cannot apply, key by key, from the parameter table.
+          for (const auto& key : tracker_parameter_table().restart_keys(config, fresh))
             spdlog::warn("SIGHUP: {} changed: it takes a restart, the running value stays", key);
           spdlog::set_level(spdlog::level::from_str(fresh.daemon.log_level));
           core.set_pending_params(fresh.track_params());
@@ -242,7 +213,7 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
     std::function<void(const ErrorCode&)> on_status = [&](const ErrorCode& ec) {
       if (ec) return;
       if (const auto missed = tracker.radar_deadline_misses(); missed > deadline_misses_seen) {
-        spdlog::warn("radar silent past its DDS deadline ({} s): {} time(s) so far", 3 * config.loop.loop.ground.dt_s,
+        spdlog::warn("radar silent past its DDS deadline ({} s): {} time(s) so far", 3 * config.loop.params.ground.dt_s,
                      missed);
         deadline_misses_seen = missed;
       }
@@ -270,9 +241,9 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
     });
     for (const auto& w : runtime::apply_realtime_pin(config.realtime)) spdlog::warn("{}", w);
     sd_notifyf(0, "READY=1\nSTATUS=running on DDS domain %llu, dt %g s",
-               static_cast<unsigned long long>(config.dds.domain_id), config.loop.loop.ground.dt_s);
+               static_cast<unsigned long long>(config.dds.domain_id), config.loop.params.ground.dt_s);
     spdlog::info("running on DDS domain {}: Δt {} s, noise filter {}, coasting {}", config.dds.domain_id,
-                 config.loop.loop.ground.dt_s, config.loop.loop.ground.noise_filter_enabled ? "on" : "off",
+                 config.loop.params.ground.dt_s, config.loop.params.ground.noise_filter_enabled ? "on" : "off",
                  config.timing.coast_enabled ? "on" : "off");
     if (config.shard.sharded())
       spdlog::info("serving shard {} of {} (partition {}, aircraft by {})", config.shard.index, config.shard.count,

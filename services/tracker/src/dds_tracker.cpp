@@ -35,13 +35,13 @@ Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participan
       topics_(participant, config.dds.radar_reliable),
       radar_reader_(participant, topics_.radar,
                     dds::with_requested_lease(dds::radar_qos(config.dds.radar_reliable), config.dds.peer_lease_s,
-                                              config.loop.loop.ground.dt_s, !config.dds.shared_memory)
+                                              config.loop.params.ground.dt_s, !config.dds.shared_memory)
                         .partitions(config.shard.partitions_of(config.shard.index))),
       plan_reader_(participant, topics_.plan, dds::plan_qos().partitions(config.shard.partitions_of(config.shard.index))),
       report_topic_(participant, dds::report_qos()),
       report_reader_(participant, report_topic_, dds::report_qos().partitions(config.shard.partitions_of(config.shard.index))),
       command_writer_(participant, topics_.command,
-                      dds::command_writer_qos(config.loop.loop.ground.dt_s, config.dds.offered_lease_s,
+                      dds::command_writer_qos(config.loop.params.ground.dt_s, config.dds.offered_lease_s,
                                               static_cast<std::int32_t>(config.dds.ownership_strength),
                                               !config.dds.shared_memory)
                           .partitions(config.shard.partitions_of(config.shard.index))),
@@ -53,7 +53,7 @@ Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participan
       waitset_(participant),
       sink_(command_writer_),
       core_(config.core_settings(), sink_, clock_, config.dds.write_batch ? SendTiming::kDeferred : SendTiming::kInTick),
-      period_ns_(to_ns(config.loop.loop.ground.dt_s)),
+      period_ns_(to_ns(config.loop.params.ground.dt_s)),
       spin_ns_(to_ns(config.realtime.spin_s)) {
   waitset_.attach(stop_, kStopToken);
   waitset_.attach(radar_ready_, kRadarToken);

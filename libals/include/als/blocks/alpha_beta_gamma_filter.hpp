@@ -27,6 +27,7 @@ struct AlphaBetaGammaParams {
   double alpha{0.6834};  //!< α, position weight [-], in (0, 2)
   double beta{0.0360};   //!< β, rate weight [-], in (0, 2)
   double gamma{0.005};   //!< γ, acceleration weight [-], in [0, 2)
+  bool operator==(const AlphaBetaGammaParams&) const = default;
   void validate() const;
 };
 

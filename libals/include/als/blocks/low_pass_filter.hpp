@@ -16,6 +16,7 @@ namespace als {
 
 struct LowPassFilterParams {
   double corner_rad_s{2.903};  //!< ωc, break frequency [rad/s], in (0, 1e4]
+  bool operator==(const LowPassFilterParams&) const = default;
   void validate() const;
 };
 

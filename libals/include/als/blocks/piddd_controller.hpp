@@ -35,6 +35,7 @@ struct PidddParams {
   bool limit_enabled{false};     //!< clamp |δc| to limit_rad
   double limit_rad{0.35};        //!< command limit [rad], in (0, π/2]
   bool anti_windup{false};       //!< conditional integration at the limit
+  bool operator==(const PidddParams&) const = default;
   void validate() const;
 };
 

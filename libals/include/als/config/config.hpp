@@ -18,7 +18,7 @@
 namespace als {
 
 struct LoopConfig {
-  ClosedLoop::Params loop{};       //!< Δt, blocks, disturbances
+  ClosedLoop::Params params{};     //!< the loop's: Δt, blocks, disturbances
   ScenarioParams scenario{};       //!< als-study's scenario settings
   //! Keys set by a file or --set; the onboard model follows the aircraft
   //! unless one of its own keys was set.

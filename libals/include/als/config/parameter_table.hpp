@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -36,6 +37,8 @@ struct ParameterEntry {
   std::string unit;         //!< SI unit, "-" when dimensionless
   std::string description;  //!< one line
   std::function<ValueRef(void*)> ref;  //!< the field in a root struct
+  //! A running program applies a new value on reload (SIGHUP); otherwise it takes a restart.
+  bool applied_on_reload{false};
   std::string name() const { return section + "." + key; }
 };
 
@@ -51,9 +54,14 @@ class ParameterTableBase {
   //! A commented TOML document with every key at its current value.
   std::string to_toml(void* root) const;
   const std::vector<ParameterEntry>& entries() const noexcept { return entries_; }
+  //! The entries whose values differ between two roots, in table order.
+  std::vector<const ParameterEntry*> differences(void* a, void* b) const;
 
  protected:
   const ParameterEntry* find(std::string_view section, std::string_view key) const;
+  //! Sets applied_on_reload of each entry named ("section.key") or in a named
+  //! section ("section"); a name that matches nothing is a programming error.
+  void mark_reload(std::initializer_list<std::string_view> names, bool applied);
   std::vector<ParameterEntry> entries_;
 };
 
@@ -90,6 +98,24 @@ class ParameterTable : public ParameterTableBase {
     return ParameterTableBase::to_json(const_cast<Root*>(&root));
   }
   std::string to_toml(const Root& root) const { return ParameterTableBase::to_toml(const_cast<Root*>(&root)); }
+
+  //! What a running program applies on reload: sections or section.key names.
+  ParameterTable& applied_on_reload(std::initializer_list<std::string_view> names) {
+    mark_reload(names, true);
+    return *this;
+  }
+  //! Exceptions to applied_on_reload: these keys take a restart.
+  ParameterTable& takes_restart(std::initializer_list<std::string_view> names) {
+    mark_reload(names, false);
+    return *this;
+  }
+  //! The keys whose new value a reload from running to fresh cannot apply.
+  std::vector<std::string> restart_keys(const Root& running, const Root& fresh) const {
+    std::vector<std::string> keys;
+    for (const auto* e : differences(const_cast<Root*>(&running), const_cast<Root*>(&fresh)))
+      if (!e->applied_on_reload) keys.push_back(e->name());
+    return keys;
+  }
 };
 
 //! Reads a whole file; throws ConfigError naming it when it cannot be read.

@@ -130,6 +130,7 @@ struct SampleValidation {
   double max_range_m{1.0e6};       //!< farthest plausible range [m]
   double max_age_s{0.5};           //!< older on arrival: stale [s]; 0: no check
   double max_future_s{0.1};        //!< stamped further ahead of arrival: future [s]; 0: no check
+  bool operator==(const SampleValidation&) const = default;
   void validate() const;
 };
 
@@ -169,6 +170,7 @@ class AircraftTrack {
     std::int64_t outlier_reacquire_after{5};      //!< this many outliers in a row: re-acquire [-], >= 1
     double max_vertical_speed_m_s{20.0};   //!< acquiring: the gate's allowance against the previous sample [m/s]
     std::int64_t frozen_after{5};                 //!< identical altitudes in a row: frozen from this one [-]; 0: off
+    bool operator==(const Params&) const = default;
     void validate() const;
   };
 

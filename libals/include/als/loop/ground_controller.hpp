@@ -37,6 +37,7 @@ struct GroundControllerParams {
   NoiseRejectionFilterParams noise_filter{};
   //! The onboard model of the noise-rejection filter [the aircraft's eq 1].
   AircraftModelParams onboard_model{};
+  bool operator==(const GroundControllerParams&) const = default;
   void validate() const;
 };
 

@@ -109,6 +109,13 @@ class SimulatedAircraftT {
   void advance(const T& pitch_cmd_rad, double h_s) noexcept { aircraft_.advance(pitch_cmd_rad + w_, h_s); }
   //! Closes sample n; the next measure() is sample n + 1.
   void end_interval() noexcept { ++n_; }
+  //! Puts the aircraft at rest at altitude_m [m] (every rate zero): an
+  //! aircraft on the ground, which the command no longer moves.
+  void rest_at(double altitude_m) noexcept {
+    typename AircraftModelT<T>::State x = AircraftModelT<T>::State::Zero();
+    x[0] = altitude_m;
+    aircraft_.reset(x);
+  }
 
   std::uint64_t sample_index() const noexcept { return n_; }
   //! w(n) of the current (or last) interval [rad].

@@ -2,7 +2,9 @@
 // The wire types as JSON, one conversion for every tool that shows them
 // (als-status, als-console, als-plan), and a JSON Schema of each for
 // clients that want one (the Foxglove WebSocket protocol's channels).
-// Field names are the IDL's; enums are their lower-case names.
+// Field names are the IDL's, in its order (als_dds/wire_fields.hpp, the one
+// list); enums are their lower-case names; a status groups its percentiles
+// ({"p50", "p99", "max"}) and names its samples' fates.
 
 #include <cstdint>
 #include <map>
@@ -23,6 +25,7 @@ nlohmann::json to_json(const als_wire_PitchCommand& c);
 nlohmann::json to_json(const als_wire_ApproachPlan& p);
 nlohmann::json to_json(const als_wire_TrackerStatus& s);
 nlohmann::json to_json(const als_wire_AircraftTruth& t);
+nlohmann::json to_json(const als_wire_AircraftReport& r);
 
 //! A tracker's status pages put back together: add() returns the whole
 //! publication (page 0's figures, "pages", and every page's aircraft in
@@ -47,5 +50,6 @@ nlohmann::json pitch_command_schema();
 nlohmann::json approach_plan_schema();
 nlohmann::json tracker_status_schema();
 nlohmann::json aircraft_truth_schema();
+nlohmann::json aircraft_report_schema();
 
 }  // namespace als::runtime

@@ -85,10 +85,16 @@ class Simulator {
       std::uint64_t tilts{0};
       double at_s{0.0};
     } reported{};                        //!< the last report sent
+    // The glide scenario: the runway's height, and the aircraft on it.
+    std::optional<double> runway_m{};
+    std::optional<GroundContact> touchdown{};
     bool finished{false};                //!< touched down or waved off: retired, no more samples
     bool closed{false};                  //!< its last interval is over: a later command is not the flight's
   };
 
+  //! The glide scenario: an aircraft at or below the runway's height has
+  //! touched down (reported once) and rests on the runway from then on.
+  void touch_ground(Aircraft& a);
   void run_lockstep(std::uint64_t samples);
   void run_realtime(std::uint64_t samples);
   //! Sample n of every aircraft in the send slot: measure (step 1), inject

@@ -17,6 +17,12 @@
 
 namespace als::sim {
 
+//! The glide scenario's runway: where the aircraft met it.
+struct GroundContact {
+  double time_s{0.0};         //!< the crossing of the runway's height, between two samples [s]
+  double sink_rate_m_s{0.0};  //!< −ż at the sample after it [m/s]
+};
+
 struct AircraftSummary {
   std::uint32_t aircraft_id{0};
   std::uint64_t on_time{0}, late{0}, coasting{0}, stale{0}, injected_nonfinite{0}, missing{0}, lost{0};
@@ -37,6 +43,9 @@ struct AircraftSummary {
   std::optional<ApproachOutcome> approach;
   ApproachRun run{};
   std::uint64_t tilts{0};           //!< the aircraft disconnected on a stale data link
+  //! The glide scenario: the runway's height [m], and the touchdown (none: airborne at the end).
+  std::optional<double> runway_m;
+  std::optional<GroundContact> touchdown;
 };
 
 struct Summary {
