@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;  // refused, with a message: fine
   }
   // Accepted: every value the blocks will run with is finite.
-  if (!std::isfinite(c.loop.ground.dt_s) || !(c.loop.ground.dt_s > 0.0)) std::abort();
-  if (!std::isfinite(c.loop.ground.controller.k0_rad_per_m)) std::abort();
+  if (!std::isfinite(c.params.ground.dt_s) || !(c.params.ground.dt_s > 0.0)) std::abort();
+  if (!std::isfinite(c.params.ground.controller.k0_rad_per_m)) std::abort();
   return 0;
 }

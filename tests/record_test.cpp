@@ -406,7 +406,7 @@ S filled(int salt) {
   als::wire::for_each_field(s, [&](const char*, const char*, auto& v) {
     using T = std::remove_reference_t<decltype(v)>;
     ++k;
-    if constexpr (std::is_enum_v<T>) v = static_cast<T>(k % (als::wire::max_enumerator<T>() + 1));
+    if constexpr (std::is_enum_v<T>) v = static_cast<T>(static_cast<std::uint32_t>(k) % (als::wire::max_enumerator<T>() + 1));
     else if constexpr (std::is_same_v<T, bool>) v = k % 2 == 1;
     else if constexpr (std::is_floating_point_v<T>) v = k * 0.1 - 1.0 / 3.0;
     else if constexpr (std::is_array_v<T>) {

@@ -94,7 +94,7 @@ TEST(WireFields, EnumeratorNamesAreTheLibrarys) {
     EXPECT_EQ(wire::kWaveOffReasonNames[k], to_string(static_cast<WaveOffReason>(k)));
   for (std::size_t k = 0; k < wire::kUncoupleReasonNames.size(); ++k)
     EXPECT_EQ(wire::kUncoupleReasonNames[k], to_string(static_cast<UncoupleReason>(k)));
-  EXPECT_EQ(wire::name_of(static_cast<als_wire_WaveOffReason>(99)), "unknown");
+  EXPECT_EQ(wire::name_of(static_cast<als_wire_WaveOffReason>(7)), "unknown");  // beyond the enumerators, within the type's range
 }
 
 // JSON and its schema name every member of the field list, and nothing else.
