@@ -125,15 +125,21 @@ case "$1" in
         echo "quickstart: the sanitizer run failed (exit $sanitizers_rc); its last lines:" >&2
         tail -80 "$sanitizer_log" >&2
       fi
-      [ $release_rc -eq 0 ] && [ $sanitizers_rc -eq 0 ]
     else
-      ctest --preset release
-      "$0" sanitizers
+      release_rc=0 sanitizers_rc=0
+      ctest --preset release || release_rc=$?
+      "$0" sanitizers || sanitizers_rc=$?
     fi
     # Last, alone: the cases that cannot share the machine with a twin
     # (one iox-roudi per machine) and the threads under TSan.
-    ctest --preset asan-alone
-    TSAN_OPTIONS="halt_on_error=1 suppressions=$root/tests/tsan.supp" ctest --preset tsan
+    alone_rc=0
+    ctest --preset asan-alone || alone_rc=$?
+    TSAN_OPTIONS="halt_on_error=1 suppressions=$root/tests/tsan.supp" ctest --preset tsan || alone_rc=$?
+    # Every part ran; any failure fails the command.
+    if [ $release_rc -ne 0 ] || [ $sanitizers_rc -ne 0 ] || [ $alone_rc -ne 0 ]; then
+      echo "quickstart: FAILED (release tests exit $release_rc, sanitizer trees $sanitizers_rc, alone and TSan $alone_rc)" >&2
+      exit 1
+    fi
     ;;
   sanitizers)
     # (Called by test, in a session of its own.) A new session is a new

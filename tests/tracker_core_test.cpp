@@ -426,6 +426,24 @@ TEST(TrackerCore, PendingParamsApplyToNewTracksOnly) {
   EXPECT_EQ(f.sink.sent.back().state, TrackState::kAcquiring) << "the old track keeps its parameters";
 }
 
+// New parameters are checked when they are handed over, not when a track
+// is made from them on the real-time path: refused ones name the field and
+// change nothing.
+TEST(TrackerCore, RefusedPendingParamsNameTheFieldAndChangeNothing) {
+  Fixture f;
+  auto p = f.config.track_params();
+  p.acquire_samples = 0;
+  try {
+    f.core.set_pending_params(p);
+    ADD_FAILURE() << "acquire_samples = 0 was taken";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("acquire_samples"), std::string::npos) << e.what();
+  }
+  f.core.adopt_pending_params();
+  f.sample(1, 0);
+  EXPECT_EQ(f.sink.sent.back().state, TrackState::kAcquiring) << "the running parameters made the track";
+}
+
 // A known but broken or hostile feed (core.hpp's rules).
 
 TEST(TrackerCoreFeed, AnotherWriterCannotFeedOrRetireALiveTrack) {

@@ -1,4 +1,5 @@
 #include "als/runtime/dds_settings.hpp"
+#include "als/runtime/node_settings.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -106,6 +107,17 @@ dds::Participant open_participant(std::uint64_t domain_id, const SecuritySetting
                      files ? &*files : nullptr, write_batch);
   if (files) spdlog::info("DDS Security on: identity {}, permissions {}", files->identity_certificate, files->permissions);
   return p;
+}
+
+void NodeSettings::validate_node() const {
+  validate_section("dds", [&] {
+    dds.validate();
+    require_shared_memory_unsharded(dds, shard);
+  });
+  validate_section("shard", [&] { shard.validate(); });
+  security.validate();
+  validate_section("realtime", [&] { realtime.validate(); });
+  validate_section("http", [&] { http.validate(); });
 }
 
 }  // namespace als::runtime

@@ -7,11 +7,7 @@ ParameterTable<SimConfig> make_table() {
   using C = SimConfig;
   ParameterTable<C> t;
   t.add_all<LoopConfig>(loop_parameter_table(), [](C& c) -> LoopConfig& { return c.loop; });
-  runtime::add_dds_entries<C>(t, [](C& c) -> runtime::DdsSettings& { return c.dds; });
-  runtime::add_shard_entries<C>(t, [](C& c) -> runtime::ShardSettings& { return c.shard; });
-  runtime::add_security_entries<C>(t, [](C& c) -> runtime::SecuritySettings& { return c.security; });
-  runtime::add_realtime_entries<C>(t, [](C& c) -> runtime::RealtimeSettings& { return c.realtime; });
-  runtime::add_http_entries<C>(t, "http", [](C& c) -> runtime::HttpSettings& { return c.http; },
+  runtime::add_node_entries<C>(t, [](C& c) -> runtime::NodeSettings& { return c; },
                                "/metrics (Prometheus: round trip, lateness)");
   t.add("sim", "mode", "-",
         "lockstep: publish sample n, wait for its command, integrate; realtime: samples at 1/Δt, commands act "
@@ -85,16 +81,9 @@ const ParameterTable<SimConfig>& sim_parameter_table() {
 
 void SimConfig::finalize() {
   loop.finalize();
-  validate_section("dds", [&] {
-    dds.validate();
-    runtime::require_shared_memory_unsharded(dds, shard);
-  });
-  validate_section("shard", [&] { shard.validate(); });
-  security.validate();
+  validate_node();
   validate_section("faults", [&] { faults.validate(); });
   require_one_of("sim.mode", sim.mode, {"lockstep", "realtime"});
-  validate_section("realtime", [&] { realtime.validate(); });
-  validate_section("http", [&] { http.validate(); });
   require_one_of("sim.scenario", sim.scenario, {"step", "turbulence", "sine", "ramp", "glide", "approach"});
   require_one_of("sim.turbulence", sim.turbulence, {"scenario", "on", "off"});
   require_one_of("sim.radar_noise", sim.radar_noise, {"scenario", "on", "off"});

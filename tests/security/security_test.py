@@ -61,7 +61,10 @@ class Site:
         self.tracker_json = os.path.join(self.tmp, "tracker.json")
         self.tracker_log = os.path.join(self.tmp, "tracker.log")
         p = subprocess.Popen([self.exe("als-tracker"), "--set", f"dds.domain_id={self.domain}",
-                              "--set", f"security.pki_dir={self.pki}", "--set", "timing.coast_margin_s=0.045",
+                              "--set", f"security.pki_dir={self.pki}",
+                              # Attacks, not deadlines: a sample the machine delays is
+                              # used late, never coasted over (these cases run beside others).
+                              "--set", "timing.coast_enabled=false",
                               "--set", f"daemon.timing_json={self.tracker_json}", *extra],
                              stdout=open(self.tracker_log, "w"), stderr=subprocess.STDOUT)
         self.procs.append(p)

@@ -6,11 +6,7 @@ namespace {
 ParameterTable<TrackerConfig> make_table() {
   using C = TrackerConfig;
   ParameterTable<C> t;
-  runtime::add_dds_entries<C>(t, [](C& c) -> runtime::DdsSettings& { return c.dds; });
-  runtime::add_shard_entries<C>(t, [](C& c) -> runtime::ShardSettings& { return c.shard; });
-  runtime::add_security_entries<C>(t, [](C& c) -> runtime::SecuritySettings& { return c.security; });
-  runtime::add_realtime_entries<C>(t, [](C& c) -> runtime::RealtimeSettings& { return c.realtime; });
-  runtime::add_http_entries<C>(t, "http", [](C& c) -> runtime::HttpSettings& { return c.http; },
+  runtime::add_node_entries<C>(t, [](C& c) -> runtime::NodeSettings& { return c; },
                                "/metrics (Prometheus), /healthz and /readyz");
   t.add("daemon", "id", "-", "tracker id in the status topic", [](C& c) { return &c.daemon.id; });
   t.add("daemon", "log_level", "-", "trace, debug, info, warn or error", [](C& c) { return &c.daemon.log_level; });
@@ -32,18 +28,11 @@ const ParameterTable<TrackerConfig>& tracker_parameter_table() {
 
 void TrackerConfig::finalize() {
   CoreConfig::finalize();
-  validate_section("dds", [&] {
-    dds.validate();
-    runtime::require_shared_memory_unsharded(dds, shard);
-  });
-  validate_section("shard", [&] { shard.validate(); });
-  security.validate();
+  validate_node();
   validate_section("realtime", [&] {
-    realtime.validate();
     // The spin window (spin_s either side of the due time) fits in a period.
     require_closed("spin_s", realtime.spin_s, 0.0, loop.params.ground.dt_s / 4);
   });
-  validate_section("http", [&] { http.validate(); });
   validate_section("daemon", [&] {
     require_one_of("daemon.log_level", daemon.log_level, {"trace", "debug", "info", "warn", "error"});
     require_closed("status_period_s", daemon.status_period_s, 0.01, 3600.0);

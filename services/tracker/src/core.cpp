@@ -35,7 +35,7 @@ TrackerCore::TrackerCore(const CoreSettings& config, CommandSink& sink, const Cl
       ledgers_(std::make_unique<AircraftLedger[]>(config.max_ledgers)),
       ledger_index_(config.max_ledgers),
       deadlines_(config.max_aircraft),
-      params_(config.track),
+      prototype_(config.track),
       approach_prototype_(config.approach),
       geometry_digest_(geometry_digest(config.approach.geometry)),
       events_(std::max<std::size_t>(4096, 8 * config.max_aircraft)),
@@ -55,9 +55,10 @@ TrackerCore::TrackerCore(const CoreSettings& config, CommandSink& sink, const Cl
 }
 
 void TrackerCore::set_pending_params(const AircraftTrack::Params& params) {
+  const AircraftTrack fresh(params);  // validates, off the real-time path
   while (pending_busy_.test_and_set(std::memory_order_acquire)) {
   }
-  pending_ = params;
+  pending_ = fresh;
   pending_busy_.clear(std::memory_order_release);
   pending_ready_.store(true, std::memory_order_release);
 }
@@ -65,7 +66,7 @@ void TrackerCore::set_pending_params(const AircraftTrack::Params& params) {
 void TrackerCore::adopt_pending_params() noexcept {
   // Without waiting: skip if the writer holds the box.
   if (pending_ready_.load(std::memory_order_acquire) && !pending_busy_.test_and_set(std::memory_order_acquire)) {
-    params_ = pending_;
+    prototype_ = pending_;
     pending_ready_.store(false, std::memory_order_relaxed);
     pending_busy_.clear(std::memory_order_release);
   }
@@ -209,7 +210,7 @@ void TrackerCore::note_phase(Track& t, bool changed) noexcept {
 void TrackerCore::monitor_approach(Track& t, const AircraftTrack::Output& o, Command& cmd) noexcept {
   auto& g = t.approach_reference.guidance();
   bool changed = false;
-  if (o.state == TrackState::kLost && params_.lost_policy == AircraftTrack::LostPolicy::kWaveOff && !g.finished()) {
+  if (o.state == TrackState::kLost && prototype_.params().lost_policy == AircraftTrack::LostPolicy::kWaveOff && !g.finished()) {
     g.wave_off(WaveOffReason::kTrackLost, o.command.position_m);
     changed = true;
   } else {
@@ -318,7 +319,7 @@ SampleFate TrackerCore::admit(const RadarInput& s, const RadarMeasurement& m, st
   *track = *ledger != nullptr ? track_of(**ledger) : nullptr;
   // Checks in order (aircraft_track.hpp); nothing reaches a filter before
   // every one has passed.
-  const SampleFate checked = check_measurement(m, params_.validation);
+  const SampleFate checked = check_measurement(m, prototype_.params().validation);
   if (checked != SampleFate::kUsed) return checked;
   if (*track == nullptr) {
     if (*ledger == nullptr && config_.accept_unknown) *ledger = ledger_for(s.aircraft_id, now_ns);
@@ -437,8 +438,8 @@ TrackerCore::Track* TrackerCore::create(const RadarInput& s, const RadarMeasurem
   free_tracks_.pop_back();
   {
     Track& t = tracks_[slot];
-    // params_ were validated at load or reload: no throw here.
-    t.track = AircraftTrack(params_);
+    // A copy of the prototype, validated when it was built: no check, no throw here.
+    t.track = prototype_;
     t.track.start(first);
     t.id = id;
     t.active = true;

@@ -7,9 +7,7 @@
 #include "als/config/config.hpp"
 #include "als/loop/radar_faults.hpp"
 #include "als/loop/closed_loop.hpp"
-#include "als/runtime/dds_settings.hpp"
-#include "als/runtime/http_settings.hpp"
-#include "als/runtime/realtime.hpp"
+#include "als/runtime/node_settings.hpp"
 
 namespace als::sim {
 
@@ -20,16 +18,14 @@ enum class Mode : std::uint8_t {
 };
 const char* to_string(Mode m) noexcept;
 
-struct SimConfig {
+//! The node's sections (runtime/node_settings.hpp): shard, the trackers'
+//! shards (each aircraft's samples, reports and plans go to its shard's
+//! partition; shard.index is unused here); http, /metrics (round trip and
+//! lateness histograms).
+struct SimConfig : runtime::NodeSettings {
+  SimConfig() { security = runtime::SecuritySettings::of("simulator"); }
   LoopConfig loop{};
   ApproachConfig approach{};  //!< the approach scenario: geometry, dispersion (the tracker's [approach] too)
-  runtime::DdsSettings dds{};
-  //! The trackers' shards: each aircraft's samples, reports and plans go to
-  //! its shard's partition (shard.index is unused here)
-  runtime::ShardSettings shard{};
-  runtime::SecuritySettings security{runtime::SecuritySettings::of("simulator")};
-  runtime::RealtimeSettings realtime{};
-  runtime::HttpSettings http{};  //!< /metrics: round trip and lateness histograms
   struct Sim {
     std::string mode{"lockstep"};      //!< lockstep or realtime
     std::string scenario{"step"};      //!< as als-study simulate, plus glide and approach

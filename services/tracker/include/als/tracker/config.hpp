@@ -1,26 +1,24 @@
 #pragma once
 // als-tracker's settings: the core's sections (core_config.hpp: the loop's
 // parameter set, the track, the approach, the tables, the deadline rule) plus
-// the daemon's own: DDS, shard, security, real time, HTTP, the daemon.
+// the node's (runtime/node_settings.hpp: DDS, shard, security, real time,
+// HTTP) and the daemon's own.
 
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "als/runtime/dds_settings.hpp"
-#include "als/runtime/http_settings.hpp"
-#include "als/runtime/realtime.hpp"
+#include "als/runtime/node_settings.hpp"
 #include "als/tracker/core_config.hpp"
 
 namespace als::tracker {
 
-struct TrackerConfig : CoreConfig {
-  runtime::DdsSettings dds{};
-  runtime::ShardSettings shard{};  //!< the shard served: its partition's samples, plans, reports and commands only
-  runtime::SecuritySettings security{runtime::SecuritySettings::of("tracker-primary")};
-  runtime::RealtimeSettings realtime{};
-  runtime::HttpSettings http{};  //!< /metrics, /healthz, /readyz (operator_endpoints.hpp)
+//! The node's sections: shard, the shard served (its partition's samples,
+//! plans, reports and commands only); http, /metrics, /healthz and /readyz
+//! (operator_endpoints.hpp).
+struct TrackerConfig : CoreConfig, runtime::NodeSettings {
+  TrackerConfig() { security = runtime::SecuritySettings::of("tracker-primary"); }
   struct Daemon {
     std::uint64_t id{1};                 //!< tracker_id in the status topic
     std::string log_level{"info"};       //!< trace, debug, info, warn, error

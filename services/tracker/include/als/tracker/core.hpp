@@ -240,6 +240,7 @@ class TrackerCore {
 
   //! Parameters for tracks created from now on (from any thread; non-blocking
   //! for the real-time thread, which picks them up in adopt_pending_params).
+  //! Throws ParameterError (naming the field) for parameters validate() refuses.
   void set_pending_params(const AircraftTrack::Params& params);
   void adopt_pending_params() noexcept;
 
@@ -375,12 +376,15 @@ class TrackerCore {
   AircraftLedger unattributed_{};  //!< samples of ids beyond tables.max_ledgers
   AircraftLedger reclaimed_{};     //!< the counts of ledgers reused for other aircraft
 
-  // Parameter hand-off: the status thread writes pending_ and sets the flag;
-  // the real-time thread copies it when the flag is set (try-lock box).
+  // Parameter hand-off: the status thread builds (and so validates) a
+  // prototype track from the new parameters, writes it to pending_ and sets
+  // the flag; the real-time thread copies it when the flag is set (try-lock
+  // box). A new track is a copy of the prototype: no validation, no throw
+  // on the real-time path.
   std::atomic<bool> pending_ready_{false};
   std::atomic_flag pending_busy_ = ATOMIC_FLAG_INIT;
-  AircraftTrack::Params pending_{};
-  AircraftTrack::Params params_{};
+  AircraftTrack pending_{};
+  AircraftTrack prototype_;
   ApproachGuidance approach_prototype_;
   std::uint32_t geometry_digest_;  //!< of config_.approach's geometry: what an approach plan must be made for
 
