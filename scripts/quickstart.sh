@@ -52,11 +52,12 @@ export CYCLONEDDS_URI="file://$root/deploy/dds/cyclonedds-loopback.xml"
 # test: beside the release tree, two sanitizer trees: ASan + UBSan with
 # clang (the unit suites, the lockstep DDS cases and the libFuzzer targets,
 # one build for both) and TSan (the tracker's threads). They build and run
-# in the background, at idle priority (SCHED_IDLE: the release build and its
-# timing tests always run first; those tests leave the CPU idle most of
-# their wall time) and in a network namespace of their own (no DDS
-# discovery, port or packet capture shared with the timing tests). Without
-# the rights for a namespace (or with ALS_TEST_OVERLAP=0): one after the other.
+# in the background, at idle priority (SCHED_IDLE and the idle I/O class:
+# the release build and its timing tests always run first; those tests
+# leave the CPU idle most of their wall time) and in a network namespace of
+# their own (no DDS discovery, port or packet capture shared with the timing
+# tests). Without the rights for a namespace (or with ALS_TEST_OVERLAP=0):
+# one after the other.
 sanitizer_log=$root/build/sanitizers.log
 background=
 start_sanitizers() {
@@ -65,7 +66,7 @@ start_sanitizers() {
     mkdir -p "$root/build"
     echo "quickstart: the sanitizer trees build and test in the background (log: $sanitizer_log)"
     # A session of its own: stopped with its builds and tests if this script stops first.
-    setsid chrt --idle 0 unshare -n "$0" sanitizers >"$sanitizer_log" 2>&1 &
+    setsid chrt --idle 0 ionice -c 3 unshare -n "$0" sanitizers >"$sanitizer_log" 2>&1 &
     background=$!
     trap '[ -n "$background" ] && kill -TERM -- -"$background" 2>/dev/null || true' EXIT
   fi
