@@ -56,12 +56,14 @@ export CYCLONEDDS_URI="file://$root/deploy/dds/cyclonedds-loopback.xml"
 # the release build and its timing tests always run first; those tests
 # leave the CPU idle most of their wall time) and in a network namespace of
 # their own (no DDS discovery, port or packet capture shared with the timing
-# tests). Without the rights for a namespace (or with ALS_TEST_OVERLAP=0):
-# one after the other.
+# tests), when ALS_TEST_OVERLAP=1 and namespaces are allowed. By default one
+# after the other: the background's compiles still cost the tightest timing
+# tests (a standby's take-over, a real-time flight beside the parallel
+# phase) a late command now and then.
 sanitizer_log=$root/build/sanitizers.log
 background=
 start_sanitizers() {
-  if [ "${ALS_TEST_OVERLAP:-1}" = 1 ] && unshare -n true 2>/dev/null && command -v chrt >/dev/null \
+  if [ "${ALS_TEST_OVERLAP:-0}" = 1 ] && unshare -n true 2>/dev/null && command -v chrt >/dev/null \
      && command -v ip >/dev/null; then
     mkdir -p "$root/build"
     echo "quickstart: the sanitizer trees build and test in the background (log: $sanitizer_log)"
