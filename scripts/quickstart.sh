@@ -68,7 +68,7 @@ start_sanitizers() {
     mkdir -p "$root/build"
     echo "quickstart: the sanitizer trees build and test in the background (log: $sanitizer_log)"
     # A session of its own: stopped with its builds and tests if this script stops first.
-    setsid chrt --idle 0 ionice -c 3 unshare -n "$0" sanitizers >"$sanitizer_log" 2>&1 &
+    ALS_SANITIZERS_IN_BACKGROUND=1 setsid chrt --idle 0 ionice -c 3 unshare -n "$0" sanitizers >"$sanitizer_log" 2>&1 &
     background=$!
     trap '[ -n "$background" ] && kill -TERM -- -"$background" 2>/dev/null || true' EXIT
   fi
@@ -148,9 +148,11 @@ case "$1" in
     # (Called by test, in a session of its own.) A new session is a new
     # scheduler autogroup, which the kernel shares the CPU with as an equal
     # of the release tree's: the group is niced to 19 as well.
-    if [ -w /proc/self/autogroup ]; then echo 19 >/proc/self/autogroup 2>/dev/null || true; fi
-    # In a network namespace of its own, loopback is down until raised.
-    ip link set lo up 2>/dev/null || true
+    if [ "${ALS_SANITIZERS_IN_BACKGROUND:-0}" = 1 ]; then
+      if [ -w /proc/self/autogroup ]; then echo 19 >/proc/self/autogroup 2>/dev/null || true; fi
+      # In a network namespace of its own, loopback is down until raised.
+      ip link set lo up 2>/dev/null || true
+    fi
     cmake --preset asan >/dev/null
     cmake --build --preset asan
     ctest --preset asan

@@ -53,7 +53,6 @@ class CsvReader {
   CsvReader(const std::filesystem::path& dir, const char* name);
   bool next();  //!< the next row; false at the end
   const std::string& cell(std::string_view column) const;
-  bool has(std::string_view column) const { return columns_.count(std::string(column)) != 0; }
   CsvMessage message() const;
   //! The row's wire struct: every member from its column.
   template <class S>
