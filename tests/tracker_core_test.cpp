@@ -622,6 +622,33 @@ TEST(TrackerCore, ADisposeOfAnAircraftWithoutATrackRetiresNoTrack) {
   EXPECT_EQ(f.core.totals().retired, 1U);
 }
 
+TEST(TrackerCore, ARepeatedDisposeAfterTheNextPlanTakesNeitherThePlanNorTheNextTrack) {
+  // One approach ends (its dispose retires the track); the next approach's
+  // plan comes; then a second dispose of the ended instance (DDS may deliver
+  // one late). The next approach's first sample starts its track, on its plan.
+  Fixture f;
+  f.core.on_plan(hold_plan(3));
+  f.sample(3, 0);
+  f.core.on_retire(3, /*writer=*/1, f.clock.now);
+  EXPECT_EQ(f.core.totals().retired, 1U);
+  f.core.on_plan(hold_plan(3));
+  f.core.on_retire(3, /*writer=*/1, f.clock.now);
+  f.sample(3, 0, std::nullopt, /*writer=*/2);
+  EXPECT_EQ(f.last_fate_of(3), SampleFate::kUsed);
+  EXPECT_EQ(f.core.active_tracks(), 1U);
+  EXPECT_EQ(f.ledger(3)->plan_revision.load(), hold_plan(3).revision) << "the new plan stays";
+  EXPECT_EQ(f.core.totals().retired, 1U);
+}
+
+TEST(TrackerCore, ADisposeOfAnAircraftNobodyTracksRefusesNothing) {
+  Fixture f;
+  f.core.on_plan(hold_plan(7));
+  f.core.on_retire(7, /*writer=*/9, f.clock.now);
+  f.sample(7, 0);
+  EXPECT_EQ(f.last_fate_of(7), SampleFate::kUsed);
+  EXPECT_NE(f.ledger(7)->plan_revision.load(), 0U) << "the plan stays";
+}
+
 TEST(TrackerCore, ARetirementHoldsWhileSamplesKeepComing) {
   Fixture f;
   f.sample(3, 0);

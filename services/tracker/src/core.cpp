@@ -400,17 +400,18 @@ void TrackerCore::on_retire(std::uint32_t id, std::uint64_t writer, std::int64_t
     emit({Event::Kind::kDisposeRefused, 0, id, t->track.status().last_used_seq, 0.0, {}});
     return;
   }
-  if (t != nullptr) {
-    retired_.fetch_add(1, std::memory_order_relaxed);
-    emit({Event::Kind::kTrackRetired, 0, id, t->track.status().last_used_seq, 0.0, {}});
-    drop(*t, false);
-  }
-  if (l != nullptr) {
-    l->retired = true;  // until a new plan for it arrives, or expire_after_s of silence
-    l->retired_ns = now_ns;
-    l->last_active_ns = now_ns;
-    release_plan(*l);  // the approach is over: its plan goes (a new approach brings its own)
-  }
+  // A dispose retires a track, nothing else. One of an aircraft without a
+  // track (a repeated dispose of an ended approach, as DDS may deliver it
+  // after the next approach's plan; or a writer that never flew it) neither
+  // refuses the next samples nor takes the plan.
+  if (t == nullptr) return;
+  retired_.fetch_add(1, std::memory_order_relaxed);
+  emit({Event::Kind::kTrackRetired, 0, id, t->track.status().last_used_seq, 0.0, {}});
+  drop(*t, false);
+  l->retired = true;  // until a new plan for it arrives, or expire_after_s of silence
+  l->retired_ns = now_ns;
+  l->last_active_ns = now_ns;
+  release_plan(*l);  // the approach is over: its plan goes (a new approach brings its own)
 }
 
 void TrackerCore::on_writers_gone(std::uint32_t id, std::uint64_t writer, std::int64_t now_ns) noexcept {
