@@ -6,6 +6,10 @@
 #include <cstdlib>
 #include <cstdio>
 #include <cstring>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string_view>
 
 #include <dds/ddsc/dds_loan_api.h>
 #include <openssl/err.h>
@@ -81,16 +85,78 @@ void on_requested_incompatible(dds_entity_t reader, const dds_requested_incompat
           policy_name(static_cast<dds_qos_policy_id_t>(st.last_policy_id)) + " QoS (" + std::to_string(st.total_count) + " time(s) so far)");
 }
 
-// Cyclone's error lines while a secured participant is made: the plugins
-// say there why an identity or a document was refused.
-void collect_log(void* arg, const dds_log_data_t* data) {
-  auto& text = *static_cast<std::string*>(arg);
-  if ((data->priority & (DDS_LC_ERROR | DDS_LC_FATAL | DDS_LC_WARNING)) == 0) return;
+// The process's sink of Cyclone's log lines (every domain's), from the first
+// participant on. A sample DDS could not decode is dropped before any reader
+// with one warning, "deserialization TOPIC/TYPE failed (...)": counted here
+// per topic, for the programs to log and export, not printed per sample.
+// While a secured participant is made, the error lines are collected: the
+// plugins say there why an identity or a document was refused. Every other
+// line goes to standard error, as Cyclone's own sink writes it.
+struct LogSink {
+  std::mutex mutex;
+  std::map<std::string, Undecodable, std::less<>> undecodable;
+  std::string* collecting{nullptr};
+};
+
+LogSink& log_sink() {
+  static LogSink sink;
+  return sink;
+}
+
+std::string one_line(const dds_log_data_t* data) {
   std::string line(data->message, data->size);
   std::replace(line.begin(), line.end(), '\n', ' ');
   while (!line.empty() && line.back() == ' ') line.pop_back();
-  if (!line.empty()) text += (text.empty() ? "" : "; ") + line;
+  return line;
 }
+
+void on_cyclone_log(void* arg, const dds_log_data_t* data) {
+  auto& sink = *static_cast<LogSink*>(arg);
+  const std::string_view message(data->message, data->size);
+  const std::lock_guard lock(sink.mutex);
+  if (sink.collecting != nullptr) {
+    if ((data->priority & (DDS_LC_ERROR | DDS_LC_FATAL | DDS_LC_WARNING)) == 0) return;
+    if (const std::string line = one_line(data); !line.empty())
+      *sink.collecting += (sink.collecting->empty() ? "" : "; ") + line;
+    return;
+  }
+  constexpr std::string_view kFailed = "deserialization ";
+  if (const auto at = message.find(kFailed); at != std::string_view::npos && message.find(" failed", at) != std::string_view::npos) {
+    const auto from = at + kFailed.size();
+    const auto slash = message.find('/', from);
+    if (slash != std::string_view::npos) {
+      auto& u = sink.undecodable[std::string(message.substr(from, slash - from))];
+      ++u.count;
+      u.last = one_line(data);
+      return;
+    }
+  }
+  std::fwrite(data->message - data->hdrsize, 1, data->hdrsize + data->size, stderr);
+}
+
+void install_log_sink() {
+  static const bool installed = [] {
+    dds_set_log_sink(on_cyclone_log, &log_sink());
+    return true;
+  }();
+  (void)installed;
+}
+
+// Collects the error lines while it lives (one at a time: participants are
+// made one after the other).
+class CollectedLog {
+ public:
+  explicit CollectedLog(std::string& into) {
+    const std::lock_guard lock(log_sink().mutex);
+    log_sink().collecting = &into;
+  }
+  ~CollectedLog() {
+    const std::lock_guard lock(log_sink().mutex);
+    log_sink().collecting = nullptr;
+  }
+  CollectedLog(const CollectedLog&) = delete;
+  CollectedLog& operator=(const CollectedLog&) = delete;
+};
 
 // The private key must be the certificate's: the plugins take any pair, and
 // the handshake then fails with every peer, in silence.
@@ -174,10 +240,14 @@ dds_entity_t create_participant(dds_domainid_t domain_id, const IncompatibleQosH
       if (listener != nullptr) dds_delete_listener(listener);
       throw;
     }
-    dds_set_log_sink(collect_log, &refused);
   }
-  const dds_entity_t p = dds_create_participant(domain_id, qos.get(), listener);
-  if (security != nullptr) dds_set_log_sink(nullptr, nullptr);
+  install_log_sink();
+  dds_entity_t p = 0;
+  {
+    std::optional<CollectedLog> collect;
+    if (security != nullptr) collect.emplace(refused);
+    p = dds_create_participant(domain_id, qos.get(), listener);
+  }
   if (listener != nullptr) dds_delete_listener(listener);  // the participant keeps its own copy
   if (p < 0 && security != nullptr)
     throw SecurityError("create secured participant on domain " + std::to_string(domain_id) + " with identity " +
@@ -187,6 +257,13 @@ dds_entity_t create_participant(dds_domainid_t domain_id, const IncompatibleQosH
 }
 
 }  // namespace
+
+Undecodable undecodable(std::string_view topic) {
+  auto& sink = log_sink();
+  const std::lock_guard lock(sink.mutex);
+  const auto it = sink.undecodable.find(topic);
+  return it != sink.undecodable.end() ? it->second : Undecodable{};
+}
 
 Participant::Participant(dds_domainid_t domain_id, IncompatibleQosHandler on_incompatible,
                          const SecurityFiles* security, bool write_batch)

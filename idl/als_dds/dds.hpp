@@ -15,6 +15,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -147,6 +148,16 @@ struct SecurityFiles {
              {"permissions", &permissions}}};
   }
 };
+
+//! Samples DDS received on a topic and could not decode (a peer's type of
+//! the same name that is not this one, an enum value outside its enum):
+//! Cyclone drops them before any reader, with a warning. Counted per topic
+//! from the first participant this process makes; the last warning kept.
+struct Undecodable {
+  std::uint64_t count{0};
+  std::string last;  //!< Cyclone's warning of the last one, on one line
+};
+Undecodable undecodable(std::string_view topic);
 
 class Participant : public Entity {
  public:

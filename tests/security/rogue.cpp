@@ -43,6 +43,25 @@ auto attempt(Json& report, const std::string& what, Make&& make) -> std::optiona
   }
 }
 
+// The plan's descriptor with the kind's enum widened to every 32-bit value
+// (ops: the widened copy of the ops it uses). Its type information is the
+// plan's: the readers match it as their own type, and cannot decode it.
+dds_topic_descriptor_t wide_plan_descriptor(std::vector<std::uint32_t>& ops) {
+  const dds_topic_descriptor_t& d = als_wire_ApproachPlan_desc;
+  // The ops end with the key's offsets (one key: where its descriptor says).
+  const std::size_t kof = d.m_keys[0].m_offset;
+  ops.assign(d.m_ops, d.m_ops + kof + 1 + (d.m_ops[kof] & 0xffffu));
+  for (std::size_t k = 0; k + 2 < ops.size(); ++k)
+    if (DDS_OP(ops[k]) == DDS_OP_ADR && DDS_OP_TYPE(ops[k]) == DDS_OP_VAL_ENU &&
+        ops[k + 1] == offsetof(als_wire_ApproachPlan, kind)) {
+      ops[k + 2] = 0xffffffffu;  // the enum's largest value
+      break;
+    }
+  return {d.m_size,         d.m_align,          d.m_flagset,    d.m_nkeys,
+          d.m_typename,     d.m_keys,           d.m_nops,       ops.data(),
+          d.m_meta,         d.type_information, d.type_mapping, d.restrict_data_representation};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -68,6 +87,10 @@ int main(int argc, char** argv) {
   app.add_option("--listen", listen_s, "read every als topic this long after writing [s]");
   app.add_option("--seq-step", seq_step, "radar seq increment per sample");
   app.add_option("--future", future_s, "stamp radar samples this far in the future [s]");
+  std::optional<std::uint32_t> plan_kind;
+  app.add_option("--plan-kind", plan_kind,
+                 "write the plan with this kind, also one outside the enum (as a peer with another type of the "
+                 "plan's name would: the receivers cannot decode it)");
   app.add_flag("--dispose", dispose, "writedispose the aircraft's radar instance after writing");
   app.add_option("--strength", strength, "ownership strength of the command writer (above any tracker's)");
   if (const auto rc = als::cli::parse(app, argc, argv)) return *rc;
@@ -109,7 +132,19 @@ int main(int argc, char** argv) {
   using namespace als::dds;
   auto radar_t = attempt(report, "radar_topic", [&] { return Topic<als_wire_RadarSample>(p, radar_qos(true)); });
   auto command_t = attempt(report, "command_topic", [&] { return Topic<als_wire_PitchCommand>(p, command_qos()); });
-  auto plan_t = attempt(report, "plan_topic", [&] { return Topic<als_wire_ApproachPlan>(p, plan_qos()); });
+  // A plan with a kind outside the enum: the writer needs a descriptor whose
+  // enum takes it.
+  std::vector<std::uint32_t> wide_ops;
+  const dds_topic_descriptor_t wide = wide_plan_descriptor(wide_ops);
+  std::optional<Topic<als_wire_ApproachPlan>> plan_t;
+  if (!plan_kind) plan_t = attempt(report, "plan_topic", [&] { return Topic<als_wire_ApproachPlan>(p, plan_qos()); });
+  std::optional<dds_entity_t> wide_plan_w;
+  if (plan_kind && writes.count("plan")) {
+    const dds_entity_t t = dds_create_topic(p.get(), &wide, TopicTraits<als_wire_ApproachPlan>::kName, plan_qos().get(), nullptr);
+    const dds_entity_t w = t < 0 ? t : dds_create_writer(p.get(), t, plan_qos().get(), nullptr);
+    report["endpoints"]["plan_writer"] = w < 0 ? std::string("denied: ") + dds_strretcode(-w) : "created";
+    if (w > 0) wide_plan_w = w;
+  }
   auto status_t = attempt(report, "status_topic", [&] { return Topic<als_wire_TrackerStatus>(p, status_qos()); });
 
   // Readers on every topic it could make: what can it see? (Its own
@@ -146,7 +181,7 @@ int main(int argc, char** argv) {
   sleep_s(discovery_s);
 
   std::map<std::string, std::uint64_t> written;
-  for (std::uint64_t i = 0; i < count && (radar_w || command_w || plan_w); ++i) {
+  for (std::uint64_t i = 0; i < count && (radar_w || command_w || plan_w || wide_plan_w); ++i) {
     if (radar_w) {
       als_wire_RadarSample s{};
       s.aircraft_id = static_cast<std::uint32_t>(aircraft);
@@ -166,13 +201,13 @@ int main(int argc, char** argv) {
       c.state = als_wire_TRACK_TRACKING;
       if (command_w->write(c) >= 0) ++written["command"];
     }
-    if (plan_w && i == 0) {
+    if ((plan_w || wide_plan_w) && i == 0) {
       als_wire_ApproachPlan pl{};
       pl.aircraft_id = static_cast<std::uint32_t>(aircraft);
       pl.revision = 999;
-      pl.kind = als_wire_PLAN_HOLD;
+      pl.kind = plan_kind ? static_cast<als_wire_PlanKind>(*plan_kind) : als_wire_PLAN_HOLD;
       pl.start_m = -100.0;  // into the ground
-      if (plan_w->write(pl) >= 0) ++written["plan"];
+      if ((plan_w ? plan_w->write(pl) : dds_write(*wide_plan_w, &pl)) >= 0) ++written["plan"];
     }
     drain();
     sleep_s(period_s);
@@ -193,6 +228,11 @@ int main(int argc, char** argv) {
   if (radar_w) report["matched"]["radar_writer"] = radar_w->matched_readers();
   if (command_w) report["matched"]["command_writer"] = command_w->matched_readers();
   if (plan_w) report["matched"]["plan_writer"] = plan_w->matched_readers();
+  if (wide_plan_w) {
+    dds_publication_matched_status_t m{};
+    dds_get_publication_matched_status(*wide_plan_w, &m);
+    report["matched"]["plan_writer"] = m.current_count;
+  }
   if (radar_r) report["matched"]["radar_reader"] = radar_r->matched_writers();
   if (command_r) report["matched"]["command_reader"] = command_r->matched_writers();
   if (status_r) report["matched"]["status_reader"] = status_r->matched_writers();

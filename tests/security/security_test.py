@@ -184,6 +184,24 @@ def case_wrong_role(site):
     check_untouched(t, s, pitch, [1, 77])
 
 
+def case_undecodable_plan(site):
+    """An identity permitted to write plans writes one the tracker's type
+    cannot hold (a kind outside the enum, as a peer built from another IDL
+    would): DDS drops it before the reader; the tracker counts it and says so."""
+    (r,), t, s, pitch = attack(site, [["--pki-dir", site.pki, "--identity", "operator", "--write", "plan",
+                                       "--plan-kind", "99", "--aircraft", "1"]])
+    check(r["participant"] == "secured" and r["endpoints"].get("plan_writer") == "created"
+          and r["matched"].get("plan_writer", 0) >= 1 and r["written"].get("plan") == 1,
+          f"the operator identity writes its plan ({r['endpoints']}, matched {r['matched']}, written {r['written']})")
+    check(t["plans_undecodable"] >= 1 and t["plans_rejected"] == 0,
+          f"the tracker counts it undecodable; no plan reached its rules "
+          f"(undecodable {t['plans_undecodable']}, accepted {t['plans_accepted']}, rejected {t['plans_rejected']})")
+    log = open(site.tracker_log).read()
+    check("approach plan(s) could not be decoded and were dropped by DDS" in log and "als_approach_plan" in log,
+          "the tracker's log says so, naming the topic")
+    check_untouched(t, s, pitch, [1])
+
+
 def case_hostile_radar(site):
     """A radar identity (authenticated, permitted) that lies: a second writer
     of aircraft 1 with seqs far ahead, then stamps in the future, then a
@@ -387,7 +405,7 @@ def case_capture(site):
 
 CASES = {"hostile-radar": case_hostile_radar, "no-identity": case_no_identity, "wrong-role": case_wrong_role, "foreign-ca": case_foreign_ca,
          "forged-permissions": case_forged_permissions, "refused-documents": case_refused_documents,
-         "capture": case_capture}
+         "capture": case_capture, "undecodable-plan": case_undecodable_plan}
 
 
 def main():
