@@ -356,10 +356,22 @@ def case_replay_timed(rig):
     out = os.path.join(rig.tmp, "realtime.mcap")
     tracker = rig.tracker("--set", "timing.coast_enabled=true")
     rec = rig.recorder(out)
-    rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "9")
+    # A radar outage of 0.6 s in the middle: the tracker coasts on its deadlines.
+    rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "9",
+            "--set", "faults.stop_at_s=4", "--set", "faults.stop_for_s=0.6")
     time.sleep(1.5)
     rig.stop(rec)
     rig.stop(tracker)
+    # Re-run offline with the deadline rules: the recorded times release the
+    # coasting ticks where the live tracker's deadlines did.
+    study_json, _ = study_recording(rig, out, "timed-study", ["timing.coast_enabled=true"], "of a real-time recording")
+    for a in json.load(open(study_json))["aircraft"]:
+        c, rec_states, run_states = a["comparison"], a["recorded"]["commands_by_state"], a["rerun"]["commands_by_state"]
+        check(rec_states["coasting"] > 0 and abs(run_states["coasting"] - rec_states["coasting"]) <= 2
+              and c["compared"] >= 0.95 * a["recorded"]["commands"] and c["max_abs_difference_rad"] < 0.05,
+              f"aircraft {a['aircraft_id']}: the offline re-run coasts through the outage as the tracker did "
+              f"({run_states['coasting']} coasting commands, recorded {rec_states['coasting']}); {c['compared']} of "
+              f"{a['recorded']['commands']} commands compared, max |difference| {c['max_abs_difference_rad']:.3g} rad")
     tracker = rig.tracker("--set", "timing.coast_enabled=true")
     t0 = time.monotonic()
     r, rep, _ = replay(rig, out, "timed", "--speed", "1")
