@@ -16,7 +16,7 @@ root=$PWD
 
 usage() { echo "usage: $0 run|test|reproduce|soak" >&2; exit 2; }
 [ $# -eq 1 ] || usage
-case "$1" in run|test|reproduce|soak|sanitizers) ;; *) usage ;; esac
+case "$1" in run|test|reproduce|soak|sanitizer-builds) ;; *) usage ;; esac
 
 # What building and running the programs needs.
 packages=(
@@ -51,31 +51,38 @@ export CYCLONEDDS_URI="file://$root/deploy/dds/cyclonedds-loopback.xml"
 
 # test: beside the release tree, two sanitizer trees: ASan + UBSan with
 # clang (the unit suites, the lockstep DDS cases and the libFuzzer targets,
-# one build for both) and TSan (the tracker's threads). They build and run
-# in the background, at idle priority (SCHED_IDLE and the idle I/O class:
-# the release build and its timing tests always run first; those tests
-# leave the CPU idle most of their wall time) and in a network namespace of
-# their own (no DDS discovery, port or packet capture shared with the timing
-# tests), when ALS_TEST_OVERLAP=1 and namespaces are allowed. By default one
-# after the other: the background's compiles still cost the tightest timing
-# tests (a standby's take-over, a real-time flight beside the parallel
-# phase) a late command now and then.
+# one build for both) and TSan (the tracker's threads). Their compiles run
+# in the background, at idle priority (SCHED_IDLE, the idle I/O class and a
+# niced autogroup: the release build and its tests always come first), while
+# the release tree builds and its real-time tests fly: those leave the CPUs
+# idle most of their wall time. The few cases that judge the tightest
+# margins stop the background while they run (tests/quiet.py). Their tests
+# run after the release tests. ALS_TEST_OVERLAP=0 (or no chrt) builds them
+# after the release tests instead.
 sanitizer_log=$root/build/sanitizers.log
 background=
-start_sanitizers() {
-  if [ "${ALS_TEST_OVERLAP:-0}" = 1 ] && unshare -n true 2>/dev/null && command -v chrt >/dev/null \
-     && command -v ip >/dev/null; then
+start_sanitizer_builds() {
+  if [ "${ALS_TEST_OVERLAP:-1}" = 1 ] && command -v chrt >/dev/null && command -v ionice >/dev/null; then
     mkdir -p "$root/build"
-    echo "quickstart: the sanitizer trees build and test in the background (log: $sanitizer_log)"
-    # A session of its own: stopped with its builds and tests if this script stops first.
-    ALS_SANITIZERS_IN_BACKGROUND=1 setsid chrt --idle 0 ionice -c 3 unshare -n "$0" sanitizers >"$sanitizer_log" 2>&1 &
+    echo "quickstart: the sanitizer trees compile in the background (log: $sanitizer_log)"
+    # A session of its own (a process group the quiet cases can stop): ended
+    # with its compiles if this script stops first.
+    ALS_SANITIZERS_IN_BACKGROUND=1 setsid chrt --idle 0 ionice -c 3 "$0" sanitizer-builds >"$sanitizer_log" 2>&1 &
     background=$!
-    trap '[ -n "$background" ] && kill -TERM -- -"$background" 2>/dev/null || true' EXIT
+    export ALS_TEST_BACKGROUND_PGID=$background ALS_TEST_QUIET_DIR=$root/build/quiet
+    rm -rf "$ALS_TEST_QUIET_DIR"
+    trap '[ -n "$background" ] && kill -CONT -- -"$background" 2>/dev/null; [ -n "$background" ] && kill -TERM -- -"$background" 2>/dev/null || true' EXIT
   fi
 }
+build_sanitizers() {
+  cmake --preset asan >/dev/null
+  cmake --build --preset asan
+  cmake --preset tsan >/dev/null
+  cmake --build --preset tsan
+}
 
-# (sanitizers: a part of test, run while the release tree is in use: neither installs nor reconfigures it.)
-if [ "$1" != sanitizers ]; then
+# (sanitizer-builds: a part of test, run while the release tree is in use: neither installs nor reconfigures it.)
+if [ "$1" != sanitizer-builds ]; then
   missing=()
   for p in "${packages[@]}"; do
     [[ "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null)" == *"install ok installed"* ]] || missing+=("$p")
@@ -88,7 +95,7 @@ if [ "$1" != sanitizers ]; then
     DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
   fi
 
-  [ "$1" = test ] && start_sanitizers
+  [ "$1" = test ] && start_sanitizer_builds
   # run: the programs only; everything else: with tests and benchmarks.
   preset=release
   [ "$1" = run ] && preset=app
@@ -116,65 +123,56 @@ run_loop() {
 case "$1" in
   run)  run_loop ;;
   test)
+    release_rc=0 sanitizers_rc=0
+    ctest --preset release || release_rc=$?
     if [ -n "$background" ]; then
-      release_rc=0
-      ctest --preset release || release_rc=$?
-      echo "quickstart: waiting for the sanitizer trees"
-      sanitizers_rc=0
+      kill -CONT -- -"$background" 2>/dev/null || true  # a quiet case killed by its timeout may have left it stopped
+      echo "quickstart: waiting for the sanitizer trees' compiles"
       wait "$background" || sanitizers_rc=$?
       background=
-      grep -E "tests passed|tests failed|\(Failed\)|^fuzz_|ERROR: " "$sanitizer_log" || true
       if [ $sanitizers_rc -ne 0 ]; then
-        echo "quickstart: the sanitizer run failed (exit $sanitizers_rc); its last lines:" >&2
+        echo "quickstart: the sanitizer trees' compiles failed (exit $sanitizers_rc); the log's last lines:" >&2
         tail -80 "$sanitizer_log" >&2
       fi
     else
-      release_rc=0 sanitizers_rc=0
-      ctest --preset release || release_rc=$?
-      "$0" sanitizers || sanitizers_rc=$?
+      build_sanitizers || sanitizers_rc=$?
     fi
-    # Last, alone: the cases that cannot share the machine with a twin
-    # (one iox-roudi per machine) and the threads under TSan.
-    alone_rc=0
-    ctest --preset asan-alone || alone_rc=$?
-    TSAN_OPTIONS="halt_on_error=1 suppressions=$root/tests/tsan.supp" ctest --preset tsan || alone_rc=$?
+    if [ $sanitizers_rc -eq 0 ]; then
+      ctest --preset asan || sanitizers_rc=$?
+      # Fuzzers: a bounded run of each on a copy of the committed corpus, two at a time.
+      fuzz_one() {
+        local f=$1 work
+        work=$(mktemp -d)
+        cp -r "fuzz/corpus/$f/." "$work/"
+        # -timeout: an input slower than 10 s is a finding (a hang), not a wait.
+        "build/asan/fuzz/fuzz_$f" "$work" -max_total_time="${ALS_FUZZ_SECONDS:-15}" -timeout=10 \
+          -print_final_stats=1 >"$work.log" 2>&1 || { cat "$work.log"; rm -rf "$work" "$work.log"; return 1; }
+        echo "fuzz_$f: $(grep -E '^Done|stat::number_of_executed_units' "$work.log" | tr '\n' ' ')"
+        rm -rf "$work" "$work.log"
+      }
+      fuzz_one track & a=$!; fuzz_one tracker_core & b=$!
+      wait $a || sanitizers_rc=1; wait $b || sanitizers_rc=1
+      fuzz_one config & a=$!; fuzz_one mcap & b=$!
+      wait $a || sanitizers_rc=1; wait $b || sanitizers_rc=1
+      # The case that cannot share the machine with a twin (one iox-roudi per
+      # machine), and the threads under TSan.
+      ctest --preset asan-alone || sanitizers_rc=$?
+      TSAN_OPTIONS="halt_on_error=1 suppressions=$root/tests/tsan.supp" ctest --preset tsan || sanitizers_rc=$?
+    fi
     # Every part ran; any failure fails the command.
-    if [ $release_rc -ne 0 ] || [ $sanitizers_rc -ne 0 ] || [ $alone_rc -ne 0 ]; then
-      echo "quickstart: FAILED (release tests exit $release_rc, sanitizer trees $sanitizers_rc, alone and TSan $alone_rc)" >&2
+    if [ $release_rc -ne 0 ] || [ $sanitizers_rc -ne 0 ]; then
+      echo "quickstart: FAILED (release tests exit $release_rc, sanitizer trees $sanitizers_rc)" >&2
       exit 1
     fi
     ;;
-  sanitizers)
+  sanitizer-builds)
     # (Called by test, in a session of its own.) A new session is a new
     # scheduler autogroup, which the kernel shares the CPU with as an equal
     # of the release tree's: the group is niced to 19 as well.
-    if [ "${ALS_SANITIZERS_IN_BACKGROUND:-0}" = 1 ]; then
-      if [ -w /proc/self/autogroup ]; then echo 19 >/proc/self/autogroup 2>/dev/null || true; fi
-      # In a network namespace of its own, loopback is down until raised.
-      ip link set lo up 2>/dev/null || true
+    if [ "${ALS_SANITIZERS_IN_BACKGROUND:-0}" = 1 ] && [ -w /proc/self/autogroup ]; then
+      echo 19 >/proc/self/autogroup 2>/dev/null || true
     fi
-    cmake --preset asan >/dev/null
-    cmake --build --preset asan
-    ctest --preset asan
-    # Fuzzers: a bounded run of each on a copy of the committed corpus, two at a time.
-    fuzz_one() {
-      local f=$1 work
-      work=$(mktemp -d)
-      cp -r "fuzz/corpus/$f/." "$work/"
-      # -timeout: an input slower than 30 s is a finding (a hang), not a wait (at idle priority).
-      "build/asan/fuzz/fuzz_$f" "$work" -max_total_time="${ALS_FUZZ_SECONDS:-15}" -timeout=10 \
-        -print_final_stats=1 >"$work.log" 2>&1 || { cat "$work.log"; rm -rf "$work" "$work.log"; return 1; }
-      echo "fuzz_$f: $(grep -E '^Done|stat::number_of_executed_units' "$work.log" | tr '\n' ' ')"
-      rm -rf "$work" "$work.log"
-    }
-    fuzz_rc=0
-    fuzz_one track & a=$!; fuzz_one tracker_core & b=$!
-    wait $a || fuzz_rc=1; wait $b || fuzz_rc=1
-    fuzz_one config & a=$!; fuzz_one mcap & b=$!
-    wait $a || fuzz_rc=1; wait $b || fuzz_rc=1
-    [ $fuzz_rc -eq 0 ]
-    cmake --preset tsan >/dev/null
-    cmake --build --preset tsan
+    build_sanitizers
     ;;
   soak) python3 tests/dds/soak.py "$root/build/release" "${ALS_SOAK_LOCKSTEP_S:-3600}" "${ALS_SOAK_REALTIME_S:-600}" ;;
   reproduce)

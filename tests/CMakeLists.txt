@@ -74,14 +74,20 @@ set(ALS_LOOPBACK_URI "file://${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopbac
 # hypervisor held a CPU (steal time) is void and flown again, at most three
 # times; a failure on a host that left the CPUs alone fails at once.
 set(ALS_JUDGED ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostwatch.py --)
+# The tightest of them (a take-over within one command, commands on time)
+# also run under quiet.py: the test command's background compile stops
+# while they run.
+set(ALS_QUIET ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/quiet.py --)
 add_test(NAME hostwatch COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostwatch_test.py)
 set_tests_properties(hostwatch PROPERTIES LABELS unit)
 set(_domain 101)  # 101..110 (daemon-survives names 111 in a reload); two_hosts 112, spin 114, shared-memory 115, 116..119 below, interop 120, docs 132, process faults 140..142
 foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite coasts-when-late faults-accounted unknown-and-retired
              realtime sigterm lockstep-stalled daemon-survives)
   set(_judge "")
-  if(case MATCHES "^(realtime|coasts-when-late)$")
+  if(case STREQUAL "realtime")
     set(_judge ${ALS_JUDGED})
+  elseif(case STREQUAL "coasts-when-late")
+    set(_judge ${ALS_QUIET} ${ALS_JUDGED})
   endif()
   add_test(NAME dds_${case}
     COMMAND ${_judge} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
@@ -141,7 +147,7 @@ set_tests_properties(dds_shared-memory PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${
 set(_domain 140)
 foreach(case kill-tracker kill-sim hot-standby)
   add_test(NAME dds_${case}
-    COMMAND ${ALS_JUDGED} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/process_faults_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
+    COMMAND ${ALS_QUIET} ${ALS_JUDGED} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/process_faults_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
   set_tests_properties(dds_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 120 RUN_SERIAL TRUE
     LABELS realtime FIXTURES_REQUIRED pki)
   math(EXPR _domain "${_domain} + 1")
@@ -179,7 +185,7 @@ set_tests_properties(dds_two_hosts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RU
 # A fleet: three hosts (namespaces on a bridge), two shards, each with its
 # primary and its standby; a primary killed.
 add_test(NAME dds_fleet
-  COMMAND ${ALS_JUDGED} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/fleet_test.py ${PROJECT_BINARY_DIR}
+  COMMAND ${ALS_QUIET} ${ALS_JUDGED} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/fleet_test.py ${PROJECT_BINARY_DIR}
           ${PROJECT_SOURCE_DIR} 131)
 set_tests_properties(dds_fleet PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS realtime
   FIXTURES_REQUIRED pki)
