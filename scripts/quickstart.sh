@@ -65,14 +65,25 @@ start_sanitizer_builds() {
   if [ "${ALS_TEST_OVERLAP:-1}" = 1 ] && command -v chrt >/dev/null && command -v ionice >/dev/null; then
     mkdir -p "$root/build"
     echo "quickstart: the sanitizer trees compile in the background (log: $sanitizer_log)"
-    # A session of its own (a process group the quiet cases can stop): ended
-    # with its compiles if this script stops first.
+    # A session of its own, which the quiet cases stop and continue (its
+    # leader's pid is its id: setsid does not fork here, in a shell without
+    # job control). Ended with its compiles if this script stops first.
     ALS_SANITIZERS_IN_BACKGROUND=1 setsid chrt --idle 0 ionice -c 3 "$0" sanitizer-builds >"$sanitizer_log" 2>&1 &
     background=$!
-    export ALS_TEST_BACKGROUND_PGID=$background ALS_TEST_QUIET_DIR=$root/build/quiet
+    export ALS_TEST_BACKGROUND_SID=$background ALS_TEST_QUIET_DIR=$root/build/quiet
     rm -rf "$ALS_TEST_QUIET_DIR"
-    trap '[ -n "$background" ] && kill -CONT -- -"$background" 2>/dev/null; [ -n "$background" ] && kill -TERM -- -"$background" 2>/dev/null || true' EXIT
+    trap 'end_background TERM' EXIT
   fi
+}
+# Every process of the background's session (ninja gives each compiler a
+# process group of its own): continued, then signal $1 if given.
+end_background() {
+  [ -n "$background" ] || return 0
+  local pids
+  pids=$(ps -e -o pid=,sid= | awk -v s="$background" '$2 == s {print $1}')
+  [ -n "$pids" ] || return 0
+  kill -CONT $pids 2>/dev/null || true
+  if [ -n "${1:-}" ]; then kill -"$1" $pids 2>/dev/null || true; fi
 }
 build_sanitizers() {
   cmake --preset asan >/dev/null
@@ -126,7 +137,7 @@ case "$1" in
     release_rc=0 sanitizers_rc=0
     ctest --preset release || release_rc=$?
     if [ -n "$background" ]; then
-      kill -CONT -- -"$background" 2>/dev/null || true  # a quiet case killed by its timeout may have left it stopped
+      end_background  # continued: a quiet case killed by its timeout may have left it stopped
       echo "quickstart: waiting for the sanitizer trees' compiles"
       wait "$background" || sanitizers_rc=$?
       background=

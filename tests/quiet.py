@@ -5,14 +5,17 @@ in the background, at idle priority, while the release tree's real-time
 tests fly: they leave the CPUs idle most of their wall time. A few cases
 judge a margin that a compile beside them can still eat (a standby's
 take-over within one command, a secured loop's commands on time): while
-one of them runs, the background is stopped (SIGSTOP to its process group),
-and it continues when the last of them has ended.
+one of them runs, the background is stopped (SIGSTOP), and it continues
+when the last of them has ended.
 
-The background's process group is ALS_TEST_BACKGROUND_PGID; the holders
+The background is a session of its own, ALS_TEST_BACKGROUND_SID (the
+session leader's pid): every process in it is stopped, not only a process
+group, because ninja starts each compiler in a process group of its own.
+The holders
 of the pause are files in ALS_TEST_QUIET_DIR, one per running case, under
 a lock. A holder whose process is gone (a case killed by ctest's timeout)
 no longer counts, and the test command continues the background itself
-once the release tests have ended. Without ALS_TEST_BACKGROUND_PGID (no
+once the release tests have ended. Without ALS_TEST_BACKGROUND_SID (no
 background: ctest run by hand) this does nothing.
 
 As a program (the ctests that need it):
@@ -52,26 +55,46 @@ def _locked(folder):
             fcntl.flock(lock, fcntl.LOCK_UN)
 
 
-def _signal(pgid, sig):
-    try:
-        os.killpg(pgid, sig)
-    except ProcessLookupError:
-        pass  # the background has ended
+def _session(sid):
+    """The pids of the processes in session sid."""
+    pids = []
+    for name in os.listdir("/proc"):
+        if not name.isdigit():
+            continue
+        try:
+            with open(f"/proc/{name}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+        except OSError:
+            continue  # gone meanwhile
+        if int(fields[3]) == sid:  # after the name: state, ppid, pgrp, session
+            pids.append(int(name))
+    return pids
+
+
+def _signal(sid, sig):
+    # Twice for a stop: a process the first pass missed (forked meanwhile by
+    # one not yet stopped) is in the second.
+    for _ in range(2 if sig == signal.SIGSTOP else 1):
+        for pid in _session(sid):
+            try:
+                os.kill(pid, sig)
+            except ProcessLookupError:
+                pass  # it has ended
 
 
 @contextlib.contextmanager
 def quiet():
     """Stops the background while the block runs (nothing without one)."""
-    pgid, folder = os.environ.get("ALS_TEST_BACKGROUND_PGID"), os.environ.get("ALS_TEST_QUIET_DIR")
-    if not pgid or not folder:
+    sid, folder = os.environ.get("ALS_TEST_BACKGROUND_SID"), os.environ.get("ALS_TEST_QUIET_DIR")
+    if not sid or not folder:
         yield
         return
-    pgid = int(pgid)
+    sid = int(sid)
     os.makedirs(folder, exist_ok=True)
     me = os.path.join(folder, str(os.getpid()))
     with _locked(folder):
         open(me, "w").close()
-        _signal(pgid, signal.SIGSTOP)
+        _signal(sid, signal.SIGSTOP)
     try:
         yield
     finally:
@@ -79,7 +102,7 @@ def quiet():
             with contextlib.suppress(FileNotFoundError):
                 os.unlink(me)
             if not _holders(folder):
-                _signal(pgid, signal.SIGCONT)
+                _signal(sid, signal.SIGCONT)
 
 
 def main(argv):
