@@ -6,18 +6,16 @@ usage: docs_examples_test.py BUILD_DIR SOURCE_DIR DOMAIN_ID
 Extracts the ```sh blocks of README.md and runs them with bash in a scratch
 folder that holds the source tree's deploy/, bench/ and scripts/ and the
 build under test as build/release, so their outputs stay out of the tree:
-  - the hardware-in-the-loop and approach blocks, in one shell (they share
-    the tracker the first starts), on DOMAIN_ID instead of 1, the campaigns
+  - the hardware-in-the-loop, approach and record/replay blocks, in one
+    shell (they share the tracker the first starts), on DOMAIN_ID instead of
+    1 (and the replays' domains 2 and 3 on the next two), the campaigns
     shortened (--runs 64 -> 4, 10000 -> 100);
   - the offline study's block.
 A block's failure (any command's exit status) fails the test, with the
 block's output. Not run here, each for its reason: the Quick start (it is
 CI itself), the deployment block (sudo, apt and systemd on the host: the
-package is checked by deploy_install_layout), the benchmarks (minutes each),
-and the record/replay block: recording a full-speed lockstep flight, the
-recorder loses some of the commands (in 3 of 8 runs on a 2-vCPU VM), and
-the replay's --require-identical then fails; the record tests cover
-recording and replay meanwhile.
+package is checked by deploy_install_layout) and the benchmarks (minutes
+each).
 CYCLONEDDS_URI must name the loopback-only config: the blocks set it too.
 """
 import os
@@ -64,13 +62,13 @@ def main():
         os.makedirs(os.path.join(tmp, "build"))
         os.symlink(build, os.path.join(tmp, "build", "release"))
         # The shared tracker is stopped however the blocks end.
-        script = "trap 'kill $(jobs -p) 2>/dev/null || true; wait || true' EXIT\n" + "\n".join([hil, approach])
+        script = "trap 'kill $(jobs -p) 2>/dev/null || true; wait || true' EXIT\n" + "\n".join([hil, approach, record])
         script = (script.replace("dds.domain_id=1", f"dds.domain_id={domain}")
                   .replace("--domain 1 ", f"--domain {domain} ").replace("--domain 2 ", f"--domain {domain + 1} ")
                   .replace("--domain 3 ", f"--domain {domain + 2} ")
                   .replace("--runs 64", "--runs 4").replace("--runs 10000", "--runs 100"))
-        run("the HIL and approach blocks", script, tmp, 600)
-        for out in ("sim.csv", "sim.json", "dds.csv", "out/runway"):
+        run("the HIL, approach and record/replay blocks", script, tmp, 600)
+        for out in ("sim.csv", "sim.json", "dds.csv", "out/runway", "approach.mcap"):
             check(os.path.exists(os.path.join(tmp, out)), f"they leave {out}")
         r = run("the offline study's block", study, tmp, 600)
         check("turbulence cost ratio" in r.stdout and os.path.getsize(os.path.join(tmp, "fig12.csv")) > 0

@@ -83,6 +83,11 @@ class Qos {
   Qos& reliable(std::int64_t max_blocking_ns) { dds_qset_reliability(q_, DDS_RELIABILITY_RELIABLE, max_blocking_ns); return *this; }
   Qos& best_effort() { dds_qset_reliability(q_, DDS_RELIABILITY_BEST_EFFORT, 0); return *this; }
   Qos& keep_last(std::int32_t depth) { dds_qset_history(q_, DDS_HISTORY_KEEP_LAST, depth); return *this; }
+  //! At most max_samples in the history, over every instance (-1: unbounded).
+  Qos& max_samples(std::int32_t max_samples) {
+    dds_qset_resource_limits(q_, max_samples, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+    return *this;
+  }
   Qos& volatile_durability() { dds_qset_durability(q_, DDS_DURABILITY_VOLATILE); return *this; }
   Qos& transient_local() { dds_qset_durability(q_, DDS_DURABILITY_TRANSIENT_LOCAL); return *this; }
   Qos& deadline(std::int64_t period_ns) { dds_qset_deadline(q_, period_ns); return *this; }

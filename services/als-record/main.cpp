@@ -37,6 +37,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 65536));
   rec->add_option("--zstd-level", ro.zstd_level, "zstd level of the chunks")->check(CLI::Range(1, 19));
   rec->add_flag("--radar-best-effort", ro.radar_best_effort, "read the radar best effort (a radar that writes so)");
+  rec->add_option("--wait-for-tracker", ro.wait_for_tracker_s,
+                  "before reading the radar, wait this long at most for a tracker's commands [s] (a simulator "
+                  "waiting for the recorder then starts with the tracker's first command recorded)")
+      ->check(CLI::Range(0.0, 600.0));
   rec->add_option("--stats-json", ro.stats_json, "write the counts (recorded, DDS lost and rejected) here at the end");
   cli::add_security_options(*rec, ro.security, "monitor");
 

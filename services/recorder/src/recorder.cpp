@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <dds/ddsi/ddsi_serdata.h>
@@ -189,18 +190,34 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
   std::vector<Stream> streams;
   for (const auto& t : record::recorded_topics()) streams.push_back(Stream{t, {}, {}, {}});
   // Each reader matches the writers of its topic; a deep history per
-  // instance rides out a slow disk without losing a sample.
+  // instance rides out a slow disk, or a loop flying in lockstep faster than
+  // the recorder gets the CPU, without losing a sample: 16384 per aircraft
+  // (13.6 min at 20 Hz; a whole lockstep flight of that length), bounded
+  // over every aircraft so a backlog cannot take the machine's memory.
   // Every partition: a sharded fleet's aircraft are in their shards'.
+  constexpr std::int32_t kDepth = 16384, kMaxSamples = 1 << 20;
   const dds::Qos radar = dds::radar_qos(!o.radar_best_effort);
   const auto all = dds::every_partition();
-  open_stream<als_wire_RadarSample>(participant, streams[0], radar, dds::Qos(radar).keep_last(1024).partitions(all));
   open_stream<als_wire_PitchCommand>(participant, streams[1], dds::command_qos(),
-                                     dds::command_qos().keep_last(1024).partitions(all));
+                                     dds::command_qos().keep_last(kDepth).max_samples(kMaxSamples).partitions(all));
   open_stream<als_wire_ApproachPlan>(participant, streams[2], dds::plan_qos(), dds::plan_qos().keep_last(16).partitions(all));
   open_stream<als_wire_TrackerStatus>(participant, streams[3], dds::status_qos(), dds::status_qos().keep_last(16));
-  open_stream<als_wire_AircraftTruth>(participant, streams[4], dds::truth_qos(), dds::truth_qos().keep_last(1024));
+  open_stream<als_wire_AircraftTruth>(participant, streams[4], dds::truth_qos(), dds::truth_qos().keep_last(kDepth).max_samples(kMaxSamples));
   open_stream<als_wire_AircraftReport>(participant, streams[5], dds::report_qos(),
-                                       dds::report_qos().keep_last(1024).partitions(all));
+                                       dds::report_qos().keep_last(kDepth).max_samples(kMaxSamples).partitions(all));
+  // The radar reader last: a simulator waiting for it (sim.radar_readers)
+  // starts once the recorder hears the tracker, when asked to wait for one.
+  if (o.wait_for_tracker_s > 0.0) {
+    const std::int64_t give_up = runtime::monotonic_ns() + to_ns(o.wait_for_tracker_s);
+    dds_subscription_matched_status_t m{};
+    while (dds_get_subscription_matched_status(streams[1].reader.get(), &m) == DDS_RETCODE_OK && m.current_count == 0 &&
+           runtime::monotonic_ns() < give_up && !stop)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (m.current_count == 0)
+      spdlog::warn("no tracker's commands after {} s (--wait-for-tracker): recording without", o.wait_for_tracker_s);
+  }
+  open_stream<als_wire_RadarSample>(participant, streams[0], radar,
+                                    dds::Qos(radar).keep_last(kDepth).max_samples(kMaxSamples).partitions(all));
 
   dds::WaitSet ws(participant);
   for (std::size_t k = 0; k < streams.size(); ++k) ws.attach(streams[k].ready, static_cast<dds_attach_t>(k + 1));
@@ -216,47 +233,54 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
   std::array<ddsi_serdata*, 64> data{};
   std::array<dds_sample_info_t, 64> infos{};
   std::array<dds_attach_t, 8> triggered{};
+  // Every sample the readers hold, into the file; returns how many.
+  const auto take_all = [&] {
+    std::uint64_t taken = 0;
+    for (auto& s : streams) {
+      for (;;) {
+        const dds_return_t n = dds_takecdr(s.reader.get(), data.data(), static_cast<std::uint32_t>(data.size()),
+                                           infos.data(), DDS_ANY_STATE);
+        if (n <= 0) break;
+        taken += static_cast<std::uint64_t>(n);
+        const auto received_at = static_cast<std::uint64_t>(realtime_ns());
+        for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
+          const dds_sample_info_t& info = infos[i];
+          const std::uint32_t size = ddsi_serdata_size(data[i]);
+          buf.resize(size);
+          ddsi_serdata_to_ser(data[i], 0, size, buf.data());
+          ddsi_serdata_unref(data[i]);
+          std::optional<std::uint32_t> sequence;
+          if (info.valid_data) {
+            if (s.meta.numbered) count_gaps(s.gaps, info.publication_handle, buf);
+            sequence = s.sequence++;
+            files.current().write(s.channel, *sequence, received_at,
+                                  static_cast<std::uint64_t>(info.source_timestamp), buf);
+            ++s.received;
+          }
+          // The instance state is the instance's: only its last sample of
+          // the batch is the dispose (as the tracker reads it).
+          bool later = false;
+          for (std::size_t j = i + 1; j < static_cast<std::size_t>(n) && !later; ++j)
+            later = infos[j].instance_handle == info.instance_handle;
+          if (info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED && !later) {
+            const std::string d = record::dispose_json(s.meta.topic, record::key_of(buf), sequence);
+            files.current().write(files.dispose_channel(), disposes++, received_at,
+                                  static_cast<std::uint64_t>(info.source_timestamp),
+                                  std::span(reinterpret_cast<const std::uint8_t*>(d.data()), d.size()));
+            ++s.disposes;
+          } else if (!info.valid_data) {
+            ++s.instance_changes;
+          }
+        }
+      }
+    }
+    return taken;
+  };
   int rc = 0;
   try {
     while (!stop) {
       ws.wait(to_ns(0.1), triggered);
-      for (auto& s : streams) {
-        for (;;) {
-          const dds_return_t n = dds_takecdr(s.reader.get(), data.data(), static_cast<std::uint32_t>(data.size()),
-                                             infos.data(), DDS_ANY_STATE);
-          if (n <= 0) break;
-          const auto received_at = static_cast<std::uint64_t>(realtime_ns());
-          for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
-            const dds_sample_info_t& info = infos[i];
-            const std::uint32_t size = ddsi_serdata_size(data[i]);
-            buf.resize(size);
-            ddsi_serdata_to_ser(data[i], 0, size, buf.data());
-            ddsi_serdata_unref(data[i]);
-            std::optional<std::uint32_t> sequence;
-            if (info.valid_data) {
-              if (s.meta.numbered) count_gaps(s.gaps, info.publication_handle, buf);
-              sequence = s.sequence++;
-              files.current().write(s.channel, *sequence, received_at,
-                                    static_cast<std::uint64_t>(info.source_timestamp), buf);
-              ++s.received;
-            }
-            // The instance state is the instance's: only its last sample of
-            // the batch is the dispose (as the tracker reads it).
-            bool later = false;
-            for (std::size_t j = i + 1; j < static_cast<std::size_t>(n) && !later; ++j)
-              later = infos[j].instance_handle == info.instance_handle;
-            if (info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED && !later) {
-              const std::string d = record::dispose_json(s.meta.topic, record::key_of(buf), sequence);
-              files.current().write(files.dispose_channel(), disposes++, received_at,
-                                    static_cast<std::uint64_t>(info.source_timestamp),
-                                    std::span(reinterpret_cast<const std::uint8_t*>(d.data()), d.size()));
-              ++s.disposes;
-            } else if (!info.valid_data) {
-              ++s.instance_changes;
-            }
-          }
-        }
-      }
+      take_all();
       const std::int64_t now = runtime::monotonic_ns();
       if (now - last_flush >= to_ns(1.0)) {  // an idle second still reaches the file
         files.current().flush_chunk();
@@ -275,6 +299,15 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
         last_progress = now;
       }
       if (o.duration_s > 0 && now - start >= to_ns(o.duration_s)) break;
+    }
+    // Stopped: what is still arriving (a reader a little behind its writers:
+    // a lockstep flight outruns the recorder) goes into the file before it
+    // closes, until 0.3 s pass without a sample, for at most 3 s.
+    for (std::int64_t quiet_since = runtime::monotonic_ns(), give_up = quiet_since + to_ns(3.0);;) {
+      const std::int64_t now = runtime::monotonic_ns();
+      if (take_all() > 0) quiet_since = now;
+      if (now - quiet_since >= to_ns(0.3) || now >= give_up) break;
+      ws.wait(to_ns(0.05), triggered);
     }
     files.close();
   } catch (const record::WriteError& e) {

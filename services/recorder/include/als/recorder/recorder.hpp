@@ -34,6 +34,11 @@ struct RecordOptions {
   std::size_t chunk_kb{1024};
   int zstd_level{3};
   bool radar_best_effort{false};
+  //! Before the radar reader exists, wait this long at most for a tracker's
+  //! command writer [s] (0: no wait). A simulator that waits for the
+  //! recorder's radar reader then starts with the recorder connected to the
+  //! tracker: the first commands are recorded too.
+  double wait_for_tracker_s{0.0};
   std::string stats_json;
   cli::SecurityOptions security;
 };
