@@ -170,6 +170,24 @@ endforeach()
 set_tests_properties(dds_approach-lockstep-campaign dds_approach-profile-mismatch PROPERTIES LABELS dds)
 set_tests_properties(dds_approach-tilt PROPERTIES LABELS realtime RUN_SERIAL TRUE)
 
+# The real-time tests fly after the CPU-heavy ones. Those that leave the
+# CPUs idle (a flight uses 5–10 % of the 2 cores) fly two at a time, once
+# every CPU-heavy test of this folder has ended (als_paired_flight); the
+# heaviest and the tightest fly alone (RUN_SERIAL).
+get_property(_defined DIRECTORY PROPERTY TESTS)
+set(ALS_COMPUTE_TESTS "")
+foreach(_t ${_defined})
+  get_test_property(${_t} LABELS _labels)
+  get_test_property(${_t} RUN_SERIAL _serial)
+  if(NOT _labels MATCHES "realtime" AND NOT _serial)
+    list(APPEND ALS_COMPUTE_TESTS ${_t})
+  endif()
+endforeach()
+function(als_paired_flight)
+  set_tests_properties(${ARGN} PROPERTIES RUN_SERIAL FALSE DEPENDS "${ALS_COMPUTE_TESTS}")
+endfunction()
+als_paired_flight(dds_realtime dds_approach-tilt)
+
 add_subdirectory(interop)
 add_subdirectory(security)
 add_subdirectory(operator)
@@ -180,8 +198,8 @@ add_subdirectory(record)
 add_test(NAME dds_two_hosts
   COMMAND ${ALS_JUDGED} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/two_hosts_test.py ${PROJECT_BINARY_DIR}
           ${PROJECT_SOURCE_DIR} 112)
-set_tests_properties(dds_two_hosts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS realtime
-  FIXTURES_REQUIRED pki)
+set_tests_properties(dds_two_hosts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS realtime FIXTURES_REQUIRED pki)
+als_paired_flight(dds_two_hosts)
 # A fleet: three hosts (namespaces on a bridge), two shards, each with its
 # primary and its standby; a primary killed.
 add_test(NAME dds_fleet

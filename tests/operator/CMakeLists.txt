@@ -2,7 +2,7 @@
 # prometheus), headless Chromium (chromium, chromium-driver,
 # python3-selenium), the Foxglove reference client (npm, installed into the
 # build tree on first use), als-plan, and hostile HTTP clients. Real time:
-# each alone on the machine.
+# two at a time after the CPU-heavy tests; the console under load alone.
 set(_domain 180)  # 180..187
 foreach(case prometheus browser browser-approach foxglove plan plan-sequence abuse console-load)
   add_test(NAME operator_${case}
@@ -12,5 +12,7 @@ foreach(case prometheus browser browser-approach foxglove plan plan-sequence abu
     RUN_SERIAL TRUE LABELS operator FIXTURES_REQUIRED pki)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
+als_paired_flight(operator_prometheus operator_browser operator_browser-approach operator_foxglove operator_plan
+  operator_plan-sequence operator_abuse)
 # The console's and the tracker's endpoint threads under TSan too.
 set_tests_properties(operator_foxglove PROPERTIES LABELS "operator;threads")

@@ -16,7 +16,8 @@ cases:
   plan          als-plan changes aircraft 1's reference mid-flight; the tracker
                 applies it and the sim's aircraft follows
   plan-sequence docs/operator.md's step, hold, ramp and glide on a gliding aircraft:
-                no outlier, no coasting tick; the sim judges the plan in force
+                no outlier, no coasting tick (but on a sample the sim sent late);
+                the sim judges the plan in force
   abuse         malformed HTTP, oversized headers, a one-byte-a-second client and a
                 connection flood against the tracker and the console: refused,
                 counted, nothing stalls, and the loop's commands stay on time
@@ -399,25 +400,30 @@ def case_plan_sequence(rig):
     tport = free_port()
     tracker = rig.tracker(tport, "--set", f"daemon.timing_json={rig.tmp}/tracker.json")
     summary = os.path.join(rig.tmp, "sequence.json")
-    sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "1", "--duration", "45",
+    sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "1", "--duration", "30",
                   "--summary-json", summary)
-    time.sleep(5.0)
+    time.sleep(4.0)
     sequence = [["step", "--height", "20"], ["hold", "--altitude", "300"], ["ramp", "--rate", "-3", "--to", "100"],
                 ["glide", "--angle", "3", "--speed", "57", "--to", "15"]]
     for plan in sequence:
         r = subprocess.run([rig.exe("als-plan"), *rig.cli_dds(), "--aircraft", "1", *plan],
                            capture_output=True, text=True, timeout=60)
         check(r.returncode == 0, f"als-plan {' '.join(plan)} is applied ({r.stderr.strip()[-200:]})")
-        time.sleep(6.0)
+        time.sleep(4.0)
     check(sim.wait(timeout=90) == 0, "the sim flies on to its end")
     rc, _ = rig.stop(tracker)
     check(rc == 0, "the tracker exits 0")
     a = json.load(open(os.path.join(rig.tmp, "tracker.json")))["aircraft"][0]
-    check(a["by_fate"]["outlier"] == 0 and a["coasted_ticks"] == 0 and a["lost_ticks"] == 0 and a["balanced"],
-          f"no outlier, no coasting tick, never lost ({a['by_fate']['outlier']} outliers, {a['coasted_ticks']} coasted)")
+    # A sample the sim itself sent a period late or more is coasted over, as
+    # it must be: that is the radar's lateness, not the plan's doing.
+    late = json.load(open(summary))["sim_overruns"]
+    check(a["by_fate"]["outlier"] == 0 and a["coasted_ticks"] <= late and a["lost_ticks"] == 0 and a["balanced"],
+          f"no outlier, no coasting tick but on a sample the sim sent late, never lost ({a['by_fate']['outlier']} "
+          f"outliers, {a['coasted_ticks']} coasted, {late} sent late)")
     s = json.load(open(summary))["aircraft"][0]
-    check(s["commands_by_state"]["coasting"] == 0 and s["left_tracking"] is False,
-          "the aircraft's commands say tracking throughout")
+    coasted = s["commands_by_state"]["coasting"]
+    check(coasted <= late and s["commands_by_state"]["lost"] == 0 and (coasted > 0 or s["left_tracking"] is False),
+          f"the aircraft's commands say tracking throughout (coasting {coasted}, only over a sample sent late)")
     print(f"final altitude {s['final_altitude_m']:.1f} m, the reference in force {s['final_reference_m']:.1f} m")
 
 

@@ -1,7 +1,7 @@
 # Recordings with the real programs: als-record beside als-tracker and
 # als-sim, read back by Foxglove's MCAP reader and OMG IDL decoder (npm,
 # installed into the build tree on first use). keep-up is real time at 256
-# aircraft: alone on the machine.
+# aircraft: alone on the machine; the others two at a time.
 set(_domain 190)  # 190..197
 foreach(case independent kill9 disk-full keep-up replay replay-timed rotate replay-faults)
   set(_judge "")
@@ -15,5 +15,5 @@ foreach(case independent kill9 disk-full keep-up replay replay-timed rotate repl
     LABELS record FIXTURES_REQUIRED pki)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
-set_tests_properties(record_keep-up record_kill9 record_replay record_replay-faults record_replay-timed record_rotate PROPERTIES
-  RUN_SERIAL TRUE)
+set_tests_properties(record_keep-up PROPERTIES RUN_SERIAL TRUE)
+als_paired_flight(record_kill9 record_replay record_replay-faults record_replay-timed record_rotate)
