@@ -129,5 +129,5 @@ if(ALS_BUILD_TESTS)
     ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
   set_tests_properties(deploy_tracker_config_loads deploy_tracker-standby_config_loads deploy_sim_config_loads
     deploy_print_config_round_trip deploy_install_layout deploy_journald_priorities PROPERTIES LABELS deploy)
-  set_tests_properties(deploy_install_layout PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+  set_tests_properties(deploy_install_layout PROPERTIES TIMEOUT 900)  # CPU-heavy: the flights wait for it
 endif()

@@ -64,6 +64,7 @@ background=
 start_sanitizer_builds() {
   if [ "${ALS_TEST_OVERLAP:-1}" = 1 ] && command -v chrt >/dev/null && command -v ionice >/dev/null; then
     mkdir -p "$root/build"
+    rm -f "$root/build/asan/.built"  # made again when this run's ASan compile is done
     echo "quickstart: the sanitizer trees compile in the background (log: $sanitizer_log)"
     # A session of its own, which the quiet cases stop and continue (its
     # leader's pid is its id: setsid does not fork here, in a shell without
@@ -85,11 +86,28 @@ end_background() {
   kill -CONT $pids 2>/dev/null || true
   if [ -n "${1:-}" ]; then kill -"$1" $pids 2>/dev/null || true; fi
 }
-build_sanitizers() {
+# The ASan tree's compile leaves this marker: its tests may start while the
+# TSan tree's compile goes on.
+asan_built=$root/build/asan/.built
+build_asan() {
   cmake --preset asan >/dev/null
   cmake --build --preset asan
+  touch "$asan_built"
+}
+build_tsan() {
   cmake --preset tsan >/dev/null
   cmake --build --preset tsan
+}
+# Waits for the background's end; its log's tail on a failure.
+wait_background() {
+  local rc=0
+  wait "$background" || rc=$?
+  background=
+  if [ $rc -ne 0 ]; then
+    echo "quickstart: the sanitizer trees' compiles failed (exit $rc); the log's last lines:" >&2
+    tail -80 "$sanitizer_log" >&2
+  fi
+  return $rc
 }
 
 # (sanitizer-builds: a part of test, run while the release tree is in use: neither installs nor reconfigures it.)
@@ -138,15 +156,12 @@ case "$1" in
     ctest --preset release || release_rc=$?
     if [ -n "$background" ]; then
       end_background  # continued: a quiet case killed by its timeout may have left it stopped
-      echo "quickstart: waiting for the sanitizer trees' compiles"
-      wait "$background" || sanitizers_rc=$?
-      background=
-      if [ $sanitizers_rc -ne 0 ]; then
-        echo "quickstart: the sanitizer trees' compiles failed (exit $sanitizers_rc); the log's last lines:" >&2
-        tail -80 "$sanitizer_log" >&2
-      fi
+      echo "quickstart: waiting for the ASan tree's compile (the TSan tree's goes on in the background)"
+      while [ ! -e "$asan_built" ] && kill -0 "$background" 2>/dev/null; do sleep 1; done
+      [ -e "$asan_built" ] || wait_background || sanitizers_rc=$?
+      [ -e "$asan_built" ] || [ $sanitizers_rc -ne 0 ] || sanitizers_rc=1
     else
-      build_sanitizers || sanitizers_rc=$?
+      build_asan || sanitizers_rc=$?
     fi
     if [ $sanitizers_rc -eq 0 ]; then
       ctest --preset asan || sanitizers_rc=$?
@@ -165,6 +180,14 @@ case "$1" in
       wait $a || sanitizers_rc=1; wait $b || sanitizers_rc=1
       fuzz_one config & a=$!; fuzz_one mcap & b=$!
       wait $a || sanitizers_rc=1; wait $b || sanitizers_rc=1
+    fi
+    if [ -n "$background" ]; then
+      echo "quickstart: waiting for the TSan tree's compile"
+      wait_background || sanitizers_rc=$?
+    elif [ $sanitizers_rc -eq 0 ]; then
+      build_tsan || sanitizers_rc=$?
+    fi
+    if [ $sanitizers_rc -eq 0 ]; then
       # The case that cannot share the machine with a twin (one iox-roudi per
       # machine), and the threads under TSan.
       ctest --preset asan-alone || sanitizers_rc=$?
@@ -183,7 +206,8 @@ case "$1" in
     if [ "${ALS_SANITIZERS_IN_BACKGROUND:-0}" = 1 ] && [ -w /proc/self/autogroup ]; then
       echo 19 >/proc/self/autogroup 2>/dev/null || true
     fi
-    build_sanitizers
+    build_asan
+    build_tsan
     ;;
   soak) python3 tests/dds/soak.py "$root/build/release" "${ALS_SOAK_LOCKSTEP_S:-3600}" "${ALS_SOAK_REALTIME_S:-600}" ;;
   reproduce)

@@ -143,7 +143,7 @@ set_tests_properties(dds_shared-memory PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${
   FIXTURES_REQUIRED pki LABELS dds RESOURCE_LOCK iceoryx SKIP_RETURN_CODE 77)
 
 # Process faults in real time (kill -9 of tracker, sim, primary tracker):
-# alone, like the other real-time tests.
+# the tracker's and the primary's alone, the sim's two at a time (below).
 set(_domain 140)
 foreach(case kill-tracker kill-sim hot-standby)
   add_test(NAME dds_${case}
@@ -175,7 +175,8 @@ set_tests_properties(dds_approach-tilt PROPERTIES LABELS realtime RUN_SERIAL TRU
 # every CPU-heavy test of this folder has ended (als_paired_flight); the
 # heaviest and the tightest fly alone (RUN_SERIAL).
 get_property(_defined DIRECTORY PROPERTY TESTS)
-set(ALS_COMPUTE_TESTS "")
+# (deploy_install_layout, defined later, builds and packages: CPU-heavy too.)
+set(ALS_COMPUTE_TESTS deploy_install_layout)
 foreach(_t ${_defined})
   get_test_property(${_t} LABELS _labels)
   get_test_property(${_t} RUN_SERIAL _serial)
@@ -186,7 +187,7 @@ endforeach()
 function(als_paired_flight)
   set_tests_properties(${ARGN} PROPERTIES RUN_SERIAL FALSE DEPENDS "${ALS_COMPUTE_TESTS}")
 endfunction()
-als_paired_flight(dds_realtime dds_approach-tilt)
+als_paired_flight(dds_realtime dds_approach-tilt dds_spin dds_kill-sim)
 
 add_subdirectory(interop)
 add_subdirectory(security)
