@@ -74,7 +74,7 @@ set(ALS_LOOPBACK_URI "file://${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopbac
 # hypervisor held a CPU (steal time) is void and flown again, at most three
 # times; a failure on a host that left the CPUs alone fails at once.
 set(ALS_JUDGED ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostwatch.py --)
-# The tightest of them (a take-over within one command, commands on time)
+# The tightest of them (a take-over within one command, a coast on a deadline)
 # also run under quiet.py: the test command's background compile stops
 # while they run.
 set(ALS_QUIET ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/quiet.py --)
@@ -146,8 +146,12 @@ set_tests_properties(dds_shared-memory PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${
 # the tracker's and the primary's alone, the sim's two at a time (below).
 set(_domain 140)
 foreach(case kill-tracker kill-sim hot-standby)
+  set(_quiet "")
+  if(case STREQUAL "hot-standby")  # a take-over within one command
+    set(_quiet ${ALS_QUIET})
+  endif()
   add_test(NAME dds_${case}
-    COMMAND ${ALS_QUIET} ${ALS_JUDGED} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/process_faults_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
+    COMMAND ${_quiet} ${ALS_JUDGED} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/process_faults_test.py ${PROJECT_BINARY_DIR} ${_domain} ${case})
   set_tests_properties(dds_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 120 RUN_SERIAL TRUE
     LABELS realtime FIXTURES_REQUIRED pki)
   math(EXPR _domain "${_domain} + 1")
@@ -187,6 +191,13 @@ endforeach()
 function(als_paired_flight)
   set_tests_properties(${ARGN} PROPERTIES RUN_SERIAL FALSE DEPENDS "${ALS_COMPUTE_TESTS}")
 endfunction()
+# The longest first, so two at a time pack well (ctest starts the highest
+# COST first; on a fresh tree it has no measured costs). Seconds on 2 cores.
+set_tests_properties(dds_approach-lockstep-campaign PROPERTIES COST 38)
+set_tests_properties(dds_fault-seeds PROPERTIES COST 35)
+set_tests_properties(dds_realtime PROPERTIES COST 25)
+set_tests_properties(dds_many-aircraft dds_approach-tilt PROPERTIES COST 15)
+set_tests_properties(docs_readme-examples dds_lockstep-equals-study PROPERTIES COST 12)
 als_paired_flight(dds_realtime dds_approach-tilt dds_spin dds_kill-sim)
 
 add_subdirectory(interop)

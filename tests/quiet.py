@@ -4,7 +4,7 @@ The test command (scripts/quickstart.sh test) compiles the sanitizer trees
 in the background, at idle priority, while the release tree's real-time
 tests fly: they leave the CPUs idle most of their wall time. A few cases
 judge a margin that a compile beside them can still eat (a standby's
-take-over within one command, a secured loop's commands on time): while
+take-over within one command, a coast on a late sample's deadline): while
 one of them runs, the background is stopped (SIGSTOP), and it continues
 when the last of them has ended.
 

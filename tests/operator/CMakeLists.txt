@@ -12,6 +12,8 @@ foreach(case prometheus browser browser-approach foxglove plan plan-sequence abu
     RUN_SERIAL TRUE LABELS operator FIXTURES_REQUIRED pki)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
+set_tests_properties(operator_abuse operator_plan-sequence operator_plan PROPERTIES COST 30)
+set_tests_properties(operator_foxglove operator_browser-approach operator_prometheus PROPERTIES COST 17)
 als_paired_flight(operator_prometheus operator_browser operator_browser-approach operator_foxglove operator_plan
   operator_plan-sequence operator_abuse)
 # The console's and the tracker's endpoint threads under TSan too.

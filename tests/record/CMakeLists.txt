@@ -16,4 +16,6 @@ foreach(case independent kill9 disk-full keep-up replay replay-timed rotate repl
   math(EXPR _domain "${_domain} + 1")
 endforeach()
 set_tests_properties(record_keep-up PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(record_replay-timed PROPERTIES COST 25)
+set_tests_properties(record_kill9 record_rotate PROPERTIES COST 17)
 als_paired_flight(record_kill9 record_replay record_replay-faults record_replay-timed record_rotate)

@@ -11,7 +11,7 @@ set(_domain 170)  # 170..177
 foreach(case hostile-radar no-identity wrong-role foreign-ca forged-permissions refused-documents capture
              undecodable-plan)
   add_test(NAME security_${case}
-    COMMAND ${ALS_QUIET} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/security_test.py ${PROJECT_BINARY_DIR}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/security_test.py ${PROJECT_BINARY_DIR}
             ${PROJECT_SOURCE_DIR} ${_domain} ${case})
   set_tests_properties(security_${case} PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 180
     SKIP_RETURN_CODE 77 LABELS security FIXTURES_REQUIRED pki)
