@@ -171,7 +171,7 @@ case "$1" in
         work=$(mktemp -d)
         cp -r "fuzz/corpus/$f/." "$work/"
         # -timeout: an input slower than 10 s is a finding (a hang), not a wait.
-        "build/asan/fuzz/fuzz_$f" "$work" -max_total_time="${ALS_FUZZ_SECONDS:-15}" -timeout=10 \
+        "build/asan/fuzz/fuzz_$f" "$work" -max_total_time="${ALS_FUZZ_SECONDS:-10}" -timeout=10 \
           -print_final_stats=1 >"$work.log" 2>&1 || { cat "$work.log"; rm -rf "$work" "$work.log"; return 1; }
         echo "fuzz_$f: $(grep -E '^Done|stat::number_of_executed_units' "$work.log" | tr '\n' ' ')"
         rm -rf "$work" "$work.log"

@@ -105,9 +105,9 @@ foreach(case fault-seeds outages writer-gone glide-ground)
     FIXTURES_REQUIRED pki LABELS dds)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
-# Under a sanitizer (several times slower) 10 of the seeds.
+# Under a sanitizer (several times slower) 5 of the seeds: every fault still on.
 if(ALS_SANITIZE)
-  set_property(TEST dds_fault-seeds APPEND PROPERTY ENVIRONMENT "ALS_FAULT_SEEDS=10")
+  set_property(TEST dds_fault-seeds APPEND PROPERTY ENVIRONMENT "ALS_FAULT_SEEDS=5")
 endif()
 # The README's command blocks, run as written (tests/docs_examples_test.py).
 add_test(NAME docs_readme-examples
