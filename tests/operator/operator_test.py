@@ -509,11 +509,17 @@ def abuse(port, name, request_timeout_s):
 
 def case_abuse(rig):
     tport, cport = free_port(), free_port()
-    tracker = rig.tracker(tport, "--set", "http.request_timeout_s=2", "--set", "http.max_connections=64")
+    # The loop as deployed (deploy/config: SCHED_FIFO 80 for the tracker's
+    # and the sim's real-time threads; the endpoints' thread leaves it): the
+    # claim is that the attacks do not reach the loop, not that a 2-core
+    # machine shared with other work never delays a thread. Without the
+    # privilege both programs warn and run as before.
+    fifo = ["--set", "realtime.fifo_priority=80"]
+    tracker = rig.tracker(tport, "--set", "http.request_timeout_s=2", "--set", "http.max_connections=64", *fifo)
     rig.console(cport, "--request-timeout", "2", "--max-connections", "64")
     summary = os.path.join(rig.tmp, "abuse.json")
     sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "30",
-                  "--summary-json", summary)
+                  "--summary-json", summary, *fifo)
     time.sleep(2.0)
     abuse(tport, "tracker", 2.0)
     abuse(cport, "console", 2.0)
