@@ -108,7 +108,12 @@ void Session::retire(std::span<const std::uint32_t> aircraft_ids, std::uint64_t 
 }
 
 void Session::flush() {
-  for (auto& w : radar_writers_) w.try_wait_for_acks(to_ns(1.0));
+  // Every reader (the tracker, a recorder) acknowledges the last samples
+  // before the writers go: a writer deleted first takes what a reader has
+  // yet to get with it. Bounded, and said when the bound was not enough.
+  for (auto& w : radar_writers_)
+    if (w.try_wait_for_acks(to_ns(5.0)) == DDS_RETCODE_TIMEOUT)
+      spdlog::warn("a radar sample reader did not acknowledge the last samples within 5 s: it may miss them");
 }
 
 void Session::wait(std::int64_t timeout_ns) {
