@@ -397,11 +397,15 @@ def case_plan_sequence(rig):
     # the reference, not the aircraft: no genuine sample is refused as an
     # outlier and the track never coasts (the paper's unbounded command: the
     # hardest case, the aircraft climbing tens of m/s to the hold).
+    # The loop as deployed (SCHED_FIFO 80 for both real-time threads, as in
+    # case_abuse): the claim is about plan changes, and a sample a loaded
+    # machine delays past its deadline is coasted over, rightly.
     tport = free_port()
-    tracker = rig.tracker(tport, "--set", f"daemon.timing_json={rig.tmp}/tracker.json")
+    fifo = ["--set", "realtime.fifo_priority=80"]
+    tracker = rig.tracker(tport, "--set", f"daemon.timing_json={rig.tmp}/tracker.json", *fifo)
     summary = os.path.join(rig.tmp, "sequence.json")
     sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "1", "--duration", "30",
-                  "--summary-json", summary)
+                  "--summary-json", summary, *fifo)
     time.sleep(4.0)
     sequence = [["step", "--height", "20"], ["hold", "--altitude", "300"], ["ramp", "--rate", "-3", "--to", "100"],
                 ["glide", "--angle", "3", "--speed", "57", "--to", "15"]]
