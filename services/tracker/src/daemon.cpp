@@ -18,7 +18,6 @@
 #include "als/tracker/dds_tracker.hpp"
 #include "als/tracker/event_log.hpp"
 #include "als/tracker/operator_endpoints.hpp"
-#include "als_dds/topics.hpp"
 
 namespace als::tracker {
 namespace {
@@ -65,7 +64,7 @@ void write_timing_json(const Tracker& tracker, const std::string& path) {
                       {"plans_accepted", t.plans_accepted},
                       {"plans_rejected", t.plans_rejected},
                       {"plans_replaced", t.plans_replaced},
-                      {"plans_undecodable", dds::undecodable(dds::TopicTraits<als_wire_ApproachPlan>::kName).count},
+                      {"plans_undecodable", plans_undecodable()},
                       {"disposes_refused", t.disposes_refused},
                       {"ledgers_reclaimed", t.ledgers_reclaimed},
                       {"radar_writers_gone", t.writers_gone},
@@ -109,7 +108,7 @@ void log_summary(const Tracker& tracker) {
       t.ticks, t.overruns, t.coasted_ticks, t.deadline_misses, t.lost_ticks, t.samples.received, t.samples.of(SampleFate::kUsed),
       t.samples.of(SampleFate::kSuperseded), t.samples.rejected(), fates, t.samples.balanced() ? "" : " UNBALANCED",
       t.dropped, t.retired, t.plans_accepted, t.plans_rejected, t.plans_replaced,
-      dds::undecodable(dds::TopicTraits<als_wire_ApproachPlan>::kName).count, t.disposes_refused,
+      plans_undecodable(), t.disposes_refused,
       t.writers_gone, t.ledgers_reclaimed, t.write_failures, t.events_lost);
   spdlog::info("tick compute: {}", core.compute_histogram().percentiles().to_string());
   spdlog::info("the commands' sends (DDS write), within the {} stage: {}", send_stage(core),
@@ -154,15 +153,8 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
     Timer status_timer(io), event_timer(io), watchdog_timer(io);
     EventLog events;
     std::uint32_t deadline_misses_seen = 0;
-    // What DDS received on the tracker's input topics and could not decode.
-    struct Watched {
-      const char* topic;
-      const char* what;
-      std::uint64_t seen;
-    };
-    std::array<Watched, 3> undecodable_seen{{{dds::TopicTraits<als_wire_ApproachPlan>::kName, "approach plan(s)", 0},
-                                             {dds::TopicTraits<als_wire_RadarSample>::kName, "radar sample(s)", 0},
-                                             {dds::TopicTraits<als_wire_AircraftReport>::kName, "aircraft report(s)", 0}}};
+    // What DDS received on the tracker's input topics and could not decode, logged so far.
+    std::array<std::uint64_t, kInputTopics.size()> undecodable_seen{};
     const auto status_period = seconds(config.daemon.status_period_s);
     const auto event_period = seconds(config.loop.params.ground.dt_s);
 
@@ -230,11 +222,11 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
                      missed);
         deadline_misses_seen = missed;
       }
-      for (auto& w : undecodable_seen)
-        if (const auto u = dds::undecodable(w.topic); u.count > w.seen) {
+      for (std::size_t k = 0; k < kInputTopics.size(); ++k)
+        if (const auto u = dds::undecodable(kInputTopics[k].topic); u.count > undecodable_seen[k]) {
           spdlog::warn("{} {} could not be decoded and were dropped by DDS ({} so far on {}; the last: {})",
-                       u.count - w.seen, w.what, u.count, w.topic, u.last);
-          w.seen = u.count;
+                       u.count - undecodable_seen[k], kInputTopics[k].what, u.count, kInputTopics[k].topic, u.last);
+          undecodable_seen[k] = u.count;
         }
       if (const auto peers = tracker.poll_peer_status())
         spdlog::log(peers->first < peers->second ? spdlog::level::warn : spdlog::level::info,

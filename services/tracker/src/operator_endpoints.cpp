@@ -5,7 +5,6 @@
 
 #include "als/runtime/clock.hpp"
 #include "als/runtime/metrics.hpp"
-#include "als_dds/topics.hpp"
 
 namespace als::tracker {
 namespace {
@@ -100,14 +99,12 @@ std::string OperatorEndpoints::metrics() const {
   e.sample("als_plans_total", {{"result", "accepted"}}, static_cast<double>(t.plans_accepted));
   e.sample("als_plans_total", {{"result", "rejected"}}, static_cast<double>(t.plans_rejected));
   e.sample("als_plans_total", {{"result", "replaced"}}, static_cast<double>(t.plans_replaced));
-  e.sample("als_plans_total", {{"result", "undecodable"}},
-           static_cast<double>(dds::undecodable(dds::TopicTraits<als_wire_ApproachPlan>::kName).count));
+  e.sample("als_plans_total", {{"result", "undecodable"}}, static_cast<double>(plans_undecodable()));
   e.family("als_dds_undecodable_total", "counter",
            "Samples DDS received and could not decode (another type of the same name, an enum value outside "
            "its enum), by topic: dropped before any reader.");
-  for (const char* topic : {dds::TopicTraits<als_wire_ApproachPlan>::kName, dds::TopicTraits<als_wire_RadarSample>::kName,
-                            dds::TopicTraits<als_wire_AircraftReport>::kName})
-    e.sample("als_dds_undecodable_total", {{"topic", topic}}, static_cast<double>(dds::undecodable(topic).count));
+  for (const auto& in : kInputTopics)
+    e.sample("als_dds_undecodable_total", {{"topic", in.topic}}, static_cast<double>(dds::undecodable(in.topic).count));
 
   // Samples: received = used + superseded + rejected, exactly.
   e.counter("als_samples_received_total", "Radar samples taken from DDS, every aircraft and the unattributed.",

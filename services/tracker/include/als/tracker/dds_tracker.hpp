@@ -20,6 +20,18 @@
 
 namespace als::tracker {
 
+//! The topics the tracker reads, each with what its samples are (the
+//! undecodable counts of the log and /metrics name them).
+struct InputTopic {
+  const char* topic;
+  const char* what;
+};
+inline constexpr std::array<InputTopic, 3> kInputTopics{{{dds::TopicTraits<als_wire_ApproachPlan>::kName, "approach plan(s)"},
+                                                          {dds::TopicTraits<als_wire_RadarSample>::kName, "radar sample(s)"},
+                                                          {dds::TopicTraits<als_wire_AircraftReport>::kName, "aircraft report(s)"}}};
+//! Approach plans DDS received and could not decode (dds::undecodable).
+inline std::uint64_t plans_undecodable() { return dds::undecodable(kInputTopics[0].topic).count; }
+
 //! The command writer as the core's sink.
 class DdsCommandSink final : public CommandSink {
  public:
