@@ -70,6 +70,11 @@ def main():
             print(f"hosts: {hosts.a} ({hosts.va} {hosts.ip_a}) <-> {hosts.b} ({hosts.vb} {hosts.ip_b})")
             for mode, multicast, coast in (("lockstep", "false", "false"), ("realtime", "true", "true")):
                 base = {"CYCLONEDDS_URI": uri}
+                # In real time, the loop as deployed (deploy/config: SCHED_FIFO 80 for
+                # both programs' real-time threads and Cyclone's, which inherit it):
+                # the claim is the loop across hosts, not that a 2-core machine
+                # shared with other tests never delays a normal thread by 45 ms.
+                fifo = ["--set", "realtime.fifo_priority=80"] if mode == "realtime" else []
                 log_path = os.path.join(tmp, f"tracker-{mode}.log")
                 log = open(log_path, "w")
                 tracker = subprocess.Popen(
@@ -77,7 +82,7 @@ def main():
                                  [tracker_exe, "--set", f"dds.domain_id={domain}", "--set", f"security.pki_dir={build}/pki",
                                   "--set", f"timing.coast_enabled={coast}",
                                   # 45 ms, not 25: VM wake-ups of the sim reach 15-35 ms (see loop_test.py)
-                                  "--set", "timing.coast_margin_s=0.045"]),
+                                  "--set", "timing.coast_margin_s=0.045", *fifo]),
                     stdout=log, stderr=subprocess.STDOUT)
                 out = os.path.join(tmp, f"sim-{mode}.csv")
                 summary = os.path.join(tmp, f"sim-{mode}.json")
@@ -87,7 +92,7 @@ def main():
                                  [sim_exe, "--set", f"dds.domain_id={domain}", "--set", f"security.pki_dir={build}/pki",
                                   "--mode", mode, "--scenario",
                                   "turbulence", "--duration", duration, "--seed", "4", "--csv", out,
-                                  "--summary-json", summary]),
+                                  "--summary-json", summary, *fifo]),
                     capture_output=True, text=True, timeout=120)
                 tracker.send_signal(signal.SIGTERM)
                 tracker.wait(timeout=10)
@@ -98,8 +103,9 @@ def main():
                 s = json.load(open(summary))
                 a = s["aircraft"][0]
                 check(a["missing_commands"] == 0 and a["late_commands"] == 0 and a["on_time"] == s["samples"],
-                      f"{mode}: all {s['samples']} commands crossed the veth in time "
-                      f"(round trip p50 {a['round_trip']['p50_ns'] / 1e3:.0f} us, "
+                      f"{mode}: all {s['samples']} commands crossed the veth in time ({a['on_time']} on time, "
+                      f"{a['late_commands']} late, {a['missing_commands']} missing, {s.get('sim_overruns', 0)} samples sent "
+                      f"late; round trip p50 {a['round_trip']['p50_ns'] / 1e3:.0f} us, "
                       f"p99 {a['round_trip']['p99_ns'] / 1e3:.0f} us)")
                 if mode == "lockstep":
                     study = subprocess.run([study_exe, "simulate", "--scenario", "turbulence", "--duration",

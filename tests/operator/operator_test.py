@@ -417,17 +417,25 @@ def case_plan_sequence(rig):
     check(sim.wait(timeout=90) == 0, "the sim flies on to its end")
     rc, _ = rig.stop(tracker)
     check(rc == 0, "the tracker exits 0")
-    a = json.load(open(os.path.join(rig.tmp, "tracker.json")))["aircraft"][0]
-    # A sample the sim itself sent a period late or more is coasted over, as
-    # it must be: that is the radar's lateness, not the plan's doing.
+    timing = json.load(open(os.path.join(rig.tmp, "tracker.json")))
+    a = timing["aircraft"][0]
+    # A plan that broke the track would show as a genuine sample refused (an
+    # outlier) and the track coasting on it. A sample that reaches the
+    # tracker after its deadline (the sim sent it late, or a loaded machine
+    # delayed its delivery) is coasted over, as it must be, and then taken
+    # as superseded: that is the radar's lateness, not the plan's doing.
+    refused = sum(n for fate, n in a["by_fate"].items() if fate not in ("used", "superseded"))
+    deadline = timing["deadline_misses"]
     late = json.load(open(summary))["sim_overruns"]
-    check(a["by_fate"]["outlier"] == 0 and a["coasted_ticks"] <= late and a["lost_ticks"] == 0 and a["balanced"],
-          f"no outlier, no coasting tick but on a sample the sim sent late, never lost ({a['by_fate']['outlier']} "
-          f"outliers, {a['coasted_ticks']} coasted, {late} sent late)")
+    check(refused == 0 and a["coasted_ticks"] == deadline and a["by_fate"]["superseded"] >= a["coasted_ticks"]
+          and a["lost_ticks"] == 0 and a["balanced"],
+          f"no sample refused, no coasting tick but on a deadline its sample missed, never lost ({refused} refused, "
+          f"{a['by_fate']['outlier']} outliers; {a['coasted_ticks']} coasted, {deadline} on a deadline, "
+          f"{a['by_fate']['superseded']} samples after their deadline; {late} sent late by the sim)")
     s = json.load(open(summary))["aircraft"][0]
     coasted = s["commands_by_state"]["coasting"]
-    check(coasted <= late and s["commands_by_state"]["lost"] == 0 and (coasted > 0 or s["left_tracking"] is False),
-          f"the aircraft's commands say tracking throughout (coasting {coasted}, only over a sample sent late)")
+    check(coasted <= deadline and s["commands_by_state"]["lost"] == 0 and (coasted > 0 or s["left_tracking"] is False),
+          f"the aircraft's commands say tracking throughout (coasting {coasted}, only over a missed deadline)")
     print(f"final altitude {s['final_altitude_m']:.1f} m, the reference in force {s['final_reference_m']:.1f} m")
 
 
