@@ -21,6 +21,9 @@ import tempfile
 import time
 
 from netns import SKIP, bring_up, check, sh
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from as_deployed import REALTIME  # noqa: E402
 from programs import program
 
 TOL = 1e-9
@@ -70,11 +73,11 @@ def main():
             print(f"hosts: {hosts.a} ({hosts.va} {hosts.ip_a}) <-> {hosts.b} ({hosts.vb} {hosts.ip_b})")
             for mode, multicast, coast in (("lockstep", "false", "false"), ("realtime", "true", "true")):
                 base = {"CYCLONEDDS_URI": uri}
-                # In real time, the loop as deployed (deploy/config: SCHED_FIFO 80 for
-                # both programs' real-time threads and Cyclone's, which inherit it):
+                # In real time, the loop as deployed (tests/as_deployed.py: SCHED_FIFO 80
+                # for both programs and mlockall):
                 # the claim is the loop across hosts, not that a 2-core machine
                 # shared with other tests never delays a normal thread by 45 ms.
-                fifo = ["--set", "realtime.fifo_priority=80"] if mode == "realtime" else []
+                fifo = REALTIME if mode == "realtime" else []
                 log_path = os.path.join(tmp, f"tracker-{mode}.log")
                 log = open(log_path, "w")
                 tracker = subprocess.Popen(

@@ -44,6 +44,7 @@ import urllib.request
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
 import npm_client  # noqa: E402
+from as_deployed import REALTIME  # noqa: E402
 
 
 def check(cond, what):
@@ -397,11 +398,11 @@ def case_plan_sequence(rig):
     # the reference, not the aircraft: no genuine sample is refused as an
     # outlier and the track never coasts (the paper's unbounded command: the
     # hardest case, the aircraft climbing tens of m/s to the hold).
-    # The loop as deployed (SCHED_FIFO 80 for both real-time threads, as in
+    # The loop as deployed (SCHED_FIFO 80 and mlockall, tests/as_deployed.py, as in
     # case_abuse): the claim is about plan changes, and a sample a loaded
     # machine delays past its deadline is coasted over, rightly.
     tport = free_port()
-    fifo = ["--set", "realtime.fifo_priority=80"]
+    fifo = REALTIME
     tracker = rig.tracker(tport, "--set", f"daemon.timing_json={rig.tmp}/tracker.json", *fifo)
     summary = os.path.join(rig.tmp, "sequence.json")
     sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "1", "--duration", "30",
@@ -526,7 +527,7 @@ def case_abuse(rig):
     # claim is that the attacks do not reach the loop, not that a 2-core
     # machine shared with other work never delays a thread. Without the
     # privilege both programs warn and run as before.
-    fifo = ["--set", "realtime.fifo_priority=80"]
+    fifo = REALTIME
     tracker = rig.tracker(tport, "--set", "http.request_timeout_s=2", "--set", "http.max_connections=64", *fifo)
     rig.console(cport, "--request-timeout", "2", "--max-connections", "64")
     summary = os.path.join(rig.tmp, "abuse.json")
