@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario, "step, turbulence, sine, ramp, glide or approach (default: step)");
   app.add_option("--profile", profile, "approach: runway or carrier (approach.profile)")
       ->check(CLI::IsMember({"runway", "carrier"}));
-  app.add_option("--runs", runs, "approach: fly runs 0..N-1 of the campaign of --seed, up to 64 at a time")
+  app.add_option("--runs", runs, "approach: fly runs 0..N-1 of the campaign of --seed, in waves of --aircraft (default 64)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000000}));
   app.add_option("--runs-csv", runs_csv, "approach: every run as CSV (als-study montecarlo's columns)");
   app.add_option("--duration", duration, "simulated time [s] (default: scenario.duration_s)");
@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "als-sim: --runs needs --scenario approach\n");
       return als::cli::kUsage;
     }
-    all.push_back("sim.aircraft=" + std::to_string(std::min<std::uint64_t>(*runs, 64)));
+    all.push_back("sim.aircraft=" + std::to_string(std::min<std::uint64_t>(*runs, aircraft.value_or(64))));
   }
   if (noise_filter) all.push_back("noise_filter.enabled=true");
   als::sim::SimConfig c;

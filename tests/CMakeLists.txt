@@ -172,6 +172,10 @@ foreach(case lockstep-campaign tilt profile-mismatch)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
 set_tests_properties(dds_approach-lockstep-campaign dds_approach-profile-mismatch PROPERTIES LABELS dds)
+# Under a sanitizer, waves of 8: every path (a second wave on retired tracks) in a third of the runs.
+if(ALS_SANITIZE)
+  set_property(TEST dds_approach-lockstep-campaign APPEND PROPERTY ENVIRONMENT "ALS_CAMPAIGN_WAVE=8")
+endif()
 set_tests_properties(dds_approach-tilt PROPERTIES LABELS realtime RUN_SERIAL TRUE)
 
 # The real-time tests fly after the CPU-heavy ones. Those that leave the

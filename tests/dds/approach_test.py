@@ -4,7 +4,8 @@
 usage: approach_test.py BUILD_DIR DOMAIN_ID CASE
 cases:
   lockstep-campaign  campaigns of lockstep approaches over DDS (66 runway in
-                     two waves, 8 carrier, 16 with tight wave-off limits) equal
+                     two waves, 8 carrier, 16 with tight wave-off limits;
+                     ALS_CAMPAIGN_WAVE=8: 10 runway, two waves each) equal
                      als-study montecarlo's runs of the same seed bit for bit;
                      the tracker logs every phase of every approach
   profile-mismatch   a carrier approach against a runway tracker: the plan is
@@ -27,15 +28,16 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from loop_test import Loop, check  # noqa: E402
 
 
-def campaign(loop, name, runs, seed, settings):
-    """The same runs over DDS in lockstep and offline; returns the rows and the tracker's log."""
+def campaign(loop, name, runs, seed, settings, wave=64):
+    """The same runs over DDS in lockstep (up to `wave` aircraft at a time) and
+    offline; returns the rows and the tracker's log."""
     dds_csv = os.path.join(loop.tmp, f"{name}-dds.csv")
     study_csv = os.path.join(loop.tmp, f"{name}-study.csv")
     loop.start_tracker(*settings)
     try:
         loop.wait_for_log("running on DDS domain")
-        r = loop.sim("--scenario", "approach", "--runs", str(runs), "--seed", str(seed), "--runs-csv", dds_csv,
-                     *settings, timeout=600)
+        r = loop.sim("--scenario", "approach", "--runs", str(runs), "--aircraft", str(wave), "--seed", str(seed),
+                     "--runs-csv", dds_csv, *settings, timeout=600)
         check(r.returncode == 0, f"{name}: als-sim exits 0 ({r.stderr.strip()[-300:]})")
     finally:
         rc, log = loop.stop_tracker()
@@ -56,10 +58,16 @@ def phases_logged(log, aircraft_id):
 
 
 def case_lockstep_campaign(loop):
-    rows, log = campaign(loop, "runway", 66, 3, ["--set", "approach.profile=runway"])
+    # ALS_CAMPAIGN_WAVE (under a sanitizer, several times slower: 8): the
+    # aircraft flown at once. The runway campaign is one wave and two runs
+    # more, so aircraft 1 flies a second approach on a track retired by the
+    # first wave; the tight one is two waves where the wave is below 16.
+    wave = int(os.environ.get("ALS_CAMPAIGN_WAVE", "64"))
+    runway = wave + 2
+    rows, log = campaign(loop, "runway", runway, 3, ["--set", "approach.profile=runway"], wave)
     landed = [r for r in rows if r["touched_down"] == "1"]
-    check(len(landed) == 66, "runway: every approach lands")
-    # Aircraft 1 flew runs 0 and 64: every phase of each, in order.
+    check(len(landed) == runway, f"runway: every approach lands ({len(landed)} of {runway})")
+    # Aircraft 1 flew runs 0 and `wave`: every phase of each, in order.
     check(phases_logged(log, 1) == ["ready", "coupled", "command-control", "ten-second", "touchdown"] * 2,
           f"runway: the tracker logs each phase of both of aircraft 1's approaches ({phases_logged(log, 1)})")
 
@@ -68,7 +76,7 @@ def case_lockstep_campaign(loop):
     check(len(wires) == 8 and all(1 <= w <= 4 for w in wires), f"carrier: every approach catches a wire ({wires})")
 
     tight = ["--set", "approach.profile=runway", "--set", "waveoff.max_altitude_error_m=3.5"]
-    rows, log = campaign(loop, "tight", 16, 5, tight)
+    rows, log = campaign(loop, "tight", 16, 5, tight, wave)
     waved = [r for r in rows if r["waved_off"] == "1"]
     check(0 < len(waved) < 16, f"tight limits: some approaches wave off ({len(waved)} of 16)")
     for r in waved:
