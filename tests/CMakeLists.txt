@@ -80,7 +80,7 @@ set(ALS_JUDGED ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostwatch.py --
 set(ALS_QUIET ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/quiet.py --)
 add_test(NAME hostwatch COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostwatch_test.py)
 set_tests_properties(hostwatch PROPERTIES LABELS unit)
-set(_domain 101)  # 101..110 (daemon-survives names 111 in a reload); two_hosts 112, spin 114, shared-memory 115, 116..119 below, interop 120, docs 132, process faults 140..142
+set(_domain 101)  # 101..110 (daemon-survives names 111 in a reload); two_hosts 112, spin 114, shared-memory 115, 116..119 below, interop 120, docs 132..134 and 200..217, process faults 140..142
 foreach(case lockstep-equals-study multi-aircraft rejects-nonfinite coasts-when-late faults-accounted unknown-and-retired
              realtime sigterm lockstep-stalled daemon-survives)
   set(_judge "")
@@ -109,12 +109,17 @@ endforeach()
 if(ALS_SANITIZE)
   set_property(TEST dds_fault-seeds APPEND PROPERTY ENVIRONMENT "ALS_FAULT_SEEDS=5")
 endif()
-# The README's command blocks, run as written (tests/docs_examples_test.py).
+# The command blocks of the README and of docs/, run as written
+# (tests/docs_examples_test.py): the README's on domains 132..134, the
+# guides' on 200..217.
 add_test(NAME docs_readme-examples
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs_examples_test.py ${PROJECT_BINARY_DIR}
-          ${PROJECT_SOURCE_DIR} 132)
-set_tests_properties(docs_readme-examples PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}" TIMEOUT 600
-  FIXTURES_REQUIRED pki LABELS dds)
+          ${PROJECT_SOURCE_DIR} 132 readme)
+add_test(NAME docs_guide-examples
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs_examples_test.py ${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR} 200 guides)
+set_tests_properties(docs_readme-examples docs_guide-examples PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}"
+  TIMEOUT 600 FIXTURES_REQUIRED pki LABELS dds)
 # Many aircraft at once, on a domain of its own.
 add_test(NAME dds_many-aircraft
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dds/loop_test.py ${PROJECT_BINARY_DIR} 130 many-aircraft)

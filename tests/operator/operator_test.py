@@ -392,6 +392,14 @@ def case_plan(rig):
           f"with no tracker to apply it, als-plan exits 1 and says so ({bad.stderr.strip()[-200:]})")
 
 
+def operator_md_sequence(source):
+    """The plans of docs/operator.md's als-plan block, as it writes them (the
+    docs test runs every other block; this one needs a gliding aircraft)."""
+    text = open(os.path.join(source, "docs", "operator.md")).read()
+    block = next(b for b in re.findall(r"^```sh\n(.*?)^```", text, re.S | re.M) if "als-plan --aircraft 1 step" in b)
+    return [line.split("#")[0].split()[3:] for line in block.splitlines() if line.startswith("als-plan --aircraft 1 ")]
+
+
 def case_plan_sequence(rig):
     # docs/operator.md's sequence on a gliding aircraft, in real time: a
     # step, a hold, a ramp and a glide, each applied mid-flight. A plan moves
@@ -408,8 +416,9 @@ def case_plan_sequence(rig):
     sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "1", "--duration", "30",
                   "--summary-json", summary, *fifo)
     time.sleep(4.0)
-    sequence = [["step", "--height", "20"], ["hold", "--altitude", "300"], ["ramp", "--rate", "-3", "--to", "100"],
-                ["glide", "--angle", "3", "--speed", "57", "--to", "15"]]
+    sequence = operator_md_sequence(rig.source)
+    check([p[0] for p in sequence] == ["step", "hold", "ramp", "glide"],
+          f"docs/operator.md's als-plan block: a step, a hold, a ramp and a glide ({sequence})")
     for plan in sequence:
         r = subprocess.run([rig.exe("als-plan"), *rig.cli_dds(), "--aircraft", "1", *plan],
                            capture_output=True, text=True, timeout=60)
