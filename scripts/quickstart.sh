@@ -86,6 +86,24 @@ end_background() {
   kill -CONT $pids 2>/dev/null || true
   if [ -n "${1:-}" ]; then kill -"$1" $pids 2>/dev/null || true; fi
 }
+# Every process of the background's session onto the CPUs $1 (taskset's
+# list); the compilers ninja starts after inherit it. While the release
+# tree's real-time tests fly, the background keeps to the upper half of the
+# CPUs (one of 2): on the measured VM, every vCPU busy at once (even at idle
+# priority) makes the host stop the whole guest for ~100 ms at a time
+# (bench/stall_witness.py), and a stopped guest delays every sample.
+pin_background() {
+  [ -n "$background" ] && command -v taskset >/dev/null || return 0
+  local pids p
+  pids=$(ps -e -o pid=,sid= | awk -v s="$background" '$2 == s {print $1}')
+  for p in $pids; do taskset -a -p -c "$1" "$p" >/dev/null 2>&1 || true; done
+  # Once more: a process forked by one not yet moved.
+  pids=$(ps -e -o pid=,sid= | awk -v s="$background" '$2 == s {print $1}')
+  for p in $pids; do taskset -a -p -c "$1" "$p" >/dev/null 2>&1 || true; done
+}
+cpus=$(nproc)
+upper_cpus="$(( cpus / 2 ))-$(( cpus - 1 ))"
+all_cpus="0-$(( cpus - 1 ))"
 # The ASan tree's compile leaves this marker: its tests may start while the
 # TSan tree's compile goes on.
 asan_built=$root/build/asan/.built
@@ -153,9 +171,11 @@ case "$1" in
   run)  run_loop ;;
   test)
     release_rc=0 sanitizers_rc=0
+    pin_background "$upper_cpus"
     ctest --preset release || release_rc=$?
     if [ -n "$background" ]; then
       end_background  # continued: a quiet case killed by its timeout may have left it stopped
+      pin_background "$all_cpus"
       echo "quickstart: waiting for the ASan tree's compile (the TSan tree's goes on in the background)"
       while [ ! -e "$asan_built" ] && kill -0 "$background" 2>/dev/null; do sleep 1; done
       [ -e "$asan_built" ] || wait_background || sanitizers_rc=$?

@@ -5,7 +5,7 @@ usage: approach_test.py BUILD_DIR DOMAIN_ID CASE
 cases:
   lockstep-campaign  campaigns of lockstep approaches over DDS (66 runway in
                      two waves, 8 carrier, 16 with tight wave-off limits;
-                     ALS_CAMPAIGN_WAVE=8: 10 runway, two waves each) equal
+                     ALS_CAMPAIGN_WAVE=8: 10 runway in two waves) equal
                      als-study montecarlo's runs of the same seed bit for bit;
                      the tracker logs every phase of every approach
   profile-mismatch   a carrier approach against a runway tracker: the plan is
@@ -59,9 +59,9 @@ def phases_logged(log, aircraft_id):
 
 def case_lockstep_campaign(loop):
     # ALS_CAMPAIGN_WAVE (under a sanitizer, several times slower: 8): the
-    # aircraft flown at once. The runway campaign is one wave and two runs
+    # aircraft flown at once in the runway campaign: one wave and two runs
     # more, so aircraft 1 flies a second approach on a track retired by the
-    # first wave; the tight one is two waves where the wave is below 16.
+    # first wave. (A wave costs seconds of discovery under a sanitizer.)
     wave = int(os.environ.get("ALS_CAMPAIGN_WAVE", "64"))
     runway = wave + 2
     rows, log = campaign(loop, "runway", runway, 3, ["--set", "approach.profile=runway"], wave)
@@ -76,7 +76,7 @@ def case_lockstep_campaign(loop):
     check(len(wires) == 8 and all(1 <= w <= 4 for w in wires), f"carrier: every approach catches a wire ({wires})")
 
     tight = ["--set", "approach.profile=runway", "--set", "waveoff.max_altitude_error_m=3.5"]
-    rows, log = campaign(loop, "tight", 16, 5, tight, wave)
+    rows, log = campaign(loop, "tight", 16, 5, tight)
     waved = [r for r in rows if r["waved_off"] == "1"]
     check(0 < len(waved) < 16, f"tight limits: some approaches wave off ({len(waved)} of 16)")
     for r in waved:

@@ -32,6 +32,7 @@ usage: record_test.py BUILD SOURCE DOMAIN CASE
 import csv
 import json
 import os
+import random
 import shutil
 import signal
 import subprocess
@@ -356,9 +357,15 @@ def case_replay_timed(rig):
     out = os.path.join(rig.tmp, "realtime.mcap")
     tracker = rig.tracker("--set", "timing.coast_enabled=true")
     rec = rig.recorder(out)
-    # A radar outage of 0.6 s in the middle: the tracker coasts on its deadlines.
+    # A radar outage in the middle, of a length drawn for this run (printed;
+    # ALS_OUTAGE_S repeats one): the tracker coasts on its deadlines, and past
+    # track.lost_after_s (1 s) goes lost and re-acquires after it. (Not within
+    # a few periods of 1 s, where which of the two is a matter of one tick.)
+    drawn = random.choice([random.uniform(0.3, 0.85), random.uniform(1.25, 2.5)])
+    outage = float(os.environ.get("ALS_OUTAGE_S", f"{drawn:.2f}"))
+    print(f"the radar outage: {outage:.2f} s (ALS_OUTAGE_S={outage:.2f} repeats it)", flush=True)
     rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "9",
-            "--set", "faults.stop_at_s=4", "--set", "faults.stop_for_s=0.6")
+            "--set", "faults.stop_at_s=4", "--set", f"faults.stop_for_s={outage}")
     time.sleep(1.5)
     rig.stop(rec)
     rig.stop(tracker)
@@ -367,10 +374,14 @@ def case_replay_timed(rig):
     study_json, _ = study_recording(rig, out, "timed-study", ["timing.coast_enabled=true"], "of a real-time recording")
     for a in json.load(open(study_json))["aircraft"]:
         c, rec_states, run_states = a["comparison"], a["recorded"]["commands_by_state"], a["rerun"]["commands_by_state"]
+        lost_then = outage > 1.0  # then a lost command a period at least, after 1 s of coasting
         check(rec_states["coasting"] > 0 and abs(run_states["coasting"] - rec_states["coasting"]) <= 2
+              and (rec_states.get("lost", 0) >= 3 or not lost_then)
+              and abs(run_states.get("lost", 0) - rec_states.get("lost", 0)) <= 2
               and c["compared"] >= 0.95 * a["recorded"]["commands"] and c["max_abs_difference_rad"] < 0.05,
               f"aircraft {a['aircraft_id']}: the offline re-run coasts through the outage as the tracker did "
-              f"({run_states['coasting']} coasting commands, recorded {rec_states['coasting']}); {c['compared']} of "
+              f"({run_states['coasting']} coasting commands, recorded {rec_states['coasting']}; lost "
+              f"{run_states.get('lost', 0)}, recorded {rec_states.get('lost', 0)}); {c['compared']} of "
               f"{a['recorded']['commands']} commands compared, max |difference| {c['max_abs_difference_rad']:.3g} rad")
     tracker = rig.tracker("--set", "timing.coast_enabled=true")
     t0 = time.monotonic()

@@ -87,10 +87,10 @@ int main(int argc, char** argv) {
   app.add_option("--listen", listen_s, "read every als topic this long after writing [s]");
   app.add_option("--seq-step", seq_step, "radar seq increment per sample");
   app.add_option("--future", future_s, "stamp radar samples this far in the future [s]");
-  std::optional<std::uint32_t> plan_kind;
-  app.add_option("--plan-kind", plan_kind,
-                 "write the plan with this kind, also one outside the enum (as a peer with another type of the "
-                 "plan's name would: the receivers cannot decode it)");
+  std::vector<std::uint32_t> plan_kinds;
+  app.add_option("--plan-kind", plan_kinds,
+                 "write one plan with each of these kinds, also ones outside the enum (as a peer with another type "
+                 "of the plan's name would: the receivers cannot decode it)");
   app.add_flag("--dispose", dispose, "writedispose the aircraft's radar instance after writing");
   app.add_option("--strength", strength, "ownership strength of the command writer (above any tracker's)");
   if (const auto rc = als::cli::parse(app, argc, argv)) return *rc;
@@ -137,9 +137,9 @@ int main(int argc, char** argv) {
   std::vector<std::uint32_t> wide_ops;
   const dds_topic_descriptor_t wide = wide_plan_descriptor(wide_ops);
   std::optional<Topic<als_wire_ApproachPlan>> plan_t;
-  if (!plan_kind) plan_t = attempt(report, "plan_topic", [&] { return Topic<als_wire_ApproachPlan>(p, plan_qos()); });
+  if (plan_kinds.empty()) plan_t = attempt(report, "plan_topic", [&] { return Topic<als_wire_ApproachPlan>(p, plan_qos()); });
   std::optional<dds_entity_t> wide_plan_w;
-  if (plan_kind && writes.count("plan")) {
+  if (!plan_kinds.empty() && writes.count("plan")) {
     const dds_entity_t t = dds_create_topic(p.get(), &wide, TopicTraits<als_wire_ApproachPlan>::kName, plan_qos().get(), nullptr);
     const dds_entity_t w = t < 0 ? t : dds_create_writer(p.get(), t, plan_qos().get(), nullptr);
     report["endpoints"]["plan_writer"] = w < 0 ? std::string("denied: ") + dds_strretcode(-w) : "created";
@@ -202,12 +202,15 @@ int main(int argc, char** argv) {
       if (command_w->write(c) >= 0) ++written["command"];
     }
     if ((plan_w || wide_plan_w) && i == 0) {
-      als_wire_ApproachPlan pl{};
-      pl.aircraft_id = static_cast<std::uint32_t>(aircraft);
-      pl.revision = 999;
-      pl.kind = plan_kind ? static_cast<als_wire_PlanKind>(*plan_kind) : als_wire_PLAN_HOLD;
-      pl.start_m = -100.0;  // into the ground
-      if ((plan_w ? plan_w->write(pl) : dds_write(*wide_plan_w, &pl)) >= 0) ++written["plan"];
+      const std::vector<std::uint32_t> kinds = plan_kinds.empty() ? std::vector<std::uint32_t>{als_wire_PLAN_HOLD} : plan_kinds;
+      for (std::size_t k = 0; k < kinds.size(); ++k) {
+        als_wire_ApproachPlan pl{};
+        pl.aircraft_id = static_cast<std::uint32_t>(aircraft);
+        pl.revision = static_cast<std::uint32_t>(999 + k);
+        pl.kind = static_cast<als_wire_PlanKind>(kinds[k]);
+        pl.start_m = -100.0;  // into the ground
+        if ((plan_w ? plan_w->write(pl) : dds_write(*wide_plan_w, &pl)) >= 0) ++written["plan"];
+      }
     }
     drain();
     sleep_s(period_s);

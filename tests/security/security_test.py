@@ -185,16 +185,20 @@ def case_wrong_role(site):
 
 
 def case_undecodable_plan(site):
-    """An identity permitted to write plans writes one the tracker's type
-    cannot hold (a kind outside the enum, as a peer built from another IDL
-    would): DDS drops it before the reader; the tracker counts it and says so."""
+    """An identity permitted to write plans writes ones the tracker's type
+    cannot hold (kinds outside the enum, as a peer built from another IDL
+    would): DDS drops them before the reader; the tracker counts each and says so."""
+    # The first value past the enum's last (PLAN_APPROACH = 4), one far past
+    # it, the largest int32 and the largest uint32 (-1 as an int32).
+    kinds = ["5", "99", "2147483647", "4294967295"]
     (r,), t, s, pitch = attack(site, [["--pki-dir", site.pki, "--identity", "operator", "--write", "plan",
-                                       "--plan-kind", "99", "--aircraft", "1"]])
+                                       "--plan-kind", *kinds, "--aircraft", "1"]])
     check(r["participant"] == "secured" and r["endpoints"].get("plan_writer") == "created"
-          and r["matched"].get("plan_writer", 0) >= 1 and r["written"].get("plan") == 1,
-          f"the operator identity writes its plan ({r['endpoints']}, matched {r['matched']}, written {r['written']})")
-    check(t["plans_undecodable"] >= 1 and t["plans_rejected"] == 0,
-          f"the tracker counts it undecodable; no plan reached its rules "
+          and r["matched"].get("plan_writer", 0) >= 1 and r["written"].get("plan") == len(kinds),
+          f"the operator identity writes its {len(kinds)} plans, kinds {', '.join(kinds)} "
+          f"({r['endpoints']}, matched {r['matched']}, written {r['written']})")
+    check(t["plans_undecodable"] == len(kinds) and t["plans_rejected"] == 0,
+          f"the tracker counts each undecodable; no plan reached its rules "
           f"(undecodable {t['plans_undecodable']}, accepted {t['plans_accepted']}, rejected {t['plans_rejected']})")
     log = open(site.tracker_log).read()
     check("approach plan(s) could not be decoded and were dropped by DDS" in log and "als_approach_plan" in log,

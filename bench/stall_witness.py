@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""A witness of the machine standing still: one thread per CPU, pinned to it
+at SCHED_FIFO 90 (above the loop's 80), sleeps 2 ms at a time and notes every
+wake-up that comes STALL_MS or more late: the CPU did not run it, so it ran
+nothing of ours either (a hypervisor that took the vCPU away, an interrupt
+storm, a kernel section that does not preempt).
+
+usage: stall_witness.py [SECONDS]   prints the stalls it saw, one JSON object
+As a module: `with Witness() as w: ...; w.stalls()`.
+
+Without the privilege for SCHED_FIFO it runs at the default priority, and its
+stalls then also count other work's turns ("privileged": false).
+"""
+import json
+import os
+import sys
+import threading
+import time
+
+STALL_MS = 20.0
+PERIOD_S = 0.002
+
+
+class Witness:
+    def __init__(self, stall_ms=STALL_MS):
+        self.stall_s = stall_ms / 1000.0
+        self.privileged = True
+        self._stop = threading.Event()
+        self._found = []
+        self._lock = threading.Lock()
+        self._threads = []
+
+    def _watch(self, cpu):
+        try:
+            os.sched_setaffinity(0, {cpu})
+            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(90))
+        except (PermissionError, OSError):
+            self.privileged = False
+        last = time.monotonic()
+        while not self._stop.is_set():
+            time.sleep(PERIOD_S)
+            now = time.monotonic()
+            late = now - last - PERIOD_S
+            if late >= self.stall_s:
+                with self._lock:
+                    self._found.append((time.time() - (now - last), now - last, cpu))
+            last = now
+
+    def __enter__(self):
+        for cpu in sorted(os.sched_getaffinity(0)):
+            t = threading.Thread(target=self._watch, args=(cpu,), daemon=True)
+            t.start()
+            self._threads.append(t)
+        return self
+
+    def __exit__(self, *exc):
+        self._stop.set()
+        for t in self._threads:
+            t.join(timeout=1.0)
+        return False
+
+    def stalls(self):
+        """(start [time.time() s], length [s], cpu) of each stall seen, in order."""
+        with self._lock:
+            return sorted(self._found)
+
+
+if __name__ == "__main__":
+    seconds = float(sys.argv[1]) if len(sys.argv) > 1 else 10.0
+    with Witness() as w:
+        time.sleep(seconds)
+    print(json.dumps({"privileged": w.privileged, "seconds": seconds,
+                      "stalls": [{"start": s, "length_ms": round(l * 1e3, 1), "cpu": c} for s, l, c in w.stalls()]}))
