@@ -5,7 +5,10 @@ wake-up that comes STALL_MS or more late: the CPU did not run it, so it ran
 nothing of ours either (a hypervisor that took the vCPU away, an interrupt
 storm, a kernel section that does not preempt).
 
-usage: stall_witness.py [SECONDS]   prints the stalls it saw, one JSON object
+usage: stall_witness.py [SECONDS] [--busy N]
+  prints the stalls it saw, one JSON object; --busy N: beside N busy loops
+  at idle priority (SCHED_IDLE, as the test suite's background compile), and
+  how many iterations each loop made (the CPU each got)
 As a module: `with Witness() as w: ...; w.stalls()`.
 
 Without the privilege for SCHED_FIFO it runs at the default priority, and its
@@ -65,9 +68,34 @@ class Witness:
             return sorted(self._found)
 
 
+def busy_loop(seconds, out):
+    """Counts for `seconds` at SCHED_IDLE; puts the count in out."""
+    try:
+        os.sched_setscheduler(0, os.SCHED_IDLE, os.sched_param(0))
+    except (PermissionError, OSError):
+        pass
+    n, until = 0, time.monotonic() + seconds
+    while time.monotonic() < until:
+        n += 1
+    out.put(n)
+
+
 if __name__ == "__main__":
-    seconds = float(sys.argv[1]) if len(sys.argv) > 1 else 10.0
+    import argparse
+    import multiprocessing
+    ap = argparse.ArgumentParser(description="a witness of the machine standing still")
+    ap.add_argument("seconds", type=float, nargs="?", default=10.0)
+    ap.add_argument("--busy", type=int, default=0, help="busy loops at idle priority beside the witness")
+    args = ap.parse_args()
+    results = multiprocessing.Queue()
+    loops = [multiprocessing.Process(target=busy_loop, args=(args.seconds, results)) for _ in range(args.busy)]
     with Witness() as w:
-        time.sleep(seconds)
-    print(json.dumps({"privileged": w.privileged, "seconds": seconds,
+        for p in loops:
+            p.start()
+        time.sleep(args.seconds)
+        counts = sorted(results.get() for _ in loops)
+    for p in loops:
+        p.join()
+    print(json.dumps({"privileged": w.privileged, "seconds": args.seconds, "busy_loops": args.busy,
+                      "busy_iterations": counts,
                       "stalls": [{"start": s, "length_ms": round(l * 1e3, 1), "cpu": c} for s, l, c in w.stalls()]}))

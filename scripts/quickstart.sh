@@ -89,9 +89,10 @@ end_background() {
 # Every process of the background's session onto the CPUs $1 (taskset's
 # list); the compilers ninja starts after inherit it. While the release
 # tree's real-time tests fly, the background keeps to the upper half of the
-# CPUs (one of 2): on the measured VM, every vCPU busy at once (even at idle
-# priority) makes the host stop the whole guest for ~100 ms at a time
-# (bench/stall_witness.py), and a stopped guest delays every sample.
+# CPUs (one of 2): on the measured VM, at a busy hour of its host, every
+# vCPU busy at once (even at idle priority) makes the host stop the whole
+# guest for ~100 ms at a time (bench/stall_witness.py), and a stopped guest
+# delays every sample.
 pin_background() {
   [ -n "$background" ] && command -v taskset >/dev/null || return 0
   local pids p

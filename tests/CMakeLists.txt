@@ -206,6 +206,7 @@ set_tests_properties(dds_approach-lockstep-campaign PROPERTIES COST 38)
 set_tests_properties(dds_fault-seeds PROPERTIES COST 35)
 set_tests_properties(dds_realtime PROPERTIES COST 25)
 set_tests_properties(dds_many-aircraft dds_approach-tilt PROPERTIES COST 15)
+set_tests_properties(docs_guide-examples PROPERTIES COST 45)
 set_tests_properties(docs_readme-examples dds_lockstep-equals-study PROPERTIES COST 12)
 als_paired_flight(dds_realtime dds_approach-tilt dds_spin dds_kill-sim)
 
