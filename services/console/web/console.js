@@ -103,9 +103,12 @@ function onCommand(c, t) {
   // sample the command answers (a coasting command: the latest).
   const range = a.rangeBySeq.has(c.answers_seq) ? a.rangeBySeq.get(c.answers_seq) : a.lastRange;
   if (range !== undefined) {
-    // uPlot wants x ascending: the range falls, so new points go first.
+    // uPlot wants x ascending: the range falls, so a new point goes first,
+    // unless the radar's noise puts it behind one already drawn.
     const g = a.glide;
-    g.range.unshift(range); g.alt.unshift(truth !== null ? truth : radar); g.ref.unshift(c.reference_m);
+    let at = 0;
+    while (at < g.range.length && g.range[at] < range) ++at;
+    g.range.splice(at, 0, range); g.alt.splice(at, 0, truth !== null ? truth : radar); g.ref.splice(at, 0, c.reference_m);
     for (const k of Object.keys(g)) if (g[k].length > WINDOW_ROWS) g[k].length = WINDOW_ROWS;
   }
   a.dirty = true;
