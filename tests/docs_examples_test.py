@@ -27,6 +27,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "dds"))
+from programs import PROGRAMS, program  # noqa: E402
+
 # Shortened where they fly long: (as written, as run).
 SHORTER = [("--runs 64", "--runs 4"), ("--runs 10000", "--runs 100"), ("--runs 200", "--runs 8"),
            ("--points 11", "--points 3"), ("--max-evaluations 2000", "--max-evaluations 40"),
@@ -41,14 +44,6 @@ SHORTER = [("--runs 64", "--runs 4"), ("--runs 10000", "--runs 100"), ("--runs 2
 # without it; everything else of the blocks as written.
 KNOWN = [("--require-identical", "", "the recorder can miss a lockstep flight's first samples")]
 
-# The programs a page may name as installed, and where the build has them.
-PROGRAMS = {
-    "als-tracker": "services/als-tracker/als-tracker", "als-sim": "sim/als-sim",
-    "als-study": "tools/als-study/als-study", "als-status": "services/als-status/als-status",
-    "als-plan": "services/als-plan/als-plan", "als-console": "services/als-console/als-console",
-    "als-record": "services/als-record/als-record", "als-replay": "services/als-replay/als-replay",
-    "als-pki": "bin/als-pki",
-}
 # How each takes the PKI directory (an installed system's is /etc/als/pki).
 PKI_OPTION = {"als-tracker": "--set security.pki_dir={}", "als-sim": "--set security.pki_dir={}",
               "als-status": "--pki-dir {}", "als-plan": "--pki-dir {}", "als-console": "--pki-dir {}",
@@ -158,8 +153,8 @@ def wrappers(bindir, build):
     """Installed names for the build's programs. Each gives the build tree's
     PKI, where an installed system has /etc/als/pki, unless the command names one."""
     os.makedirs(bindir)
-    for name, path in PROGRAMS.items():
-        exe = f"{build}/{path}"
+    for name in PROGRAMS:
+        exe = program(build, name)
         body = f'exec {exe} "$@"\n'
         if name in PKI_OPTION:
             pki = PKI_OPTION[name].format(f"{build}/pki")
