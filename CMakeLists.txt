@@ -78,6 +78,20 @@ if(ALS_BUILD_FUZZERS)
 endif()
 add_subdirectory(deploy)
 
+# Under a sanitizer (the sanitize presets compile at -O1), the I/O shells
+# compile unoptimised: their Boost.Beast servers, DDS loops and recorders
+# are where the sanitizer build spends its compile time, and no test measures
+# their speed. The algorithms, and everything that instantiates their
+# templates (the unit suite, the simulator), stay at -O1: the linker keeps one
+# copy of an inline function, and an unoptimised one makes the optimiser's
+# tests five times slower.
+foreach(_t als_runtime_base als_runtime als_http als_tracker als_status als_console als_record
+        als_runtime_tests als_record_tests als_operator_tests)
+  if(TARGET ${_t})
+    target_compile_options(${_t} PRIVATE $<$<CONFIG:Sanitize>:-O0>)
+  endif()
+endforeach()
+
 # The Debian package: cpack -G DEB in a build configured with
 # -DCMAKE_INSTALL_PREFIX=/usr (scripts/package.sh does both).
 set(CPACK_GENERATOR DEB)
