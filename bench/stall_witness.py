@@ -5,10 +5,12 @@ wake-up that comes STALL_MS or more late: the CPU did not run it, so it ran
 nothing of ours either (a hypervisor that took the vCPU away, an interrupt
 storm, a kernel section that does not preempt).
 
-usage: stall_witness.py [SECONDS] [--busy N]
+usage: stall_witness.py [SECONDS] [--busy N] [--until-stall]
   prints the stalls it saw, one JSON object; --busy N: beside N busy loops
   at idle priority (SCHED_IDLE, as the test suite's background compile), and
-  how many iterations each loop made (the CPU each got)
+  how many iterations each loop made (the CPU each got); --until-stall: ends
+  at the first stall (exit 0, the stall printed) or after SECONDS without
+  one (exit 1)
 As a module: `with Witness() as w: ...; w.stalls()`.
 
 Without the privilege for SCHED_FIFO it runs at the default priority, and its
@@ -86,7 +88,18 @@ if __name__ == "__main__":
     ap = argparse.ArgumentParser(description="a witness of the machine standing still")
     ap.add_argument("seconds", type=float, nargs="?", default=10.0)
     ap.add_argument("--busy", type=int, default=0, help="busy loops at idle priority beside the witness")
+    ap.add_argument("--until-stall", action="store_true", help="end at the first stall (exit 0), else exit 1")
     args = ap.parse_args()
+    if args.until_stall:
+        with Witness() as w:
+            until = time.monotonic() + args.seconds
+            while not w.stalls() and time.monotonic() < until:
+                time.sleep(0.1)
+            first = w.stalls()[:1]
+        for s, l, c in first:
+            print(json.dumps({"privileged": w.privileged, "start": s, "length_ms": round(l * 1e3, 1), "cpu": c}),
+                  flush=True)
+        sys.exit(0 if first else 1)
     results = multiprocessing.Queue()
     loops = [multiprocessing.Process(target=busy_loop, args=(args.seconds, results)) for _ in range(args.busy)]
     with Witness() as w:

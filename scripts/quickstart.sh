@@ -64,7 +64,7 @@ background=
 start_sanitizer_builds() {
   if [ "${ALS_TEST_OVERLAP:-1}" = 1 ] && command -v chrt >/dev/null && command -v ionice >/dev/null; then
     mkdir -p "$root/build"
-    rm -f "$root/build/asan/.built"  # made again when this run's ASan compile is done
+    rm -f "$root/build/asan/.built" "$root/build/tsan/.built"  # made again when this run's compiles are done
     echo "quickstart: the sanitizer trees compile in the background (log: $sanitizer_log)"
     # A session of its own, which the quiet cases stop and continue (its
     # leader's pid is its id: setsid does not fork here, in a shell without
@@ -73,7 +73,7 @@ start_sanitizer_builds() {
     background=$!
     export ALS_TEST_BACKGROUND_SID=$background ALS_TEST_QUIET_DIR=$root/build/quiet
     rm -rf "$ALS_TEST_QUIET_DIR"
-    trap 'end_background TERM' EXIT
+    trap 'end_watch_for_stalls; end_background TERM' EXIT
   fi
 }
 # Every process of the background's session (ninja gives each compiler a
@@ -87,12 +87,7 @@ end_background() {
   if [ -n "${1:-}" ]; then kill -"$1" $pids 2>/dev/null || true; fi
 }
 # Every process of the background's session onto the CPUs $1 (taskset's
-# list); the compilers ninja starts after inherit it. While the release
-# tree's real-time tests fly, the background keeps to the upper half of the
-# CPUs (one of 2): on the measured VM, at a busy hour of its host, every
-# vCPU busy at once (even at idle priority) makes the host stop the whole
-# guest for ~100 ms at a time (bench/stall_witness.py), and a stopped guest
-# delays every sample.
+# list); the compilers ninja starts after inherit it.
 pin_background() {
   [ -n "$background" ] && command -v taskset >/dev/null || return 0
   local pids p
@@ -105,9 +100,10 @@ pin_background() {
 cpus=$(nproc)
 upper_cpus="$(( cpus / 2 ))-$(( cpus - 1 ))"
 all_cpus="0-$(( cpus - 1 ))"
-# The ASan tree's compile leaves this marker: its tests may start while the
-# TSan tree's compile goes on.
+# Each sanitizer tree's compile leaves a marker: its tests may start while
+# the other tree's compile goes on. The TSan tree (small) compiles first.
 asan_built=$root/build/asan/.built
+tsan_built=$root/build/tsan/.built
 build_asan() {
   cmake --preset asan >/dev/null
   cmake --build --preset asan
@@ -116,6 +112,44 @@ build_asan() {
 build_tsan() {
   cmake --preset tsan >/dev/null
   cmake --build --preset tsan
+  touch "$tsan_built"
+}
+# Until the background has left the marker $1 (or ended); 1 if it ended
+# without it.
+wait_for_marker() {
+  while [ ! -e "$1" ] && [ -n "$background" ] && kill -0 "$background" 2>/dev/null; do sleep 1; done
+  [ -e "$1" ] && return 0
+  [ -z "$background" ] || wait_background || return $?
+  [ -e "$1" ]
+}
+# While the release tests fly, the background compile takes what CPU they
+# leave, unless the machine is seen standing still: on the measured VM, at a
+# busy hour of its host, every vCPU busy at once (even at idle priority) makes
+# the host stop the whole guest for ~100 ms at a time, and a stopped guest
+# delays every sample. From the first such stall that bench/stall_witness.py
+# sees (a wake-up 20 ms late at SCHED_FIFO 90) to the end of the release
+# tests, the background keeps to the upper half of the CPUs (one of 2).
+witness_pid=$root/build/stall-witness.pid
+watch_for_stalls() {
+  [ -n "$background" ] || return 0
+  rm -f "$witness_pid"
+  (
+    python3 "$root/bench/stall_witness.py" 86400 --until-stall >"$root/build/stall.json" &
+    echo $! >"$witness_pid"
+    if wait $!; then
+      pin_background "$upper_cpus"
+      echo "quickstart: the machine stood still ($(cat "$root/build/stall.json")):" \
+           "the background compile keeps to CPUs $upper_cpus while the release tests run"
+    fi
+  ) &
+  watcher=$!
+}
+end_watch_for_stalls() {
+  [ -n "${watcher:-}" ] || return 0
+  while [ ! -s "$witness_pid" ] && kill -0 "$watcher" 2>/dev/null; do sleep 0.1; done
+  kill "$(cat "$witness_pid" 2>/dev/null)" 2>/dev/null || true
+  wait "$watcher" 2>/dev/null || true
+  watcher=
 }
 # Waits for the background's end; its log's tail on a failure.
 wait_background() {
@@ -172,20 +206,32 @@ case "$1" in
   run)  run_loop ;;
   test)
     release_rc=0 sanitizers_rc=0
-    pin_background "$upper_cpus"
+    watch_for_stalls
     ctest --preset release || release_rc=$?
+    end_watch_for_stalls
     if [ -n "$background" ]; then
       end_background  # continued: a quiet case killed by its timeout may have left it stopped
       pin_background "$all_cpus"
-      echo "quickstart: waiting for the ASan tree's compile (the TSan tree's goes on in the background)"
-      while [ ! -e "$asan_built" ] && kill -0 "$background" 2>/dev/null; do sleep 1; done
-      [ -e "$asan_built" ] || wait_background || sanitizers_rc=$?
-      [ -e "$asan_built" ] || [ $sanitizers_rc -ne 0 ] || sanitizers_rc=1
+      echo "quickstart: waiting for the TSan tree's compile (the ASan tree's goes on in the background)"
+      wait_for_marker "$tsan_built" || sanitizers_rc=1
     else
+      build_tsan || sanitizers_rc=$?
+    fi
+    # The threads under TSan (the ASan tree's compile goes on beside them).
+    if [ $sanitizers_rc -eq 0 ]; then
+      TSAN_OPTIONS="halt_on_error=1 suppressions=$root/tests/tsan.supp" ctest --preset tsan || sanitizers_rc=$?
+    fi
+    if [ -n "$background" ]; then
+      echo "quickstart: waiting for the ASan tree's compile"
+      wait_for_marker "$asan_built" || sanitizers_rc=1
+      [ -z "$background" ] || wait_background || sanitizers_rc=$?
+    elif [ $sanitizers_rc -eq 0 ]; then
       build_asan || sanitizers_rc=$?
     fi
     if [ $sanitizers_rc -eq 0 ]; then
       ctest --preset asan || sanitizers_rc=$?
+      # The case that cannot share the machine with a twin (one iox-roudi per machine).
+      ctest --preset asan-alone || sanitizers_rc=$?
       # Fuzzers: a bounded run of each on a copy of the committed corpus, two at a time.
       fuzz_one() {
         local f=$1 work
@@ -202,18 +248,6 @@ case "$1" in
       fuzz_one config & a=$!; fuzz_one mcap & b=$!
       wait $a || sanitizers_rc=1; wait $b || sanitizers_rc=1
     fi
-    if [ -n "$background" ]; then
-      echo "quickstart: waiting for the TSan tree's compile"
-      wait_background || sanitizers_rc=$?
-    elif [ $sanitizers_rc -eq 0 ]; then
-      build_tsan || sanitizers_rc=$?
-    fi
-    if [ $sanitizers_rc -eq 0 ]; then
-      # The case that cannot share the machine with a twin (one iox-roudi per
-      # machine), and the threads under TSan.
-      ctest --preset asan-alone || sanitizers_rc=$?
-      TSAN_OPTIONS="halt_on_error=1 suppressions=$root/tests/tsan.supp" ctest --preset tsan || sanitizers_rc=$?
-    fi
     # Every part ran; any failure fails the command.
     if [ $release_rc -ne 0 ] || [ $sanitizers_rc -ne 0 ]; then
       echo "quickstart: FAILED (release tests exit $release_rc, sanitizer trees $sanitizers_rc)" >&2
@@ -227,8 +261,8 @@ case "$1" in
     if [ "${ALS_SANITIZERS_IN_BACKGROUND:-0}" = 1 ] && [ -w /proc/self/autogroup ]; then
       echo 19 >/proc/self/autogroup 2>/dev/null || true
     fi
-    build_asan
     build_tsan
+    build_asan
     ;;
   soak) python3 tests/dds/soak.py "$root/build/release" "${ALS_SOAK_LOCKSTEP_S:-3600}" "${ALS_SOAK_REALTIME_S:-600}" ;;
   reproduce)
