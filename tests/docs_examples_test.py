@@ -36,13 +36,12 @@ SHORTER = [("--runs 64", "--runs 4"), ("--runs 10000", "--runs 100"), ("--runs 2
            ("alpha:0.1:1.5:29 --y beta:0.01:0.15:29", "alpha:0.1:1.5:5 --y beta:0.01:0.15:5"),
            ("--speed 1 ", "--speed 8 ")]
 
-# A known defect, named where a run works around it: a recorder started
-# beside a lockstep flight can miss the flight's first samples when its
-# discovery of the simulator lags (seen in 1 of 4 fresh-clone runs of the
-# test suite: 94 radar samples and 128 commands at the start), and a replay
-# of such a recording with --require-identical then exits 3. The replays run
-# without it; everything else of the blocks as written.
-KNOWN = [("--require-identical", "", "the recorder can miss a lockstep flight's first samples")]
+# A known defect, named where a run works around it: on a loaded machine the
+# tracker can learn of a recorder's command reader after its first commands
+# of a lockstep flight (docs/recording.md), and a replay of such a recording
+# with --require-identical then exits 3. The replays run without it;
+# everything else of the blocks as written.
+KNOWN = [("--require-identical", "", "the recorder can miss a lockstep flight's first commands")]
 
 # How each takes the PKI directory (an installed system's is /etc/als/pki).
 PKI_OPTION = {"als-tracker": "--set security.pki_dir={}", "als-sim": "--set security.pki_dir={}",

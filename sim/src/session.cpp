@@ -98,6 +98,15 @@ void Session::flush_radar() noexcept {
   for (auto& w : radar_writers_) w.flush();
 }
 
+void Session::confirm_radar_readers() noexcept {
+  if (radar_readers_confirmed_) return;
+  radar_readers_confirmed_ = true;
+  for (auto& w : radar_writers_)
+    if (w.try_wait_for_acks(to_ns(c_.sim.answer_timeout_s)) == DDS_RETCODE_TIMEOUT)
+      spdlog::warn("a radar sample reader did not acknowledge the first samples within {} s: it may miss samples",
+                   c_.sim.answer_timeout_s);
+}
+
 void Session::retire(std::span<const std::uint32_t> aircraft_ids, std::uint64_t seq) {
   for (const auto id : aircraft_ids) {
     als_wire_RadarSample s{};

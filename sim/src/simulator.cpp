@@ -227,6 +227,7 @@ void Simulator::publish_samples(std::uint64_t n, std::uint64_t slot) {
     a.world.begin_interval();
   }
   session_.flush_radar();
+  session_.confirm_radar_readers();
 }
 
 void Simulator::publish_truth() {

@@ -27,6 +27,13 @@ class Session {
   //! With dds.write_batch it leaves at the next flush_radar().
   void send(const als_wire_RadarSample& s, dds_time_t stamp);
   void flush_radar() noexcept;
+  //! Once, after the first samples: until every radar reader (the tracker,
+  //! a recorder) has acknowledged them, so each has matched this writer on
+  //! its side too. A reader matches a writer when it learns of it, which can
+  //! be later than the writer learns of the reader; until then the samples
+  //! it is sent are not its, and past the writer's history they are gone.
+  //! Bounded by sim.answer_timeout_s; a warning says when it was not enough.
+  void confirm_radar_readers() noexcept;
   //! The aircraft's true state, for a console (best effort; a failure is counted, never thrown).
   void send_truth(const als_wire_AircraftTruth& t) noexcept;
   std::uint64_t truth_write_failures() const noexcept { return truth_write_failures_; }
@@ -68,6 +75,7 @@ class Session {
   std::uint64_t trackers_lost_{0};
   std::uint64_t tracker_deadline_misses_{0};
   std::uint64_t truth_write_failures_{0};
+  bool radar_readers_confirmed_{false};
 };
 
 }  // namespace als::sim
