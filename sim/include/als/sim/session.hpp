@@ -27,7 +27,7 @@ class Session {
   //! With dds.write_batch it leaves at the next flush_radar().
   void send(const als_wire_RadarSample& s, dds_time_t stamp);
   void flush_radar() noexcept;
-  //! Once, after the first samples: until every radar reader (the tracker,
+  //! Once, after the first samples (lockstep): until every radar reader (the tracker,
   //! a recorder) has acknowledged them, so each has matched this writer on
   //! its side too. A reader matches a writer when it learns of it, which can
   //! be later than the writer learns of the reader; until then the samples
