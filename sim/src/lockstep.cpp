@@ -18,6 +18,8 @@ void Simulator::run_lockstep(std::uint64_t samples) {
   for (std::uint64_t n = 0; n < samples && !stop_; ++n) {
     session_.poll_tracker_liveliness();
     publish_samples(n);
+    // Lockstep only: in real time the wait would delay the slots after it.
+    if (n == 0) session_.confirm_radar_readers();
     const std::int64_t start = runtime::monotonic_ns();
     const std::int64_t give_up = start + to_ns(c_.sim.answer_timeout_s);
     // A faulted slot gets no answer, and by default the sim does not wait

@@ -98,14 +98,14 @@ void Session::flush_radar() noexcept {
   for (auto& w : radar_writers_) w.flush();
 }
 
-void Session::confirm_radar_readers() noexcept {
-  if (radar_readers_confirmed_) return;
-  radar_readers_confirmed_ = true;
+void Session::wait_for_radar_acks(double timeout_s, const char* which) noexcept {
   for (auto& w : radar_writers_)
-    if (w.try_wait_for_acks(to_ns(c_.sim.answer_timeout_s)) == DDS_RETCODE_TIMEOUT)
-      spdlog::warn("a radar sample reader did not acknowledge the first samples within {} s: it may miss samples",
-                   c_.sim.answer_timeout_s);
+    if (w.try_wait_for_acks(to_ns(timeout_s)) == DDS_RETCODE_TIMEOUT)
+      spdlog::warn("a radar sample reader did not acknowledge the {} samples within {} s: it may miss samples", which,
+                   timeout_s);
 }
+
+void Session::confirm_radar_readers() noexcept { wait_for_radar_acks(c_.sim.answer_timeout_s, "first"); }
 
 void Session::retire(std::span<const std::uint32_t> aircraft_ids, std::uint64_t seq) {
   for (const auto id : aircraft_ids) {
@@ -120,9 +120,7 @@ void Session::flush() {
   // Every reader (the tracker, a recorder) acknowledges the last samples
   // before the writers go: a writer deleted first takes what a reader has
   // yet to get with it. Bounded, and said when the bound was not enough.
-  for (auto& w : radar_writers_)
-    if (w.try_wait_for_acks(to_ns(5.0)) == DDS_RETCODE_TIMEOUT)
-      spdlog::warn("a radar sample reader did not acknowledge the last samples within 5 s: it may miss them");
+  wait_for_radar_acks(5.0, "last");
 }
 
 void Session::wait(std::int64_t timeout_ns) {

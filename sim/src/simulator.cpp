@@ -227,8 +227,6 @@ void Simulator::publish_samples(std::uint64_t n, std::uint64_t slot) {
     a.world.begin_interval();
   }
   session_.flush_radar();
-  // In lockstep only: in real time the wait would delay the slots after it.
-  if (c_.mode == Mode::kLockstep) session_.confirm_radar_readers();
 }
 
 void Simulator::publish_truth() {

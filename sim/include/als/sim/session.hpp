@@ -27,7 +27,7 @@ class Session {
   //! With dds.write_batch it leaves at the next flush_radar().
   void send(const als_wire_RadarSample& s, dds_time_t stamp);
   void flush_radar() noexcept;
-  //! Once, after the first samples (lockstep): until every radar reader (the tracker,
+  //! After the first samples (lockstep): until every radar reader (the tracker,
   //! a recorder) has acknowledged them, so each has matched this writer on
   //! its side too. A reader matches a writer when it learns of it, which can
   //! be later than the writer learns of the reader; until then the samples
@@ -75,7 +75,9 @@ class Session {
   std::uint64_t trackers_lost_{0};
   std::uint64_t tracker_deadline_misses_{0};
   std::uint64_t truth_write_failures_{0};
-  bool radar_readers_confirmed_{false};
+
+  //! Until every radar reader acknowledged what was written, at most timeout_s; a warning names `which` samples.
+  void wait_for_radar_acks(double timeout_s, const char* which) noexcept;
 };
 
 }  // namespace als::sim
