@@ -4,7 +4,8 @@
 #         loopback in real time (two aircraft on a glide path to touchdown),
 #         a progress line every second, round trips and costs at the end;
 #         installs only what building and running the programs needs
-#   test  every test (ctest, two at a time; then the sanitizer and fuzz runs)
+#   test  every test (ctest: lockstep and unit cases four at a time, real-time
+#         flights two at a time; then the sanitizer and fuzz runs)
 #   reproduce  the paper's tables and figures into out/reproduction (reproduction.md, PNG, SVG)
 #   soak  (not in CI) one hour of simulated flight in lockstep and ten minutes
 #         in real time with every radar fault on (tests/dds/soak.py)
@@ -126,19 +127,21 @@ wait_for_marker() {
 # leave, unless the machine is seen standing still: on the measured VM, at a
 # busy hour of its host, every vCPU busy at once (even at idle priority) makes
 # the host stop the whole guest for ~100 ms at a time, and a stopped guest
-# delays every sample. From the first such stall that bench/stall_witness.py
-# sees (a wake-up 20 ms late at SCHED_FIFO 90) to the end of the release
-# tests, the background keeps to the upper half of the CPUs (one of 2).
+# delays every sample. Once bench/stall_witness.py has seen the machine stand
+# still twice within a minute (a wake-up 20 ms late at SCHED_FIFO 90; a busy
+# hour gives several a minute, a quiet one at most a stray one), to the end
+# of the release tests, the background keeps to the upper half of the CPUs
+# (one of 2).
 witness_pid=$root/build/stall-witness.pid
 watch_for_stalls() {
   [ -n "$background" ] || return 0
   rm -f "$witness_pid"
   (
-    python3 "$root/bench/stall_witness.py" 86400 --until-stall >"$root/build/stall.json" &
+    python3 "$root/bench/stall_witness.py" 86400 --until-stall --moments 2 --within 60 >"$root/build/stall.json" &
     echo $! >"$witness_pid"
     if wait $!; then
       pin_background "$upper_cpus"
-      echo "quickstart: the machine stood still ($(cat "$root/build/stall.json")):" \
+      echo "quickstart: the machine stood still twice within a minute ($(cat "$root/build/stall.json")):" \
            "the background compile keeps to CPUs $upper_cpus while the release tests run"
     fi
   ) &

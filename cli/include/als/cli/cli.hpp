@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "als/cli/security_options.hpp"
 #include "als/version.hpp"
 
 namespace als::cli {
@@ -23,13 +24,7 @@ inline void add_version(CLI::App& app, const std::string& program) {
 }
 
 //! The DDS Security options of a program without a config file:
-//! --pki-dir, --identity (default_identity), --open.
-struct SecurityOptions {
-  std::string pki_dir{"/etc/als/pki"};
-  std::string identity;
-  std::string private_key;  //!< empty: <pki_dir>/<identity>.key
-  bool open{false};
-};
+//! --pki-dir, --identity (default_identity), --private-key, --open.
 inline void add_security_options(CLI::App& app, SecurityOptions& o, const std::string& default_identity) {
   o.identity = default_identity;
   app.add_option("--pki-dir", o.pki_dir, "the folder als-pki made (CAs, governance, identities)")

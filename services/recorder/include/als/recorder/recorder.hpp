@@ -20,7 +20,7 @@
 #include <cstdint>
 #include <string>
 
-#include "als/cli/cli.hpp"
+#include "als/cli/security_options.hpp"
 
 namespace als::recorder {
 

@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "als/cli/cli.hpp"
+#include "als/cli/security_options.hpp"
 
 namespace als::replayer {
 
