@@ -5,13 +5,12 @@ wake-up that comes STALL_MS or more late: the CPU did not run it, so it ran
 nothing of ours either (a hypervisor that took the vCPU away, an interrupt
 storm, a kernel section that does not preempt).
 
-usage: stall_witness.py [SECONDS] [--busy N] [--until-stall [--moments K --within W]]
+usage: stall_witness.py [SECONDS] [--busy N] [--until-stall]
   prints the stalls it saw, one JSON object; --busy N: beside N busy loops
   at idle priority (SCHED_IDLE, as the test suite's background compile), and
   how many iterations each loop made (the CPU each got); --until-stall: ends
-  once it has seen K moments the machine stood still (default 1; the stalls
-  of one moment, on every CPU, count once) within W seconds (default 60):
-  exit 0, the stalls printed; or after SECONDS without (exit 1)
+  at the first stall (exit 0, the stall printed) or after SECONDS without
+  one (exit 1)
 As a module: `with Witness() as w: ...; w.stalls()`.
 
 Without the privilege for SCHED_FIFO it runs at the default priority, and its
@@ -83,43 +82,24 @@ def busy_loop(seconds, out):
     out.put(n)
 
 
-def recurring(stalls, moments, within_s, same_moment_s=0.5):
-    """The first `moments` distinct moments of `stalls` ((start, length, cpu),
-    in any order) that fall within `within_s` of each other, with every stall
-    of those moments; [] if there are not so many. Stalls that start within
-    `same_moment_s` of each other are one moment (every CPU saw it)."""
-    starts = []
-    for s, _, _ in sorted(stalls):
-        if not starts or s - starts[-1] > same_moment_s:
-            starts.append(s)
-    for i in range(len(starts) - moments + 1):
-        if starts[i + moments - 1] - starts[i] <= within_s:
-            lo, hi = starts[i], starts[i + moments - 1] + same_moment_s
-            return [x for x in sorted(stalls) if lo <= x[0] <= hi]
-    return []
-
-
 if __name__ == "__main__":
     import argparse
     import multiprocessing
     ap = argparse.ArgumentParser(description="a witness of the machine standing still")
     ap.add_argument("seconds", type=float, nargs="?", default=10.0)
     ap.add_argument("--busy", type=int, default=0, help="busy loops at idle priority beside the witness")
-    ap.add_argument("--until-stall", action="store_true",
-                    help="end once the machine stood still --moments times within --within s (exit 0), else exit 1")
-    ap.add_argument("--moments", type=int, default=1)
-    ap.add_argument("--within", type=float, default=60.0)
+    ap.add_argument("--until-stall", action="store_true", help="end at the first stall (exit 0), else exit 1")
     args = ap.parse_args()
     if args.until_stall:
         with Witness() as w:
-            until, seen = time.monotonic() + args.seconds, []
-            while not seen and time.monotonic() < until:
+            until = time.monotonic() + args.seconds
+            while not w.stalls() and time.monotonic() < until:
                 time.sleep(0.1)
-                seen = recurring(w.stalls(), args.moments, args.within)
-        print(json.dumps({"privileged": w.privileged,
-                          "stalls": [{"start": s, "length_ms": round(l * 1e3, 1), "cpu": c} for s, l, c in seen]}),
-              flush=True)
-        sys.exit(0 if seen else 1)
+            first = w.stalls()[:1]
+        for s, l, c in first:
+            print(json.dumps({"privileged": w.privileged, "start": s, "length_ms": round(l * 1e3, 1), "cpu": c}),
+                  flush=True)
+        sys.exit(0 if first else 1)
     results = multiprocessing.Queue()
     loops = [multiprocessing.Process(target=busy_loop, args=(args.seconds, results)) for _ in range(args.busy)]
     with Witness() as w:

@@ -127,21 +127,20 @@ wait_for_marker() {
 # leave, unless the machine is seen standing still: on the measured VM, at a
 # busy hour of its host, every vCPU busy at once (even at idle priority) makes
 # the host stop the whole guest for ~100 ms at a time, and a stopped guest
-# delays every sample. Once bench/stall_witness.py has seen the machine stand
-# still twice within a minute (a wake-up 20 ms late at SCHED_FIFO 90; a busy
-# hour gives several a minute, a quiet one at most a stray one), to the end
-# of the release tests, the background keeps to the upper half of the CPUs
-# (one of 2).
+# delays every sample. From the first such stall that bench/stall_witness.py
+# sees (a wake-up 20 ms late at SCHED_FIFO 90) to the end of the release
+# tests, the background keeps to the upper half of the CPUs (one of 2): a
+# second one, seconds later, fails a flight.
 witness_pid=$root/build/stall-witness.pid
 watch_for_stalls() {
   [ -n "$background" ] || return 0
   rm -f "$witness_pid"
   (
-    python3 "$root/bench/stall_witness.py" 86400 --until-stall --moments 2 --within 60 >"$root/build/stall.json" &
+    python3 "$root/bench/stall_witness.py" 86400 --until-stall >"$root/build/stall.json" &
     echo $! >"$witness_pid"
     if wait $!; then
       pin_background "$upper_cpus"
-      echo "quickstart: the machine stood still twice within a minute ($(cat "$root/build/stall.json")):" \
+      echo "quickstart: the machine stood still ($(cat "$root/build/stall.json")):" \
            "the background compile keeps to CPUs $upper_cpus while the release tests run"
     fi
   ) &

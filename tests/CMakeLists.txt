@@ -210,7 +210,7 @@ set_tests_properties(docs_guide-examples PROPERTIES COST 45)
 set_tests_properties(docs_readme-examples dds_lockstep-equals-study PROPERTIES COST 12)
 als_paired_flight(dds_realtime dds_approach-tilt dds_spin dds_kill-sim)
 
-# Slots: ctest runs 4 (CMakePresets.json) on the 2 cores. A case that waits
+# Slots: the release preset runs 4 (CMakePresets.json) on the 2 cores. A case that waits
 # on DDS round trips or computes (unit, lockstep, reproduce, deploy) takes
 # one: most of its wall time is a round trip's latency, not CPU, so four of
 # them share the cores. A real-time flight takes two, so flights still fly at
