@@ -4,8 +4,7 @@
 #         loopback in real time (two aircraft on a glide path to touchdown),
 #         a progress line every second, round trips and costs at the end;
 #         installs only what building and running the programs needs
-#   test  every test (ctest: lockstep and unit cases four at a time, real-time
-#         flights two at a time; then the sanitizer and fuzz runs)
+#   test  every test (ctest, two at a time; then the sanitizer and fuzz runs)
 #   reproduce  the paper's tables and figures into out/reproduction (reproduction.md, PNG, SVG)
 #   soak  (not in CI) one hour of simulated flight in lockstep and ten minutes
 #         in real time with every radar fault on (tests/dds/soak.py)

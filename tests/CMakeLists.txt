@@ -210,22 +210,6 @@ set_tests_properties(docs_guide-examples PROPERTIES COST 45)
 set_tests_properties(docs_readme-examples dds_lockstep-equals-study PROPERTIES COST 12)
 als_paired_flight(dds_realtime dds_approach-tilt dds_spin dds_kill-sim)
 
-# Slots: the release preset runs 4 (CMakePresets.json) on the 2 cores. A case that waits
-# on DDS round trips or computes (unit, lockstep, reproduce, deploy) takes
-# one: most of its wall time is a round trip's latency, not CPU, so four of
-# them share the cores. A real-time flight takes two, so flights still fly at
-# most two at a time, as on 2 slots. Called at the end of each test folder
-# (a test's properties are set in the folder that defines it).
-function(als_flight_slots)
-  get_property(_tests DIRECTORY PROPERTY TESTS)
-  foreach(_t ${_tests})
-    get_test_property(${_t} LABELS _labels)
-    if(_labels MATCHES "realtime|operator|record|security|interop")
-      set_tests_properties(${_t} PROPERTIES PROCESSORS 2)
-    endif()
-  endforeach()
-endfunction()
-
 add_subdirectory(interop)
 add_subdirectory(security)
 add_subdirectory(operator)
@@ -245,5 +229,3 @@ add_test(NAME dds_fleet
           ${PROJECT_SOURCE_DIR} 131)
 set_tests_properties(dds_fleet PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS realtime
   FIXTURES_REQUIRED pki)
-
-als_flight_slots()

@@ -34,8 +34,10 @@ int main(int argc, char** argv) {
 
   // A reload asked for while the daemon starts (the secured participant
   // takes a while) is ignored, not fatal: SIGHUP's default action ends the
-  // process. The daemon's own handler takes over once its loop is set up.
+  // process; a stop is kept for the loop. The daemon's own handler takes
+  // over once its loop is set up.
   std::signal(SIGHUP, SIG_IGN);
+  als::tracker::hold_stop_signals();
   als::runtime::setup_logging("als-tracker");
   als::tracker::TrackerConfig config;
   try {

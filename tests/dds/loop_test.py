@@ -486,7 +486,32 @@ def case_shared_memory(loop):
     return 0
 
 
+def sig_ignored(pid, sig):
+    """Whether the process pid ignores sig now (/proc/PID/status, SigIgn)."""
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            mask = next(int(line.split()[1], 16) for line in f if line.startswith("SigIgn:"))
+    except (OSError, StopIteration):
+        return False
+    return bool(mask & (1 << (sig - 1)))
+
+
 def case_sigterm(loop):
+    # A stop while it starts: SIGTERM as soon as main runs (it ignores SIGHUP
+    # from its first lines), while the secured participant opens: kept, and
+    # acted on as a stop once the loop is up (exit 0, not 143).
+    log = os.path.join(loop.tmp, "early.log")
+    with open(log, "w") as f:
+        early = subprocess.Popen([loop.exe("als-tracker"), *loop.dds_args()], stdout=f, stderr=subprocess.STDOUT)
+    end = time.monotonic() + 30
+    while not sig_ignored(early.pid, signal.SIGHUP) and early.poll() is None and time.monotonic() < end:
+        time.sleep(0.001)
+    running = "running on DDS domain" in open(log).read()
+    early.send_signal(signal.SIGTERM)
+    rc = early.wait(timeout=60)
+    check(rc == 0 and "signal 15: stopping" in open(log).read(),
+          f"a SIGTERM while the tracker starts{' (it was already running)' if running else ''} stops it, exit 0 "
+          f"(exit {rc}; {open(log).read().strip()[-200:]})")
     loop.start_tracker("--set", "daemon.status_period_s=0.2")
     time.sleep(0.5)
     loop.tracker.send_signal(signal.SIGHUP)  # while it starts: ignored, not fatal

@@ -29,4 +29,3 @@ add_test(NAME dds_interop_fastdds_secured
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/interop_test.py ${PROJECT_BINARY_DIR} 121 secured)
 set_tests_properties(dds_interop_fastdds_secured PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=${ALS_LOOPBACK_URI}"
   TIMEOUT 120 LABELS interop FIXTURES_REQUIRED pki)
-als_flight_slots()

@@ -18,4 +18,3 @@ als_paired_flight(operator_prometheus operator_browser operator_browser-approach
   operator_plan-sequence operator_abuse)
 # The console's and the tracker's endpoint threads under TSan too.
 set_tests_properties(operator_foxglove PROPERTIES LABELS "operator;threads")
-als_flight_slots()

@@ -17,4 +17,3 @@ foreach(case hostile-radar no-identity wrong-role foreign-ca forged-permissions 
     SKIP_RETURN_CODE 77 LABELS security FIXTURES_REQUIRED pki)
   math(EXPR _domain "${_domain} + 1")
 endforeach()
-als_flight_slots()

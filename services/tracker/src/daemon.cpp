@@ -4,6 +4,7 @@
 
 #include <array>
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <functional>
 #include <optional>
@@ -21,6 +22,12 @@
 
 namespace als::tracker {
 namespace {
+
+// A SIGINT or SIGTERM that comes while the daemon starts (the secured
+// participant takes seconds on a loaded machine), kept for the loop's
+// signal handling (hold_stop_signals).
+volatile std::sig_atomic_t stop_signal_during_start = 0;
+void note_stop_during_start(int sig) { stop_signal_during_start = sig; }
 
 using Timer = boost::asio::steady_timer;
 using ErrorCode = boost::system::error_code;
@@ -124,7 +131,13 @@ void log_summary(const Tracker& tracker) {
 
 }  // namespace
 
+void hold_stop_signals() {
+  std::signal(SIGINT, note_stop_during_start);
+  std::signal(SIGTERM, note_stop_during_start);
+}
+
 int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
+  hold_stop_signals();
   spdlog::set_level(spdlog::level::from_str(config.daemon.log_level));
   if (!std::getenv("CYCLONEDDS_URI"))
     spdlog::warn("CYCLONEDDS_URI is not set: Cyclone DDS picks its default interface and multicasts discovery "
@@ -204,6 +217,9 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
       signals.cancel();
     };
     signals.async_wait(on_signal);
+    // (The signal_set has replaced the start's handler; a signal raised now
+    // is queued for on_signal.)
+    if (const int sig = stop_signal_during_start) std::raise(sig);
 
     // Events reach the log within a period of the real-time thread's making them.
     std::function<void(const ErrorCode&)> on_events = [&](const ErrorCode& ec) {

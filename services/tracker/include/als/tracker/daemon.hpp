@@ -18,6 +18,12 @@ struct DaemonOptions {
   std::vector<std::string> overrides;      //!< --set, applied again on SIGHUP
 };
 
+//! From now on a SIGINT or SIGTERM is kept until run_daemon's loop is up and
+//! then acted on as a stop (exit 0), instead of ending the process (exit
+//! 143) while it loads its configuration or opens its secured participant.
+//! Call first in main; run_daemon calls it too.
+void hold_stop_signals();
+
 //! Runs until SIGINT or SIGTERM; returns the process exit code.
 int run_daemon(const TrackerConfig& config, const DaemonOptions& options);
 
