@@ -9,7 +9,11 @@ code does.
 
 StealWatch samples every CPU's steal every 10 ms in a thread while a run
 flies, and reports the freezes (a CPU held by the host for at least min_ms
-within any 100 ms) and the share of the CPUs' time the host took.
+within any 100 ms) and the share of the CPUs' time the host took. Some hosts
+hold a vCPU without the guest counting steal (the measured VM at a busy
+hour: 100 ms, steal 0): beside the steal, a witness thread per CPU at
+SCHED_FIFO 90 (bench/stall_witness.py, when the privilege is there) notes
+every wake-up min_ms or more late, and such a stall is a freeze too.
 
 judged_runs runs a real-time case up to `attempts` times: a run that failed
 while the host froze a CPU (or took 10 % of the time or more) is void, and
@@ -31,6 +35,12 @@ import time
 _TICK_S = 1.0 / os.sysconf("SC_CLK_TCK")  # /proc/stat's unit
 _WINDOW_S = 0.1
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "bench"))
+try:
+    from stall_witness import Witness
+except ImportError:  # the source tree's bench/ is not beside tests/
+    Witness = None
+
 
 def _steal_per_cpu():
     out = []
@@ -45,18 +55,28 @@ class StealWatch:
     def __init__(self, period_s=0.01):
         self.period_s = period_s
         self.samples = []  # (monotonic s, [steal s per CPU])
+        self.stalls = []  # (s since the start, cpu, ms) of the witness's stalls
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, daemon=True)
+        self._witness = None
 
     def __enter__(self):
         self.samples.append((time.monotonic(), _steal_per_cpu()))
+        self._start_wall = time.time()
         self._thread.start()
+        if Witness is not None:
+            self._witness = Witness().__enter__()
         return self
 
     def __exit__(self, *exc):
         self._stop.set()
         self._thread.join()
         self.samples.append((time.monotonic(), _steal_per_cpu()))
+        if self._witness is not None:
+            self._witness.__exit__(None, None, None)
+            if self._witness.privileged:  # unprivileged, its lateness is our own scheduling's
+                self.stalls = [(start - self._start_wall, cpu, length * 1e3)
+                               for start, length, cpu in self._witness.stalls()]
         return False
 
     def _run(self):
@@ -65,8 +85,9 @@ class StealWatch:
 
     def freezes(self, min_ms):
         """[(seconds since the start, cpu, ms held)]: for each run of 100 ms
-        windows in which the host held one CPU for min_ms or more, the worst."""
-        out = []
+        windows in which the host held one CPU for min_ms or more, the worst;
+        and each stall of min_ms or more the witness saw."""
+        out = [x for x in self.stalls if x[2] >= min_ms]
         t0 = self.samples[0][0]
         for c in range(len(self.samples[0][1])):
             j, worst = 0, None

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""hostwatch.py's own checks: freezes found in a steal record, and the
-verdict of judged runs (void only on a failure beside a freeze, the last
-attempt's failure always stands, a pass at once)."""
+"""hostwatch.py's own checks: freezes found in a steal record and by the
+witness, and the verdict of judged runs (void only on a failure beside a
+freeze, the last attempt's failure always stands, a pass at once)."""
 import sys
 import os
 
@@ -44,6 +44,22 @@ check(not watch_of(steps).freezes(30) and not watch_of(steps).void(30), "10 ms e
 
 # The verdicts, with the host's part set by hand.
 calls = []
+
+
+# A CPU held without steal: the whole process stopped 150 ms (SIGSTOP from
+# outside), as a host that takes the vCPU away stops it; the witness's
+# threads (SCHED_FIFO 90, where privileged) see a wake-up that late.
+import subprocess  # noqa: E402
+import time  # noqa: E402
+with hostwatch.StealWatch() as w:
+    subprocess.Popen(["sh", "-c", f"sleep 0.2; kill -STOP {os.getpid()}; sleep 0.15; kill -CONT {os.getpid()}"])
+    time.sleep(0.8)
+if hostwatch.Witness is not None and w._witness.privileged:
+    f = w.freezes(30)
+    check(f and max(ms for _, _, ms in f) >= 100 and w.void(30),
+          f"a stop of 150 ms without steal is a freeze, and voids a failed run ({w.describe(30)})")
+else:
+    print("skipped: the witness has no SCHED_FIFO here (its stalls are not counted)")
 
 
 def fails():
