@@ -8,7 +8,6 @@
 //   CYCLONEDDS_URI=file://$PWD/deploy/dds/cyclonedds-loopback.xml als-tracker
 //   als-tracker --config deploy/config/tracker.toml --set noise_filter.enabled=true
 
-#include <csignal>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -32,12 +31,8 @@ int main(int argc, char** argv) {
   if (const auto rc = als::cli::parse(app, argc, argv)) return *rc;
   if (domain) options.overrides.push_back("dds.domain_id=" + std::to_string(*domain));  // kept on reload
 
-  // A reload asked for while the daemon starts (the secured participant
-  // takes a while) is ignored, not fatal: SIGHUP's default action ends the
-  // process; a stop is kept for the loop. The daemon's own handler takes
-  // over once its loop is set up.
-  std::signal(SIGHUP, SIG_IGN);
-  als::tracker::hold_stop_signals();
+  // From here to the loop: a reload is ignored, a stop kept for the loop.
+  als::tracker::hold_signals_while_starting();
   als::runtime::setup_logging("als-tracker");
   als::tracker::TrackerConfig config;
   try {

@@ -25,7 +25,7 @@ namespace {
 
 // A SIGINT or SIGTERM that comes while the daemon starts (the secured
 // participant takes seconds on a loaded machine), kept for the loop's
-// signal handling (hold_stop_signals).
+// signal handling (hold_signals_while_starting).
 volatile std::sig_atomic_t stop_signal_during_start = 0;
 void note_stop_during_start(int sig) { stop_signal_during_start = sig; }
 
@@ -131,13 +131,14 @@ void log_summary(const Tracker& tracker) {
 
 }  // namespace
 
-void hold_stop_signals() {
+void hold_signals_while_starting() {
+  std::signal(SIGHUP, SIG_IGN);
   std::signal(SIGINT, note_stop_during_start);
   std::signal(SIGTERM, note_stop_during_start);
 }
 
 int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
-  hold_stop_signals();
+  hold_signals_while_starting();
   spdlog::set_level(spdlog::level::from_str(config.daemon.log_level));
   if (!std::getenv("CYCLONEDDS_URI"))
     spdlog::warn("CYCLONEDDS_URI is not set: Cyclone DDS picks its default interface and multicasts discovery "

@@ -18,11 +18,12 @@ struct DaemonOptions {
   std::vector<std::string> overrides;      //!< --set, applied again on SIGHUP
 };
 
-//! From now on a SIGINT or SIGTERM is kept until run_daemon's loop is up and
-//! then acted on as a stop (exit 0), instead of ending the process (exit
-//! 143) while it loads its configuration or opens its secured participant.
-//! Call first in main; run_daemon calls it too.
-void hold_stop_signals();
+//! The signals while the daemon starts (it loads its configuration and opens
+//! its secured participant, seconds on a loaded machine), until run_daemon's
+//! loop handles them: a SIGINT or SIGTERM is kept and then acted on as a stop
+//! (exit 0, not the default action's 143); a SIGHUP (a reload) is ignored, not
+//! fatal. Call first in main; run_daemon calls it too.
+void hold_signals_while_starting();
 
 //! Runs until SIGINT or SIGTERM; returns the process exit code.
 int run_daemon(const TrackerConfig& config, const DaemonOptions& options);
