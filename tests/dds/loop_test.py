@@ -497,21 +497,26 @@ def sig_ignored(pid, sig):
 
 
 def case_sigterm(loop):
-    # A stop while it starts: SIGTERM as soon as main runs (it ignores SIGHUP
-    # from its first lines), while the secured participant opens: kept, and
-    # acted on as a stop once the loop is up (exit 0, not 143).
-    log = os.path.join(loop.tmp, "early.log")
-    with open(log, "w") as f:
-        early = subprocess.Popen([loop.exe("als-tracker"), *loop.dds_args()], stdout=f, stderr=subprocess.STDOUT)
-    end = time.monotonic() + 30
-    while not sig_ignored(early.pid, signal.SIGHUP) and early.poll() is None and time.monotonic() < end:
-        time.sleep(0.001)
-    running = "running on DDS domain" in open(log).read()
-    early.send_signal(signal.SIGTERM)
-    rc = early.wait(timeout=60)
-    check(rc == 0 and "signal 15: stopping" in open(log).read(),
-          f"a SIGTERM while the tracker starts{' (it was already running)' if running else ''} stops it, exit 0 "
-          f"(exit {rc}; {open(log).read().strip()[-200:]})")
+    # A stop while it starts: SIGTERM (or SIGINT) once main runs (it ignores
+    # SIGHUP from its first lines), at once or some time into the secured
+    # participant's opening (one moment drawn at random): kept, and acted on
+    # as a stop once the loop is up (exit 0, not the signal's death).
+    for sig, delay_s in ((signal.SIGTERM, 0.0), (signal.SIGINT, 0.0), (signal.SIGTERM, 0.01),
+                         (signal.SIGTERM, random.uniform(0.0, 0.05))):
+        log = os.path.join(loop.tmp, "early.log")
+        with open(log, "w") as f:
+            early = subprocess.Popen([loop.exe("als-tracker"), *loop.dds_args()], stdout=f, stderr=subprocess.STDOUT)
+        end = time.monotonic() + 30
+        while not sig_ignored(early.pid, signal.SIGHUP) and early.poll() is None and time.monotonic() < end:
+            time.sleep(0.001)
+        time.sleep(delay_s)
+        running = "running on DDS domain" in open(log).read()
+        early.send_signal(sig)
+        rc = early.wait(timeout=60)
+        check(rc == 0 and f"signal {int(sig)}: stopping" in open(log).read(),
+              f"{sig.name} {delay_s * 1e3:.0f} ms into the tracker's start"
+              f"{' (it was already running)' if running else ''} stops it, exit 0 "
+              f"(exit {rc}; {open(log).read().strip()[-200:]})")
     loop.start_tracker("--set", "daemon.status_period_s=0.2")
     time.sleep(0.5)
     loop.tracker.send_signal(signal.SIGHUP)  # while it starts: ignored, not fatal
