@@ -10,6 +10,7 @@
 #include "als/analysis/linear_loop.hpp"
 #include "als/blocks/parameter_error.hpp"
 #include "als/blocks/rk4.hpp"
+#include "als/loop/airframe_choice.hpp"
 #include "als/loop/closed_loop.hpp"
 
 namespace als {
@@ -70,6 +71,40 @@ TEST(LongitudinalAirframe, ValidateNamesTheField) {
   p = boeing747_approach();
   p.derivatives.cm_q = std::nan("");
   EXPECT_THROW(p.validate(), ParameterError);
+}
+
+TEST(LongitudinalAirframe, AnotherWeightAndCgMoveTheDerivativesAsTheHeaderSays) {
+  const auto p = boeing747_approach();
+  const auto q = with_weight_and_cg(p, 1.21, 0.08);
+  EXPECT_DOUBLE_EQ(q.flight.mass_kg, 1.21 * p.flight.mass_kg);
+  EXPECT_DOUBLE_EQ(q.flight.pitch_inertia_kg_m2, 1.21 * p.flight.pitch_inertia_kg_m2);
+  EXPECT_DOUBLE_EQ(q.flight.airspeed_m_s, 1.1 * p.flight.airspeed_m_s) << "U ∝ √m at the same CL";
+  EXPECT_DOUBLE_EQ(q.derivatives.cm_alpha, -1.45 + 5.67 * 0.08);
+  EXPECT_DOUBLE_EQ(q.derivatives.cm_q, -21.4 + 5.65 * 0.08);
+  EXPECT_DOUBLE_EQ(q.derivatives.cm_elevator, -1.40 + 0.36 * 0.08);
+  EXPECT_EQ(q.derivatives.cl_alpha, p.derivatives.cl_alpha);
+  EXPECT_EQ(q.derivatives.cl, p.derivatives.cl) << "the same lift coefficient";
+  // The same CL at √s times U: the lift is s times the weight's share again.
+  const auto qbar_s = [](const LongitudinalAirframeParams& a) {
+    return 0.5 * a.flight.density_kg_m3 * a.flight.airspeed_m_s * a.flight.airspeed_m_s * a.flight.wing_area_m2;
+  };
+  EXPECT_NEAR(qbar_s(q) / q.flight.mass_kg, qbar_s(p) / p.flight.mass_kg, 1e-9);
+  // An aft c.g. is less stable: the short period slows; the heavier one's
+  // phugoid is slower still (ωp ≈ √2 g / U).
+  const auto m0 = longitudinal_modes(longitudinal_model(p));
+  const auto m1 = longitudinal_modes(longitudinal_model(with_weight_and_cg(p, 1.0, 0.08)));
+  const auto m2 = longitudinal_modes(longitudinal_model(with_weight_and_cg(p, 1.21, 0.0)));
+  EXPECT_LT(m1[0].wn_rad_s, m0[0].wn_rad_s);
+  EXPECT_LT(m2[1].wn_rad_s, m0[1].wn_rad_s);
+  EXPECT_EQ(with_weight_and_cg(p, 1.0, 0.0), p) << "the data set itself, bit for bit";
+  EXPECT_THROW(with_weight_and_cg(p, 2.0, 0.0), ParameterError);
+  EXPECT_THROW(with_weight_and_cg(p, 1.0, -0.3), ParameterError);
+  // Chosen so: the inner loops fly the dispersed airframe.
+  AirframeChoice c;
+  c.model = "b747-approach";
+  c.mass_scale = 1.21;
+  c.cg_shift_mac = 0.08;
+  EXPECT_EQ(c.coupled().airframe, q);
 }
 
 TEST(AirframeData, FindsEachSetByName) {

@@ -252,10 +252,9 @@ TEST(ApproachFlight, ANominalApproachGoesThroughEveryPhaseToTouchdown) {
   EXPECT_LT(o.sink_rate_m_s, c.campaign.max_sink_rate_m_s);
 }
 
-TEST(ApproachFlight, The747FliesItThroughItsAirAndLands) {
-  // The 747 with its inner loops: the ground's gains scaled for it, the
-  // coupler's 10 degrees, the campaign's headwind as the logarithmic W20,
-  // the airframe models' flare (25 m, designed for 1.2 m/s).
+// The 747 with its inner loops, the ground's gains scaled for it (K0 0.004),
+// the coupler's 10 degrees, the campaign's headwind as the logarithmic W20.
+LoopConfig b747_scaled_loop() {
   LoopConfig loop;
   loop.params.airframe.model = "b747-approach";
   loop.params.airframe.wind = "logarithmic";
@@ -264,6 +263,14 @@ TEST(ApproachFlight, The747FliesItThroughItsAirAndLands) {
   loop.params.ground.controller.limit_rad = 10.0 * std::numbers::pi / 180.0;
   loop.params.ground.controller.anti_windup = true;
   loop.finalize();
+  return loop;
+}
+
+TEST(ApproachFlight, The747FliesItThroughItsAirAndLands) {
+  // The 747 with its inner loops: the ground's gains scaled for it, the
+  // coupler's 10 degrees, the campaign's headwind as the logarithmic W20,
+  // the airframe models' flare (25 m, designed for 1.2 m/s).
+  const LoopConfig loop = b747_scaled_loop();
   ApproachConfig c = ApproachConfig::defaults("runway");
   c.finalize(loop);
   EXPECT_EQ(c.guidance.geometry.flare_height_m, kAirframeFlareHeight_m) << "the airframe models' flare";
@@ -419,6 +426,97 @@ TEST(Campaign, DrawsStayInTheirBoundsAndDependOnlyOnSeedAndIndex) {
   }
   EXPECT_EQ(draw_run(c, base, 3, 5).seed, draw_run(c, base, 3, 5).seed);
   EXPECT_NE(draw_run(c, base, 3, 5).seed, draw_run(c, base, 3, 6).seed);
+}
+
+TEST(Campaign, AWindBySpeedAndDirectionStaysInsideTheDemonstrationEnvelope) {
+  CampaignParams c;
+  c.wind = CampaignWind::kSpeedDirection;
+  c.wind_speed_max_m_s = 30.0 * 1852.0 / 3600.0;  // beyond the envelope: draws are refused
+  c.mass_dispersion = 0.1;
+  c.cg_dispersion_mac = 0.08;
+  const AircraftModelParams base;
+  CampaignParams gaussian;  // the paper plant's draws, which the new ones follow
+  double max_head = 0.0, max_tail = 0.0, max_cross = 0.0, min_mass = 2.0, max_mass = 0.0, max_cg = 0.0;
+  for (std::uint64_t i = 0; i < 20000; ++i) {
+    const auto r = draw_run(c, base, 4, i);
+    const auto g = draw_run(gaussian, base, 4, i);
+    ASSERT_EQ(r.seed, g.seed) << "the paper plant's draws stay where they were";
+    ASSERT_EQ(r.aircraft, g.aircraft);
+    ASSERT_EQ(r.initial_offset_m, g.initial_offset_m);
+    EXPECT_EQ(g.mass_scale, 1.0);
+    EXPECT_EQ(g.cg_shift_mac, 0.0);
+    EXPECT_EQ(g.crosswind_m_s, 0.0);
+    ASSERT_LE(r.headwind_m_s, c.max_headwind_m_s);
+    ASSERT_LE(-r.headwind_m_s, c.max_tailwind_m_s);
+    ASSERT_LE(std::abs(r.crosswind_m_s), c.max_crosswind_m_s);
+    ASSERT_LE(std::hypot(r.headwind_m_s, r.crosswind_m_s), c.wind_speed_max_m_s + 1e-12);
+    ASSERT_LE(std::abs(r.mass_scale - 1.0), c.mass_dispersion);
+    ASSERT_LE(std::abs(r.cg_shift_mac), c.cg_dispersion_mac);
+    max_head = std::max(max_head, r.headwind_m_s);
+    max_tail = std::max(max_tail, -r.headwind_m_s);
+    max_cross = std::max(max_cross, std::abs(r.crosswind_m_s));
+    min_mass = std::min(min_mass, r.mass_scale);
+    max_mass = std::max(max_mass, r.mass_scale);
+    max_cg = std::max(max_cg, std::abs(r.cg_shift_mac));
+  }
+  // The envelope's edges are reached: every quadrant of the compass is drawn.
+  EXPECT_GT(max_head, 0.95 * c.max_headwind_m_s);
+  EXPECT_GT(max_tail, 0.95 * c.max_tailwind_m_s);
+  EXPECT_GT(max_cross, 0.95 * c.max_crosswind_m_s);
+  EXPECT_LT(min_mass, 0.91);
+  EXPECT_GT(max_mass, 1.09);
+  EXPECT_GT(max_cg, 0.079);
+}
+
+TEST(ApproachConfig, TheCampaignsWindAndWeightAreCheckedAgainstTheAircraft) {
+  const auto message = [](auto&& f) {
+    try {
+      f();
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  LoopConfig paper;
+  paper.finalize();
+  ApproachConfig c = ApproachConfig::defaults("runway");
+  c.campaign_wind = "gusty";
+  c.explicitly_set.insert("montecarlo.wind");
+  EXPECT_NE(message([&] { c.finalize(paper); }).find("montecarlo.wind = \"gusty\": expected one of headwind, speed-direction"),
+            std::string::npos);
+  c = ApproachConfig::defaults("runway");
+  c.campaign.mass_dispersion = 0.1;
+  c.explicitly_set.insert("montecarlo.mass_dispersion");
+  EXPECT_NE(message([&] { c.finalize(paper); }).find("has no weight or c.g."), std::string::npos);
+  LoopConfig b747;
+  b747.params.airframe.model = "b747-approach";
+  b747.finalize();
+  c = ApproachConfig::defaults("runway");
+  c.campaign_wind = "speed-direction";
+  c.explicitly_set.insert("montecarlo.wind");
+  c.finalize(b747);
+  EXPECT_EQ(c.guidance.nominal_ground_speed_m_s, c.airspeed_m_s) << "no one mean headwind";
+  EXPECT_NE(message([&] { (void)c.flight(b747); }).find("montecarlo.wind = \"speed-direction\""), std::string::npos)
+      << "calm air cannot carry the drawn wind";
+}
+
+TEST(ApproachFlight, AHeavier747FliesFasterAndLandsSooner) {
+  const LoopConfig loop = b747_scaled_loop();
+  ApproachConfig c = ApproachConfig::defaults("runway");
+  c.finalize(loop);
+  auto f = c.flight(loop);
+  f.turbulence_enabled = false;
+  ApproachRun light, heavy;
+  light.seed = heavy.seed = 5;
+  light.mass_scale = 0.85, light.cg_shift_mac = -0.08;
+  heavy.mass_scale = 1.15, heavy.cg_shift_mac = 0.08;
+  ApproachFlight h(f, std::span<const ApproachRun>(&heavy, 1));
+  EXPECT_DOUBLE_EQ(h.approach_aircraft(0).ground_speed_m_s(), std::sqrt(1.15) * f.airspeed_m_s) << "still air";
+  const auto a = fly_approach(f, light), b = fly_approach(f, heavy);
+  ASSERT_TRUE(a.touched_down && b.touched_down) << to_string(a.waveoff_reason) << ", " << to_string(b.waveoff_reason);
+  EXPECT_LT(b.touchdown_time_s, a.touchdown_time_s);
+  EXPECT_LT(a.sink_rate_m_s, c.campaign.max_sink_rate_m_s);
+  EXPECT_LT(b.sink_rate_m_s, c.campaign.max_sink_rate_m_s);
 }
 
 TEST(Lanes, TheLanesLogarithmAndGaussianAreTheScalarOnesBitForBit) {

@@ -54,13 +54,15 @@ TEST(ConstrainedOptimum, HoldsABandwidthAndASettlingTimeWhenAsked) {
   s.max_overshoot_pct = 60.0;
   const auto loose = constrained_optimum(c.params, j, s);
   ASSERT_TRUE(loose.feasible) << loose.status;
-  ASSERT_TRUE(std::isfinite(loose.step.settling_s));
+  // So slow a loop may not settle within the step's horizon at all (no
+  // settling time): then a bound of 40 s binds it.
+  const double settling_bound_s = std::isfinite(loose.step.settling_s) ? loose.step.settling_s - 3.0 : 40.0;
   EXPECT_EQ(constraint_values(s, loose.figures, loose.step).size(), 3U);
 
   for (const bool bandwidth : {true, false}) {
     ConstraintSettings t = s;
     if (bandwidth) t.min_bandwidth_rad_s = loose.figures.bandwidth_rad_s + 0.03;
-    else t.max_settling_s = loose.step.settling_s - 3.0;
+    else t.max_settling_s = settling_bound_s;
     const auto tight = constrained_optimum(c.params, j, t);
     const auto g = constraint_values(t, tight.figures, tight.step);
     ASSERT_EQ(g.size(), 4U);

@@ -7,6 +7,7 @@
 
 #include "als/analysis/power_spectrum.hpp"
 #include "als/atmosphere/dryden_turbulence.hpp"
+#include "als/loop/airframe_choice.hpp"
 #include "als/blocks/parameter_error.hpp"
 #include "als/units.hpp"
 
@@ -153,6 +154,28 @@ TEST_P(DrydenSpectrum, SigmaAndPsdMatchTheAnalyticOnes) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ThreeHeights, DrydenSpectrum, ::testing::Values(50.0, 300.0, 1000.0));
+
+TEST(DrydenTurbulence, WithoutTheLateralGustUAndWKeepTheirSigma) {
+  // An aircraft with no lateral axis (the longitudinal airframe) forms no
+  // vg: three draws a sample instead of five, u and w as specified.
+  const double h = 300.0 * kFoot_m, V = 67.36, dt = 0.05;
+  const auto s = dryden_low_altitude(h, w20_moderate_m_s());
+  DrydenTurbulence::Params p;
+  p.lateral = false;
+  DrydenTurbulence t(p, dt, 21);
+  t.start_stationary(h, V);
+  double su = 0.0, sw = 0.0;
+  constexpr std::size_t kSamples = std::size_t{1} << 20;
+  for (std::size_t n = 0; n < kSamples; ++n) {
+    const auto g = t.step(h, V);
+    ASSERT_EQ(g.v_m_s, 0.0);
+    su += g.u_m_s * g.u_m_s, sw += g.w_m_s * g.w_m_s;
+  }
+  EXPECT_NEAR(std::sqrt(su / kSamples) / s.sigma_u_m_s, 1.0, 0.03);
+  EXPECT_NEAR(std::sqrt(sw / kSamples) / s.sigma_w_m_s, 1.0, 0.03);
+  AirframeChoice air;
+  EXPECT_FALSE(air.dryden().lateral) << "the airframe is longitudinal";
+}
 
 }  // namespace
 }  // namespace als

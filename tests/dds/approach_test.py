@@ -105,6 +105,10 @@ def case_airframe_campaign(loop):
           f"({[r['waveoff_reason'] for r in rows if r['waved_off'] == '1']})")
     winds = sorted(float(r["headwind_m_s"]) for r in rows)
     check(winds[-1] - winds[0] > 1.0, f"b747: the runs fly different headwinds ({winds[0]:.2f} to {winds[-1]:.2f} m/s)")
+    masses = sorted(float(r["mass_scale"]) for r in rows)
+    cgs = [float(r["cg_shift_mac"]) for r in rows]
+    check(all(0.9 <= m <= 1.1 for m in masses) and masses[-1] - masses[0] > 0.02 and len(set(cgs)) == runs,
+          f"b747: each run flies its own weight ({masses[0]:.3f} to {masses[-1]:.3f} of 564 000 lb) and c.g.")
     for r in landed:
         check(0.0 < float(r["sink_rate_m_s"]) < 6.0, f"run {r['run']}: touchdown {float(r['touchdown_point_m']):.0f} m "
               f"past the threshold, sinking {float(r['sink_rate_m_s']):.2f} m/s")
@@ -115,7 +119,8 @@ def case_airframe_realtime(loop):
     # them are still above the glide path when the window opens), each command
     # flown from the instant it arrives; both land on the runway.
     config = os.path.join(SOURCE, "deploy", "config", "b747-approach.toml")
-    settings = ["--config", config, "--set", "approach.start_to_aim_m=3000", "--set", "air.w20_m_s=0.001"]
+    settings = ["--config", config, "--set", "approach.start_to_aim_m=3000", "--set", "air.w20_m_s=0.001",
+                "--set", "montecarlo.wind_speed_max_m_s=0"]
     summary = os.path.join(loop.tmp, "b747-realtime.json")
     loop.start_tracker(*settings, coast=True)
     try:

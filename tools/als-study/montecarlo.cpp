@@ -1,5 +1,6 @@
 // als-study montecarlo: a certification campaign of approaches. N runs with
-// dispersed aircraft (G, τ1, τ2), lock-on offsets, winds, deck phases and
+// dispersed aircraft (G, τ1, τ2; an airframe's weight and c.g.), lock-on
+// offsets, winds (a headwind, or a speed and a direction), deck phases and
 // turbulence and radar-noise seeds, flown eight per loop step on every core;
 // the touchdowns against the certification limits, the wave-offs by reason,
 // every run as CSV, the summary as JSON, histograms and a scatter as PNG and

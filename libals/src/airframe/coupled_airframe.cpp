@@ -82,8 +82,14 @@ CoupledAirframe::CoupledAirframe(const Params& params, double dt_s)
   const double trim = trim_thrust_n(params.airframe);
   thrust_low_n_ = params.thrust_idle_n - trim;
   thrust_high_n_ = params.thrust_max_n - trim;
-  a_ = airframe_.a;
-  b_ = airframe_.b;
+  // Reciprocals: the step multiplies (a division costs as much as the row sums).
+  inv_cmd_band_ = 1.0 / (params.pitch_cmd_rate_limit_rad_s * params.pitch_cmd_lag_s);
+  inv_elevator_lag_ = 1.0 / params.elevator_lag_s;
+  inv_engine_lag_ = 1.0 / params.engine_lag_s;
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) ab_[i][j] = airframe_.a(i, j);
+    for (int j = 0; j < 4; ++j) ab_[i][5 + j] = airframe_.b(i, j);
+  }
   hdot_row_ = airframe_.c.row(static_cast<Eigen::Index>(airframe_.output_index("hdot_m_s")));
 }
 
@@ -95,31 +101,39 @@ double CoupledAirframe::vertical_acc_m_s2() const noexcept {
 
 CoupledAirframe::State CoupledAirframe::derivative(const State& x, const Input& in) const noexcept {
   const auto& p = params_;
-  State dx = State::Zero();
+  State dx;
   // The coupler: the ground's command bounded, the attitude command rate-limited.
   const double target = clamp(in.pitch_cmd_rad, -p.pitch_cmd_limit_rad, p.pitch_cmd_limit_rad);
   const double rate = p.pitch_cmd_rate_limit_rad_s;
-  dx[kPitchCommand] = rate * clamp((target - x[kPitchCommand]) / (rate * p.pitch_cmd_lag_s), -1.0, 1.0);
+  dx[kPitchCommand] = rate * clamp((target - x[kPitchCommand]) * inv_cmd_band_, -1.0, 1.0);
   // Pitch-attitude hold into the actuator.
   const double pitch_error = x[kTheta] - x[kPitchCommand];
   const double elevator_cmd =
       p.pitch_gain * pitch_error + p.pitch_rate_gain_s * x[kQ] + p.pitch_integral_gain_1_s * x[kPitchIntegral];
   const double lim = p.elevator_limit_rad;
   const double held = clamp(elevator_cmd, -lim, lim);
-  dx[kElevator] = clamp((held - x[kElevator]) / p.elevator_lag_s, -p.elevator_rate_limit_rad_s,
+  dx[kElevator] = clamp((held - x[kElevator]) * inv_elevator_lag_, -p.elevator_rate_limit_rad_s,
                         p.elevator_rate_limit_rad_s);
   dx[kPitchIntegral] = anti_windup(pitch_error, elevator_cmd, -lim, lim, 1.0);
   // Autothrottle on the airspeed into the engines.
+  dx[kThrust] = dx[kSpeedIntegral] = 0.0;
   if (p.autothrottle) {
     const double airspeed = x[kU] - in.gust_u_m_s;
     const double m = p.airframe.flight.mass_kg;
     const double thrust_cmd = -m * (p.speed_gain_1_s * airspeed + p.speed_integral_gain_1_s2 * x[kSpeedIntegral]);
-    dx[kThrust] = (clamp(thrust_cmd, thrust_low_n_, thrust_high_n_) - x[kThrust]) / p.engine_lag_s;
+    dx[kThrust] = (clamp(thrust_cmd, thrust_low_n_, thrust_high_n_) - x[kThrust]) * inv_engine_lag_;
     dx[kSpeedIntegral] = anti_windup(airspeed, thrust_cmd, thrust_low_n_, thrust_high_n_, -1.0);
   }
-  // The airframe.
-  const Eigen::Matrix<double, 4, 1> v(x[kElevator], x[kThrust], in.gust_u_m_s, in.gust_w_m_s);
-  dx.head<5>() = a_ * x.head<5>() + b_ * v;
+  // The airframe, ẋ = [A B] [x; δe, T, ug, wg]: a plain row-by-row sum over
+  // the flat coefficients, which the compiler unrolls (RK4 calls this four
+  // times a step).
+  const double v[kAirframeInputs] = {x[kU], x[kW], x[kQ], x[kTheta], x[kH], x[kElevator], x[kThrust],
+                                     in.gust_u_m_s, in.gust_w_m_s};
+  for (int i = 0; i < 5; ++i) {
+    double sum = 0.0;
+    for (int j = 0; j < kAirframeInputs; ++j) sum += ab_[i][j] * v[j];
+    dx[i] = sum;
+  }
   return dx;
 }
 

@@ -21,6 +21,8 @@ void ApproachFlightParams::validate() const {
 AirframeChoice airframe_of_run(const AirframeChoice& air, const ApproachRun& r) {
   AirframeChoice a = air;
   a.wind_m_s = r.headwind_m_s;
+  a.mass_scale = air.mass_scale * r.mass_scale;
+  a.cg_shift_mac = air.cg_shift_mac + r.cg_shift_mac;
   return a;
 }
 

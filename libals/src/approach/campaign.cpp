@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include <boost/math/special_functions/beta.hpp>
 
@@ -19,6 +20,12 @@ void CampaignParams::validate() const {
   require_closed("offset_sigma_m", offset_sigma_m, 0.0, 1e3);
   require_closed("headwind_mean_m_s", headwind_mean_m_s, -100.0, 100.0);
   require_closed("headwind_sigma_m_s", headwind_sigma_m_s, 0.0, 50.0);
+  require_closed("mass_dispersion", mass_dispersion, 0.0, 0.5);
+  require_closed("cg_dispersion_mac", cg_dispersion_mac, 0.0, 0.2);
+  require_closed("wind_speed_max_m_s", wind_speed_max_m_s, 0.0, 50.0);
+  require_closed("max_headwind_m_s", max_headwind_m_s, 0.0, 50.0);
+  require_closed("max_tailwind_m_s", max_tailwind_m_s, 0.0, 50.0);
+  require_closed("max_crosswind_m_s", max_crosswind_m_s, 0.0, 50.0);
   require_closed("short_limit_m", short_limit_m, -1e4, 1e4);
   require_closed("long_limit_m", long_limit_m, short_limit_m, 1e4);
   require_open_closed("max_sink_rate_m_s", max_sink_rate_m_s, 0.0, 100.0);
@@ -39,7 +46,33 @@ ApproachRun draw_run(const CampaignParams& c, const AircraftModelParams& base, s
   const double phase_draw = 2.0 * std::numbers::pi * rng.uniform();
   r.deck_phase_rad = c.deck_phase_dispersed ? phase_draw : 0.0;
   r.seed = rng.next_u64();
+  // Drawn after the paper plant's: its campaigns' runs stay as they were.
+  r.mass_scale = 1.0 + c.mass_dispersion * (2.0 * rng.uniform() - 1.0);
+  r.cg_shift_mac = c.cg_dispersion_mac * (2.0 * rng.uniform() - 1.0);
+  if (c.wind == CampaignWind::kSpeedDirection) {
+    // Inside the envelope by rejection; at most a few draws (a still wind
+    // is always inside it), bounded all the same.
+    for (int tries = 0; tries < 1000; ++tries) {
+      const double speed = c.wind_speed_max_m_s * rng.uniform();
+      const double from = 2.0 * std::numbers::pi * rng.uniform();  // from the runway's heading, clockwise
+      const double head = speed * std::cos(from), cross = speed * std::sin(from);
+      r.headwind_m_s = head;
+      r.crosswind_m_s = cross;
+      if (head <= c.max_headwind_m_s && -head <= c.max_tailwind_m_s && std::abs(cross) <= c.max_crosswind_m_s) break;
+      r.headwind_m_s = r.crosswind_m_s = 0.0;
+    }
+  }
   return r;
+}
+
+std::string_view to_string(CampaignWind w) noexcept {
+  return w == CampaignWind::kSpeedDirection ? "speed-direction" : "headwind";
+}
+
+CampaignWind parse_campaign_wind(std::string_view name) {
+  if (name == "headwind") return CampaignWind::kHeadwind;
+  if (name == "speed-direction") return CampaignWind::kSpeedDirection;
+  throw std::invalid_argument("wind = \"" + std::string(name) + "\": expected one of headwind, speed-direction");
 }
 
 Dispersion dispersion_of(std::span<const double> values) {

@@ -67,6 +67,22 @@ ParameterTable<ApproachConfig> make_approach_table() {
   t.add("montecarlo", "offset_sigma_m", "m", "σ of the lock-on offset from the reference", [](C& c) { return &c.campaign.offset_sigma_m; });
   t.add("montecarlo", "headwind_mean_m_s", "m/s", "mean headwind (negative: tailwind)", [](C& c) { return &c.campaign.headwind_mean_m_s; });
   t.add("montecarlo", "headwind_sigma_m_s", "m/s", "σ of the headwind", [](C& c) { return &c.campaign.headwind_sigma_m_s; });
+  t.add("montecarlo", "wind", "-",
+        "headwind (gaussian: headwind_mean_m_s, headwind_sigma_m_s) or speed-direction (a speed and a direction inside "
+        "the demonstration envelope)",
+        [](C& c) { return &c.campaign_wind; });
+  t.add("montecarlo", "wind_speed_max_m_s", "m/s", "speed-direction: the wind's speed uniform up to this",
+        [](C& c) { return &c.campaign.wind_speed_max_m_s; });
+  t.add("montecarlo", "max_headwind_m_s", "m/s", "speed-direction: the envelope's headwind (AC 20-57A: 25 kt)",
+        [](C& c) { return &c.campaign.max_headwind_m_s; });
+  t.add("montecarlo", "max_tailwind_m_s", "m/s", "speed-direction: ... tailwind (10 kt)",
+        [](C& c) { return &c.campaign.max_tailwind_m_s; });
+  t.add("montecarlo", "max_crosswind_m_s", "m/s", "speed-direction: ... crosswind (15 kt; not flown by the pitch axis)",
+        [](C& c) { return &c.campaign.max_crosswind_m_s; });
+  t.add("montecarlo", "mass_dispersion", "-", "an airframe's weight within ± this fraction (approach speed ∝ √weight)",
+        [](C& c) { return &c.campaign.mass_dispersion; });
+  t.add("montecarlo", "cg_dispersion_mac", "-", "an airframe's c.g. within ± this fraction of the chord",
+        [](C& c) { return &c.campaign.cg_dispersion_mac; });
   t.add("montecarlo", "deck_phase_dispersed", "-", "carrier: the heave's phase uniform per approach",
         [](C& c) { return &c.campaign.deck_phase_dispersed; });
   t.add("certification", "short_limit_m", "m", "touchdown short of this past the threshold (carrier: the ramp) is short",
@@ -134,8 +150,11 @@ void ApproachConfig::finalize(const LoopConfig& loop) {
       throw ConfigError("approach.airspeed_m_s = " + std::to_string(airspeed_m_s) + ": aircraft.model \"" + air.model +
                         "\" flies its trim airspeed, " + std::to_string(trim) + " m/s (leave the key out)");
   }
+  validate_section("montecarlo", [&] { campaign.wind = parse_campaign_wind(campaign_wind); });
+  // A speed-direction wind's headwind has no one mean: the range filter starts from the still air's.
   if (!is_set("approach.nominal_ground_speed_m_s"))
-    guidance.nominal_ground_speed_m_s = airspeed_m_s - campaign.headwind_mean_m_s;
+    guidance.nominal_ground_speed_m_s =
+        airspeed_m_s - (campaign.wind == CampaignWind::kHeadwind ? campaign.headwind_mean_m_s : 0.0);
   guidance.dt_s = loop.params.ground.dt_s;
   validate_section("approach", [&] { g.validate(); });
   validate_section("approach", [&] { coupler.validate(); });
@@ -146,6 +165,10 @@ void ApproachConfig::finalize(const LoopConfig& loop) {
   });
   validate_section("approach", [&] { guidance.validate(); });
   validate_section("montecarlo", [&] { campaign.validate(); });
+  if (loop.params.airframe.paper() && (campaign.mass_dispersion != 0.0 || campaign.cg_dispersion_mac != 0.0))
+    throw ConfigError("montecarlo.mass_dispersion = " + std::to_string(campaign.mass_dispersion) +
+                      ", cg_dispersion_mac = " + std::to_string(campaign.cg_dispersion_mac) +
+                      ": aircraft.model \"paper\" has no weight or c.g. (it disperses G, τ1, τ2); expected 0");
   // Every program takes this section; what an airframe's approach needs of
   // the air is checked where an approach is flown (flight()), not here.
   LoopConfig on_paper_plant = loop;
@@ -158,7 +181,13 @@ ApproachFlightParams ApproachConfig::flight(const LoopConfig& loop) const {
   // a calm profile would drop it, and the approach's altitude is the height
   // above the runway, so the air's heights need no offset.
   if (const auto& air = loop.params.airframe; !air.paper()) {
-    if (air.wind == "calm" && (campaign.headwind_mean_m_s != 0.0 || campaign.headwind_sigma_m_s != 0.0))
+    if (air.wind == "calm" && campaign.wind == CampaignWind::kSpeedDirection && campaign.wind_speed_max_m_s != 0.0)
+      throw ConfigError("air.wind = \"calm\" with montecarlo.wind = \"speed-direction\", wind_speed_max_m_s = " +
+                        std::to_string(campaign.wind_speed_max_m_s) + ": with aircraft.model \"" + air.model +
+                        "\" the headwind is the reference of air.wind's profile; set air.wind = \"logarithmic\" "
+                        "(or \"shear\"), or wind_speed_max_m_s = 0");
+    if (air.wind == "calm" && campaign.wind == CampaignWind::kHeadwind &&
+        (campaign.headwind_mean_m_s != 0.0 || campaign.headwind_sigma_m_s != 0.0))
       throw ConfigError("air.wind = \"calm\" with montecarlo.headwind_mean_m_s = " +
                         std::to_string(campaign.headwind_mean_m_s) + ", headwind_sigma_m_s = " +
                         std::to_string(campaign.headwind_sigma_m_s) + ": with aircraft.model \"" + air.model +

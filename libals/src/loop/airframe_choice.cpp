@@ -1,5 +1,6 @@
 #include "als/loop/airframe_choice.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "als/airframe/airframe_data.hpp"
@@ -13,12 +14,30 @@ CoupledAirframeParams AirframeChoice::coupled() const {
   auto p = autopilot;
   p.airframe = data->longitudinal;
   if (derivatives) p.airframe.derivatives = *derivatives;
+  if (mass_scale != 1.0 || cg_shift_mac != 0.0) p.airframe = with_weight_and_cg(p.airframe, mass_scale, cg_shift_mac);
+  return p;
+}
+
+LongitudinalAirframeParams with_weight_and_cg(LongitudinalAirframeParams p, double mass_scale, double cg_shift_mac) {
+  require_closed("mass_scale", mass_scale, 0.5, 1.5);
+  require_closed("cg_shift_mac", cg_shift_mac, -0.2, 0.2);
+  auto& f = p.flight;
+  f.mass_kg *= mass_scale;
+  f.pitch_inertia_kg_m2 *= mass_scale;
+  f.airspeed_m_s *= std::sqrt(mass_scale);
+  auto& d = p.derivatives;
+  d.cm_u += d.cl_u * cg_shift_mac;
+  d.cm_alpha += d.cl_alpha * cg_shift_mac;
+  d.cm_alpha_dot += d.cl_alpha_dot * cg_shift_mac;
+  d.cm_q += d.cl_q * cg_shift_mac;
+  d.cm_elevator += d.cl_elevator * cg_shift_mac;
   return p;
 }
 
 DrydenTurbulence::Params AirframeChoice::dryden() const {
   DrydenTurbulence::Params p;
   p.w20_m_s = w20_m_s;
+  p.lateral = false;  // the longitudinal airframe meets ug and wg only
   if (turbulence_spec == "mil-f-8785c") p.spec = DrydenSpec::kMilF8785C;
   else if (turbulence_spec == "mil-hdbk-1797") p.spec = DrydenSpec::kMilHdbk1797;
   else throw std::invalid_argument("turbulence_spec = \"" + turbulence_spec + "\": expected one of mil-f-8785c, mil-hdbk-1797");
@@ -39,6 +58,8 @@ WindProfile::Params AirframeChoice::wind_profile() const {
 void AirframeChoice::validate() const {
   if (!paper()) coupled().validate();
   require_closed("height_offset_m", height_offset_m, 0.0, 1e4);
+  require_closed("mass_scale", mass_scale, 0.5, 1.5);
+  require_closed("cg_shift_mac", cg_shift_mac, -0.2, 0.2);
   dryden().validate();
   wind_profile().validate();
 }

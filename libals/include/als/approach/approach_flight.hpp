@@ -76,12 +76,17 @@ struct ApproachRun {
   AircraftModelParams aircraft{};
   double initial_offset_m{0.0};       //!< from the intercept altitude at lock-on [m]
   double headwind_m_s{0.0};           //!< ground speed = airspeed − headwind [m/s]
+  double crosswind_m_s{0.0};          //!< the wind across the course, + from the right [m/s] (not flown: the pitch axis)
+  //! An airframe's weight as a multiple of its data set's (approach speed ∝
+  //! √weight, the same lift coefficient; airframe_choice.hpp) [-]
+  double mass_scale{1.0};
+  double cg_shift_mac{0.0};           //!< an airframe's c.g. aft of its data set's [fraction of c̄]
   double deck_phase_rad{0.0};         //!< added to the deck's phase [rad]
   std::uint64_t seed{1};              //!< master seed of the turbulence and radar noise
 };
 
-//! The air an airframe flies run r's approach in: the configured air with
-//! r's headwind as its mean wind's reference (W20 or W200).
+//! The airframe and air run r's approach flies: the configured ones with r's
+//! weight and c.g., and r's headwind as the mean wind's reference (W20 or W200).
 AirframeChoice airframe_of_run(const AirframeChoice& air, const ApproachRun& r);
 
 //! The ground speed an approach starts at [m/s]: an airframe's own (V0 + u,

@@ -9,6 +9,14 @@
 //   headwind       gaussian, mean and σ (negative: a tailwind)
 //   deck phase     uniform in [0, 2π)
 //   seed           the turbulence and radar-noise streams
+// and after them (an airframe; the paper plant's draws above stay as they were):
+//   weight, c.g.   uniform within ± mass_dispersion (a fraction of the
+//                  weight) and ± cg_dispersion_mac (of c̄)
+//   wind           wind = "speed-direction": speed uniform in [0, wind_speed_max]
+//                  from a direction uniform around the compass, drawn again
+//                  until its headwind, tailwind and crosswind are inside the
+//                  demonstration envelope (AC 20-57A: 25, 10 and 15 kt); its
+//                  headwind replaces the gaussian one above
 //
 // The limits' defaults are the automatic-landing certification criteria
 // (FAA AC 120-28D, AC 20-57A): touchdown short of 60 m or beyond 823 m
@@ -25,11 +33,19 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "als/approach/approach_flight.hpp"
 
 namespace als {
+
+//! How a campaign draws its wind: a gaussian headwind (mean, σ), or a speed
+//! and a direction inside the demonstration envelope.
+enum class CampaignWind : std::uint8_t { kHeadwind, kSpeedDirection };
+std::string_view to_string(CampaignWind w) noexcept;
+//! "headwind" or "speed-direction"; throws std::invalid_argument naming the field.
+CampaignWind parse_campaign_wind(std::string_view name);
 
 struct CampaignParams {
   double gain_dispersion{0.2};        //!< G within ± this fraction [-], in [0, 0.9]
@@ -39,6 +55,13 @@ struct CampaignParams {
   double headwind_mean_m_s{5.0};      //!< [m/s]
   double headwind_sigma_m_s{5.0};     //!< [m/s]
   bool deck_phase_dispersed{true};    //!< the deck's phase uniform in [0, 2π); false: the configured one
+  double mass_dispersion{0.0};        //!< an airframe's weight within ± this fraction [-], in [0, 0.5]
+  double cg_dispersion_mac{0.0};      //!< an airframe's c.g. within ± this [fraction of c̄], in [0, 0.2]
+  CampaignWind wind{CampaignWind::kHeadwind};
+  double wind_speed_max_m_s{25.0 * 1852.0 / 3600.0};  //!< speed-direction: the speed's upper end [m/s]
+  double max_headwind_m_s{25.0 * 1852.0 / 3600.0};    //!< speed-direction: the envelope's headwind [m/s] (AC 20-57A)
+  double max_tailwind_m_s{10.0 * 1852.0 / 3600.0};    //!< ... tailwind [m/s]
+  double max_crosswind_m_s{15.0 * 1852.0 / 3600.0};   //!< ... crosswind [m/s]
   double short_limit_m{60.0};         //!< touchdown short of this past the threshold: short [m]
   double long_limit_m{823.0};         //!< ... beyond it: long [m]
   double max_sink_rate_m_s{3.0};      //!< touchdown sink rate limit [m/s]

@@ -63,6 +63,9 @@ double dryden_psd_w(const DrydenScales& s, double airspeed_m_s, double omega_rad
 struct DrydenTurbulenceParams {
   double w20_m_s{30.0 * 1852.0 / 3600.0};  //!< W20, the wind at 20 ft [m/s] (moderate), in [0, 50]
   DrydenSpec spec{DrydenSpec::kMilF8785C};
+  //! Form vg as well; off for an aircraft without a lateral axis (vg stays
+  //! 0, and its two draws per sample are not taken).
+  bool lateral{true};
   void validate() const;
   bool operator==(const DrydenTurbulenceParams&) const = default;
 };
@@ -90,7 +93,8 @@ class DrydenTurbulence {
   void start_stationary(double altitude_m, double airspeed_m_s) noexcept;
 
   //! The gusts of the next sample at altitude_m [m] and airspeed_m_s [m/s]
-  //! (> 0); five Gaussian draws per call (u, v, v, w, w).
+  //! (> 0); five Gaussian draws per call (u, v, v, w, w), three without
+  //! the lateral gust (u, w, w).
   Gust step(double altitude_m, double airspeed_m_s) noexcept;
 
   const Gust& gust() const noexcept { return gust_; }

@@ -27,6 +27,7 @@ struct ApproachConfig {
   double start_to_aim_m{4200.0};      //!< lock-on distance to the aim point [m]
   double max_duration_s{300.0};       //!< [s]
   CampaignParams campaign{};
+  std::string campaign_wind{"headwind"};  //!< montecarlo.wind: "headwind" or "speed-direction"
   std::set<std::string> explicitly_set{};
 
   //! The defaults of a profile ("runway" or "carrier").

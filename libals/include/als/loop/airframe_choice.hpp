@@ -17,6 +17,18 @@
 
 namespace als {
 
+//! The airframe p at mass_scale times its weight and its c.g. cg_shift_mac c̄
+//! aft, flown at the same lift coefficient (the approach speed a fixed
+//! multiple of the stall speed, so U ∝ √m):
+//!
+//!   m' = s m,  Iy' = s Iy (the radius of gyration kept),  U' = √s U
+//!   Cm_x' = Cm_x + CL_x Δx   for x in u, α, α̇, q, δe (each lift derivative's
+//!                            moment about a point Δx c̄ aft; Etkin & Reid §2.4)
+//!
+//! The nondimensional force derivatives and CL, CD stay; the dimensional
+//! ones follow from U', m', Iy' (longitudinal_airframe.hpp).
+LongitudinalAirframeParams with_weight_and_cg(LongitudinalAirframeParams p, double mass_scale, double cg_shift_mac);
+
 struct AirframeChoice {
   std::string model{"paper"};         //!< "paper", or a data set's name
   CoupledAirframeParams autopilot{};  //!< the inner loops (its .airframe: the data set's)
@@ -32,6 +44,10 @@ struct AirframeChoice {
   //! In place of the data set's derivatives (a dispersed aircraft: the
   //! robustness analysis); not a configuration key.
   std::optional<LongitudinalDerivatives> derivatives{};
+  //! The data set at another weight and c.g. (a campaign's dispersed
+  //! aircraft; with_weight_and_cg()); not configuration keys.
+  double mass_scale{1.0};    //!< the weight as a multiple of the data set's [-], in [0.5, 1.5]
+  double cg_shift_mac{0.0};  //!< the c.g. aft of the data set's [fraction of c̄], in [−0.2, 0.2]
 
   bool paper() const noexcept { return model == "paper"; }
   //! The inner loops on the data set's airframe; throws std::invalid_argument
