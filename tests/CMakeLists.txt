@@ -71,7 +71,15 @@ add_test(NAME study_airframe_check
 add_test(NAME study_dryden_check
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dryden_check.py $<TARGET_FILE:als-study>
           ${CMAKE_CURRENT_BINARY_DIR}/dryden_check)
-set_tests_properties(study_airframe_check study_dryden_check PROPERTIES LABELS unit)
+# The 747's shipped file is every program's: the study's commands read its
+# approach and campaign tables as the tracker and the simulator do.
+add_test(NAME study_b747-config-bode
+  COMMAND $<TARGET_FILE:als-study> bode --config ${PROJECT_SOURCE_DIR}/deploy/config/b747-approach.toml --points 10)
+add_test(NAME study_b747-config-optimize
+  COMMAND $<TARGET_FILE:als-study> optimize --config ${PROJECT_SOURCE_DIR}/deploy/config/b747-approach.toml
+          --method constrained --cost approach --approach-runs 2 --max-iterations 2 --vars k0)
+set_tests_properties(study_airframe_check study_dryden_check study_b747-config-bode study_b747-config-optimize
+  PROPERTIES LABELS unit)
 
 # The loop over DDS: tracker and sim as processes on loopback, each case on
 # its own domain, Cyclone confined to lo by the project's XML, every

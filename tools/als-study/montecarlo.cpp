@@ -28,20 +28,6 @@ namespace als::study {
 
 namespace {
 
-struct CampaignConfig {
-  LoopConfig loop;
-  ApproachConfig approach;
-};
-
-const ParameterTable<CampaignConfig>& campaign_table() {
-  static const auto table = [] {
-    ParameterTable<CampaignConfig> t;
-    t.add_all<LoopConfig>(loop_parameter_table(), [](CampaignConfig& c) -> LoopConfig& { return c.loop; });
-    t.add_all<ApproachConfig>(approach_parameter_table(), [](CampaignConfig& c) -> ApproachConfig& { return c.approach; });
-    return t;
-  }();
-  return table;
-}
 
 nlohmann::json dispersion_json(const Dispersion& d) {
   return {{"count", d.count}, {"mean", d.mean}, {"sigma", d.sigma}, {"low_2sigma", d.low_2sigma},
@@ -163,14 +149,9 @@ Subcommand add_montecarlo(CLI::App& parent) {
   app->add_option("--plots", o->plots, "histograms and the touchdown scatter as PNG and SVG into DIR");
   add_json_option(*app, o->json, "the summary");
   return {app, [o] {
-            CampaignConfig c;
             auto overrides = o->overrides;
             if (o->profile) overrides.insert(overrides.begin(), "approach.profile=" + *o->profile);
-            const auto set_keys = load_settings(campaign_table(), c, o->config_path, overrides);
-            c.loop.explicitly_set = set_keys;
-            c.loop.finalize();
-            c.approach.explicitly_set = set_keys;
-            c.approach.finalize(c.loop);
+            const StudyConfig c = load_study_config(o->config_path, overrides);
 
             CampaignRun run;
             run.flight = c.approach.flight(c.loop);
@@ -284,7 +265,7 @@ Subcommand add_montecarlo(CLI::App& parent) {
                   {"short_landing", exceedance_json(s.short_landing)},
                   {"long_landing", exceedance_json(s.long_landing)},
                   {"hard_landing", exceedance_json(s.hard_landing)},
-                  {"config", campaign_table().to_json(c)}};
+                  {"config", study_parameter_table().to_json(c)}};
               j["undershoots"] = s.undershoots;
               if (carrier)
                 j["wires"] = {{"caught", s.wires}, {"target_wire", geometry.target_wire},

@@ -19,19 +19,20 @@ namespace {
 // what each approach costs, [m²]: a landing within the certification limits
 // its largest |e| in the wave-off window, squared; a failure (a wave-off, or
 // a touchdown short, long or too hard) as much as an error of twice the
-// wave-off limit, so no point is cheap by waving off early. The glide path,
-// the flare, the air and the radar are the loop configuration's, the runway
-// profile's other settings its defaults.
+// wave-off limit, so no point is cheap by waving off early. The approach
+// and its campaign (profile, geometry, dispersions, limits) are the
+// configuration's [approach], [waveoff], [montecarlo] and [certification],
+// the air and the radar its loop sections'.
 struct ApproachCost {
   std::uint64_t runs{64};
   std::uint64_t seed{1};
 };
 
-CostFunction approach_cost(const LoopConfig& c, const ApproachCost& a) {
+CostFunction approach_cost(const StudyConfig& c, const ApproachCost& a) {
   return [c, a](const ClosedLoop::Params& p) {
-    LoopConfig lc = c;
+    LoopConfig lc = c.loop;
     lc.params = p;
-    ApproachConfig ac = ApproachConfig::defaults("runway");
+    ApproachConfig ac = c.approach;
     ac.finalize(lc);
     CampaignRun run;
     run.flight = ac.flight(lc);
@@ -54,9 +55,10 @@ CostFunction approach_cost(const LoopConfig& c, const ApproachCost& a) {
 
 // The paper's optimisation (Tables 3–5): steepest descent of a cost over the
 // chosen gains, from the configured loop.
-nlohmann::json optimize(const LoopConfig& c, const std::string& cost_name, const std::vector<std::string>& vars,
+nlohmann::json optimize(const StudyConfig& sc, const std::string& cost_name, const std::vector<std::string>& vars,
                         double weight, double horizon_s, int max_iterations, const std::string& method,
                         const ConstraintSettings& constraints, const ApproachCost& approach) {
+  const LoopConfig& c = sc.loop;
   const auto& start = c.params;
   CostSettings cs;
   cs.horizon_s = horizon_s;
@@ -68,7 +70,7 @@ nlohmann::json optimize(const LoopConfig& c, const std::string& cost_name, const
   if (on_approach && method == "descent")
     throw std::invalid_argument("--cost approach: with --method constrained (a campaign per point, no lanes)");
   const auto kind = on_approach ? CostKind{} : parse_cost_kind(cost_name);
-  const CostFunction cost = on_approach ? approach_cost(c, approach)
+  const CostFunction cost = on_approach ? approach_cost(sc, approach)
                                         : CostFunction([&](const ClosedLoop::Params& p) { return cost_of(kind, p, cs); });
   DescentSettings ds;
   ds.variables.clear();
@@ -161,7 +163,8 @@ Subcommand add_optimize(CLI::App& parent) {
   return {app, [o] {
             auto common = o->common;
             if (o->noise_filter) common.overrides.push_back("noise_filter.enabled=true");
-            auto c = common.load();
+            auto sc = common.load_all();
+            auto& c = sc.loop;
             if (!o->start.empty()) {
               if (o->start.size() != o->vars.size())
                 throw std::invalid_argument("--start has " + std::to_string(o->start.size()) + " values for " +
@@ -169,7 +172,7 @@ Subcommand add_optimize(CLI::App& parent) {
               for (std::size_t i = 0; i < o->vars.size(); ++i) gain_ref(c.params, parse_gain(o->vars[i])) = o->start[i];
               c.params.validate();
             }
-            const auto r = optimize(c, o->cost, o->vars, o->weight, o->horizon_s, o->iterations, o->method,
+            const auto r = optimize(sc, o->cost, o->vars, o->weight, o->horizon_s, o->iterations, o->method,
                                     o->constraints, o->approach);
             const auto json = json_target(o->json);
             if (json != "-") std::printf("%s\n", r.dump(2).c_str());

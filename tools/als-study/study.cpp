@@ -12,12 +12,32 @@ namespace als::study {
 
 bool progress_wanted() { return isatty(fileno(stderr)) != 0; }
 
-LoopConfig CommonOptions::load() const {
+const ParameterTable<StudyConfig>& study_parameter_table() {
+  static const auto table = [] {
+    ParameterTable<StudyConfig> t;
+    t.add_all<LoopConfig>(loop_parameter_table(), [](StudyConfig& c) -> LoopConfig& { return c.loop; });
+    t.add_all<ApproachConfig>(approach_parameter_table(), [](StudyConfig& c) -> ApproachConfig& { return c.approach; });
+    return t;
+  }();
+  return table;
+}
+
+StudyConfig load_study_config(const std::optional<std::string>& config_path, const std::vector<std::string>& overrides) {
+  StudyConfig c;
+  const auto set_keys = load_settings(study_parameter_table(), c, config_path, overrides);
+  c.loop.explicitly_set = set_keys;
+  c.loop.finalize();
+  c.approach.explicitly_set = set_keys;
+  c.approach.finalize(c.loop);
+  return c;
+}
+
+StudyConfig CommonOptions::load_all() const {
   std::vector<std::string> all = overrides;
   if (duration_s) all.push_back("scenario.duration_s=" + std::to_string(*duration_s));
   if (seed) all.push_back("scenario.seed=" + std::to_string(*seed));
   if (noise_filter) all.push_back("noise_filter.enabled=true");
-  return load_loop_config(config_path, all);
+  return load_study_config(config_path, all);
 }
 
 std::uint64_t sample_count(const LoopConfig& c) {

@@ -16,6 +16,7 @@
 #include "als/analysis/constrained_optimum.hpp"
 #include "als/analysis/cost_functions.hpp"
 #include "als/analysis/frequency_response.hpp"
+#include "als/config/approach_config.hpp"
 #include "als/config/config.hpp"
 
 namespace als::study {
@@ -23,6 +24,17 @@ namespace als::study {
 //! Progress lines for long work go to a terminal only: piped or redirected,
 //! the tool stays quiet on stderr.
 bool progress_wanted();
+
+//! The configuration file as every command reads it: the loop's sections
+//! and the approach's ([approach], [waveoff], [montecarlo], [certification]),
+//! so the one file the tracker and the simulator take serves each command.
+struct StudyConfig {
+  LoopConfig loop;
+  ApproachConfig approach;
+};
+const ParameterTable<StudyConfig>& study_parameter_table();
+//! Loads and finalises both (the approach against the loop).
+StudyConfig load_study_config(const std::optional<std::string>& config_path, const std::vector<std::string>& overrides);
 
 struct CommonOptions {
   std::optional<std::string> config_path;
@@ -42,7 +54,8 @@ struct CommonOptions {
     }
   }
 
-  LoopConfig load() const;
+  StudyConfig load_all() const;
+  LoopConfig load() const { return load_all().loop; }
 };
 
 std::uint64_t sample_count(const LoopConfig& c);
