@@ -585,7 +585,7 @@ TEST(WireCdr, TheSchemaIsAlsIdl) {
     const std::string_view name(t.type_name);
     EXPECT_NE(idl.find("struct " + std::string(name.substr(name.rfind(':') + 1))), std::string_view::npos) << name;
   }
-  EXPECT_EQ(recorded_topics().size(), 6u);
+  EXPECT_EQ(recorded_topics().size(), 7u);
 }
 
 }  // namespace

@@ -367,4 +367,26 @@ class WaitSet : public Entity {
   std::size_t wait(std::int64_t timeout_ns, std::span<dds_attach_t> triggered);
 };
 
+//! Whether e is the permissions' refusal of a topic: an identity whose
+//! grants predate a topic of als.idl (als-pki issues them anew). A program
+//! that can do without the topic goes on without it and says so.
+inline bool not_permitted(const Error& e) noexcept { return e.code() == DDS_RETCODE_NOT_ALLOWED_BY_SECURITY; }
+
+//! A topic and one writer of it, made together.
+template <class T>
+struct TopicWriter {
+  Topic<T> topic;
+  Writer<T> writer;
+  TopicWriter(const Participant& p, const Qos& qos) : topic(p, qos), writer(p, topic, qos) {}
+};
+
+//! A topic, one reader of it and the reader's condition, made together.
+template <class T>
+struct TopicReader {
+  Topic<T> topic;
+  Reader<T> reader;
+  ReadCondition ready;
+  TopicReader(const Participant& p, const Qos& qos) : topic(p, qos), reader(p, topic, qos), ready(reader) {}
+};
+
 }  // namespace als::dds

@@ -10,5 +10,6 @@ inline constexpr const char* kPlanTopic = "als_approach_plan";
 inline constexpr const char* kStatusTopic = "als_tracker_status";
 inline constexpr const char* kTruthTopic = "als_aircraft_truth";
 inline constexpr const char* kReportTopic = "als_aircraft_report";
+inline constexpr const char* kAirDataTopic = "als_aircraft_air_data";
 
 }  // namespace als::dds

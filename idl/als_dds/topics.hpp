@@ -9,6 +9,7 @@
 // | als_tracker_status  | reliable    | keep last 1  | volatile        | monitoring wants the latest only |
 // | als_aircraft_truth  | best effort | keep last 1  | volatile        | a view of the test rig; never slows the sim |
 // | als_aircraft_report | reliable    | keep last 4  | volatile        | the approach monitor must see a coupling, a tilt, a touchdown |
+// | als_aircraft_air_data | best effort | keep last 1 | volatile      | as the truth: a view of the test rig |
 //
 // * configurable (dds.radar_reliable): a real radar that publishes best
 //   effort does not match a reliable reader; a best-effort reader matches both.
@@ -69,6 +70,12 @@ struct TopicTraits<als_wire_AircraftTruth> {
 };
 
 template <>
+struct TopicTraits<als_wire_AircraftAirData> {
+  static constexpr const char* kName = kAirDataTopic;
+  static const dds_topic_descriptor_t* descriptor() noexcept { return &als_wire_AircraftAirData_desc; }
+};
+
+template <>
 struct TopicTraits<als_wire_AircraftReport> {
   static constexpr const char* kName = kReportTopic;
   static const dds_topic_descriptor_t* descriptor() noexcept { return &als_wire_AircraftReport_desc; }
@@ -97,6 +104,8 @@ inline Qos command_qos() {
 inline Qos plan_qos() { return Qos().reliable(kMaxBlockingNs).keep_last(1).transient_local(); }
 inline Qos status_qos() { return Qos().reliable(kMaxBlockingNs).keep_last(1).volatile_durability(); }
 inline Qos truth_qos() { return Qos().best_effort().keep_last(1).volatile_durability(); }
+//! The air data: as the truth, a view that never slows the simulator.
+inline Qos air_data_qos() { return truth_qos(); }
 inline Qos report_qos() { return Qos().reliable(kMaxBlockingNs).keep_last(4).volatile_durability(); }
 
 //! What a writer of periodic data offers on top of its topic's QoS. Without

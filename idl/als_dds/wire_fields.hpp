@@ -119,6 +119,13 @@ constexpr void for_each_field(S& s, F&& f) {
     f("range_m", "m", s.range_m);
     f("pitch_cmd_rad", "rad", s.pitch_cmd_rad);
     f("round_trip_ns", "ns", s.round_trip_ns);
+  } else if constexpr (std::is_same_v<T, als_wire_AircraftAirData>) {
+    f("aircraft_id", "-", s.aircraft_id);
+    f("seq", "-", s.seq);
+    f("time_s", "s", s.time_s);
+    f("airspeed_m_s", "m/s", s.airspeed_m_s);
+    f("ground_speed_m_s", "m/s", s.ground_speed_m_s);
+    f("headwind_m_s", "m/s", s.headwind_m_s);
   } else if constexpr (std::is_same_v<T, als_wire_AircraftReport>) {
     f("aircraft_id", "-", s.aircraft_id);
     f("seq", "-", s.seq);

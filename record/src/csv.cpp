@@ -71,6 +71,7 @@ CsvWriter::CsvWriter(const fs::path& dir) {
   open(dds::kPlanTopic, "plans.csv", header_of<als_wire_ApproachPlan>());
   open(dds::kTruthTopic, "truth.csv", header_of<als_wire_AircraftTruth>());
   open(dds::kReportTopic, "reports.csv", header_of<als_wire_AircraftReport>());
+  open(dds::kAirDataTopic, "air_data.csv", header_of<als_wire_AircraftAirData>());
   open(dds::kStatusTopic, "status.csv", header_of<als_wire_TrackerStatus>("aircraft"));
   open(kDisposeTopic, "disposes.csv", std::string(kMessageColumns) + ",topic,key,data_sequence");
 }
@@ -91,6 +92,7 @@ bool CsvWriter::write(std::string_view topic, const CsvMessage& m, std::span<con
   else if (topic == dds::kPlanTopic) plain(als_wire_ApproachPlan{});
   else if (topic == dds::kTruthTopic) plain(als_wire_AircraftTruth{});
   else if (topic == dds::kReportTopic) plain(als_wire_AircraftReport{});
+  else if (topic == dds::kAirDataTopic) plain(als_wire_AircraftAirData{});
   else if (topic == dds::kStatusTopic) {
     DecodedStatus d;
     decode(data, d);
@@ -196,5 +198,6 @@ template als_wire_PitchCommand CsvReader::get<als_wire_PitchCommand>() const;
 template als_wire_ApproachPlan CsvReader::get<als_wire_ApproachPlan>() const;
 template als_wire_AircraftTruth CsvReader::get<als_wire_AircraftTruth>() const;
 template als_wire_AircraftReport CsvReader::get<als_wire_AircraftReport>() const;
+template als_wire_AircraftAirData CsvReader::get<als_wire_AircraftAirData>() const;
 
 }  // namespace als::record

@@ -147,6 +147,7 @@ constexpr RecordedTopic kTopics[] = {
     {dds::kRadarTopic, "als::wire::RadarSample", true},   {dds::kCommandTopic, "als::wire::PitchCommand", true},
     {dds::kPlanTopic, "als::wire::ApproachPlan", false},  {dds::kStatusTopic, "als::wire::TrackerStatus", false},
     {dds::kTruthTopic, "als::wire::AircraftTruth", true}, {dds::kReportTopic, "als::wire::AircraftReport", true},
+    {dds::kAirDataTopic, "als::wire::AircraftAirData", true},
 };
 
 }  // namespace
@@ -155,6 +156,7 @@ void decode(std::span<const std::uint8_t> cdr, als_wire_RadarSample& out) { deco
 void decode(std::span<const std::uint8_t> cdr, als_wire_PitchCommand& out) { decode_plain(cdr, out); }
 void decode(std::span<const std::uint8_t> cdr, als_wire_ApproachPlan& out) { decode_plain(cdr, out); }
 void decode(std::span<const std::uint8_t> cdr, als_wire_AircraftTruth& out) { decode_plain(cdr, out); }
+void decode(std::span<const std::uint8_t> cdr, als_wire_AircraftAirData& out) { decode_plain(cdr, out); }
 void decode(std::span<const std::uint8_t> cdr, als_wire_AircraftReport& out) { decode_plain(cdr, out); }
 
 void decode(std::span<const std::uint8_t> cdr, DecodedStatus& out) {
@@ -171,6 +173,7 @@ std::vector<std::uint8_t> encode(const als_wire_RadarSample& s) { return encode_
 std::vector<std::uint8_t> encode(const als_wire_PitchCommand& s) { return encode_plain(s); }
 std::vector<std::uint8_t> encode(const als_wire_ApproachPlan& s) { return encode_plain(s); }
 std::vector<std::uint8_t> encode(const als_wire_AircraftTruth& s) { return encode_plain(s); }
+std::vector<std::uint8_t> encode(const als_wire_AircraftAirData& s) { return encode_plain(s); }
 std::vector<std::uint8_t> encode(const als_wire_AircraftReport& s) { return encode_plain(s); }
 
 std::vector<std::uint8_t> encode(const DecodedStatus& s) {

@@ -61,6 +61,7 @@ json to_json(const als_wire_RadarSample& s) { return fields_json(s); }
 json to_json(const als_wire_PitchCommand& c) { return fields_json(c); }
 json to_json(const als_wire_ApproachPlan& p) { return fields_json(p); }
 json to_json(const als_wire_AircraftTruth& t) { return fields_json(t); }
+json to_json(const als_wire_AircraftAirData& a) { return fields_json(a); }
 json to_json(const als_wire_AircraftReport& r) { return fields_json(r); }
 
 json to_json(const als_wire_TrackerStatus& s) {
@@ -152,6 +153,7 @@ json radar_sample_schema() { return fields_schema<als_wire_RadarSample>("als.wir
 json pitch_command_schema() { return fields_schema<als_wire_PitchCommand>("als.wire.PitchCommand"); }
 json approach_plan_schema() { return fields_schema<als_wire_ApproachPlan>("als.wire.ApproachPlan"); }
 json aircraft_truth_schema() { return fields_schema<als_wire_AircraftTruth>("als.wire.AircraftTruth"); }
+json aircraft_air_data_schema() { return fields_schema<als_wire_AircraftAirData>("als.wire.AircraftAirData"); }
 json aircraft_report_schema() { return fields_schema<als_wire_AircraftReport>("als.wire.AircraftReport"); }
 
 json tracker_status_schema() {

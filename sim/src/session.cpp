@@ -25,6 +25,7 @@ Session::Session(const SimConfig& c)
       topics_(participant_, c.dds.radar_reliable),
       truth_topic_(participant_, dds::truth_qos()),
       truth_writer_(participant_, truth_topic_, dds::truth_qos()),
+
       report_topic_(participant_, dds::report_qos()),
       command_reader_(participant_, topics_.command,
                       dds::with_requested_lease(dds::command_qos(), c.dds.peer_lease_s, c.loop.params.ground.dt_s,
@@ -32,6 +33,17 @@ Session::Session(const SimConfig& c)
                           .partitions(every_shard(c.shard))),
       commands_ready_(command_reader_),
       waitset_(participant_) {
+  // An airframe model's air data, beside the truth. An identity whose grants
+  // predate the topic is refused it: the loop flies without.
+  if (c.sim.publish_truth && !c.loop.params.airframe.paper()) {
+    try {
+      air_data_.emplace(participant_, dds::air_data_qos());
+    } catch (const dds::Error& e) {
+      if (!dds::not_permitted(e)) throw;
+      spdlog::warn("als-sim: the permissions do not grant {}: no air data published (als-pki issues grants with it)",
+                   dds::kAirDataTopic);
+    }
+  }
   // One writer of each per shard, in the shard's partition: an aircraft's
   // samples, reports and plans reach its shard's trackers only.
   const std::size_t shards = c.shard.count;
@@ -73,6 +85,10 @@ void Session::wait_for_tracker(const std::atomic<bool>& stop) {
                                "; is als-tracker running with the same domain and CYCLONEDDS_URI?)");
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+}
+
+void Session::send_air_data(const als_wire_AircraftAirData& a) noexcept {
+  if (air_data_ && air_data_->writer.write(a) < 0) ++truth_write_failures_;
 }
 
 void Session::send_truth(const als_wire_AircraftTruth& t) noexcept {

@@ -245,6 +245,16 @@ void Simulator::publish_truth() {
     t.pitch_cmd_rad = a.cmd_rad;
     t.round_trip_ns = a.commands.rtt_ns.empty() ? -1 : a.commands.rtt_ns.back();
     session_.send_truth(t);
+    if (const auto* f = a.world.airframe_flight()) {
+      als_wire_AircraftAirData d{};
+      d.aircraft_id = a.id;
+      d.seq = a.m.n;
+      d.time_s = a.m.t_s;
+      d.airspeed_m_s = f->airspeed_m_s();
+      d.ground_speed_m_s = f->ground_speed_m_s();
+      d.headwind_m_s = f->headwind_m_s();
+      session_.send_air_data(d);
+    }
   }
 }
 

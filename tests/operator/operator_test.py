@@ -6,13 +6,15 @@ usage: operator_test.py BUILD_DIR SOURCE_DIR DOMAIN_ID CASE
 cases:
   prometheus    a real Prometheus scrapes tracker and sim every second; PromQL
                 over its HTTP API returns the sample counts of the tracker's exit line
-  browser       headless Chromium (selenium) shows each aircraft, its state and a
-                rising point count; silencing the radar raises the lost alarm
+  browser       headless Chromium (selenium) shows each aircraft (the 747), its state,
+                its airspeed and a rising point count; silencing the radar raises
+                the lost alarm
   browser-approach  a carrier approach with radar outliers: the table and the glide-path
                 chart show the radar's range falling; one alarm banner per aircraft
                 and kind, with its count
   foxglove      @foxglove/ws-protocol's client (npm) gets every channel, each with
-                a JSON schema, and messages on each (the radar silenced mid-way: an alarm)
+                a JSON schema, and messages on each (the 747's air data too; the
+                radar silenced mid-way: an alarm)
   plan          als-plan changes aircraft 1's reference mid-flight; the tracker
                 applies it and the sim's aircraft follows
   plan-sequence docs/operator.md's step, hold, ramp and glide on a gliding aircraft:
@@ -238,11 +240,14 @@ def chromium(rig):
 
 
 def case_browser(rig):
+    # The 747 (deploy/config/b747-approach.toml) on the glide: its airspeed
+    # in the table as well.
     from selenium.webdriver.common.by import By
     tport, cport = free_port(), free_port()
-    rig.tracker(tport, "--set", "track.lost_after_s=1.0")
+    b747 = ["--config", os.path.join(rig.source, "deploy", "config", "b747-approach.toml")]
+    rig.tracker(tport, *b747, "--set", "track.lost_after_s=1.0")
     rig.console(cport)
-    sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "600")
+    sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "600", *b747)
     driver = chromium(rig)
     try:
         driver.get(f"http://127.0.0.1:{cport}/")
@@ -257,6 +262,14 @@ def case_browser(rig):
         check(second > first, f"aircraft 1's point count rises ({first} -> {second})")
         rows = driver.find_elements(By.CSS_SELECTOR, "#overview tbody tr")
         check(len(rows) == 2, f"the table lists both aircraft ({len(rows)} rows)")
+        # The airspeed column: the air data's, rendered and read in one script.
+        head, cell, airspeed = driver.execute_script(
+            "render(); const r = document.querySelector('#overview tbody tr[data-aircraft-id=\"1\"]');"
+            " return [document.querySelector('#overview thead th:nth-child(9)').textContent,"
+            " r.querySelector('td:nth-child(9)').textContent, aircraft.get(1).air?.airspeed_m_s];")
+        check(head == "airspeed [m/s]" and airspeed is not None and abs(float(cell) - airspeed) <= 0.05
+              and 60.0 < airspeed < 75.0,
+              f"the table shows the 747's airspeed, about its trim's 67.4 m/s ({head}: {cell}, air data {airspeed})")
         shot = os.environ.get("ALS_CONSOLE_SCREENSHOT", os.path.join(rig.tmp, "console.png"))
         driver.save_screenshot(shot)
         print(f"screenshot: {shot}")
@@ -313,6 +326,9 @@ def case_browser_approach(rig):
             " r.querySelector('td:nth-child(7)').textContent, aircraft.get(1).lastCommand.pitch_cmd_rad];")
         check(head == "pitch [deg]" and abs(float(cell) - math.degrees(rad)) <= 0.005 and rad != 0.0,
               f"the table's pitch is the last command in degrees ({head}: {cell}, command {rad:.5f} rad)")
+        airspeed = driver.execute_script(
+            "return document.querySelector('#overview tbody tr[data-aircraft-id=\"1\"] td:nth-child(9)').textContent;")
+        check(airspeed == "–", f"the paper's plant has no airspeed: its cell says so ({airspeed!r})")
         banners = driver.execute_script(
             "return [...document.querySelectorAll('#alarms .alarm')].map(d => [d.dataset.aircraftId, d.dataset.kind,"
             " +d.dataset.count, d.dataset.level, d.textContent]);")
@@ -335,18 +351,20 @@ def node_client(rig, port, seconds):
 
 
 def case_foxglove(rig):
+    # The 747: every channel speaks, its air data too.
     tport, cport = free_port(), free_port()
-    rig.tracker(tport)
+    b747 = ["--config", os.path.join(rig.source, "deploy", "config", "b747-approach.toml")]
+    rig.tracker(tport, *b747)
     rig.console(cport)
-    sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "600")
+    sim = rig.sim("--mode", "realtime", "--scenario", "glide", "--aircraft", "2", "--duration", "600", *b747)
     time.sleep(2.0)
     client = node_client(rig, cport, 15)
     # Once the client has streamed a while (3 s of radar; a loaded machine or
     # TSan starts node slowly), the radar falls silent (the sim killed): the
     # alarm channel speaks too.
     wait_for(lambda: metric(http_get(f"http://127.0.0.1:{cport}/metrics")[1], "als_console_clients") == 1 and
-             metric(http_get(f"http://127.0.0.1:{cport}/metrics")[1], "als_console_frames_sent_total") >= 150,
-             60, "the client connects and receives 150 frames")
+             metric(http_get(f"http://127.0.0.1:{cport}/metrics")[1], "als_console_frames_sent_total") >= 200,
+             60, "the client connects and receives 200 frames")
     time.sleep(1.0)
     sim.kill()
     sim.wait()
@@ -356,7 +374,7 @@ def case_foxglove(rig):
     print(json.dumps({t: c["messages"] for t, c in d["channels"].items()}))
     check(d["serverInfo"] and d["serverInfo"]["name"].startswith("als-console"), "serverInfo names als-console")
     want = ["als_radar_sample", "als_pitch_command", "als_approach_plan", "als_tracker_status", "als_aircraft_truth",
-            "als_console_alarm"]
+            "als_console_alarm", "als_aircraft_air_data"]
     check(sorted(d["channels"]) == sorted(want), f"every channel is advertised ({sorted(d['channels'])})")
     for t, c in d["channels"].items():
         check(c["encoding"] == "json" and c["schemaEncoding"] == "jsonschema" and c["schemaValid"],

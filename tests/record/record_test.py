@@ -151,6 +151,7 @@ TOPICS = {"als_radar_sample": ("radar", "altitude_m"), "als_pitch_command": ("co
 SCHEMAS = {"als_radar_sample": "als::wire::RadarSample", "als_pitch_command": "als::wire::PitchCommand",
            "als_approach_plan": "als::wire::ApproachPlan", "als_tracker_status": "als::wire::TrackerStatus",
            "als_aircraft_truth": "als::wire::AircraftTruth", "als_aircraft_report": "als::wire::AircraftReport",
+           "als_aircraft_air_data": "als::wire::AircraftAirData",
            "als_instance_disposed": "als.InstanceDisposed"}
 
 
@@ -195,8 +196,10 @@ def case_independent(rig):
         theirs = independent(rig, mode, out)
         check(theirs["complete"], f"{mode}: the independent reader reads the file to its end")
         check(theirs["messages"] == ours["messages"], f"{mode}: {theirs['messages']} messages, as ours")
-        check(set(theirs["channels"]) == set(SCHEMAS), f"{mode}: every channel found ({sorted(theirs['channels'])})")
-        for topic, schema in SCHEMAS.items():
+        # Every channel with messages (the paper's plant has no air data).
+        spoken = {t: s for t, s in SCHEMAS.items() if t != "als_aircraft_air_data"}
+        check(set(theirs["channels"]) == set(spoken), f"{mode}: every channel found ({sorted(theirs['channels'])})")
+        for topic, schema in spoken.items():
             got = theirs["channels"][topic]
             check(got["schema"] == schema and got["count"] == counts[topic],
                   f"{mode}: {topic}: schema {got['schema']}, {got['count']} messages")
@@ -423,7 +426,7 @@ def case_rotate(rig):
         for k, f in enumerate(files):
             info, _ = rig.info(f)
             check(info["complete"] and info["metadata"]["als_recording"]["file_index"] == str(k)
-                  and len(info["channels"]) == 7, f"{os.path.basename(f)}: whole, file {k}, every channel, "
+                  and len(info["channels"]) == 8, f"{os.path.basename(f)}: whole, file {k}, every channel, "
                                                   f"{os.path.getsize(f) / 1e3:.1f} kB")
             radar += next(c["messages"] for c in info["channels"] if c["topic"] == "als_radar_sample")
         check(radar == sent, f"{name}: together they hold every radar sample ({radar} of {sent})")
@@ -535,6 +538,17 @@ def case_airframe(rig, source):
         check(0.0 < a["recorded"]["pitch_rms_rad"] < 0.1745,
               f"aircraft {a['aircraft_id']}: the commands are a coupler's attitudes "
               f"(RMS {a['recorded']['pitch_rms_rad']:.4f} rad)")
+    # Its air data is recorded beside the truth: the 747's airspeed and ground speed.
+    csv_dir = os.path.join(rig.tmp, "csv-b747")
+    r = rig.run("export", "--csv", csv_dir, out)
+    check(r.returncode == 0, f"als-record export --csv ({r.stderr.strip()[-300:]})")
+    air = list(csv.DictReader(open(os.path.join(csv_dir, "air_data.csv"))))
+    ids = sorted({row["aircraft_id"] for row in air})
+    speeds = [float(row["airspeed_m_s"]) for row in air]
+    check(len(ids) == 2 and len(air) > 400 and all(55.0 < v < 80.0 for v in speeds) and
+          all(55.0 < float(row["ground_speed_m_s"]) < 80.0 for row in air),
+          f"the recording holds the 747s' air data: {len(air)} rows of aircraft {ids}, airspeed "
+          f"{min(speeds, default=0):.2f}..{max(speeds, default=0):.2f} m/s")
     st = subprocess.run([rig.exe("als-study"), "recording", out, "--config", config, "--json", "-"],
                         capture_output=True, text=True, timeout=120)
     check(st.returncode == 0, f"als-study recording --config reads it ({st.stderr.strip()[-300:]})")

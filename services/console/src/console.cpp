@@ -37,7 +37,7 @@ using nlohmann::json;
 
 namespace {
 
-enum ChannelId : std::uint32_t { kRadar = 1, kCommand, kPlan, kStatus, kTruth, kAlarm, kChannels = kAlarm };
+enum ChannelId : std::uint32_t { kRadar = 1, kCommand, kPlan, kStatus, kTruth, kAlarm, kAirData, kChannels = kAirData };
 
 std::vector<foxglove::Channel> make_channels() {
   const json alarm = {{"$schema", "https://json-schema.org/draft/2020-12/schema"},
@@ -54,10 +54,11 @@ std::vector<foxglove::Channel> make_channels() {
           {kPlan, dds::kPlanTopic, "als.wire.ApproachPlan", runtime::approach_plan_schema()},
           {kStatus, dds::kStatusTopic, "als.wire.TrackerStatus", runtime::tracker_status_schema()},
           {kTruth, dds::kTruthTopic, "als.wire.AircraftTruth", runtime::aircraft_truth_schema()},
-          {kAlarm, "als_console_alarm", "als.console.Alarm", alarm}};
+          {kAlarm, "als_console_alarm", "als.console.Alarm", alarm},
+          {kAirData, dds::kAirDataTopic, "als.wire.AircraftAirData", runtime::aircraft_air_data_schema()}};
 }
 
-const char* kChannelNames[kChannels + 1] = {"", "radar", "command", "plan", "status", "truth", "alarm"};
+const char* kChannelNames[kChannels + 1] = {"", "radar", "command", "plan", "status", "truth", "alarm", "air_data"};
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -118,6 +119,7 @@ struct Console::Impl {
   dds::Reader<als_wire_ApproachPlan> plan;
   dds::Reader<als_wire_TrackerStatus> status;
   dds::Reader<als_wire_AircraftTruth> truth;
+  std::optional<dds::TopicReader<als_wire_AircraftAirData>> air_data;  // none where the grants predate it
   dds::GuardCondition stop_guard;
   dds::ReadCondition radar_ready, command_ready, plan_ready, status_ready, truth_ready;
   dds::WaitSet waitset;
@@ -297,6 +299,14 @@ Console::Impl::Impl(const ConsoleSettings& settings)
   waitset.attach(plan_ready, kPlan);
   waitset.attach(status_ready, kStatus);
   waitset.attach(truth_ready, kTruth);
+  try {
+    air_data.emplace(participant, dds::air_data_qos());
+    waitset.attach(air_data->ready, kAirData);
+  } catch (const dds::Error& e) {
+    if (!dds::not_permitted(e)) throw;
+    spdlog::warn("als-console: the permissions do not grant {}: no airspeed shown (als-pki issues grants with it)",
+                 dds::kAirDataTopic);
+  }
   const std::pair<const char*, const char*> page[] = {
       {"/index.html", "text/html; charset=utf-8"},
       {"/console.js", "text/javascript; charset=utf-8"},
@@ -355,6 +365,7 @@ void Console::Impl::dds_loop() {
     const auto nothing = [](const auto&) {};
     drain(radar, kRadar, nothing);
     drain(truth, kTruth, nothing);
+    if (air_data) drain(air_data->reader, kAirData, nothing);
     drain(command, kCommand, [&](const als_wire_PitchCommand& c) { raise(alarms.on_command(c)); });
     drain(plan, kPlan, nothing);
     drain(status, kStatus, [&](const als_wire_TrackerStatus& st) { raise(alarms.on_status(st, runtime::monotonic_ns())); });

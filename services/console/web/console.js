@@ -16,7 +16,7 @@ function makeAircraft(id) {
   const a = {
     id, state: "acquiring", since: Date.now(), history: [], rows: [], rowBySeq: new Map(),
     glide: { range: [], alt: [], ref: [] }, radarBySeq: new Map(), rangeBySeq: new Map(), truthBySeq: new Map(), status: null,
-    truth: null, lastCommand: null, roundTripMs: null, plan: null, card: null, plots: null, dirty: true,
+    truth: null, air: null, lastCommand: null, roundTripMs: null, plan: null, card: null, plots: null, dirty: true,
   };
   aircraft.set(id, a);
   a.card = makeCard(a);
@@ -75,6 +75,9 @@ function onRadar(s, t) {
   const row = a.rowBySeq.get(s.seq);
   if (row && row.radar === null && row.measured) { row.radar = s.altitude_m; a.dirty = true; }
 }
+
+// An airframe model's air data (the paper's plant has none): the table's airspeed.
+function onAirData(s) { get(s.aircraft_id).air = s; }
 
 function onTruth(s) {
   const a = get(s.aircraft_id);
@@ -189,7 +192,7 @@ function render() {
     const alt = a.truth ? a.truth.altitude_m : c ? c.position_m : null;
     const cells = [a.id, `<span class="state" data-state="${a.state}">${a.state}</span>`,
       fmt((Date.now() - a.since) / 1000) + " s", fmt(alt), fmt(c?.reference_m), fmt(c?.error_m, 2),
-      fmt(c ? degrees(c.pitch_cmd_rad) : null, 2), fmt(a.lastRange, 0), st?.samples_received ?? "–",
+      fmt(c ? degrees(c.pitch_cmd_rad) : null, 2), fmt(a.lastRange, 0), fmt(a.air ? a.air.airspeed_m_s : null, 1), st?.samples_received ?? "–",
       st?.samples_used ?? "–", st?.samples_rejected ?? "–", st?.coasted_ticks ?? "–", fmt(a.roundTripMs, 2),
       a.plan ? `${a.plan.kind} r${a.plan.revision}` : "–"];
     tr.innerHTML = cells.map((v) => `<td>${v}</td>`).join("");
@@ -259,6 +262,7 @@ function connect() {
     switch (topic) {
       case "als_radar_sample": onRadar(msg, t); break;
       case "als_aircraft_truth": onTruth(msg); break;
+      case "als_aircraft_air_data": onAirData(msg); break;
       case "als_pitch_command": onCommand(msg, t); break;
       case "als_tracker_status": onStatus(msg); break;
       case "als_approach_plan": onPlan(msg); break;

@@ -205,6 +205,14 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
   open_stream<als_wire_AircraftTruth>(participant, streams[4], dds::truth_qos(), dds::truth_qos().keep_last(kDepth).max_samples(kMaxSamples));
   open_stream<als_wire_AircraftReport>(participant, streams[5], dds::report_qos(),
                                        dds::report_qos().keep_last(kDepth).max_samples(kMaxSamples).partitions(all));
+  // A topic newer than the identity's grants is refused: recorded without it.
+  try {
+    open_stream<als_wire_AircraftAirData>(participant, streams[6], dds::air_data_qos(),
+                                          dds::air_data_qos().keep_last(kDepth).max_samples(kMaxSamples));
+  } catch (const dds::Error& e) {
+    if (!dds::not_permitted(e)) throw;
+    spdlog::warn("the permissions do not grant {}: it is not recorded (als-pki issues grants with it)", dds::kAirDataTopic);
+  }
   // The radar reader last: a simulator waiting for it (sim.radar_readers)
   // starts once the recorder hears the tracker, when asked to wait for one.
   if (o.wait_for_tracker_s > 0.0) {
@@ -220,7 +228,8 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
                                     dds::Qos(radar).keep_last(kDepth).max_samples(kMaxSamples).partitions(all));
 
   dds::WaitSet ws(participant);
-  for (std::size_t k = 0; k < streams.size(); ++k) ws.attach(streams[k].ready, static_cast<dds_attach_t>(k + 1));
+  for (std::size_t k = 0; k < streams.size(); ++k)
+    if (streams[k].ready.get() > 0) ws.attach(streams[k].ready, static_cast<dds_attach_t>(k + 1));
 
   Files files(o, streams);
   files.current();
@@ -237,6 +246,7 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
   const auto take_all = [&] {
     std::uint64_t taken = 0;
     for (auto& s : streams) {
+      if (s.reader.get() <= 0) continue;  // a topic the grants refused
       for (;;) {
         const dds_return_t n = dds_takecdr(s.reader.get(), data.data(), static_cast<std::uint32_t>(data.size()),
                                            infos.data(), DDS_ANY_STATE);
@@ -291,10 +301,10 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
         std::uint64_t total = 0;
         for (const auto& s : streams) total += s.received;
         spdlog::info("t = {:.0f} s, {:.0f} messages/s, radar {}, commands {}, plans {}, status {}, truth {}, reports {}, "
-                     "file {:.1f} MB",
+                     "air data {}, file {:.1f} MB",
                      to_s(now - start), static_cast<double>(total - last_total) / to_s(now - last_progress),
                      streams[0].received, streams[1].received, streams[2].received, streams[3].received,
-                     streams[4].received, streams[5].received, static_cast<double>(files.current().size_bytes()) / 1e6);
+                     streams[4].received, streams[5].received, streams[6].received, static_cast<double>(files.current().size_bytes()) / 1e6);
         last_total = total;
         last_progress = now;
       }
@@ -412,7 +422,7 @@ int run_export(const std::string& path, const std::string& dir) {
     }
   }
   const auto rows = csv.rows();
-  spdlog::info("{}: {} rows into {} (radar, commands, plans, truth, reports, status, disposes .csv)", path, rows, dir);
+  spdlog::info("{}: {} rows into {} (radar, commands, plans, truth, reports, air_data, status, disposes .csv)", path, rows, dir);
   return 0;
 }
 

@@ -42,6 +42,7 @@ void decode(std::span<const std::uint8_t> cdr, als_wire_RadarSample& out);
 void decode(std::span<const std::uint8_t> cdr, als_wire_PitchCommand& out);
 void decode(std::span<const std::uint8_t> cdr, als_wire_ApproachPlan& out);
 void decode(std::span<const std::uint8_t> cdr, als_wire_AircraftTruth& out);
+void decode(std::span<const std::uint8_t> cdr, als_wire_AircraftAirData& out);
 void decode(std::span<const std::uint8_t> cdr, als_wire_AircraftReport& out);
 void decode(std::span<const std::uint8_t> cdr, DecodedStatus& out);
 
@@ -51,6 +52,7 @@ std::vector<std::uint8_t> encode(const als_wire_RadarSample& s);
 std::vector<std::uint8_t> encode(const als_wire_PitchCommand& s);
 std::vector<std::uint8_t> encode(const als_wire_ApproachPlan& s);
 std::vector<std::uint8_t> encode(const als_wire_AircraftTruth& s);
+std::vector<std::uint8_t> encode(const als_wire_AircraftAirData& s);
 std::vector<std::uint8_t> encode(const als_wire_AircraftReport& s);
 std::vector<std::uint8_t> encode(const DecodedStatus& s);
 

@@ -25,6 +25,7 @@ nlohmann::json to_json(const als_wire_PitchCommand& c);
 nlohmann::json to_json(const als_wire_ApproachPlan& p);
 nlohmann::json to_json(const als_wire_TrackerStatus& s);
 nlohmann::json to_json(const als_wire_AircraftTruth& t);
+nlohmann::json to_json(const als_wire_AircraftAirData& a);
 nlohmann::json to_json(const als_wire_AircraftReport& r);
 
 //! A tracker's status pages put back together: add() returns the whole
@@ -50,6 +51,7 @@ nlohmann::json pitch_command_schema();
 nlohmann::json approach_plan_schema();
 nlohmann::json tracker_status_schema();
 nlohmann::json aircraft_truth_schema();
+nlohmann::json aircraft_air_data_schema();
 nlohmann::json aircraft_report_schema();
 
 }  // namespace als::runtime

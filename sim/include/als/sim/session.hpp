@@ -4,6 +4,7 @@
 // writers' liveliness and deadlines).
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -36,6 +37,9 @@ class Session {
   void confirm_radar_readers() noexcept;
   //! The aircraft's true state, for a console (best effort; a failure is counted, never thrown).
   void send_truth(const als_wire_AircraftTruth& t) noexcept;
+  //! An airframe model's air data, beside its truth (the same: best effort, a failure counted).
+  void send_air_data(const als_wire_AircraftAirData& a) noexcept;
+  //! Truth and air-data writes that failed.
   std::uint64_t truth_write_failures() const noexcept { return truth_write_failures_; }
   //! The aircraft's report (approach scenario), before its radar sample; throws on failure.
   void send_report(const als_wire_AircraftReport& r);
@@ -64,6 +68,7 @@ class Session {
   dds::Topics topics_;
   dds::Topic<als_wire_AircraftTruth> truth_topic_;
   dds::Writer<als_wire_AircraftTruth> truth_writer_;
+  std::optional<dds::TopicWriter<als_wire_AircraftAirData>> air_data_;  // none where the grants predate it
   dds::Topic<als_wire_AircraftReport> report_topic_;
   // Per shard (one without sharding), in the shard's partition.
   std::vector<dds::Writer<als_wire_RadarSample>> radar_writers_;
