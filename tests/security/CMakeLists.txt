@@ -7,9 +7,9 @@ find_package(nlohmann_json REQUIRED)
 add_executable(als_rogue rogue.cpp)
 target_link_libraries(als_rogue PRIVATE als::runtime als::cli nlohmann_json::nlohmann_json als::warnings)
 
-set(_domain 170)  # 170..177
+set(_domain 170)  # 170..178
 foreach(case hostile-radar no-identity wrong-role foreign-ca forged-permissions refused-documents capture
-             undecodable-plan)
+             undecodable-plan older-grants)
   add_test(NAME security_${case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/security_test.py ${PROJECT_BINARY_DIR}
             ${PROJECT_SOURCE_DIR} ${_domain} ${case})

@@ -24,6 +24,9 @@ simulator saw:
   capture           tcpdump of a secured run holds no plaintext aircraft id,
                     radar sample, command or topic name; the same capture of
                     an open run does (the check can fail)
+  older-grants      identities issued before als_aircraft_air_data (their
+                    grants lack it): the 747 flies, the console serves and the
+                    recorder records, each saying what it goes without
 
 usage: security_test.py BUILD SOURCE DOMAIN CASE   (exit 77: skipped, with the reason)
 """
@@ -55,6 +58,8 @@ class Site:
         return {"als-tracker": f"{self.build}/services/als-tracker/als-tracker",
                 "als-sim": f"{self.build}/sim/als-sim",
                 "als-pki": f"{self.build}/bin/als-pki",
+                "als-console": f"{self.build}/services/als-console/als-console",
+                "als-record": f"{self.build}/services/als-record/als-record",
                 "als_rogue": f"{self.build}/tests/security/als_rogue"}[name]
 
     def tracker(self, *extra):
@@ -290,6 +295,59 @@ def case_forged_permissions(site):
     check_untouched(t, s, pitch, [1])
 
 
+def case_older_grants(site):
+    """A site whose identities were issued before als_aircraft_air_data
+    existed: its simulator and monitor grants lack the topic. The 747 still
+    flies, the console still serves and the recorder still records, each
+    saying what it goes without; nothing else is refused."""
+    older = os.path.join(site.tmp, "older-pki")
+    shutil.copytree(site.pki, older)
+    for name in ("simulator", "monitor"):
+        xml = os.path.join(older, f"permissions_{name}.xml")
+        text = open(xml).read()
+        check("<topic>als_aircraft_air_data</topic>" in text, f"today's {name} grant names the air data")
+        open(xml, "w").write(text.replace("<topic>als_aircraft_air_data</topic>", ""))
+        sign(site, older, xml, os.path.join(older, f"permissions_{name}.p7s"))
+    site.pki = older
+    b747 = ["--config", os.path.join(site.source, "deploy", "config", "b747-approach.toml")]
+    tracker = site.tracker(*b747)
+    port = free_port()
+    console_log = os.path.join(site.tmp, "console.log")
+    console = subprocess.Popen([site.exe("als-console"), "--domain", str(site.domain), "--pki-dir", older,
+                                "--port", str(port)], stdout=open(console_log, "w"), stderr=subprocess.STDOUT)
+    site.procs.append(console)
+    recording = os.path.join(site.tmp, "older.mcap")
+    record_log = os.path.join(site.tmp, "record.log")
+    recorder = subprocess.Popen([site.exe("als-record"), "record", "--domain", str(site.domain), "--pki-dir", older,
+                                 "--output", recording, "--duration", "6"],
+                                stdout=open(record_log, "w"), stderr=subprocess.STDOUT)
+    site.procs.append(recorder)
+    time.sleep(1.0)
+    sim = site.sim("older", 4, *b747)
+    out, err = sim.communicate(timeout=60)
+    check(sim.returncode == 0, f"the 747 flies with the older grants ({err.strip()[-300:]})")
+    check("do not grant als_aircraft_air_data" in err, "the simulator says it publishes no air data")
+    summary = json.load(open(site.sim_json))
+    check(all(a["commands"] > 60 for a in summary["aircraft"]),
+          f"its commands came back ({[a['commands'] for a in summary['aircraft']]})")
+    check(recorder.wait(timeout=30) == 0, f"the recorder records with the older grants ({open(record_log).read()[-300:]})")
+    check("do not grant als_aircraft_air_data" in open(record_log).read(), "the recorder says what it leaves out")
+    check(console.poll() is None and "console on http://" in open(console_log).read(),
+          f"the console serves ({open(console_log).read()[-300:]})")
+    check("do not grant als_aircraft_air_data" in open(console_log).read(), "the console says it shows no airspeed")
+    console.terminate()
+    console.wait(timeout=20)
+    tracker.terminate()
+    tracker.wait(timeout=20)
+
+
+def free_port():
+    import socket
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
 def expired_identity(site):
     d = os.path.join(site.tmp, "expired")
     os.makedirs(os.path.join(d, "new"))
@@ -409,7 +467,7 @@ def case_capture(site):
 
 CASES = {"hostile-radar": case_hostile_radar, "no-identity": case_no_identity, "wrong-role": case_wrong_role, "foreign-ca": case_foreign_ca,
          "forged-permissions": case_forged_permissions, "refused-documents": case_refused_documents,
-         "capture": case_capture, "undecodable-plan": case_undecodable_plan}
+         "capture": case_capture, "undecodable-plan": case_undecodable_plan, "older-grants": case_older_grants}
 
 
 def main():
