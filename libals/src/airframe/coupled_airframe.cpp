@@ -87,8 +87,8 @@ CoupledAirframe::CoupledAirframe(const Params& params, double dt_s)
   inv_elevator_lag_ = 1.0 / params.elevator_lag_s;
   inv_engine_lag_ = 1.0 / params.engine_lag_s;
   for (int i = 0; i < 5; ++i) {
-    for (int j = 0; j < 5; ++j) ab_[i][j] = airframe_.a(i, j);
-    for (int j = 0; j < 4; ++j) ab_[i][5 + j] = airframe_.b(i, j);
+    for (int j = 0; j < 5; ++j) ab_[j][i] = airframe_.a(i, j);
+    for (int j = 0; j < 4; ++j) ab_[5 + j][i] = airframe_.b(i, j);
   }
   hdot_row_ = airframe_.c.row(static_cast<Eigen::Index>(airframe_.output_index("hdot_m_s")));
 }
@@ -124,16 +124,16 @@ CoupledAirframe::State CoupledAirframe::derivative(const State& x, const Input& 
     dx[kThrust] = (clamp(thrust_cmd, thrust_low_n_, thrust_high_n_) - x[kThrust]) * inv_engine_lag_;
     dx[kSpeedIntegral] = anti_windup(airspeed, thrust_cmd, thrust_low_n_, thrust_high_n_, -1.0);
   }
-  // The airframe, ẋ = [A B] [x; δe, T, ug, wg]: a plain row-by-row sum over
-  // the flat coefficients, which the compiler unrolls (RK4 calls this four
-  // times a step).
+  // The airframe, ẋ = [A B] [x; δe, T, ug, wg], column by column over the
+  // flat (column-major) coefficients: each row still sums its terms in
+  // order, and the five rows go side by side in vector registers (RK4 calls
+  // this four times a step).
   const double v[kAirframeInputs] = {x[kU], x[kW], x[kQ], x[kTheta], x[kH], x[kElevator], x[kThrust],
                                      in.gust_u_m_s, in.gust_w_m_s};
-  for (int i = 0; i < 5; ++i) {
-    double sum = 0.0;
-    for (int j = 0; j < kAirframeInputs; ++j) sum += ab_[i][j] * v[j];
-    dx[i] = sum;
-  }
+  double sum[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  for (int j = 0; j < kAirframeInputs; ++j)
+    for (int i = 0; i < 5; ++i) sum[i] += ab_[j][i] * v[j];
+  for (int i = 0; i < 5; ++i) dx[i] = sum[i];
   return dx;
 }
 

@@ -117,10 +117,10 @@ class CoupledAirframe {
   double dt_s_;
   double thrust_low_n_, thrust_high_n_;  // the engines' limits about trim
   StateSpace airframe_;
-  // [A B] of the airframe with its gust inputs, row-major: ẋ[0..4] =
-  // ab_ [u, w, q, θ, h, δe, T, ug, wg].
+  // [A B] of the airframe with its gust inputs, column-major (ab_[j] is
+  // column j): ẋ[0..4] = Σ_j ab_[j] v[j], v = [u, w, q, θ, h, δe, T, ug, wg].
   static constexpr int kAirframeInputs = 9;
-  double ab_[5][kAirframeInputs];
+  double ab_[kAirframeInputs][5];
   double inv_cmd_band_, inv_elevator_lag_, inv_engine_lag_;  // 1/(ṙ τc), 1/τa, 1/τe
   State x_{State::Zero()};
   Eigen::Matrix<double, 1, 5> hdot_row_;  // ḣ = hdot_row_ x[0..4] (the airframe's output)
