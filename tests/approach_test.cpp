@@ -468,6 +468,46 @@ TEST(Campaign, AWindBySpeedAndDirectionStaysInsideTheDemonstrationEnvelope) {
   EXPECT_GT(max_cg, 0.079);
 }
 
+TEST(Campaign, TurbulenceLevelAndShearAreDrawnPerRunAndFlown) {
+  CampaignParams c;
+  c.turbulence_w20_min_m_s = 2.0;
+  c.turbulence_w20_max_m_s = 15.0;
+  c.shear_probability = 0.25;
+  const AircraftModelParams base;
+  std::uint64_t shears = 0;
+  double lo = 100.0, hi = 0.0;
+  constexpr std::uint64_t kRuns = 8000;
+  for (std::uint64_t i = 0; i < kRuns; ++i) {
+    const auto r = draw_run(c, base, 9, i);
+    ASSERT_GE(r.w20_m_s, 2.0);
+    ASSERT_LE(r.w20_m_s, 15.0);
+    lo = std::min(lo, r.w20_m_s), hi = std::max(hi, r.w20_m_s);
+    shears += r.shear;
+    EXPECT_EQ(r.seed, draw_run(CampaignParams{}, base, 9, i).seed) << "the earlier draws stay";
+  }
+  EXPECT_LT(lo, 2.1);
+  EXPECT_GT(hi, 14.9);
+  EXPECT_NEAR(static_cast<double>(shears) / kRuns, 0.25, 0.02);
+  const auto none = draw_run(CampaignParams{}, base, 9, 0);
+  EXPECT_LT(none.w20_m_s, 0.0) << "not dispersed: the configured air's";
+  EXPECT_FALSE(none.shear);
+  // The run's air is what the airframe flies.
+  AirframeChoice air;
+  air.model = "b747-approach";
+  air.wind = "logarithmic";
+  air.w20_m_s = 7.0;
+  ApproachRun r;
+  r.headwind_m_s = 6.0;
+  EXPECT_EQ(airframe_of_run(air, r).w20_m_s, 7.0);
+  EXPECT_EQ(airframe_of_run(air, r).wind, "logarithmic");
+  r.w20_m_s = 12.0;
+  r.shear = true;
+  const auto a = airframe_of_run(air, r);
+  EXPECT_EQ(a.w20_m_s, 12.0);
+  EXPECT_EQ(a.wind, "shear");
+  EXPECT_EQ(a.wind_m_s, 6.0) << "the headwind is the wind at 200 ft";
+}
+
 TEST(ApproachConfig, TheCampaignsWindAndWeightAreCheckedAgainstTheAircraft) {
   const auto message = [](auto&& f) {
     try {
@@ -488,6 +528,10 @@ TEST(ApproachConfig, TheCampaignsWindAndWeightAreCheckedAgainstTheAircraft) {
   c.campaign.mass_dispersion = 0.1;
   c.explicitly_set.insert("montecarlo.mass_dispersion");
   EXPECT_NE(message([&] { c.finalize(paper); }).find("has no weight or c.g."), std::string::npos);
+  c = ApproachConfig::defaults("runway");
+  c.campaign.turbulence_w20_max_m_s = 10.0;
+  c.explicitly_set.insert("montecarlo.turbulence_w20_max_m_s");
+  EXPECT_NE(message([&] { c.finalize(paper); }).find("flies the paper's input turbulence"), std::string::npos);
   LoopConfig b747;
   b747.params.airframe.model = "b747-approach";
   b747.finalize();

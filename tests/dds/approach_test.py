@@ -95,16 +95,23 @@ def case_lockstep_campaign(loop):
 def case_airframe_campaign(loop):
     config = os.path.join(SOURCE, "deploy", "config", "b747-approach.toml")
     runs = 6
-    # Light turbulence (W20 15 kt), in which about a quarter of the 747's
-    # approaches wave off (docs/approach.md): some of each end.
+    # Turbulence up to light (W20 15 kt), in which about a third of the
+    # 747's approaches wave off (docs/approach.md): some of each end; half
+    # the runs in the shear.
     rows, log = campaign(loop, "b747", runs, 7, ["--config", config, "--set", "approach.profile=runway",
-                                                 "--set", "air.w20_m_s=7.716666666666667"])
+                                                 "--set", "montecarlo.turbulence_w20_max_m_s=7.716666666666667",
+                                                 "--set", "montecarlo.shear_probability=0.5"])
     landed = [r for r in rows if r["touched_down"] == "1" and r["undershoot"] == "0"]
     check(all(r["touched_down"] == "1" or r["waved_off"] == "1" for r in rows) and len(landed) >= 1,
           f"b747: every approach ends, {len(landed)} of {runs} on the runway, the others waved off "
           f"({[r['waveoff_reason'] for r in rows if r['waved_off'] == '1']})")
     winds = sorted(float(r["headwind_m_s"]) for r in rows)
     check(winds[-1] - winds[0] > 1.0, f"b747: the runs fly different headwinds ({winds[0]:.2f} to {winds[-1]:.2f} m/s)")
+    levels = sorted(float(r["w20_m_s"]) for r in rows)
+    check(0.0 <= levels[0] and levels[-1] <= 7.72 and levels[-1] - levels[0] > 1.0 and
+          {r["shear"] for r in rows} == {"0", "1"},
+          f"b747: each run its own turbulence level ({levels[0]:.2f} to {levels[-1]:.2f} m/s), "
+          f"some in the shear ({sum(r['shear'] == '1' for r in rows)} of {runs})")
     masses = sorted(float(r["mass_scale"]) for r in rows)
     cgs = [float(r["cg_shift_mac"]) for r in rows]
     check(all(0.9 <= m <= 1.1 for m in masses) and masses[-1] - masses[0] > 0.02 and len(set(cgs)) == runs,

@@ -23,6 +23,8 @@ AirframeChoice airframe_of_run(const AirframeChoice& air, const ApproachRun& r) 
   a.wind_m_s = r.headwind_m_s;
   a.mass_scale = air.mass_scale * r.mass_scale;
   a.cg_shift_mac = air.cg_shift_mac + r.cg_shift_mac;
+  if (r.w20_m_s >= 0.0) a.w20_m_s = r.w20_m_s;
+  if (r.shear) a.wind = "shear";
   return a;
 }
 

@@ -83,6 +83,12 @@ ParameterTable<ApproachConfig> make_approach_table() {
         [](C& c) { return &c.campaign.mass_dispersion; });
   t.add("montecarlo", "cg_dispersion_mac", "-", "an airframe's c.g. within ± this fraction of the chord",
         [](C& c) { return &c.campaign.cg_dispersion_mac; });
+  t.add("montecarlo", "turbulence_w20_min_m_s", "m/s", "an airframe's Dryden W20 uniform from this",
+        [](C& c) { return &c.campaign.turbulence_w20_min_m_s; });
+  t.add("montecarlo", "turbulence_w20_max_m_s", "m/s", "... to this (0: the air's air.w20_m_s for every run)",
+        [](C& c) { return &c.campaign.turbulence_w20_max_m_s; });
+  t.add("montecarlo", "shear_probability", "-", "an airframe's run flies the shear profile (8 kt per 100 ft below 200 ft)",
+        [](C& c) { return &c.campaign.shear_probability; });
   t.add("montecarlo", "deck_phase_dispersed", "-", "carrier: the heave's phase uniform per approach",
         [](C& c) { return &c.campaign.deck_phase_dispersed; });
   t.add("certification", "short_limit_m", "m", "touchdown short of this past the threshold (carrier: the ramp) is short",
@@ -169,6 +175,10 @@ void ApproachConfig::finalize(const LoopConfig& loop) {
     throw ConfigError("montecarlo.mass_dispersion = " + std::to_string(campaign.mass_dispersion) +
                       ", cg_dispersion_mac = " + std::to_string(campaign.cg_dispersion_mac) +
                       ": aircraft.model \"paper\" has no weight or c.g. (it disperses G, τ1, τ2); expected 0");
+  if (loop.params.airframe.paper() && (campaign.turbulence_w20_max_m_s != 0.0 || campaign.shear_probability != 0.0))
+    throw ConfigError("montecarlo.turbulence_w20_max_m_s = " + std::to_string(campaign.turbulence_w20_max_m_s) +
+                      ", shear_probability = " + std::to_string(campaign.shear_probability) +
+                      ": aircraft.model \"paper\" flies the paper's input turbulence and no mean wind; expected 0");
   // Every program takes this section; what an airframe's approach needs of
   // the air is checked where an approach is flown (flight()), not here.
   LoopConfig on_paper_plant = loop;

@@ -81,12 +81,15 @@ struct ApproachRun {
   //! √weight, the same lift coefficient; airframe_choice.hpp) [-]
   double mass_scale{1.0};
   double cg_shift_mac{0.0};           //!< an airframe's c.g. aft of its data set's [fraction of c̄]
+  double w20_m_s{-1.0};               //!< an airframe's Dryden W20 [m/s] (negative: the configured air's)
+  bool shear{false};                  //!< an airframe flies the shear profile, its headwind the W200
   double deck_phase_rad{0.0};         //!< added to the deck's phase [rad]
   std::uint64_t seed{1};              //!< master seed of the turbulence and radar noise
 };
 
 //! The airframe and air run r's approach flies: the configured ones with r's
-//! weight and c.g., and r's headwind as the mean wind's reference (W20 or W200).
+//! weight and c.g., its turbulence (W20) and shear if drawn, and r's headwind
+//! as the mean wind's reference (W20, or W200 of a shear).
 AirframeChoice airframe_of_run(const AirframeChoice& air, const ApproachRun& r);
 
 //! The ground speed an approach starts at [m/s]: an airframe's own (V0 + u,

@@ -17,6 +17,11 @@
 //                  until its headwind, tailwind and crosswind are inside the
 //                  demonstration envelope (AC 20-57A: 25, 10 and 15 kt); its
 //                  headwind replaces the gaussian one above
+//   turbulence     W20 uniform in [turbulence_w20_min, turbulence_w20_max]
+//                  (both 0: the configured air's)
+//   shear          with probability shear_probability the run flies the
+//                  shear profile (8 kt per 100 ft below 200 ft), its headwind
+//                  the wind at 200 ft
 //
 // The limits' defaults are the automatic-landing certification criteria
 // (FAA AC 120-28D, AC 20-57A): touchdown short of 60 m or beyond 823 m
@@ -57,6 +62,9 @@ struct CampaignParams {
   bool deck_phase_dispersed{true};    //!< the deck's phase uniform in [0, 2π); false: the configured one
   double mass_dispersion{0.0};        //!< an airframe's weight within ± this fraction [-], in [0, 0.5]
   double cg_dispersion_mac{0.0};      //!< an airframe's c.g. within ± this [fraction of c̄], in [0, 0.2]
+  double turbulence_w20_min_m_s{0.0};  //!< an airframe's Dryden W20 uniform from this [m/s]
+  double turbulence_w20_max_m_s{0.0};  //!< ... to this [m/s] (0: not dispersed), in [min, 50]
+  double shear_probability{0.0};       //!< an airframe's run flies the shear profile with this probability [-]
   CampaignWind wind{CampaignWind::kHeadwind};
   double wind_speed_max_m_s{25.0 * 1852.0 / 3600.0};  //!< speed-direction: the speed's upper end [m/s]
   double max_headwind_m_s{25.0 * 1852.0 / 3600.0};    //!< speed-direction: the envelope's headwind [m/s] (AC 20-57A)
