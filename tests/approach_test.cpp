@@ -508,6 +508,36 @@ TEST(Campaign, TurbulenceLevelAndShearAreDrawnPerRunAndFlown) {
   EXPECT_EQ(a.wind_m_s, 6.0) << "the headwind is the wind at 200 ft";
 }
 
+TEST(Campaign, TheRadarNoiseIsDrawnPerRunAndMeasuredWith) {
+  CampaignParams c;
+  c.radar_sigma_max_m = 2.0;
+  const AircraftModelParams base;
+  double hi = 0.0;
+  for (std::uint64_t i = 0; i < 4000; ++i) {
+    const auto r = draw_run(c, base, 5, i);
+    ASSERT_GE(r.radar_sigma_m, 0.0);
+    ASSERT_LE(r.radar_sigma_m, 2.0);
+    hi = std::max(hi, r.radar_sigma_m);
+  }
+  EXPECT_GT(hi, 1.99);
+  EXPECT_LT(draw_run(CampaignParams{}, base, 5, 0).radar_sigma_m, 0.0);
+  RadarNoise::Params noise;
+  noise.white_sigma_m = 0.3;
+  ApproachRun r;
+  EXPECT_EQ(radar_noise_of_run(noise, r), noise) << "not drawn: the configured noise";
+  r.radar_sigma_m = 1.5;
+  EXPECT_EQ(radar_noise_of_run(noise, r).white_sigma_m, 1.5);
+  EXPECT_EQ(radar_noise_of_run(noise, r).sine_amplitude_m, noise.sine_amplitude_m);
+  // Dispersed, a campaign of the paper's plant still flies the same in lanes as alone.
+  auto run = default_campaign("runway");
+  run.campaign.radar_sigma_max_m = 1.0;
+  run.runs = 19;
+  run.seed = 4;
+  const auto lanes = run_campaign(run);
+  run.batched = false;
+  EXPECT_EQ(run_campaign(run), lanes);
+}
+
 TEST(ApproachConfig, TheCampaignsWindAndWeightAreCheckedAgainstTheAircraft) {
   const auto message = [](auto&& f) {
     try {

@@ -48,7 +48,7 @@ Simulator::Simulator(const SimConfig& c, const ProcessFaults& faults, const std:
       w.aircraft = run.aircraft;
       w.airframe = flight.airframe.paper() ? flight.airframe : airframe_of_run(flight.airframe, run);
       w.turbulence = flight.turbulence;
-      w.radar_noise = flight.radar_noise;
+      w.radar_noise = radar_noise_of_run(flight.radar_noise, run);
       w.turbulence_enabled = flight.turbulence_enabled;
       w.radar_noise_enabled = flight.radar_noise_enabled;
       w.initial_altitude_m = ground.lock_on_altitude_m(flight.start_to_aim_m) + run.initial_offset_m;

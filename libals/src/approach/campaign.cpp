@@ -29,6 +29,7 @@ void CampaignParams::validate() const {
   require_closed("turbulence_w20_min_m_s", turbulence_w20_min_m_s, 0.0, 50.0);
   require_closed("turbulence_w20_max_m_s", turbulence_w20_max_m_s, turbulence_w20_min_m_s, 50.0);
   require_closed("shear_probability", shear_probability, 0.0, 1.0);
+  require_closed("radar_sigma_max_m", radar_sigma_max_m, 0.0, 100.0);
   require_closed("short_limit_m", short_limit_m, -1e4, 1e4);
   require_closed("long_limit_m", long_limit_m, short_limit_m, 1e4);
   require_open_closed("max_sink_rate_m_s", max_sink_rate_m_s, 0.0, 100.0);
@@ -69,6 +70,8 @@ ApproachRun draw_run(const CampaignParams& c, const AircraftModelParams& base, s
   if (c.turbulence_w20_max_m_s > 0.0)
     r.w20_m_s = c.turbulence_w20_min_m_s + (c.turbulence_w20_max_m_s - c.turbulence_w20_min_m_s) * turbulence_draw;
   r.shear = shear_draw < c.shear_probability;
+  const double radar_draw = rng.uniform();
+  if (c.radar_sigma_max_m > 0.0) r.radar_sigma_m = c.radar_sigma_max_m * radar_draw;
   return r;
 }
 

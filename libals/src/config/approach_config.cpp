@@ -89,6 +89,8 @@ ParameterTable<ApproachConfig> make_approach_table() {
         [](C& c) { return &c.campaign.turbulence_w20_max_m_s; });
   t.add("montecarlo", "shear_probability", "-", "an airframe's run flies the shear profile (8 kt per 100 ft below 200 ft)",
         [](C& c) { return &c.campaign.shear_probability; });
+  t.add("montecarlo", "radar_sigma_max_m", "m", "σ of the radar noise's white part uniform up to this per run (0: radar_noise.white_sigma_m)",
+        [](C& c) { return &c.campaign.radar_sigma_max_m; });
   t.add("montecarlo", "deck_phase_dispersed", "-", "carrier: the heave's phase uniform per approach",
         [](C& c) { return &c.campaign.deck_phase_dispersed; });
   t.add("certification", "short_limit_m", "m", "touchdown short of this past the threshold (carrier: the ramp) is short",

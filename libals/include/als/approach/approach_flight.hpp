@@ -83,6 +83,7 @@ struct ApproachRun {
   double cg_shift_mac{0.0};           //!< an airframe's c.g. aft of its data set's [fraction of c̄]
   double w20_m_s{-1.0};               //!< an airframe's Dryden W20 [m/s] (negative: the configured air's)
   bool shear{false};                  //!< an airframe flies the shear profile, its headwind the W200
+  double radar_sigma_m{-1.0};         //!< σn of the radar noise's white part [m] (negative: the configured one)
   double deck_phase_rad{0.0};         //!< added to the deck's phase [rad]
   std::uint64_t seed{1};              //!< master seed of the turbulence and radar noise
 };
@@ -91,6 +92,14 @@ struct ApproachRun {
 //! weight and c.g., its turbulence (W20) and shear if drawn, and r's headwind
 //! as the mean wind's reference (W20, or W200 of a shear).
 AirframeChoice airframe_of_run(const AirframeChoice& air, const ApproachRun& r);
+
+//! The radar noise run r's approach is measured with: the configured one,
+//! with r's white part if drawn.
+inline RadarNoise::Params radar_noise_of_run(const RadarNoise::Params& noise, const ApproachRun& r) {
+  RadarNoise::Params p = noise;
+  if (r.radar_sigma_m >= 0.0) p.white_sigma_m = r.radar_sigma_m;
+  return p;
+}
 
 //! The ground speed an approach starts at [m/s]: an airframe's own (V0 + u,
 //! trimmed in its air), else the airspeed less the run's headwind.
@@ -126,7 +135,7 @@ class ApproachFlightT {
       lanes_[l].aircraft = ApproachAircraft(geometry, params.coupler, params.start_to_aim_m, ground_speed,
                                             params.guidance.geometry.deck_heave_phase_rad + r.deck_phase_rad, r.index);
       lanes_[l].turbulence = Turbulence(params.turbulence, dt_s_, derive_seed(r.seed, kTurbulenceStream));
-      lanes_[l].radar_noise = RadarNoise(params.radar_noise, dt_s_, derive_seed(r.seed, kRadarNoiseStream));
+      lanes_[l].radar_noise = RadarNoise(radar_noise_of_run(params.radar_noise, r), dt_s_, derive_seed(r.seed, kRadarNoiseStream));
     }
     typename AircraftModelT<T>::State x0 = AircraftModelT<T>::State::Zero();
     T z0;

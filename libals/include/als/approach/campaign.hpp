@@ -22,6 +22,8 @@
 //   shear          with probability shear_probability the run flies the
 //                  shear profile (8 kt per 100 ft below 200 ft), its headwind
 //                  the wind at 200 ft
+//   radar noise    σn of its white part uniform in [0, radar_sigma_max_m]
+//                  (0: the configured σn)
 //
 // The limits' defaults are the automatic-landing certification criteria
 // (FAA AC 120-28D, AC 20-57A): touchdown short of 60 m or beyond 823 m
@@ -65,6 +67,7 @@ struct CampaignParams {
   double turbulence_w20_min_m_s{0.0};  //!< an airframe's Dryden W20 uniform from this [m/s]
   double turbulence_w20_max_m_s{0.0};  //!< ... to this [m/s] (0: not dispersed), in [min, 50]
   double shear_probability{0.0};       //!< an airframe's run flies the shear profile with this probability [-]
+  double radar_sigma_max_m{0.0};       //!< the radar noise's white σn uniform up to this [m] (0: not dispersed), in [0, 100]
   CampaignWind wind{CampaignWind::kHeadwind};
   double wind_speed_max_m_s{25.0 * 1852.0 / 3600.0};  //!< speed-direction: the speed's upper end [m/s]
   double max_headwind_m_s{25.0 * 1852.0 / 3600.0};    //!< speed-direction: the envelope's headwind [m/s] (AC 20-57A)
