@@ -116,6 +116,11 @@ class Replay {
     if (o_.speed == 0.0) plan.lockstep = true;
     if (plans_.write(plan) < 0) throw std::runtime_error("writing the plan of aircraft " + std::to_string(plan.aircraft_id));
     if (!await) return;
+    // Delivered first: a tracker that still shows this revision (the same
+    // recording replayed into it again, after its tracks retired) would
+    // otherwise take the samples before the plan that brings the aircraft
+    // back. It takes an acknowledged plan before any later sample.
+    plans_.wait_for_acks(to_ns(o_.plan_timeout_s), "the plan");
     // Applied when the tracker's status shows its revision.
     const std::int64_t give_up = runtime::monotonic_ns() + to_ns(o_.plan_timeout_s);
     while (plan_revision_[plan.aircraft_id] < plan.revision) {
