@@ -29,11 +29,12 @@ struct ApproachCost {
 };
 
 CostFunction approach_cost(const StudyConfig& c, const ApproachCost& a) {
+  // The approach's derived settings follow the aircraft and Δt, not the
+  // gains a point varies: finalised once (load_study_config did), flown per point.
   return [c, a](const ClosedLoop::Params& p) {
     LoopConfig lc = c.loop;
     lc.params = p;
-    ApproachConfig ac = c.approach;
-    ac.finalize(lc);
+    const ApproachConfig& ac = c.approach;
     CampaignRun run;
     run.flight = ac.flight(lc);
     run.campaign = ac.campaign;
