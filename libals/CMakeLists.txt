@@ -10,6 +10,7 @@ add_library(als_core
   src/blocks/piddd_controller.cpp
   src/blocks/noise_rejection_filter.cpp
   src/blocks/disturbances.cpp
+  src/blocks/lateral_plant.cpp
   src/loop/reference.cpp
   src/loop/ground_controller.cpp
   src/loop/aircraft_track.cpp
@@ -28,6 +29,8 @@ add_library(als_core
   src/airframe/longitudinal_airframe.cpp
   src/airframe/airframe_data.cpp
   src/airframe/coupled_airframe.cpp
+  src/airframe/lateral_airframe.cpp
+  src/airframe/coupled_lateral_airframe.cpp
   src/atmosphere/dryden_turbulence.cpp
   src/atmosphere/wind_profile.cpp)
 add_library(als::core ALIAS als_core)

@@ -23,7 +23,8 @@ add_executable(als_tests
   config_test.cpp
   approach_test.cpp
   airframe_test.cpp
-  dryden_turbulence_test.cpp)
+  dryden_turbulence_test.cpp
+  lateral_test.cpp)
 target_link_libraries(als_tests PRIVATE als::core als::config als::analysis GTest::gtest_main als::warnings)
 gtest_discover_tests(als_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 

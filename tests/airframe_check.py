@@ -8,7 +8,12 @@ implementation (numpy, not the project's code):
 - the eigenvalues of every exported A (airframe and the loop the ground
   sees) recomputed and compared with the modes and poles reported;
 - the CR-2144 flight condition's modes against the published ones
-  (short period 0.882 rad/s, zeta 0.625; phugoid 0.134 rad/s, zeta 0.013).
+  (short period 0.882 rad/s, zeta 0.625; phugoid 0.134 rad/s, zeta 0.013);
+- the lateral-directional model likewise: A and B rebuilt from the
+  derivatives and the body-axis inertias (turned into stability axes here),
+  the roll, Dutch roll and spiral modes from numpy's eigenvalues, and the
+  lateral loop the ground sees (bank hold, yaw damper) stable but for the
+  heading and the lateral position.
 
 usage: airframe_check.py ALS_STUDY
 """
@@ -60,6 +65,43 @@ def rebuild(j):
     return A, B
 
 
+def rebuild_lateral(j, f):
+    """A, B of states [v, p, r, phi, psi, y], inputs [aileron, rudder, gust_v],
+    in the primed form (Etkin & Reid eq 4.9,19): the product of inertia
+    folded into each derivative rather than solved out of a matrix."""
+    c, ib = j["derivatives"], j["inertias_body_kg_m2"]
+    U, rho, m, S, b, th0 = (f["airspeed_m_s"], f["density_kg_m3"], f["mass_kg"], f["wing_area_m2"], j["span_m"],
+                            f["flight_path_rad"])
+    e = j["body_alpha_rad"]
+    # The inertia tensor turned about y by e (x along the trim velocity).
+    Ib = np.array([[ib["ixx"], 0, -ib["izx"]], [0, 1, 0], [-ib["izx"], 0, ib["izz"]]])
+    R = np.array([[np.cos(e), 0, np.sin(e)], [0, 1, 0], [-np.sin(e), 0, np.cos(e)]])
+    Is = R @ Ib @ R.T
+    Ix, Iz, Izx = Is[0, 0], Is[2, 2], -Is[0, 2]
+    qS = 0.5 * rho * U * U * S
+    L = np.array([c["cl_beta"] / U, c["cl_p"] * b / (2 * U), c["cl_r"] * b / (2 * U), c["cl_aileron"],
+                  c["cl_rudder"]]) * qS * b
+    N = np.array([c["cn_beta"] / U, c["cn_p"] * b / (2 * U), c["cn_r"] * b / (2 * U), c["cn_aileron"],
+                  c["cn_rudder"]]) * qS * b
+    Y = np.array([c["cy_beta"] / U, c["cy_p"] * b / (2 * U), c["cy_r"] * b / (2 * U), c["cy_aileron"],
+                  c["cy_rudder"]]) * qS / m
+    d = Ix * Iz - Izx ** 2
+    Lp = (Iz * L + Izx * N) / d   # L' of Etkin & Reid: [v, p, r, da, dr]
+    Np = (Izx * L + Ix * N) / d
+    A = np.zeros((6, 6))
+    B = np.zeros((6, 3))
+    A[0] = [Y[0], Y[1], Y[2] - U, G * np.cos(th0), 0, 0]
+    A[1] = [Lp[0], Lp[1], Lp[2], 0, 0, 0]
+    A[2] = [Np[0], Np[1], Np[2], 0, 0, 0]
+    A[3] = [0, 1, np.tan(th0), 0, 0, 0]
+    A[4] = [0, 0, 1 / np.cos(th0), 0, 0, 0]
+    A[5] = [1, 0, 0, 0, U * np.cos(th0), 0]
+    B[0] = [Y[3], Y[4], -Y[0]]
+    B[1] = [Lp[3], Lp[4], -Lp[0]]
+    B[2] = [Np[3], Np[4], -Np[0]]
+    return A, B
+
+
 def close(a, b, rel=1e-9):
     scale = max(np.max(np.abs(a)), np.max(np.abs(b)), 1e-300)
     return np.max(np.abs(np.asarray(a) - np.asarray(b))) <= rel * scale
@@ -92,7 +134,37 @@ for model in ("b747-approach", "b747-cr2144-fc2"):
     check(all(e.real < 1e-9 for e in ev), f"{model}: the loop the ground sees is stable (one integrator: h)")
     check(abs(j["ground_gain_m_s_per_rad"] / j["flight_condition"]["airspeed_m_s"] - 1) < 1e-4,
           f"{model}: with the autothrottle the climb rate per pitch command is U at DC")
+    if "lateral" in j:
+        lat = j["lateral"]
+        A, B = rebuild_lateral(lat, j["flight_condition"])
+        Aj, Bj = np.array(lat["airframe"]["A"]), np.array(lat["airframe"]["B"])
+        check(lat["airframe"]["states"] == ["v_m_s", "p_rad_s", "r_rad_s", "phi_rad", "psi_rad", "y_m"],
+              f"{model}: the lateral state names")
+        check(close(A, Aj) and close(B, Bj),
+              f"{model}: the lateral A and B rebuilt in the primed form equal the exported ones")
+        ev = np.linalg.eigvals(Aj[:4, :4])
+        pair = [l for l in ev if l.imag > 0]
+        real = sorted([l.real for l in ev if l.imag == 0], key=abs, reverse=True)
+        names = {m["name"]: m for m in lat["modes"]}
+        check(sorted(names) == ["dutch-roll", "roll", "spiral"] and len(pair) == 1 and len(real) == 2,
+              f"{model}: the lateral modes are roll, Dutch roll and spiral ({sorted(names)})")
+        dr = names["dutch-roll"]
+        check(abs(dr["wn_rad_s"] - abs(pair[0])) < 1e-9 and abs(dr["zeta"] + pair[0].real / abs(pair[0])) < 1e-9 and
+              abs(names["roll"]["roots"][0]["re"] - real[0]) < 1e-9 and
+              abs(names["spiral"]["roots"][0]["re"] - real[1]) < 1e-9,
+              f"{model}: numpy's eigenvalues give the reported lateral modes (Dutch roll {dr['wn_rad_s']:.4f} rad/s "
+              f"zeta {dr['zeta']:.4f}, roll {real[0]:.4f}, spiral {real[1]:.5f} 1/s)")
+        lev = np.linalg.eigvals(np.array(lat["ground_loop"]["A"]))
+        still = sum(1 for e in lev if abs(e) < 1e-6)
+        check(still == 2 and all(e.real < 0 for e in lev if abs(e) >= 1e-6),
+              f"{model}: the lateral loop the ground sees is stable but for two integrators, heading and "
+              f"lateral position ({still} at 0)")
+        zetas = sorted(-e.real / abs(e) for e in lev if e.imag > 0.3)
+        check(zetas and zetas[0] > 0.3,
+              f"{model}: the yaw damper damps the Dutch roll: every oscillatory root of the loop has zeta > 0.3 "
+              f"({[round(z, 3) for z in zetas]}, airframe alone {dr['zeta']:.3f})")
     if model == "b747-cr2144-fc2":
+        check("lateral" not in j, f"{model}: a longitudinal-only set reports no lateral axis")
         (wsp, zsp), (wp, zp) = theirs
         check((round(wsp, 3), round(zsp, 3), round(wp, 3), round(zp, 3)) == (0.882, 0.625, 0.134, 0.013),
               f"{model}: the published modes (0.882, 0.625; 0.134, 0.013), got "
@@ -103,6 +175,10 @@ p = paper["parameters"]
 ev = sorted(np.linalg.eigvals(np.array(paper["airframe"]["A"])).real)
 check(np.allclose(ev, sorted([0.0, -1 / p["tau1_s"], -1 / p["tau2_s"]]), atol=1e-12),
       f"paper: the plant's poles are 0, -1/tau1, -1/tau2 ({ev})")
+lat = paper["lateral"]
+lev = sorted(np.linalg.eigvals(np.array(lat["ground_loop"]["A"])).real)
+check(np.allclose(lev, sorted([0.0, 0.0, -1 / lat["parameters"]["roll_lag_s"]]), atol=1e-12),
+      f"paper: the lateral counterpart's poles are 0, 0, -1/tau_phi ({lev})")
 # The ground's loop over dispersed aircraft: with no dispersion every draw is
 # the nominal one; with +-20 % no draw is better than nominal in both margins.
 cfg = ["--set", "aircraft.model=b747-approach", "--set", "controller.k0_rad_per_m=0.004"]

@@ -2,13 +2,17 @@
 // airframe's linear model (A, B, C, D with the signal names), its modes, and
 // the airframe with its autopilot's inner loops (pitch-attitude hold,
 // elevator actuator, autothrottle) linearised about trim; or the paper's
-// third-order plant (--model paper).
+// third-order plant (--model paper). Both axes: "lateral" holds the
+// lateral-directional model, its modes (roll, Dutch roll, spiral) and the
+// lateral inner loops (bank hold, yaw damper), or the paper plant's lateral
+// counterpart.
 
 #include <cstdio>
 #include <memory>
 
 #include "als/airframe/airframe_data.hpp"
 #include "als/airframe/coupled_airframe.hpp"
+#include "als/airframe/coupled_lateral_airframe.hpp"
 #include "als/analysis/frequency_response.hpp"
 #include "als/blocks/random.hpp"
 #include "als/io/text_file.hpp"
@@ -68,9 +72,68 @@ StateSpace paper_plant(const AircraftModelParams& p) {
   return s;
 }
 
+// The paper plant's lateral counterpart (lateral_plant.hpp): x = [φ, ψ, y].
+StateSpace paper_lateral_plant(const LateralPlantParams& p) {
+  StateSpace s;
+  s.a = Eigen::MatrixXd::Zero(3, 3);
+  s.a(0, 0) = -1.0 / p.roll_lag_s;
+  s.a(1, 0) = kStandardGravity_m_s2 / p.airspeed_m_s;
+  s.a(2, 1) = p.airspeed_m_s;
+  s.b = Eigen::MatrixXd::Zero(3, 2);
+  s.b(0, 0) = 1.0 / p.roll_lag_s;
+  s.b(2, 1) = 1.0;
+  s.c = Eigen::MatrixXd::Identity(3, 3);
+  s.d = Eigen::MatrixXd::Zero(3, 2);
+  s.states = {"phi_rad", "psi_rad", "y_m"};
+  s.inputs = {"bank_cmd_rad", "gust_v_m_s"};
+  s.outputs = s.states;
+  s.validate();
+  return s;
+}
+
+nlohmann::json lateral_json(const AirframeData& data, const CoupledLateralAirframeParams& inner) {
+  CoupledLateralAirframeParams cp = inner;
+  cp.airframe = *data.lateral;
+  const CoupledLateralAirframe plant(cp, 0.05);
+  const auto& a = cp.airframe;
+  const auto& k = a.derivatives;
+  const auto d = dimensional_derivatives(a);
+  const auto airframe = lateral_model(a);
+  const auto loop = plant.linearize();
+  return {{"span_m", a.span_m},
+          {"inertias_body_kg_m2",
+           {{"ixx", a.roll_inertia_body_kg_m2}, {"izz", a.yaw_inertia_body_kg_m2}, {"izx", a.product_inertia_body_kg_m2}}},
+          {"body_alpha_rad", a.body_alpha_rad},
+          {"inertias_stability_kg_m2", {{"ix", d.ix}, {"iz", d.iz}, {"izx", d.izx}}},
+          {"derivatives",
+           {{"cy_beta", k.cy_beta}, {"cy_p", k.cy_p}, {"cy_r", k.cy_r}, {"cy_aileron", k.cy_aileron},
+            {"cy_rudder", k.cy_rudder}, {"cl_beta", k.cl_beta}, {"cl_p", k.cl_p}, {"cl_r", k.cl_r},
+            {"cl_aileron", k.cl_aileron}, {"cl_rudder", k.cl_rudder}, {"cn_beta", k.cn_beta}, {"cn_p", k.cn_p},
+            {"cn_r", k.cn_r}, {"cn_aileron", k.cn_aileron}, {"cn_rudder", k.cn_rudder}}},
+          {"dimensional",
+           {{"yv_1_s", d.yv}, {"yp_m_s", d.yp}, {"yr_m_s", d.yr}, {"y_aileron_m_s2", d.y_aileron},
+            {"y_rudder_m_s2", d.y_rudder}, {"lv_1_m_s", d.lv}, {"lp_1_s", d.lp}, {"lr_1_s", d.lr},
+            {"l_aileron_1_s2", d.l_aileron}, {"l_rudder_1_s2", d.l_rudder}, {"nv_1_m_s", d.nv}, {"np_1_s", d.np},
+            {"nr_1_s", d.nr}, {"n_aileron_1_s2", d.n_aileron}, {"n_rudder_1_s2", d.n_rudder}}},
+          {"airframe", state_space_json(airframe)},
+          {"modes", modes_json(lateral_modes(airframe))},
+          {"inner_loops",
+           {{"bank_cmd_limit_rad", cp.bank_cmd_limit_rad}, {"bank_cmd_rate_limit_rad_s", cp.bank_cmd_rate_limit_rad_s},
+            {"bank_cmd_lag_s", cp.bank_cmd_lag_s}, {"bank_gain", cp.bank_gain}, {"roll_rate_gain_s", cp.roll_rate_gain_s},
+            {"aileron_lag_s", cp.aileron_lag_s}, {"aileron_limit_rad", cp.aileron_limit_rad},
+            {"aileron_rate_limit_rad_s", cp.aileron_rate_limit_rad_s}, {"yaw_damper_gain_s", cp.yaw_damper_gain_s},
+            {"yaw_damper_washout_s", cp.yaw_damper_washout_s}, {"rudder_lag_s", cp.rudder_lag_s},
+            {"rudder_limit_rad", cp.rudder_limit_rad}, {"rudder_rate_limit_rad_s", cp.rudder_rate_limit_rad_s}}},
+          {"ground_loop", state_space_json(loop)},
+          {"ground_loop_poles", roots_json(loop.poles())},
+          {"ground_loop_modes", modes_json(modes_of(loop.poles()))}};
+}
+
 nlohmann::json paper_json(const LoopConfig& c) {
   const auto& p = c.params.aircraft;
   const auto s = paper_plant(p);
+  const auto& lp = c.params.airframe.lateral_plant;
+  const auto lateral = paper_lateral_plant(lp);
   return {{"model", "paper"},
           {"description", "the paper's plant, eq 1: G / (s (1 + tau1 s)(1 + tau2 s))"},
           {"source", "Roemer (1990), eq 1; docs/model.md"},
@@ -78,10 +141,15 @@ nlohmann::json paper_json(const LoopConfig& c) {
           {"airframe", state_space_json(s)},
           {"poles", roots_json(s.poles())},
           {"modes", modes_json(modes_of(s.poles()))},
-          {"ground_gain_m_s_per_rad", p.gain_m_per_rad_s}};
+          {"ground_gain_m_s_per_rad", p.gain_m_per_rad_s},
+          {"lateral",
+           {{"description", "the paper plant's lateral counterpart: g / (s^2 (1 + tau_phi s))"},
+            {"parameters", {{"roll_lag_s", lp.roll_lag_s}, {"airspeed_m_s", lp.airspeed_m_s}}},
+            {"ground_loop", state_space_json(lateral)},
+            {"ground_loop_poles", roots_json(lateral.poles())}}}};
 }
 
-nlohmann::json airframe_json(const AirframeData& data, bool autothrottle) {
+nlohmann::json airframe_json(const AirframeData& data, bool autothrottle, const CoupledLateralAirframeParams& lateral) {
   CoupledAirframeParams cp;
   cp.airframe = data.longitudinal;
   cp.autothrottle = autothrottle;
@@ -126,6 +194,7 @@ nlohmann::json airframe_json(const AirframeData& data, bool autothrottle) {
       {"ground_loop_modes", modes_json(modes_of(loop.poles()))},
       // ḣ per pitch command at DC: the paper's G for this aircraft.
       {"ground_gain_m_s_per_rad", std::abs(loop.response(hdot, cmd, 1e-6))}};
+  if (data.lateral) out["lateral"] = lateral_json(data, lateral);
   return out;
 }
 
@@ -184,6 +253,13 @@ void print_aircraft(const nlohmann::json& j) {
                 m["zeta"].get<double>(), period);
   }
   std::printf("climb rate per pitch command at DC: %.2f m/s per rad\n", j["ground_gain_m_s_per_rad"].get<double>());
+  if (j.contains("lateral") && j["lateral"].contains("modes"))
+    for (const auto& m : j["lateral"]["modes"]) {
+      char period[32] = "-";
+      if (m.contains("period_s")) std::snprintf(period, sizeof period, "%.2f", m["period_s"].get<double>());
+      std::printf("%-22s %12.4f %8.4f %10s\n", m["name"].get<std::string>().c_str(), m["wn_rad_s"].get<double>(),
+                  m["zeta"].get<double>(), period);
+    }
   if (!j.contains("robustness")) return;
   const auto& r = j["robustness"];
   std::printf("the ground's loop over %llu aircraft, every derivative within +-%.0f %%: %llu stable, worst largest "
@@ -231,7 +307,7 @@ Subcommand add_aircraft(CLI::App& parent) {
               if (!data)
                 throw std::invalid_argument("--model: no aircraft model named '" + o->model + "' (expected one of " +
                                             airframe_model_names() + ")");
-              out = airframe_json(*data, !o->no_autothrottle);
+              out = airframe_json(*data, !o->no_autothrottle, o->common.load().params.airframe.lateral_autopilot);
               if (o->robustness > 0) {
                 auto c = o->common.load();
                 c.params.airframe.model = o->model;

@@ -1,6 +1,8 @@
 // als-study bode: closed- and open-loop frequency response, margins and
 // poles, two ways: the linearised loop (exact) and sinusoid sweeps of the
-// simulation (the paper's).
+// simulation (the paper's); of the pitch axis (altitude per pitch command)
+// or, with --axis lateral, of the lateral one (lateral deviation per bank
+// command).
 
 #include <complex>
 #include <cstdio>
@@ -16,23 +18,24 @@ namespace {
 // Bode analysis, two ways: the linearised loop (exact) and sinusoid sweeps of
 // the simulation (the paper's), on the same grid; figures from each.
 nlohmann::json bode(const LoopConfig& c, std::size_t sweep_points, const std::string& csv_path,
-                    const std::string& method) {
+                    const std::string& method, LoopAxis axis) {
   const auto& p = c.params;
-  const auto exact = loop_figures(p);
+  const auto exact = loop_figures(p, 4000, axis);
   nlohmann::json out;
-  out["noise_filter"] = p.ground.noise_filter_enabled;
+  out["axis"] = axis == LoopAxis::kPitch ? "pitch" : "lateral";
+  out["noise_filter"] = axis == LoopAxis::kPitch && p.ground.noise_filter_enabled;
   out["exact"] = figures_json(exact);
-  const auto T = linearize(p, LoopCut::kClosed);
+  const auto T = linearize(p, LoopCut::kClosed, axis);
   for (const auto& z : T.poles()) out["poles"].push_back({{"re", z.real()}, {"im", z.imag()}, {"abs", std::abs(z)}});
   if (!exact.stable || method == "exact") return out;  // an unstable loop has no figures, swept or not
-  const auto L = linearize(p, LoopCut::kOpen);
+  const auto L = linearize(p, LoopCut::kOpen, axis);
   const auto w = log_grid(0.02, 20.0, sweep_points);
   std::vector<std::complex<double>> te, le, ts, ls;
   for (double x : w) {
     te.push_back(T.response(x));
     le.push_back(L.response(x));
-    ts.push_back(sweep_response(p, LoopCut::kClosed, x));
-    ls.push_back(sweep_response(p, LoopCut::kOpen, x));
+    ts.push_back(sweep_response(p, LoopCut::kClosed, x, 120.0, 10, axis));
+    ls.push_back(sweep_response(p, LoopCut::kOpen, x, 120.0, 10, axis));
   }
   const auto bte = to_bode(w, te, 180.0), ble = to_bode(w, le, 0.0);
   const auto bts = to_bode(w, ts, 180.0), bls = to_bode(w, ls, 0.0);
@@ -61,7 +64,8 @@ nlohmann::json bode(const LoopConfig& c, std::size_t sweep_points, const std::st
 }
 
 void print_bode(const nlohmann::json& b) {
-  std::printf("als closed loop, frequency response%s\n", b["noise_filter"].get<bool>() ? " with the noise filter" : "");
+  std::printf("als closed loop, %s axis, frequency response%s\n", b["axis"].get<std::string>().c_str(),
+              b["noise_filter"].get<bool>() ? " with the noise filter" : "");
   const auto& e = b["exact"];
   if (!e["stable"].get<bool>()) {
     std::printf("UNSTABLE: largest |pole| %.6f >= 1; no margins reported\n", e["spectral_radius"].get<double>());
@@ -99,7 +103,7 @@ Subcommand add_bode(CLI::App& parent) {
   struct Options {
     CommonOptions common;
     std::size_t points{400};
-    std::string csv, method{"both"};
+    std::string csv, method{"both"}, axis{"pitch"};
     std::optional<std::string> json;
   };
   auto o = std::make_shared<Options>();
@@ -109,9 +113,13 @@ Subcommand add_bode(CLI::App& parent) {
   app->add_option("--csv", o->csv, "write |T|, ∠T, |L|, ∠L (exact and swept) per frequency; - for standard output");
   app->add_option("--method", o->method, "both (default), exact (linearised loop only) or sweep")
       ->check(CLI::IsMember({"both", "exact", "sweep"}));
+  app->add_option("--axis", o->axis, "pitch (altitude per pitch command) or lateral (deviation per bank command)")
+      ->check(CLI::IsMember({"pitch", "lateral"}))
+      ->capture_default_str();
   add_json_option(*app, o->json, "figures and poles");
   return {app, [o] {
-            const auto b = bode(o->common.load(), o->points, o->csv, o->method);
+            const auto axis = o->axis == "pitch" ? LoopAxis::kPitch : LoopAxis::kLateral;
+            const auto b = bode(o->common.load(), o->points, o->csv, o->method, axis);
             const auto json = json_target(o->json);
             if (json != "-" && o->csv != "-") print_bode(b);
             if (json) io::write_text_file(*json, b.dump(2) + "\n");

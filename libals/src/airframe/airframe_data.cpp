@@ -54,16 +54,31 @@ LongitudinalAirframeParams boeing747_cr2144_fc2() {
   return p;
 }
 
+LateralAirframeParams boeing747_approach_lateral() {
+  LateralAirframeParams p;
+  p.flight = boeing747_approach().flight;
+  p.span_m = 196.0 * kFoot_m;
+  p.roll_inertia_body_kg_m2 = 13.7e6 * kSlugSquareFoot_kg_m2;
+  p.yaw_inertia_body_kg_m2 = 43.1e6 * kSlugSquareFoot_kg_m2;
+  p.product_inertia_body_kg_m2 = 0.83e6 * kSlugSquareFoot_kg_m2;
+  p.body_alpha_rad = 8.5 * kDegree_rad;  // θ0 = α1 in the level trim of the table
+  auto& d = p.derivatives;
+  d.cy_beta = -1.08, d.cy_p = 0.0, d.cy_r = 0.0, d.cy_aileron = 0.0, d.cy_rudder = 0.179;
+  d.cl_beta = -0.281, d.cl_p = -0.502, d.cl_r = 0.195, d.cl_aileron = 0.053, d.cl_rudder = 0.0;
+  d.cn_beta = 0.184, d.cn_p = -0.222, d.cn_r = -0.36, d.cn_aileron = 0.0083, d.cn_rudder = -0.113;
+  return p;
+}
+
 const std::vector<AirframeData>& airframe_data_sets() {
   static const std::vector<AirframeData> sets{
       {"b747-approach", "Boeing 747-200, power approach, sea level, 131 kt",
        "Roskam, Airplane Flight Dynamics and Automatic Flight Controls, Part I, Appendix B, Airplane J, "
        "flight condition 1",
-       boeing747_approach()},
+       boeing747_approach(), boeing747_approach_lateral()},
       {"b747-cr2144-fc2", "Boeing 747, flight condition 2: sea level, M 0.25 (165 kt), flaps 20",
        "Heffley & Jewell, Aircraft Handling Qualities Data, NASA CR-2144 (1972), as tabulated by Caughey, "
        "Introduction to Aircraft Stability and Control (Cornell MAE 5070), Table 5.3",
-       boeing747_cr2144_fc2()},
+       boeing747_cr2144_fc2(), std::nullopt},
   };
   return sets;
 }
@@ -71,6 +86,13 @@ const std::vector<AirframeData>& airframe_data_sets() {
 std::string airframe_model_names() {
   std::string names = "paper";
   for (const auto& s : airframe_data_sets()) names += ", " + s.name;
+  return names;
+}
+
+std::string lateral_model_names() {
+  std::string names = "paper";
+  for (const auto& s : airframe_data_sets())
+    if (s.lateral) names += ", " + s.name;
   return names;
 }
 

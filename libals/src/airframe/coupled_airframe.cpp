@@ -3,24 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "als/airframe/inner_loop_laws.hpp"
 #include "als/blocks/parameter_error.hpp"
 #include "als/blocks/rk4.hpp"
 
 namespace als {
-namespace {
-
-double clamp(double v, double lo, double hi) noexcept { return std::min(std::max(v, lo), hi); }
-
-// An integrator's rate, stopped while the command it feeds sits at a limit
-// and the rate would push it further (the sign of the command's dependence
-// on the integrator is `sign`).
-double anti_windup(double rate, double command, double lo, double hi, double sign) noexcept {
-  const double push = rate * sign;
-  if ((command >= hi && push > 0.0) || (command <= lo && push < 0.0)) return 0.0;
-  return rate;
-}
-
-}  // namespace
 
 double trim_thrust_n(const LongitudinalAirframeParams& p) {
   const auto& f = p.flight;
@@ -103,26 +90,23 @@ CoupledAirframe::State CoupledAirframe::derivative(const State& x, const Input& 
   const auto& p = params_;
   State dx;
   // The coupler: the ground's command bounded, the attitude command rate-limited.
-  const double target = clamp(in.pitch_cmd_rad, -p.pitch_cmd_limit_rad, p.pitch_cmd_limit_rad);
-  const double rate = p.pitch_cmd_rate_limit_rad_s;
-  dx[kPitchCommand] = rate * clamp((target - x[kPitchCommand]) * inv_cmd_band_, -1.0, 1.0);
+  dx[kPitchCommand] = inner_loop::coupler_rate(in.pitch_cmd_rad, p.pitch_cmd_limit_rad, x[kPitchCommand],
+                                   p.pitch_cmd_rate_limit_rad_s, inv_cmd_band_);
   // Pitch-attitude hold into the actuator.
   const double pitch_error = x[kTheta] - x[kPitchCommand];
   const double elevator_cmd =
       p.pitch_gain * pitch_error + p.pitch_rate_gain_s * x[kQ] + p.pitch_integral_gain_1_s * x[kPitchIntegral];
   const double lim = p.elevator_limit_rad;
-  const double held = clamp(elevator_cmd, -lim, lim);
-  dx[kElevator] = clamp((held - x[kElevator]) * inv_elevator_lag_, -p.elevator_rate_limit_rad_s,
-                        p.elevator_rate_limit_rad_s);
-  dx[kPitchIntegral] = anti_windup(pitch_error, elevator_cmd, -lim, lim, 1.0);
+  dx[kElevator] = inner_loop::actuator_rate(elevator_cmd, lim, x[kElevator], inv_elevator_lag_, p.elevator_rate_limit_rad_s);
+  dx[kPitchIntegral] = inner_loop::anti_windup(pitch_error, elevator_cmd, -lim, lim, 1.0);
   // Autothrottle on the airspeed into the engines.
   dx[kThrust] = dx[kSpeedIntegral] = 0.0;
   if (p.autothrottle) {
     const double airspeed = x[kU] - in.gust_u_m_s;
     const double m = p.airframe.flight.mass_kg;
     const double thrust_cmd = -m * (p.speed_gain_1_s * airspeed + p.speed_integral_gain_1_s2 * x[kSpeedIntegral]);
-    dx[kThrust] = (clamp(thrust_cmd, thrust_low_n_, thrust_high_n_) - x[kThrust]) * inv_engine_lag_;
-    dx[kSpeedIntegral] = anti_windup(airspeed, thrust_cmd, thrust_low_n_, thrust_high_n_, -1.0);
+    dx[kThrust] = (inner_loop::clamp(thrust_cmd, thrust_low_n_, thrust_high_n_) - x[kThrust]) * inv_engine_lag_;
+    dx[kSpeedIntegral] = inner_loop::anti_windup(airspeed, thrust_cmd, thrust_low_n_, thrust_high_n_, -1.0);
   }
   // The airframe, ẋ = [A B] [x; δe, T, ug, wg], column by column over the
   // flat (column-major) coefficients: each row still sums its terms in
@@ -147,18 +131,10 @@ StateSpace CoupledAirframe::linearize() const {
   // derivative() is linear where no limit acts: probe it with small steps
   // about trim (the probe keeps every command far inside its limits).
   constexpr double kProbe = 1e-6;
-  const Input none{};
-  const State f0 = derivative(State::Zero(), none);
   StateSpace s;
-  s.a.resize(kStates, kStates);
-  for (int i = 0; i < kStates; ++i) {
-    State x = State::Zero();
-    x[i] = kProbe;
-    s.a.col(i) = (derivative(x, none) - f0) / kProbe;
-  }
-  s.b.resize(kStates, 3);
-  const Input probes[3] = {{kProbe, 0.0, 0.0}, {0.0, kProbe, 0.0}, {0.0, 0.0, kProbe}};
-  for (int j = 0; j < 3; ++j) s.b.col(j) = (derivative(State::Zero(), probes[j]) - f0) / kProbe;
+  probe_linear<State, Input>(
+      s, [this](const State& x, const Input& in) { return derivative(x, in); },
+      {{kProbe, 0.0, 0.0}, {0.0, kProbe, 0.0}, {0.0, 0.0, kProbe}}, kProbe);
   s.states = {"u_m_s",     "w_m_s",    "q_rad_s", "theta_rad", "h_m", "elevator_rad", "pitch_error_integral_rad_s",
               "thrust_n", "airspeed_error_integral_m", "pitch_attitude_cmd_rad"};
   s.inputs = {"pitch_cmd_rad", "gust_u_m_s", "gust_w_m_s"};

@@ -8,13 +8,6 @@
 #include "als/blocks/parameter_error.hpp"
 
 namespace als {
-namespace {
-
-void require_finite(const char* field, double v) {
-  require_open(field, v, -std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
-}
-
-}  // namespace
 
 void LongitudinalAirframeParams::validate() const {
   const auto& f = flight;

@@ -82,8 +82,8 @@ LoopFigures figures_from(const Bode& T, const Bode& L) {
   return f;
 }
 
-LoopFigures loop_figures(const ClosedLoop::Params& params, std::size_t points) {
-  const auto closed = linearize(params, LoopCut::kClosed);
+LoopFigures loop_figures(const ClosedLoop::Params& params, std::size_t points, LoopAxis axis) {
+  const auto closed = linearize(params, LoopCut::kClosed, axis);
   LoopFigures f;
   f.spectral_radius = closed.spectral_radius();
   f.stable = f.spectral_radius < 1.0;
@@ -92,7 +92,7 @@ LoopFigures loop_figures(const ClosedLoop::Params& params, std::size_t points) {
     f = LoopFigures{false, r, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN};
     return f;
   }
-  const auto open = linearize(params, LoopCut::kOpen);
+  const auto open = linearize(params, LoopCut::kOpen, axis);
   const auto w = log_grid(0.01, std::numbers::pi / params.ground.dt_s * 0.999, points);
   std::vector<std::complex<double>> t, l;
   for (double x : w) {

@@ -1,6 +1,7 @@
 #include "als/blocks/parameter_error.hpp"
 
 #include <charconv>
+#include <cmath>
 
 namespace als {
 namespace {
@@ -39,6 +40,10 @@ void require_open_closed(std::string_view field, double value, double lo, double
   if (!(value > lo && value <= hi))
     throw ParameterError(std::string(field), value,
                          "a value in (" + format_number(lo) + ", " + format_number(hi) + "]");
+}
+
+void require_finite(std::string_view field, double value) {
+  if (!std::isfinite(value)) throw ParameterError(std::string(field), value, "a finite value");
 }
 
 }  // namespace als

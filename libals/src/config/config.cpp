@@ -82,6 +82,60 @@ ParameterTable<LoopConfig> make_loop_table() {
   t.add("controller", "anti_windup", "-", "freeze the integrator while the limit holds (not in the paper)",
         [](C& c) { return &c.params.ground.controller.anti_windup; });
 
+  // The lateral axis: the same α-β-γ filter and PIDDD on the lateral
+  // deviation, commanding a bank angle; its Δt is the loop's.
+  const auto lg = [](C& c) -> GroundControllerParams& { return c.params.lateral_ground; };
+  t.add("lateral", "alpha", "-", "α-β-γ of the lateral deviation: position weight",
+        [lg](C& c) { return &lg(c).tracker.alpha; });
+  t.add("lateral", "beta", "-", "rate weight", [lg](C& c) { return &lg(c).tracker.beta; });
+  t.add("lateral", "gamma", "-", "acceleration weight", [lg](C& c) { return &lg(c).tracker.gamma; });
+  t.add("lateral", "k0_rad_per_m", "rad/m", "K0 of the bank law: bank per metre of lateral error",
+        [lg](C& c) { return &lg(c).controller.k0_rad_per_m; });
+  t.add("lateral", "kp", "-", "KP of the bank law", [lg](C& c) { return &lg(c).controller.kp; });
+  t.add("lateral", "ki_s", "s", "KI of the bank law, integral time (K0/KI)", [lg](C& c) { return &lg(c).controller.ki_s; });
+  t.add("lateral", "integral_enabled", "-", "the bank law's integral (off: PD+DD; the plant integrates twice)",
+        [lg](C& c) { return &lg(c).controller.integral_enabled; });
+  t.add("lateral", "kd_s", "s", "KD of the bank law", [lg](C& c) { return &lg(c).controller.kd_s; });
+  t.add("lateral", "kdd_s2", "s²", "KDD of the bank law", [lg](C& c) { return &lg(c).controller.kdd_s2; });
+  t.add("lateral", "omega_c_rad_s", "rad/s", "ωc of the bank law's low-pass output",
+        [lg](C& c) { return &lg(c).controller.low_pass.corner_rad_s; });
+  t.add("lateral", "limit_enabled", "-", "clamp the ground's |bank command| to limit_rad",
+        [lg](C& c) { return &lg(c).controller.limit_enabled; });
+  t.add("lateral", "limit_rad", "rad", "the ground's bank command limit", [lg](C& c) { return &lg(c).controller.limit_rad; });
+  t.add("lateral", "anti_windup", "-", "freeze the integrator while the limit holds",
+        [lg](C& c) { return &lg(c).controller.anti_windup; });
+  t.add("lateral", "roll_lag_s", "s", "the paper plant's lateral counterpart: its bank's time constant",
+        [](C& c) { return &c.params.airframe.lateral_plant.roll_lag_s; });
+  t.add("lateral", "airspeed_m_s", "m/s", "the paper plant's lateral counterpart: its airspeed (turn rate g φ / V)",
+        [](C& c) { return &c.params.airframe.lateral_plant.airspeed_m_s; });
+
+  // The lateral inner loops of an airframe's autopilot.
+  const auto lap = [](C& c) -> CoupledLateralAirframeParams& { return c.params.airframe.lateral_autopilot; };
+  t.add("lateral_autopilot", "bank_cmd_limit_rad", "rad", "the coupler's bound on the ground's bank command",
+        [lap](C& c) { return &lap(c).bank_cmd_limit_rad; });
+  t.add("lateral_autopilot", "bank_cmd_rate_limit_rad_s", "rad/s", "the coupler's roll-rate limit on the bank command",
+        [lap](C& c) { return &lap(c).bank_cmd_rate_limit_rad_s; });
+  t.add("lateral_autopilot", "bank_cmd_lag_s", "s", "the coupler's lag below its rate limit",
+        [lap](C& c) { return &lap(c).bank_cmd_lag_s; });
+  t.add("lateral_autopilot", "bank_gain", "rad/rad", "bank hold: aileron per bank error",
+        [lap](C& c) { return &lap(c).bank_gain; });
+  t.add("lateral_autopilot", "roll_rate_gain_s", "rad/(rad/s)", "bank hold: aileron per roll rate",
+        [lap](C& c) { return &lap(c).roll_rate_gain_s; });
+  t.add("lateral_autopilot", "aileron_lag_s", "s", "aileron actuator time constant",
+        [lap](C& c) { return &lap(c).aileron_lag_s; });
+  t.add("lateral_autopilot", "aileron_limit_rad", "rad", "aileron travel", [lap](C& c) { return &lap(c).aileron_limit_rad; });
+  t.add("lateral_autopilot", "aileron_rate_limit_rad_s", "rad/s", "aileron rate limit",
+        [lap](C& c) { return &lap(c).aileron_rate_limit_rad_s; });
+  t.add("lateral_autopilot", "yaw_damper_gain_s", "rad/(rad/s)", "yaw damper: rudder per washed-out yaw rate",
+        [lap](C& c) { return &lap(c).yaw_damper_gain_s; });
+  t.add("lateral_autopilot", "yaw_damper_washout_s", "s", "yaw damper: washout time constant",
+        [lap](C& c) { return &lap(c).yaw_damper_washout_s; });
+  t.add("lateral_autopilot", "rudder_lag_s", "s", "rudder actuator time constant",
+        [lap](C& c) { return &lap(c).rudder_lag_s; });
+  t.add("lateral_autopilot", "rudder_limit_rad", "rad", "rudder travel", [lap](C& c) { return &lap(c).rudder_limit_rad; });
+  t.add("lateral_autopilot", "rudder_rate_limit_rad_s", "rad/s", "rudder rate limit",
+        [lap](C& c) { return &lap(c).rudder_rate_limit_rad_s; });
+
   t.add("noise_filter", "enabled", "-", "use the noise-rejection filter of eqs 10–11",
         [](C& c) { return &c.params.ground.noise_filter_enabled; });
   t.add("noise_filter", "omega_rad_s", "rad/s", "ω of eq 10", [](C& c) { return &c.params.ground.noise_filter.omega_rad_s; });
@@ -168,6 +222,13 @@ void LoopConfig::finalize() {
   });
   validate_section("tracker", [&] { params.ground.tracker.validate(); });
   validate_section("controller", [&] { params.ground.controller.validate(); });
+  validate_section("lateral", [&] {
+    params.lateral().validate();
+    params.airframe.lateral_plant.validate();
+  });
+  validate_section("lateral_autopilot", [&] {
+    if (!params.airframe.paper() && params.airframe.has_lateral()) params.airframe.coupled_lateral().validate();
+  });
   validate_section("noise_filter", [&] { params.ground.noise_filter.validate(); });
   validate_section("onboard_model", [&] { params.ground.onboard_model.validate(); });
   validate_section("turbulence", [&] { params.turbulence.validate(); });

@@ -18,6 +18,34 @@ CoupledAirframeParams AirframeChoice::coupled() const {
   return p;
 }
 
+CoupledLateralAirframeParams AirframeChoice::coupled_lateral() const {
+  const auto data = find_airframe(model);
+  if (!data) throw std::invalid_argument("model = \"" + model + "\": expected one of " + airframe_model_names());
+  if (!data->lateral)
+    throw std::invalid_argument("model = \"" + model + "\" has no lateral-directional data: the lateral axis flies " +
+                                lateral_model_names());
+  auto p = lateral_autopilot;
+  p.airframe = *data->lateral;
+  if (mass_scale != 1.0) p.airframe = with_weight(p.airframe, mass_scale);
+  return p;
+}
+
+bool AirframeChoice::has_lateral() const {
+  if (paper()) return true;
+  const auto data = find_airframe(model);
+  return data && data->lateral.has_value();
+}
+
+LateralAirframeParams with_weight(LateralAirframeParams p, double mass_scale) {
+  require_closed("mass_scale", mass_scale, 0.5, 1.5);
+  p.flight.mass_kg *= mass_scale;
+  p.flight.airspeed_m_s *= std::sqrt(mass_scale);
+  p.roll_inertia_body_kg_m2 *= mass_scale;
+  p.yaw_inertia_body_kg_m2 *= mass_scale;
+  p.product_inertia_body_kg_m2 *= mass_scale;
+  return p;
+}
+
 LongitudinalAirframeParams with_weight_and_cg(LongitudinalAirframeParams p, double mass_scale, double cg_shift_mac) {
   require_closed("mass_scale", mass_scale, 0.5, 1.5);
   require_closed("cg_shift_mac", cg_shift_mac, -0.2, 0.2);
@@ -57,6 +85,8 @@ WindProfile::Params AirframeChoice::wind_profile() const {
 
 void AirframeChoice::validate() const {
   if (!paper()) coupled().validate();
+  lateral_plant.validate();
+  if (!paper() && has_lateral()) coupled_lateral().validate();
   require_closed("height_offset_m", height_offset_m, 0.0, 1e4);
   require_closed("mass_scale", mass_scale, 0.5, 1.5);
   require_closed("cg_shift_mac", cg_shift_mac, -0.2, 0.2);

@@ -22,8 +22,35 @@ SimulatedAircraftParams ClosedLoopParams::world() const {
   return w;
 }
 
+GroundControllerParams default_lateral_ground() {
+  GroundControllerParams g;
+  g.tracker.alpha = 0.6834, g.tracker.beta = 0.0360, g.tracker.gamma = 0.005;
+  auto& c = g.controller;
+  // A type-2 plant (y / φc ≈ g / s² at low frequency) wants phase lead, not
+  // an integrator (a third would make a slow tail): PD+DD, the zero at
+  // KP / KD = 0.033 rad/s, crossover near 0.13 rad/s. Margins: docs/model.md,
+  // "The lateral axis".
+  c.k0_rad_per_m = 0.0005;
+  c.kp = 1.0;
+  c.ki_s = 100.0;
+  c.integral_enabled = false;
+  c.kd_s = 30.0;
+  c.kdd_s2 = 0.0;
+  c.low_pass.corner_rad_s = 4.0;
+  return g;
+}
+
+GroundControllerParams ClosedLoopParams::lateral() const {
+  GroundControllerParams g = lateral_ground;
+  g.dt_s = ground.dt_s;
+  return g;
+}
+
 void ClosedLoopParams::validate() const {
   ground.validate();
+  lateral().validate();
+  if (lateral_ground.noise_filter_enabled)
+    throw std::invalid_argument("lateral: the noise-rejection filter is the pitch axis's (its onboard model is eq 1)");
   world().validate();
 }
 

@@ -9,6 +9,7 @@
 // inner loops (pitch_autopilot.hpp); read by als-study aircraft.
 
 #include <complex>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,26 @@ struct StateSpace {
   std::size_t input_index(const std::string& name) const;
   std::size_t output_index(const std::string& name) const;
 };
+
+//! A and B of ẋ = f(x, u) about x = 0, u = 0 by forward steps: column i of
+//! A from the unit state i scaled by `probe`, column j of B from
+//! input_probes[j] (each one input at `probe`). For a model linear there
+//! (its limits inactive at that size): the airframes' linearize().
+template <class State, class Input, class F>
+void probe_linear(StateSpace& s, const F& f, std::initializer_list<Input> input_probes, double probe) {
+  const Input none{};
+  const State f0 = f(State::Zero(), none);
+  const auto n = static_cast<Eigen::Index>(State::RowsAtCompileTime);
+  s.a.resize(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    State x = State::Zero();
+    x[i] = probe;
+    s.a.col(i) = (f(x, none) - f0) / probe;
+  }
+  s.b.resize(n, static_cast<Eigen::Index>(input_probes.size()));
+  Eigen::Index j = 0;
+  for (const auto& in : input_probes) s.b.col(j++) = (f(State::Zero(), in) - f0) / probe;
+}
 
 //! A mode: a complex pair (the root with Im > 0), or a pair of real roots
 //! taken together (an overdamped second-order mode: ζ ≥ 1), or one real root.

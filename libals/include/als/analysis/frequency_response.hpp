@@ -50,6 +50,7 @@ Bode to_bode(const std::vector<double>& omega, const std::vector<std::complex<do
 LoopFigures figures_from(const Bode& T, const Bode& L);
 
 //! Exact figures: the linearised loop on a dense grid (0.01 rad/s to Nyquist).
-LoopFigures loop_figures(const ClosedLoop::Params& params, std::size_t points = 4000);
+LoopFigures loop_figures(const ClosedLoop::Params& params, std::size_t points = 4000,
+                         LoopAxis axis = LoopAxis::kPitch);
 
 }  // namespace als

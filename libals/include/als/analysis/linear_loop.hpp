@@ -18,10 +18,16 @@
 // (airframe.model not "paper") takes the place of eq 1's three states with
 // its inner loops' ten; its coupler and actuators have limits, so it is
 // probed with steps of 1e-6 instead of 1 (linear inside its limits).
+//
+// Each axis is its own loop: LoopAxis::kPitch the altitude per pitch command
+// (ground, and the aircraft: eq 1 or the airframe's pitch axis),
+// LoopAxis::kLateral the lateral deviation per bank command (lateral_ground,
+// and the paper plant's lateral counterpart or the airframe's lateral
+// axis), probed with steps of 1e-6 as well.
 
 #include <complex>
 #include <functional>
-#include <optional>
+#include <variant>
 
 #include <Eigen/Core>
 
@@ -30,12 +36,13 @@
 namespace als {
 
 enum class LoopCut { kClosed, kOpen };
+enum class LoopAxis { kPitch, kLateral };
 
 //! One sample of the loop with its state packed in a vector: the single
 //! mechanism behind both the linearisation and the sinusoid sweeps.
 class LoopStepper {
  public:
-  LoopStepper(const ClosedLoop::Params& params, LoopCut cut);
+  LoopStepper(const ClosedLoop::Params& params, LoopCut cut, LoopAxis axis = LoopAxis::kPitch);
 
   Eigen::Index state_size() const noexcept { return size_; }
   void set_state(const Eigen::VectorXd& x);
@@ -45,17 +52,26 @@ class LoopStepper {
   double step(double u) noexcept;
   //! p(n) of the last step: the position the error used [m].
   double position_m() const noexcept { return position_m_; }
+  //! The probe that keeps this loop linear: 1 for eq 1's, 1e-6 inside an
+  //! airframe's limits and for the lateral axis.
+  double linear_probe() const noexcept { return probe_; }
 
  private:
+  // The plant the ground's command flies, whose output the radar measures.
+  using Plant = std::variant<AircraftModel, CoupledAirframe, LateralPlant, CoupledLateralAirframe>;
+  static Plant make_plant(const ClosedLoop::Params& params, LoopAxis axis);
+
   LoopCut cut_;
   bool nrf_;
+  bool integral_;
   Eigen::Index ground_size_;
+  Eigen::Index plant_size_;
   Eigen::Index size_;
   double gamma_;
+  double probe_;
   double position_m_{0.0};
   GroundController ground_;
-  AircraftModel aircraft_;
-  std::optional<CoupledAirframe> airframe_;  // in place of aircraft_ (airframe.model not "paper")
+  Plant plant_;
 };
 
 struct LinearLoop {
@@ -74,13 +90,13 @@ struct LinearLoop {
 };
 
 //! Throws std::invalid_argument when the loop is not linear (command limit on).
-LinearLoop linearize(const ClosedLoop::Params& params, LoopCut cut);
+LinearLoop linearize(const ClosedLoop::Params& params, LoopCut cut, LoopAxis axis = LoopAxis::kPitch);
 
 //! The paper's way: drive the closed loop from rest with r = sin(ω t), let it
 //! settle for settle_s, then fit amplitude and phase over whole periods (least
 //! squares on sin, cos and a constant). Returns T from the altitude, or for
 //! the open cut L = T_p / (1 − T_p) from the position p the error uses.
 std::complex<double> sweep_response(const ClosedLoop::Params& params, LoopCut cut, double omega_rad_s,
-                                    double settle_s = 120.0, int periods = 10);
+                                    double settle_s = 120.0, int periods = 10, LoopAxis axis = LoopAxis::kPitch);
 
 }  // namespace als

@@ -29,5 +29,7 @@ void require_open(std::string_view field, double value, double lo, double hi);
 void require_closed(std::string_view field, double value, double lo, double hi);
 //! Throws ParameterError unless lo < value <= hi (NaN fails).
 void require_open_closed(std::string_view field, double value, double lo, double hi);
+//! Throws ParameterError unless the value is finite.
+void require_finite(std::string_view field, double value);
 
 }  // namespace als

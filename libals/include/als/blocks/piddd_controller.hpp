@@ -6,7 +6,9 @@
 //   δ'c(n)  = K0 [KP ze(n) + KD że(n) + KDD z̈e(n)] + δINT(n)          (eq 8)
 //   δc(n)   = a δc(n−1) + (1 − a) δ'c(n),  a = exp(−Δt ωc)            (eq 9)
 //
-// K0 over KI: KI is an integral time in seconds (model.md, eq 7).
+// K0 over KI: KI is an integral time in seconds (model.md, eq 7). With
+// integral_enabled off, eq 7 is left out (δINT stays 0): the PD+DD law the
+// lateral axis flies on its type-2 plant.
 //
 // Beyond the paper, both off by default: a symmetric limit on δc, and
 // conditional-integration anti-windup — while δc sits on the limit, the
@@ -29,6 +31,7 @@ struct PidddParams {
   double k0_rad_per_m{0.0787};  //!< K0, encompassing gain [rad/m]
   double kp{1.0705};            //!< KP, proportional gain [-]
   double ki_s{15.0};            //!< KI, integral time [s]
+  bool integral_enabled{true};  //!< eq 7 on (the paper); off: δINT stays 0
   double kd_s{1.0};             //!< KD, derivative gain [s]
   double kdd_s2{0.001};         //!< KDD, double-derivative gain [s²]
   LowPassFilterParams low_pass{};  //!< eq 9 output filter
@@ -70,7 +73,7 @@ class PidddControllerT {
       set_lane(kp_, l, lanes[l].kp);
       set_lane(kd_, l, lanes[l].kd_s);
       set_lane(kdd_, l, lanes[l].kdd_s2);
-      set_lane(k0_over_ki_, l, lanes[l].k0_rad_per_m / lanes[l].ki_s);
+      set_lane(k0_over_ki_, l, lanes[l].integral_enabled ? lanes[l].k0_rad_per_m / lanes[l].ki_s : 0.0);
     }
   }
 

@@ -12,6 +12,8 @@
 #include <string>
 
 #include "als/airframe/coupled_airframe.hpp"
+#include "als/airframe/coupled_lateral_airframe.hpp"
+#include "als/blocks/lateral_plant.hpp"
 #include "als/atmosphere/dryden_turbulence.hpp"
 #include "als/atmosphere/wind_profile.hpp"
 
@@ -29,9 +31,19 @@ namespace als {
 //! ones follow from U', m', Iy' (longitudinal_airframe.hpp).
 LongitudinalAirframeParams with_weight_and_cg(LongitudinalAirframeParams p, double mass_scale, double cg_shift_mac);
 
+//! The lateral set p at mass_scale times its weight, at the same lift
+//! coefficient: m' = s m, Ix' Iz' Izx' = s (the radii of gyration kept),
+//! U' = √s U. (The c.g. moves the fin's arm a little: the lateral set keeps
+//! its derivatives.)
+LateralAirframeParams with_weight(LateralAirframeParams p, double mass_scale);
+
 struct AirframeChoice {
   std::string model{"paper"};         //!< "paper", or a data set's name
   CoupledAirframeParams autopilot{};  //!< the inner loops (its .airframe: the data set's)
+  //! The lateral axis's inner loops (its .airframe: the data set's lateral set).
+  CoupledLateralAirframeParams lateral_autopilot{};
+  //! The paper's plant's lateral counterpart (model "paper").
+  LateralPlantParams lateral_plant{};
   double w20_m_s{30.0 * 1852.0 / 3600.0};  //!< Dryden's W20, the wind at 20 ft [m/s] (moderate)
   std::string turbulence_spec{"mil-f-8785c"};  //!< "mil-f-8785c" or "mil-hdbk-1797"
   std::string wind{"calm"};           //!< the mean wind: "calm", "logarithmic" or "shear"
@@ -53,6 +65,13 @@ struct AirframeChoice {
   //! The inner loops on the data set's airframe; throws std::invalid_argument
   //! naming the model when no data set has that name.
   CoupledAirframeParams coupled() const;
+  //! The lateral inner loops on the data set's lateral airframe (at
+  //! mass_scale); throws std::invalid_argument naming the model when it has
+  //! no lateral-directional set (or no data set has that name).
+  CoupledLateralAirframeParams coupled_lateral() const;
+  //! Whether the model flies a lateral axis of its own data (the paper's
+  //! plant always does: lateral_plant).
+  bool has_lateral() const;
   //! Each throws std::invalid_argument naming the field when a name is unknown.
   DrydenTurbulence::Params dryden() const;
   WindProfile::Params wind_profile() const;

@@ -29,8 +29,18 @@
 
 namespace als {
 
+//! The lateral axis's ground law: the same α-β-γ filter and PIDDD on the
+//! lateral deviation from the approach course, its command a bank angle
+//! [rad]. Its gains (model.md, "The lateral axis") are the optimiser's for
+//! the paper plant's lateral counterpart; no noise-rejection filter (its
+//! onboard model is eq 1's).
+GroundControllerParams default_lateral_ground();
+
 struct ClosedLoopParams {
   GroundControllerParams ground{};
+  //! The lateral axis (analysis: LoopAxis::kLateral); its dt_s is ground's
+  //! (one radar period): lateral() sets it.
+  GroundControllerParams lateral_ground{default_lateral_ground()};
   AircraftModelParams aircraft{};
   AirframeChoice airframe{};   //!< the paper's plant (the default) or an airframe, and its air
   Turbulence::Params turbulence{};
@@ -42,6 +52,8 @@ struct ClosedLoopParams {
   double initial_altitude_m{0.0};  //!< z(0) [m]
   std::uint64_t seed{1};       //!< master seed of the disturbance streams
   void validate() const;
+  //! lateral_ground with ground's Δt.
+  GroundControllerParams lateral() const;
   //! The world side's parameters (Δt from ground.dt_s).
   SimulatedAircraftParams world() const;
 };
