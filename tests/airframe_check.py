@@ -216,6 +216,24 @@ descent = subprocess.run([sys.argv[1], "optimize", *a747, "--cost", "approach", 
                          capture_output=True, text=True)
 check(descent.returncode == 2 and "--method constrained" in descent.stderr,
       f"the approach cost with the paper's descent is refused, naming the method ({descent.stderr.strip()})")
+# The lateral loop: its figures, and its optimiser only on its own cost.
+for cfg_args, name in (([], "paper"), (["--set", "aircraft.model=b747-approach"], "b747-approach")):
+    lb = subprocess.run([sys.argv[1], "bode", "--axis", "lateral", "--method", "both", "--points", "40", *cfg_args,
+                         "--json", "-"], capture_output=True, text=True)
+    lj = json.loads(lb.stdout) if lb.returncode == 0 else {}
+    check(lb.returncode == 0 and lj["axis"] == "lateral" and lj["exact"]["stable"] and
+          lj["sweep_vs_exact_worst_relative_difference"] < 1e-3,
+          f"{name}: bode --axis lateral: stable, the sweeps of the loop as it runs agree with the linearisation "
+          f"({lj.get('sweep_vs_exact_worst_relative_difference', 'exit %d' % lb.returncode)})")
+wrong = subprocess.run([sys.argv[1], "optimize", "--axis", "lateral", "--cost", "turbulence", "--method", "constrained"],
+                       capture_output=True, text=True)
+check(wrong.returncode == 2 and "--cost lateral" in wrong.stderr,
+      f"optimize --axis lateral refuses the pitch axis's costs, naming its own ({wrong.stderr.strip()[-160:]})")
+pitch_only = subprocess.run([sys.argv[1], "bode", "--axis", "lateral", "--set", "aircraft.model=b747-cr2144-fc2"],
+                            capture_output=True, text=True)
+check(pitch_only.returncode != 0 and "b747-cr2144-fc2" in pitch_only.stderr and "b747-approach" in pitch_only.stderr,
+      f"a pitch-only data set's lateral axis is refused, naming it and the sets that have one "
+      f"({pitch_only.stderr.strip()[-200:]})")
 unknown = subprocess.run([sys.argv[1], "summary", "--set", "aircraft.model=b52"], capture_output=True, text=True)
 check(unknown.returncode == 2 and 'aircraft.model = "b52"' in unknown.stderr,
       f"an unknown aircraft.model is a configuration error naming it ({unknown.stderr.strip()})")

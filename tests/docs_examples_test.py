@@ -72,6 +72,7 @@ RULES = {
         ("docs/approach.md", "--scenario approach --runs 200 --seed 7", ("shell", "approach")),
         ("docs/approach.md", "$B montecarlo --profile runway --runs 10000", ("shell", "approach")),
         ("docs/model.md", "$B aircraft --model b747-cr2144-fc2 --json -", ("shell", "analysis")),
+        ("docs/model.md", "$B bode --axis lateral", ("shell", "analysis")),
         ("docs/operations.md", "cpack -G DEB", ("skip", "builds, packages and installs on the host: "
                                                 "deploy_install_layout checks the package")),
         ("docs/operations.md", "als-tracker --print-config", ("daemon", "analysis")),

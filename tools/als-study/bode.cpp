@@ -4,6 +4,8 @@
 // or, with --axis lateral, of the lateral one (lateral deviation per bank
 // command).
 
+#include <algorithm>
+#include <cmath>
 #include <complex>
 #include <cstdio>
 #include <memory>
@@ -30,12 +32,17 @@ nlohmann::json bode(const LoopConfig& c, std::size_t sweep_points, const std::st
   if (!exact.stable || method == "exact") return out;  // an unstable loop has no figures, swept or not
   const auto L = linearize(p, LoopCut::kOpen, axis);
   const auto w = log_grid(0.02, 20.0, sweep_points);
+  // The sweeps settle 120 s, as the paper's did; the lateral loop's slowest
+  // pole (its position mode, often slower) ten of its time constants.
+  double settle_s = 120.0;
+  if (axis == LoopAxis::kLateral)
+    settle_s = std::max(settle_s, -10.0 * p.ground.dt_s / std::log(std::max(T.spectral_radius(), 1e-300)));
   std::vector<std::complex<double>> te, le, ts, ls;
   for (double x : w) {
     te.push_back(T.response(x));
     le.push_back(L.response(x));
-    ts.push_back(sweep_response(p, LoopCut::kClosed, x, 120.0, 10, axis));
-    ls.push_back(sweep_response(p, LoopCut::kOpen, x, 120.0, 10, axis));
+    ts.push_back(sweep_response(p, LoopCut::kClosed, x, settle_s, 10, axis));
+    ls.push_back(sweep_response(p, LoopCut::kOpen, x, settle_s, 10, axis));
   }
   const auto bte = to_bode(w, te, 180.0), ble = to_bode(w, le, 0.0);
   const auto bts = to_bode(w, ts, 180.0), bls = to_bode(w, ls, 0.0);

@@ -1,5 +1,6 @@
 // als-study optimize: the paper's steepest descent of a cost over chosen
-// gains (Tables 3-5), or the constrained optimum (NLopt COBYLA).
+// gains (Tables 3-5), or the constrained optimum (NLopt COBYLA); with
+// --axis lateral, the lateral law's gains on its step cost, constrained.
 
 #include <cmath>
 #include <cstdio>
@@ -68,10 +69,16 @@ nlohmann::json optimize(const StudyConfig& sc, const std::string& cost_name, con
   cs.validate();
   if (cost_name == "combined") cs = normalised_at_original(cs, start.ground.noise_filter_enabled);
   const bool on_approach = cost_name == "approach";
+  const bool lateral = constraints.axis == LoopAxis::kLateral;
+  if (lateral && (cost_name != "lateral" || method == "descent"))
+    throw std::invalid_argument("--axis lateral: with --cost lateral and --method constrained (the unit step's and a "
+                                "1 m/s crosswind's squared deviation; the other costs are the pitch axis's)");
+  if (!lateral && cost_name == "lateral") throw std::invalid_argument("--cost lateral: with --axis lateral");
   if (on_approach && method == "descent")
     throw std::invalid_argument("--cost approach: with --method constrained (a campaign per point, no lanes)");
-  const auto kind = on_approach ? CostKind{} : parse_cost_kind(cost_name);
+  const auto kind = on_approach || lateral ? CostKind{} : parse_cost_kind(cost_name);
   const CostFunction cost = on_approach ? approach_cost(sc, approach)
+                            : lateral   ? CostFunction([&](const ClosedLoop::Params& p) { return lateral_cost(p, cs); })
                                         : CostFunction([&](const ClosedLoop::Params& p) { return cost_of(kind, p, cs); });
   DescentSettings ds;
   ds.variables.clear();
@@ -83,7 +90,8 @@ nlohmann::json optimize(const StudyConfig& sc, const std::string& cost_name, con
     cons.max_evaluations = max_iterations;
     const auto r = constrained_optimum(start, cost, cons);
     const double j0 = cost(start);
-    nlohmann::json out = {{"method", "nlopt LN_COBYLA"}, {"cost", cost_name}, {"weight", weight},
+    nlohmann::json out = {{"method", "nlopt LN_COBYLA"}, {"axis", lateral ? "lateral" : "pitch"},
+                          {"cost", cost_name}, {"weight", weight},
                           {"horizon_s", horizon_s}, {"noise_filter", start.ground.noise_filter_enabled},
                           {"initial_cost", j0}, {"final_cost", r.cost}, {"ratio", r.cost / j0},
                           {"evaluations", r.evaluations}, {"stop_reason", r.status}, {"feasible", r.feasible},
@@ -94,7 +102,7 @@ nlohmann::json optimize(const StudyConfig& sc, const std::string& cost_name, con
                                        : nlohmann::json()},
                           {"constraints", constraints_json(cons)}};
     for (std::size_t i = 0; i < vars.size(); ++i) {
-      out["start"][vars[i]] = gain_value(start, ds.variables[i]);
+      out["start"][vars[i]] = gain_value(start, ds.variables[i], cons.axis);
       out["optimum"][vars[i]] = r.values[i];
     }
     out["optimum_margins"] = figures_json(r.figures);
@@ -130,7 +138,7 @@ nlohmann::json optimize(const StudyConfig& sc, const std::string& cost_name, con
 Subcommand add_optimize(CLI::App& parent) {
   struct Options {
     CommonOptions common;
-    std::string cost{"turbulence"}, method{"descent"};
+    std::string cost{"turbulence"}, method{"descent"}, axis{"pitch"};
     std::optional<std::string> json;
     std::vector<std::string> vars{"kd", "ki"};
     std::vector<double> start;
@@ -145,8 +153,9 @@ Subcommand add_optimize(CLI::App& parent) {
   o->common.add_to(*app, false);
   app->add_option("--cost", o->cost,
                   "turbulence (eq 12), step (eq 13), combined, or approach (a runway campaign's mean squared "
-                  "largest error in the wave-off window; --method constrained)")
-      ->check(CLI::IsMember({"turbulence", "step", "combined", "approach"}));
+                  "largest error in the wave-off window; --method constrained), or lateral (--axis lateral: a unit "
+                  "step's and a 1 m/s crosswind's squared lateral deviation)")
+      ->check(CLI::IsMember({"turbulence", "step", "combined", "approach", "lateral"}));
   app->add_option("--approach-runs", o->approach.runs, "approach cost: approaches per point")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100000}));
   app->add_option("--approach-seed", o->approach.seed, "approach cost: the campaign's master seed");
@@ -161,16 +170,21 @@ Subcommand add_optimize(CLI::App& parent) {
   app->add_option("--method", o->method, "descent (the paper's steepest descent) or constrained (NLopt COBYLA; also: nlopt)")
       ->check(CLI::IsMember({"descent", "constrained", "nlopt"}));
   add_constraint_options(*app, o->constraints, "nlopt: ");
+  app->add_option("--axis", o->axis, "pitch, or lateral (the lateral law's gains, --cost lateral; [lateral] keys)")
+      ->check(CLI::IsMember({"pitch", "lateral"}))
+      ->capture_default_str();
   return {app, [o] {
             auto common = o->common;
             if (o->noise_filter) common.overrides.push_back("noise_filter.enabled=true");
             auto sc = common.load_all();
             auto& c = sc.loop;
+            o->constraints.axis = o->axis == "lateral" ? LoopAxis::kLateral : LoopAxis::kPitch;
             if (!o->start.empty()) {
               if (o->start.size() != o->vars.size())
                 throw std::invalid_argument("--start has " + std::to_string(o->start.size()) + " values for " +
                                             std::to_string(o->vars.size()) + " --vars");
-              for (std::size_t i = 0; i < o->vars.size(); ++i) gain_ref(c.params, parse_gain(o->vars[i])) = o->start[i];
+              for (std::size_t i = 0; i < o->vars.size(); ++i)
+                gain_ref(c.params, parse_gain(o->vars[i]), o->constraints.axis) = o->start[i];
               c.params.validate();
             }
             const auto r = optimize(sc, o->cost, o->vars, o->weight, o->horizon_s, o->iterations, o->method,

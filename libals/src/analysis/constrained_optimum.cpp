@@ -19,7 +19,8 @@ struct Evaluation {
   StepMetrics step;
 };
 
-StepMetrics unit_step(const ClosedLoop::Params& p) {
+StepMetrics unit_step(const ClosedLoop::Params& p, LoopAxis axis) {
+  if (axis == LoopAxis::kLateral) return step_metrics(step_response(p, axis, 1.0, 1201), p.ground.dt_s, 1.0);
   ScenarioParams sp;
   sp.step_height_m = 1.0;
   ClosedLoop loop(make_scenario(Scenario::kStep, p, sp));
@@ -56,13 +57,13 @@ ConstrainedResult constrained_optimum(const ClosedLoop::Params& start, const Cos
   const std::size_t n = s.variables.size();
   if (n == 0) throw std::invalid_argument("constrained_optimum: no variables");
   std::vector<double> x0(n), lo = s.lower, hi = s.upper;
-  for (std::size_t i = 0; i < n; ++i) x0[i] = gain_value(start, s.variables[i]);
+  for (std::size_t i = 0; i < n; ++i) x0[i] = gain_value(start, s.variables[i], s.axis);
   if (lo.empty()) for (double v : x0) lo.push_back(0.01 * v);
   if (hi.empty()) for (double v : x0) hi.push_back(100.0 * v);
 
   auto params_at = [&](const std::vector<double>& x) {
     ClosedLoop::Params p = start;
-    for (std::size_t i = 0; i < n; ++i) gain_ref(p, s.variables[i]) = x[i];
+    for (std::size_t i = 0; i < n; ++i) gain_ref(p, s.variables[i], s.axis) = x[i];
     return p;
   };
   std::map<std::vector<double>, Evaluation> cache;
@@ -74,10 +75,10 @@ ConstrainedResult constrained_optimum(const ClosedLoop::Params& start, const Cos
     const auto p = params_at(x);
     Evaluation e{kPenalty, {}, {}};
     e.step.overshoot_pct = kPenalty;
-    if (is_stable(p)) {
-      e.figures = loop_figures(p, 1000);
+    if (is_stable(p, s.axis)) {
+      e.figures = loop_figures(p, 1000, s.axis);
       e.cost = cost(p);
-      e.step = unit_step(p);
+      e.step = unit_step(p, s.axis);
     }
     return cache.emplace(x, e).first->second;
   };

@@ -88,13 +88,20 @@ void CostSettings::validate() const {
   require_open_closed("step_norm", step_norm, 0.0, 1e300);
 }
 
-bool is_stable(const ClosedLoop::Params& p) {
+bool is_stable(const ClosedLoop::Params& p, LoopAxis axis) {
   try {
     p.validate();
   } catch (const ParameterError&) {
     return false;  // outside the blocks' ranges: not a loop we can fly
   }
-  return linearize(p, LoopCut::kClosed).stable();
+  return linearize(p, LoopCut::kClosed, axis).stable();
+}
+
+double lateral_cost(const ClosedLoop::Params& p, const CostSettings& s) {
+  if (!is_stable(p, LoopAxis::kLateral)) return kInf;
+  const auto n = static_cast<std::size_t>(std::llround(s.horizon_s / p.ground.dt_s)) + 1;
+  return integral_square_error(step_response(p, LoopAxis::kLateral, 1.0, n), p.ground.dt_s, 1.0) +
+         integral_square_error(crosswind_response(p, 1.0, n), p.ground.dt_s, 0.0);
 }
 
 double cost_of(CostKind kind, const ClosedLoop::Params& p, const CostSettings& s) {
@@ -181,9 +188,10 @@ Gain parse_gain(std::string_view name) {
 
 std::string_view to_string(Gain g) noexcept { return kNames[static_cast<std::size_t>(g)]; }
 
-double& gain_ref(ClosedLoop::Params& p, Gain g) noexcept {
-  auto& c = p.ground.controller;
-  auto& t = p.ground.tracker;
+double& gain_ref(ClosedLoop::Params& p, Gain g, LoopAxis axis) noexcept {
+  auto& ground = axis == LoopAxis::kPitch ? p.ground : p.lateral_ground;
+  auto& c = ground.controller;
+  auto& t = ground.tracker;
   switch (g) {
     case Gain::kK0: return c.k0_rad_per_m;
     case Gain::kKP: return c.kp;
@@ -198,8 +206,8 @@ double& gain_ref(ClosedLoop::Params& p, Gain g) noexcept {
   return c.kd_s;
 }
 
-double gain_value(const ClosedLoop::Params& p, Gain g) noexcept {
-  return gain_ref(const_cast<ClosedLoop::Params&>(p), g);
+double gain_value(const ClosedLoop::Params& p, Gain g, LoopAxis axis) noexcept {
+  return gain_ref(const_cast<ClosedLoop::Params&>(p), g, axis);
 }
 
 }  // namespace als

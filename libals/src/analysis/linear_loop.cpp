@@ -118,8 +118,8 @@ double LoopStepper::step(double u) noexcept {
   }
   std::visit(Overloaded{[&](AircraftModel& p) { p.step(cmd); },
                         [&](CoupledAirframe& p) { p.step({cmd, 0.0, 0.0}); },
-                        [&](LateralPlant& p) { p.step(cmd); },
-                        [&](CoupledLateralAirframe& p) { p.step({cmd, 0.0}); }},
+                        [&](LateralPlant& p) { p.step(cmd, crosswind_m_s_); },
+                        [&](CoupledLateralAirframe& p) { p.step({cmd, crosswind_m_s_}); }},
              plant_);
   return y;
 }
@@ -145,6 +145,21 @@ LinearLoop linearize(const ClosedLoop::Params& params, LoopCut cut, LoopAxis axi
   m.D = s.step(probe) / probe;
   m.B = s.state() / probe;
   return m;
+}
+
+std::vector<double> step_response(const ClosedLoop::Params& params, LoopAxis axis, double height, std::size_t samples) {
+  LoopStepper s(quiet(params), LoopCut::kClosed, axis);
+  std::vector<double> y(samples);
+  for (auto& v : y) v = s.step(height);
+  return y;
+}
+
+std::vector<double> crosswind_response(const ClosedLoop::Params& params, double gust_v_m_s, std::size_t samples) {
+  LoopStepper s(quiet(params), LoopCut::kClosed, LoopAxis::kLateral);
+  s.set_crosswind(gust_v_m_s);
+  std::vector<double> y(samples);
+  for (auto& v : y) v = s.step(0.0);
+  return y;
 }
 
 std::complex<double> LinearLoop::response(double omega_rad_s) const {

@@ -25,6 +25,9 @@
 namespace als {
 
 struct ConstraintSettings {
+  //! The loop the variables, the margins and the step belong to: the pitch
+  //! axis's (ground) or the lateral one's (lateral_ground).
+  LoopAxis axis{LoopAxis::kPitch};
   std::vector<Gain> variables{Gain::kKD, Gain::kKI};
   std::vector<double> lower{};        //!< default: 0.01 × start
   std::vector<double> upper{};        //!< default: 100 × start

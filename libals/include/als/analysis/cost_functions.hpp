@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "als/analysis/linear_loop.hpp"
 #include "als/loop/closed_loop.hpp"
 
 namespace als {
@@ -70,9 +71,20 @@ enum class Gain { kK0, kKP, kKI, kKD, kKDD, kAlpha, kBeta, kGamma, kOmegaC };
 //! throws std::invalid_argument naming the accepted names.
 Gain parse_gain(std::string_view name);
 std::string_view to_string(Gain g) noexcept;
-double& gain_ref(ClosedLoop::Params& p, Gain g) noexcept;
-double gain_value(const ClosedLoop::Params& p, Gain g) noexcept;
-//! Whether the loop with these parameters is stable (probes the linearised loop).
-bool is_stable(const ClosedLoop::Params& p);
+//! The gain in the pitch axis's ground law, or the lateral one's.
+double& gain_ref(ClosedLoop::Params& p, Gain g, LoopAxis axis = LoopAxis::kPitch) noexcept;
+double gain_value(const ClosedLoop::Params& p, Gain g, LoopAxis axis = LoopAxis::kPitch) noexcept;
+//! Whether the loop (of that axis) with these parameters is stable (probes
+//! the linearised loop).
+bool is_stable(const ClosedLoop::Params& p, LoopAxis axis = LoopAxis::kPitch);
+
+//! The lateral axis's cost [m²·s]: eq 13's form for a unit step of the
+//! course, ∫₀ᵀ (1 − y)² dt, plus the deviation's ∫₀ᵀ y² dt after a 1 m/s
+//! crosswind sets in (the blocks as they run: step_response(),
+//! crosswind_response()). The second term holds the course against the
+//! wind: a law that tracks a step by its derivative kick alone, with no
+//! position stiffness (KP → 0 on this double integrator), drifts downwind.
+//! +inf when the lateral loop is unstable.
+double lateral_cost(const ClosedLoop::Params& p, const CostSettings& s);
 
 }  // namespace als

@@ -28,6 +28,7 @@
 #include <complex>
 #include <functional>
 #include <variant>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -52,6 +53,9 @@ class LoopStepper {
   double step(double u) noexcept;
   //! p(n) of the last step: the position the error used [m].
   double position_m() const noexcept { return position_m_; }
+  //! The lateral plant's air mass to the right from the next step on [m/s]
+  //! (a crosswind; the pitch axis's plants ignore it).
+  void set_crosswind(double gust_v_m_s) noexcept { crosswind_m_s_ = gust_v_m_s; }
   //! The probe that keeps this loop linear: 1 for eq 1's, 1e-6 inside an
   //! airframe's limits and for the lateral axis.
   double linear_probe() const noexcept { return probe_; }
@@ -70,6 +74,7 @@ class LoopStepper {
   double gamma_;
   double probe_;
   double position_m_{0.0};
+  double crosswind_m_s_{0.0};
   GroundController ground_;
   Plant plant_;
 };
@@ -91,6 +96,14 @@ struct LinearLoop {
 
 //! Throws std::invalid_argument when the loop is not linear (command limit on).
 LinearLoop linearize(const ClosedLoop::Params& params, LoopCut cut, LoopAxis axis = LoopAxis::kPitch);
+
+//! The loop's response from rest to a step of its reference of `height`
+//! (metres of altitude, or of lateral deviation), samples y(n) at n Δt from
+//! n = 0, no disturbance: the blocks as they run, limits and all (LoopStepper).
+std::vector<double> step_response(const ClosedLoop::Params& params, LoopAxis axis, double height, std::size_t samples);
+//! The lateral loop's deviation y(n) from rest, the reference 0, after a
+//! crosswind of gust_v_m_s (the air mass to the right) sets in at t = 0.
+std::vector<double> crosswind_response(const ClosedLoop::Params& params, double gust_v_m_s, std::size_t samples);
 
 //! The paper's way: drive the closed loop from rest with r = sin(ω t), let it
 //! settle for settle_s, then fit amplitude and phase over whole periods (least
