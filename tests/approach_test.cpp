@@ -305,6 +305,62 @@ TEST(ApproachFlight, The747FliesItThroughItsAirAndLands) {
   EXPECT_THROW((ApproachFlightT<BatchScalar>(f, runs)), std::invalid_argument);
 }
 
+// The lateral axis on the approach: from an offset, a heading error and in
+// a crosswind, both plants line up and touch down on the centreline crabbed
+// into the wind; the pitch axis flies as it did.
+TEST(ApproachFlight, BothAxesLineUpFromAnOffsetInACrosswind) {
+  for (const char* model : {"paper", "b747-approach"}) {
+    LoopConfig loop = std::string(model) == "paper" ? LoopConfig{} : b747_scaled_loop();
+    if (std::string(model) == "paper") loop.finalize();
+    ApproachConfig c = ApproachConfig::defaults("runway");
+    c.finalize(loop);
+    auto f = c.flight(loop);
+    f.turbulence_enabled = false;
+    ApproachRun run;
+    run.seed = 3;
+    run.lateral_offset_m = 60.0;
+    run.heading_error_rad = -0.03;
+    run.crosswind_m_s = 15.0 * 1852.0 / 3600.0;  // 15 kt from the right
+    const auto pitch_only = fly_approach(f, run);
+    f.lateral = true;
+    const auto both = fly_approach(f, run);
+    ASSERT_TRUE(both.touched_down) << model << ": " << to_string(both.phase) << ", " << to_string(both.waveoff_reason);
+    // AC 20-57A's 27 ft, for one approach in a steady 15 kt crosswind.
+    EXPECT_LT(std::abs(both.touchdown_lateral_m), 27.0 * 0.3048) << model;
+    // Crabbed into the wind from the right: the nose right of the course, ψ ≈ crosswind / V.
+    EXPECT_GT(both.touchdown_crab_rad, 0.5 * run.crosswind_m_s / f.airspeed_m_s) << model;
+    EXPECT_LT(both.touchdown_crab_rad, 1.5 * run.crosswind_m_s / f.airspeed_m_s) << model;
+    EXPECT_EQ(pitch_only.touchdown_lateral_m, 0.0);
+    // The axes do not couple in these models: the pitch axis lands where it did
+    // (an airframe's Dryden stream draws v as well, so only without turbulence).
+    EXPECT_EQ(both.touchdown_point_m, pitch_only.touchdown_point_m) << model;
+    EXPECT_EQ(both.sink_rate_m_s, pitch_only.sink_rate_m_s) << model;
+  }
+}
+
+TEST(ApproachFlight, TheLateralAxisInLanesIsTheScalarOneBitForBit) {
+  auto loop = LoopConfig{};
+  loop.finalize();
+  ApproachConfig c = ApproachConfig::defaults("runway");
+  c.finalize(loop);
+  auto f = c.flight(loop);
+  f.lateral = true;
+  std::array<ApproachRun, kBatchLanes> runs{};
+  for (std::size_t l = 0; l < kBatchLanes; ++l) {
+    runs[l] = draw_run(c.campaign, loop.params.aircraft, 11, l);
+    runs[l].lateral_offset_m = 10.0 * static_cast<double>(l) - 35.0;  // none on the course: each lane moves
+    runs[l].crosswind_m_s = 1.0 * static_cast<double>(l) - 4.0;
+  }
+  const auto lanes = ApproachFlightT<BatchScalar>(f, runs).fly();
+  std::size_t landed = 0;
+  for (const auto& o : lanes) landed += o.touched_down;
+  EXPECT_GE(landed, kBatchLanes / 2);
+  for (std::size_t l = 0; l < kBatchLanes; ++l) {
+    EXPECT_EQ(lanes[l], fly_approach(f, runs[l])) << "lane " << l;
+    if (lanes[l].touched_down) EXPECT_NE(lanes[l].touchdown_lateral_m, 0.0) << "lane " << l;
+  }
+}
+
 // A campaign of the paper's plant on a profile's defaults.
 CampaignRun default_campaign(const std::string& profile) {
   ApproachConfig c = ApproachConfig::defaults(profile);
@@ -643,6 +699,32 @@ TEST(ApproachConfigTest, TheProfilePicksTheDefaultsAndASetKeyKeepsItsValue) {
   ApproachConfig wide;
   wide.explicitly_set.insert(table.apply_assignment(wide, "waveoff.window_end_s=20"));
   EXPECT_THROW(wide.finalize(loop), ConfigError);
+}
+
+TEST(Campaign, TheLateralDrawsComeLastAndAreJudged) {
+  auto run = default_campaign("runway");
+  run.runs = 64;
+  run.seed = 5;
+  const auto pitch = run_campaign(run);
+  const auto plain = run.campaign;
+  run.campaign.lateral_offset_sigma_m = 30.0;
+  run.campaign.heading_error_sigma_rad = 0.02;
+  run.campaign.crosswind_sigma_m_s = 3.0;
+  for (std::uint64_t i = 0; i < 64; ++i) {
+    auto a = draw_run(plain, run.aircraft, 5, i), b = draw_run(run.campaign, run.aircraft, 5, i);
+    EXPECT_EQ(a.initial_offset_m, b.initial_offset_m);  // every earlier draw as it was
+    EXPECT_EQ(a.seed, b.seed);
+    EXPECT_EQ(a.crosswind_m_s, 0.0);
+    EXPECT_EQ(a.headwind_m_s, b.headwind_m_s);
+  }
+  EXPECT_EQ(run_campaign(run), pitch) << "drawn but not flown: the pitch axis's campaign is unchanged";
+  run.flight.lateral = true;
+  const auto both = run_campaign(run);
+  const auto s = summarize(both, run.campaign, run.flight.guidance.geometry);
+  EXPECT_EQ(s.touchdown_lateral_m.count, s.landed);
+  EXPECT_GT(s.touchdown_lateral_m.sigma, 0.0);
+  EXPECT_EQ(s.lateral_within, std::abs(s.touchdown_lateral_m.low_2sigma) <= run.campaign.lateral_limit_m &&
+                                  std::abs(s.touchdown_lateral_m.high_2sigma) <= run.campaign.lateral_limit_m);
 }
 
 }  // namespace

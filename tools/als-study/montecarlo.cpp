@@ -81,13 +81,16 @@ class CsvStream {
 };
 
 void plot(const std::string& dir, const std::string& csv, const CampaignSummary& s, const CampaignParams& c,
-          const std::string& profile) {
+          const std::string& profile, bool lateral) {
   const std::string where = profile == "carrier" ? "past the ramp" : "past the threshold";
   for (const char* term : {"png", "svg"}) {
     const std::string ext = term;
     const std::string setup = ext == "png" ? "set terminal pngcairo size 900,600 noenhanced\n"
                                            : "set terminal svg size 900,600 noenhanced\n";
     const auto bin = [](const Dispersion& d) { return d.sigma > 0.0 ? d.sigma / 5.0 : 1.0; };
+    // The lateral plots span the limit (and every touchdown beyond it).
+    const double lateral_span = 1.2 * std::max({c.lateral_limit_m, std::abs(s.touchdown_lateral_m.min),
+                                                std::abs(s.touchdown_lateral_m.max)});
     std::ostringstream script;
     script.precision(10);
     script << setup << "set datafile separator ','\n"
@@ -116,6 +119,30 @@ void plot(const std::string& dir, const std::string& csv, const CampaignSummary&
            << "set xlabel 'touchdown point [m " << where << "]'\nset ylabel 'sink rate [m/s]'\n"
            << "plot '" << csv << "' skip 1 using ($3 == 0 && $2 == 1 ? $7 : 1/0):8 with points pt 7 ps 0.3 "
               "title 'landing'\n";
+    if (lateral)  // both axes: the footprint on the runway, and the lateral histogram (CSV column 29)
+      script << "set output '" << dir << "/touchdown_footprint." << ext << "'\n"
+             << "set title '" << profile << ": touchdown footprint, " << s.landed << " landings'\n"
+             << "set xlabel 'touchdown point [m " << where << "]'\nset ylabel 'right of the centreline [m]'\n"
+             << "set yrange [" << -lateral_span << ":" << lateral_span << "]\n"
+             << "set arrow from graph 0, first " << c.lateral_limit_m << " to graph 1, first " << c.lateral_limit_m
+             << " nohead lc rgb 'red'\n"
+             << "set arrow from graph 0, first " << -c.lateral_limit_m << " to graph 1, first " << -c.lateral_limit_m
+             << " nohead lc rgb 'red'\n"
+             << "plot '" << csv << "' skip 1 using ($3 == 0 && $2 == 1 ? $7 : 1/0):29 with points pt 7 ps 0.3 "
+                "title 'landing'\n"
+             << "unset arrow\nset autoscale y\n"
+             << "set output '" << dir << "/touchdown_lateral." << ext << "'\n"
+             << "set xrange [" << -lateral_span << ":" << lateral_span << "]\n"
+             << "set title '" << profile << ": lateral touchdown (limit: the 2 sigma band within +-" << c.lateral_limit_m
+             << " m, AC 20-57A)'\n"
+             << "set xlabel 'right of the centreline [m]'\nset ylabel 'landings'\n"
+             << "set arrow from " << c.lateral_limit_m << ", graph 0 to " << c.lateral_limit_m
+             << ", graph 1 nohead lc rgb 'red'\n"
+             << "set arrow from " << -c.lateral_limit_m << ", graph 0 to " << -c.lateral_limit_m
+             << ", graph 1 nohead lc rgb 'red'\n"
+             << "w = " << bin(s.touchdown_lateral_m) << "\n"
+             << "plot '" << csv << "' skip 1 using (($2 == 1 && $3 == 0) ? w * floor($29 / w) + w / 2 : 1/0):(1.0) "
+                "smooth frequency with boxes fill solid 0.5 title 'landings'\n";
     std::FILE* gp = popen("gnuplot", "w");
     if (!gp) throw std::runtime_error("cannot run gnuplot for --plots (apt-get install gnuplot-nox)");
     std::fputs(script.str().c_str(), gp);
@@ -215,6 +242,15 @@ Subcommand add_montecarlo(CLI::App& parent) {
             row(carrier ? "touchdown point [m past ramp]" : "touchdown point [m past thr.]", s.touchdown_point_m);
             row("sink rate at touchdown [m/s]", s.sink_rate_m_s);
             row("touchdown time [s]", s.touchdown_time_s);
+            if (c.approach.lateral) {
+              row("right of the centreline [m]", s.touchdown_lateral_m);
+              Dispersion crab = s.touchdown_crab_rad;
+              for (double* v : {&crab.mean, &crab.sigma, &crab.low_2sigma, &crab.high_2sigma, &crab.min, &crab.max})
+                *v /= kDegree_rad;
+              row("crab at touchdown [deg]", crab);
+              std::fprintf(out, "lateral: the 2σ band within ±%.2f m of the centreline (AC 20-57A, 27 ft): %s\n",
+                           cp.lateral_limit_m, s.lateral_within ? "within" : "EXCEEDED");
+            }
             std::fprintf(out, "%-32s %8s %12s %23s %12s   limit %.0e\n", "certification", "count", "empirical",
                          "95 % interval", "fitted tail", cp.probability_limit);
             const auto judge = [&](const std::string& what, const Exceedance& e) {
@@ -245,8 +281,9 @@ Subcommand add_montecarlo(CLI::App& parent) {
                                 "\"demonstrated\" needs that below the limit; the fitted tail extrapolates the normal fit)\n",
                            static_cast<unsigned long long>(s.runs), clopper_pearson(0, s.runs).high);
             if (!o->plots.empty()) {
-              plot(o->plots, csv_path, s, cp, c.approach.profile);
-              std::fprintf(out, "plots: %s/{touchdown_point,sink_rate,touchdown_scatter}.{png,svg}\n", o->plots.c_str());
+              plot(o->plots, csv_path, s, cp, c.approach.profile, c.approach.lateral);
+              std::fprintf(out, "plots: %s/{touchdown_point,sink_rate,touchdown_scatter%s}.{png,svg}\n", o->plots.c_str(),
+                           c.approach.lateral ? ",touchdown_footprint,touchdown_lateral" : "");
             }
             if (json_to) {
               nlohmann::json reasons;
@@ -260,8 +297,13 @@ Subcommand add_montecarlo(CLI::App& parent) {
                   {"touchdown_point_m", dispersion_json(s.touchdown_point_m)},
                   {"sink_rate_m_s", dispersion_json(s.sink_rate_m_s)},
                   {"touchdown_time_s", dispersion_json(s.touchdown_time_s)},
+                  {"lateral", c.approach.lateral},
+                  {"touchdown_lateral_m", dispersion_json(s.touchdown_lateral_m)},
+                  {"touchdown_crab_rad", dispersion_json(s.touchdown_crab_rad)},
+                  {"lateral_within", s.lateral_within},
                   {"limits", {{"short_limit_m", cp.short_limit_m}, {"long_limit_m", cp.long_limit_m},
-                              {"max_sink_rate_m_s", cp.max_sink_rate_m_s}, {"probability_limit", cp.probability_limit}}},
+                              {"max_sink_rate_m_s", cp.max_sink_rate_m_s}, {"probability_limit", cp.probability_limit},
+                              {"lateral_limit_m", cp.lateral_limit_m}}},
                   {"short_landing", exceedance_json(s.short_landing)},
                   {"long_landing", exceedance_json(s.long_landing)},
                   {"hard_landing", exceedance_json(s.hard_landing)},

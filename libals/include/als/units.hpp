@@ -19,6 +19,7 @@ inline constexpr double kFoot_m = 0.3048;                 //!< 1 ft [m], exact
 inline constexpr double kPoundMass_kg = 0.45359237;       //!< 1 lb [kg], exact
 inline constexpr double kSlug_kg = kPoundMass_kg * 9.80665 / kFoot_m;  //!< 1 slug = 1 lbf s²/ft [kg]
 inline constexpr double kKnot_m_s = 1852.0 / 3600.0;      //!< 1 kt [m/s], exact
+inline constexpr double kStandardGravity_m_s2 = 9.80665;  //!< g0 [m/s²], exact (CGPM 1901)
 inline constexpr double kDegree_rad = 3.14159265358979323846 / 180.0;  //!< 1° [rad]
 
 }  // namespace als

@@ -68,6 +68,8 @@ bool ApproachAircraft::close_interval(std::uint64_t n, double dt_s, double z0_m,
   outcome_.touchdown_point_m = geometry_.touchdown_point_m(d0 - f * ground_speed_m_s_ * dt_s);
   outcome_.sink_rate_m_s = -(c0 + f * (c1 - c0));
   outcome_.undershoot = outcome_.touchdown_point_m < 0.0;
+  outcome_.touchdown_lateral_m = lateral_.y0 + f * (lateral_.y1 - lateral_.y0);
+  outcome_.touchdown_crab_rad = lateral_.psi0 + f * (lateral_.psi1 - lateral_.psi0);
   if (geometry_.params().profile == ApproachProfile::kCarrier)
     outcome_.wire = geometry_.wire_caught(outcome_.touchdown_point_m);
   outcome_.samples = n + 1;

@@ -30,6 +30,10 @@ void CampaignParams::validate() const {
   require_closed("turbulence_w20_max_m_s", turbulence_w20_max_m_s, turbulence_w20_min_m_s, 50.0);
   require_closed("shear_probability", shear_probability, 0.0, 1.0);
   require_closed("radar_sigma_max_m", radar_sigma_max_m, 0.0, 100.0);
+  require_closed("lateral_offset_sigma_m", lateral_offset_sigma_m, 0.0, 1e3);
+  require_closed("heading_error_sigma_rad", heading_error_sigma_rad, 0.0, 0.5);
+  require_closed("crosswind_sigma_m_s", crosswind_sigma_m_s, 0.0, 50.0);
+  require_open_closed("lateral_limit_m", lateral_limit_m, 0.0, 1e3);
   require_closed("short_limit_m", short_limit_m, -1e4, 1e4);
   require_closed("long_limit_m", long_limit_m, short_limit_m, 1e4);
   require_open_closed("max_sink_rate_m_s", max_sink_rate_m_s, 0.0, 100.0);
@@ -72,6 +76,11 @@ ApproachRun draw_run(const CampaignParams& c, const AircraftModelParams& base, s
   r.shear = shear_draw < c.shear_probability;
   const double radar_draw = rng.uniform();
   if (c.radar_sigma_max_m > 0.0) r.radar_sigma_m = c.radar_sigma_max_m * radar_draw;
+  // The lateral axis's, last.
+  r.lateral_offset_m = c.lateral_offset_sigma_m * rng.gaussian();
+  r.heading_error_rad = c.heading_error_sigma_rad * rng.gaussian();
+  const double cross_draw = rng.gaussian();
+  if (c.wind == CampaignWind::kHeadwind) r.crosswind_m_s = c.crosswind_sigma_m_s * cross_draw;
   return r;
 }
 
@@ -156,6 +165,8 @@ void CampaignAccumulator::add(const ApproachOutcome& o) {
     point_.add(o.touchdown_point_m);
     sink_.add(o.sink_rate_m_s);
     time_.add(o.touchdown_time_s);
+    lateral_.add(o.touchdown_lateral_m);
+    crab_.add(o.touchdown_crab_rad);
     if (o.touchdown_point_m < c_.short_limit_m) ++s_.short_landing.count;
     if (o.touchdown_point_m > c_.long_limit_m) ++s_.long_landing.count;
     if (o.sink_rate_m_s > c_.max_sink_rate_m_s) ++s_.hard_landing.count;
@@ -172,6 +183,10 @@ CampaignSummary CampaignAccumulator::summary() const {
   s.touchdown_point_m = point_.dispersion();
   s.sink_rate_m_s = sink_.dispersion();
   s.touchdown_time_s = time_.dispersion();
+  s.touchdown_lateral_m = lateral_.dispersion();
+  s.touchdown_crab_rad = crab_.dispersion();
+  s.lateral_within = s.landed > 0 && std::abs(s.touchdown_lateral_m.low_2sigma) <= c_.lateral_limit_m &&
+                     std::abs(s.touchdown_lateral_m.high_2sigma) <= c_.lateral_limit_m;
   const double runs = static_cast<double>(std::max<std::uint64_t>(s.runs, 1));
   const auto judge = [&](Exceedance& e, double fitted) {
     e.empirical = static_cast<double>(e.count) / runs;

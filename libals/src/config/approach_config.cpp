@@ -41,6 +41,9 @@ ParameterTable<ApproachConfig> make_approach_table() {
   t.add("approach", "airspeed_m_s", "m/s", "the approach speed", [](C& c) { return &c.airspeed_m_s; });
   t.add("approach", "start_to_aim_m", "m", "lock-on: the distance to the aim point", [](C& c) { return &c.start_to_aim_m; });
   t.add("approach", "max_duration_s", "s", "an approach not ended by then is given up", [](C& c) { return &c.max_duration_s; });
+  t.add("approach", "lateral", "-",
+        "fly the lateral axis too, [lateral] its law (offline: als-study montecarlo; the daemon and als-sim fly pitch)",
+        [](C& c) { return &c.lateral; });
   t.add("approach", "nominal_ground_speed_m_s", "m/s", "the range rate assumed before the radar shows it (default: airspeed − mean headwind)",
         [](C& c) { return &c.guidance.nominal_ground_speed_m_s; });
   t.add("approach", "range_alpha", "-", "α of the range filter", [](C& c) { return &c.guidance.range_alpha; });
@@ -77,8 +80,14 @@ ParameterTable<ApproachConfig> make_approach_table() {
         [](C& c) { return &c.campaign.max_headwind_m_s; });
   t.add("montecarlo", "max_tailwind_m_s", "m/s", "speed-direction: ... tailwind (10 kt)",
         [](C& c) { return &c.campaign.max_tailwind_m_s; });
-  t.add("montecarlo", "max_crosswind_m_s", "m/s", "speed-direction: ... crosswind (15 kt; not flown by the pitch axis)",
+  t.add("montecarlo", "max_crosswind_m_s", "m/s", "speed-direction: ... crosswind (15 kt; flown with approach.lateral)",
         [](C& c) { return &c.campaign.max_crosswind_m_s; });
+  t.add("montecarlo", "crosswind_sigma_m_s", "m/s", "headwind: σ of a gaussian crosswind (+ from the right)",
+        [](C& c) { return &c.campaign.crosswind_sigma_m_s; });
+  t.add("montecarlo", "lateral_offset_sigma_m", "m", "σ of the lock-on's offset right of the course",
+        [](C& c) { return &c.campaign.lateral_offset_sigma_m; });
+  t.add("montecarlo", "heading_error_sigma_rad", "rad", "σ of the lock-on's heading error",
+        [](C& c) { return &c.campaign.heading_error_sigma_rad; });
   t.add("montecarlo", "mass_dispersion", "-", "an airframe's weight within ± this fraction (approach speed ∝ √weight)",
         [](C& c) { return &c.campaign.mass_dispersion; });
   t.add("montecarlo", "cg_dispersion_mac", "-", "an airframe's c.g. within ± this fraction of the chord",
@@ -99,6 +108,9 @@ ParameterTable<ApproachConfig> make_approach_table() {
         [](C& c) { return &c.campaign.long_limit_m; });
   t.add("certification", "max_sink_rate_m_s", "m/s", "a touchdown sinking faster is hard",
         [](C& c) { return &c.campaign.max_sink_rate_m_s; });
+  t.add("certification", "lateral_limit_m", "m",
+        "the lateral touchdowns' mean ± 2σ within this of the centreline (AC 20-57A: 27 ft)",
+        [](C& c) { return &c.campaign.lateral_limit_m; });
   t.add("certification", "probability_limit", "-", "each event at most this probability (AC 120-28D: 1e-6)",
         [](C& c) { return &c.campaign.probability_limit; });
   return t;
@@ -223,6 +235,8 @@ ApproachFlightParams ApproachConfig::flight(const LoopConfig& loop) const {
   f.airspeed_m_s = airspeed_m_s;
   f.start_to_aim_m = start_to_aim_m;
   f.max_duration_s = max_duration_s;
+  f.lateral = lateral;
+  f.lateral_ground = loop.params.lateral_ground;
   return f;
 }
 

@@ -8,7 +8,8 @@ namespace als::io {
 std::string approach_runs_csv_header() {
   return "run,touched_down,waved_off,waveoff_reason,waveoff_time_to_go_s,touchdown_time_s,touchdown_point_m,"
          "sink_rate_m_s,wire,undershoot,max_abs_error_window_m,samples,phase,gain_m_per_rad_s,tau1_s,tau2_s,"
-         "initial_offset_m,headwind_m_s,deck_phase_rad,seed,crosswind_m_s,mass_scale,cg_shift_mac,w20_m_s,shear,radar_sigma_m\n";
+         "initial_offset_m,headwind_m_s,deck_phase_rad,seed,crosswind_m_s,mass_scale,cg_shift_mac,w20_m_s,shear,radar_sigma_m,"
+         "lateral_offset_m,heading_error_rad,touchdown_lateral_m,touchdown_crab_rad\n";
 }
 
 std::string approach_run_csv_row(const ApproachOutcome& o, const ApproachRun& d) {
@@ -20,7 +21,8 @@ std::string approach_run_csv_row(const ApproachOutcome& o, const ApproachRun& d)
     << to_string(o.phase) << ',' << d.aircraft.gain_m_per_rad_s << ',' << d.aircraft.tau1_s << ','
     << d.aircraft.tau2_s << ',' << d.initial_offset_m << ',' << d.headwind_m_s << ',' << d.deck_phase_rad << ','
     << d.seed << ',' << d.crosswind_m_s << ',' << d.mass_scale << ',' << d.cg_shift_mac << ',' << d.w20_m_s << ','
-    << d.shear << ',' << d.radar_sigma_m << '\n';
+    << d.shear << ',' << d.radar_sigma_m << ',' << d.lateral_offset_m << ',' << d.heading_error_rad << ','
+    << o.touchdown_lateral_m << ',' << o.touchdown_crab_rad << '\n';
   return s.str();
 }
 

@@ -12,16 +12,39 @@ CoupledAirframeParams checked(const AirframeChoice& choice) {
   return choice.coupled();
 }
 
+DrydenTurbulence::Params dryden_of(const AirframeChoice& choice, bool lateral) {
+  auto p = choice.dryden();
+  p.lateral = lateral;  // vg is drawn only for an aircraft that flies it
+  return p;
+}
+
 }  // namespace
 
-AirframeFlight::AirframeFlight(const AirframeChoice& choice, double dt_s, std::uint64_t dryden_seed)
+AirframeFlight::AirframeFlight(const AirframeChoice& choice, double dt_s, std::uint64_t dryden_seed, bool lateral)
     : height_offset_m_(choice.height_offset_m),
       trim_airspeed_m_s_(0.0),
       airframe_(checked(choice), dt_s),
-      dryden_(choice.dryden(), dt_s, dryden_seed),
+      dryden_(dryden_of(choice, lateral), dt_s, dryden_seed),
       wind_(choice.wind_profile()) {
+  if (lateral) lateral_.emplace(choice.coupled_lateral(), dt_s);
   trim_airspeed_m_s_ = airframe_.params().airframe.flight.airspeed_m_s;
   reset(0.0, dryden_seed);
+}
+
+void AirframeFlight::reset_lateral(double lateral_m, double heading_error_rad, double crosswind_m_s) noexcept {
+  crosswind_m_s_ = crosswind_m_s;
+  if (!lateral_) return;
+  const double vg = -crosswind_m_s;
+  CoupledLateralAirframe::State x = CoupledLateralAirframe::State::Zero();
+  x[CoupledLateralAirframe::kV] = vg;
+  x[CoupledLateralAirframe::kPsi] = -vg / lateral_->params().airframe.flight.airspeed_m_s + heading_error_rad;
+  x[CoupledLateralAirframe::kY] = lateral_m;
+  lateral_->reset(x);
+}
+
+void AirframeFlight::advance(double pitch_cmd_rad, double bank_cmd_rad, double h_s) noexcept {
+  advance(pitch_cmd_rad, h_s);
+  if (lateral_) lateral_->advance({bank_cmd_rad, gust_.v_m_s - crosswind_m_s_}, h_s);
 }
 
 double AirframeFlight::height_m() const noexcept { return std::max(0.0, height_offset_m_ + airframe_.altitude_m()); }

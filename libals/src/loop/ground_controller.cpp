@@ -12,4 +12,22 @@ void GroundControllerParams::validate() const {
   onboard_model.validate();
 }
 
+GroundControllerParams default_lateral_ground() {
+  GroundControllerParams g;
+  g.tracker.alpha = 0.6834, g.tracker.beta = 0.0360, g.tracker.gamma = 0.005;
+  auto& c = g.controller;
+  // A type-2 plant (y / φc ≈ g / s² at low frequency) wants phase lead, not
+  // an integrator (a third would leave a slow tail): PD, the constrained
+  // optimum of the lateral cost on the paper plant's counterpart (GM ≥ 10 dB,
+  // PM ≥ 45°, overshoot ≤ 15 %; docs/model.md, "The lateral axis").
+  c.k0_rad_per_m = 0.00068;
+  c.kp = 0.795;
+  c.ki_s = 100.0;
+  c.integral_enabled = false;
+  c.kd_s = 36.03;
+  c.kdd_s2 = 0.0;
+  c.low_pass.corner_rad_s = 4.0;
+  return g;
+}
+
 }  // namespace als

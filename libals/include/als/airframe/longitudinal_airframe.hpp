@@ -35,8 +35,6 @@
 
 namespace als {
 
-inline constexpr double kStandardGravity_m_s2 = 9.80665;
-
 //! The trimmed flight the derivatives belong to (SI). The defaults: the 747
 //! in power approach (airframe_data.hpp, boeing747_approach()).
 struct FlightCondition {

@@ -35,6 +35,10 @@ struct ApproachOutcome {
   //! (carrier: a ramp strike, no wire)
   bool undershoot{false};
   double max_abs_error_window_m{0.0}; //!< largest |e| in the wave-off window [m]
+  //! The lateral axis (when flown): right of the centreline at touchdown,
+  //! and the heading off it (the crab left at touchdown) [m], [rad].
+  double touchdown_lateral_m{0.0};
+  double touchdown_crab_rad{0.0};
   std::uint64_t samples{0};           //!< radar samples flown [-]
   ApproachPhase phase{ApproachPhase::kAcquired};
   bool operator==(const ApproachOutcome&) const = default;
@@ -100,6 +104,12 @@ class ApproachAircraft {
   bool close_interval(std::uint64_t n, double dt_s, double z0_m, double climb0_m_s, double z1_m, double climb1_m_s,
                       const ApproachGeometry::Angle& wt_next) noexcept;
 
+  //! The lateral axis over the interval in flight: y [m] and ψ [rad] at
+  //! either end, interpolated at a touchdown inside it (close_interval).
+  void set_lateral_interval(double y0_m, double y1_m, double psi0_rad, double psi1_rad) noexcept {
+    lateral_ = {y0_m, y1_m, psi0_rad, psi1_rad};
+  }
+
   bool done() const noexcept { return outcome_.touched_down || outcome_.waved_off; }
   const ApproachOutcome& outcome() const noexcept { return outcome_; }
   const AircraftCoupler& coupler() const noexcept { return coupler_; }
@@ -111,6 +121,10 @@ class ApproachAircraft {
   double ground_speed_m_s_{1.0};
   double deck_phase_rad_{0.0};
   ApproachGeometry::Angle phase_{};
+  struct LateralInterval {
+    double y0, y1, psi0, psi1;
+  };
+  LateralInterval lateral_{0.0, 0.0, 0.0, 0.0};
   DeckState deck_{};       //!< at t_n of the sample in flight
   bool deck_known_{false};
   ApproachOutcome outcome_{};

@@ -26,6 +26,16 @@
 // the Dryden gusts at its height replace w(n), the run's headwind is the
 // reference of the air's mean-wind profile, and the range closes at the
 // airframe's own ground speed of the interval (V0 + u) instead of V.
+//
+// With the lateral axis (params.lateral), each sample also runs the lateral
+// loop beside the pitch one, the same way round: the radar's lateral
+// deviation y(n) + its own white noise, the ground's lateral law
+// (lateral_ground, the course y = 0 its reference), the bank command flown
+// while the aircraft is coupled (wings level before), and the lateral plant
+// over the interval in the run's crosswind: eq 1's counterpart
+// (lateral_plant.hpp, per lane) or the airframe's lateral axis in the
+// Dryden v gust. The lock-on starts at the run's lateral offset and heading
+// error, crabbed into the crosswind; the touchdown reports y and the crab.
 
 #include <algorithm>
 #include <array>
@@ -42,6 +52,7 @@
 #include "als/approach/approach_guidance.hpp"
 #include "als/blocks/aircraft_model.hpp"
 #include "als/blocks/disturbances.hpp"
+#include "als/blocks/lateral_plant.hpp"
 #include "als/blocks/random.hpp"
 #include "als/loop/airframe_choice.hpp"
 #include "als/loop/airframe_flight.hpp"
@@ -67,6 +78,9 @@ struct ApproachFlightParams {
   double airspeed_m_s{70.0};          //!< the approach speed [m/s]
   double start_to_aim_m{4200.0};      //!< lock-on: the distance to the aim point [m]
   double max_duration_s{300.0};       //!< an approach that has not ended by then is given up [s]
+  //! Fly the lateral axis too (its law lateral_ground, its Δt ground's).
+  bool lateral{false};
+  GroundControllerParams lateral_ground{default_lateral_ground()};
   void validate() const;
 };
 
@@ -76,7 +90,7 @@ struct ApproachRun {
   AircraftModelParams aircraft{};
   double initial_offset_m{0.0};       //!< from the intercept altitude at lock-on [m]
   double headwind_m_s{0.0};           //!< ground speed = airspeed − headwind [m/s]
-  double crosswind_m_s{0.0};          //!< the wind across the course, + from the right [m/s] (not flown: the pitch axis)
+  double crosswind_m_s{0.0};          //!< the wind across the course, + from the right [m/s] (flown with the lateral axis)
   //! An airframe's weight as a multiple of its data set's (approach speed ∝
   //! √weight, the same lift coefficient; airframe_choice.hpp) [-]
   double mass_scale{1.0};
@@ -85,6 +99,8 @@ struct ApproachRun {
   bool shear{false};                  //!< an airframe flies the shear profile, its headwind the W200
   double radar_sigma_m{-1.0};         //!< σn of the radar noise's white part [m] (negative: the configured one)
   double deck_phase_rad{0.0};         //!< added to the deck's phase [rad]
+  double lateral_offset_m{0.0};       //!< lock-on: right of the course [m] (the lateral axis)
+  double heading_error_rad{0.0};      //!< lock-on: the heading right of the crab [rad] (the lateral axis)
   std::uint64_t seed{1};              //!< master seed of the turbulence and radar noise
 };
 
@@ -117,12 +133,15 @@ class ApproachFlightT {
       : params_((params.validate(), params)),
         dt_s_(params.ground.dt_s),
         ground_(same_lanes(params.ground)),
-        aircraft_(aircraft_lanes(runs), params.ground.dt_s) {
+        lateral_ground_(same_lanes(lateral_law(params))),
+        aircraft_(aircraft_lanes(runs), params.ground.dt_s),
+        lateral_plant_(params.airframe.lateral_plant, params.ground.dt_s) {
     first_lane<T>(runs, "ApproachFlight");
     const ApproachGeometry geometry(params.guidance.geometry);
     if (!params.airframe.paper()) {
       if constexpr (std::is_same_v<T, double>) {
-        airframe_.emplace(airframe_of_run(params.airframe, runs[0]), dt_s_, derive_seed(runs[0].seed, kDrydenStream));
+        airframe_.emplace(airframe_of_run(params.airframe, runs[0]), dt_s_, derive_seed(runs[0].seed, kDrydenStream),
+                          params.lateral);
       } else {
         throw std::invalid_argument("ApproachFlight: lanes fly the paper's plant only (aircraft.model \"paper\")");
       }
@@ -136,6 +155,20 @@ class ApproachFlightT {
                                             params.guidance.geometry.deck_heave_phase_rad + r.deck_phase_rad, r.index);
       lanes_[l].turbulence = Turbulence(params.turbulence, dt_s_, derive_seed(r.seed, kTurbulenceStream));
       lanes_[l].radar_noise = RadarNoise(radar_noise_of_run(params.radar_noise, r), dt_s_, derive_seed(r.seed, kRadarNoiseStream));
+      lanes_[l].lateral_noise = Xoshiro256ss(derive_seed(r.seed, kLateralRadarNoiseStream));
+      lanes_[l].lateral_sigma_m = radar_noise_of_run(params.radar_noise, r).white_sigma_m;
+      set_lane(gust_v_, l, -r.crosswind_m_s);  // a wind from the right moves the air to the left
+    }
+    if (params.lateral) {
+      typename LateralPlantT<T>::State y0 = LateralPlantT<T>::State::Zero();
+      T psi0, offset;
+      for (std::size_t l = 0; l < kLanes; ++l) {
+        set_lane(psi0, l, runs[l].crosswind_m_s / params.airframe.lateral_plant.airspeed_m_s + runs[l].heading_error_rad);
+        set_lane(offset, l, runs[l].lateral_offset_m);
+      }
+      y0[LateralPlantT<T>::kPsi] = psi0;
+      y0[LateralPlantT<T>::kY] = offset;
+      lateral_plant_.reset(y0);
     }
     typename AircraftModelT<T>::State x0 = AircraftModelT<T>::State::Zero();
     T z0;
@@ -146,6 +179,7 @@ class ApproachFlightT {
     if constexpr (std::is_same_v<T, double>)
       if (airframe_) {
         airframe_->reset(z0, derive_seed(runs[0].seed, kDrydenStream));
+        airframe_->reset_lateral(runs[0].lateral_offset_m, runs[0].heading_error_rad, runs[0].crosswind_m_s);
         lanes_[0].aircraft.set_ground_speed(airframe_->ground_speed_m_s());
       }
   }
@@ -199,13 +233,30 @@ class ApproachFlightT {
       }
       set_lane(flown, l, a.aircraft.command(t, lane(c.pitch_cmd_rad, l), a.guidance.phase()));   // 3
     }
+    T bank{0.0};
+    if (params_.lateral) {
+      T measured_y;
+      const T y = lateral_m();
+      for (std::size_t l = 0; l < kLanes; ++l) {
+        auto& a = lanes_[l];
+        const double noise = params_.radar_noise_enabled ? a.lateral_sigma_m * a.lateral_noise.gaussian() : 0.0;
+        set_lane(measured_y, l, lane(y, l) + noise);
+      }
+      if (n == 0) lateral_ground_.reset(measured_y);
+      const auto cl = lateral_ground_.step(measured_y, T(0.0));
+      // Flown while coupled; the wings held level before (and after a tilt).
+      for (std::size_t l = 0; l < kLanes; ++l)
+        set_lane(bank, l, lanes_[l].aircraft.coupler().coupled() ? lane(cl.pitch_cmd_rad, l) : 0.0);
+    }
     T w{0.0};                                                                              // 4
     if constexpr (std::is_same_v<T, double>)
       if (airframe_) {
         const double z0 = airframe_->altitude_m(), climb0 = airframe_->climb_rate_m_s();
         lanes_[0].aircraft.set_ground_speed(airframe_->ground_speed_m_s());
         airframe_->begin_interval(params_.turbulence_enabled);
-        airframe_->advance(flown, dt_s_);
+        const double y0 = airframe_->lateral_m(), psi0 = airframe_->heading_rad();
+        airframe_->advance(flown, bank, dt_s_);
+        lanes_[0].aircraft.set_lateral_interval(y0, airframe_->lateral_m(), psi0, airframe_->heading_rad());
         close(0, n, z0, climb0, airframe_->altitude_m(), airframe_->climb_rate_m_s(), wt_next);
         return;
       }
@@ -219,6 +270,15 @@ class ApproachFlightT {
     const auto before = aircraft_.state();
     aircraft_.advance(flown + w, dt_s_);
     const auto& after = aircraft_.state();
+    if (params_.lateral) {
+      const auto y0 = lateral_plant_.state();
+      lateral_plant_.step(bank, gust_v_);
+      const auto& y1 = lateral_plant_.state();
+      using L = LateralPlantT<T>;
+      for (std::size_t l = 0; l < kLanes; ++l)
+        lanes_[l].aircraft.set_lateral_interval(lane(y0[L::kY], l), lane(y1[L::kY], l), lane(y0[L::kPsi], l),
+                                                lane(y1[L::kPsi], l));
+    }
     for (std::size_t l = 0; l < kLanes; ++l)                                               // 5
       close(l, n, lane(before[0], l), lane(before[1], l), lane(after[0], l), lane(after[1], l), wt_next);
   }
@@ -230,6 +290,13 @@ class ApproachFlightT {
   //! The airframe in its air, when one flies.
   const AirframeFlight* airframe() const noexcept { return airframe_ ? &*airframe_ : nullptr; }
   const GroundControllerT<T>& ground() const noexcept { return ground_; }
+  const GroundControllerT<T>& lateral_ground() const noexcept { return lateral_ground_; }
+  //! y [m] right of the course (0 without the lateral axis).
+  T lateral_m() const noexcept {
+    if constexpr (std::is_same_v<T, double>)
+      if (airframe_) return airframe_->lateral_m();
+    return lateral_plant_.lateral_m();
+  }
 
  private:
   struct Lane {
@@ -237,7 +304,14 @@ class ApproachFlightT {
     ApproachAircraft aircraft{};
     Turbulence turbulence{};
     RadarNoise radar_noise{};
+    Xoshiro256ss lateral_noise{1};  // the radar's lateral deviation's white noise
+    double lateral_sigma_m{0.0};
   };
+  static GroundControllerParams lateral_law(const ApproachFlightParams& p) {
+    GroundControllerParams g = p.lateral_ground;
+    g.dt_s = p.ground.dt_s;
+    return g;
+  }
 
   T altitude_m() const noexcept {
     if constexpr (std::is_same_v<T, double>)
@@ -273,7 +347,10 @@ class ApproachFlightT {
   ApproachFlightParams params_;
   double dt_s_;
   GroundControllerT<T> ground_;
+  GroundControllerT<T> lateral_ground_;
   AircraftModelT<T> aircraft_;
+  LateralPlantT<T> lateral_plant_;
+  T gust_v_{0.0};  // each lane's mean crosswind as the air mass's velocity to the right
   std::optional<AirframeFlight> airframe_;
   std::array<Lane, kLanes> lanes_{};
 };

@@ -24,6 +24,13 @@
 //                  the wind at 200 ft
 //   radar noise    σn of its white part uniform in [0, radar_sigma_max_m]
 //                  (0: the configured σn)
+// and last, the lateral axis's (drawn whether it flies or not):
+//   lateral        the lock-on's offset from the course and heading error,
+//                  gaussian (σ lateral_offset_sigma_m, heading_error_sigma_rad);
+//                  wind = "headwind": a crosswind gaussian (σ crosswind_sigma_m_s)
+//
+// The lateral touchdown is judged by AC 20-57A's dispersion criterion: the
+// touchdowns' mean ± 2σ within lateral_limit_m (27 ft) of the centreline.
 //
 // The limits' defaults are the automatic-landing certification criteria
 // (FAA AC 120-28D, AC 20-57A): touchdown short of 60 m or beyond 823 m
@@ -73,6 +80,10 @@ struct CampaignParams {
   double max_headwind_m_s{25.0 * 1852.0 / 3600.0};    //!< speed-direction: the envelope's headwind [m/s] (AC 20-57A)
   double max_tailwind_m_s{10.0 * 1852.0 / 3600.0};    //!< ... tailwind [m/s]
   double max_crosswind_m_s{15.0 * 1852.0 / 3600.0};   //!< ... crosswind [m/s]
+  double lateral_offset_sigma_m{0.0};     //!< σ of the lock-on's offset right of the course [m], in [0, 1000]
+  double heading_error_sigma_rad{0.0};    //!< σ of the lock-on's heading error [rad], in [0, 0.5]
+  double crosswind_sigma_m_s{0.0};        //!< wind = "headwind": σ of a gaussian crosswind [m/s], in [0, 50]
+  double lateral_limit_m{27.0 * 0.3048};  //!< the touchdowns' mean ± 2σ within this of the centreline [m] (AC 20-57A)
   double short_limit_m{60.0};         //!< touchdown short of this past the threshold: short [m]
   double long_limit_m{823.0};         //!< ... beyond it: long [m]
   double max_sink_rate_m_s{3.0};      //!< touchdown sink rate limit [m/s]
@@ -135,6 +146,10 @@ struct CampaignSummary {
   Dispersion touchdown_point_m{};
   Dispersion sink_rate_m_s{};
   Dispersion touchdown_time_s{};
+  //! The lateral axis (0 when it is not flown): right of the centreline, the crab.
+  Dispersion touchdown_lateral_m{};
+  Dispersion touchdown_crab_rad{};
+  bool lateral_within{false};   //!< |mean ± 2σ| of touchdown_lateral_m at most lateral_limit_m
   Exceedance short_landing{};
   Exceedance long_landing{};
   Exceedance hard_landing{};
@@ -157,7 +172,7 @@ class CampaignAccumulator {
   CampaignParams c_;
   ApproachGeometryParams geometry_;
   CampaignSummary s_{};
-  RunningDispersion point_{}, sink_{}, time_{};
+  RunningDispersion point_{}, sink_{}, time_{}, lateral_{}, crab_{};
 };
 
 CampaignSummary summarize(std::span<const ApproachOutcome> outcomes, const CampaignParams& c,

@@ -14,8 +14,17 @@
 // crosswind from the left): held by the ground's loop, the aircraft crabs
 // into it (ψ = −vg / V). States x = [φ, ψ, y]; one step integrates them over
 // Δt by RK4 with φc and vg held. The step allocates, throws and logs nothing.
+//
+// A template on the value type T (lanes.hpp): LateralPlant is the double
+// one; with lanes, each lane flies its own command and air through the one
+// Params.
 
 #include <Eigen/Core>
+
+#include "als/blocks/lanes.hpp"
+#include "als/blocks/parameter_error.hpp"
+#include "als/blocks/rk4.hpp"
+#include "als/units.hpp"
 
 namespace als {
 
@@ -27,31 +36,45 @@ struct LateralPlantParams {
   bool operator==(const LateralPlantParams&) const = default;
 };
 
-class LateralPlant {
+template <class T>
+class LateralPlantT {
  public:
   using Params = LateralPlantParams;
-  using State = Eigen::Vector3d;
+  using State = Eigen::Matrix<T, 3, 1>;
   enum Index : int { kPhi, kPsi, kY };
   static constexpr int kStates = 3;
 
-  LateralPlant() : LateralPlant(Params{}, 0.05) {}
+  LateralPlantT() : LateralPlantT(Params{}, 0.05) {}
   //! Validates params and dt_s (0 < Δt <= 10 s); throws ParameterError.
-  LateralPlant(const Params& params, double dt_s);
+  LateralPlantT(const Params& params, double dt_s)
+      : params_((params.validate(), params)),
+        dt_s_(dt_s),
+        inv_lag_(1.0 / params.roll_lag_s),
+        turn_gain_(kStandardGravity_m_s2 / params.airspeed_m_s) {
+    require_open_closed("dt_s", dt_s, 0.0, 10.0);
+  }
 
-  void reset() noexcept { x_.setZero(); }
+  void reset() noexcept { x_ = State::Zero(); }
   void reset(const State& x) noexcept { x_ = x; }
   //! One sample Δt with the bank command [rad] and the air mass's side
   //! velocity [m/s] held.
-  const State& step(double bank_cmd_rad, double gust_v_m_s = 0.0) noexcept {
+  const State& step(const T& bank_cmd_rad, const T& gust_v_m_s = T(0.0)) noexcept {
     return advance(bank_cmd_rad, gust_v_m_s, dt_s_);
   }
-  const State& advance(double bank_cmd_rad, double gust_v_m_s, double h_s) noexcept;
-  State derivative(const State& x, double bank_cmd_rad, double gust_v_m_s) const noexcept;
+  const State& advance(const T& bank_cmd_rad, const T& gust_v_m_s, double h_s) noexcept {
+    x_ = rk4_step(x_, h_s, [&](const State& x) { return derivative(x, bank_cmd_rad, gust_v_m_s); });
+    return x_;
+  }
+  State derivative(const State& x, const T& bank_cmd_rad, const T& gust_v_m_s) const noexcept {
+    return State((bank_cmd_rad - x[kPhi]) * inv_lag_, turn_gain_ * x[kPhi], params_.airspeed_m_s * x[kPsi] + gust_v_m_s);
+  }
 
   const State& state() const noexcept { return x_; }
-  double lateral_m() const noexcept { return x_[kY]; }
-  double bank_rad() const noexcept { return x_[kPhi]; }
-  double heading_rad() const noexcept { return x_[kPsi]; }
+  T lateral_m() const noexcept { return x_[kY]; }
+  T bank_rad() const noexcept { return x_[kPhi]; }
+  T heading_rad() const noexcept { return x_[kPsi]; }
+  //! ẏ [m/s] at the state with the air mass's side velocity vg.
+  T lateral_rate_m_s(const T& gust_v_m_s) const noexcept { return params_.airspeed_m_s * x_[kPsi] + gust_v_m_s; }
   const Params& params() const noexcept { return params_; }
   double dt_s() const noexcept { return dt_s_; }
 
@@ -61,5 +84,7 @@ class LateralPlant {
   double inv_lag_, turn_gain_;  // 1/τφ, g/V
   State x_{State::Zero()};
 };
+
+using LateralPlant = LateralPlantT<double>;
 
 }  // namespace als

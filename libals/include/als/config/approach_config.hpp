@@ -26,6 +26,9 @@ struct ApproachConfig {
   double airspeed_m_s{70.0};          //!< [m/s]
   double start_to_aim_m{4200.0};      //!< lock-on distance to the aim point [m]
   double max_duration_s{300.0};       //!< [s]
+  //! Fly the lateral axis as well (offline: als-study montecarlo and the
+  //! approach cost; the daemon and the simulator fly the pitch axis).
+  bool lateral{false};
   CampaignParams campaign{};
   std::string campaign_wind{"headwind"};  //!< montecarlo.wind: "headwind" or "speed-direction"
   std::set<std::string> explicitly_set{};

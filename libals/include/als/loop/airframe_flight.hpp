@@ -13,11 +13,21 @@
 //   V_air  = V0 + u − u_g                  the airspeed the gusts are met at
 //   V_gnd  = V0 + u                        along the course, over the ground
 //
+// With the lateral axis (lateral = true), the airframe's lateral-directional
+// axis (coupled_lateral_airframe.hpp) flies the bank command beside it, in
+// the Dryden v gust and the run's crosswind (+ from the right):
+//
+//   vg = g_v(n) − crosswind        the air mass's velocity to the right
+//   reset: crabbed into the mean crosswind, wings level (v = vg, ψ = −vg/U
+//          + the heading error), y at the lateral offset
+//
 // The step allocates, throws and logs nothing.
 
 #include <cstdint>
+#include <optional>
 
 #include "als/airframe/coupled_airframe.hpp"
+#include "als/airframe/coupled_lateral_airframe.hpp"
 #include "als/atmosphere/dryden_turbulence.hpp"
 #include "als/atmosphere/wind_profile.hpp"
 #include "als/loop/airframe_choice.hpp"
@@ -28,7 +38,7 @@ class AirframeFlight {
  public:
   //! Validates the choice (not the paper's plant) and dt_s; throws
   //! std::invalid_argument or ParameterError naming the field.
-  AirframeFlight(const AirframeChoice& choice, double dt_s, std::uint64_t dryden_seed);
+  AirframeFlight(const AirframeChoice& choice, double dt_s, std::uint64_t dryden_seed, bool lateral = false);
 
   //! At altitude_m [m], trimmed in the air mass; the gusts' stream restarts
   //! from dryden_seed in its stationary state.
@@ -37,6 +47,16 @@ class AirframeFlight {
   void begin_interval(bool turbulence) noexcept;
   //! Flies the pitch-attitude command [rad] for h_s [s] with the interval's gusts.
   void advance(double pitch_cmd_rad, double h_s) noexcept;
+  //! ... and the bank command [rad] (the lateral axis).
+  void advance(double pitch_cmd_rad, double bank_cmd_rad, double h_s) noexcept;
+  //! The lateral axis at lock-on: y [m] right of the course, the heading
+  //! [rad] right of the crab the mean crosswind [m/s, + from the right] asks.
+  void reset_lateral(double lateral_m, double heading_error_rad, double crosswind_m_s) noexcept;
+  bool lateral() const noexcept { return lateral_.has_value(); }
+  //! y [m], ψ [rad] (0 without the lateral axis).
+  double lateral_m() const noexcept { return lateral_ ? lateral_->lateral_m() : 0.0; }
+  double heading_rad() const noexcept { return lateral_ ? lateral_->heading_rad() : 0.0; }
+  const CoupledLateralAirframe* lateral_airframe() const noexcept { return lateral_ ? &*lateral_ : nullptr; }
   //! At rest at altitude_m (every perturbation zero): on the ground.
   void rest_at(double altitude_m) noexcept;
 
@@ -59,6 +79,8 @@ class AirframeFlight {
   double height_offset_m_;
   double trim_airspeed_m_s_;
   CoupledAirframe airframe_;
+  std::optional<CoupledLateralAirframe> lateral_;
+  double crosswind_m_s_{0.0};
   DrydenTurbulence dryden_;
   WindProfile wind_;
   Gust gust_{};

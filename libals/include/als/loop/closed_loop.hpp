@@ -29,13 +29,6 @@
 
 namespace als {
 
-//! The lateral axis's ground law: the same α-β-γ filter and PIDDD on the
-//! lateral deviation from the approach course, its command a bank angle
-//! [rad]. Its gains (model.md, "The lateral axis") are the optimiser's for
-//! the paper plant's lateral counterpart; no noise-rejection filter (its
-//! onboard model is eq 1's).
-GroundControllerParams default_lateral_ground();
-
 struct ClosedLoopParams {
   GroundControllerParams ground{};
   //! The lateral axis (analysis: LoopAxis::kLateral); its dt_s is ground's

@@ -41,6 +41,13 @@ struct GroundControllerParams {
   void validate() const;
 };
 
+//! The lateral axis's ground law: the same α-β-γ filter and PIDDD on the
+//! lateral deviation from the approach course, its command a bank angle
+//! [rad]. Its gains (model.md, "The lateral axis") are the optimiser's for
+//! the paper plant's lateral counterpart; no noise-rejection filter (its
+//! onboard model is eq 1's).
+GroundControllerParams default_lateral_ground();
+
 template <class T>
 struct GroundControllerState {
   AlphaBetaGammaState<T> tracker{};

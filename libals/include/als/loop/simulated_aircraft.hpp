@@ -43,6 +43,7 @@ namespace als {
 inline constexpr std::uint64_t kTurbulenceStream = 1;
 inline constexpr std::uint64_t kRadarNoiseStream = 2;
 inline constexpr std::uint64_t kDrydenStream = 3;
+inline constexpr std::uint64_t kLateralRadarNoiseStream = 4;
 
 struct SimulatedAircraftParams {
   double dt_s{0.05};                  //!< Δt [s]
