@@ -18,6 +18,7 @@ implementation (numpy, not the project's code):
 usage: airframe_check.py ALS_STUDY
 """
 import json
+import os
 import subprocess
 import sys
 
@@ -234,6 +235,40 @@ pitch_only = subprocess.run([sys.argv[1], "bode", "--axis", "lateral", "--set", 
 check(pitch_only.returncode != 0 and "b747-cr2144-fc2" in pitch_only.stderr and "b747-approach" in pitch_only.stderr,
       f"a pitch-only data set's lateral axis is refused, naming it and the sets that have one "
       f"({pitch_only.stderr.strip()[-200:]})")
+# Campaigns in both axes: the paper counterpart's pitch figures are the
+# pitch-only campaign's to every digit; the 747's shipped lateral law lines
+# up from a lock-on offset within AC 20-57A's 27 ft, the lateral cost's
+# gentler law does not.
+def campaign(*args):
+    r = subprocess.run([sys.argv[1], "montecarlo", "--profile", "runway", "--json", "-", *args],
+                       capture_output=True, text=True)
+    check(r.returncode == 0, f"montecarlo {' '.join(args)} runs ({r.stderr.strip()[-200:]})")
+    return json.loads(r.stdout) if r.returncode == 0 else {}
+
+
+SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+lat_draws = ["--set", "montecarlo.lateral_offset_sigma_m=30", "--set", "montecarlo.heading_error_sigma_rad=0.02"]
+p0 = campaign("--runs", "400", "--seed", "3", *lat_draws, "--set", "montecarlo.crosswind_sigma_m_s=3")
+p1 = campaign("--runs", "400", "--seed", "3", *lat_draws, "--set", "montecarlo.crosswind_sigma_m_s=3",
+              "--set", "approach.lateral=true")
+check(p0 and p1 and p0["touchdown_point_m"] == p1["touchdown_point_m"] and p0["sink_rate_m_s"] == p1["sink_rate_m_s"]
+      and p0["touchdown_lateral_m"]["sigma"] == 0 and p1["touchdown_lateral_m"]["count"] == p1["landed"] and
+      p1["lateral_within"],
+      f"paper: the lateral axis leaves the pitch figures as they were and lands within "
+      f"{p1.get('limits', {}).get('lateral_limit_m', 0):.2f} m (sigma {p1.get('touchdown_lateral_m', {}).get('sigma', 0):.2f} m)")
+b747 = ["--config", os.path.join(SOURCE_DIR, "deploy/config/b747-approach.toml"), "--set", "air.w20_m_s=7.716666666666667",
+        "--set", "approach.lateral=true", *lat_draws, "--runs", "128", "--seed", "2"]
+shipped = campaign(*b747)
+soft = campaign(*b747, "--set", "lateral.k0_rad_per_m=0.000634745", "--set", "lateral.kp=0.194656",
+                "--set", "lateral.kd_s=28.8919")
+check(shipped and soft and shipped["lateral_within"] and not soft["lateral_within"],
+      f"747: the shipped lateral law lines up within the limit (2 sigma "
+      f"{shipped.get('touchdown_lateral_m', {}).get('high_2sigma', 0):.2f} m), the lateral cost's gentler one does "
+      f"not ({soft.get('touchdown_lateral_m', {}).get('high_2sigma', 0):.2f} m)")
+no_lat = subprocess.run([sys.argv[1], "optimize", "--axis", "lateral", "--cost", "approach", "--method", "constrained",
+                         "--vars", "k0"], capture_output=True, text=True)
+check(no_lat.returncode == 2 and "approach.lateral" in no_lat.stderr,
+      f"the lateral axis's approach cost asks for approach.lateral ({no_lat.stderr.strip()[-160:]})")
 unknown = subprocess.run([sys.argv[1], "summary", "--set", "aircraft.model=b52"], capture_output=True, text=True)
 check(unknown.returncode == 2 and 'aircraft.model = "b52"' in unknown.stderr,
       f"an unknown aircraft.model is a configuration error naming it ({unknown.stderr.strip()})")

@@ -23,7 +23,10 @@ namespace {
 // wave-off limit, so no point is cheap by waving off early. The approach
 // and its campaign (profile, geometry, dispersions, limits) are the
 // configuration's [approach], [waveoff], [montecarlo] and [certification],
-// the air and the radar its loop sections'.
+// the air and the radar its loop sections'. With approach.lateral, both
+// axes: each landing adds its lateral touchdown squared (beyond the lateral
+// limit: twice the limit, squared), so --axis lateral tunes the lateral law
+// on the same campaign.
 struct ApproachCost {
   std::uint64_t runs{64};
   std::uint64_t seed{1};
@@ -45,11 +48,18 @@ CostFunction approach_cost(const StudyConfig& c, const ApproachCost& a) {
     run.batched = p.airframe.paper();
     const double failure = std::pow(2.0 * ac.guidance.max_altitude_error_m, 2);
     const auto& k = ac.campaign;
+    // Both axes (approach.lateral): a landing also costs its distance from
+    // the centreline squared, and one beyond the lateral limit fails.
+    const double lateral_failure = std::pow(2.0 * k.lateral_limit_m, 2);
     double sum = 0.0;
     run_campaign(run, [&](const ApproachOutcome& o) {
       const bool landed = o.touched_down && !o.waved_off && o.touchdown_point_m >= k.short_limit_m &&
                           o.touchdown_point_m <= k.long_limit_m && o.sink_rate_m_s <= k.max_sink_rate_m_s;
       sum += landed ? o.max_abs_error_window_m * o.max_abs_error_window_m : failure;
+      if (ac.lateral) {
+        const double y = o.touchdown_lateral_m;
+        sum += landed && std::abs(y) <= k.lateral_limit_m ? y * y : lateral_failure;
+      }
     });
     return sum / static_cast<double>(a.runs);
   };
@@ -70,15 +80,19 @@ nlohmann::json optimize(const StudyConfig& sc, const std::string& cost_name, con
   if (cost_name == "combined") cs = normalised_at_original(cs, start.ground.noise_filter_enabled);
   const bool on_approach = cost_name == "approach";
   const bool lateral = constraints.axis == LoopAxis::kLateral;
-  if (lateral && (cost_name != "lateral" || method == "descent"))
-    throw std::invalid_argument("--axis lateral: with --cost lateral and --method constrained (the unit step's and a "
-                                "1 m/s crosswind's squared deviation; the other costs are the pitch axis's)");
+  if (lateral && ((cost_name != "lateral" && cost_name != "approach") || method == "descent"))
+    throw std::invalid_argument("--axis lateral: with --cost lateral or approach and --method constrained (the unit "
+                                "step's and a 1 m/s crosswind's squared deviation, or a campaign in both axes; the "
+                                "other costs are the pitch axis's)");
+  if (lateral && on_approach && !sc.approach.lateral)
+    throw std::invalid_argument("--axis lateral --cost approach: with approach.lateral = true (the campaign must fly "
+                                "the lateral axis)");
   if (!lateral && cost_name == "lateral") throw std::invalid_argument("--cost lateral: with --axis lateral");
   if (on_approach && method == "descent")
     throw std::invalid_argument("--cost approach: with --method constrained (a campaign per point, no lanes)");
   const auto kind = on_approach || lateral ? CostKind{} : parse_cost_kind(cost_name);
   const CostFunction cost = on_approach ? approach_cost(sc, approach)
-                            : lateral   ? CostFunction([&](const ClosedLoop::Params& p) { return lateral_cost(p, cs); })
+                            : lateral     ? CostFunction([&](const ClosedLoop::Params& p) { return lateral_cost(p, cs); })
                                         : CostFunction([&](const ClosedLoop::Params& p) { return cost_of(kind, p, cs); });
   DescentSettings ds;
   ds.variables.clear();
