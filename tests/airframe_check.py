@@ -226,6 +226,13 @@ for cfg_args, name in (([], "paper"), (["--set", "aircraft.model=b747-approach"]
           lj["sweep_vs_exact_worst_relative_difference"] < 1e-3,
           f"{name}: bode --axis lateral: stable, the sweeps of the loop as it runs agree with the linearisation "
           f"({lj.get('sweep_vs_exact_worst_relative_difference', 'exit %d' % lb.returncode)})")
+st = subprocess.run([sys.argv[1], "step", "--axis", "lateral", "--duration", "120"], capture_output=True, text=True)
+sj = json.loads(st.stdout) if st.returncode == 0 else {}
+check(st.returncode == 0 and sj["axis"] == "lateral" and sj["overshoot_pct"] <= 15.5 and
+      abs(sj["steady_state_error_m"]) < 0.05,
+      f"step --axis lateral: the default law's course step overshoots about the 15 % its optimum was bound to "
+      f"(the shipped gains rounded) "
+      f"({sj.get('overshoot_pct', 'exit %d' % st.returncode)} %, settling {sj.get('settling_time_s')} s)")
 wrong = subprocess.run([sys.argv[1], "optimize", "--axis", "lateral", "--cost", "turbulence", "--method", "constrained"],
                        capture_output=True, text=True)
 check(wrong.returncode == 2 and "--cost lateral" in wrong.stderr,

@@ -21,7 +21,7 @@
 namespace als {
 namespace {
 
-constexpr double kDt = 0.05;
+constexpr double kSample_s = 0.05;
 
 TEST(LateralAirframe, DimensionalDerivativesFollowTheHeader) {
   const auto p = boeing747_approach_lateral();
@@ -75,7 +75,7 @@ TEST(CoupledLateralAirframe, WeathercocksIntoACrosswindAndDriftsWithoutTheGround
   // Wings held level, a crosswind from the left: the sideslip dies out (the
   // fin turns the nose into the relative wind) and the aircraft drifts
   // downwind, to the right.
-  CoupledLateralAirframe a({}, kDt);
+  CoupledLateralAirframe a({}, kSample_s);
   const double vg = 5.0;
   for (int n = 0; n < 1200; ++n) a.step({0.0, vg});
   EXPECT_NEAR(a.sideslip_rad(), 0.0, 2e-3);
@@ -85,13 +85,13 @@ TEST(CoupledLateralAirframe, WeathercocksIntoACrosswindAndDriftsWithoutTheGround
 }
 
 TEST(CoupledLateralAirframe, TheCouplerBoundsTheBankAndItsRate) {
-  CoupledLateralAirframe a({}, kDt);
+  CoupledLateralAirframe a({}, kSample_s);
   const auto& p = a.params();
   double fastest = 0.0, prev = 0.0;
   for (int n = 0; n < 400; ++n) {
     a.step({40.0 * kDegree_rad, 0.0});
     const double c = a.state()[CoupledLateralAirframe::kBankCommand];
-    fastest = std::max(fastest, (c - prev) / kDt);
+    fastest = std::max(fastest, (c - prev) / kSample_s);
     prev = c;
   }
   EXPECT_NEAR(a.state()[CoupledLateralAirframe::kBankCommand], p.bank_cmd_limit_rad, 1e-9);
@@ -105,7 +105,7 @@ TEST(CoupledLateralAirframe, TheCouplerBoundsTheBankAndItsRate) {
 }
 
 TEST(CoupledLateralAirframe, LinearizedIsTheSimulationForASmallInput) {
-  CoupledLateralAirframe a({}, kDt);
+  CoupledLateralAirframe a({}, kSample_s);
   const auto s = a.linearize();
   // ẋ = A x + B u at a small state and input against derivative() itself.
   CoupledLateralAirframe::State x;
@@ -124,17 +124,17 @@ TEST(CoupledLateralAirframe, LinearizedIsTheSimulationForASmallInput) {
 }
 
 TEST(LateralPlant, TurnsAtGTimesTheBankOverTheSpeed) {
-  LateralPlant p({}, kDt);
+  LateralPlant p({}, kSample_s);
   const double phi = 0.02;
   for (int n = 0; n < 400; ++n) p.step(phi);  // 20 s: 20 bank time constants
   EXPECT_NEAR(p.bank_rad(), phi, 1e-9);
   const double psi0 = p.heading_rad();
   p.step(phi);
-  EXPECT_NEAR((p.heading_rad() - psi0) / kDt, kStandardGravity_m_s2 * phi / p.params().airspeed_m_s, 1e-9);
-  LateralPlant drift({}, kDt);
+  EXPECT_NEAR((p.heading_rad() - psi0) / kSample_s, kStandardGravity_m_s2 * phi / p.params().airspeed_m_s, 1e-9);
+  LateralPlant drift({}, kSample_s);
   for (int n = 0; n < 20; ++n) drift.step(0.0, 3.0);
-  EXPECT_NEAR(drift.lateral_m(), 3.0 * 20 * kDt, 1e-12);  // the air mass carries it
-  EXPECT_THROW(LateralPlant({0.0, 70.0}, kDt), ParameterError);
+  EXPECT_NEAR(drift.lateral_m(), 3.0 * 20 * kSample_s, 1e-12);  // the air mass carries it
+  EXPECT_THROW(LateralPlant({0.0, 70.0}, kSample_s), ParameterError);
 }
 
 // The ground's lateral law closing the loop on an aircraft in a crosswind:
@@ -155,13 +155,13 @@ void holds_the_course_in_a_crosswind(Plant& plant, Step&& step, double airspeed_
 }
 
 TEST(LateralLoop, ThePaperCounterpartHoldsTheCourseCrabbedIntoTheWind) {
-  LateralPlant plant({}, kDt);
+  LateralPlant plant({}, kSample_s);
   holds_the_course_in_a_crosswind(
       plant, [](LateralPlant& p, double cmd, double vg) { p.step(cmd, vg); }, plant.params().airspeed_m_s, 30.0);
 }
 
 TEST(LateralLoop, The747HoldsTheCourseCrabbedIntoTheWind) {
-  CoupledLateralAirframe plant({}, kDt);
+  CoupledLateralAirframe plant({}, kSample_s);
   holds_the_course_in_a_crosswind(
       plant, [](CoupledLateralAirframe& p, double cmd, double vg) { p.step({cmd, vg}); },
       plant.params().airframe.flight.airspeed_m_s, 30.0);

@@ -1,9 +1,12 @@
-// als-study step: the step response's figures (Table 2) as JSON.
+// als-study step: the step response's figures (Table 2) as JSON; with
+// --axis lateral, the lateral loop's for a step of the course (the blocks as
+// they run, limits and all: step_response()).
 
 #include <cmath>
 #include <memory>
 
 #include "als/analysis/costs.hpp"
+#include "als/analysis/linear_loop.hpp"
 #include "als/analysis/step_metrics.hpp"
 #include "als/io/text_file.hpp"
 #include "als/loop/closed_loop.hpp"
@@ -13,15 +16,20 @@ namespace als::study {
 namespace {
 
 // Step metrics of one loop, keys with units.
-nlohmann::json step_json(const LoopConfig& c, double duration_s) {
+nlohmann::json step_json(const LoopConfig& c, double duration_s, bool lateral) {
   auto sp = c.scenario;
   sp.duration_s = duration_s;
-  ClosedLoop loop(make_scenario(Scenario::kStep, c.params, sp));
+  const auto samples = static_cast<std::uint64_t>(std::llround(duration_s / c.params.ground.dt_s)) + 1;
   std::vector<double> z;
-  loop.run(static_cast<std::uint64_t>(std::llround(duration_s / c.params.ground.dt_s)) + 1,
-           [&](const ClosedLoop::Sample& x) { z.push_back(x.altitude_m); });
+  if (lateral) {
+    z = step_response(c.params, LoopAxis::kLateral, sp.step_height_m, samples);
+  } else {
+    ClosedLoop loop(make_scenario(Scenario::kStep, c.params, sp));
+    loop.run(samples, [&](const ClosedLoop::Sample& x) { z.push_back(x.altitude_m); });
+  }
   const auto m = step_metrics(z, c.params.ground.dt_s, sp.step_height_m);
-  return {{"noise_filter", c.params.ground.noise_filter_enabled},
+  return {{"axis", lateral ? "lateral" : "pitch"},
+          {"noise_filter", !lateral && c.params.ground.noise_filter_enabled},
           {"step_height_m", sp.step_height_m},
           {"duration_s", duration_s},
           {"overshoot_pct", m.overshoot_pct},
@@ -41,6 +49,7 @@ Subcommand add_step(CLI::App& parent) {
     CommonOptions common;
     bool noise_filter{false};
     double duration_s{60.0};
+    std::string axis{"pitch"};
     std::optional<std::string> json;
   };
   auto o = std::make_shared<Options>();
@@ -48,11 +57,14 @@ Subcommand add_step(CLI::App& parent) {
   o->common.add_to(*app, false);
   app->add_flag("--noise-filter", o->noise_filter, "with the noise-rejection filter");
   app->add_option("--duration", o->duration_s, "record length [s]")->check(CLI::Range(1.0, 1e5));
+  app->add_option("--axis", o->axis, "pitch (an altitude step) or lateral (a step of the course, [m] right)")
+      ->check(CLI::IsMember({"pitch", "lateral"}))
+      ->capture_default_str();
   add_json_option(*app, o->json, "the figures (the default output is JSON on standard output)");
   return {app, [o] {
             auto common = o->common;
             if (o->noise_filter) common.overrides.push_back("noise_filter.enabled=true");
-            io::write_text_file(json_target(o->json).value_or("-"), step_json(common.load(), o->duration_s).dump(2) + "\n");
+            io::write_text_file(json_target(o->json).value_or("-"), step_json(common.load(), o->duration_s, o->axis == "lateral").dump(2) + "\n");
             return 0;
           }};
 }
