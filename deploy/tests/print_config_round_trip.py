@@ -49,6 +49,23 @@ round_trip("als-sim b747-approach.toml", [sim, "--config", b747, "--print-config
 round_trip("als-study b747-approach.toml", [study, "config", "--config", b747, "--toml"],
            lambda p: [study, "config", "--config", p, "--toml"])
 
+# The lateral axis is flown offline: the daemon and the simulator refuse to
+# be asked for it, naming the key; the study's campaign flies it.
+for name, program in (("als-tracker", tracker), ("als-sim", sim)):
+    attempts += 1
+    r = subprocess.run([program, "--set", "approach.lateral=true", "--print-config"], capture_output=True, text=True)
+    if r.returncode == 2 and "approach.lateral = true" in r.stderr and name in r.stderr:
+        print(f"ok: {name} refuses approach.lateral = true, naming it")
+    else:
+        failures.append(f"{name} with approach.lateral = true: exit {r.returncode}, {r.stderr.strip()[-200:]}")
+attempts += 1
+r = subprocess.run([study, "montecarlo", "--runs", "8", "--set", "approach.lateral=true", "--json", "-"],
+                   capture_output=True, text=True)
+if r.returncode == 0 and '"lateral": true' in r.stdout:
+    print("ok: als-study montecarlo flies approach.lateral = true")
+else:
+    failures.append(f"als-study with approach.lateral = true: exit {r.returncode}, {r.stderr.strip()[-200:]}")
+
 for f in failures:
     print("FAIL:", f)
 print(f"{attempts - len(failures)} passed, {len(failures)} failed")

@@ -105,6 +105,7 @@ void SimConfig::finalize() {
   scenario = scenario_is_approach ? Scenario::kGlide : parse_scenario(sim.scenario);
   approach.explicitly_set = loop.explicitly_set;
   approach.finalize(loop);
+  require_pitch_axis_only(approach, "als-sim");
   if (scenario_is_approach) approach.flight(loop);  // refuses an airframe here, before DDS
   disturbances = {parse_disturbance_mode(sim.turbulence), parse_disturbance_mode(sim.radar_noise)};
 }

@@ -62,6 +62,7 @@ void CoreConfig::finalize() {
   TrackConfig::finalize(loop.params.ground);
   approach.explicitly_set = loop.explicitly_set;
   approach.finalize(loop);
+  require_pitch_axis_only(approach, "als-tracker");
 }
 
 CoreConfig load_core_config(const std::optional<std::string>& path, const std::vector<std::string>& overrides) {

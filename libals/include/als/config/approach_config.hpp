@@ -7,6 +7,7 @@
 
 #include <set>
 #include <string>
+#include <string_view>
 
 #include "als/approach/campaign.hpp"
 #include "als/config/config.hpp"
@@ -49,5 +50,9 @@ struct ApproachConfig {
 };
 
 const ParameterTable<ApproachConfig>& approach_parameter_table();
+
+//! For a program that flies the pitch axis only (als-tracker, als-sim):
+//! throws ConfigError naming approach.lateral and the program when it is set.
+void require_pitch_axis_only(const ApproachConfig& c, std::string_view program);
 
 }  // namespace als
