@@ -278,12 +278,17 @@ TEST(CpuLatencyRequest, HoldsTheLimitWhileItLivesAndNamesTheFieldWhenRefused) {
 namespace als::tracker {
 namespace {
 
-// A reload hands track_params() to the running core (new tracks take it) and
+// A reload hands track_params() and lateral_track_params() to the running
+// cores (new tracks take them) and
 // sets the log level; the table's applied_on_reload marks must say exactly
 // that, key by key: change each key alone and see what it moves.
 TEST(TrackerConfig, WhatAReloadAppliesIsWhatTheTableMarks) {
   const TrackerConfig base = load_tracker_config(std::nullopt, {});
   const auto base_params = base.track_params();
+  const auto base_lateral = base.lateral_track_params();
+  const auto moves = [&](const TrackerConfig& c) {
+    return !(c.track_params() == base_params) || !(c.lateral_track_params() == base_lateral);
+  };
   // In track_params() too, but read once at start: the core's period and its expiry rule.
   const std::set<std::string> fixed_at_start = {"loop.dt_s", "track.expire_after_s"};
   std::size_t applied = 0;
@@ -306,10 +311,10 @@ TEST(TrackerConfig, WhatAReloadAppliesIsWhatTheTableMarks) {
       TrackerConfig loaded = changed;
       loaded.loop.explicitly_set.insert(e.name());
       loaded.finalize();
-      moves_tracks = !(loaded.track_params() == base_params);
+      moves_tracks = moves(loaded);
     } catch (const std::exception&) {
       try {
-        moves_tracks = !(changed.track_params() == base_params);
+        moves_tracks = moves(changed);
       } catch (const std::exception&) {
         moves_tracks = true;  // track_params() reads it (and refuses the changed value)
       }

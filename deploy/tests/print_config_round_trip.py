@@ -49,15 +49,26 @@ round_trip("als-sim b747-approach.toml", [sim, "--config", b747, "--print-config
 round_trip("als-study b747-approach.toml", [study, "config", "--config", b747, "--toml"],
            lambda p: [study, "config", "--config", p, "--toml"])
 
-# The lateral axis is flown offline: the daemon and the simulator refuse to
-# be asked for it, naming the key; the study's campaign flies it.
-for name, program in (("als-tracker", tracker), ("als-sim", sim)):
+# Both axes: the daemon takes approach.lateral (it tracks whatever lateral
+# samples come); the simulator flies it in the approach scenario and refuses
+# it with another scenario, naming the key and the scenario.
+attempts += 1
+r = subprocess.run([tracker, "--set", "approach.lateral=true", "--print-config"], capture_output=True, text=True)
+if r.returncode == 0 and "lateral = true" in r.stdout:
+    print("ok: als-tracker takes approach.lateral = true")
+else:
+    failures.append(f"als-tracker with approach.lateral = true: exit {r.returncode}, {r.stderr.strip()[-200:]}")
+for scenario, ok in (("approach", True), ("glide", False)):
     attempts += 1
-    r = subprocess.run([program, "--set", "approach.lateral=true", "--print-config"], capture_output=True, text=True)
-    if r.returncode == 2 and "approach.lateral = true" in r.stderr and name in r.stderr:
-        print(f"ok: {name} refuses approach.lateral = true, naming it")
+    r = subprocess.run([sim, "--set", "approach.lateral=true", "--scenario", scenario, "--print-config"],
+                       capture_output=True, text=True)
+    if ok and r.returncode == 0:
+        print("ok: als-sim takes approach.lateral = true in the approach scenario")
+    elif not ok and r.returncode == 2 and "approach.lateral = true" in r.stderr and f'"{scenario}"' in r.stderr:
+        print(f"ok: als-sim refuses approach.lateral = true with scenario {scenario}, naming both")
     else:
-        failures.append(f"{name} with approach.lateral = true: exit {r.returncode}, {r.stderr.strip()[-200:]}")
+        failures.append(f"als-sim --scenario {scenario} with approach.lateral = true: exit {r.returncode}, "
+                        f"{r.stderr.strip()[-200:]}")
 attempts += 1
 r = subprocess.run([study, "montecarlo", "--runs", "8", "--set", "approach.lateral=true", "--json", "-"],
                    capture_output=True, text=True)

@@ -11,5 +11,7 @@ inline constexpr const char* kStatusTopic = "als_tracker_status";
 inline constexpr const char* kTruthTopic = "als_aircraft_truth";
 inline constexpr const char* kReportTopic = "als_aircraft_report";
 inline constexpr const char* kAirDataTopic = "als_aircraft_air_data";
+inline constexpr const char* kLateralTopic = "als_lateral_sample";
+inline constexpr const char* kBankTopic = "als_bank_command";
 
 }  // namespace als::dds

@@ -10,6 +10,8 @@
 // | als_aircraft_truth  | best effort | keep last 1  | volatile        | a view of the test rig; never slows the sim |
 // | als_aircraft_report | reliable    | keep last 4  | volatile        | the approach monitor must see a coupling, a tilt, a touchdown |
 // | als_aircraft_air_data | best effort | keep last 1 | volatile      | as the truth: a view of the test rig |
+// | als_lateral_sample  | as als_radar_sample            | the lateral axis's samples: the radar's, the same rules |
+// | als_bank_command    | as als_pitch_command (exclusive) | the lateral axis's commands: the same ownership for hot standby |
 //
 // * configurable (dds.radar_reliable): a real radar that publishes best
 //   effort does not match a reliable reader; a best-effort reader matches both.
@@ -73,6 +75,18 @@ template <>
 struct TopicTraits<als_wire_AircraftAirData> {
   static constexpr const char* kName = kAirDataTopic;
   static const dds_topic_descriptor_t* descriptor() noexcept { return &als_wire_AircraftAirData_desc; }
+};
+
+template <>
+struct TopicTraits<als_wire_LateralSample> {
+  static constexpr const char* kName = kLateralTopic;
+  static const dds_topic_descriptor_t* descriptor() noexcept { return &als_wire_LateralSample_desc; }
+};
+
+template <>
+struct TopicTraits<als_wire_BankCommand> {
+  static constexpr const char* kName = kBankTopic;
+  static const dds_topic_descriptor_t* descriptor() noexcept { return &als_wire_BankCommand_desc; }
 };
 
 template <>

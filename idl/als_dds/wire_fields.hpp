@@ -48,6 +48,25 @@ constexpr void for_each_field(S& s, F&& f) {
     f("approach_phase", "-", s.approach_phase);
     f("waveoff_reason", "-", s.waveoff_reason);
     f("time_to_go_s", "s", s.time_to_go_s);
+  } else if constexpr (std::is_same_v<T, als_wire_LateralSample>) {
+    f("aircraft_id", "-", s.aircraft_id);
+    f("seq", "-", s.seq);
+    f("measured_at_ns", "ns", s.measured_at_ns);
+    f("lateral_m", "m", s.lateral_m);
+    f("range_m", "m", s.range_m);
+  } else if constexpr (std::is_same_v<T, als_wire_BankCommand>) {
+    f("aircraft_id", "-", s.aircraft_id);
+    f("seq", "-", s.seq);
+    f("answers_seq", "-", s.answers_seq);
+    f("answers_measured_at_ns", "ns", s.answers_measured_at_ns);
+    f("bank_cmd_rad", "rad", s.bank_cmd_rad);
+    f("state", "-", s.state);
+    f("reference_m", "m", s.reference_m);
+    f("position_m", "m", s.position_m);
+    f("error_m", "m", s.error_m);
+    f("ze_m", "m", s.ze_m);
+    f("error_rate_m_s", "m/s", s.error_rate_m_s);
+    f("error_acc_m_s2", "m/s²", s.error_acc_m_s2);
   } else if constexpr (std::is_same_v<T, als_wire_ApproachPlan>) {
     f("aircraft_id", "-", s.aircraft_id);
     f("revision", "-", s.revision);

@@ -4,18 +4,21 @@
 
 namespace als::sim {
 
-void CommandLedger::begin_interval(std::uint64_t n, bool faulted) noexcept {
+template <class C>
+void CommandLedgerT<C>::begin_interval(std::uint64_t n, bool faulted) noexcept {
   n_ = n;
   faulted_ = faulted;
   answered_ = false;
   got_command_ = false;
 }
 
-void CommandLedger::end_interval() noexcept {
+template <class C>
+void CommandLedgerT<C>::end_interval() noexcept {
   if (!got_command_) ++missing;
 }
 
-CommandLedger::Verdict CommandLedger::on_command(const als_wire_PitchCommand& c, dds_instance_handle_t writer,
+template <class C>
+typename CommandLedgerT<C>::Verdict CommandLedgerT<C>::on_command(const C& c, dds_instance_handle_t writer,
                                                  Mode mode, std::int64_t now_ns, bool answers_must_not_use) {
   if (writer != writer_) {
     writer_ = writer;
@@ -55,5 +58,8 @@ CommandLedger::Verdict CommandLedger::on_command(const als_wire_PitchCommand& c,
   }
   return v;
 }
+
+template class CommandLedgerT<als_wire_PitchCommand>;
+template class CommandLedgerT<als_wire_BankCommand>;
 
 }  // namespace als::sim

@@ -105,7 +105,9 @@ void SimConfig::finalize() {
   scenario = scenario_is_approach ? Scenario::kGlide : parse_scenario(sim.scenario);
   approach.explicitly_set = loop.explicitly_set;
   approach.finalize(loop);
-  require_pitch_axis_only(approach, "als-sim");
+  if (approach.lateral && !scenario_is_approach)
+    throw ConfigError("approach.lateral = true: the lateral axis is flown in the approach scenario; sim.scenario is \"" +
+                      sim.scenario + "\" (expected \"approach\", or approach.lateral = false)");
   if (scenario_is_approach) approach.flight(loop);  // refuses an airframe here, before DDS
   disturbances = {parse_disturbance_mode(sim.turbulence), parse_disturbance_mode(sim.radar_noise)};
 }

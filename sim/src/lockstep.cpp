@@ -44,6 +44,7 @@ void Simulator::run_lockstep(std::uint64_t samples) {
     std::int64_t resend_at = start + to_ns(kResendAfter_s);
     for (;;) {
       take_commands();
+      take_bank_commands();
       const std::int64_t now = runtime::monotonic_ns();
       if (now >= resend_at) {
         resend_at = now + to_ns(kResendAfter_s);
@@ -58,14 +59,27 @@ void Simulator::run_lockstep(std::uint64_t samples) {
             copy.measured_at_ns = runtime::monotonic_ns();
             send(a, copy, dds_time());
           }
+        // The same for the lateral axis, whose commands come from a writer of their own.
+        for (auto& a : aircraft_)
+          if (a.lateral && !a.finished && !a.banks.answered() && a.banks.writers_seen == 0 && a.last_lateral_sent &&
+              a.last_lateral_sent->first.seq == n) {
+            if (a.lateral_resent++ == 0)
+              spdlog::warn("aircraft {}: no bank command for lateral sample {} within {} s: sending it again", a.id, n,
+                           kResendAfter_s);
+            auto copy = a.last_lateral_sent->first;
+            copy.measured_at_ns = runtime::monotonic_ns();
+            session_.send_lateral(copy, dds_time());
+          }
         session_.flush_radar();
       }
       const auto open = std::find_if(aircraft_.begin(), aircraft_.end(), [&](const Aircraft& a) {
-        return !a.finished && !a.commands.answered() && (!a.commands.faulted() || now < faulted_give_up);
+        return !a.finished && ((!a.commands.answered() && (!a.commands.faulted() || now < faulted_give_up)) ||
+                               (a.lateral && !a.banks.answered()));
       });
       if (open == aircraft_.end() || stop_) break;
       if (now > give_up)
-        throw std::runtime_error("no command for aircraft " + std::to_string(open->id) + ", radar sample " +
+        throw std::runtime_error(std::string(open->commands.answered() ? "no bank command" : "no command") +
+                                 " for aircraft " + std::to_string(open->id) + ", radar sample " +
                                  std::to_string(n) + " (t = " + std::to_string(static_cast<double>(n) * dt_s_) +
                                  " s) within " + std::to_string(c_.sim.answer_timeout_s) + " s");
       session_.wait(std::min<std::int64_t>({give_up - now, to_ns(0.05),
@@ -74,11 +88,19 @@ void Simulator::run_lockstep(std::uint64_t samples) {
     }
     // The answer is δc(n) for the whole interval (model.md, step 6); a
     // refused sample leaves the last command in force.
-    for (auto& a : aircraft_)
-      if (!a.finished && a.commands.answered()) {
+    for (auto& a : aircraft_) {
+      if (a.finished) continue;
+      if (a.commands.answered()) {
         a.cmd_rad = fly_command(a, a.commands.answer(), n);
         a.commands.fly(a.commands.answer().seq);
       }
+      // The bank after the pitch command: its coupling decides whether it is flown.
+      if (a.lateral && a.banks.answered()) {
+        a.bank_cmd_rad = a.banks.answer().bank_cmd_rad;
+        a.banks.fly(a.banks.answer().seq);
+        a.bank_rad = flown_bank(a);
+      }
+    }
     publish_truth();
     finish_samples();
     samples_run_ = n + 1;

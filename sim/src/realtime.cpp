@@ -41,6 +41,7 @@ void Simulator::run_realtime(std::uint64_t samples) {
   const auto wait_until = [&](std::int64_t deadline) {
     for (;;) {
       take_commands();
+      take_bank_commands();
       std::int64_t now = runtime::monotonic_ns();
       if (now >= truth_at) {
         publish_truth();

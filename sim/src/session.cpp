@@ -60,6 +60,29 @@ Session::Session(const SimConfig& c)
     plan_writers_.emplace_back(participant_, topics_.plan, dds::plan_qos().partitions(part));
     report_writers_.emplace_back(participant_, report_topic_, dds::report_qos().partitions(part));
   }
+  // The lateral axis: refused by grants that predate its topics, which is an
+  // error here (the run was asked to fly it), naming them.
+  if (c.scenario_is_approach && c.approach.lateral) {
+    try {
+      lateral_topic_.emplace(participant_, dds::radar_qos(c.dds.radar_reliable));
+      for (std::size_t k = 0; k < shards; ++k)
+        lateral_writers_.emplace_back(
+            participant_, *lateral_topic_,
+            dds::with_offered_timing(dds::radar_qos(c.dds.radar_reliable), c.loop.params.ground.dt_s,
+                                     c.dds.offered_lease_s, !c.dds.shared_memory)
+                .no_autodispose()
+                .partitions(c.shard.partitions_of(k)));
+      bank_reader_.emplace(participant_, dds::with_requested_lease(dds::command_qos(), c.dds.peer_lease_s,
+                                                                   c.loop.params.ground.dt_s, !c.dds.shared_memory)
+                                             .partitions(every_shard(c.shard)));
+    } catch (const dds::Error& e) {
+      if (!dds::not_permitted(e)) throw;
+      throw std::runtime_error(std::string("approach.lateral = true, but the permissions do not grant ") +
+                               dds::kLateralTopic + " and " + dds::kBankTopic +
+                               " (als-pki issues grants with them; or fly approach.lateral = false)");
+    }
+    waitset_.attach(bank_reader_->ready, 2);
+  }
   waitset_.attach(commands_ready_, 1);
   runtime::report_shared_memory(c.dds, {{"radar writer", &radar_writers_[0]}, {"command reader", &command_reader_}});
 }
@@ -73,6 +96,9 @@ void Session::wait_for_tracker(const std::atomic<bool>& stop) {
       if (radar_writers_[k].matched_readers() < c_.sim.radar_readers || plan_writers_[k].matched_readers() == 0 ||
           (approach && report_writers_[k].matched_readers() == 0))
         return true;
+    for (const auto& w : lateral_writers_)
+      if (w.matched_readers() == 0) return true;
+    if (bank_reader_ && bank_reader_->reader.matched_writers() < radar_writers_.size()) return true;
     return command_reader_.matched_writers() < radar_writers_.size();
   };
   while (unmatched()) {
@@ -110,8 +136,13 @@ void Session::send(const als_wire_RadarSample& s, dds_time_t stamp) {
   dds::check(radar_writers_[c_.shard.shard_of(s.aircraft_id)].write_deferred(s, stamp), "write radar sample");
 }
 
+void Session::send_lateral(const als_wire_LateralSample& s, dds_time_t stamp) {
+  dds::check(lateral_writers_[c_.shard.shard_of(s.aircraft_id)].write_deferred(s, stamp), "write lateral sample");
+}
+
 void Session::flush_radar() noexcept {
   for (auto& w : radar_writers_) w.flush();
+  for (auto& w : lateral_writers_) w.flush();
 }
 
 void Session::wait_for_radar_acks(double timeout_s, const char* which) noexcept {
@@ -119,6 +150,10 @@ void Session::wait_for_radar_acks(double timeout_s, const char* which) noexcept 
     if (w.try_wait_for_acks(to_ns(timeout_s)) == DDS_RETCODE_TIMEOUT)
       spdlog::warn("a radar sample reader did not acknowledge the {} samples within {} s: it may miss samples", which,
                    timeout_s);
+  for (auto& w : lateral_writers_)
+    if (w.try_wait_for_acks(to_ns(timeout_s)) == DDS_RETCODE_TIMEOUT)
+      spdlog::warn("a lateral sample reader did not acknowledge the {} samples within {} s: it may miss samples",
+                   which, timeout_s);
 }
 
 void Session::confirm_radar_readers() noexcept { wait_for_radar_acks(c_.sim.answer_timeout_s, "first"); }
@@ -129,6 +164,12 @@ void Session::retire(std::span<const std::uint32_t> aircraft_ids, std::uint64_t 
     s.aircraft_id = id;
     s.seq = seq;
     radar_writers_[c_.shard.shard_of(id)].writedispose(s);
+    if (!lateral_writers_.empty()) {
+      als_wire_LateralSample l{};
+      l.aircraft_id = id;
+      l.seq = seq;
+      lateral_writers_[c_.shard.shard_of(id)].writedispose(l);
+    }
   }
 }
 
@@ -140,7 +181,7 @@ void Session::flush() {
 }
 
 void Session::wait(std::int64_t timeout_ns) {
-  std::array<dds_attach_t, 2> triggered{};
+  std::array<dds_attach_t, 3> triggered{};
   waitset_.wait(timeout_ns, triggered);
 }
 

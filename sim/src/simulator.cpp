@@ -52,6 +52,10 @@ Simulator::Simulator(const SimConfig& c, const ProcessFaults& faults, const std:
       w.turbulence_enabled = flight.turbulence_enabled;
       w.radar_noise_enabled = flight.radar_noise_enabled;
       w.initial_altitude_m = ground.lock_on_altitude_m(flight.start_to_aim_m) + run.initial_offset_m;
+      w.lateral = flight.lateral;
+      w.lateral_offset_m = run.lateral_offset_m;
+      w.heading_error_rad = run.heading_error_rad;
+      w.crosswind_m_s = run.crosswind_m_s;
       w.reference.start_m = w.initial_altitude_m;
       w.seed = run.seed;
       auto fp = c.faults;
@@ -63,6 +67,7 @@ Simulator::Simulator(const SimConfig& c, const ProcessFaults& faults, const std:
       if (!(ground_speed > 1.0))
         throw std::runtime_error("approach run " + std::to_string(run.index) + ": the headwind leaves no ground speed");
       a.run = run;
+      a.lateral = flight.lateral;
       a.approach.emplace(geometry, flight.coupler, flight.start_to_aim_m, ground_speed,
                          flight.guidance.geometry.deck_heave_phase_rad + run.deck_phase_rad, run.index);
     }
@@ -228,6 +233,22 @@ void Simulator::publish_samples(std::uint64_t n, std::uint64_t slot) {
     }
     // Samples held back from earlier slots go out after this slot's own.
     if (c_.mode == Mode::kLockstep) send_due(a, n, 0);
+    if (a.lateral) {
+      // The lateral axis: the radar's azimuth channel, with its own noise
+      // (the radar's faults act on the altitude channel).
+      const auto lm = a.world.measure_lateral();
+      a.y0_m = a.world.lateral_m();
+      a.psi0_rad = a.world.heading_rad();
+      als_wire_LateralSample l{};
+      l.aircraft_id = a.id;
+      l.seq = n;
+      l.measured_at_ns = a.published_ns;
+      l.lateral_m = lm.measured_m;
+      l.range_m = s.range_m;
+      a.banks.begin_interval(n, false);
+      session_.send_lateral(l, stamp);
+      a.last_lateral_sent.emplace(l, stamp);
+    }
     a.world.begin_interval();
   }
   session_.flush_radar();
@@ -302,11 +323,45 @@ void Simulator::take_commands() {
       if (a.commands.late > late) metrics_.late_commands.fetch_add(1, std::memory_order_relaxed);
       if (c_.mode == Mode::kRealtime && v.newer) {
         // Fly the old command up to the arrival instant, then the new one.
-        const double at_s = std::clamp(to_s(now - a.published_ns), a.flown_s, dt_s_);
-        a.world.advance(a.cmd_rad, at_s - a.flown_s);
-        a.flown_s = at_s;
+        fly_to_arrival(a, now);
         a.cmd_rad = fly_command(a, c, a.m.n);
+        a.bank_rad = flown_bank(a);  // a coupling changes what is flown of the bank
         a.commands.fly(c.seq);
+      }
+    }
+    if (got < cmds.size()) break;
+  }
+}
+
+void Simulator::fly_to_arrival(Aircraft& a, std::int64_t now_ns) noexcept {
+  const double at_s = std::clamp(to_s(now_ns - a.published_ns), a.flown_s, dt_s_);
+  a.world.advance(a.cmd_rad, a.bank_rad, at_s - a.flown_s);
+  a.flown_s = at_s;
+}
+
+double Simulator::flown_bank(const Aircraft& a) noexcept {
+  return a.approach && a.approach->coupler().coupled() ? a.bank_cmd_rad : 0.0;
+}
+
+void Simulator::take_bank_commands() {
+  std::array<als_wire_BankCommand, 16> cmds{};
+  std::array<dds_sample_info_t, 16> infos{};
+  for (;;) {
+    const std::size_t got = session_.take_bank(cmds, infos);
+    const std::int64_t now = runtime::monotonic_ns();
+    for (std::size_t i = 0; i < got; ++i) {
+      if (!infos[i].valid_data) continue;
+      const auto& c = cmds[i];
+      const std::uint64_t index = static_cast<std::uint64_t>(c.aircraft_id) - c_.sim.first_aircraft_id;
+      if (c.aircraft_id < c_.sim.first_aircraft_id || index >= aircraft_.size()) continue;
+      auto& a = aircraft_[index];
+      if (a.finished || a.closed || !a.lateral) continue;
+      const auto v = a.banks.on_command(c, infos[i].publication_handle, c_.mode, now, false);
+      if (c_.mode == Mode::kRealtime && v.newer) {
+        fly_to_arrival(a, now);
+        a.bank_cmd_rad = c.bank_cmd_rad;
+        a.bank_rad = flown_bank(a);
+        a.banks.fly(c.seq);
       }
     }
     if (got < cmds.size()) break;
@@ -319,11 +374,13 @@ void Simulator::finish_samples(std::uint64_t slot) {
     auto& a = aircraft_[k];
     if (a.finished) continue;
     a.commands.end_interval();
-    a.world.advance(a.cmd_rad, dt_s_ - a.flown_s);
+    if (a.lateral) a.banks.end_interval();
+    a.world.advance(a.cmd_rad, a.bank_rad, dt_s_ - a.flown_s);
     a.world.end_interval();
     if (a.runway_m) touch_ground(a);
     if (a.approach) {
       const auto& x = a.world;
+      if (a.lateral) a.approach->set_lateral_interval(a.y0_m, x.lateral_m(), a.psi0_rad, x.heading_rad());
       // A touchdown is reported at once; a touched-down or waved-off aircraft's track is retired.
       if (a.approach->close_interval(a.m.n, dt_s_, a.z0_m, a.climb0_m_s, x.altitude_m(), x.climb_rate_m_s()))
         report(a, a.m.n + 1);

@@ -17,11 +17,7 @@ void ApproachFlightParams::validate() const {
   require_open_closed("start_to_aim_m", start_to_aim_m, 0.0, 1e5);
   require_open_closed("max_duration_s", max_duration_s, 0.0, 1e5);
   if (lateral) {
-    GroundControllerParams g = lateral_ground;
-    g.dt_s = ground.dt_s;
-    g.validate();
-    if (g.noise_filter_enabled)
-      throw std::invalid_argument("lateral: the noise-rejection filter is the pitch axis's (its onboard model is eq 1)");
+    validate_lateral_law(lateral_ground, ground.dt_s);
     if (!airframe.has_lateral()) (void)airframe.coupled_lateral();  // throws, naming the model
   }
 }

@@ -240,11 +240,5 @@ ApproachFlightParams ApproachConfig::flight(const LoopConfig& loop) const {
   return f;
 }
 
-void require_pitch_axis_only(const ApproachConfig& c, std::string_view program) {
-  if (c.lateral)
-    throw ConfigError("approach.lateral = true: " + std::string(program) +
-                      " flies the pitch axis only (the lateral axis is flown offline: als-study montecarlo, "
-                      "optimize); expected false");
-}
 
 }  // namespace als

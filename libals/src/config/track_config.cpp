@@ -34,6 +34,9 @@ ParameterTable<TrackConfig> make_track_table() {
   t.add("validation", "max_future_s", "s",
         "samples stamped this much after their arrival are rejected as future (clock offset allowance; 0: no check)",
         [](C& c) { return &c.track.validation.max_future_s; });
+  t.add("validation", "max_lateral_m", "m",
+        "lateral samples farther from the approach course (either side) are rejected as out-of-range",
+        [](C& c) { return &c.max_lateral_m; });
   t.add("validation", "accept_unknown", "-", "track aircraft without an approach plan",
         [](C& c) { return &c.accept_unknown; });
   t.add("track", "radar_sigma_m", "m", "the radar's altitude noise σr (sets the gate)",
@@ -64,8 +67,21 @@ AircraftTrack::Params TrackConfig::params(const GroundController::Params& contro
   return p;
 }
 
+AircraftTrack::Params TrackConfig::lateral_params(const GroundController::Params& lateral_control) const {
+  AircraftTrack::Params p = params(lateral_control);
+  p.validation.min_altitude_m = -max_lateral_m;
+  p.validation.max_altitude_m = max_lateral_m;
+  p.level_pitch_rad = 0.0;
+  p.wave_off_pitch_rad = 0.0;
+  p.frozen_after = 0;
+  return p;
+}
+
 void TrackConfig::finalize(const GroundController::Params& control) {
-  validate_section("validation", [&] { track.validation.validate(); });
+  validate_section("validation", [&] {
+    track.validation.validate();
+    require_open_closed("max_lateral_m", max_lateral_m, 0.0, 1e5);
+  });
   validate_section("track", [&] {
     require_one_of("track.lost_policy", lost_policy, {"hold-decaying", "wave-off"});
     track.lost_policy =

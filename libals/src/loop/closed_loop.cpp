@@ -22,17 +22,11 @@ SimulatedAircraftParams ClosedLoopParams::world() const {
   return w;
 }
 
-GroundControllerParams ClosedLoopParams::lateral() const {
-  GroundControllerParams g = lateral_ground;
-  g.dt_s = ground.dt_s;
-  return g;
-}
+GroundControllerParams ClosedLoopParams::lateral() const { return lateral_law(lateral_ground, ground.dt_s); }
 
 void ClosedLoopParams::validate() const {
   ground.validate();
-  lateral().validate();
-  if (lateral_ground.noise_filter_enabled)
-    throw std::invalid_argument("lateral: the noise-rejection filter is the pitch axis's (its onboard model is eq 1)");
+  validate_lateral_law(lateral_ground, ground.dt_s);
   world().validate();
 }
 

@@ -1,5 +1,7 @@
 #include "als/loop/ground_controller.hpp"
 
+#include <stdexcept>
+
 #include "als/blocks/parameter_error.hpp"
 
 namespace als {
@@ -10,6 +12,18 @@ void GroundControllerParams::validate() const {
   controller.validate();
   noise_filter.validate();
   onboard_model.validate();
+}
+
+GroundControllerParams lateral_law(const GroundControllerParams& lateral, double dt_s) noexcept {
+  GroundControllerParams g = lateral;
+  g.dt_s = dt_s;
+  return g;
+}
+
+void validate_lateral_law(const GroundControllerParams& lateral, double dt_s) {
+  lateral_law(lateral, dt_s).validate();
+  if (lateral.noise_filter_enabled)
+    throw std::invalid_argument("lateral: the noise-rejection filter is the pitch axis's (its onboard model is eq 1)");
 }
 
 GroundControllerParams default_lateral_ground() {

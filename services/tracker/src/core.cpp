@@ -10,6 +10,16 @@
 
 namespace als::tracker {
 
+PlanInput lateral_plan_of(const PlanInput& p) noexcept {
+  PlanInput l;
+  l.aircraft_id = p.aircraft_id;
+  l.revision = p.revision;
+  l.epoch_seq = p.epoch_seq;
+  l.lockstep = p.lockstep;
+  l.reference = Reference{};  // a hold at 0 m: the course
+  return l;
+}
+
 std::int64_t MonotonicClock::now_ns() const noexcept { return runtime::monotonic_ns(); }
 
 SampleLedger AircraftLedger::snapshot() const noexcept {

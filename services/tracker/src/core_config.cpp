@@ -19,14 +19,16 @@ ParameterTable<CoreConfig> make_table() {
         [](C& c) { return &c.timing.coast_margin_s; });
   t.add_all<TrackConfig>(track_parameter_table(), [](C& c) -> TrackConfig& { return c; });
   t.add_all<ApproachConfig>(approach_parameter_table(), [](C& c) -> ApproachConfig& { return c.approach; });
-  // A reload hands track_params() to TrackerCore::set_pending_params (new
-  // tracks take them); everything else takes a restart. [aircraft] is the
+  // A reload hands track_params() and lateral_track_params() to the two
+  // cores' set_pending_params (new tracks take them); everything else takes a restart. [aircraft] is the
   // onboard model's unless [onboard_model] is set (aircraft.model is the
   // simulator's: the tracker flies no aircraft). A unit test
   // (TrackerConfig.WhatAReloadAppliesIsWhatTheTableMarks) checks each mark
   // against what track_params() takes, key by key.
-  t.applied_on_reload({"aircraft", "tracker", "controller", "noise_filter", "onboard_model", "track", "validation"})
-      .takes_restart({"track.expire_after_s", "validation.accept_unknown", "aircraft.model"});
+  t.applied_on_reload({"aircraft", "tracker", "controller", "noise_filter", "onboard_model", "track", "validation",
+                       "lateral"})
+      .takes_restart({"track.expire_after_s", "validation.accept_unknown", "aircraft.model", "lateral.roll_lag_s",
+                      "lateral.airspeed_m_s"});
   return t;
 }
 
@@ -38,6 +40,14 @@ const ParameterTable<CoreConfig>& core_parameter_table() {
 }
 
 AircraftTrack::Params CoreConfig::track_params() const { return params(loop.params.ground); }
+
+AircraftTrack::Params CoreConfig::lateral_track_params() const { return lateral_params(loop.params.lateral()); }
+
+CoreSettings CoreConfig::lateral_core_settings() const {
+  CoreSettings s = core_settings();
+  s.track = lateral_track_params();
+  return s;
+}
 
 CoreSettings CoreConfig::core_settings() const {
   CoreSettings s;
@@ -62,7 +72,7 @@ void CoreConfig::finalize() {
   TrackConfig::finalize(loop.params.ground);
   approach.explicitly_set = loop.explicitly_set;
   approach.finalize(loop);
-  require_pitch_axis_only(approach, "als-tracker");
+  validate_section("lateral", [&] { lateral_track_params().validate(); });
 }
 
 CoreConfig load_core_config(const std::optional<std::string>& path, const std::vector<std::string>& overrides) {

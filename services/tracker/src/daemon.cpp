@@ -68,8 +68,8 @@ nlohmann::json stages_json(const Tracker& tracker) {
   return j;
 }
 
-void write_timing_json(const Tracker& tracker, const std::string& path) {
-  const TrackerCore& core = tracker.core();
+//! One core's totals, timings and every aircraft's ledger.
+nlohmann::json core_json(const TrackerCore& core) {
   const auto t = core.totals();
   nlohmann::json j = {{"ticks", t.ticks},
                       {"overruns", t.overruns},
@@ -81,7 +81,6 @@ void write_timing_json(const Tracker& tracker, const std::string& path) {
                       {"plans_accepted", t.plans_accepted},
                       {"plans_rejected", t.plans_rejected},
                       {"plans_replaced", t.plans_replaced},
-                      {"plans_undecodable", plans_undecodable()},
                       {"disposes_refused", t.disposes_refused},
                       {"ledgers_reclaimed", t.ledgers_reclaimed},
                       {"radar_writers_gone", t.writers_gone},
@@ -92,7 +91,6 @@ void write_timing_json(const Tracker& tracker, const std::string& path) {
                       {"samples", ledger_json(t.samples)},
                       {"tick_compute", core.compute_histogram().percentiles().to_json()},
                       {"sample_age", core.age_histogram().percentiles().to_json()},
-                      {"stages", stages_json(tracker)},
                       {"send_within", send_stage(core)}};
   j["aircraft"] = nlohmann::json::array();
   for (const auto& l : core.ledgers()) {
@@ -104,10 +102,20 @@ void write_timing_json(const Tracker& tracker, const std::string& path) {
     a["lost_ticks"] = l.lost_ticks.load();
     a["transitions"] = l.transitions.load();
     a["reacquisitions"] = l.reacquisitions.load();
+    a["last_cmd_rad"] = l.last_cmd_rad.load();
     j["aircraft"].push_back(a);
   }
   j["unattributed"] = ledger_json(core.unattributed().snapshot());
   j["reclaimed"] = ledger_json(core.reclaimed().snapshot());
+  return j;
+}
+
+void write_timing_json(const Tracker& tracker, const std::string& path) {
+  nlohmann::json j = core_json(tracker.core());
+  j["plans_undecodable"] = plans_undecodable();
+  j["stages"] = stages_json(tracker);
+  // The lateral axis's core: its own ticks, ledgers and accounting (its last_cmd_rad a bank).
+  if (const auto* lateral = tracker.lateral_core()) j["lateral"] = core_json(*lateral);
   io::write_text_file(path, j.dump(2) + "\n");
 }
 
@@ -128,6 +136,19 @@ void log_summary(const Tracker& tracker) {
       t.dropped, t.retired, t.plans_accepted, t.plans_rejected, t.plans_replaced,
       plans_undecodable(), t.disposes_refused,
       t.writers_gone, t.ledgers_reclaimed, t.commands_resent, t.write_failures, t.events_lost);
+  if (const auto* lateral = tracker.lateral_core(); lateral && lateral->totals().samples.received > 0) {
+    const auto lt = lateral->totals();
+    std::string lf;
+    for (std::size_t k = 2; k < kSampleFates; ++k)
+      if (lt.samples.by_fate[k] > 0)
+        lf += (lf.empty() ? "" : ", ") + std::string(to_string(static_cast<SampleFate>(k))) + " " +
+              std::to_string(lt.samples.by_fate[k]);
+    spdlog::info("lateral axis: {} ticks, {} coasting, {} lost; samples received {} = used {} + superseded {} + "
+                 "rejected {}{}{}{}; tracks retired {}, dropped {}",
+                 lt.ticks, lt.coasted_ticks, lt.lost_ticks, lt.samples.received, lt.samples.of(SampleFate::kUsed),
+                 lt.samples.of(SampleFate::kSuperseded), lt.samples.rejected(), lf.empty() ? "" : " (", lf,
+                 lf.empty() ? "" : ")", lt.retired, lt.dropped);
+  }
   spdlog::info("tick compute: {}", core.compute_histogram().percentiles().to_string());
   spdlog::info("the commands' sends (DDS write), within the {} stage: {}", send_stage(core),
                core.send_histogram().percentiles().to_string());
@@ -181,7 +202,16 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
     boost::asio::posix::stream_descriptor signals(io, ::dup(signal_pipe[0]));
     unsigned char caught = 0;
     Timer status_timer(io), event_timer(io), watchdog_timer(io);
-    EventLog events;
+    EventLog events, lateral_events(" (lateral)");
+    // Both axes' events, each throttled on its own.
+    const auto drain_events = [&] {
+      core.drain_events([&](const Event& e) { events.log(e); });
+      if (auto* lateral = tracker.lateral_core()) lateral->drain_events([&](const Event& e) { lateral_events.log(e); });
+    };
+    const auto end_event_period = [&] {
+      events.end_period();
+      lateral_events.end_period();
+    };
     std::uint32_t deadline_misses_seen = 0;
     // What DDS received on the tracker's input topics and could not decode, logged so far.
     std::array<std::uint64_t, kInputTopics.size()> undecodable_seen{};
@@ -219,6 +249,7 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
             spdlog::warn("SIGHUP: {} changed: it takes a restart, the running value stays", key);
           spdlog::set_level(spdlog::level::from_str(fresh.daemon.log_level));
           core.set_pending_params(fresh.track_params());
+          if (auto* lateral = tracker.lateral_core()) lateral->set_pending_params(fresh.lateral_track_params());
           spdlog::info("SIGHUP: configuration reloaded (log level {}; new tracks take the new parameters)",
                        fresh.daemon.log_level);
         } catch (const std::exception& e) {
@@ -241,7 +272,7 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
     // Events reach the log within a period of the real-time thread's making them.
     std::function<void(const ErrorCode&)> on_events = [&](const ErrorCode& ec) {
       if (ec) return;
-      core.drain_events([&](const Event& e) { events.log(e); });
+      drain_events();
       event_timer.expires_after(event_period);
       event_timer.async_wait(on_events);
     };
@@ -265,8 +296,8 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
         spdlog::log(peers->first < peers->second ? spdlog::level::warn : spdlog::level::info,
                     "radar writers alive: {} (was {}; DDS liveliness, lease {} s)", peers->first, peers->second,
                     config.dds.peer_lease_s);
-      core.drain_events([&](const Event& e) { events.log(e); });
-      events.end_period();
+      drain_events();
+      end_event_period();
       const auto s = tracker.publish_status();
       sd_notifyf(0, "STATUS=%zu aircraft, %llu ticks, %llu overruns, %llu deadline misses", core.active_tracks(),
                  static_cast<unsigned long long>(s.ticks), static_cast<unsigned long long>(s.overruns),
@@ -296,8 +327,8 @@ int run_daemon(const TrackerConfig& config, const DaemonOptions& options) {
     io.stop();
     io_thread.join();
 
-    core.drain_events([&](const Event& e) { events.log(e); });
-    events.end_period();
+    drain_events();
+    end_event_period();
     tracker.publish_status();
     log_summary(tracker);
     if (!config.daemon.timing_json.empty()) write_timing_json(tracker, config.daemon.timing_json);

@@ -6,6 +6,8 @@
 #include <climits>
 #include <vector>
 
+#include <spdlog/spdlog.h>
+
 #include "als/runtime/clock.hpp"
 #include "als/runtime/wire_plan.hpp"
 #include "als/tracker/wire.hpp"
@@ -17,6 +19,7 @@ constexpr dds_attach_t kStopToken = 1;
 constexpr dds_attach_t kRadarToken = 2;
 constexpr dds_attach_t kPlanToken = 3;
 constexpr dds_attach_t kReportToken = 4;
+constexpr dds_attach_t kLateralToken = 5;
 // With no track to coast, the loop still wakes this often to pick up
 // parameter hand-offs.
 constexpr std::int64_t kIdleWakeNs = to_ns(0.1);
@@ -27,8 +30,22 @@ constexpr std::int64_t kIdleWakeNs = to_ns(0.1);
 // sends them and flushes the writer: a take's commands leave together, and
 // the write (serialisation, encryption, sendmsg) is the write stage, not the
 // ticks' compute.
-bool DdsCommandSink::send(const Command& c) noexcept { return writer_.write_deferred(to_wire(c)) >= 0; }
-bool DdsCommandSink::send_final(const Command& c) noexcept { return writer_.write_then_dispose(to_wire(c)) >= 0; }
+
+Tracker::Lateral::Lateral(const TrackerConfig& config, const dds::Participant& participant, const Clock& clock)
+    : sample_topic(participant, dds::radar_qos(config.dds.radar_reliable)),
+      reader(participant, sample_topic,
+             dds::with_requested_lease(dds::radar_qos(config.dds.radar_reliable), config.dds.peer_lease_s,
+                                       config.loop.params.ground.dt_s, !config.dds.shared_memory)
+                 .partitions(config.shard.partitions_of(config.shard.index))),
+      ready(reader),
+      command_topic(participant, dds::command_qos()),
+      writer(participant, command_topic,
+             dds::command_writer_qos(config.loop.params.ground.dt_s, config.dds.offered_lease_s,
+                                     static_cast<std::int32_t>(config.dds.ownership_strength), !config.dds.shared_memory)
+                 .partitions(config.shard.partitions_of(config.shard.index))),
+      sink(writer),
+      core(config.lateral_core_settings(), sink, clock,
+           config.dds.write_batch ? SendTiming::kDeferred : SendTiming::kInTick) {}
 
 Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participant)
     : config_(config),
@@ -59,6 +76,14 @@ Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participan
   waitset_.attach(radar_ready_, kRadarToken);
   waitset_.attach(plan_ready_, kPlanToken);
   waitset_.attach(report_ready_, kReportToken);
+  try {
+    lateral_.emplace(config, participant, clock_);
+    waitset_.attach(lateral_->ready, kLateralToken);
+  } catch (const dds::Error& e) {
+    if (!dds::not_permitted(e)) throw;
+    spdlog::warn("the permissions do not grant {} and {}: the lateral axis is not tracked (als-pki issues grants "
+                 "with them)", dds::kLateralTopic, dds::kBankTopic);
+  }
   runtime::report_shared_memory(config.dds, {{"radar reader", &radar_reader_}, {"command writer", &command_writer_}});
 }
 
@@ -68,12 +93,14 @@ void Tracker::request_stop() noexcept {
 }
 
 void Tracker::run() {
-  std::array<dds_attach_t, 4> triggered{};
+  std::array<dds_attach_t, 5> triggered{};
   while (!stopping_.load(std::memory_order_relaxed)) {
     core_.adopt_pending_params();
+    if (lateral_) lateral_->core.adopt_pending_params();
     heartbeat_.fetch_add(1, std::memory_order_relaxed);
     std::int64_t now = clock_.now_ns();
-    const std::int64_t until = core_.next_wake_ns(now, kIdleWakeNs);
+    std::int64_t until = core_.next_wake_ns(now, kIdleWakeNs);
+    if (lateral_) until = std::min(until, lateral_->core.next_wake_ns(now, kIdleWakeNs));
     // Predictive spin: asleep until spin_s before the next sample is due, then polling.
     const std::int64_t spin_from = expected_ns_ > 0 ? expected_ns_ - spin_ns_ : INT64_MAX;
     std::size_t n = 0;
@@ -85,7 +112,9 @@ void Tracker::run() {
     take_plans();    // before samples: a plan acknowledged before sample 0 applies to it
     take_reports();  // the aircraft reports before its radar sample goes out
     take_samples(now);
+    if (lateral_) take_lateral_samples(now);
     core_.coast_due(clock_.now_ns());
+    if (lateral_) lateral_->core.coast_due(clock_.now_ns());
     flush_commands();
     if (wake_.samples > 0) {
       stages_.record(LoopStages::kDelivery, wake_.awake_rt_ns - wake_.first_source_ns);
@@ -115,6 +144,10 @@ void Tracker::flush_commands() noexcept {
   const std::int64_t start = clock_.now_ns();
   core_.send_queued();
   command_writer_.flush();
+  if (lateral_) {
+    lateral_->core.send_queued();
+    lateral_->writer.flush();
+  }
   wake_.write_ns += clock_.now_ns() - start;
 }
 
@@ -125,8 +158,9 @@ void Tracker::take_plans() {
     const std::size_t n = plan_reader_.take(plans, infos);
     for (std::size_t i = 0; i < n; ++i) {
       if (!infos[i].valid_data) continue;
-      const auto& w = plans[i];
-      core_.on_plan(plan_input_of(w));
+      const auto plan = plan_input_of(plans[i]);
+      core_.on_plan(plan);
+      if (lateral_) lateral_->core.on_plan(lateral_plan_of(plan));
     }
     if (n < plans.size()) break;
   }
@@ -153,45 +187,67 @@ void Tracker::take_samples(std::int64_t now_ns) {
     wake_.take_ns += clock_.now_ns() - take_start;
     if (n > 0 && wake_.samples == 0) wake_.first_source_ns = infos_[0].source_timestamp;
     wake_.samples += n;
-    for (std::size_t i = 0; i < n; ++i) {
-      // The radar retires an aircraft's track by disposing its instance:
-      // with writedispose the sample carries data (the key, not a
-      // measurement); with a plain dispose (as some vendors send it) it is a
-      // key-only, invalid-data sample. Either way the key is filled in.
-      //
-      // The instance state is the instance's, not the sample's: samples
-      // written before the dispose and taken in the same batch say DISPOSED
-      // too. The dispose is the instance's last sample in the batch; the ones
-      // before it are data, and are accounted for like any other.
-      //
-      // An instance with no live writer left (its writer deleted, or its
-      // liveliness lost) is NOT_ALIVE_NO_WRITERS: after its last sample in
-      // the batch, the core hears that its owner is gone.
-      const auto& s = samples_[i];
-      const auto state = infos_[i].instance_state;
-      bool last = true;
-      if (state != DDS_IST_ALIVE)
-        for (std::size_t j = i + 1; j < n && last; ++j) last = samples_[j].aircraft_id != s.aircraft_id;
-      if (state == DDS_IST_NOT_ALIVE_DISPOSED && last) {
-        core_.on_retire(s.aircraft_id, infos_[i].publication_handle, now_ns);
-        continue;
-      }
-      const bool writers_gone = state == DDS_IST_NOT_ALIVE_NO_WRITERS && last;
-      if (!infos_[i].valid_data) {
-        if (writers_gone) core_.on_writers_gone(s.aircraft_id, infos_[i].publication_handle, now_ns);
-        continue;
-      }
-      // Age at arrival: from the writer's DDS source timestamp to now, both
-      // CLOCK_REALTIME. On one host a true age (transport and queueing);
-      // across hosts it includes their clock offset. (The round trip needs no
-      // clock agreement: the sim measures it on its own clock.)
-      const std::int64_t age = dds_time() - infos_[i].source_timestamp;
-      core_.on_sample(
-          {s.aircraft_id, s.seq, s.measured_at_ns, s.altitude_m, s.range_m, age, infos_[i].publication_handle}, now_ns);
-      if (writers_gone) core_.on_writers_gone(s.aircraft_id, infos_[i].publication_handle, now_ns);
-    }
+    hand_over(core_, std::span<const als_wire_RadarSample>(samples_.data(), n),
+              std::span<const dds_sample_info_t>(infos_.data(), n), now_ns);
     flush_commands();  // this take's commands, in as few messages as fit
     if (n < samples_.size()) break;
+  }
+}
+
+void Tracker::take_lateral_samples(std::int64_t now_ns) {
+  auto& l = *lateral_;
+  for (;;) {
+    const std::int64_t take_start = clock_.now_ns();
+    const std::size_t n = l.reader.take(l.samples, l.infos);
+    wake_.take_ns += clock_.now_ns() - take_start;
+    hand_over(l.core, std::span<const als_wire_LateralSample>(l.samples.data(), n),
+              std::span<const dds_sample_info_t>(l.infos.data(), n), now_ns);
+    flush_commands();
+    if (n < l.samples.size()) break;
+  }
+}
+
+template <class S>
+void Tracker::hand_over(TrackerCore& core, std::span<const S> samples, std::span<const dds_sample_info_t> infos,
+                        std::int64_t now_ns) {
+  const std::size_t n = samples.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    // The radar retires an aircraft's track by disposing its instance:
+    // with writedispose the sample carries data (the key, not a
+    // measurement); with a plain dispose (as some vendors send it) it is a
+    // key-only, invalid-data sample. Either way the key is filled in.
+    //
+    // The instance state is the instance's, not the sample's: samples
+    // written before the dispose and taken in the same batch say DISPOSED
+    // too. The dispose is the instance's last sample in the batch; the ones
+    // before it are data, and are accounted for like any other.
+    //
+    // An instance with no live writer left (its writer deleted, or its
+    // liveliness lost) is NOT_ALIVE_NO_WRITERS: after its last sample in
+    // the batch, the core hears that its owner is gone.
+    const auto& s = samples[i];
+    const auto state = infos[i].instance_state;
+    bool last = true;
+    if (state != DDS_IST_ALIVE)
+      for (std::size_t j = i + 1; j < n && last; ++j) last = samples[j].aircraft_id != s.aircraft_id;
+    if (state == DDS_IST_NOT_ALIVE_DISPOSED && last) {
+      core.on_retire(s.aircraft_id, infos[i].publication_handle, now_ns);
+      continue;
+    }
+    const bool writers_gone = state == DDS_IST_NOT_ALIVE_NO_WRITERS && last;
+    if (!infos[i].valid_data) {
+      if (writers_gone) core.on_writers_gone(s.aircraft_id, infos[i].publication_handle, now_ns);
+      continue;
+    }
+    // Age at arrival: from the writer's DDS source timestamp to now, both
+    // CLOCK_REALTIME. On one host a true age (transport and queueing);
+    // across hosts it includes their clock offset. (The round trip needs no
+    // clock agreement: the sim measures it on its own clock.)
+    RadarInput in = input_of(s);
+    in.age_ns = dds_time() - infos[i].source_timestamp;
+    in.writer = infos[i].publication_handle;
+    core.on_sample(in, now_ns);
+    if (writers_gone) core.on_writers_gone(s.aircraft_id, infos[i].publication_handle, now_ns);
   }
 }
 

@@ -133,7 +133,7 @@ class ApproachFlightT {
       : params_((params.validate(), params)),
         dt_s_(params.ground.dt_s),
         ground_(same_lanes(params.ground)),
-        lateral_ground_(same_lanes(lateral_law(params))),
+        lateral_ground_(same_lanes(lateral_law(params.lateral_ground, params.ground.dt_s))),
         aircraft_(aircraft_lanes(runs), params.ground.dt_s),
         lateral_plant_(params.airframe.lateral_plant, params.ground.dt_s) {
     first_lane<T>(runs, "ApproachFlight");
@@ -160,15 +160,12 @@ class ApproachFlightT {
       set_lane(gust_v_, l, -r.crosswind_m_s);  // a wind from the right moves the air to the left
     }
     if (params.lateral) {
-      typename LateralPlantT<T>::State y0 = LateralPlantT<T>::State::Zero();
-      T psi0, offset;
+      T heading_error, offset;
       for (std::size_t l = 0; l < kLanes; ++l) {
-        set_lane(psi0, l, runs[l].crosswind_m_s / params.airframe.lateral_plant.airspeed_m_s + runs[l].heading_error_rad);
+        set_lane(heading_error, l, runs[l].heading_error_rad);
         set_lane(offset, l, runs[l].lateral_offset_m);
       }
-      y0[LateralPlantT<T>::kPsi] = psi0;
-      y0[LateralPlantT<T>::kY] = offset;
-      lateral_plant_.reset(y0);
+      lateral_plant_.lock_on(offset, heading_error, gust_v_);
     }
     typename AircraftModelT<T>::State x0 = AircraftModelT<T>::State::Zero();
     T z0;
@@ -307,11 +304,6 @@ class ApproachFlightT {
     Xoshiro256ss lateral_noise{1};  // the radar's lateral deviation's white noise
     double lateral_sigma_m{0.0};
   };
-  static GroundControllerParams lateral_law(const ApproachFlightParams& p) {
-    GroundControllerParams g = p.lateral_ground;
-    g.dt_s = p.ground.dt_s;
-    return g;
-  }
 
   T altitude_m() const noexcept {
     if constexpr (std::is_same_v<T, double>)

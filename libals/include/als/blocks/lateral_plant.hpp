@@ -56,6 +56,11 @@ class LateralPlantT {
 
   void reset() noexcept { x_ = State::Zero(); }
   void reset(const State& x) noexcept { x_ = x; }
+  //! Lock-on: wings level at y [m], crabbed into the air mass's side
+  //! velocity vg [m/s] (ψ = −vg / V) plus the heading error [rad].
+  void lock_on(const T& lateral_m, const T& heading_error_rad, const T& gust_v_m_s) noexcept {
+    x_ = State(T(0.0), -gust_v_m_s / params_.airspeed_m_s + heading_error_rad, lateral_m);
+  }
   //! One sample Δt with the bank command [rad] and the air mass's side
   //! velocity [m/s] held.
   const State& step(const T& bank_cmd_rad, const T& gust_v_m_s = T(0.0)) noexcept {

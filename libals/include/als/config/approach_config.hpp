@@ -51,8 +51,4 @@ struct ApproachConfig {
 
 const ParameterTable<ApproachConfig>& approach_parameter_table();
 
-//! For a program that flies the pitch axis only (als-tracker, als-sim):
-//! throws ConfigError naming approach.lateral and the program when it is set.
-void require_pitch_axis_only(const ApproachConfig& c, std::string_view program);
-
 }  // namespace als

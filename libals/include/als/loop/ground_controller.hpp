@@ -47,6 +47,13 @@ struct GroundControllerParams {
 //! the paper plant's lateral counterpart; no noise-rejection filter (its
 //! onboard model is eq 1's).
 GroundControllerParams default_lateral_ground();
+//! The lateral law as it runs: lateral with the pitch loop's Δt (one radar
+//! period for both axes).
+GroundControllerParams lateral_law(const GroundControllerParams& lateral, double dt_s) noexcept;
+//! Validates lateral_law(lateral, dt_s), and that it has no noise-rejection
+//! filter (that filter's onboard model is eq 1, the pitch axis's). Throws
+//! ParameterError or std::invalid_argument naming the field.
+void validate_lateral_law(const GroundControllerParams& lateral, double dt_s);
 
 template <class T>
 struct GroundControllerState {

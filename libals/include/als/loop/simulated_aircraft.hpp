@@ -24,6 +24,16 @@
 // command, and begin_interval() draws the Dryden gusts of sample n at the
 // aircraft's height, which act with the mean wind at that height over the
 // interval (the paper's input turbulence w stays 0).
+//
+// With the lateral axis (lateral = true; double only) the aircraft also flies
+// a bank command: the paper plant's lateral counterpart (lateral_plant.hpp)
+// in the crosswind, or the airframe's lateral-directional axis in the
+// crosswind and the Dryden v gust. measure_lateral() is the radar's lateral
+// deviation y(n) + its own white noise (σ the radar noise's white part, a
+// stream of its own); the lock-on is at the lateral offset, crabbed into the
+// crosswind plus the heading error. ApproachFlight flies the same blocks in
+// the same order, so a lockstep approach over DDS equals the offline one in
+// both axes.
 
 #include <algorithm>
 #include <cstdint>
@@ -33,6 +43,8 @@
 
 #include "als/blocks/aircraft_model.hpp"
 #include "als/blocks/disturbances.hpp"
+#include "als/blocks/lateral_plant.hpp"
+#include "als/blocks/random.hpp"
 #include "als/loop/airframe_choice.hpp"
 #include "als/loop/airframe_flight.hpp"
 #include "als/loop/reference.hpp"
@@ -56,6 +68,11 @@ struct SimulatedAircraftParams {
   Reference reference{};              //!< r(t), the plan the ground flies
   double initial_altitude_m{0.0};     //!< z(0) [m]
   std::uint64_t seed{1};              //!< master seed of the disturbance streams
+  //! The lateral axis (double only): flown with a bank command.
+  bool lateral{false};
+  double lateral_offset_m{0.0};       //!< lock-on: right of the course [m]
+  double heading_error_rad{0.0};      //!< lock-on: the heading right of the crab [rad]
+  double crosswind_m_s{0.0};          //!< the wind across the course, + from the right [m/s]
   void validate() const;
   bool operator==(const SimulatedAircraftParams&) const = default;
 };
@@ -71,6 +88,13 @@ struct WorldMeasurement {
   T measured_m{0.0};        //!< x(n) [m]
 };
 
+//! The radar's lateral deviation at t_n.
+struct LateralMeasurement {
+  std::uint64_t n{0};
+  double lateral_m{0.0};    //!< y(n), right of the course [m]
+  double measured_m{0.0};   //!< y(n) + its noise [m]
+};
+
 template <class T>
 class SimulatedAircraftT {
  public:
@@ -82,10 +106,13 @@ class SimulatedAircraftT {
       : params_((params.validate(), params)),
         aircraft_(params.aircraft, params.dt_s),
         turbulence_(params.turbulence, params.dt_s, derive_seed(params.seed, kTurbulenceStream)),
-        radar_noise_(params.radar_noise, params.dt_s, derive_seed(params.seed, kRadarNoiseStream)) {
+        radar_noise_(params.radar_noise, params.dt_s, derive_seed(params.seed, kRadarNoiseStream)),
+        lateral_plant_(params.airframe.lateral_plant, params.dt_s) {
+    if (params.lateral && !std::is_same_v<T, double>)
+      throw std::invalid_argument("SimulatedAircraft: lanes fly the pitch axis only");
     if (!params.airframe.paper()) {
       if constexpr (std::is_same_v<T, double>) {
-        airframe_.emplace(params.airframe, params.dt_s, derive_seed(params.seed, kDrydenStream));
+        airframe_.emplace(params.airframe, params.dt_s, derive_seed(params.seed, kDrydenStream), params.lateral);
       } else {
         throw std::invalid_argument("SimulatedAircraft: lanes fly the paper's plant only (airframe.model \"paper\")");
       }
@@ -100,6 +127,12 @@ class SimulatedAircraftT {
     turbulence_.reset(derive_seed(params_.seed, kTurbulenceStream));
     radar_noise_.reset(derive_seed(params_.seed, kRadarNoiseStream));
     if (airframe_) airframe_->reset(params_.initial_altitude_m, derive_seed(params_.seed, kDrydenStream));
+    if (params_.lateral) {
+      lateral_noise_ = Xoshiro256ss(derive_seed(params_.seed, kLateralRadarNoiseStream));
+      lateral_plant_.lock_on(params_.lateral_offset_m, params_.heading_error_rad, gust_v_m_s());
+      if (airframe_)
+        airframe_->reset_lateral(params_.lateral_offset_m, params_.heading_error_rad, params_.crosswind_m_s);
+    }
     n_ = 0;
   }
 
@@ -112,6 +145,16 @@ class SimulatedAircraftT {
     m.altitude_m = altitude_m();
     m.noise_m = params_.radar_noise_enabled ? radar_noise_.step() : 0.0;
     m.measured_m = m.altitude_m + m.noise_m;
+    return m;
+  }
+
+  //! Sample n's lateral deviation (the lateral axis). Call once per sample.
+  LateralMeasurement measure_lateral() noexcept {
+    LateralMeasurement m;
+    m.n = n_;
+    m.lateral_m = lateral_m();
+    const double noise = params_.radar_noise_enabled ? params_.radar_noise.white_sigma_m * lateral_noise_.gaussian() : 0.0;
+    m.measured_m = m.lateral_m + noise;
     return m;
   }
 
@@ -142,6 +185,15 @@ class SimulatedAircraftT {
       }
     }
     aircraft_.advance(pitch_cmd_rad + w_, h_s);
+  }
+  //! ... and the bank command φc [rad] (the lateral axis) for h_s [s].
+  void advance(double pitch_cmd_rad, double bank_cmd_rad, double h_s) noexcept {
+    if (airframe_) {
+      airframe_->advance(pitch_cmd_rad, bank_cmd_rad, h_s);
+      return;
+    }
+    aircraft_.advance(pitch_cmd_rad + w_, h_s);
+    if (params_.lateral) lateral_plant_.advance(bank_cmd_rad, gust_v_m_s(), h_s);
   }
   //! Closes sample n; the next measure() is sample n + 1.
   void end_interval() noexcept { ++n_; }
@@ -175,6 +227,15 @@ class SimulatedAircraftT {
     if (airframe_) return T(airframe_->vertical_acc_m_s2());
     return aircraft_.vertical_acc_m_s2();
   }
+  //! y [m] right of the course, ψ [rad] right of it (0 without the lateral axis).
+  double lateral_m() const noexcept {
+    if (airframe_) return airframe_->lateral_m();
+    return params_.lateral ? lateral_plant_.lateral_m() : 0.0;
+  }
+  double heading_rad() const noexcept {
+    if (airframe_) return airframe_->heading_rad();
+    return params_.lateral ? lateral_plant_.heading_rad() : 0.0;
+  }
   //! The paper's plant (unused with an airframe).
   const AircraftModelT<T>& aircraft() const noexcept { return aircraft_; }
   //! The airframe with its inner loops, when one flies.
@@ -185,12 +246,16 @@ class SimulatedAircraftT {
 
  private:
   static constexpr Gust kNoGust{};
+  //! A wind from the right moves the air mass to the left.
+  double gust_v_m_s() const noexcept { return -params_.crosswind_m_s; }
 
   Params params_;
   AircraftModelT<T> aircraft_;
   Turbulence turbulence_;
   RadarNoise radar_noise_;
   std::optional<AirframeFlight> airframe_;
+  LateralPlant lateral_plant_;
+  Xoshiro256ss lateral_noise_{1};  // the radar's lateral deviation's white noise
   std::uint64_t n_{0};
   double w_{0.0};
 };

@@ -6,6 +6,9 @@
 //
 // A command's seq orders it within one tracker's writer: a new writer (a
 // restarted tracker, or the standby taking ownership) starts a new order.
+//
+// One ledger per axis: C is als_wire_PitchCommand or als_wire_BankCommand
+// (the same header fields: seq, answers_seq, answers_measured_at_ns, state).
 
 #include <array>
 #include <cstdint>
@@ -16,7 +19,8 @@
 
 namespace als::sim {
 
-class CommandLedger {
+template <class C>
+class CommandLedgerT {
  public:
   //! Starts the interval of sample n; faulted: its sample will not be answered as sent.
   void begin_interval(std::uint64_t n, bool faulted) noexcept;
@@ -28,7 +32,7 @@ class CommandLedger {
   };
   //! Classifies and counts one command; must_not_use: whether the sample it
   //! answers was one the tracker must refuse.
-  Verdict on_command(const als_wire_PitchCommand& c, dds_instance_handle_t writer, Mode mode, std::int64_t now_ns,
+  Verdict on_command(const C& c, dds_instance_handle_t writer, Mode mode, std::int64_t now_ns,
                      bool answers_must_not_use);
   //! The command flown takes seq (lockstep: the answer of the interval).
   void fly(std::uint64_t seq) noexcept { cmd_seq_ = seq; }
@@ -36,7 +40,7 @@ class CommandLedger {
   void end_interval() noexcept;
 
   bool answered() const noexcept { return answered_; }
-  const als_wire_PitchCommand& answer() const noexcept { return answer_; }
+  const C& answer() const noexcept { return answer_; }
   std::int64_t answer_rtt_ns() const noexcept { return answer_rtt_ns_; }
   bool faulted() const noexcept { return faulted_; }
 
@@ -53,11 +57,14 @@ class CommandLedger {
   bool faulted_{false};      //!< this interval's sample will not be answered as sent
   bool answered_{false};
   bool got_command_{false};  //!< a new command arrived in this interval
-  als_wire_PitchCommand answer_{};
+  C answer_{};
   std::int64_t answer_rtt_ns_{0};
   std::uint64_t cmd_seq_{0};            //!< tracker's seq of the command flown (newest wins)
   dds_instance_handle_t writer_{0};     //!< the tracker writer of the last command
   std::int64_t last_command_ns_{0};
 };
+
+using CommandLedger = CommandLedgerT<als_wire_PitchCommand>;
+using BankLedger = CommandLedgerT<als_wire_BankCommand>;
 
 }  // namespace als::sim

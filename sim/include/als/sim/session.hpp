@@ -48,6 +48,15 @@ class Session {
   void retire(std::span<const std::uint32_t> aircraft_ids, std::uint64_t seq);
   //! Waits (up to 1 s) until the readers acknowledged every radar sample and dispose.
   void flush();
+  //! The lateral axis (approach.lateral in the approach scenario): its
+  //! samples' writers and the bank commands' reader exist.
+  bool lateral() const noexcept { return !lateral_writers_.empty(); }
+  //! Writes one lateral sample (as send()).
+  void send_lateral(const als_wire_LateralSample& s, dds_time_t stamp);
+  //! Takes up to commands.size() bank commands (none without the lateral axis).
+  std::size_t take_bank(std::span<als_wire_BankCommand> commands, std::span<dds_sample_info_t> infos) noexcept {
+    return bank_reader_ ? bank_reader_->reader.take(commands, infos) : 0;
+  }
   //! Takes up to commands.size() commands.
   std::size_t take(std::span<als_wire_PitchCommand> commands, std::span<dds_sample_info_t> infos) noexcept {
     return command_reader_.take(commands, infos);
@@ -75,6 +84,10 @@ class Session {
   std::vector<dds::Writer<als_wire_ApproachPlan>> plan_writers_;
   std::vector<dds::Writer<als_wire_AircraftReport>> report_writers_;
   dds::Reader<als_wire_PitchCommand> command_reader_;
+  // The lateral axis: one sample writer per shard, the bank commands' reader.
+  std::optional<dds::Topic<als_wire_LateralSample>> lateral_topic_;
+  std::vector<dds::Writer<als_wire_LateralSample>> lateral_writers_;
+  std::optional<dds::TopicReader<als_wire_BankCommand>> bank_reader_;
   dds::ReadCondition commands_ready_;
   dds::WaitSet waitset_;
   std::uint64_t trackers_lost_{0};

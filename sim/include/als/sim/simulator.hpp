@@ -9,6 +9,12 @@
 //   simulate`, however slow the machine (the plans tell the tracker to
 //   release ticks by samples only).
 //
+//   With the lateral axis (approach.lateral, the approach scenario) each
+//   radar sample n goes with lateral sample n, and bank command n comes back
+//   beside pitch command n: lockstep waits for both, and the bank is flown
+//   while the aircraft is coupled (wings level before), as ApproachFlight
+//   flies it offline.
+//
 //   real time (realtime.cpp): the radar publishes at 1/Δt on absolute
 //   deadlines (in sim.radar_slots evenly spaced slots of the period); a
 //   command takes effect when it arrives (the RK4 interval is split at the
@@ -70,9 +76,14 @@ class Simulator {
     ScenarioParams settings;
     FaultSchedule faults;
     CommandLedger commands{};
+    BankLedger banks{};                  //!< the lateral axis's commands
+    bool lateral{false};                 //!< it flies the lateral axis
     SimulatedAircraft::Measurement m{};  //!< the sample in flight
     std::int64_t published_ns{0};        //!< when sample m.n left, sim clock
     double cmd_rad{0.0};                 //!< the command being flown
+    double bank_cmd_rad{0.0};            //!< the last bank command received [rad]
+    double bank_rad{0.0};                //!< the bank command being flown [rad] (wings level while uncoupled)
+    double y0_m{0.0}, psi0_rad{0.0};     //!< lateral position and heading at the sample in flight
     double reference_m{0.0};             //!< r of the last row: the reference in force (the tracker's when answered)
     double flown_s{0.0};                 //!< time of the current interval already integrated [s]
     std::vector<double> altitude{}, tracking_error{};
@@ -81,6 +92,8 @@ class Simulator {
     //! no command has come from any tracker writer (the start's race).
     std::optional<std::pair<als_wire_RadarSample, dds_time_t>> last_sent{};
     std::uint64_t resent{0};
+    std::optional<std::pair<als_wire_LateralSample, dds_time_t>> last_lateral_sent{};
+    std::uint64_t lateral_resent{0};
     std::uint64_t nonfinite_messages{0}, outlier_messages{0}, finite_duplicates{0};
     // The approach scenario.
     std::optional<ApproachAircraft> approach{};
@@ -116,6 +129,12 @@ class Simulator {
   //! Takes every pending command; in real time the newest acts at its
   //! arrival instant, in lockstep the answer is kept for the interval.
   void take_commands();
+  void take_bank_commands();
+  //! What the aircraft flies of its last bank command: it while coupled,
+  //! wings level before (and after a tilt), as ApproachFlight.
+  static double flown_bank(const Aircraft& a) noexcept;
+  //! Real time: flies the commands in force up to the arrival at now_ns.
+  void fly_to_arrival(Aircraft& a, std::int64_t now_ns) noexcept;
   //! Closes the sample in flight of every aircraft in the send slot: the
   //! rest of the interval (step 6), the record.
   void finish_samples(std::uint64_t slot = 0);

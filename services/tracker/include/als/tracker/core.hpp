@@ -127,6 +127,11 @@ struct PlanInput {
   std::uint32_t geometry_digest{0};
 };
 
+//! An aircraft's plan as the lateral axis's core takes it: the same aircraft,
+//! revision, epoch and lockstep, the reference the approach course (a hold
+//! at 0 m), no approach of its own (the pitch axis's monitor runs it).
+PlanInput lateral_plan_of(const PlanInput& p) noexcept;
+
 //! The aircraft's last report (AircraftReport), off the wire.
 struct ReportInput {
   std::uint32_t aircraft_id{0};

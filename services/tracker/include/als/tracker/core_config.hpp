@@ -36,8 +36,13 @@ struct CoreConfig : TrackConfig {
 
   //! The track parameters with the loop's control set.
   AircraftTrack::Params track_params() const;
-  //! What the core takes of it.
+  //! The lateral axis's track parameters (TrackConfig::lateral_params with
+  //! the loop's lateral law).
+  AircraftTrack::Params lateral_track_params() const;
+  //! What the core takes of it: the pitch axis's core, and the lateral
+  //! axis's (the same tables and timing, its own track parameters).
   CoreSettings core_settings() const;
+  CoreSettings lateral_core_settings() const;
 
   //! Validates these sections; throws ConfigError naming the key.
   void finalize();

@@ -4,6 +4,16 @@
 // with the core's next deadline as its timeout, hands samples, plans and
 // disposals to TrackerCore, and writes the commands it makes. The status
 // thread publishes als_tracker_status from the core's ledgers.
+//
+// The lateral axis runs a second TrackerCore of its own, with the same rules
+// (one writer owns an aircraft's instance, the sequence-jump rule, the
+// retirement, the tables, lockstep): als_lateral_sample in, als_bank_command
+// out, each aircraft's plan given to it as a hold of the course
+// (lateral_plan_of). The two axes share nothing on the real-time path but
+// the loop: a radar that sends no lateral samples (one built from an
+// earlier als.idl) has no lateral track and gets its pitch commands as
+// before. An identity whose grants predate the lateral topics runs the pitch
+// axis alone, and says so.
 
 #include <array>
 #include <atomic>
@@ -16,6 +26,7 @@
 #include "als.h"
 #include "als/tracker/core.hpp"
 #include "als/tracker/loop_stages.hpp"
+#include "als/tracker/wire.hpp"
 #include "als_dds/topics.hpp"
 
 namespace als::tracker {
@@ -32,15 +43,17 @@ inline constexpr std::array<InputTopic, 3> kInputTopics{{{dds::TopicTraits<als_w
 //! Approach plans DDS received and could not decode (dds::undecodable).
 inline std::uint64_t plans_undecodable() { return dds::undecodable(kInputTopics[0].topic).count; }
 
-//! The command writer as the core's sink.
+//! A command writer as a core's sink: W is als_wire_PitchCommand or
+//! als_wire_BankCommand (to_wire(c, W{}) maps a Command to it).
+template <class W>
 class DdsCommandSink final : public CommandSink {
  public:
-  explicit DdsCommandSink(dds::Writer<als_wire_PitchCommand>& writer) : writer_(writer) {}
-  bool send(const Command& c) noexcept override;
-  bool send_final(const Command& c) noexcept override;
+  explicit DdsCommandSink(dds::Writer<W>& writer) : writer_(writer) {}
+  bool send(const Command& c) noexcept override { return writer_.write_deferred(to_wire(c, W{})) >= 0; }
+  bool send_final(const Command& c) noexcept override { return writer_.write_then_dispose(to_wire(c, W{})) >= 0; }
 
  private:
-  dds::Writer<als_wire_PitchCommand>& writer_;
+  dds::Writer<W>& writer_;
 };
 
 class Tracker {
@@ -54,6 +67,9 @@ class Tracker {
 
   TrackerCore& core() noexcept { return core_; }
   const TrackerCore& core() const noexcept { return core_; }
+  //! The lateral axis's core (nullptr: the grants refuse its topics).
+  TrackerCore* lateral_core() noexcept { return lateral_ ? &lateral_->core : nullptr; }
+  const TrackerCore* lateral_core() const noexcept { return lateral_ ? &lateral_->core : nullptr; }
 
   //! From the status thread: publishes TrackerStatus (this period's timing
   //! percentiles, every aircraft's ledger, in pages) and returns page 0
@@ -85,6 +101,12 @@ class Tracker {
   void take_plans();
   void take_reports();
   void take_samples(std::int64_t now_ns);
+  void take_lateral_samples(std::int64_t now_ns);
+  //! One taken batch of a sample reader into core: retirements, writers
+  //! gone, data (the rules of take_samples' comment).
+  template <class S>
+  void hand_over(TrackerCore& core, std::span<const S> samples, std::span<const dds_sample_info_t> infos,
+                 std::int64_t now_ns);
   void flush_commands() noexcept;
   //! Polls the waitset until a condition triggers or until_ns passes.
   void spin(std::int64_t until_ns, std::span<dds_attach_t> triggered);
@@ -112,9 +134,23 @@ class Tracker {
   dds::ReadCondition plan_ready_;
   dds::ReadCondition report_ready_;
   dds::WaitSet waitset_;
-  DdsCommandSink sink_;
+  DdsCommandSink<als_wire_PitchCommand> sink_;
   MonotonicClock clock_;
   TrackerCore core_;
+  //! The lateral axis: its topics, writer and core.
+  struct Lateral {
+    Lateral(const TrackerConfig& config, const dds::Participant& participant, const Clock& clock);
+    dds::Topic<als_wire_LateralSample> sample_topic;
+    dds::Reader<als_wire_LateralSample> reader;
+    dds::ReadCondition ready;
+    dds::Topic<als_wire_BankCommand> command_topic;
+    dds::Writer<als_wire_BankCommand> writer;
+    DdsCommandSink<als_wire_BankCommand> sink;
+    TrackerCore core;
+    std::array<als_wire_LateralSample, dds::Reader<als_wire_LateralSample>::kMaxTake> samples{};
+    std::array<dds_sample_info_t, dds::Reader<als_wire_LateralSample>::kMaxTake> infos{};
+  };
+  std::optional<Lateral> lateral_;
   const std::int64_t period_ns_;
   const std::int64_t spin_ns_;   //!< realtime.spin_s
   std::int64_t expected_ns_{0};  //!< [ns, CLOCK_MONOTONIC] the next sample's predicted write; 0: none
