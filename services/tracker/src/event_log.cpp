@@ -5,6 +5,8 @@
 namespace als::tracker {
 
 void EventLog::log(const Event& e) {
+  // An aircraft's plan is logged by the pitch axis's core; the lateral one's copy says nothing new.
+  if (!axis_.empty() && e.kind == Event::Kind::kPlan) return;
   auto& slot = counts_[static_cast<std::size_t>(e.kind)];
   // An approach has at most seven phases: each change is logged, never throttled.
   if (++slot > kBurst && e.kind != Event::Kind::kApproachPhase) return;
