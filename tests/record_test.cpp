@@ -314,6 +314,44 @@ TEST_F(RecordFile, AFullDiskEndsTheFileCleanly) {
   EXPECT_EQ(WEXITSTATUS(status), 0) << "10: no tmpfs, 12: not ENOSPC, 14-16: the file does not read";
 }
 
+// Every member of each wire type, distinct values: filled through the field
+// list, written as CDR, exported to CSV by the recorder's writer and read
+// back by the importer, member by member.
+template <class S>
+S filled(int salt) {
+  S s{};
+  int k = salt;
+  als::wire::for_each_field(s, [&](const char*, const char*, auto& v) {
+    using T = std::remove_reference_t<decltype(v)>;
+    ++k;
+    if constexpr (std::is_enum_v<T>) v = static_cast<T>(static_cast<std::uint32_t>(k) % (als::wire::max_enumerator<T>() + 1));
+    else if constexpr (std::is_same_v<T, bool>) v = k % 2 == 1;
+    else if constexpr (std::is_floating_point_v<T>) v = k * 0.1 - 1.0 / 3.0;
+    else if constexpr (std::is_array_v<T>) {
+      for (auto& e : v) e = static_cast<std::remove_reference_t<decltype(e)>>(++k);
+    } else v = static_cast<T>(k * 1000003);
+  });
+  return s;
+}
+
+template <class S>
+void expect_same_members(const S& a, const S& b, const char* type) {
+  std::vector<std::string> names;
+  als::wire::for_each_field(a, [&](const char* name, const char*, const auto&) { names.emplace_back(name); });
+  // Member by member, as bytes (a double bit for bit).
+  std::vector<std::vector<unsigned char>> bytes_a, bytes_b;
+  als::wire::for_each_field(a, [&](const char*, const char*, const auto& v) {
+    const auto* p = reinterpret_cast<const unsigned char*>(&v);
+    bytes_a.emplace_back(p, p + sizeof v);
+  });
+  als::wire::for_each_field(b, [&](const char*, const char*, const auto& v) {
+    const auto* p = reinterpret_cast<const unsigned char*>(&v);
+    bytes_b.emplace_back(p, p + sizeof v);
+  });
+  ASSERT_EQ(bytes_a.size(), bytes_b.size());
+  for (std::size_t k = 0; k < bytes_a.size(); ++k) EXPECT_EQ(bytes_a[k], bytes_b[k]) << type << "." << names[k];
+}
+
 TEST(WireCdr, EveryTypeRoundTrips) {
   als_wire_RadarSample r{7, 123456789012ull, -5, 61.25, 1234.5};
   als_wire_RadarSample r2{};
@@ -345,6 +383,16 @@ TEST(WireCdr, EveryTypeRoundTrips) {
   EXPECT_EQ(c2.approach_phase, als_wire_PHASE_WAVE_OFF);
   EXPECT_EQ(c2.waveoff_reason, als_wire_WAVEOFF_SINK_RATE);
   EXPECT_EQ(c2.time_to_go_s, 7.25);
+
+  // The lateral axis's, bit for bit through the member list.
+  const auto lateral = filled<als_wire_LateralSample>(8);
+  als_wire_LateralSample lateral2{};
+  decode(encode(lateral), lateral2);
+  expect_same_members(lateral, lateral2, "LateralSample");
+  const auto bank = filled<als_wire_BankCommand>(9);
+  als_wire_BankCommand bank2{};
+  decode(encode(bank), bank2);
+  expect_same_members(bank, bank2, "BankCommand");
 
   als_wire_AircraftReport a{};
   a.aircraft_id = 11;
@@ -396,44 +444,6 @@ TEST(WireCdr, EveryTypeRoundTrips) {
   EXPECT_EQ(s2.aircraft[2].plan_revision, 11u);
 }
 
-// Every member of each wire type, distinct values: filled through the field
-// list, written as CDR, exported to CSV by the recorder's writer and read
-// back by the importer, member by member.
-template <class S>
-S filled(int salt) {
-  S s{};
-  int k = salt;
-  als::wire::for_each_field(s, [&](const char*, const char*, auto& v) {
-    using T = std::remove_reference_t<decltype(v)>;
-    ++k;
-    if constexpr (std::is_enum_v<T>) v = static_cast<T>(static_cast<std::uint32_t>(k) % (als::wire::max_enumerator<T>() + 1));
-    else if constexpr (std::is_same_v<T, bool>) v = k % 2 == 1;
-    else if constexpr (std::is_floating_point_v<T>) v = k * 0.1 - 1.0 / 3.0;
-    else if constexpr (std::is_array_v<T>) {
-      for (auto& e : v) e = static_cast<std::remove_reference_t<decltype(e)>>(++k);
-    } else v = static_cast<T>(k * 1000003);
-  });
-  return s;
-}
-
-template <class S>
-void expect_same_members(const S& a, const S& b, const char* type) {
-  std::vector<std::string> names;
-  als::wire::for_each_field(a, [&](const char* name, const char*, const auto&) { names.emplace_back(name); });
-  // Member by member, as bytes (a double bit for bit).
-  std::vector<std::vector<unsigned char>> bytes_a, bytes_b;
-  als::wire::for_each_field(a, [&](const char*, const char*, const auto& v) {
-    const auto* p = reinterpret_cast<const unsigned char*>(&v);
-    bytes_a.emplace_back(p, p + sizeof v);
-  });
-  als::wire::for_each_field(b, [&](const char*, const char*, const auto& v) {
-    const auto* p = reinterpret_cast<const unsigned char*>(&v);
-    bytes_b.emplace_back(p, p + sizeof v);
-  });
-  ASSERT_EQ(bytes_a.size(), bytes_b.size());
-  for (std::size_t k = 0; k < bytes_a.size(); ++k) EXPECT_EQ(bytes_a[k], bytes_b[k]) << type << "." << names[k];
-}
-
 TEST(WireFields, EveryMemberRoundTripsThroughTheCsvExport) {
   const auto dir = std::filesystem::temp_directory_path() / ("als_csv_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
@@ -442,6 +452,8 @@ TEST(WireFields, EveryMemberRoundTripsThroughTheCsvExport) {
   const auto plan = filled<als_wire_ApproachPlan>(3);
   const auto truth = filled<als_wire_AircraftTruth>(4);
   const auto report = filled<als_wire_AircraftReport>(5);
+  const auto lateral = filled<als_wire_LateralSample>(6);
+  const auto bank = filled<als_wire_BankCommand>(7);
   {
     CsvWriter w(dir);
     EXPECT_TRUE(w.write(als::dds::kRadarTopic, {10, 11, 1}, encode(radar)));
@@ -449,8 +461,10 @@ TEST(WireFields, EveryMemberRoundTripsThroughTheCsvExport) {
     EXPECT_TRUE(w.write(als::dds::kPlanTopic, {30, 31, 3}, encode(plan)));
     EXPECT_TRUE(w.write(als::dds::kTruthTopic, {40, 41, 4}, encode(truth)));
     EXPECT_TRUE(w.write(als::dds::kReportTopic, {50, 51, 5}, encode(report)));
+    EXPECT_TRUE(w.write(als::dds::kLateralTopic, {70, 71, 7}, encode(lateral)));
+    EXPECT_TRUE(w.write(als::dds::kBankTopic, {80, 81, 8}, encode(bank)));
     EXPECT_FALSE(w.write("no_such_topic", {60, 61, 6}, encode(radar)));
-    EXPECT_EQ(w.rows(), 5u);
+    EXPECT_EQ(w.rows(), 7u);
   }
   const auto back = [&](const char* file, auto want, std::uint64_t log_time_ns) {
     CsvReader r(dir, file);
@@ -464,6 +478,8 @@ TEST(WireFields, EveryMemberRoundTripsThroughTheCsvExport) {
   back("plans.csv", plan, 30);
   back("truth.csv", truth, 40);
   back("reports.csv", report, 50);
+  back("lateral.csv", lateral, 70);
+  back("bank.csv", bank, 80);
   std::filesystem::remove_all(dir);
 }
 
@@ -585,7 +601,7 @@ TEST(WireCdr, TheSchemaIsAlsIdl) {
     const std::string_view name(t.type_name);
     EXPECT_NE(idl.find("struct " + std::string(name.substr(name.rfind(':') + 1))), std::string_view::npos) << name;
   }
-  EXPECT_EQ(recorded_topics().size(), 7u);
+  EXPECT_EQ(recorded_topics().size(), 9u);
 }
 
 }  // namespace

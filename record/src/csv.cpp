@@ -72,6 +72,8 @@ CsvWriter::CsvWriter(const fs::path& dir) {
   open(dds::kTruthTopic, "truth.csv", header_of<als_wire_AircraftTruth>());
   open(dds::kReportTopic, "reports.csv", header_of<als_wire_AircraftReport>());
   open(dds::kAirDataTopic, "air_data.csv", header_of<als_wire_AircraftAirData>());
+  open(dds::kLateralTopic, "lateral.csv", header_of<als_wire_LateralSample>());
+  open(dds::kBankTopic, "bank.csv", header_of<als_wire_BankCommand>());
   open(dds::kStatusTopic, "status.csv", header_of<als_wire_TrackerStatus>("aircraft"));
   open(kDisposeTopic, "disposes.csv", std::string(kMessageColumns) + ",topic,key,data_sequence");
 }
@@ -93,6 +95,8 @@ bool CsvWriter::write(std::string_view topic, const CsvMessage& m, std::span<con
   else if (topic == dds::kTruthTopic) plain(als_wire_AircraftTruth{});
   else if (topic == dds::kReportTopic) plain(als_wire_AircraftReport{});
   else if (topic == dds::kAirDataTopic) plain(als_wire_AircraftAirData{});
+  else if (topic == dds::kLateralTopic) plain(als_wire_LateralSample{});
+  else if (topic == dds::kBankTopic) plain(als_wire_BankCommand{});
   else if (topic == dds::kStatusTopic) {
     DecodedStatus d;
     decode(data, d);
@@ -199,5 +203,7 @@ template als_wire_ApproachPlan CsvReader::get<als_wire_ApproachPlan>() const;
 template als_wire_AircraftTruth CsvReader::get<als_wire_AircraftTruth>() const;
 template als_wire_AircraftReport CsvReader::get<als_wire_AircraftReport>() const;
 template als_wire_AircraftAirData CsvReader::get<als_wire_AircraftAirData>() const;
+template als_wire_LateralSample CsvReader::get<als_wire_LateralSample>() const;
+template als_wire_BankCommand CsvReader::get<als_wire_BankCommand>() const;
 
 }  // namespace als::record

@@ -148,6 +148,7 @@ constexpr RecordedTopic kTopics[] = {
     {dds::kPlanTopic, "als::wire::ApproachPlan", false},  {dds::kStatusTopic, "als::wire::TrackerStatus", false},
     {dds::kTruthTopic, "als::wire::AircraftTruth", true}, {dds::kReportTopic, "als::wire::AircraftReport", true},
     {dds::kAirDataTopic, "als::wire::AircraftAirData", true},
+    {dds::kLateralTopic, "als::wire::LateralSample", true},   {dds::kBankTopic, "als::wire::BankCommand", true},
 };
 
 }  // namespace
@@ -157,6 +158,8 @@ void decode(std::span<const std::uint8_t> cdr, als_wire_PitchCommand& out) { dec
 void decode(std::span<const std::uint8_t> cdr, als_wire_ApproachPlan& out) { decode_plain(cdr, out); }
 void decode(std::span<const std::uint8_t> cdr, als_wire_AircraftTruth& out) { decode_plain(cdr, out); }
 void decode(std::span<const std::uint8_t> cdr, als_wire_AircraftAirData& out) { decode_plain(cdr, out); }
+void decode(std::span<const std::uint8_t> cdr, als_wire_LateralSample& out) { decode_plain(cdr, out); }
+void decode(std::span<const std::uint8_t> cdr, als_wire_BankCommand& out) { decode_plain(cdr, out); }
 void decode(std::span<const std::uint8_t> cdr, als_wire_AircraftReport& out) { decode_plain(cdr, out); }
 
 void decode(std::span<const std::uint8_t> cdr, DecodedStatus& out) {
@@ -174,6 +177,8 @@ std::vector<std::uint8_t> encode(const als_wire_PitchCommand& s) { return encode
 std::vector<std::uint8_t> encode(const als_wire_ApproachPlan& s) { return encode_plain(s); }
 std::vector<std::uint8_t> encode(const als_wire_AircraftTruth& s) { return encode_plain(s); }
 std::vector<std::uint8_t> encode(const als_wire_AircraftAirData& s) { return encode_plain(s); }
+std::vector<std::uint8_t> encode(const als_wire_LateralSample& s) { return encode_plain(s); }
+std::vector<std::uint8_t> encode(const als_wire_BankCommand& s) { return encode_plain(s); }
 std::vector<std::uint8_t> encode(const als_wire_AircraftReport& s) { return encode_plain(s); }
 
 std::vector<std::uint8_t> encode(const DecodedStatus& s) {

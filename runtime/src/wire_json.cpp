@@ -62,6 +62,8 @@ json to_json(const als_wire_PitchCommand& c) { return fields_json(c); }
 json to_json(const als_wire_ApproachPlan& p) { return fields_json(p); }
 json to_json(const als_wire_AircraftTruth& t) { return fields_json(t); }
 json to_json(const als_wire_AircraftAirData& a) { return fields_json(a); }
+json to_json(const als_wire_LateralSample& s) { return fields_json(s); }
+json to_json(const als_wire_BankCommand& c) { return fields_json(c); }
 json to_json(const als_wire_AircraftReport& r) { return fields_json(r); }
 
 json to_json(const als_wire_TrackerStatus& s) {
@@ -154,6 +156,8 @@ json pitch_command_schema() { return fields_schema<als_wire_PitchCommand>("als.w
 json approach_plan_schema() { return fields_schema<als_wire_ApproachPlan>("als.wire.ApproachPlan"); }
 json aircraft_truth_schema() { return fields_schema<als_wire_AircraftTruth>("als.wire.AircraftTruth"); }
 json aircraft_air_data_schema() { return fields_schema<als_wire_AircraftAirData>("als.wire.AircraftAirData"); }
+json lateral_sample_schema() { return fields_schema<als_wire_LateralSample>("als.wire.LateralSample"); }
+json bank_command_schema() { return fields_schema<als_wire_BankCommand>("als.wire.BankCommand"); }
 json aircraft_report_schema() { return fields_schema<als_wire_AircraftReport>("als.wire.AircraftReport"); }
 
 json tracker_status_schema() {

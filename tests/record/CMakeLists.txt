@@ -2,8 +2,8 @@
 # als-sim, read back by Foxglove's MCAP reader and OMG IDL decoder (npm,
 # installed into the build tree on first use). keep-up is real time at 256
 # aircraft: alone on the machine; the others two at a time.
-set(_domain 190)  # 190..198
-foreach(case independent kill9 disk-full keep-up replay replay-timed rotate replay-faults airframe)
+set(_domain 190)  # 190..199
+foreach(case independent kill9 disk-full keep-up replay replay-timed rotate replay-faults airframe previous)
   set(_judge "")
   if(case MATCHES "^(keep-up|replay-timed)$")  # the real-time ones
     set(_judge ${ALS_JUDGED})
@@ -18,4 +18,5 @@ endforeach()
 set_tests_properties(record_keep-up PROPERTIES RUN_SERIAL TRUE)
 set_tests_properties(record_replay-timed PROPERTIES COST 25)
 set_tests_properties(record_kill9 record_rotate PROPERTIES COST 17)
-als_paired_flight(record_kill9 record_replay record_replay-faults record_replay-timed record_rotate record_airframe)
+als_paired_flight(record_kill9 record_replay record_replay-faults record_replay-timed record_rotate record_airframe
+  record_previous)

@@ -26,6 +26,10 @@
   replay-timed a real-time approach replayed at the recorded timing
   rotate       a new file every 4 s, and every 40 kB: each one whole, with its
                schemas, channels and metadata, and together every radar sample
+  previous     a recording made before the lateral axis's topics (fixtures/)
+               reads, exports, re-runs offline and replays into today's tracker
+               with every command equal; a lateral approach recorded today has
+               its lateral samples and bank commands, one per radar sample
 
 usage: record_test.py BUILD SOURCE DOMAIN CASE
 """
@@ -559,12 +563,61 @@ def case_airframe(rig, source):
               f"aircraft {a['aircraft_id']}: the offline re-run on the 747's gains equals the recording, bit for bit")
 
 
+def case_previous(rig, source):
+    # A pitch-only recording made by the recorder of before the lateral
+    # axis's topics (two aircraft, the glide scenario, 5 s in lockstep).
+    old = os.path.join(source, "tests", "record", "fixtures", "pitch-only-glide.mcap")
+    info, _ = rig.info(old)
+    topics = {c["topic"]: c["messages"] for c in info["channels"]}
+    check(info["complete"] and topics.get("als_radar_sample") == 204 and "als_lateral_sample" not in topics,
+          f"the old recording reads: {topics.get('als_radar_sample')} radar samples, no lateral channel")
+    csv_dir = os.path.join(rig.tmp, "old-csv")
+    r = rig.run("export", "--csv", csv_dir, old)
+    check(r.returncode == 0, f"als-record export --csv reads it ({r.stderr.strip()[-300:]})")
+    radar = list(csv.DictReader(open(os.path.join(csv_dir, "radar.csv"))))
+    lateral = list(csv.DictReader(open(os.path.join(csv_dir, "lateral.csv"))))
+    check(len(radar) == 204 and lateral == [], f"its export: {len(radar)} radar rows, {len(lateral)} lateral rows")
+    st = subprocess.run([rig.exe("als-study"), "recording", old, "--json", "-"], capture_output=True, text=True,
+                        timeout=120)
+    check(st.returncode == 0, f"als-study recording re-runs it offline ({st.stderr.strip()[-300:]})")
+    for a in json.loads(st.stdout)["aircraft"]:
+        c = a["comparison"]
+        check(c["compared"] > 90 and c["max_abs_difference_rad"] == 0.0,
+              f"aircraft {a['aircraft_id']}: today's core re-runs the old feed to the recorded commands, bit for bit")
+    tracker = rig.tracker()
+    r, rep, _ = replay(rig, old, "old", "--require-identical")
+    check(r.returncode == 0 and rep["identical"] and all(a["comparison"]["compared"] > 90 for a in rep["aircraft"]),
+          f"replayed in lockstep into today's tracker: every command equal ({r.stderr.strip()[-400:]})")
+    rig.stop(tracker)
+
+    # Today's: a crosswind approach in both axes, recorded.
+    out = os.path.join(rig.tmp, "lateral.mcap")
+    record_lockstep(rig, out, "--scenario", "approach", "--aircraft", "2", "--set", "approach.lateral=true",
+                    "--set", "montecarlo.crosswind_sigma_m_s=3", "--set", "montecarlo.lateral_offset_sigma_m=30")
+    info, _ = rig.info(out)
+    topics = {c["topic"]: c["messages"] for c in info["channels"]}
+    check(topics["als_lateral_sample"] == topics["als_radar_sample"] > 1000 and
+          topics["als_bank_command"] >= topics["als_lateral_sample"],
+          f"the lateral approach's recording: {topics['als_lateral_sample']} lateral samples beside "
+          f"{topics['als_radar_sample']} radar samples, {topics['als_bank_command']} bank commands")
+    csv_dir = os.path.join(rig.tmp, "lateral-csv")
+    check(rig.run("export", "--csv", csv_dir, out).returncode == 0, "als-record export --csv")
+    lat = list(csv.DictReader(open(os.path.join(csv_dir, "lateral.csv"))))
+    bank = list(csv.DictReader(open(os.path.join(csv_dir, "bank.csv"))))
+    first = {row["aircraft_id"]: float(row["lateral_m"]) for row in reversed(lat)}
+    check(len(first) == 2 and all(abs(v) > 0.0 for v in first.values()) and
+          all(abs(float(b["bank_cmd_rad"])) <= 0.4364 for b in bank),
+          f"lateral.csv holds each aircraft's lateral deviation (lock-on at {sorted(first.values())} m) and "
+          f"bank.csv its bank commands, within 25 deg")
+
+
 def main():
     build, source, domain, case = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
     cases = {"independent": case_independent, "kill9": case_kill9, "disk-full": case_disk_full,
              "keep-up": case_keep_up, "replay": case_replay, "replay-faults": case_replay_faults,
              "replay-timed": case_replay_timed,
-             "rotate": case_rotate, "airframe": lambda rig: case_airframe(rig, source)}
+             "rotate": case_rotate, "airframe": lambda rig: case_airframe(rig, source),
+             "previous": lambda rig: case_previous(rig, source)}
     tmp = tempfile.mkdtemp(prefix=f"als-record-{case}-")
     rig = Rig(build, domain, tmp)
     try:

@@ -1,5 +1,6 @@
 #include "als/loop/ground_controller.hpp"
 
+#include <numbers>
 #include <stdexcept>
 
 #include "als/blocks/parameter_error.hpp"
@@ -41,6 +42,11 @@ GroundControllerParams default_lateral_ground() {
   c.kd_s = 36.03;
   c.kdd_s2 = 0.0;
   c.low_pass.corner_rad_s = 4.0;
+  // The ground never asks for more bank than a coupler passes in capture
+  // (25°): a large lock-on offset would otherwise command 38° of the paper
+  // plant's counterpart, which has no coupler of its own to clamp it.
+  c.limit_enabled = true;
+  c.limit_rad = 25.0 * std::numbers::pi / 180.0;
   return g;
 }
 

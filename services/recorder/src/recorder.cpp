@@ -213,6 +213,17 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
     if (!dds::not_permitted(e)) throw;
     spdlog::warn("the permissions do not grant {}: it is not recorded (als-pki issues grants with it)", dds::kAirDataTopic);
   }
+  // The lateral axis's samples and bank commands: the same, newer than grants version 4.
+  try {
+    open_stream<als_wire_BankCommand>(participant, streams[8], dds::command_qos(),
+                                      dds::command_qos().keep_last(kDepth).max_samples(kMaxSamples).partitions(all));
+    open_stream<als_wire_LateralSample>(participant, streams[7], radar,
+                                        dds::Qos(radar).keep_last(kDepth).max_samples(kMaxSamples).partitions(all));
+  } catch (const dds::Error& e) {
+    if (!dds::not_permitted(e)) throw;
+    spdlog::warn("the permissions do not grant {} and {}: the lateral axis is not recorded (als-pki issues grants "
+                 "with them)", dds::kLateralTopic, dds::kBankTopic);
+  }
   // The radar reader last: a simulator waiting for it (sim.radar_readers)
   // starts once the recorder hears the tracker, when asked to wait for one.
   if (o.wait_for_tracker_s > 0.0) {
@@ -301,10 +312,11 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
         std::uint64_t total = 0;
         for (const auto& s : streams) total += s.received;
         spdlog::info("t = {:.0f} s, {:.0f} messages/s, radar {}, commands {}, plans {}, status {}, truth {}, reports {}, "
-                     "air data {}, file {:.1f} MB",
+                     "air data {}, lateral {}, bank {}, file {:.1f} MB",
                      to_s(now - start), static_cast<double>(total - last_total) / to_s(now - last_progress),
                      streams[0].received, streams[1].received, streams[2].received, streams[3].received,
-                     streams[4].received, streams[5].received, streams[6].received, static_cast<double>(files.current().size_bytes()) / 1e6);
+                     streams[4].received, streams[5].received, streams[6].received, streams[7].received,
+                     streams[8].received, static_cast<double>(files.current().size_bytes()) / 1e6);
         last_total = total;
         last_progress = now;
       }
@@ -422,7 +434,7 @@ int run_export(const std::string& path, const std::string& dir) {
     }
   }
   const auto rows = csv.rows();
-  spdlog::info("{}: {} rows into {} (radar, commands, plans, truth, reports, air_data, status, disposes .csv)", path, rows, dir);
+  spdlog::info("{}: {} rows into {} (radar, commands, plans, truth, reports, air_data, lateral, bank, status, disposes .csv)", path, rows, dir);
   return 0;
 }
 

@@ -43,6 +43,8 @@ void decode(std::span<const std::uint8_t> cdr, als_wire_PitchCommand& out);
 void decode(std::span<const std::uint8_t> cdr, als_wire_ApproachPlan& out);
 void decode(std::span<const std::uint8_t> cdr, als_wire_AircraftTruth& out);
 void decode(std::span<const std::uint8_t> cdr, als_wire_AircraftAirData& out);
+void decode(std::span<const std::uint8_t> cdr, als_wire_LateralSample& out);
+void decode(std::span<const std::uint8_t> cdr, als_wire_BankCommand& out);
 void decode(std::span<const std::uint8_t> cdr, als_wire_AircraftReport& out);
 void decode(std::span<const std::uint8_t> cdr, DecodedStatus& out);
 
@@ -53,6 +55,8 @@ std::vector<std::uint8_t> encode(const als_wire_PitchCommand& s);
 std::vector<std::uint8_t> encode(const als_wire_ApproachPlan& s);
 std::vector<std::uint8_t> encode(const als_wire_AircraftTruth& s);
 std::vector<std::uint8_t> encode(const als_wire_AircraftAirData& s);
+std::vector<std::uint8_t> encode(const als_wire_LateralSample& s);
+std::vector<std::uint8_t> encode(const als_wire_BankCommand& s);
 std::vector<std::uint8_t> encode(const als_wire_AircraftReport& s);
 std::vector<std::uint8_t> encode(const DecodedStatus& s);
 

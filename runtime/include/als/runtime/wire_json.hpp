@@ -26,6 +26,8 @@ nlohmann::json to_json(const als_wire_ApproachPlan& p);
 nlohmann::json to_json(const als_wire_TrackerStatus& s);
 nlohmann::json to_json(const als_wire_AircraftTruth& t);
 nlohmann::json to_json(const als_wire_AircraftAirData& a);
+nlohmann::json to_json(const als_wire_LateralSample& s);
+nlohmann::json to_json(const als_wire_BankCommand& c);
 nlohmann::json to_json(const als_wire_AircraftReport& r);
 
 //! A tracker's status pages put back together: add() returns the whole
@@ -52,6 +54,8 @@ nlohmann::json approach_plan_schema();
 nlohmann::json tracker_status_schema();
 nlohmann::json aircraft_truth_schema();
 nlohmann::json aircraft_air_data_schema();
+nlohmann::json lateral_sample_schema();
+nlohmann::json bank_command_schema();
 nlohmann::json aircraft_report_schema();
 
 }  // namespace als::runtime
