@@ -189,9 +189,10 @@ endforeach()
 # Approaches over DDS: a lockstep campaign equal to the offline one, and the
 # tilt of an aircraft whose tracker dies (real time: alone).
 set(_domain 150)
-foreach(case lockstep-campaign tilt profile-mismatch airframe-campaign airframe-realtime)
+foreach(case lockstep-campaign tilt profile-mismatch airframe-campaign airframe-realtime lateral-campaign
+        lateral-realtime)
   set(_judge "")
-  if(case MATCHES "^(tilt|airframe-realtime)$")
+  if(case MATCHES "^(tilt|airframe-realtime|lateral-realtime)$")
     set(_judge ${ALS_JUDGED})
   endif()
   add_test(NAME dds_approach-${case}
@@ -201,12 +202,13 @@ foreach(case lockstep-campaign tilt profile-mismatch airframe-campaign airframe-
   math(EXPR _domain "${_domain} + 1")
 endforeach()
 set_tests_properties(dds_approach-lockstep-campaign dds_approach-profile-mismatch dds_approach-airframe-campaign
-  PROPERTIES LABELS dds)
+  dds_approach-lateral-campaign PROPERTIES LABELS dds)
 # Under a sanitizer, waves of 8: every path (a second wave on retired tracks) in a third of the runs.
 if(ALS_SANITIZE)
   set_property(TEST dds_approach-lockstep-campaign APPEND PROPERTY ENVIRONMENT "ALS_CAMPAIGN_WAVE=8")
 endif()
-set_tests_properties(dds_approach-tilt dds_approach-airframe-realtime PROPERTIES LABELS realtime RUN_SERIAL TRUE)
+set_tests_properties(dds_approach-tilt dds_approach-airframe-realtime dds_approach-lateral-realtime
+  PROPERTIES LABELS realtime RUN_SERIAL TRUE)
 
 # The real-time tests fly after the CPU-heavy ones. Those that leave the
 # CPUs idle (a flight uses 5–10 % of the 2 cores) fly two at a time, once
@@ -233,7 +235,8 @@ set_tests_properties(dds_realtime PROPERTIES COST 25)
 set_tests_properties(dds_many-aircraft dds_approach-tilt PROPERTIES COST 15)
 set_tests_properties(docs_guide-examples PROPERTIES COST 45)
 set_tests_properties(docs_readme-examples dds_lockstep-equals-study PROPERTIES COST 12)
-als_paired_flight(dds_realtime dds_approach-tilt dds_approach-airframe-realtime dds_spin dds_kill-sim)
+als_paired_flight(dds_realtime dds_approach-tilt dds_approach-airframe-realtime dds_approach-lateral-realtime dds_spin
+  dds_kill-sim)
 
 add_subdirectory(interop)
 add_subdirectory(security)

@@ -390,8 +390,11 @@ void Simulator::finish_samples(std::uint64_t slot) {
         ended.push_back(a.id);
         const auto& o = a.approach->outcome();
         if (o.touched_down)
-          spdlog::info("aircraft {}: touchdown at {:.1f} m, sinking {:.2f} m/s, t = {:.2f} s: {}", a.id,
-                       o.touchdown_point_m, o.sink_rate_m_s, o.touchdown_time_s, landing_of(o, guidance_.geometry.profile));
+          spdlog::info("aircraft {}: touchdown at {:.1f} m, sinking {:.2f} m/s, t = {:.2f} s: {}{}", a.id,
+                       o.touchdown_point_m, o.sink_rate_m_s, o.touchdown_time_s, landing_of(o, guidance_.geometry.profile),
+                       a.lateral ? fmt::format(", {:.2f} m right of the centreline, crab {:.2f} deg",
+                                               o.touchdown_lateral_m, o.touchdown_crab_rad * 180.0 / 3.141592653589793)
+                                 : std::string());
         else
           spdlog::warn("aircraft {}: waved off ({}), {:.2f} s to go", a.id, to_string(o.waveoff_reason),
                        o.waveoff_time_to_go_s);
@@ -456,6 +459,7 @@ Summary Simulator::summary() const {
   s.mode = c_.mode;
   s.scenario = c_.sim.scenario;
   s.profile = guidance_.geometry.profile;
+  s.lateral = c_.scenario_is_approach && c_.approach.lateral;
   s.dt_s = dt_s_;
   s.samples = samples_run_;
   s.stopped_early = samples_run_ < samples_planned_ && !all_finished();

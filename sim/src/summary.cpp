@@ -82,6 +82,10 @@ nlohmann::json Summary::to_json() const {
                        {"undershoot", o.undershoot}, {"landing", landing_of(o, profile)},
                        {"max_abs_error_window_m", o.max_abs_error_window_m}, {"samples", o.samples},
                        {"phase", to_string(o.phase)}, {"tilts", a.tilts}};
+      if (lateral) {
+        x["approach"]["touchdown_lateral_m"] = o.touchdown_lateral_m;
+        x["approach"]["touchdown_crab_rad"] = o.touchdown_crab_rad;
+      }
     }
     j["aircraft"].push_back(x);
   }
@@ -122,9 +126,12 @@ void Summary::print() const {
     if (a.approach) {
       const auto& o = *a.approach;
       if (o.touched_down)
-        std::printf("    approach run %llu: touchdown at %.2f m, sink rate %.3f m/s, t = %.2f s: %s\n",
+        std::printf("    approach run %llu: touchdown at %.2f m, sink rate %.3f m/s, t = %.2f s: %s%s\n",
                     static_cast<unsigned long long>(o.index), o.touchdown_point_m, o.sink_rate_m_s, o.touchdown_time_s,
-                    landing_of(o, profile).c_str());
+                    landing_of(o, profile).c_str(),
+                    lateral ? (", " + std::to_string(o.touchdown_lateral_m) + " m right of the centreline, crab " +
+                               std::to_string(o.touchdown_crab_rad) + " rad").c_str()
+                            : "");
       else if (o.waved_off)
         std::printf("    approach run %llu: waved off (%s), %.2f s to go\n", static_cast<unsigned long long>(o.index),
                     std::string(to_string(o.waveoff_reason)).c_str(), o.waveoff_time_to_go_s);

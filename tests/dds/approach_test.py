@@ -18,6 +18,12 @@ cases:
                      approaches over DDS equal als-study montecarlo's bit for
                      bit; each ends, landing or waved off
   airframe-realtime  real time: two 747s from 3 km in still air land on the runway
+  lateral-campaign   both axes: lockstep approaches with lateral offsets, heading
+                     errors and crosswinds to 15 kt over DDS equal als-study
+                     montecarlo's bit for bit, the paper plant's counterpart and
+                     the 747; each touches down near the centreline
+  lateral-realtime   both axes in real time: two aircraft from 30 m off the
+                     course in a crosswind land inside the 27 ft of AC 20-57A
 """
 import csv
 import datetime
@@ -144,6 +150,58 @@ def case_airframe_realtime(loop):
               f"sinking {o['sink_rate_m_s']:.2f} m/s")
 
 
+# Both axes, dispersed: lock-on 30 m (1 σ) off the course, 0.02 rad of
+# heading error, a crosswind of σ 4 m/s (15 kt at 2 σ).
+LATERAL = ["--set", "approach.lateral=true", "--set", "montecarlo.lateral_offset_sigma_m=30",
+           "--set", "montecarlo.heading_error_sigma_rad=0.02", "--set", "montecarlo.crosswind_sigma_m_s=4"]
+
+
+def case_lateral_campaign(loop):
+    rows, log = campaign(loop, "lateral", 12, 11, ["--set", "approach.profile=runway", *LATERAL])
+    offsets = [abs(float(r["lateral_offset_m"])) for r in rows]
+    winds = [abs(float(r["crosswind_m_s"])) for r in rows]
+    check(max(offsets) > 20.0 and max(winds) > 3.0,
+          f"lateral: the runs lock on up to {max(offsets):.1f} m off the course, crosswinds up to {max(winds):.1f} m/s")
+    for r in rows:
+        y, crab = float(r["touchdown_lateral_m"]), float(r["touchdown_crab_rad"])
+        check(r["touched_down"] == "1" and abs(y) < 8.23,
+              f"run {r['run']}: from {float(r['lateral_offset_m']):.1f} m off in {float(r['crosswind_m_s']):.2f} m/s "
+              f"of crosswind, touchdown {y:.2f} m from the centreline, crab {crab:.3f} rad")
+    line = next((l for l in log.splitlines() if "lateral axis:" in l), "")
+    check("rejected 0" in line and " 0 lost" in line and " 0 coasting" in line, f"the tracker's lateral axis used every sample ({line[-160:]})")
+    config = os.path.join(SOURCE, "deploy", "config", "b747-approach.toml")
+    # The 747 in still air (its config's moderate turbulence waves most
+    # approaches off, either axis): its coupler, bank hold and yaw damper
+    # fly the ground's bank commands to the centreline.
+    rows, _ = campaign(loop, "b747-lateral", 4, 12, ["--config", config, "--set", "approach.profile=runway",
+                                                      "--set", "air.w20_m_s=0.001",
+                                                      "--set", "montecarlo.wind_speed_max_m_s=0", *LATERAL])
+    for r in rows:
+        y = float(r["touchdown_lateral_m"])
+        check(r["touched_down"] == "1" and abs(y) < 8.23,
+              f"b747 run {r['run']}: from {float(r['lateral_offset_m']):.1f} m off in "
+              f"{float(r['crosswind_m_s']):.2f} m/s of crosswind, touchdown {y:.2f} m from the centreline, crab "
+              f"{float(r['touchdown_crab_rad']):.3f} rad")
+
+
+def case_lateral_realtime(loop):
+    summary = os.path.join(loop.tmp, "lateral-realtime.json")
+    settings = ["--set", "approach.start_to_aim_m=3000", *LATERAL]
+    loop.start_tracker(*settings, coast=True)
+    try:
+        loop.wait_for_log("running on DDS domain")
+        r = loop.sim("--mode", "realtime", "--scenario", "approach", "--aircraft", "2", "--seed", "5",
+                     "--summary-json", summary, *settings, timeout=180)
+    finally:
+        rc, log = loop.stop_tracker()
+    check(r.returncode == 0 and rc == 0, f"both axes in real time: als-sim and the tracker exit 0 ({r.stderr.strip()[-300:]})")
+    for a in json.load(open(summary))["aircraft"]:
+        o = a["approach"]
+        check(o["touched_down"] and abs(o["touchdown_lateral_m"]) < 8.23,
+              f"aircraft {a['aircraft_id']}: {o['landing']}, {o['touchdown_lateral_m']:.2f} m from the centreline "
+              f"(crab {o['touchdown_crab_rad']:.3f} rad)")
+
+
 def case_tilt(loop):
     summary = os.path.join(loop.tmp, "tilt.json")
     loop.start_tracker(coast=True)
@@ -214,7 +272,8 @@ def main():
         print("CYCLONEDDS_URI must name the loopback-only config (deploy/dds/cyclonedds-loopback.xml)")
         return 1
     cases = {"lockstep-campaign": case_lockstep_campaign, "tilt": case_tilt, "profile-mismatch": case_profile_mismatch,
-             "airframe-campaign": case_airframe_campaign, "airframe-realtime": case_airframe_realtime}
+             "airframe-campaign": case_airframe_campaign, "airframe-realtime": case_airframe_realtime,
+             "lateral-campaign": case_lateral_campaign, "lateral-realtime": case_lateral_realtime}
     with tempfile.TemporaryDirectory() as tmp:
         loop = Loop(build, domain, tmp)
         try:

@@ -52,6 +52,7 @@ struct Summary {
   Mode mode{Mode::kLockstep};
   std::string scenario;
   ApproachProfile profile{ApproachProfile::kRunway};  //!< the approach scenario's
+  bool lateral{false};  //!< the approaches flew the lateral axis too
   double dt_s{0.0};
   std::uint64_t samples{0};
   bool stopped_early{false};
