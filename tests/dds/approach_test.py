@@ -170,12 +170,15 @@ def case_lateral_campaign(loop):
     line = next((l for l in log.splitlines() if "lateral axis:" in l), "")
     check("rejected 0" in line and " 0 lost" in line and " 0 coasting" in line, f"the tracker's lateral axis used every sample ({line[-160:]})")
     config = os.path.join(SOURCE, "deploy", "config", "b747-approach.toml")
-    # The 747 in still air (its config's moderate turbulence waves most
-    # approaches off, either axis): its coupler, bank hold and yaw damper
-    # fly the ground's bank commands to the centreline.
+    # The 747 without turbulence (its config's moderate turbulence waves
+    # most approaches off, either axis) in the demonstration winds to 15 kt:
+    # its coupler, bank hold and yaw damper fly the ground's bank commands
+    # to the centreline, crabbed into the crosswind.
     rows, _ = campaign(loop, "b747-lateral", 4, 12, ["--config", config, "--set", "approach.profile=runway",
                                                       "--set", "air.w20_m_s=0.001",
-                                                      "--set", "montecarlo.wind_speed_max_m_s=0", *LATERAL])
+                                                      "--set", "montecarlo.wind_speed_max_m_s=7.716666666666667",
+                                                      *LATERAL])
+    check(max(abs(float(r["crosswind_m_s"])) for r in rows) > 3.0, "b747: the runs fly crosswinds over 3 m/s")
     for r in rows:
         y = float(r["touchdown_lateral_m"])
         check(r["touched_down"] == "1" and abs(y) < 8.23,
