@@ -387,6 +387,9 @@ struct TopicReader {
   Reader<T> reader;
   ReadCondition ready;
   TopicReader(const Participant& p, const Qos& qos) : topic(p, qos), reader(p, topic, qos), ready(reader) {}
+  //! The topic with its own QoS, the reader with another (a best-effort monitor, its partitions).
+  TopicReader(const Participant& p, const Qos& topic_qos, const Qos& reader_qos)
+      : topic(p, topic_qos), reader(p, topic, reader_qos), ready(reader) {}
 };
 
 }  // namespace als::dds

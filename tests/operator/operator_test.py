@@ -292,16 +292,20 @@ def case_browser(rig):
 
 
 def case_browser_approach(rig):
-    # A carrier approach in real time with 2 % radar outliers: the table's
-    # range and the glide-path chart show the radar's range falling, and the
-    # rejections of one aircraft are one banner with a count, not one each.
+    # A carrier approach in real time with 2 % radar outliers, in both axes
+    # (lock-on 30 m off the course, a crosswind): the table's range and the
+    # glide-path chart show the radar's range falling, the plan view the
+    # lateral deviation closing to the centreline, and the rejections of one
+    # aircraft are one banner with a count, not one each.
     from selenium.webdriver.common.by import By
     tport, cport = free_port(), free_port()
     profile = ["--set", "approach.profile=carrier"]
     rig.tracker(tport, *profile)
     rig.console(cport)
     rig.sim("--mode", "realtime", "--scenario", "approach", "--aircraft", "2", *profile,
-            "--set", "faults.outlier_probability=0.02", "--set", "faults.from_s=1.0")
+            "--set", "faults.outlier_probability=0.02", "--set", "faults.from_s=1.0",
+            "--set", "approach.lateral=true", "--set", "montecarlo.lateral_offset_sigma_m=30",
+            "--set", "montecarlo.crosswind_sigma_m_s=4", "--seed", "3")
     driver = chromium(rig)
     range_cell = lambda: driver.find_element(By.CSS_SELECTOR, '#overview tbody tr[data-aircraft-id="1"] td:nth-child(8)').text
     try:
@@ -326,6 +330,27 @@ def case_browser_approach(rig):
             " r.querySelector('td:nth-child(7)').textContent, aircraft.get(1).lastCommand.pitch_cmd_rad];")
         check(head == "pitch [deg]" and abs(float(cell) - math.degrees(rad)) <= 0.005 and rad != 0.0,
               f"the table's pitch is the last command in degrees ({head}: {cell}, command {rad:.5f} rad)")
+        # The lateral columns: the last lateral sample and bank command (in degrees).
+        head, cell, y, bhead, bcell, bank = driver.execute_script(
+            "render(); const r = document.querySelector('#overview tbody tr[data-aircraft-id=\"1\"]');"
+            " const h = document.querySelectorAll('#overview thead th');"
+            " return [h[15].textContent, r.querySelector('td:nth-child(16)').textContent, aircraft.get(1).lastLateral,"
+            " h[16].textContent, r.querySelector('td:nth-child(17)').textContent,"
+            " aircraft.get(1).lastBank.bank_cmd_rad];")
+        check(head == "lateral [m]" and y is not None and abs(float(cell) - y) <= 0.005,
+              f"the table's lateral deviation is the last lateral sample's ({head}: {cell}, sample {y})")
+        check(bhead == "bank [deg]" and abs(float(bcell) - math.degrees(bank)) <= 0.005 and abs(bank) < 0.4364,
+              f"the table's bank is the last bank command in degrees, inside 25 ({bhead}: {bcell}, {bank:.5f} rad)")
+        px = driver.execute_script("return aircraft.get(1).plots.plan.data[0];")
+        py = driver.execute_script("return aircraft.get(1).plots.plan.data[1];")
+        pb = driver.execute_script("return aircraft.get(1).plots.plan.data[2];")
+        check(len(px) > 100 and px == sorted(px) and px[-1] - px[0] > 12 * 40 and abs(px[0] - later) < 200,
+              f"the plan view's x is the radar's range: {len(px)} points over {px[0]:.0f}..{px[-1]:.0f} m")
+        far, near = py[-1], py[0]
+        check(all(v is not None and abs(v) < 200 for v in py) and abs(near) < abs(far) and
+              all(b is not None and abs(b) < 25.01 for b in pb),
+              f"against the lateral deviation, closing from {far:.1f} m to {near:.1f} m, and the bank "
+              f"({min(pb):.1f}..{max(pb):.1f} deg)")
         airspeed = driver.execute_script(
             "return document.querySelector('#overview tbody tr[data-aircraft-id=\"1\"] td:nth-child(9)').textContent;")
         check(airspeed == "–", f"the paper's plant has no airspeed: its cell says so ({airspeed!r})")
@@ -375,7 +400,10 @@ def case_foxglove(rig):
     check(d["serverInfo"] and d["serverInfo"]["name"].startswith("als-console"), "serverInfo names als-console")
     want = ["als_radar_sample", "als_pitch_command", "als_approach_plan", "als_tracker_status", "als_aircraft_truth",
             "als_console_alarm", "als_aircraft_air_data"]
-    check(sorted(d["channels"]) == sorted(want), f"every channel is advertised ({sorted(d['channels'])})")
+    lateral = ["als_lateral_sample", "als_bank_command"]
+    check(sorted(d["channels"]) == sorted(want + lateral), f"every channel is advertised ({sorted(d['channels'])})")
+    check(all(d["channels"][t]["messages"] == 0 for t in lateral),
+          "a glide in the pitch axis alone: the lateral axis's channels stay silent")
     for t, c in d["channels"].items():
         check(c["encoding"] == "json" and c["schemaEncoding"] == "jsonschema" and c["schemaValid"],
               f"{t}: JSON encoding with a JSON schema")

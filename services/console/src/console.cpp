@@ -37,7 +37,9 @@ using nlohmann::json;
 
 namespace {
 
-enum ChannelId : std::uint32_t { kRadar = 1, kCommand, kPlan, kStatus, kTruth, kAlarm, kAirData, kChannels = kAirData };
+enum ChannelId : std::uint32_t {
+  kRadar = 1, kCommand, kPlan, kStatus, kTruth, kAlarm, kAirData, kLateral, kBank, kChannels = kBank
+};
 
 std::vector<foxglove::Channel> make_channels() {
   const json alarm = {{"$schema", "https://json-schema.org/draft/2020-12/schema"},
@@ -55,10 +57,13 @@ std::vector<foxglove::Channel> make_channels() {
           {kStatus, dds::kStatusTopic, "als.wire.TrackerStatus", runtime::tracker_status_schema()},
           {kTruth, dds::kTruthTopic, "als.wire.AircraftTruth", runtime::aircraft_truth_schema()},
           {kAlarm, "als_console_alarm", "als.console.Alarm", alarm},
-          {kAirData, dds::kAirDataTopic, "als.wire.AircraftAirData", runtime::aircraft_air_data_schema()}};
+          {kAirData, dds::kAirDataTopic, "als.wire.AircraftAirData", runtime::aircraft_air_data_schema()},
+          {kLateral, dds::kLateralTopic, "als.wire.LateralSample", runtime::lateral_sample_schema()},
+          {kBank, dds::kBankTopic, "als.wire.BankCommand", runtime::bank_command_schema()}};
 }
 
-const char* kChannelNames[kChannels + 1] = {"", "radar", "command", "plan", "status", "truth", "alarm", "air_data"};
+const char* kChannelNames[kChannels + 1] = {"",      "radar",    "command", "plan", "status",
+                                            "truth", "alarm",    "air_data", "lateral", "bank"};
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -120,6 +125,8 @@ struct Console::Impl {
   dds::Reader<als_wire_TrackerStatus> status;
   dds::Reader<als_wire_AircraftTruth> truth;
   std::optional<dds::TopicReader<als_wire_AircraftAirData>> air_data;  // none where the grants predate it
+  std::optional<dds::TopicReader<als_wire_LateralSample>> lateral;      // the lateral axis's (the same)
+  std::optional<dds::TopicReader<als_wire_BankCommand>> bank;
   dds::GuardCondition stop_guard;
   dds::ReadCondition radar_ready, command_ready, plan_ready, status_ready, truth_ready;
   dds::WaitSet waitset;
@@ -307,6 +314,19 @@ Console::Impl::Impl(const ConsoleSettings& settings)
     spdlog::warn("als-console: the permissions do not grant {}: no airspeed shown (als-pki issues grants with it)",
                  dds::kAirDataTopic);
   }
+  try {
+    lateral.emplace(participant, dds::radar_qos(true),
+                    best_effort(dds::radar_qos(true)).partitions(dds::every_partition()));
+    bank.emplace(participant, dds::command_qos(), best_effort(dds::command_qos()).partitions(dds::every_partition()));
+    waitset.attach(lateral->ready, kLateral);
+    waitset.attach(bank->ready, kBank);
+  } catch (const dds::Error& e) {
+    if (!dds::not_permitted(e)) throw;
+    lateral.reset();
+    bank.reset();
+    spdlog::warn("als-console: the permissions do not grant {} and {}: no plan view (als-pki issues grants with them)",
+                 dds::kLateralTopic, dds::kBankTopic);
+  }
   const std::pair<const char*, const char*> page[] = {
       {"/index.html", "text/html; charset=utf-8"},
       {"/console.js", "text/javascript; charset=utf-8"},
@@ -330,7 +350,7 @@ Console::Impl::~Impl() {
 
 void Console::Impl::dds_loop() {
   AlarmWatch alarms;
-  std::array<dds_attach_t, 8> triggered{};
+  std::array<dds_attach_t, 10> triggered{};
   const std::int64_t silent_ns = to_ns(s.tracker_silent_s);
   while (!stopping.load(std::memory_order_relaxed)) {
     waitset.wait(to_ns(0.1), triggered);
@@ -366,6 +386,8 @@ void Console::Impl::dds_loop() {
     drain(radar, kRadar, nothing);
     drain(truth, kTruth, nothing);
     if (air_data) drain(air_data->reader, kAirData, nothing);
+    if (lateral) drain(lateral->reader, kLateral, nothing);
+    if (bank) drain(bank->reader, kBank, nothing);
     drain(command, kCommand, [&](const als_wire_PitchCommand& c) { raise(alarms.on_command(c)); });
     drain(plan, kPlan, nothing);
     drain(status, kStatus, [&](const als_wire_TrackerStatus& st) { raise(alarms.on_status(st, runtime::monotonic_ns())); });

@@ -17,6 +17,8 @@ function makeAircraft(id) {
     id, state: "acquiring", since: Date.now(), history: [], rows: [], rowBySeq: new Map(),
     glide: { range: [], alt: [], ref: [] }, radarBySeq: new Map(), rangeBySeq: new Map(), truthBySeq: new Map(), status: null,
     truth: null, air: null, lastCommand: null, roundTripMs: null, plan: null, card: null, plots: null, dirty: true,
+    // The lateral axis (a radar with an azimuth channel): the plan view.
+    planView: { range: [], lateral: [], bank: [] }, lateralBySeq: new Map(), lastLateral: null, lastBank: null,
   };
   aircraft.set(id, a);
   a.card = makeCard(a);
@@ -31,7 +33,8 @@ function makeCard(a) {
   card.id = `aircraft-${a.id}`;
   card.dataset.aircraftId = a.id;
   card.innerHTML = `<h3>aircraft ${a.id} <span class="state" data-state="acquiring">acquiring</span></h3>
-    <div class="history"></div><div class="ledger"></div><div class="altitude"></div><div class="glide"></div>`;
+    <div class="history"></div><div class="ledger"></div><div class="altitude"></div><div class="glide"></div>
+    <div class="plan-view"></div>`;
   document.getElementById("aircraft").appendChild(card);
   const altitude = new uPlot({
     title: "altitude and pitch command", width: 640, height: 220,
@@ -49,8 +52,23 @@ function makeCard(a) {
       { label: "reference [m]", stroke: "#6a1b9a", dash: [6, 4] }],
     axes: [{ label: "range to touchdown [m]" }, { label: "m" }],
   }, [[], [], []], card.querySelector(".glide"));
-  a.plots = { altitude, glide };
+  a.plots = { altitude, glide, plan: null };
   return card;
+}
+
+// The plan view, made on the aircraft's first bank command (a pitch-only
+// radar has none): the lateral deviation against the range to touchdown,
+// and the bank command on its own scale.
+function makePlanView(a) {
+  a.plots.plan = new uPlot({
+    title: "plan view: lateral deviation (+ right) against range to touchdown, and the bank command",
+    width: 640, height: 180,
+    scales: { x: { time: false }, bank: { auto: true } },
+    series: [{ label: "range [m]" }, { label: "lateral [m]", stroke: "#1565c0", width: 2 },
+      { label: "bank [deg]", stroke: "#ef6c00", scale: "bank" }],
+    axes: [{ label: "range to touchdown [m]" }, { label: "m" },
+      { side: 1, scale: "bank", label: "deg", grid: { show: false } }],
+  }, [[], [], []], a.card.querySelector(".plan-view"));
 }
 
 function remember(map, key, value) {
@@ -114,6 +132,31 @@ function onCommand(c, t) {
     g.range.splice(at, 0, range); g.alt.splice(at, 0, truth !== null ? truth : radar); g.ref.splice(at, 0, c.reference_m);
     for (const k of Object.keys(g)) if (g[k].length > WINDOW_ROWS) g[k].length = WINDOW_ROWS;
   }
+  a.dirty = true;
+}
+
+function onLateral(s) {
+  const a = get(s.aircraft_id);
+  remember(a.lateralBySeq, s.seq, s.lateral_m);
+  remember(a.rangeBySeq, s.seq, s.range_m);
+  a.lastLateral = s.lateral_m;
+}
+
+// One plan-view point per bank command: the range and lateral deviation of
+// the sample it answers (a coasting command: the filter's position).
+function onBank(c) {
+  const a = get(c.aircraft_id);
+  a.lastBank = c;
+  if (!a.plots.plan) makePlanView(a);
+  const measured = c.state !== "coasting" && c.state !== "lost";
+  const y = measured && a.lateralBySeq.has(c.answers_seq) ? a.lateralBySeq.get(c.answers_seq) : c.position_m;
+  const range = a.rangeBySeq.has(c.answers_seq) ? a.rangeBySeq.get(c.answers_seq) : a.lastRange;
+  if (range === undefined) return;
+  const p = a.planView;
+  let at = 0;
+  while (at < p.range.length && p.range[at] < range) ++at;
+  p.range.splice(at, 0, range); p.lateral.splice(at, 0, y); p.bank.splice(at, 0, degrees(c.bank_cmd_rad));
+  for (const k of Object.keys(p)) if (p[k].length > WINDOW_ROWS) p[k].length = WINDOW_ROWS;
   a.dirty = true;
 }
 
@@ -194,7 +237,8 @@ function render() {
       fmt((Date.now() - a.since) / 1000) + " s", fmt(alt), fmt(c?.reference_m), fmt(c?.error_m, 2),
       fmt(c ? degrees(c.pitch_cmd_rad) : null, 2), fmt(a.lastRange, 0), fmt(a.air ? a.air.airspeed_m_s : null, 1), st?.samples_received ?? "–",
       st?.samples_used ?? "–", st?.samples_rejected ?? "–", st?.coasted_ticks ?? "–", fmt(a.roundTripMs, 2),
-      a.plan ? `${a.plan.kind} r${a.plan.revision}` : "–"];
+      a.plan ? `${a.plan.kind} r${a.plan.revision}` : "–", fmt(a.lastLateral, 2),
+      fmt(a.lastBank ? degrees(a.lastBank.bank_cmd_rad) : null, 2)];
     tr.innerHTML = cells.map((v) => `<td>${v}</td>`).join("");
     tr.onclick = () => a.card.scrollIntoView({ behavior: "smooth" });
     return tr;
@@ -223,6 +267,7 @@ function render() {
       a.plots.altitude.setData([r.map((x) => x.t), r.map((x) => x.radar), r.map((x) => x.truth), r.map((x) => x.ref),
         r.map((x) => x.pitch)]);
       a.plots.glide.setData([a.glide.range, a.glide.alt, a.glide.ref]);
+      if (a.plots.plan) a.plots.plan.setData([a.planView.range, a.planView.lateral, a.planView.bank]);
       card.dataset.points = r.length;
       a.dirty = false;
     }
@@ -267,6 +312,8 @@ function connect() {
       case "als_tracker_status": onStatus(msg); break;
       case "als_approach_plan": onPlan(msg); break;
       case "als_console_alarm": onAlarm(msg); break;
+      case "als_lateral_sample": onLateral(msg); break;
+      case "als_bank_command": onBank(msg); break;
     }
   };
 }
