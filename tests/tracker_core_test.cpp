@@ -58,9 +58,13 @@ CoreConfig small_tables() {
   return c;
 }
 
+//! Which of the tracker's two cores a fixture runs.
+enum class Axis { kPitch, kLateral };
+
 struct Fixture {
-  explicit Fixture(CoreConfig c = small_tables(), SendTiming sends = SendTiming::kInTick)
-      : config(finalized(c)), core(config.core_settings(), sink, clock, sends) {}
+  explicit Fixture(CoreConfig c = small_tables(), SendTiming sends = SendTiming::kInTick, Axis axis = Axis::kPitch)
+      : config(finalized(c)),
+        core(axis == Axis::kLateral ? config.lateral_core_settings() : config.core_settings(), sink, clock, sends) {}
   static CoreConfig finalized(CoreConfig c) {
     c.finalize();
     return c;
@@ -793,6 +797,52 @@ TEST(TrackerCoreFeed, ARetirementLapsesAfterSilence) {
   EXPECT_EQ(f.core.totals().samples.of(SampleFate::kUsed), 2U);
 }
 
+
+// The lateral axis's core is a TrackerCore with the lateral track's
+// parameters: every rule of the pitch axis's, the deviation bounded by
+// validation.max_lateral_m, the course as its reference, wings level when lost.
+TEST(TrackerCoreLateral, TheLateralAxisHasThePitchAxissRules) {
+  CoreConfig c = small_tables();
+  c.lost_policy = "wave-off";
+  Fixture f(c, SendTiming::kInTick, Axis::kLateral);
+  f.core.on_plan(lateral_plan_of(hold_plan(1, 100.0)));
+  f.core.on_plan(lateral_plan_of(hold_plan(2, 100.0)));
+  // Aircraft 2 right of the course and holding: the command banks left, towards it.
+  for (std::uint64_t n = 0; n < 10; ++n) f.sample(2, n, 10.0 + 0.01 * static_cast<double>(n % 3));
+  ASSERT_EQ(f.sink.sent.size(), 10U);
+  EXPECT_EQ(f.sink.sent.back().reference_m, 0.0) << "the course, not the pitch plan's 100 m";
+  EXPECT_LT(f.sink.sent.back().pitch_cmd_rad, 0.0) << "right of the course: bank left";
+  EXPECT_EQ(f.sink.sent.back().state, TrackState::kTracking);
+  f.core.on_retire(2, 1, f.clock.now);
+  // Aircraft 1 on the centreline with a noise-free radar: exactly 0 every
+  // time, all used (no frozen check).
+  for (std::uint64_t n = 0; n < 20; ++n, f.advance(kPeriodNs)) f.sample(1, n, 0.0);
+  EXPECT_EQ(f.core.totals().samples.of(SampleFate::kFrozen), 0U);
+  f.sample(1, 20, std::nan(""));
+  EXPECT_EQ(f.last_fate_of(1), SampleFate::kNonFinite) << "a non-finite lateral deviation is refused";
+  f.sample(1, 21, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(f.last_fate_of(1), SampleFate::kNonFinite);
+  f.sample(1, 22, 2500.0);
+  EXPECT_EQ(f.last_fate_of(1), SampleFate::kOutOfRange) << "beyond validation.max_lateral_m (2000 m)";
+  f.sample(1, 23, -2500.0);
+  EXPECT_EQ(f.last_fate_of(1), SampleFate::kOutOfRange);
+  f.sample(1, 24, 0.0, /*writer=*/2);
+  EXPECT_EQ(f.last_fate_of(1), SampleFate::kForeignWriter) << "one writer owns the aircraft's lateral instance";
+  f.sample(1, 1ULL << 62);
+  EXPECT_EQ(f.last_fate_of(1), SampleFate::kSequenceJump);
+  const auto t = f.core.totals();
+  EXPECT_EQ(t.samples.received, 36U);
+  EXPECT_EQ(t.samples.of(SampleFate::kUsed), 30U);
+  EXPECT_TRUE(t.samples.balanced());
+  // Silent: coasting, then lost, whose command is wings level.
+  for (int k = 0; k < 40; ++k) {
+    f.advance(kPeriodNs);
+    f.core.coast_due(f.clock.now);
+  }
+  ASSERT_EQ(f.ledger(1)->state.load(), static_cast<int>(TrackState::kLost));
+  EXPECT_EQ(f.sink.sent.back().state, TrackState::kLost);
+  EXPECT_EQ(f.sink.sent.back().pitch_cmd_rad, 0.0) << "the lateral wave-off is wings level";
+}
 
 TEST(IdIndex, AgreesWithAMapUnderRandomInsertsAndErases) {
   IdIndex index(500, 12345);
