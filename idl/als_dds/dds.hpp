@@ -207,6 +207,9 @@ class Topic : public Entity {
  public:
   Topic(const Participant& participant, const Qos& qos)
       : Entity(create_topic(participant, TopicTraits<T>::descriptor(), TopicTraits<T>::kName, qos)) {}
+  //! A second topic of the same type under another name (als_lateral_status: a TrackerStatus).
+  Topic(const Participant& participant, const char* topic_name, const Qos& qos)
+      : Entity(create_topic(participant, TopicTraits<T>::descriptor(), topic_name, qos)) {}
   static constexpr const char* name() noexcept { return TopicTraits<T>::kName; }
 };
 

@@ -13,5 +13,7 @@ inline constexpr const char* kReportTopic = "als_aircraft_report";
 inline constexpr const char* kAirDataTopic = "als_aircraft_air_data";
 inline constexpr const char* kLateralTopic = "als_lateral_sample";
 inline constexpr const char* kBankTopic = "als_bank_command";
+//! The lateral axis's core's status: a TrackerStatus (its last_pitch_cmd_rad the bank).
+inline constexpr const char* kLateralStatusTopic = "als_lateral_status";
 
 }  // namespace als::dds

@@ -12,6 +12,7 @@
 // | als_aircraft_air_data | best effort | keep last 1 | volatile      | as the truth: a view of the test rig |
 // | als_lateral_sample  | as als_radar_sample            | the lateral axis's samples: the radar's, the same rules |
 // | als_bank_command    | as als_pitch_command (exclusive) | the lateral axis's commands: the same ownership for hot standby |
+// | als_lateral_status  | as als_tracker_status          | the lateral axis's tracks, a TrackerStatus of its own |
 //
 // * configurable (dds.radar_reliable): a real radar that publishes best
 //   effort does not match a reliable reader; a best-effort reader matches both.

@@ -30,10 +30,12 @@ import datetime
 import json
 import os
 import signal
+import socket
 import subprocess
 import sys
 import tempfile
 import time
+import urllib.request
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from loop_test import Loop, check  # noqa: E402
@@ -190,14 +192,46 @@ def case_lateral_campaign(loop):
 def case_lateral_realtime(loop):
     summary = os.path.join(loop.tmp, "lateral-realtime.json")
     settings = ["--set", "approach.start_to_aim_m=3000", *LATERAL]
-    loop.start_tracker(*settings, coast=True)
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    loop.start_tracker(*settings, "--set", "http.enabled=true", "--set", f"http.port={port}", coast=True)
     try:
         loop.wait_for_log("running on DDS domain")
-        r = loop.sim("--mode", "realtime", "--scenario", "approach", "--aircraft", "2", "--seed", "5",
-                     "--summary-json", summary, *settings, timeout=180)
+        sim = subprocess.Popen([loop.exe("als-sim"), *loop.dds_args(), "--mode", "realtime", "--scenario", "approach",
+                                "--aircraft", "2", "--seed", "5", "--summary-json", summary, *settings],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        try:
+            loop.wait_for_log("aircraft 2 (lateral): tracking", timeout_s=60)
+            time.sleep(2.0)
+            # Mid-flight, as an operator reads it: als-status and /metrics.
+            st = subprocess.run([loop.exe("als-status"), "--domain", str(loop.domain), "--pki-dir", f"{loop.build}/pki",
+                                 "--count", "1", "--timeout", "20"], capture_output=True, text=True, timeout=60)
+            check(st.returncode == 0, f"als-status reads the status ({st.stderr.strip()[-200:]})")
+            status = json.loads(st.stdout.splitlines()[0])
+            lat = {a["aircraft_id"]: a for a in status.get("lateral", {}).get("aircraft", [])}
+            check(sorted(lat) == [1, 2] and all(a["state"] == "tracking" and a["samples_used"] > 40 and
+                                                a["samples_rejected"] == 0 and abs(a["last_bank_cmd_rad"]) < 0.4364
+                                                for a in lat.values()),
+                  f"als-status shows each aircraft's lateral track: {[(k, a['state'], a['samples_used'], round(a['last_bank_cmd_rad'], 4)) for k, a in lat.items()]}")
+            with urllib.request.urlopen(f"http://127.0.0.1:{port}/metrics", timeout=10) as m:
+                text = m.read().decode()
+            def metric(name):
+                return sum(float(l.rsplit(" ", 1)[1]) for l in text.splitlines() if l.startswith(name + " ")
+                           or l.startswith(name + "{"))
+            tracking = metric('als_lateral_tracks{state="tracking"}')
+            check(metric("als_lateral_samples_received_total") == metric("als_lateral_samples_used_total") > 80 and
+                  tracking == 2 and metric("als_lateral_commands_total") > 80,
+                  f"/metrics counts the lateral axis: {metric('als_lateral_samples_used_total'):.0f} samples used, "
+                  f"{metric('als_lateral_commands_total'):.0f} bank commands, "
+                  f"{tracking:.0f} tracks tracking")
+            out, err = sim.communicate(timeout=180)
+        finally:
+            if sim.poll() is None:
+                sim.kill()
     finally:
         rc, log = loop.stop_tracker()
-    check(r.returncode == 0 and rc == 0, f"both axes in real time: als-sim and the tracker exit 0 ({r.stderr.strip()[-300:]})")
+    check(sim.returncode == 0 and rc == 0, f"both axes in real time: als-sim and the tracker exit 0 ({err.strip()[-300:]})")
     for a in json.load(open(summary))["aircraft"]:
         o = a["approach"]
         check(o["touched_down"] and abs(o["touchdown_lateral_m"]) < 8.23,

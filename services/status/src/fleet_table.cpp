@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <vector>
 
 namespace als::status {
@@ -24,11 +25,17 @@ std::string fleet_table(const std::map<unsigned, nlohmann::json>& fleet) {
     out += line;
   };
   std::vector<nlohmann::json> rows;
-  for (const auto& [id, j] : fleet)
+  for (const auto& [id, j] : fleet) {
+    // The lateral axis's track of each aircraft, when its radar reports one.
+    std::map<unsigned, nlohmann::json> lateral;
+    if (j.contains("lateral"))
+      for (const auto& l : j["lateral"]["aircraft"]) lateral[l["aircraft_id"].get<unsigned>()] = l;
     for (auto a : j["aircraft"]) {
       a["tracker_id"] = id;
+      if (const auto l = lateral.find(a["aircraft_id"].get<unsigned>()); l != lateral.end()) a["lateral"] = l->second;
       rows.push_back(std::move(a));
     }
+  }
   std::stable_sort(rows.begin(), rows.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
     const int ua = urgency(a["state"].get<std::string>()), ub = urgency(b["state"].get<std::string>());
     if (ua != ub) return ua < ub;
@@ -41,9 +48,9 @@ std::string fleet_table(const std::map<unsigned, nlohmann::json>& fleet) {
                 j["ticks"].get<unsigned long long>(), j["overruns"].get<unsigned long long>(),
                 j["deadline_misses"].get<unsigned long long>(), j["tick_compute_ns"]["p99"].get<double>() / 1e3,
                 j["sample_age_ns"]["p99"].get<double>() / 1e3);
-  add("\n%7s %8s  %-9s %9s %10s %10s %10s %10s %9s %9s %12s %5s  %-15s %7s %s\n", "tracker", "aircraft",
+  add("\n%7s %8s  %-9s %9s %10s %10s %10s %10s %9s %9s %12s %5s  %-15s %7s %9s  %-9s %11s\n", "tracker", "aircraft",
               "state", "in state", "received", "used", "rejected", "commands", "coasted", "lost", "pitch [mrad]", "plan",
-              "approach", "to go", "wave-offs");
+              "approach", "to go", "wave-offs", "lateral", "bank [mrad]");
   for (const auto& a : rows) {
     const std::string phase = a.value("approach_phase", std::string("none"));
     const bool alarm = urgency(a["state"].get<std::string>()) < 2 || phase == "wave-off";
@@ -55,7 +62,14 @@ std::string fleet_table(const std::map<unsigned, nlohmann::json>& fleet) {
       to_go = b;
       waveoffs = std::to_string(a.value("waveoffs", 0ULL));
     }
-    add("%s%7u %8u  %-9s %8.1fs %10llu %10llu %10llu %10llu %9llu %9llu %12.2f %5llu  %-15s %7s %s%s\n",
+    std::string lateral_state = "-", bank = "";
+    if (a.contains("lateral")) {
+      lateral_state = a["lateral"]["state"].get<std::string>();
+      char b[32];
+      std::snprintf(b, sizeof b, "%.2f", a["lateral"]["last_bank_cmd_rad"].get<double>() * 1e3);
+      bank = b;
+    }
+    add("%s%7u %8u  %-9s %8.1fs %10llu %10llu %10llu %10llu %9llu %9llu %12.2f %5llu  %-15s %7s %9s  %-9s %11s%s\n",
                 alarm ? "\033[1;31m" : "", a["tracker_id"].get<unsigned>(),
                 a["aircraft_id"].get<unsigned>(), a["state"].get<std::string>().c_str(),
                 a["time_in_state_s"].get<double>(), a["samples_received"].get<unsigned long long>(),
@@ -63,7 +77,7 @@ std::string fleet_table(const std::map<unsigned, nlohmann::json>& fleet) {
                 a["commands_sent"].get<unsigned long long>(), a["coasted_ticks"].get<unsigned long long>(),
                 a["lost_ticks"].get<unsigned long long>(), a["last_pitch_cmd_rad"].get<double>() * 1e3,
                 a["plan_revision"].get<unsigned long long>(), approach.c_str(), to_go.c_str(), waveoffs.c_str(),
-                alarm ? "\033[0m" : "");
+                lateral_state.c_str(), bank.c_str(), alarm ? "\033[0m" : "");
   }
   return out;
 }

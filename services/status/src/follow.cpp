@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <ctime>
 #include <map>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -31,6 +32,18 @@ std::string wall_time() {
   return out;
 }
 
+// A lateral core's status in its own words: the bank command under its
+// name, no approach fields (the pitch axis's monitor runs the approach).
+nlohmann::json lateral_json(nlohmann::json j) {
+  for (auto& a : j["aircraft"]) {
+    a["last_bank_cmd_rad"] = a["last_pitch_cmd_rad"];
+    for (const char* k : {"last_pitch_cmd_rad", "approach_phase", "waveoff_reason", "time_to_go_s",
+                          "approach_transitions", "waveoffs", "uncouples"})
+      a.erase(k);
+  }
+  return j;
+}
+
 }  // namespace
 
 bool follow(const FollowOptions& o, const std::atomic<bool>& stop) {
@@ -40,19 +53,45 @@ bool follow(const FollowOptions& o, const std::atomic<bool>& stop) {
   dds::ReadCondition ready(reader);
   dds::WaitSet ws(participant);
   ws.attach(ready, 1);
+  // The lateral axis's tracks (als_lateral_status, a TrackerStatus of its
+  // own): each tracker's latest goes into its next publication as "lateral".
+  struct Lateral {
+    Lateral(const dds::Participant& p)
+        : topic(p, dds::kLateralStatusTopic, dds::status_qos()), reader(p, topic, dds::status_qos()), ready(reader) {}
+    dds::Topic<als_wire_TrackerStatus> topic;
+    dds::Reader<als_wire_TrackerStatus> reader;
+    dds::ReadCondition ready;
+  };
+  std::optional<Lateral> lateral;
+  try {
+    lateral.emplace(participant);
+    ws.attach(lateral->ready, 2);
+  } catch (const dds::Error& e) {
+    if (!dds::not_permitted(e)) throw;
+    std::fprintf(stderr, "als-status: the permissions do not grant %s: the lateral axis is not shown\n",
+                 dds::kLateralStatusTopic);
+  }
+  runtime::StatusAssembler lateral_pages;
+  std::map<unsigned, nlohmann::json> lateral_latest;
   std::uint64_t printed = 0;
   runtime::StatusAssembler pages;
   std::map<unsigned, nlohmann::json> fleet;  // the table: the latest of each tracker
   std::int64_t last = runtime::monotonic_ns();
-  std::array<dds_attach_t, 1> triggered{};
+  std::array<dds_attach_t, 2> triggered{};
   while (!stop && (!o.count || printed < *o.count)) {
     ws.wait(to_ns(0.1), triggered);
+    if (lateral)
+      lateral->reader.take_loaned([&](const als_wire_TrackerStatus& s, const dds_sample_info_t& info) {
+        if (!info.valid_data) return;
+        if (auto whole = lateral_pages.add(s)) lateral_latest[s.tracker_id] = lateral_json(std::move(*whole));
+      });
     reader.take_loaned([&](const als_wire_TrackerStatus& s, const dds_sample_info_t& info) {
       if (!info.valid_data || (o.count && printed >= *o.count)) return;
       auto whole = pages.add(s);  // a publication is printed once all its pages are in
       if (!whole) return;
       auto& j = *whole;
       j["wall_time"] = wall_time();
+      if (const auto l = lateral_latest.find(s.tracker_id); l != lateral_latest.end()) j["lateral"] = l->second;
       if (o.table) {  // the terminal cleared and redrawn on every status
         fleet[s.tracker_id] = j;
         std::printf("\033[H\033[2J%s", fleet_table(fleet).c_str());

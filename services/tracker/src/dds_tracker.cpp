@@ -45,7 +45,9 @@ Tracker::Lateral::Lateral(const TrackerConfig& config, const dds::Participant& p
                  .partitions(config.shard.partitions_of(config.shard.index))),
       sink(writer),
       core(config.lateral_core_settings(), sink, clock,
-           config.dds.write_batch ? SendTiming::kDeferred : SendTiming::kInTick) {}
+           config.dds.write_batch ? SendTiming::kDeferred : SendTiming::kInTick),
+      status_topic(participant, dds::kLateralStatusTopic, dds::status_qos()),
+      status_writer(participant, status_topic, dds::status_qos()) {}
 
 Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participant)
     : config_(config),
@@ -252,14 +254,20 @@ void Tracker::hand_over(TrackerCore& core, std::span<const S> samples, std::span
 }
 
 als_wire_TrackerStatus Tracker::publish_status() {
-  auto timing = core_.drain_timing();
+  if (lateral_) publish_status_of(lateral_->core, lateral_->status_writer, lateral_->status_pages);
+  return publish_status_of(core_, status_writer_, status_pages_);
+}
+
+als_wire_TrackerStatus Tracker::publish_status_of(TrackerCore& core, dds::Writer<als_wire_TrackerStatus>& writer,
+                                                  std::size_t& published_pages) {
+  auto timing = core.drain_timing();
   const auto p = runtime::percentiles(std::move(timing.compute_ns));
   const auto pa = runtime::percentiles(std::move(timing.age_ns));
   // Every aircraft accounted for: live tracks first, then the ones without.
   aircraft_status_.clear();
   const std::int64_t now = clock_.now_ns();
   for (bool live : {true, false})
-    for (const auto& l : core_.ledgers()) {
+    for (const auto& l : core.ledgers()) {
       if (!l.in_use.load(std::memory_order_acquire) || l.active.load(std::memory_order_acquire) != live) continue;
       const auto ledger = l.snapshot();
       als_wire_AircraftStatus a{};
@@ -288,7 +296,7 @@ als_wire_TrackerStatus Tracker::publish_status() {
       a.uncouples = l.uncouples.load(std::memory_order_relaxed);
       aircraft_status_.push_back(a);
     }
-  const auto t = core_.totals();
+  const auto t = core.totals();
   als_wire_TrackerStatus s{};
   s.tracker_id = static_cast<std::uint32_t>(config_.daemon.id);
   s.stamp_ns = now;
@@ -319,15 +327,15 @@ als_wire_TrackerStatus Tracker::publish_status() {
     s.page = static_cast<std::uint32_t>(k);
     s.aircraft._buffer = n > 0 ? aircraft_status_.data() + first : nullptr;
     s.aircraft._length = s.aircraft._maximum = static_cast<std::uint32_t>(n);
-    status_writer_.write(s);
+    writer.write(s);
   }
   s.aircraft._buffer = nullptr;
   s.aircraft._length = s.aircraft._maximum = 0;
-  for (std::size_t k = pages; k < status_pages_; ++k) {
+  for (std::size_t k = pages; k < published_pages; ++k) {
     s.page = static_cast<std::uint32_t>(k);
-    status_writer_.writedispose(s);
+    writer.writedispose(s);
   }
-  status_pages_ = pages;
+  published_pages = pages;
   s.page = 0;
   return s;  // without its sequence: the vector owns the aircraft
 }

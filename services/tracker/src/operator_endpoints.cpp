@@ -1,6 +1,7 @@
 #include "als/tracker/operator_endpoints.hpp"
 
 #include <array>
+#include <cctype>
 #include <chrono>
 
 #include "als/runtime/clock.hpp"
@@ -106,16 +107,21 @@ std::string OperatorEndpoints::metrics() const {
   for (const auto& in : kInputTopics)
     e.sample("als_dds_undecodable_total", {{"topic", in.topic}}, static_cast<double>(dds::undecodable(in.topic).count));
 
-  // Samples: received = used + superseded + rejected, exactly.
-  e.counter("als_samples_received_total", "Radar samples taken from DDS, every aircraft and the unattributed.",
-            static_cast<double>(t.samples.received));
-  e.counter("als_samples_used_total", "Radar samples fed to a tracking filter.",
-            static_cast<double>(t.samples.of(SampleFate::kUsed)));
-  e.counter("als_samples_superseded_total", "Valid radar samples whose slot had already been coasted over.",
-            static_cast<double>(t.samples.of(SampleFate::kSuperseded)));
-  e.family("als_samples_rejected_total", "counter", "Radar samples refused before any filter, by reason.");
-  for (std::size_t k = 2; k < kSampleFates; ++k)
-    e.sample("als_samples_rejected_total", {{"reason", fate_label(k)}}, static_cast<double>(t.samples.by_fate[k]));
+  // Samples: received = used + superseded + rejected, exactly (prefix
+  // als_samples_ for the radar's, als_lateral_samples_ for the lateral axis's).
+  const auto sample_families = [&](const std::string& prefix, const std::string& what, const SampleLedger& l) {
+    std::string lower = what;
+    lower[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(lower[0])));
+    e.counter(prefix + "received_total", what + " taken from DDS, every aircraft and the unattributed.",
+              static_cast<double>(l.received));
+    e.counter(prefix + "used_total", what + " fed to a tracking filter.", static_cast<double>(l.of(SampleFate::kUsed)));
+    e.counter(prefix + "superseded_total", "Valid " + lower + " whose slot had already been coasted over.",
+              static_cast<double>(l.of(SampleFate::kSuperseded)));
+    e.family(prefix + "rejected_total", "counter", what + " refused before any filter, by reason.");
+    for (std::size_t k = 2; k < kSampleFates; ++k)
+      e.sample(prefix + "rejected_total", {{"reason", fate_label(k)}}, static_cast<double>(l.by_fate[k]));
+  };
+  sample_families("als_samples_", "Radar samples", t.samples);
 
   // Per aircraft (ledgers in use).
   std::vector<std::pair<std::string, SampleLedger>> per;
@@ -162,6 +168,32 @@ std::string OperatorEndpoints::metrics() const {
   for (const auto& [id, c] : per_commands)
     for (std::size_t k = 0; k < kTrackStates; ++k)
       e.sample("als_aircraft_commands_total", {{"aircraft_id", id}, {"state", state_label(k)}}, c[k]);
+
+  // The lateral axis's core: the same accounting, its own families.
+  if (const TrackerCore* lateral = tracker_.lateral_core()) {
+    const auto lt = lateral->totals();
+    e.counter("als_lateral_ticks_total", "Lateral ticks run (each makes one bank command).",
+              static_cast<double>(lt.ticks));
+    sample_families("als_lateral_samples_", "Lateral samples", lt.samples);
+    std::array<double, kTrackStates> bank{}, lateral_tracks{};
+    const auto count_bank = [&](const AircraftLedger& l) {
+      for (std::size_t k = 0; k < kTrackStates; ++k)
+        bank[k] += static_cast<double>(l.commands_by_state[k].load(std::memory_order_relaxed));
+    };
+    for (const auto& l : lateral->ledgers()) {
+      if (!l.in_use.load(std::memory_order_acquire)) continue;
+      count_bank(l);
+      if (l.active.load(std::memory_order_relaxed))
+        lateral_tracks[static_cast<std::size_t>(l.state.load(std::memory_order_relaxed))] += 1;
+    }
+    count_bank(lateral->reclaimed());
+    e.family("als_lateral_commands_total", "counter", "Bank commands sent, by the lateral track state that made them.");
+    for (std::size_t k = 0; k < kTrackStates; ++k)
+      e.sample("als_lateral_commands_total", {{"state", state_label(k)}}, bank[k]);
+    e.family("als_lateral_tracks", "gauge", "Live lateral tracks by state.");
+    for (std::size_t k = 0; k < kTrackStates; ++k)
+      e.sample("als_lateral_tracks", {{"state", state_label(k)}}, lateral_tracks[k]);
+  }
 
   e.family("als_tick_compute_seconds", "histogram", "Compute time of one control tick (sample to command written).");
   e.histogram("als_tick_compute_seconds", {}, core.compute_buckets().snapshot());

@@ -73,7 +73,7 @@ class Tracker {
 
   //! From the status thread: publishes TrackerStatus (this period's timing
   //! percentiles, every aircraft's ledger, in pages) and returns page 0
-  //! without its sequence.
+  //! without its sequence; the lateral axis's core's on als_lateral_status.
   als_wire_TrackerStatus publish_status();
   //! Advances on every pass of the real-time loop (at least 10 Hz): the
   //! watchdog pings only while it moves.
@@ -98,6 +98,9 @@ class Tracker {
   }
 
  private:
+  //! One core's status on writer, in pages (published_pages: the last publication's count).
+  als_wire_TrackerStatus publish_status_of(TrackerCore& core, dds::Writer<als_wire_TrackerStatus>& writer,
+                                           std::size_t& published_pages);
   void take_plans();
   void take_reports();
   void take_samples(std::int64_t now_ns);
@@ -147,6 +150,9 @@ class Tracker {
     dds::Writer<als_wire_BankCommand> writer;
     DdsCommandSink<als_wire_BankCommand> sink;
     TrackerCore core;
+    dds::Topic<als_wire_TrackerStatus> status_topic;  //!< als_lateral_status
+    dds::Writer<als_wire_TrackerStatus> status_writer;
+    std::size_t status_pages{0};
     std::array<als_wire_LateralSample, dds::Reader<als_wire_LateralSample>::kMaxTake> samples{};
     std::array<dds_sample_info_t, dds::Reader<als_wire_LateralSample>::kMaxTake> infos{};
   };
