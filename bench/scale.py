@@ -25,9 +25,15 @@ sample say whether it took). With --cpu-latency-us N the run holds a PM QoS
 CPU wake-up latency of N µs (0: idle CPUs poll instead of halting) and gives
 every program realtime.cpu_latency_us = N.
 
+With --approach the aircraft fly the approach scenario (from 15 km, so none
+lands inside the window) instead of turbulence; --lateral flies it in both
+axes (lateral samples and bank commands beside the pitch axis's, the lateral
+samples used counted as losses too). The bare echo answers radar samples
+only (no plans, reports or lateral axis): with either it is not run.
+
   bench/scale.py [--build build/release] [--aircraft 1,10,100,500,1000]
                  [--duration 40] [--fifo 0] [--slots 250] [--pairs 1] [--shared-memory]
-                 [--cpu-latency-us N] [--out DIR]
+                 [--cpu-latency-us N] [--approach] [--lateral] [--out DIR]
 
 Prints two Markdown tables (the runs; where each run's round trip goes: the
 sim's send lateness, the tracker's delivery and wake, the return leg), and
@@ -74,9 +80,15 @@ def run_one(a, n, domain, out, peer, pair=1):
     sim_log_path = os.path.join(tdir, "sim.log")
     sim_log = open(sim_log_path, "w")
     slots = max(1, min(n, a.slots))
+    scenario = ["--scenario", "turbulence", "--duration", str(a.duration)]
+    if a.approach or a.lateral:
+        scenario = ["--scenario", "approach", "--set", "approach.start_to_aim_m=15000",
+                    "--set", f"approach.max_duration_s={a.duration + 5}",
+                    "--set", f"approach.lateral={'true' if a.lateral else 'false'}",
+                    "--set", "montecarlo.lateral_offset_sigma_m=30", "--set", "montecarlo.crosswind_sigma_m_s=4"]
     sim = subprocess.Popen(
         ["taskset", "-c", str(a.sim_cpu), f"{build}/sim/als-sim", "--set", f"dds.domain_id={domain}", *sec, *rt,
-         "--mode", "realtime", "--scenario", "turbulence", "--aircraft", str(n), "--duration", str(a.duration),
+         "--mode", "realtime", *scenario, "--aircraft", str(n),
          "--set", f"sim.radar_slots={slots}", "--set", "sim.publish_truth=false",
          "--set", "sim.discovery_timeout_s=60",
          "--summary-json", f"{tdir}/sim.json"],
@@ -109,6 +121,8 @@ def run_one(a, n, domain, out, peer, pair=1):
         "radar_sent": sent,
         "tracker_received": t["samples_received"],
         "tracker_used": t["samples_used"],
+        "lateral_used": t.get("lateral", {}).get("samples_used"),
+        "missing_bank_commands": s.get("missing_bank_commands", 0),
         "tracker_rejected": t["samples_rejected"],
         "deadline_misses": t["deadline_misses"],
         "overruns": t["overruns"],
@@ -133,12 +147,16 @@ def table(rows, echoes):
              "| tick compute p50 / p99 [µs] | radar samples sent / used | lost | late | coasting |",
              "|---:|---:|---:|---:|---|---|---|---|---:|---:|---:|"]
     for r, e in zip(rows, echoes):
-        rtt, tick, ertt = r["round_trip_ns"], r["tick_compute_ns"], e["round_trip_ns"]
+        rtt, tick = r["round_trip_ns"], r["tick_compute_ns"]
         lost = r["missing_commands"] + r["lost_commands"] + (r["radar_sent"] - r["tracker_used"])
+        if r.get("lateral_used") is not None:
+            lost += r["radar_sent"] - r["lateral_used"] + r["missing_bank_commands"]
+        echo = (f"{100 * e['tracker_cpu_share']:.1f}, {us(e['round_trip_ns']['p50_ns'])} / "
+                f"{us(e['round_trip_ns']['p99_ns'])}" if e else "–")
         lines.append(
             f"| {r['aircraft']} | {100 * r['tracker_cpu_share']:.1f} | {r['tracker_cpu_per_aircraft_us_per_s']:.0f} "
             f"| {100 * r['sim_cpu_share']:.1f} | {us(rtt['p50_ns'])} / {us(rtt['p99_ns'])} / {us(rtt['max_ns'])} "
-            f"| {100 * e['tracker_cpu_share']:.1f}, {us(ertt['p50_ns'])} / {us(ertt['p99_ns'])} "
+            f"| {echo} "
             f"| {tick['p50_ns'] / 1e3:.1f} / {tick['p99_ns'] / 1e3:.1f} | {r['radar_sent']} / {r['tracker_used']} "
             f"| {lost} | {r['late_commands']} | {r['coasting_commands']} |")
     return "\n".join(lines)
@@ -152,7 +170,7 @@ def legs_table(rows, echoes):
              "| delivery p50 / p99 [µs] | wake (tick) p50 / p99 [µs] | return p50 / p99 / p99.9 [µs] |",
              "|---:|---:|---|---|---|---|---|---|"]
     for r, e in zip(rows, echoes):
-        for x in (e, r):
+        for x in (e, r) if e else (r,):
             rtt, late, ret, st = x["round_trip_ns"], x["publish_lateness_ns"], x["return_ns"], x["stages_ns"]
             d, t = st.get("delivery"), st.get("tick")
             lines.append(
@@ -171,6 +189,7 @@ def plot(rows, echoes, out):
     dat = os.path.join(out, "scale.dat")
     with open(dat, "w") as f:
         for r, e in zip(rows, echoes):
+            e = e or {"round_trip_ns": {"p50_ns": float("nan"), "p99_ns": float("nan")}, "tracker_cpu_share": float("nan")}
             f.write(f"{r['aircraft']} {100 * r['tracker_cpu_share']} {r['round_trip_ns']['p50_ns'] / 1e3} "
                     f"{r['round_trip_ns']['p99_ns'] / 1e3} {r['tracker_cpu_per_aircraft_us_per_s']} "
                     f"{e['round_trip_ns']['p50_ns'] / 1e3} {e['round_trip_ns']['p99_ns'] / 1e3} "
@@ -219,6 +238,9 @@ def main():
     p.add_argument("--cpu-latency-us", type=int, default=None,
                    help="hold this PM QoS CPU wake-up latency for the whole run (0: idle CPUs poll), and give it to "
                         "every program as realtime.cpu_latency_us")
+    p.add_argument("--approach", action="store_true", help="the approach scenario (from 15 km) instead of turbulence")
+    p.add_argument("--lateral", action="store_true",
+                   help="the approach scenario in both axes (no bare echo: it answers the pitch axis only)")
     p.add_argument("--out", default=None)
     a = p.parse_args()
     if a.pairs < 1:
@@ -231,11 +253,15 @@ def main():
           f"SCHED_FIFO {a.fifo} (0: off), {'open' if a.open else 'secured'}, write batching "
           f"{'on' if a.write_batch else 'off'}, {a.slots} send slots, "
           f"{'shared memory' if a.shared_memory else 'UDP'}, CPU wake-up latency limit {read_cpu_latency()} us, "
+          f"{'approach in both axes' if a.lateral else 'approach' if a.approach else 'turbulence'}, "
           f"results in {out}", flush=True)
     rows, echoes = [], []
     runs = [(n, k) for n in ns for k in range(1, a.pairs + 1)]
     for i, (n, k) in enumerate(runs):
-        for peer, into in (("echo", echoes), ("tracker", rows)):
+        no_echo = a.approach or a.lateral  # the echo answers radar samples only: no plans, reports or lateral axis
+        if no_echo:
+            echoes.append(None)
+        for peer, into in (("tracker", rows),) if no_echo else (("echo", echoes), ("tracker", rows)):
             r = run_one(a, n, 40 + 2 * (i % 40) + (peer == "tracker"), out, peer, k)
             into.append(r)
             print(f"  N = {n}, pair {k}, {peer}: {100 * r['tracker_cpu_share']:.1f} % of a core, sim {100 * r['sim_cpu_share']:.1f} %, "
@@ -253,7 +279,8 @@ def main():
     open(os.path.join(out, "scale.md"), "w").write(md + "\n")
     firsts = [i for i, r in enumerate(rows) if r["pair"] == 1]
     plot([rows[i] for i in firsts], [echoes[i] for i in firsts], out)
-    ok = all(r["missing_commands"] + r["lost_commands"] == 0 and r["radar_sent"] == r["tracker_used"] for r in rows)
+    ok = all(r["missing_commands"] + r["lost_commands"] == 0 and r["radar_sent"] == r["tracker_used"] and
+             r.get("lateral_used") in (None, r["radar_sent"]) and r["missing_bank_commands"] == 0 for r in rows)
     print(f"scale: {'nothing lost' if ok else 'LOSSES'}; table, JSON and plot in {out}")
     return 0 if ok else 1
 

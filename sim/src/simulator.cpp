@@ -504,6 +504,11 @@ Summary Simulator::summary() const {
       x.step = AircraftSummary::Step{m.overshoot_pct, m.rise_10_90_s, m.settling_s};
     }
     x.tracking_cost_m2s = integral_square_error(a.tracking_error, dt_s_, 0.0);
+    if (a.lateral) {
+      const auto& b = a.banks;
+      x.bank = AircraftSummary::Bank{b.on_time, b.late, b.coasting, b.lost, b.missing, runtime::percentiles(b.rtt_ns)};
+      s.missing_bank_commands += b.missing;
+    }
     if (a.approach) {
       x.approach = a.approach->outcome();
       x.run = a.run;

@@ -32,6 +32,7 @@ nlohmann::json Summary::to_json() const {
   j["round_trip"] = round_trip.to_json();
   j["missing_commands"] = missing_commands;
   j["lost_commands"] = lost_commands;
+  if (lateral) j["missing_bank_commands"] = missing_bank_commands;
   j["aircraft"] = nlohmann::json::array();
   for (const auto& a : aircraft) {
     nlohmann::json x;
@@ -57,6 +58,9 @@ nlohmann::json Summary::to_json() const {
                    {"nonfinite", f.nonfinite}, {"outliers", f.outliers},     {"duplicates", f.duplicates},
                    {"delayed", f.delayed},     {"reordered", f.reordered}};
     x["left_tracking"] = a.left_tracking;
+    if (a.bank)
+      x["bank"] = {{"on_time", a.bank->on_time}, {"late", a.bank->late}, {"coasting", a.bank->coasting},
+                   {"lost", a.bank->lost}, {"missing", a.bank->missing}, {"round_trip", a.bank->round_trip.to_json()}};
     // The wire's TrackState has libals' order (runtime/wire_plan.hpp's to_wire).
     for (std::size_t s = 0; s < 4; ++s)
       x["commands_by_state"][std::string(to_string(static_cast<TrackState>(s)))] = a.commands_by_state[s];

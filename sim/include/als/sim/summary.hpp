@@ -43,6 +43,12 @@ struct AircraftSummary {
   std::optional<ApproachOutcome> approach;
   ApproachRun run{};
   std::uint64_t tilts{0};           //!< the aircraft disconnected on a stale data link
+  //! The lateral axis (approach.lateral): its bank commands' account.
+  struct Bank {
+    std::uint64_t on_time{0}, late{0}, coasting{0}, lost{0}, missing{0};
+    runtime::Percentiles round_trip{};
+  };
+  std::optional<Bank> bank;
   //! The glide scenario: the runway's height [m], and the touchdown (none: airborne at the end).
   std::optional<double> runway_m;
   std::optional<GroundContact> touchdown;
@@ -56,6 +62,7 @@ struct Summary {
   double dt_s{0.0};
   std::uint64_t samples{0};
   bool stopped_early{false};
+  std::uint64_t missing_bank_commands{0};  //!< the lateral axis's intervals with no new bank command
   std::uint64_t tracker_writers_lost_liveliness{0}, tracker_deadline_misses{0};
   // Real time only.
   runtime::Percentiles publish_lateness{};
