@@ -14,3 +14,6 @@ target_link_libraries(als_record_bench PRIVATE als::record benchmark::benchmark 
 
 add_executable(als_montecarlo_bench montecarlo_bench.cpp)
 target_link_libraries(als_montecarlo_bench PRIVATE als::analysis als::config benchmark::benchmark als::warnings)
+
+add_executable(als_tracker_bench tracker_bench.cpp)
+target_link_libraries(als_tracker_bench PRIVATE als::tracker_core benchmark::benchmark als::warnings)

@@ -70,6 +70,7 @@ RULES = {
         ("docs/analysis.md", "$B simulate --scenario step --csv step.csv", ("shell", "analysis")),
         ("docs/analysis.md", "$B bode --noise-filter", ("shell", "analysis")),
         ("docs/approach.md", "--scenario approach --runs 200 --seed 7", ("shell", "approach")),
+        ("docs/approach.md", "--scenario approach --runs 12 --seed 11", ("shell", "approach")),
         ("docs/approach.md", "$B montecarlo --profile runway --runs 10000", ("shell", "approach")),
         ("docs/model.md", "$B aircraft --model b747-cr2144-fc2 --json -", ("shell", "analysis")),
         ("docs/model.md", "$B bode --axis lateral", ("shell", "analysis")),

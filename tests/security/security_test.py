@@ -297,16 +297,22 @@ def case_forged_permissions(site):
 
 def case_older_grants(site):
     """A site whose identities were issued before als_aircraft_air_data
-    existed: its simulator and monitor grants lack the topic. The 747 still
-    flies, the console still serves and the recorder still records, each
-    saying what it goes without; nothing else is refused."""
+    existed (and so before the lateral axis's topics): its grants lack them.
+    The 747 still flies its pitch axis, the tracker tracks no lateral axis,
+    the console still serves and the recorder still records, each saying
+    what it goes without; nothing else is refused."""
     older = os.path.join(site.tmp, "older-pki")
     shutil.copytree(site.pki, older)
-    for name in ("simulator", "monitor"):
+    newer = ["als_aircraft_air_data", "als_lateral_sample", "als_bank_command", "als_lateral_status"]
+    for name in ("simulator", "monitor", "tracker-primary"):
         xml = os.path.join(older, f"permissions_{name}.xml")
         text = open(xml).read()
-        check("<topic>als_aircraft_air_data</topic>" in text, f"today's {name} grant names the air data")
-        open(xml, "w").write(text.replace("<topic>als_aircraft_air_data</topic>", ""))
+        check("<topic>als_lateral_sample</topic>" in text and
+              (name == "tracker-primary" or "<topic>als_aircraft_air_data</topic>" in text),
+              f"today's {name} grant names the newer topics")
+        for t in newer:
+            text = text.replace(f"<topic>{t}</topic>", "")
+        open(xml, "w").write(text)
         sign(site, older, xml, os.path.join(older, f"permissions_{name}.p7s"))
     site.pki = older
     b747 = ["--config", os.path.join(site.source, "deploy", "config", "b747-approach.toml")]
@@ -339,6 +345,16 @@ def case_older_grants(site):
     console.wait(timeout=20)
     tracker.terminate()
     tracker.wait(timeout=20)
+    tlog = open(site.tracker_log).read() if hasattr(site, "tracker_log") else ""
+    check(not tlog or "the lateral axis is not tracked" in tlog, "the tracker says it tracks no lateral axis")
+    check("no plan view" in open(console_log).read(), "the console says it shows no plan view")
+    check("the lateral axis is not recorded" in open(record_log).read(), "the recorder says it leaves the lateral axis out")
+    # Asked to fly both axes, the simulator refuses, naming the topics.
+    r = subprocess.run([site.exe("als-sim"), "--set", f"dds.domain_id={site.domain}", "--set",
+                        f"security.pki_dir={older}", "--scenario", "approach", "--set", "approach.lateral=true"],
+                       capture_output=True, text=True, timeout=60)
+    check(r.returncode != 0 and "do not grant als_lateral_sample and als_bank_command" in r.stderr,
+          f"als-sim refuses approach.lateral = true with grants that predate it ({r.stderr.strip()[-200:]})")
 
 
 def free_port():
