@@ -121,7 +121,7 @@ def run_one(a, n, domain, out, peer, pair=1):
         "radar_sent": sent,
         "tracker_received": t["samples_received"],
         "tracker_used": t["samples_used"],
-        "lateral_used": t.get("lateral", {}).get("samples_used"),
+        "lateral_used": t.get("lateral", {}).get("samples_used") if a.lateral else None,
         "missing_bank_commands": s.get("missing_bank_commands", 0),
         "tracker_rejected": t["samples_rejected"],
         "deadline_misses": t["deadline_misses"],

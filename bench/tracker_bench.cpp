@@ -8,6 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -77,6 +78,14 @@ void BM_TrackerSlot(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kAircraft);
   state.counters["aircraft"] = kAircraft;
+  // Every sample used (none refused: the figure is the used path's).
+  const auto used = [](const als::tracker::TrackerCore& c) {
+    const auto t = c.totals();
+    return t.samples.received == 0 ? 1.0
+                                   : static_cast<double>(t.samples.of(als::SampleFate::kUsed)) /
+                                         static_cast<double>(t.samples.received);
+  };
+  state.counters["used"] = both ? std::min(used(pitch), used(lateral)) : used(pitch);
 }
 
 }  // namespace
