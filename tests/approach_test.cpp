@@ -9,6 +9,7 @@
 
 #include "als/analysis/montecarlo.hpp"
 #include "als/approach/approach_flight.hpp"
+#include "als/blocks/parameter_error.hpp"
 #include "als/blocks/random.hpp"
 #include "als/config/approach_config.hpp"
 
@@ -191,6 +192,30 @@ TEST(Coupler, CouplesOnRequestAndTiltsAfterTwoSecondsOfSilence) {
   EXPECT_EQ(a.state().couples, 2U);
 }
 
+TEST(Coupler, TheBankIsFlownCoupledWithinThePhasesLimit) {
+  AircraftCoupler a;
+  const double capture = a.params().bank_limit_rad, final_limit = a.params().final_bank_limit_rad;
+  EXPECT_NEAR(capture, 25.0 * std::numbers::pi / 180.0, 1e-15);
+  EXPECT_NEAR(final_limit, 10.0 * std::numbers::pi / 180.0, 1e-15);
+  EXPECT_EQ(a.bank(0.3, false), 0.0) << "uncoupled: wings level";
+  a.command(0.0, 0.0, true);
+  ASSERT_TRUE(a.coupled());
+  EXPECT_EQ(a.bank(0.3, false), 0.3) << "inside the capture limit: as commanded";
+  EXPECT_EQ(a.bank(0.6, false), capture);
+  EXPECT_EQ(a.bank(-0.6, false), -capture);
+  EXPECT_EQ(a.bank(0.3, true), final_limit) << "on final, tighter";
+  EXPECT_EQ(a.bank(-0.1, true), -0.1);
+  AircraftCouplerParams bad;
+  bad.final_bank_limit_rad = bad.bank_limit_rad * 1.5;
+  EXPECT_THROW(AircraftCoupler{bad}, ParameterError) << "a final limit wider than the capture's";
+  // The aircraft's side of an approach: final from the ten-second phase's command on.
+  ApproachAircraft ac(ApproachGeometry(ApproachGeometryParams{}), {}, 4200.0, 70.0, 0.0, 0);
+  ac.command(0.0, 0.0, ApproachPhase::kCommandControl);
+  EXPECT_EQ(ac.bank(0.3), 0.3);
+  ac.command(0.05, 0.0, ApproachPhase::kTenSecond);
+  EXPECT_EQ(ac.bank(0.3), final_limit);
+}
+
 TEST(Coupler, AnUncoupleReturnsToReadyOutsideTheWindowAndWavesOffInside) {
   for (const double t_go : {20.0, 8.0}) {
     ApproachGuidance::Params p;
@@ -357,7 +382,9 @@ TEST(ApproachFlight, TheLateralAxisInLanesIsTheScalarOneBitForBit) {
   EXPECT_GE(landed, kBatchLanes / 2);
   for (std::size_t l = 0; l < kBatchLanes; ++l) {
     EXPECT_EQ(lanes[l], fly_approach(f, runs[l])) << "lane " << l;
-    if (lanes[l].touched_down) EXPECT_NE(lanes[l].touchdown_lateral_m, 0.0) << "lane " << l;
+    if (lanes[l].touched_down) {
+      EXPECT_NE(lanes[l].touchdown_lateral_m, 0.0) << "lane " << l;
+    }
   }
 }
 

@@ -50,20 +50,34 @@ class Builder {
     r_.events.push_back(e);
   }
   void command(const als_wire_PitchCommand& c) { of(c.aircraft_id).commands.push_back(c); }
+  void lateral(std::uint64_t log_time_ns, std::uint32_t sequence, const als_wire_LateralSample& s) {
+    PlayEvent e;
+    e.kind = PlayEvent::Kind::kLateralSample;
+    e.log_time_ns = log_time_ns;
+    e.lateral = s;
+    of(s.aircraft_id).lateral_samples++;
+    lateral_event_[sequence] = r_.events.size();
+    r_.events.push_back(e);
+  }
+  void bank(const als_wire_BankCommand& c) { of(c.aircraft_id).bank_commands.push_back(pitch_form(c)); }
   void status(const DecodedStatus& s) {
     for (const auto& st : s.aircraft)
       if (auto it = r_.aircraft.find(st.aircraft_id); it != r_.aircraft.end()) it->second.last_status = st;
   }
   void dispose(std::uint64_t log_time_ns, const Dispose& d) {
-    if (d.topic != dds::kRadarTopic) return;  // the radar's disposes retire aircraft; others are not played
+    // The radar's disposes (of either axis) retire aircraft; others are not played.
+    const bool lateral = d.topic == dds::kLateralTopic;
+    if (d.topic != dds::kRadarTopic && !lateral) return;
+    auto& by_sequence = lateral ? lateral_event_ : radar_event_;
     if (d.sequence) {
-      if (const auto it = radar_event_.find(*d.sequence); it != radar_event_.end()) r_.events[it->second].retires = true;
+      if (const auto it = by_sequence.find(*d.sequence); it != by_sequence.end()) r_.events[it->second].retires = true;
       return;
     }
     PlayEvent e;
-    e.kind = PlayEvent::Kind::kDispose;
+    e.kind = lateral ? PlayEvent::Kind::kLateralDispose : PlayEvent::Kind::kDispose;
     e.log_time_ns = log_time_ns;
     e.sample.aircraft_id = d.key;
+    e.lateral.aircraft_id = d.key;
     r_.events.push_back(e);
   }
   Recording& recording() { return r_; }
@@ -75,9 +89,11 @@ class Builder {
       if (a.log_time_ns != b.log_time_ns) return a.log_time_ns < b.log_time_ns;
       return a.is_plan() && !b.is_plan();
     });
-    for (auto& [id, a] : r_.aircraft)
-      std::stable_sort(a.commands.begin(), a.commands.end(),
-                       [](const als_wire_PitchCommand& x, const als_wire_PitchCommand& y) { return x.seq < y.seq; });
+    const auto by_seq = [](const als_wire_PitchCommand& x, const als_wire_PitchCommand& y) { return x.seq < y.seq; };
+    for (auto& [id, a] : r_.aircraft) {
+      std::stable_sort(a.commands.begin(), a.commands.end(), by_seq);
+      std::stable_sort(a.bank_commands.begin(), a.bank_commands.end(), by_seq);
+    }
     return std::move(r_);
   }
 
@@ -88,7 +104,8 @@ class Builder {
     return a;
   }
   Recording r_;
-  std::map<std::uint32_t, std::size_t> radar_event_;  // recorded sequence -> index in events
+  std::map<std::uint32_t, std::size_t> radar_event_;    // recorded sequence -> index in events
+  std::map<std::uint32_t, std::size_t> lateral_event_;  // the same, the lateral axis's samples
 };
 
 // The CSV export (als-record export --csv, record/csv.hpp): every member of
@@ -102,6 +119,14 @@ Recording load_csv(const std::string& dir) {
   }
   for (CsvReader c(d, "plans.csv"); c.next();) b.plan(c.message().log_time_ns, c.get<als_wire_ApproachPlan>());
   for (CsvReader c(d, "commands.csv"); c.next();) b.command(c.get<als_wire_PitchCommand>());
+  // The lateral axis's (an export made before it has neither file).
+  if (fs::exists(d / "lateral.csv"))
+    for (CsvReader c(d, "lateral.csv"); c.next();) {
+      const auto m = c.message();
+      b.lateral(m.log_time_ns, m.sequence, c.get<als_wire_LateralSample>());
+    }
+  if (fs::exists(d / "bank.csv"))
+    for (CsvReader c(d, "bank.csv"); c.next();) b.bank(c.get<als_wire_BankCommand>());
   if (fs::exists(d / "disposes.csv"))
     for (CsvReader c(d, "disposes.csv"); c.next();) {
       const auto m = c.message();
@@ -147,6 +172,14 @@ Recording load_recording(const std::string& path) {
         als_wire_PitchCommand c{};
         decode(m.data, c);
         b.command(c);
+      } else if (topic == dds::kLateralTopic) {
+        als_wire_LateralSample s{};
+        decode(m.data, s);
+        b.lateral(m.log_time_ns, m.sequence, s);
+      } else if (topic == dds::kBankTopic) {
+        als_wire_BankCommand c{};
+        decode(m.data, c);
+        b.bank(c);
       } else if (topic == kDisposeTopic) {
         b.dispose(m.log_time_ns, parse_dispose(m.data));
       } else if (topic == dds::kStatusTopic) {
@@ -161,6 +194,23 @@ Recording load_recording(const std::string& path) {
   };
   b.recording().summary = reader.read(h);
   return b.finish();
+}
+
+als_wire_PitchCommand pitch_form(const als_wire_BankCommand& b) noexcept {
+  als_wire_PitchCommand c{};
+  c.aircraft_id = b.aircraft_id;
+  c.seq = b.seq;
+  c.answers_seq = b.answers_seq;
+  c.answers_measured_at_ns = b.answers_measured_at_ns;
+  c.pitch_cmd_rad = b.bank_cmd_rad;
+  c.state = b.state;
+  c.reference_m = b.reference_m;
+  c.position_m = b.position_m;
+  c.error_m = b.error_m;
+  c.ze_m = b.ze_m;
+  c.error_rate_m_s = b.error_rate_m_s;
+  c.error_acc_m_s2 = b.error_acc_m_s2;
+  return c;
 }
 
 SeriesFigures figures(const std::vector<als_wire_PitchCommand>& commands, double dt_s) {
@@ -275,25 +325,62 @@ std::string commands_csv(const std::map<std::uint32_t, std::vector<als_wire_Pitc
   return csv;
 }
 
+namespace {
+
+// One aircraft's recorded series against got's: figures and comparison.
+nlohmann::json compared(const std::vector<als_wire_PitchCommand>& recorded_commands,
+                        const std::map<std::uint32_t, std::vector<als_wire_PitchCommand>>& got, std::uint32_t id,
+                        double dt_s, const char* got_name, bool& all) {
+  static const std::vector<als_wire_PitchCommand> none;
+  const auto it = got.find(id);
+  const auto mine = one_per_seq(it != got.end() ? it->second : none);
+  const auto recorded = one_per_seq(recorded_commands);
+  const Comparison c = compare(recorded, mine);
+  all = all && c.identical();
+  return {{"aircraft_id", id},
+          {"recorded", to_json(figures(recorded, dt_s))},
+          {got_name, to_json(figures(mine, dt_s))},
+          {"comparison", to_json(c)}};
+}
+
+// A bank series' figures under their own names.
+void bank_names(nlohmann::json& figures_json) {
+  for (const char* k : {"pitch_rms_rad", "pitch_max_abs_rad"}) {
+    std::string name(k);
+    figures_json[name.replace(0, 5, "bank")] = figures_json[k];
+    figures_json.erase(k);
+  }
+}
+
+}  // namespace
+
 nlohmann::json report(const Recording& r, const std::map<std::uint32_t, std::vector<als_wire_PitchCommand>>& got,
                       double dt_s, const char* got_name) {
   nlohmann::json j = {{"recording", r.path}, {"complete", r.summary.complete}, {"dt_s", dt_s},
                       {"aircraft", nlohmann::json::array()}};
   bool all = true;
   for (const auto& [id, a] : r.aircraft) {
-    static const std::vector<als_wire_PitchCommand> none;
-    const auto it = got.find(id);
-    const auto mine = one_per_seq(it != got.end() ? it->second : none);
-    const auto recorded = one_per_seq(a.commands);
-    const Comparison c = compare(recorded, mine);
-    all = all && c.identical();
-    nlohmann::json x = {{"aircraft_id", id},
-                        {"samples", a.samples},
-                        {"plans", a.plans},
-                        {"recorded", to_json(figures(recorded, dt_s))},
-                        {got_name, to_json(figures(mine, dt_s))},
-                        {"comparison", to_json(c)}};
+    nlohmann::json x = compared(a.commands, got, id, dt_s, got_name, all);
+    x["samples"] = a.samples;
+    x["plans"] = a.plans;
     if (a.last_status) x["recorded_sample_fates"] = fates_json(a.last_status->samples_by_fate);
+    j["aircraft"].push_back(x);
+  }
+  j["identical"] = all;
+  return j;
+}
+
+nlohmann::json lateral_report(const Recording& r,
+                              const std::map<std::uint32_t, std::vector<als_wire_PitchCommand>>& got, double dt_s,
+                              const char* got_name) {
+  nlohmann::json j = {{"aircraft", nlohmann::json::array()}};
+  bool all = true;
+  for (const auto& [id, a] : r.aircraft) {
+    if (a.lateral_samples == 0) continue;
+    nlohmann::json x = compared(a.bank_commands, got, id, dt_s, got_name, all);
+    x["samples"] = a.lateral_samples;
+    bank_names(x["recorded"]);
+    bank_names(x[got_name]);
     j["aircraft"].push_back(x);
   }
   j["identical"] = all;

@@ -339,9 +339,7 @@ void Simulator::fly_to_arrival(Aircraft& a, std::int64_t now_ns) noexcept {
   a.flown_s = at_s;
 }
 
-double Simulator::flown_bank(const Aircraft& a) noexcept {
-  return a.approach && a.approach->coupler().coupled() ? a.bank_cmd_rad : 0.0;
-}
+double Simulator::flown_bank(const Aircraft& a) noexcept { return a.approach ? a.approach->bank(a.bank_cmd_rad) : 0.0; }
 
 void Simulator::take_bank_commands() {
   std::array<als_wire_BankCommand, 16> cmds{};

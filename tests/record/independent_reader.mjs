@@ -47,7 +47,8 @@ function onMessage(m) {
   if (value.aircraft_id !== undefined || value.key !== undefined) {
     const a = (entry.aircraft[value.aircraft_id ?? value.key] ??= { count: 0, sum: 0 });
     a.count += 1;
-    a.sum += value.altitude_m ?? value.pitch_cmd_rad ?? value.start_m ?? (value.commands_received !== undefined ? Number(value.commands_received) : 0);
+    a.sum += value.altitude_m ?? value.pitch_cmd_rad ?? value.lateral_m ?? value.bank_cmd_rad ?? value.start_m ??
+      (value.commands_received !== undefined ? Number(value.commands_received) : 0);
   }
   out.first[ch.topic] ??= value;
   out.last[ch.topic] = value;

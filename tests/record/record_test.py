@@ -146,16 +146,18 @@ def export(rig, path):
     r = rig.run("export", "--csv", out, path)
     check(r.returncode == 0, f"als-record export --csv ({r.stderr.strip()[-300:]})")
     return {name: list(csv.DictReader(open(os.path.join(out, name + ".csv"))))
-            for name in ("radar", "commands", "plans", "truth", "reports", "status")}
+            for name in ("radar", "commands", "plans", "truth", "reports", "status", "lateral", "bank")}
 
 
 TOPICS = {"als_radar_sample": ("radar", "altitude_m"), "als_pitch_command": ("commands", "pitch_cmd_rad"),
           "als_approach_plan": ("plans", "start_m"), "als_aircraft_truth": ("truth", "altitude_m"),
-          "als_aircraft_report": ("reports", "commands_received")}
+          "als_aircraft_report": ("reports", "commands_received"), "als_lateral_sample": ("lateral", "lateral_m"),
+          "als_bank_command": ("bank", "bank_cmd_rad")}
 SCHEMAS = {"als_radar_sample": "als::wire::RadarSample", "als_pitch_command": "als::wire::PitchCommand",
            "als_approach_plan": "als::wire::ApproachPlan", "als_tracker_status": "als::wire::TrackerStatus",
            "als_aircraft_truth": "als::wire::AircraftTruth", "als_aircraft_report": "als::wire::AircraftReport",
            "als_aircraft_air_data": "als::wire::AircraftAirData",
+           "als_lateral_sample": "als::wire::LateralSample", "als_bank_command": "als::wire::BankCommand",
            "als_instance_disposed": "als.InstanceDisposed"}
 
 
@@ -164,8 +166,10 @@ def case_independent(rig):
     tracker = rig.tracker()
     rec = rig.recorder(out)
     s = rig.sim("--scenario", "glide", "--aircraft", "2", "--duration", "20")
-    # A short approach too, so the aircraft's reports are recorded and decoded.
-    s2 = rig.sim("--scenario", "approach", "--set", "approach.start_to_aim_m=2500", "--set", "sim.first_aircraft_id=10")
+    # A short approach too, in both axes, so the aircraft's reports and the
+    # lateral axis's samples and bank commands are recorded and decoded.
+    s2 = rig.sim("--scenario", "approach", "--set", "approach.start_to_aim_m=2500", "--set", "sim.first_aircraft_id=10",
+                 "--set", "approach.lateral=true", "--set", "montecarlo.lateral_offset_sigma_m=20")
     check(s2["aircraft"][0]["approach"]["touched_down"], "the approach lands")
     # A radar that drops samples: the recorder counts them by the numbering.
     s3 = rig.sim("--scenario", "glide", "--duration", "10", "--set", "sim.first_aircraft_id=20",
@@ -430,7 +434,7 @@ def case_rotate(rig):
         for k, f in enumerate(files):
             info, _ = rig.info(f)
             check(info["complete"] and info["metadata"]["als_recording"]["file_index"] == str(k)
-                  and len(info["channels"]) == 8, f"{os.path.basename(f)}: whole, file {k}, every channel, "
+                  and len(info["channels"]) == len(SCHEMAS), f"{os.path.basename(f)}: whole, file {k}, every channel, "
                                                   f"{os.path.getsize(f) / 1e3:.1f} kB")
             radar += next(c["messages"] for c in info["channels"] if c["topic"] == "als_radar_sample")
         check(radar == sent, f"{name}: together they hold every radar sample ({radar} of {sent})")
@@ -609,6 +613,25 @@ def case_previous(rig, source):
           all(abs(float(b["bank_cmd_rad"])) <= 0.4364 for b in bank),
           f"lateral.csv holds each aircraft's lateral deviation (lock-on at {sorted(first.values())} m) and "
           f"bank.csv its bank commands, within 25 deg")
+    # Offline, both axes re-run by the tracker's two cores: every pitch and
+    # every bank command as recorded, from the file and from its export.
+    for source, what in ((out, "the recording"), (csv_dir, "its CSV export")):
+        st = subprocess.run([rig.exe("als-study"), "recording", source, "--json", "-"], capture_output=True, text=True,
+                            timeout=120)
+        check(st.returncode == 0, f"als-study recording re-runs {what} in both axes ({st.stderr.strip()[-300:]})")
+        rep = json.loads(st.stdout)
+        lat = rep.get("lateral", {"aircraft": []})
+        check(rep["identical"] and lat.get("identical") and len(lat["aircraft"]) == 2 and
+              all(a["comparison"]["compared"] > 1000 and a["comparison"]["max_abs_difference_rad"] == 0.0 and
+                  a["rerun_sample_fates"] == {"used": a["samples"] - 1} for a in lat["aircraft"]),
+              f"{what}: the bank commands re-run equal the recorded ones, bit for bit "
+              f"({[(a['aircraft_id'], a['comparison']['equal'], a['comparison']['compared'], a['recorded']['bank_max_abs_rad']) for a in lat['aircraft']]})")
+    # als-replay plays the pitch axis's feed: into a fresh tracker, every pitch command equal.
+    tracker = rig.tracker()
+    r, rep, _ = replay(rig, out, "lateral", "--require-identical")
+    check(r.returncode == 0 and rep["identical"],
+          f"the lateral approach's pitch axis replays with every command equal ({r.stderr.strip()[-300:]})")
+    rig.stop(tracker)
 
 
 def main():

@@ -15,6 +15,10 @@
 // Ages are zero: a recording's samples are judged on their content, so the
 // stale and future checks, which need a receiver's clock, never fire. Every
 // sample comes from one writer, as a replay's do.
+//
+// A recording with the lateral axis re-runs it too, in the tracker's second
+// core (its lateral samples, each plan as lateral_plan_of makes it): the
+// report's "lateral" compares its bank commands with the recorded ones.
 
 #include <fstream>
 #include <map>
@@ -52,33 +56,49 @@ class CollectingSink final : public tracker::CommandSink {
 struct Rerun {
   std::map<std::uint32_t, std::vector<als_wire_PitchCommand>> commands;
   std::map<std::uint32_t, SampleLedger> fates;
+  //! The lateral axis's core: its bank commands (in pitch_form) and fates.
+  std::map<std::uint32_t, std::vector<als_wire_PitchCommand>> bank_commands;
+  std::map<std::uint32_t, SampleLedger> lateral_fates;
 };
 
-Rerun rerun(const record::Recording& r, const tracker::CoreSettings& settings) {
+//! Both axes' cores, as the tracker runs them (dds_tracker.cpp): each plan
+//! to both (the lateral core's as lateral_plan_of), each axis's samples and
+//! disposes to its own.
+Rerun rerun(const record::Recording& r, const tracker::CoreSettings& settings,
+            const tracker::CoreSettings& lateral_settings) {
   RecordedClock clock;
-  CollectingSink sink;
+  CollectingSink sink, lateral_sink;
   tracker::TrackerCore core(settings, sink, clock);
+  tracker::TrackerCore lateral(lateral_settings, lateral_sink, clock);
   for (const auto& e : r.events) {
     clock.now = static_cast<std::int64_t>(e.log_time_ns);
     core.coast_due(clock.now);  // what the deadlines released before this message
+    lateral.coast_due(clock.now);
     const std::uint32_t id = e.aircraft_id();
     if (e.kind == record::PlayEvent::Kind::kPlan) {
-      core.on_plan(tracker::plan_input_of(e.plan));
+      const auto plan = tracker::plan_input_of(e.plan);
+      core.on_plan(plan);
+      lateral.on_plan(tracker::lateral_plan_of(plan));
       continue;
     }
+    auto& axis = e.is_lateral() ? lateral : core;
     // A dispose (written with the key, or as a key only) retires the
     // aircraft; its data is the key, not a measurement (dds_tracker.cpp).
-    if (e.kind == record::PlayEvent::Kind::kDispose || e.retires) {
-      core.on_retire(id, 0, clock.now);
+    if (e.kind == record::PlayEvent::Kind::kDispose || e.kind == record::PlayEvent::Kind::kLateralDispose ||
+        e.retires) {
+      axis.on_retire(id, 0, clock.now);
       continue;
     }
-    const auto& s = e.sample;
-    core.on_sample({id, s.seq, s.measured_at_ns, s.altitude_m, s.range_m, 0, 0}, clock.now);
+    tracker::RadarInput in = e.is_lateral() ? tracker::input_of(e.lateral) : tracker::input_of(e.sample);
+    axis.on_sample(in, clock.now);
   }
   Rerun result;
   result.commands = std::move(sink.commands);
+  result.bank_commands = std::move(lateral_sink.commands);
   for (const auto& l : core.ledgers())
     if (l.in_use.load()) result.fates[l.aircraft_id.load()] = l.snapshot();
+  for (const auto& l : lateral.ledgers())
+    if (l.in_use.load()) result.lateral_fates[l.aircraft_id.load()] = l.snapshot();
   return result;
 }
 
@@ -108,13 +128,22 @@ Subcommand add_recording(CLI::App& parent) {
             const record::Recording rec = record::load_recording(o->recording);
             if (rec.summary.truncated_at) std::fprintf(stderr, "als-study: %s: %s\n", o->recording.c_str(),
                                                        rec.summary.note.c_str());
-            const Rerun run = rerun(rec, c.core_settings());
+            const Rerun run = rerun(rec, c.core_settings(), c.lateral_core_settings());
             const auto& commands = run.commands;
             const double dt = c.loop.params.ground.dt_s;
             auto report = record::report(rec, commands, dt, "rerun");
             for (auto& a : report["aircraft"])
               if (const auto it = run.fates.find(a["aircraft_id"].get<std::uint32_t>()); it != run.fates.end())
                 a["rerun_sample_fates"] = record::fates_json(it->second.by_fate);
+            // The lateral axis, when the recording has one.
+            auto lateral = record::lateral_report(rec, run.bank_commands, dt, "rerun");
+            if (!lateral["aircraft"].empty()) {
+              for (auto& a : lateral["aircraft"])
+                if (const auto it = run.lateral_fates.find(a["aircraft_id"].get<std::uint32_t>());
+                    it != run.lateral_fates.end())
+                  a["rerun_sample_fates"] = record::fates_json(it->second.by_fate);
+              report["lateral"] = lateral;
+            }
             if (const auto m = rec.metadata.find("als_recording"); m != rec.metadata.end())
               report["metadata"] = m->second;
             if (o->commands_csv) io::write_text_file(*o->commands_csv, record::commands_csv(commands));

@@ -1,5 +1,7 @@
 #include "als/approach/aircraft_coupler.hpp"
 
+#include <algorithm>
+
 #include "als/blocks/parameter_error.hpp"
 
 namespace als {
@@ -14,7 +16,17 @@ std::string_view to_string(UncoupleReason r) noexcept {
   return "?";
 }
 
-void AircraftCouplerParams::validate() const { require_open_closed("tilt_after_s", tilt_after_s, 0.0, 60.0); }
+void AircraftCouplerParams::validate() const {
+  require_open_closed("tilt_after_s", tilt_after_s, 0.0, 60.0);
+  require_open_closed("bank_limit_rad", bank_limit_rad, 0.0, 1.5);
+  require_open_closed("final_bank_limit_rad", final_bank_limit_rad, 0.0, bank_limit_rad);
+}
+
+double AircraftCoupler::bank(double bank_cmd_rad, bool final_phase) const noexcept {
+  if (!state_.coupled) return 0.0;
+  const double limit = final_phase ? params_.final_bank_limit_rad : params_.bank_limit_rad;
+  return std::clamp(bank_cmd_rad, -limit, limit);
+}
 
 void AircraftCoupler::tick(double t_s) noexcept {
   auto& s = state_;

@@ -56,6 +56,11 @@ ParameterTable<ApproachConfig> make_approach_table() {
         [](C& c) { return &c.guidance.dmc_lead_s; });
   t.add("approach", "tilt_after_s", "s", "the aircraft uncouples when no command arrived for this long (ACLS: 2 s)",
         [](C& c) { return &c.coupler.tilt_after_s; });
+  t.add("approach", "bank_limit_rad", "rad", "the aircraft's coupler flies at most this bank in capture (25°)",
+        [](C& c) { return &c.coupler.bank_limit_rad; });
+  t.add("approach", "final_bank_limit_rad", "rad",
+        "... and at most this from the ten-second phase on, near the ground (10°)",
+        [](C& c) { return &c.coupler.final_bank_limit_rad; });
   t.add("waveoff", "window_start_s", "s", "automatic wave-off from this time to go (ACLS: 12.5 s)",
         [](C& c) { return &c.guidance.window_start_s; });
   t.add("waveoff", "window_end_s", "s", "... until this one (ACLS: 1.5 s)", [](C& c) { return &c.guidance.window_end_s; });

@@ -219,6 +219,9 @@ int run_replay(const Options& o, const std::atomic<bool>& stop_) {  // (the name
   std::vector<record::PlayEvent> events;
   std::set<std::uint32_t> ids;
   for (const auto& e : rec.events) {
+    // The pitch axis's feed: a lateral axis in the recording is re-run by
+    // als-study recording, not played.
+    if (e.is_lateral()) continue;
     const std::uint32_t id = e.aircraft_id();
     if (!o.aircraft.empty() && std::find(o.aircraft.begin(), o.aircraft.end(), id) == o.aircraft.end()) continue;
     events.push_back(e);

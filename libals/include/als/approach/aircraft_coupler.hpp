@@ -9,6 +9,11 @@
 //   tilt        coupled and t − t_last_command ≥ tilt_after_s
 //   touchdown   weight on wheels: uncoupled, final
 //
+// The lateral axis's bank command is flown while coupled (wings level
+// otherwise), within the coupler's bank limit: bank_limit_rad in capture,
+// final_bank_limit_rad from the ten-second phase on (the last 12.5 s, near
+// the ground), |φ| ≤ limit.
+//
 // als-sim plays it for every simulated aircraft; the offline approach runs
 // the same block with a command every sample.
 
@@ -27,6 +32,8 @@ std::string_view to_string(UncoupleReason r) noexcept;
 
 struct AircraftCouplerParams {
   double tilt_after_s{2.0};  //!< no command this long: disconnect [s], in (0, 60]
+  double bank_limit_rad{0.4363323129985824};        //!< the bank flown in capture, 25° [rad], in (0, π/2)
+  double final_bank_limit_rad{0.17453292519943295}; //!< ... from the ten-second phase on, 10° [rad], in (0, bank_limit_rad]
   void validate() const;
   bool operator==(const AircraftCouplerParams&) const = default;
 };
@@ -60,6 +67,10 @@ class AircraftCoupler {
   double command(double t_s, double pitch_cmd_rad, bool couple_requested) noexcept;
   //! Time passes to t [s] without a command: the tilt check.
   void tick(double t_s) noexcept;
+  //! The bank the aircraft flies of the ground's bank command [rad]: it,
+  //! within the limit of the phase (final: the ten-second phase or later),
+  //! while coupled; wings level otherwise.
+  double bank(double bank_cmd_rad, bool final_phase) const noexcept;
   //! Weight on wheels: final.
   void touchdown() noexcept;
 

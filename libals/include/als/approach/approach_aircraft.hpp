@@ -81,10 +81,15 @@ class ApproachAircraft {
 
   //! A command arrived at t [s] with the ground's phase; returns what the aircraft flies [rad].
   double command(double t_s, double pitch_cmd_rad, ApproachPhase phase) noexcept {
+    final_ = phase == ApproachPhase::kTenSecond || phase == ApproachPhase::kTouchdown;
     return coupler_.command(t_s, pitch_cmd_rad, phase != ApproachPhase::kAcquired);
   }
   //! Time passes to t [s] without a command (the tilt check).
   void tick(double t_s) noexcept { coupler_.tick(t_s); }
+  //! The bank it flies of the ground's bank command [rad] (the coupler's
+  //! limits; final from the phase of the last command on: ten-second or
+  //! later).
+  double bank(double bank_cmd_rad) const noexcept { return coupler_.bank(bank_cmd_rad, final_); }
 
   //! What the ground's monitor learns from the aircraft's last report.
   ApproachObservation report() const noexcept;
@@ -117,6 +122,7 @@ class ApproachAircraft {
  private:
   ApproachGeometry geometry_{};
   AircraftCoupler coupler_{};
+  bool final_{false};      //!< the last command's phase was ten-second or later
   double to_aim_m_{0.0};
   double ground_speed_m_s_{1.0};
   double deck_phase_rad_{0.0};

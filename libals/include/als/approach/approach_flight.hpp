@@ -31,7 +31,8 @@
 // loop beside the pitch one, the same way round: the radar's lateral
 // deviation y(n) + its own white noise, the ground's lateral law
 // (lateral_ground, the course y = 0 its reference), the bank command flown
-// while the aircraft is coupled (wings level before), and the lateral plant
+// while the aircraft is coupled (wings level before) within its coupler's
+// bank limit (capture, then tighter from the ten-second phase), and the lateral plant
 // over the interval in the run's crosswind: eq 1's counterpart
 // (lateral_plant.hpp, per lane) or the airframe's lateral axis in the
 // Dryden v gust. The lock-on starts at the run's lateral offset and heading
@@ -241,9 +242,9 @@ class ApproachFlightT {
       }
       if (n == 0) lateral_ground_.reset(measured_y);
       const auto cl = lateral_ground_.step(measured_y, T(0.0));
-      // Flown while coupled; the wings held level before (and after a tilt).
-      for (std::size_t l = 0; l < kLanes; ++l)
-        set_lane(bank, l, lanes_[l].aircraft.coupler().coupled() ? lane(cl.pitch_cmd_rad, l) : 0.0);
+      // Flown while coupled, within the coupler's bank limit of the phase;
+      // the wings held level before (and after a tilt).
+      for (std::size_t l = 0; l < kLanes; ++l) set_lane(bank, l, lanes_[l].aircraft.bank(lane(cl.pitch_cmd_rad, l)));
     }
     T w{0.0};                                                                              // 4
     if constexpr (std::is_same_v<T, double>)

@@ -26,24 +26,36 @@ namespace als::record {
 
 //! What a replay plays, in reception order: a radar sample (retiring its
 //! aircraft when the radar wrote it with a dispose), a plan, or a radar
-//! dispose without data (sample holds only the key).
+//! dispose without data (sample holds only the key); and the lateral axis's
+//! samples and disposes the same way (lateral).
 struct PlayEvent {
-  enum class Kind { kSample, kPlan, kDispose };
+  enum class Kind { kSample, kPlan, kDispose, kLateralSample, kLateralDispose };
   Kind kind{Kind::kSample};
-  bool retires{false};  //!< kSample: written with a dispose
+  bool retires{false};  //!< kSample, kLateralSample: written with a dispose
   std::uint64_t log_time_ns{0};
   als_wire_RadarSample sample{};
   als_wire_ApproachPlan plan{};
+  als_wire_LateralSample lateral{};
   bool is_plan() const noexcept { return kind == Kind::kPlan; }
-  std::uint32_t aircraft_id() const noexcept { return is_plan() ? plan.aircraft_id : sample.aircraft_id; }
+  bool is_lateral() const noexcept { return kind == Kind::kLateralSample || kind == Kind::kLateralDispose; }
+  std::uint32_t aircraft_id() const noexcept {
+    return is_plan() ? plan.aircraft_id : is_lateral() ? lateral.aircraft_id : sample.aircraft_id;
+  }
 };
 
 struct RecordedAircraft {
   std::uint32_t id{0};
-  std::uint64_t samples{0}, plans{0};
+  std::uint64_t samples{0}, plans{0}, lateral_samples{0};
   std::vector<als_wire_PitchCommand> commands;            //!< as recorded, by seq
+  //! The lateral axis's bank commands, by seq, in a pitch command's fields
+  //! (pitch_form): the figures and the comparison are the pitch axis's.
+  std::vector<als_wire_PitchCommand> bank_commands;
   std::optional<als_wire_AircraftStatus> last_status;  //!< the last tracker status of it
 };
+
+//! A bank command in a pitch command's fields: bank_cmd_rad as pitch_cmd_rad,
+//! no approach fields.
+als_wire_PitchCommand pitch_form(const als_wire_BankCommand& b) noexcept;
 
 struct Recording {
   std::string path;
@@ -105,5 +117,10 @@ nlohmann::json to_json(const Comparison& c);
 //! the new series' figures and their comparison.
 nlohmann::json report(const Recording& r, const std::map<std::uint32_t, std::vector<als_wire_PitchCommand>>& got,
                       double dt_s, const char* got_name);
+//! The same for the lateral axis's bank commands (got in pitch_form), for
+//! every aircraft with lateral samples; the figures' pitch_* are bank_*.
+nlohmann::json lateral_report(const Recording& r,
+                              const std::map<std::uint32_t, std::vector<als_wire_PitchCommand>>& got, double dt_s,
+                              const char* got_name);
 
 }  // namespace als::record

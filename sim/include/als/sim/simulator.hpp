@@ -131,7 +131,8 @@ class Simulator {
   void take_commands();
   void take_bank_commands();
   //! What the aircraft flies of its last bank command: it while coupled,
-  //! wings level before (and after a tilt), as ApproachFlight.
+  //! within the coupler's bank limit of the phase, wings level before (and
+  //! after a tilt), as ApproachFlight.
   static double flown_bank(const Aircraft& a) noexcept;
   //! Real time: flies the commands in force up to the arrival at now_ns.
   void fly_to_arrival(Aircraft& a, std::int64_t now_ns) noexcept;
