@@ -242,10 +242,12 @@ pitch_only = subprocess.run([sys.argv[1], "bode", "--axis", "lateral", "--set", 
 check(pitch_only.returncode != 0 and "b747-cr2144-fc2" in pitch_only.stderr and "b747-approach" in pitch_only.stderr,
       f"a pitch-only data set's lateral axis is refused, naming it and the sets that have one "
       f"({pitch_only.stderr.strip()[-200:]})")
-# Campaigns in both axes: the paper counterpart's pitch figures are the
-# pitch-only campaign's to every digit; the 747's shipped lateral law lines
-# up from a lock-on offset within AC 20-57A's 27 ft, the lateral cost's
-# gentler law does not.
+# Campaigns in both axes: without the lateral wave-off limit the paper
+# counterpart's pitch figures are the pitch-only campaign's to every digit
+# (the axes do not couple); with it (20 m) the approach still 20 m off in
+# the window waves off on it; the 747's shipped lateral law lines up from a
+# lock-on offset within AC 20-57A's 27 ft, the lateral cost's gentler law
+# does not.
 def campaign(*args):
     r = subprocess.run([sys.argv[1], "montecarlo", "--profile", "runway", "--json", "-", *args],
                        capture_output=True, text=True)
@@ -257,7 +259,13 @@ SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 lat_draws = ["--set", "montecarlo.lateral_offset_sigma_m=30", "--set", "montecarlo.heading_error_sigma_rad=0.02"]
 p0 = campaign("--runs", "400", "--seed", "3", *lat_draws, "--set", "montecarlo.crosswind_sigma_m_s=3")
 p1 = campaign("--runs", "400", "--seed", "3", *lat_draws, "--set", "montecarlo.crosswind_sigma_m_s=3",
+              "--set", "approach.lateral=true", "--set", "waveoff.max_lateral_error_m=0")
+p2 = campaign("--runs", "400", "--seed", "3", *lat_draws, "--set", "montecarlo.crosswind_sigma_m_s=3",
               "--set", "approach.lateral=true")
+check(p2 and p2["waveoffs_by_reason"]["lateral"] >= 1 and p2["landed"] + p2["waveoffs_by_reason"]["lateral"] == 400
+      and p2["lateral_within"],
+      f"paper, the lateral limit: {p2.get('waveoffs_by_reason', {}).get('lateral')} of 400 wave off on it, the "
+      f"others land (lateral σ {p2.get('touchdown_lateral_m', {}).get('sigma', 0):.2f} m)")
 check(p0 and p1 and p0["touchdown_point_m"] == p1["touchdown_point_m"] and p0["sink_rate_m_s"] == p1["sink_rate_m_s"]
       and p0["touchdown_lateral_m"]["sigma"] == 0 and p1["touchdown_lateral_m"]["count"] == p1["landed"] and
       p1["lateral_within"],

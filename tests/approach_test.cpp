@@ -92,6 +92,49 @@ TEST(Geometry, RangeAimPointAndWires) {
   EXPECT_NEAR(carrier.deck_m(2.25, 0.0), 1.0 * std::sin(2.0 * std::numbers::pi * 2.25 / 9.0), 1e-15);
 }
 
+TEST(Geometry, TheShipCarriesTheAngledDecksCentrelineAcrossTheApproach) {
+  const ApproachGeometry runway(ApproachGeometryParams::runway());
+  EXPECT_EQ(runway.centreline_m(60.0), 0.0) << "a runway does not move";
+  auto p = ApproachGeometryParams::carrier();
+  EXPECT_EQ(p.deck_angle_deg, 9.0);
+  EXPECT_NEAR(p.ship_speed_m_s, 5.144, 1e-3) << "10 kt";
+  const ApproachGeometry carrier(p);
+  const double drift = p.ship_speed_m_s * std::sin(9.0 * std::numbers::pi / 180.0);  // 0.80 m/s to the right
+  EXPECT_EQ(carrier.centreline_m(0.0), 0.0) << "the course at lock-on";
+  EXPECT_NEAR(carrier.centreline_m(60.0), 60.0 * drift, 1e-12);
+  p.deck_sway_amplitude_m = 1.5;
+  p.deck_sway_period_s = 12.0;
+  const ApproachGeometry swaying(p);
+  EXPECT_NEAR(swaying.centreline_m(3.0), 3.0 * drift + 1.5, 1e-12) << "a quarter of the sway's period";
+  // A geometry whose deck does not move keeps the digest it had before the moving deck's settings.
+  auto still = ApproachGeometryParams::carrier();
+  still.ship_speed_m_s = 0.0;
+  auto also_still = still;
+  also_still.deck_angle_deg = 20.0;
+  EXPECT_EQ(geometry_digest(still), geometry_digest(also_still));
+  EXPECT_NE(geometry_digest(still), geometry_digest(ApproachGeometryParams::carrier()));
+}
+
+TEST(ApproachFlight, OnACarrierBothAxesLandOnTheMovingCentreline) {
+  LoopConfig loop;
+  loop.finalize();
+  ApproachConfig c = ApproachConfig::defaults("carrier");
+  c.finalize(loop);
+  auto f = c.flight(loop);
+  f.turbulence_enabled = false;
+  f.lateral = true;
+  ApproachRun run;
+  run.seed = 5;
+  run.lateral_offset_m = 20.0;
+  const auto o = fly_approach(f, run);
+  ASSERT_TRUE(o.touched_down) << to_string(o.phase) << ", " << to_string(o.waveoff_reason);
+  const ApproachGeometry g(f.guidance.geometry);
+  // The centreline moved tens of metres right while the aircraft flew; it
+  // touches down on it, not on the course it locked on to.
+  EXPECT_GT(g.centreline_m(o.touchdown_time_s), 30.0);
+  EXPECT_LT(std::abs(o.touchdown_lateral_m), 27.0 * 0.3048);
+}
+
 TEST(Geometry, ATouchdownBeforeTheRampOrThresholdIsNamedSo) {
   ApproachOutcome o;
   EXPECT_EQ(landing_of(o, ApproachProfile::kCarrier), "");
@@ -170,6 +213,30 @@ TEST(WaveOff, SinkRateBeyondItsLimit) {
   o.error_rate_m_s = p.max_sink_rate_m_s + ref.reference_rate_m_s + 0.5;
   g.monitor(o);
   EXPECT_EQ(g.state().waveoff_reason, WaveOffReason::kSinkRate);
+}
+
+TEST(WaveOff, TheLateralLimitJudgesTheLateralTrackWhenThereIsOne) {
+  ApproachGuidance::Params p;
+  p.nominal_ground_speed_m_s = 70.0;
+  const ApproachGeometry geo(p.geometry);
+  const auto at = [&](double t_go, bool known, double lateral_error_m) {
+    ApproachGuidance g(p);
+    g.reference(geo.range_m(70.0 * t_go), 0.0, 0.0, 0.0);
+    ApproachObservation o;
+    o.tracking = o.coupled = o.flying_commands = true;
+    o.lateral_known = known;
+    o.lateral_error_m = lateral_error_m;
+    g.monitor(o);
+    return g.state().waveoff_reason;
+  };
+  EXPECT_EQ(at(8.0, true, -(p.max_lateral_error_m + 0.5)), WaveOffReason::kLateral) << "right of the course";
+  EXPECT_EQ(at(8.0, true, p.max_lateral_error_m + 0.5), WaveOffReason::kLateral) << "left of it";
+  EXPECT_EQ(at(8.0, true, p.max_lateral_error_m - 0.5), WaveOffReason::kNone) << "inside the limit";
+  EXPECT_EQ(at(8.0, false, 1e3), WaveOffReason::kNone) << "no lateral track: no lateral limit";
+  EXPECT_EQ(at(13.0, true, 1e3), WaveOffReason::kNone) << "before the window";
+  p.max_lateral_error_m = 0.0;
+  EXPECT_EQ(at(8.0, true, 1e3), WaveOffReason::kNone) << "0: no lateral limit";
+  EXPECT_EQ(to_string(WaveOffReason::kLateral), "lateral");
 }
 
 TEST(Coupler, CouplesOnRequestAndTiltsAfterTwoSecondsOfSilence) {

@@ -95,6 +95,18 @@ TEST(WireFields, EnumeratorNamesAreTheLibrarys) {
   for (std::size_t k = 0; k < wire::kUncoupleReasonNames.size(); ++k)
     EXPECT_EQ(wire::kUncoupleReasonNames[k], to_string(static_cast<UncoupleReason>(k)));
   EXPECT_EQ(wire::name_of(static_cast<als_wire_WaveOffReason>(7)), "unknown");  // beyond the enumerators, within the type's range
+  // The lateral limit's wave-off has no enumerator of the deployed enum: the
+  // wire says WAVEOFF_NONE in PHASE_WAVE_OFF, and reads it back as lateral.
+  EXPECT_EQ(to_wire(WaveOffReason::kLateral), als_wire_WAVEOFF_NONE);
+  EXPECT_EQ(waveoff_from_wire(als_wire_PHASE_WAVE_OFF, als_wire_WAVEOFF_NONE), WaveOffReason::kLateral);
+  EXPECT_EQ(waveoff_from_wire(als_wire_PHASE_TEN_SECOND, als_wire_WAVEOFF_NONE), WaveOffReason::kNone);
+  for (std::size_t k = 0; k < wire::kWaveOffReasonNames.size(); ++k) {
+    const auto r = static_cast<WaveOffReason>(k);
+    EXPECT_EQ(static_cast<std::size_t>(to_wire(r)), k) << "the deployed reasons keep their values";
+    if (r != WaveOffReason::kNone) {
+      EXPECT_EQ(waveoff_from_wire(als_wire_PHASE_WAVE_OFF, to_wire(r)), r);
+    }
+  }
 }
 
 // JSON and its schema name every member of the field list, and nothing else.

@@ -164,7 +164,8 @@ double Simulator::fly_command(Aircraft& a, const als_wire_PitchCommand& c, std::
                              "refused the approach plan; its log names why (an [approach] other than the "
                              "simulator's?)");
   const auto phase = runtime::phase_from_wire(c.approach_phase).value_or(ApproachPhase::kAcquired);
-  a.approach->observe(guidance_, phase, static_cast<WaveOffReason>(c.waveoff_reason), c.time_to_go_s, c.error_m, n);
+  a.approach->observe(guidance_, phase, runtime::waveoff_from_wire(c.approach_phase, c.waveoff_reason), c.time_to_go_s,
+                      c.error_m, n);
   return a.approach->command(static_cast<double>(n) * dt_s_, c.pitch_cmd_rad, phase);
 }
 
@@ -237,13 +238,15 @@ void Simulator::publish_samples(std::uint64_t n, std::uint64_t slot) {
       // The lateral axis: the radar's azimuth channel, with its own noise
       // (the radar's faults act on the altitude channel).
       const auto lm = a.world.measure_lateral();
-      a.y0_m = a.world.lateral_m();
+      // Against the landing area's centreline (a carrier's moves with the ship), as ApproachFlight.
+      const double centre = a.approach->geometry().centreline_m(static_cast<double>(n) * dt_s_);
+      a.y0_m = a.world.lateral_m() - centre;
       a.psi0_rad = a.world.heading_rad();
       als_wire_LateralSample l{};
       l.aircraft_id = a.id;
       l.seq = n;
       l.measured_at_ns = a.published_ns;
-      l.lateral_m = lm.measured_m;
+      l.lateral_m = lm.measured_m - centre;
       l.range_m = s.range_m;
       a.banks.begin_interval(n, false);
       session_.send_lateral(l, stamp);
@@ -378,7 +381,10 @@ void Simulator::finish_samples(std::uint64_t slot) {
     if (a.runway_m) touch_ground(a);
     if (a.approach) {
       const auto& x = a.world;
-      if (a.lateral) a.approach->set_lateral_interval(a.y0_m, x.lateral_m(), a.psi0_rad, x.heading_rad());
+      if (a.lateral)
+        a.approach->set_lateral_interval(
+            a.y0_m, x.lateral_m() - a.approach->geometry().centreline_m(static_cast<double>(a.m.n + 1) * dt_s_),
+            a.psi0_rad, x.heading_rad());
       // A touchdown is reported at once; a touched-down or waved-off aircraft's track is retired.
       if (a.approach->close_interval(a.m.n, dt_s_, a.z0_m, a.climb0_m_s, x.altitude_m(), x.climb_rate_m_s()))
         report(a, a.m.n + 1);

@@ -170,7 +170,22 @@ def case_lateral_campaign(loop):
               f"run {r['run']}: from {float(r['lateral_offset_m']):.1f} m off in {float(r['crosswind_m_s']):.2f} m/s "
               f"of crosswind, touchdown {y:.2f} m from the centreline, crab {crab:.3f} rad")
     line = next((l for l in log.splitlines() if "lateral axis:" in l), "")
-    check("rejected 0" in line and " 0 lost" in line and " 0 coasting" in line, f"the tracker's lateral axis used every sample ({line[-160:]})")
+    check("rejected 0" in line and " 0 lost" in line and " 0 coasting" in line,
+          f"the tracker's lateral axis used every sample ({line[-160:]})")
+    # A tight lateral limit: some approaches wave off on it, over DDS as offline.
+    rows, log = campaign(loop, "lateral-tight", 12, 11, ["--set", "approach.profile=runway", *LATERAL,
+                                                         "--set", "waveoff.max_lateral_error_m=1.5"])
+    lateral = [r for r in rows if r["waveoff_reason"] == "lateral"]
+    check(0 < len(lateral) < 12, f"lateral limit 1.5 m: {len(lateral)} of 12 approaches wave off on it "
+          f"({[(r['run'], r['waveoff_time_to_go_s']) for r in lateral]})")
+    check(log.count("approach WAVE-OFF (lateral)") == len(lateral), "the tracker logs each lateral wave-off")
+    # A carrier: the angled deck's centreline moves with the ship (and sways).
+    rows, _ = campaign(loop, "carrier-lateral", 8, 13, ["--set", "approach.profile=carrier", *LATERAL,
+                                                        "--set", "approach.deck_sway_amplitude_m=1.0"])
+    for r in rows:
+        check(r["touched_down"] == "1" and abs(float(r["touchdown_lateral_m"])) < 8.23,
+              f"carrier run {r['run']}: {r['landing'] if 'landing' in r else 'wire ' + r['wire']}, "
+              f"{float(r['touchdown_lateral_m']):.2f} m from the moving centreline")
     config = os.path.join(SOURCE, "deploy", "config", "b747-approach.toml")
     # The 747 without turbulence (its config's moderate turbulence waves
     # most approaches off, either axis) in the demonstration winds to 15 kt:

@@ -69,7 +69,8 @@ Rerun rerun(const record::Recording& r, const tracker::CoreSettings& settings,
   RecordedClock clock;
   CollectingSink sink, lateral_sink;
   tracker::TrackerCore core(settings, sink, clock);
-  tracker::TrackerCore lateral(lateral_settings, lateral_sink, clock);
+  tracker::LateralFeed feed(lateral_sink, core);  // as the tracker wires its two cores
+  tracker::TrackerCore lateral(lateral_settings, feed, clock);
   for (const auto& e : r.events) {
     clock.now = static_cast<std::int64_t>(e.log_time_ns);
     core.coast_due(clock.now);  // what the deadlines released before this message

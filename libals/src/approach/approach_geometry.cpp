@@ -34,6 +34,8 @@ ApproachGeometryParams ApproachGeometryParams::carrier() {
   // The hook aims half a spacing before the target wire.
   p.aim_point_m = p.first_wire_m + static_cast<double>(p.target_wire - 1) * p.wire_spacing_m - 0.5 * p.wire_spacing_m;
   p.radar_datum_m = 200.0;
+  p.deck_angle_deg = 9.0;
+  p.ship_speed_m_s = 10.0 * 1852.0 / 3600.0;
   return p;
 }
 
@@ -55,6 +57,11 @@ std::uint32_t geometry_digest(const ApproachGeometryParams& g) noexcept {
     mix(bits(x));
   mix(g.wire_count);
   mix(g.target_wire);
+  // The moving deck's, only when it moves: a plan for a geometry without one
+  // keeps the digest it had before these settings existed.
+  if (g.ship_speed_m_s != 0.0 || g.deck_sway_amplitude_m != 0.0)
+    for (const double x : {g.deck_angle_deg, g.ship_speed_m_s, g.deck_sway_amplitude_m, g.deck_sway_period_s})
+      mix(bits(x));
   return h == 0 ? 1U : h;
 }
 
@@ -78,13 +85,27 @@ void ApproachGeometryParams::validate() const {
   require_open_closed("wire_spacing_m", wire_spacing_m, 0.0, 100.0);
   require_closed("wire_count", static_cast<double>(wire_count), 1, 10);
   require_closed("target_wire", static_cast<double>(target_wire), 1, static_cast<double>(wire_count));
+  require_closed("deck_angle_deg", deck_angle_deg, 0.0, 30.0);
+  require_closed("ship_speed_m_s", ship_speed_m_s, 0.0, 30.0);
+  require_closed("deck_sway_amplitude_m", deck_sway_amplitude_m, 0.0, 10.0);
+  require_open_closed("deck_sway_period_s", deck_sway_period_s, 0.0, 1000.0);
 }
 
 ApproachGeometry::ApproachGeometry(const Params& params)
     : params_((params.validate(), params)),
       tan_gamma_(std::tan(params.glide_slope_deg * std::numbers::pi / 180.0)),
       datum_to_aim_m_(params.radar_datum_m - params.aim_point_m),
-      omega_rad_s_(2.0 * std::numbers::pi / params.deck_heave_period_s) {}
+      omega_rad_s_(2.0 * std::numbers::pi / params.deck_heave_period_s),
+      drift_m_s_(params.profile == ApproachProfile::kCarrier
+                     ? params.ship_speed_m_s * std::sin(params.deck_angle_deg * std::numbers::pi / 180.0)
+                     : 0.0),
+      sway_rad_s_(2.0 * std::numbers::pi / params.deck_sway_period_s) {}
+
+double ApproachGeometry::centreline_m(double t_s) const noexcept {
+  if (params_.profile != ApproachProfile::kCarrier) return 0.0;
+  const double sway = params_.deck_sway_amplitude_m != 0.0 ? params_.deck_sway_amplitude_m * std::sin(sway_rad_s_ * t_s) : 0.0;
+  return drift_m_s_ * t_s + sway;
+}
 
 double ApproachGeometry::flare_height_m(double ground_speed_m_s) const noexcept {
   if (params_.profile != ApproachProfile::kRunway) return 0.0;

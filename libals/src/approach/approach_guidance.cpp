@@ -29,6 +29,7 @@ std::string_view to_string(WaveOffReason r) noexcept {
     case WaveOffReason::kSinkRate: return "sink-rate";
     case WaveOffReason::kUncoupled: return "uncoupled";
     case WaveOffReason::kTrackLost: return "track-lost";
+    case WaveOffReason::kLateral: return "lateral";
   }
   return "?";
 }
@@ -48,6 +49,7 @@ void ApproachGuidanceParams::validate() const {
   require_closed("window_start_s", window_start_s, window_end_s, 600.0);
   require_open_closed("max_altitude_error_m", max_altitude_error_m, 0.0, 1e3);
   require_open_closed("max_sink_rate_m_s", max_sink_rate_m_s, 0.0, 100.0);
+  require_closed("max_lateral_error_m", max_lateral_error_m, 0.0, 1e4);
   require_open_closed("waveoff_climb_rate_m_s", waveoff_climb_rate_m_s, 0.0, 50.0);
 }
 
@@ -183,6 +185,9 @@ bool ApproachGuidance::monitor(const ApproachObservation& o) noexcept {
     if (o.error_m > params_.max_altitude_error_m) why = WaveOffReason::kAltitudeLow;
     else if (o.error_m < -params_.max_altitude_error_m) why = WaveOffReason::kAltitudeHigh;
     else if (sink_m_s > params_.max_sink_rate_m_s) why = WaveOffReason::kSinkRate;
+    else if (o.lateral_known && params_.max_lateral_error_m > 0.0 &&
+             std::abs(o.lateral_error_m) > params_.max_lateral_error_m)
+      why = WaveOffReason::kLateral;
     if (why != WaveOffReason::kNone) {
       wave_off(why, o.position_m);
       return true;

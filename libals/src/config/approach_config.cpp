@@ -31,6 +31,13 @@ ParameterTable<ApproachConfig> make_approach_table() {
       &ApproachGeometryParams::touchdown_sink_rate_m_s);
   geo("deck_heave_amplitude_m", "m", "carrier: the deck's heave amplitude", &ApproachGeometryParams::deck_heave_amplitude_m);
   geo("deck_heave_period_s", "s", "carrier: the heave's period", &ApproachGeometryParams::deck_heave_period_s);
+  geo("deck_angle_deg", "deg", "carrier: the angled deck's centreline to port of the keel",
+      &ApproachGeometryParams::deck_angle_deg);
+  geo("ship_speed_m_s", "m/s", "carrier: the ship's speed along its keel (it carries the centreline across the approach)",
+      &ApproachGeometryParams::ship_speed_m_s);
+  geo("deck_sway_amplitude_m", "m", "carrier: the deck's sway across the centreline",
+      &ApproachGeometryParams::deck_sway_amplitude_m);
+  geo("deck_sway_period_s", "s", "carrier: the sway's period", &ApproachGeometryParams::deck_sway_period_s);
   geo("deck_heave_phase_rad", "rad", "carrier: the heave's phase at plan time 0", &ApproachGeometryParams::deck_heave_phase_rad);
   geo("first_wire_m", "m", "carrier: wire 1 past the ramp", &ApproachGeometryParams::first_wire_m);
   geo("wire_spacing_m", "m", "carrier: between wires", &ApproachGeometryParams::wire_spacing_m);
@@ -68,6 +75,9 @@ ParameterTable<ApproachConfig> make_approach_table() {
         [](C& c) { return &c.guidance.max_altitude_error_m; });
   t.add("waveoff", "max_sink_rate_m_s", "m/s", "sinking faster in the window waves off",
         [](C& c) { return &c.guidance.max_sink_rate_m_s; });
+  t.add("waveoff", "max_lateral_error_m", "m",
+        "the lateral track's deviation beyond this in the window waves off (0: no lateral limit)",
+        [](C& c) { return &c.guidance.max_lateral_error_m; });
   t.add("waveoff", "climb_rate_m_s", "m/s", "the go-around's climb", [](C& c) { return &c.guidance.waveoff_climb_rate_m_s; });
   t.add("montecarlo", "gain_dispersion", "-", "G within ± this fraction", [](C& c) { return &c.campaign.gain_dispersion; });
   t.add("montecarlo", "tau1_dispersion", "-", "τ1 within ± this fraction", [](C& c) { return &c.campaign.tau1_dispersion; });

@@ -8,6 +8,7 @@ Command command_of(const AircraftTrack::Output& o, std::uint32_t aircraft_id, st
   c.aircraft_id = aircraft_id;
   c.seq = seq;
   c.answers_seq = o.answers_seq;
+  c.slot = o.slot;
   c.answers_measured_at_ns = answers_measured_at_ns;
   c.pitch_cmd_rad = o.command.pitch_cmd_rad;
   c.state = o.state;

@@ -217,6 +217,10 @@ void TrackerCore::note_phase(Track& t, bool changed) noexcept {
   emit(e);
 }
 
+void TrackerCore::on_lateral(std::uint32_t aircraft_id, std::uint64_t slot, double error_m) noexcept {
+  if (AircraftLedger* l = find_ledger(aircraft_id)) l->lateral[slot & 1U] = {slot, error_m, true};
+}
+
 void TrackerCore::monitor_approach(Track& t, const AircraftTrack::Output& o, Command& cmd) noexcept {
   auto& g = t.approach_reference.guidance();
   bool changed = false;
@@ -230,6 +234,13 @@ void TrackerCore::monitor_approach(Track& t, const AircraftTrack::Output& o, Com
     obs.error_m = o.command.error_m;
     obs.position_m = o.command.position_m;
     obs.error_rate_m_s = o.command.ze_rate_m_s;
+    if (o.slot > 0) {
+      const auto& seen = t.ledger->lateral[(o.slot - 1) & 1U];
+      if (seen.valid && seen.slot == o.slot - 1) {
+        obs.lateral_known = true;
+        obs.lateral_error_m = seen.error_m;
+      }
+    }
     changed = g.monitor(obs);
   }
   note_phase(t, changed);
@@ -308,6 +319,7 @@ void TrackerCore::reclaim(AircraftLedger& l) noexcept {
   const auto move = [](std::atomic<std::uint64_t>& from, std::atomic<std::uint64_t>& to) {
     to.fetch_add(from.exchange(0, std::memory_order_relaxed), std::memory_order_relaxed);
   };
+  l.lateral = {};
   move(l.received, reclaimed_.received);
   for (std::size_t k = 0; k < kSampleFates; ++k) move(l.by_fate[k], reclaimed_.by_fate[k]);
   move(l.commands, reclaimed_.commands);

@@ -31,7 +31,8 @@ constexpr std::int64_t kIdleWakeNs = to_ns(0.1);
 // the write (serialisation, encryption, sendmsg) is the write stage, not the
 // ticks' compute.
 
-Tracker::Lateral::Lateral(const TrackerConfig& config, const dds::Participant& participant, const Clock& clock)
+Tracker::Lateral::Lateral(const TrackerConfig& config, const dds::Participant& participant, const Clock& clock,
+                          TrackerCore& pitch)
     : sample_topic(participant, dds::radar_qos(config.dds.radar_reliable)),
       reader(participant, sample_topic,
              dds::with_requested_lease(dds::radar_qos(config.dds.radar_reliable), config.dds.peer_lease_s,
@@ -44,7 +45,8 @@ Tracker::Lateral::Lateral(const TrackerConfig& config, const dds::Participant& p
                                      static_cast<std::int32_t>(config.dds.ownership_strength), !config.dds.shared_memory)
                  .partitions(config.shard.partitions_of(config.shard.index))),
       sink(writer),
-      core(config.lateral_core_settings(), sink, clock,
+      feed(sink, pitch),
+      core(config.lateral_core_settings(), feed, clock,
            config.dds.write_batch ? SendTiming::kDeferred : SendTiming::kInTick),
       status_topic(participant, dds::kLateralStatusTopic, dds::status_qos()),
       status_writer(participant, status_topic, dds::status_qos()) {}
@@ -79,7 +81,7 @@ Tracker::Tracker(const TrackerConfig& config, const dds::Participant& participan
   waitset_.attach(plan_ready_, kPlanToken);
   waitset_.attach(report_ready_, kReportToken);
   try {
-    lateral_.emplace(config, participant, clock_);
+    lateral_.emplace(config, participant, clock_, core_);
     waitset_.attach(lateral_->ready, kLateralToken);
   } catch (const dds::Error& e) {
     if (!dds::not_permitted(e)) throw;
@@ -289,7 +291,7 @@ als_wire_TrackerStatus Tracker::publish_status_of(TrackerCore& core, dds::Writer
       a.plan_revision = l.plan_revision.load(std::memory_order_relaxed);
       const int phase = l.approach_phase.load(std::memory_order_relaxed);
       a.approach_phase = phase >= 0 ? runtime::to_wire(static_cast<ApproachPhase>(phase)) : als_wire_PHASE_NONE;
-      a.waveoff_reason = static_cast<als_wire_WaveOffReason>(l.waveoff_reason.load(std::memory_order_relaxed));
+      a.waveoff_reason = runtime::to_wire(static_cast<WaveOffReason>(l.waveoff_reason.load(std::memory_order_relaxed)));
       a.time_to_go_s = phase >= 0 ? l.time_to_go_s.load(std::memory_order_relaxed) : 0.0;
       a.approach_transitions = l.approach_transitions.load(std::memory_order_relaxed);
       a.waveoffs = l.waveoffs.load(std::memory_order_relaxed);

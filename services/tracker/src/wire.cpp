@@ -31,7 +31,7 @@ als_wire_PitchCommand to_wire(const Command& c) noexcept {
   w.pitch_cmd_rad = c.pitch_cmd_rad;
   if (c.approach) {
     w.approach_phase = runtime::to_wire(c.phase);
-    w.waveoff_reason = static_cast<als_wire_WaveOffReason>(c.waveoff_reason);
+    w.waveoff_reason = runtime::to_wire(c.waveoff_reason);
     w.time_to_go_s = c.time_to_go_s;
   }
   return w;

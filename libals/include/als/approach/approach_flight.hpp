@@ -37,6 +37,9 @@
 // (lateral_plant.hpp, per lane) or the airframe's lateral axis in the
 // Dryden v gust. The lock-on starts at the run's lateral offset and heading
 // error, crabbed into the crosswind; the touchdown reports y and the crab.
+// On a carrier the course is the angled deck's centreline, which the ship
+// carries across the approach (approach_geometry.hpp): the radar's deviation
+// and the touchdown's are against it.
 
 #include <algorithm>
 #include <array>
@@ -225,6 +228,9 @@ class ApproachFlightT {
         o.error_m = lane(c.error_m, l);
         o.position_m = lane(c.position_m, l);
         o.error_rate_m_s = lane(c.ze_rate_m_s, l);
+        // The lateral limit judges the previous sample's lateral track, as the tracker does.
+        o.lateral_known = params_.lateral && n > 0;
+        o.lateral_error_m = lane(previous_lateral_error_m_, l);
         a.guidance.monitor(o);
         const auto& st = a.guidance.state();
         a.aircraft.observe(params_.guidance, st.phase, st.waveoff_reason, st.last.time_to_go_s, o.error_m, n);
@@ -232,16 +238,20 @@ class ApproachFlightT {
       set_lane(flown, l, a.aircraft.command(t, lane(c.pitch_cmd_rad, l), a.guidance.phase()));   // 3
     }
     T bank{0.0};
+    // The landing area's centreline (a carrier's angled deck moves it): the
+    // radar measures against it, and the touchdown is judged against it.
+    const double centre = geometry.centreline_m(t), centre_next = geometry.centreline_m(static_cast<double>(n + 1) * dt_s_);
     if (params_.lateral) {
       T measured_y;
       const T y = lateral_m();
       for (std::size_t l = 0; l < kLanes; ++l) {
         auto& a = lanes_[l];
         const double noise = params_.radar_noise_enabled ? a.lateral_sigma_m * a.lateral_noise.gaussian() : 0.0;
-        set_lane(measured_y, l, lane(y, l) + noise);
+        set_lane(measured_y, l, (lane(y, l) + noise) - centre);
       }
       if (n == 0) lateral_ground_.reset(measured_y);
       const auto cl = lateral_ground_.step(measured_y, T(0.0));
+      previous_lateral_error_m_ = cl.ze_m;
       // Flown while coupled, within the coupler's bank limit of the phase;
       // the wings held level before (and after a tilt).
       for (std::size_t l = 0; l < kLanes; ++l) set_lane(bank, l, lanes_[l].aircraft.bank(lane(cl.pitch_cmd_rad, l)));
@@ -254,7 +264,9 @@ class ApproachFlightT {
         airframe_->begin_interval(params_.turbulence_enabled);
         const double y0 = airframe_->lateral_m(), psi0 = airframe_->heading_rad();
         airframe_->advance(flown, bank, dt_s_);
-        lanes_[0].aircraft.set_lateral_interval(y0, airframe_->lateral_m(), psi0, airframe_->heading_rad());
+        if (params_.lateral)
+          lanes_[0].aircraft.set_lateral_interval(y0 - centre, airframe_->lateral_m() - centre_next, psi0,
+                                                  airframe_->heading_rad());
         close(0, n, z0, climb0, airframe_->altitude_m(), airframe_->climb_rate_m_s(), wt_next);
         return;
       }
@@ -274,8 +286,8 @@ class ApproachFlightT {
       const auto& y1 = lateral_plant_.state();
       using L = LateralPlantT<T>;
       for (std::size_t l = 0; l < kLanes; ++l)
-        lanes_[l].aircraft.set_lateral_interval(lane(y0[L::kY], l), lane(y1[L::kY], l), lane(y0[L::kPsi], l),
-                                                lane(y1[L::kPsi], l));
+        lanes_[l].aircraft.set_lateral_interval(lane(y0[L::kY], l) - centre, lane(y1[L::kY], l) - centre_next,
+                                                lane(y0[L::kPsi], l), lane(y1[L::kPsi], l));
     }
     for (std::size_t l = 0; l < kLanes; ++l)                                               // 5
       close(l, n, lane(before[0], l), lane(before[1], l), lane(after[0], l), lane(after[1], l), wt_next);
@@ -344,6 +356,7 @@ class ApproachFlightT {
   AircraftModelT<T> aircraft_;
   LateralPlantT<T> lateral_plant_;
   T gust_v_{0.0};  // each lane's mean crosswind as the air mass's velocity to the right
+  T previous_lateral_error_m_{0.0};  // the lateral law's filtered error of the last sample
   std::optional<AirframeFlight> airframe_;
   std::array<Lane, kLanes> lanes_{};
 };

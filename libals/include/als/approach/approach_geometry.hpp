@@ -30,6 +30,16 @@
 // computed in that expanded form everywhere, so that a campaign shares
 // sin ωt and cos ωt among its lanes (each with its own φ) and still computes
 // exactly what the tracker computes for one aircraft.
+//
+// The carrier's landing area is its angled deck, whose centreline (the
+// lateral axis's course) the ship carries across the approach as it
+// steams along its keel, and sways:
+//
+//   y_c(t) = V_s sin θ_d t + A_s sin(2π t / P_s)     [m, + right], t from lock-on
+//
+// (θ_d the deck's angle to port of the keel, V_s the ship's speed). The
+// ship's radar measures the aircraft against it (y − y_c), and the
+// touchdown's lateral position is against it; on a runway y_c = 0.
 
 #include <cstddef>
 #include <cstdint>
@@ -59,10 +69,15 @@ struct ApproachGeometryParams {
   double wire_spacing_m{12.0};          //!< carrier: between wires [m]
   std::uint64_t wire_count{4};          //!< carrier: arresting wires [-]
   std::uint64_t target_wire{3};         //!< carrier: the wire aimed at [-]
+  double deck_angle_deg{0.0};           //!< carrier: θ_d, the angled deck's centreline to port of the keel [deg], in [0, 30]
+  double ship_speed_m_s{0.0};           //!< carrier: V_s, the ship's speed along its keel [m/s], in [0, 30]
+  double deck_sway_amplitude_m{0.0};    //!< carrier: A_s, the deck's sway across the centreline [m], in [0, 10]
+  double deck_sway_period_s{12.0};      //!< carrier: P_s [s]
 
   //! The runway's defaults (3°, 305 m, a 30 m flare to 0.6 m/s).
   static ApproachGeometryParams runway();
-  //! The carrier's defaults (3.5°, the 3-wire, no flare, the deck heaving 1 m every 9 s).
+  //! The carrier's defaults (3.5°, the 3-wire, no flare, the deck heaving 1 m
+  //! every 9 s; the angled deck 9° to port, the ship at 10 kt, no sway).
   static ApproachGeometryParams carrier();
 
   void validate() const;
@@ -120,6 +135,9 @@ class ApproachGeometry {
   double deck_rate_m_s(double t_s, double phase_rad) const noexcept {
     return deck_rate_m_s(deck_angle(t_s), phase_angle(phase_rad));
   }
+  //! y_c(t), the landing area's centreline right of the course at t [s]
+  //! from lock-on [m] (carrier; 0 on a runway).
+  double centreline_m(double t_s) const noexcept;
   //! The wire caught by a hook touching down at x [m] past the ramp: 1..wire_count, 0: a bolter
   //! (or x < 0: a ramp strike).
   std::uint32_t wire_caught(double touchdown_point_m) const noexcept;
@@ -133,6 +151,8 @@ class ApproachGeometry {
   double tan_gamma_;
   double datum_to_aim_m_;
   double omega_rad_s_;
+  double drift_m_s_;       // V_s sin θ_d (carrier)
+  double sway_rad_s_;      // 2π / P_s
 };
 
 }  // namespace als

@@ -62,8 +62,12 @@ enum class WaveOffReason : std::uint8_t {
   kSinkRate,      //!< sinking faster than max_sink_rate_m_s
   kUncoupled,     //!< the aircraft uncoupled inside the window
   kTrackLost,     //!< the tracker lost the track (lost_policy = wave-off)
+  //! |lateral deviation| beyond max_lateral_error_m (the lateral axis's
+  //! track). On the wire PHASE_WAVE_OFF with WAVEOFF_NONE: the deployed enum
+  //! has no enumerator for it (runtime/wire_plan.hpp).
+  kLateral,
 };
-inline constexpr std::size_t kWaveOffReasons = 6;
+inline constexpr std::size_t kWaveOffReasons = 7;
 std::string_view to_string(WaveOffReason r) noexcept;
 
 struct ApproachGuidanceParams {
@@ -85,6 +89,9 @@ struct ApproachGuidanceParams {
   double window_end_s{1.5};               //!< ... and closes at this one [s]
   double max_altitude_error_m{4.0};       //!< |e| beyond this in the window: wave-off [m]
   double max_sink_rate_m_s{6.0};          //!< sinking faster in the window: wave-off [m/s]
+  //! the lateral track's filtered deviation beyond this in the window:
+  //! wave-off [m] (20 m, inside AC 120-28D's 70 ft); 0: no lateral limit
+  double max_lateral_error_m{20.0};
   double waveoff_climb_rate_m_s{3.0};     //!< the go-around's climb [m/s]
   void validate() const;
   bool operator==(const ApproachGuidanceParams&) const = default;
@@ -110,6 +117,11 @@ struct ApproachObservation {
   double error_m{0.0};         //!< e(n) = r(n) − p(n) [m]
   double position_m{0.0};      //!< p(n) [m]
   double error_rate_m_s{0.0};  //!< że(n) [m/s]
+  //! The lateral axis, when tracked: its filtered error of the previous
+  //! sample, n − 1 (the two axes' samples of one slot come in either order;
+  //! the previous slot's is known to both the tracker and the offline flight).
+  bool lateral_known{false};
+  double lateral_error_m{0.0};  //!< ze of the lateral track [m] (− the deviation right of the course)
 };
 
 struct ApproachGuidanceState {

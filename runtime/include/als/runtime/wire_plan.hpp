@@ -37,6 +37,18 @@ inline als_wire_TrackState to_wire(TrackState s) noexcept {
 inline als_wire_ApproachPhase to_wire(ApproachPhase p) noexcept {
   return static_cast<als_wire_ApproachPhase>(static_cast<int>(p) + 1);
 }
+//! A wave-off's reason on the wire. The lateral limit has no enumerator in
+//! the deployed enum (a peer built from it drops a sample with an unknown
+//! one): it goes as WAVEOFF_NONE in PHASE_WAVE_OFF, which no other wave-off
+//! uses, and an older peer still reads a wave-off.
+inline als_wire_WaveOffReason to_wire(WaveOffReason r) noexcept {
+  return r == WaveOffReason::kLateral ? als_wire_WAVEOFF_NONE : static_cast<als_wire_WaveOffReason>(r);
+}
+//! ... and back, with the phase it came in.
+inline WaveOffReason waveoff_from_wire(als_wire_ApproachPhase phase, als_wire_WaveOffReason r) noexcept {
+  if (phase == als_wire_PHASE_WAVE_OFF && r == als_wire_WAVEOFF_NONE) return WaveOffReason::kLateral;
+  return static_cast<WaveOffReason>(r);
+}
 //! PHASE_NONE (or no enumerator): nullopt.
 inline std::optional<ApproachPhase> phase_from_wire(als_wire_ApproachPhase p) noexcept {
   if (p == als_wire_PHASE_NONE || p > als_wire_PHASE_TOUCHDOWN) return std::nullopt;

@@ -18,6 +18,7 @@ struct Command {
   std::uint32_t aircraft_id{0};
   std::uint64_t seq{0};                   //!< [-] per aircraft, from 1
   std::uint64_t answers_seq{0};           //!< [-] the radar sample it answers (kAnswersNoSample: none)
+  std::uint64_t slot{0};                  //!< [-] the radar slot it is the command of (a coasting one's too)
   std::int64_t answers_measured_at_ns{0}; //!< [ns] that sample's measured_at, echoed
   double pitch_cmd_rad{0.0};              //!< [rad]
   TrackState state{TrackState::kAcquiring};

@@ -196,6 +196,14 @@ struct AircraftLedger {
   bool has_plan() const noexcept { return plan_slot != kNoSlot; }
   std::int64_t retired_ns{0};        //!< when it was retired [ns]
   std::uint64_t owner{0};            //!< the writer that owns its radar instance (0: none yet)
+  //! The lateral axis's filtered error of its last two slots (on_lateral),
+  //! for the approach monitor: slot n's judges slot n − 1's.
+  struct LateralSeen {
+    std::uint64_t slot{0};
+    double error_m{0.0};
+    bool valid{false};
+  };
+  std::array<LateralSeen, 2> lateral{};
   std::int64_t last_active_ns{0};    //!< its last sample or plan [ns]
 
   void count(SampleFate f) noexcept {
@@ -235,6 +243,12 @@ class TrackerCore {
   //! The aircraft's report: what the approach monitor reads after the next
   //! command; a touchdown ends the approach at once.
   void on_report(const ReportInput& report) noexcept;
+  //! The lateral axis's core made its command of slot for the aircraft, with
+  //! its filtered error [m]: the approach monitor of this (the pitch axis's)
+  //! core judges slot n's wave-off on slot n − 1's (the two axes' samples of
+  //! one slot may come in either order; the previous slot's is known to
+  //! both, in lockstep as offline).
+  void on_lateral(std::uint32_t aircraft_id, std::uint64_t slot, double error_m) noexcept;
   //! Coasting ticks for tracks whose deadline passed; drops silent tracks.
   void coast_due(std::int64_t now_ns) noexcept;
   //! SendTiming::kDeferred: sends the queued commands, oldest first, and
@@ -408,6 +422,24 @@ class TrackerCore {
       retired_{0},
       write_failures_{0}, events_lost_{0}, plans_accepted_{0}, plans_rejected_{0}, plans_replaced_{0},
       disposes_refused_{0}, ledgers_reclaimed_{0}, writers_gone_{0}, resent_{0};
+};
+
+//! The lateral axis's core's sink: each bank command goes on to out, and
+//! its filtered error to the pitch axis's core (on_lateral: its approach
+//! monitor's lateral limit). The tracker's shell and the offline re-run of a
+//! recording wire the two cores alike with it.
+class LateralFeed final : public CommandSink {
+ public:
+  LateralFeed(CommandSink& out, TrackerCore& pitch) : out_(out), pitch_(pitch) {}
+  bool send(const Command& c) noexcept override {
+    pitch_.on_lateral(c.aircraft_id, c.slot, c.ze_m);
+    return out_.send(c);
+  }
+  bool send_final(const Command& c) noexcept override { return out_.send_final(c); }
+
+ private:
+  CommandSink& out_;
+  TrackerCore& pitch_;
 };
 
 }  // namespace als::tracker

@@ -142,13 +142,14 @@ class Tracker {
   TrackerCore core_;
   //! The lateral axis: its topics, writer and core.
   struct Lateral {
-    Lateral(const TrackerConfig& config, const dds::Participant& participant, const Clock& clock);
+    Lateral(const TrackerConfig& config, const dds::Participant& participant, const Clock& clock, TrackerCore& pitch);
     dds::Topic<als_wire_LateralSample> sample_topic;
     dds::Reader<als_wire_LateralSample> reader;
     dds::ReadCondition ready;
     dds::Topic<als_wire_BankCommand> command_topic;
     dds::Writer<als_wire_BankCommand> writer;
     DdsCommandSink<als_wire_BankCommand> sink;
+    LateralFeed feed;  //!< sink, and each command's error to the pitch core's approach monitor
     TrackerCore core;
     dds::Topic<als_wire_TrackerStatus> status_topic;  //!< als_lateral_status
     dds::Writer<als_wire_TrackerStatus> status_writer;
