@@ -14,7 +14,11 @@ foreach(case prometheus browser browser-approach foxglove plan plan-sequence abu
 endforeach()
 set_tests_properties(operator_abuse operator_plan-sequence operator_plan PROPERTIES COST 30)
 set_tests_properties(operator_foxglove operator_browser-approach operator_prometheus PROPERTIES COST 17)
+# operator_abuse flies alone: it judges every command late by the attack on
+# the endpoints, and a second flight beside it delayed a sample past its
+# deadline with no stall of the machine to blame (one coasting command).
 als_paired_flight(operator_prometheus operator_browser operator_browser-approach operator_foxglove operator_plan
-  operator_plan-sequence operator_abuse)
+  operator_plan-sequence)
+set_tests_properties(operator_abuse PROPERTIES DEPENDS "${ALS_COMPUTE_TESTS}")
 # The console's and the tracker's endpoint threads under TSan too.
 set_tests_properties(operator_foxglove PROPERTIES LABELS "operator;threads")
