@@ -90,7 +90,7 @@ struct ApproachGuidanceParams {
   double max_altitude_error_m{4.0};       //!< |e| beyond this in the window: wave-off [m]
   double max_sink_rate_m_s{6.0};          //!< sinking faster in the window: wave-off [m/s]
   //! the lateral track's filtered deviation beyond this in the window:
-  //! wave-off [m] (20 m, inside AC 120-28D's 70 ft); 0: no lateral limit
+  //! wave-off [m] (20 m: a setting, no published wave-off limit); 0: no lateral limit
   double max_lateral_error_m{20.0};
   double waveoff_climb_rate_m_s{3.0};     //!< the go-around's climb [m/s]
   void validate() const;
