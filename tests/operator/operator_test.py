@@ -70,7 +70,14 @@ def http_get(url, timeout=5.0):
 def wait_for(predicate, timeout_s, what, every=0.1):
     end = time.monotonic() + timeout_s
     while time.monotonic() < end:
-        value = predicate()
+        try:
+            value = predicate()
+        except Exception as e:  # noqa: BLE001
+            # The page redraws its table every half second: an element found
+            # just before is gone when it is read. Read it again.
+            if type(e).__name__ != "StaleElementReferenceException":
+                raise
+            value = None
         if value:
             return value
         time.sleep(every)
@@ -307,7 +314,10 @@ def case_browser_approach(rig):
             "--set", "approach.lateral=true", "--set", "montecarlo.lateral_offset_sigma_m=30",
             "--set", "montecarlo.crosswind_sigma_m_s=4", "--seed", "3")
     driver = chromium(rig)
-    range_cell = lambda: driver.find_element(By.CSS_SELECTOR, '#overview tbody tr[data-aircraft-id="1"] td:nth-child(8)').text
+    # Found and read in one script: the table is redrawn every half second.
+    range_cell = lambda: driver.execute_script(
+        "const c = document.querySelector('#overview tbody tr[data-aircraft-id=\"1\"] td:nth-child(8)');"
+        " return c ? c.textContent : '';")
     try:
         driver.get(f"http://127.0.0.1:{cport}/")
         wait_for(lambda: driver.find_elements(By.CSS_SELECTOR, '#overview tbody tr[data-aircraft-id="1"]'), 30,
