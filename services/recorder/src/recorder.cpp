@@ -279,10 +279,21 @@ int run_record(const RecordOptions& o, const std::atomic<bool>& stop) {
             ++s.received;
           }
           // The instance state is the instance's: only its last sample of
-          // the batch is the dispose (as the tracker reads it).
+          // the batch is the dispose (as the tracker reads it). A full batch
+          // may end before the instance's last samples: whether the reader
+          // still holds one of it says (the dispose is the last).
           bool later = false;
           for (std::size_t j = i + 1; j < static_cast<std::size_t>(n) && !later; ++j)
             later = infos[j].instance_handle == info.instance_handle;
+          if (!later && info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED &&
+              static_cast<std::size_t>(n) == data.size()) {
+            ddsi_serdata* next = nullptr;
+            dds_sample_info_t next_info{};
+            if (dds_readcdr_instance(s.reader.get(), &next, 1, &next_info, info.instance_handle, DDS_ANY_STATE) > 0) {
+              later = true;
+              ddsi_serdata_unref(next);
+            }
+          }
           if (info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED && !later) {
             const std::string d = record::dispose_json(s.meta.topic, record::key_of(buf), sequence);
             files.current().write(files.dispose_channel(), disposes++, received_at,
